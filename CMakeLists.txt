@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+project(lynxstack VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------
+# Build settings. See ../shared/docs/DESIGN.md, "Known pitfalls on Debian 12":
+# GCC 12 at -O3 miscompiled a gradient loop, so Release is -O2.
+# ---------------------------------------------------------------------------
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG" CACHE STRING "" FORCE)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(LYNXSTACK_BUILD_TESTS "Build the Google Test suites" ON)
+option(LYNXSTACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+
+# Warnings for the project's own targets only (never for third-party headers,
+# which are included as SYSTEM by their imported targets).
+add_library(lynxstack_warnings INTERFACE)
+target_compile_options(lynxstack_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion
+  -Wno-sign-conversion)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(src/core)
+add_subdirectory(src/app)
+
+if(LYNXSTACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(LYNXSTACK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# ---------------------------------------------------------------------------
+# Install: libraries, public headers and an exported CMake package, so that
+# another project can find_package(lynxstack) and link lynxstack::core.
+# ---------------------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/lynxstack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT lynxstackTargets
+  NAMESPACE lynxstack::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lynxstack)
+configure_package_config_file(cmake/lynxstackConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/lynxstackConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lynxstack)
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/lynxstackConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/lynxstackConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/lynxstackConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lynxstack)

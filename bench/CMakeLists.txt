@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+# FK, IK and Jacobian per call against Orocos KDL on the same DH table.
+add_executable(bench_kinematics kinematics_bench.cc)
+target_include_directories(bench_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(bench_kinematics PRIVATE lynxstack::core benchmark::benchmark
+  ${orocos_kdl_LIBRARIES} lynxstack_warnings)

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Sets lynxstack up on Debian 12: installs the Debian packages it needs (only
+# those missing), then configures and builds build/ (Release, -O2, -j2).
+# Nothing is downloaded at build time; everything comes from these packages.
+#
+#   bash scripts/setup.sh            # install what is missing, build everything
+#   LYNXSTACK_JOBS=1 bash scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  g++ cmake make pkg-config git
+  libeigen3-dev               # linear algebra (all modules)
+  libceres-dev                # turntable estimator
+  coinor-libipopt-dev         # trajectory optimisation (MUMPS inside)
+  libnlopt-cxx-dev            # SLSQP, the OCP benchmark's peer
+  libbullet-dev               # physics; the project links bullet-float64
+  libgtest-dev libgmock-dev   # test suites
+  libbenchmark-dev            # benchmarks
+  liborocos-kdl-dev           # kinematics benchmark's peer
+  libcli11-dev                # command-line parsing
+  nlohmann-json3-dev          # JSON files
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=()
+  if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"${LYNXSTACK_JOBS:-2}"

@@ -1,0 +1,80 @@
+// lynxstack world: randomise the course world as the course's block
+// randomiser did, print it, optionally write it and score it.
+
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "command.h"
+#include "json_output.h"
+#include "lynxstack/core/block_randomizer.h"
+#include "lynxstack/core/referee.h"
+#include "lynxstack/core/state_file.h"
+#include "score_report.h"
+
+namespace lynxstack::app {
+
+void RegisterWorldCommand(CLI::App& app, Action& action) {
+  CLI::App* cmd = app.add_subcommand(
+      "world", "Randomise the 13 blocks with the course's distribution (seeded) and "
+               "print the layout; --resting places each block at its ideal rest pose on "
+               "the support below it (no physics), --out writes a state file that "
+               "'lynxstack score' reads, --score scores it");
+  struct Flags {
+    std::uint64_t seed = 1;
+    bool resting = false;
+    std::string out;
+    std::string units = "m";
+    bool score = false;
+    bool json = false;
+  };
+  auto flags = std::make_shared<Flags>();
+  cmd->add_option("--seed", flags->seed, "random seed")->capture_default_str();
+  cmd->add_flag("--resting", flags->resting,
+                "ideal rest poses instead of the spawn poses at z = 70 mm");
+  cmd->add_option("--out", flags->out, "write the state to this JSON file");
+  cmd->add_option("--units", flags->units, "units of the written file")
+      ->check(CLI::IsMember({"m", "mm"}))
+      ->capture_default_str();
+  cmd->add_flag("--score", flags->score, "also score the layout with the course referee");
+  cmd->add_flag("--json", flags->json, "print the state (and score) as JSON");
+  cmd->callback([&action, flags] {
+    action = [flags] {
+      std::vector<BlockState> blocks = RandomizeBlocks(flags->seed);
+      if (flags->resting) blocks = IdealRestingLayout(blocks);
+      const LengthUnit unit = flags->units == "mm" ? LengthUnit::kMillimetre : LengthUnit::kMetre;
+      if (!flags->out.empty()) WriteStateFile(flags->out, blocks, unit);
+      const MatchScore match = ScoreMatch(blocks);
+      if (flags->json) {
+        nlohmann::ordered_json out = nlohmann::ordered_json::parse(StateToJson(blocks, unit));
+        out["seed"] = flags->seed;
+        if (flags->score) out["score"] = MatchScoreToJson(match);
+        std::cout << out.dump(2) << "\n";
+        return kExitOk;
+      }
+      std::cout << "seed " << flags->seed << ", "
+                << (flags->resting ? "ideal resting poses" : "spawn poses") << " (world frame, mm)\n";
+      std::cout << "name            kind     owner      x        y        z     white up\n";
+      for (const BlockState& b : blocks) {
+        const BlockIdentity id = *ParseBlockName(b.name);
+        const Eigen::Vector3d p = b.X_WB.translation() * 1e3;
+        char line[128];
+        std::snprintf(line, sizeof line, "%-15s %-8s %-6s %8.1f %8.1f %8.1f   %s\n",
+                      b.name.c_str(), ToString(id.kind), id.owner ? ToString(*id.owner) : "-",
+                      p.x(), p.y(), p.z(), b.X_WB.linear()(2, 2) > 0.9 ? "yes" : "no");
+        std::cout << line;
+      }
+      if (!flags->out.empty()) std::cout << "wrote " << flags->out << "\n";
+      if (flags->score) {
+        std::cout << "\n";
+        PrintScoreReport(match, std::cout);
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace lynxstack::app

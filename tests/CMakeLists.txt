@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per module keeps link time low on a 2-core machine.
+add_executable(core_tests
+  core/geometry_test.cc
+  core/forward_kinematics_test.cc
+  core/inverse_kinematics_test.cc
+  core/cube_grasps_test.cc
+  core/block_randomizer_test.cc
+  core/referee_test.cc
+  core/state_file_test.cc
+)
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(core_tests PRIVATE lynxstack::core GTest::gtest_main lynxstack_warnings)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(app)
+add_subdirectory(install_consumer)

@@ -1,0 +1,204 @@
+// End-to-end tests of the lynxstack command.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/version.h"
+
+namespace lynxstack {
+namespace {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ctest runs tests in parallel processes: the pid keeps their files apart.
+std::string TempPath(const std::string& leaf) {
+  return ::testing::TempDir() + "lynxstack_cli_" + std::to_string(getpid()) + "_" + leaf;
+}
+
+// Runs `lynxstack ARGS` through the shell (ARGS is pasted as is).
+CliResult RunCli(const std::string& args) {
+  const std::string out = TempPath("stdout"), err = TempPath("stderr");
+  const std::string command =
+      std::string(LYNXSTACK_CLI) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+  const int status = std::system(command.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadAll(out);
+  r.err = ReadAll(err);
+  return r;
+}
+
+int CountLines(const std::string& s) {
+  int n = 0;
+  for (const char c : s) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+TEST(Cli, VersionAndHelp) {
+  CliResult r = RunCli("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, std::string("lynxstack ") + VersionString() + "\n");
+  for (const char* sub : {"", "kin", "kin fk", "kin ik", "score", "world"}) {
+    r = RunCli(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, BadUsageExitsTwoWithOneLine) {
+  for (const char* args : {"", "frobnicate", "kin", "kin fk 1 2 3", "kin fk a b c d e",
+                           "score", "score --rule nonsense x.json", "world --seed -x"}) {
+    const CliResult r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(CountLines(r.err), 1) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
+}
+
+TEST(Cli, KinFkPrintsSpecPose) {
+  const CliResult r = RunCli("kin fk -1 0.6 0.3 -0.9 1.0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["p"][0].get<double>(), 0.144212, 0.5e-6);
+  EXPECT_NEAR(j["p"][1].get<double>(), -0.224596, 0.5e-6);
+  EXPECT_NEAR(j["p"][2].get<double>(), 0.050004, 0.5e-6);
+  // R row-major, columns the frame's axes: at q = 0 the z axis is base x.
+  const nlohmann::json j0 = nlohmann::json::parse(RunCli("kin fk 0 0 0 0 0").out);
+  EXPECT_NEAR(j0["R"][0][2].get<double>(), 1.0, 1e-15);
+  EXPECT_NEAR(j0["R"][2][0].get<double>(), 1.0, 1e-15);
+  EXPECT_NEAR(j0["R"][1][1].get<double>(), -1.0, 1e-15);
+}
+
+TEST(Cli, KinIkRoundTripsFk) {
+  const nlohmann::json fk = nlohmann::json::parse(RunCli("kin fk 0.5 0.3 -0.4 0.8 0.2").out);
+  std::ostringstream args;
+  args.precision(17);
+  args << "kin ik";
+  for (int i = 0; i < 3; ++i) args << " " << fk["p"][i].get<double>();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) args << " " << fk["R"][r][c].get<double>();
+  }
+  const CliResult r = RunCli(args.str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json ik = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(ik["exact"].get<bool>());
+  bool found = false;
+  for (const auto& q : ik["solutions"]) {
+    const double d = std::abs(q[0].get<double>() - 0.5) + std::abs(q[1].get<double>() - 0.3) +
+                     std::abs(q[2].get<double>() + 0.4) + std::abs(q[3].get<double>() - 0.8) +
+                     std::abs(q[4].get<double>() - 0.2);
+    found |= d < 1e-9;
+  }
+  EXPECT_TRUE(found) << r.out;
+}
+
+TEST(Cli, KinIkUnreachableAndInexactAndInvalid) {
+  CliResult r = RunCli("kin ik 1 0 0 1 0 0 0 1 0 0 0 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["solutions"].size(), 0u);
+  // Gripper pointing along base y at a point on the x axis: out of the arm's
+  // plane, so the orientation is projected.
+  r = RunCli("kin ik 0.2 0 0.1 1 0 0 0 0 -1 0 1 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(r.out)["exact"].get<bool>());
+  r = RunCli("kin ik 0.2 0 0.1 2 0 0 0 1 0 0 0 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(CountLines(r.err), 1);
+  EXPECT_NE(r.err.find("not a rotation"), std::string::npos) << r.err;
+  r = RunCli("kin fk nan 0 0 0 0");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(CountLines(r.err), 1);
+}
+
+TEST(Cli, ScoreReadsAFileAndPrintsJson) {
+  const std::string path = TempPath("tower.json");
+  WriteFile(path,
+            "{\"units\": \"mm\", \"blocks\": ["
+            "{\"name\": \"cube_static2\", \"pose\": [[1,0,0,-100],[0,1,0,-500],[0,0,1,50],[0,0,0,1]]},"
+            "{\"name\": \"cube_dynamic1\", \"pose\": [[1,0,0,-100],[0,1,0,-500],[0,0,1,70],[0,0,0,1]]}]}");
+  CliResult r = RunCli("score " + path + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["red"]["score"], 18);
+  EXPECT_EQ(j["blue"]["score"], 0);
+  EXPECT_EQ(j["winner"], "red");
+  EXPECT_TRUE(j["tiebreak"].is_null());
+  r = RunCli("score " + path);
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("[RED]: 18  [BLUE]: 0  [WINNER]: Red Team"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ScoreBadFilesExitTwoWithOneLine) {
+  const std::string path = TempPath("bad.json");
+  const std::pair<std::string, std::string> cases[] = {
+      {"{\"units\": \"mm\", \"blocks\": [", "not valid JSON"},
+      {"", "not valid JSON"},
+      {"{\"blocks\": []}", "units: missing"},
+      {"{\"units\": \"mm\", \"blocks\": [{\"name\": \"cube_static1\", \"pose\": "
+       "[[1,0.5,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]}",
+       "blocks[0].pose: rotation is not orthonormal"},
+      {"{\"units\": \"mm\", \"blocks\": [{\"name\": \"cube_red\", \"pose\": []}]}",
+       "blocks[0].name: unknown block"},
+  };
+  for (const auto& [text, expected] : cases) {
+    WriteFile(path, text);
+    const CliResult r = RunCli("score " + path);
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_EQ(CountLines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
+  const CliResult missing = RunCli("score /nonexistent/state.json");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
+}
+
+TEST(Cli, WorldIsDeterministicAndScoresToZero) {
+  const std::string a = TempPath("world_a.json"), b = TempPath("world_b.json");
+  ASSERT_EQ(RunCli("world --seed 7 --resting --out " + a).exit_code, 0);
+  ASSERT_EQ(RunCli("world --seed 7 --resting --out " + b).exit_code, 0);
+  EXPECT_EQ(ReadAll(a), ReadAll(b));
+  EXPECT_NE(ReadAll(a).find("cube_dynamic5"), std::string::npos);
+  const CliResult r = RunCli("score " + a + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["winner"], "tie");
+  const CliResult j = RunCli("world --seed 7 --json --score");
+  ASSERT_EQ(j.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(j.out)["blocks"].size(), 13u);
+}
+
+TEST(Cli, CannotWriteOutputIsARuntimeFailure) {
+  const CliResult r = RunCli("world --out /nonexistent/dir/w.json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(CountLines(r.err), 1);
+}
+
+}  // namespace
+}  // namespace lynxstack

@@ -1,0 +1,96 @@
+#include "lynxstack/core/forward_kinematics.h"
+
+
+#include <gtest/gtest.h>
+
+#include "test_utils/compare_matrices.h"
+#include "test_utils/random_configurations.h"
+
+namespace lynxstack {
+namespace {
+
+using test::CompareMatrices;
+
+struct FkReference {
+  JointVector q;
+  Eigen::Vector3d p_mm;
+};
+
+JointVector Q(double q1, double q2, double q3, double q4, double q5) {
+  JointVector q;
+  q << q1, q2, q3, q4, q5;
+  return q;
+}
+
+// SPEC.md, "Reference forward kinematics" (mm, given to 3 decimals).
+TEST(ForwardKinematics, MatchesSpecReferencePositions) {
+  const LynxModel model = LynxModel::Al5d();
+  const FkReference cases[] = {
+      {Q(0, 0, 0, 0, 0), {255.325, 0, 222.25}},
+      {Q(M_PI / 4, 0, 0, 0, 0), {180.542, 180.542, 222.25}},
+      {Q(0, M_PI / 4, 0, 0, 0), {283.815, 0, -1.069}},
+      {Q(0, 0, M_PI / 4, 0, 0), {180.542, 0, 41.708}},
+      {Q(0, 0, 0, M_PI / 2, 0), {187.325, 0, 154.25}},
+      {Q(0.5, 0.3, -0.4, 0.8, 0.2), {247.091, 134.987, 190.621}},
+      {Q(-1, 0.6, 0.3, -0.9, 1.0), {144.212, -224.596, 50.004}},
+  };
+  for (const FkReference& c : cases) {
+    const Eigen::Vector3d p = EndEffectorPose(model, c.q).translation();
+    // The reference is rounded to 1 um: half a unit of its last digit.
+    EXPECT_TRUE(CompareMatrices(p * 1e3, c.p_mm, 0.5e-3 + 1e-9)) << c.q.transpose();
+  }
+}
+
+// The zero configuration is exact in closed form, so it is checked to 1e-9 m.
+TEST(ForwardKinematics, ZeroConfigurationFramesExact) {
+  const LynxModel model = LynxModel::Al5d();
+  const LynxFramePoses frames = ForwardKinematicsAllFrames(model, JointVector::Zero());
+  const Eigen::Vector3d expected_mm[] = {{0, 0, 0},           {0, 0, 76.2},
+                                         {0, 0, 222.25},      {187.325, 0, 222.25},
+                                         {187.325, 0, 222.25}, {255.325, 0, 222.25}};
+  for (int i = 0; i <= kNumArmJoints; ++i) {
+    EXPECT_TRUE(CompareMatrices(frames.X_BF[i].translation(), expected_mm[i] * 1e-3, 1e-9))
+        << "frame " << i;
+  }
+  Eigen::Matrix3d R_expected;
+  R_expected.col(0) << 0, 0, 1;
+  R_expected.col(1) << 0, -1, 0;
+  R_expected.col(2) << 1, 0, 0;
+  EXPECT_TRUE(CompareMatrices(frames.X_BF[5].linear(), R_expected, 1e-12));
+}
+
+TEST(ForwardKinematics, WristTiltPointsGripperDown) {
+  const LynxModel model = LynxModel::Al5d();
+  const Eigen::Isometry3d X = EndEffectorPose(model, Q(0, 0, 0, M_PI / 2, 0));
+  EXPECT_TRUE(CompareMatrices(X.translation(), Eigen::Vector3d(0.187325, 0, 0.15425), 1e-9));
+  EXPECT_TRUE(CompareMatrices(X.linear().col(2), Eigen::Vector3d(0, 0, -1), 1e-12));
+}
+
+// Each column of J against a central difference of FK. The linear part is
+// d p / d q_i; the angular part is the axis of (R(q + h e_i) R(q - h e_i)^T)
+// / 2h. Truncation error is O(h^2 |p'''|) ~ 1e-12 with h = 1e-5 and lengths
+// of 0.3 m; rounding is O(eps / h) ~ 1e-11. Tolerance 1e-8.
+TEST(GeometricJacobian, MatchesFiniteDifferences) {
+  const LynxModel model = LynxModel::Al5d();
+  RandomStream rng(20201214);
+  const double h = 1e-5;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const JointVector q = test::RandomConfiguration(model, rng);
+    const LynxJacobian J = GeometricJacobian(model, q);
+    LynxJacobian J_fd;
+    for (int i = 0; i < kNumArmJoints; ++i) {
+      JointVector qp = q, qm = q;
+      qp[i] += h;
+      qm[i] -= h;
+      const Eigen::Isometry3d Xp = EndEffectorPose(model, qp);
+      const Eigen::Isometry3d Xm = EndEffectorPose(model, qm);
+      J_fd.block<3, 1>(0, i) = (Xp.translation() - Xm.translation()) / (2 * h);
+      const Eigen::AngleAxisd dR(Xp.linear() * Xm.linear().transpose());
+      J_fd.block<3, 1>(3, i) = dR.axis() * dR.angle() / (2 * h);
+    }
+    ASSERT_TRUE(CompareMatrices(J, J_fd, 1e-8)) << "q = " << q.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace lynxstack
