@@ -62,6 +62,17 @@ double RotationAngleBetween(const Eigen::Matrix3d& R_a,
 }
 
 double WrapToPi(double angle_rad) {
+  // Fast paths for the common cases (std::remainder is slow); each step is
+  // one correctly rounded subtraction, as remainder's result is for n = 1.
+  if (angle_rad > -M_PI && angle_rad <= M_PI) return angle_rad;
+  if (angle_rad > M_PI && angle_rad <= 3.0 * M_PI) {
+    const double wrapped = angle_rad - 2.0 * M_PI;
+    if (wrapped > -M_PI) return wrapped;
+  }
+  if (angle_rad <= -M_PI && angle_rad > -3.0 * M_PI) {
+    const double wrapped = angle_rad + 2.0 * M_PI;
+    if (wrapped <= M_PI) return wrapped;
+  }
   double wrapped = std::remainder(angle_rad, 2.0 * M_PI);  // in [-pi, pi]
   if (wrapped <= -M_PI) wrapped += 2.0 * M_PI;
   return wrapped;

@@ -75,11 +75,15 @@ IkResult SolveIk(const LynxModel& model, const Eigen::Isometry3d& X_BE_target,
     result.message = "target pose is not finite";
     return result;
   }
-  if (!IsRotation(R_in, options.rotation_tolerance)) {
+  const double orthonormality_error = OrthonormalityError(R_in);
+  if (orthonormality_error > options.rotation_tolerance || R_in.determinant() <= 0.0) {
     result.message = "target rotation is not a rotation matrix";
     return result;
   }
-  const Eigen::Matrix3d R_target = NearestRotation(R_in);
+  // Re-orthonormalise only a visibly rounded rotation: the SVD costs more
+  // than the rest of the solve.
+  const Eigen::Matrix3d R_target =
+      orthonormality_error > 1e-12 ? NearestRotation(R_in) : R_in;
 
   const double d1 = model.base_height_m();
   const double a2 = model.upper_arm_length_m();
@@ -109,8 +113,23 @@ IkResult SolveIk(const LynxModel& model, const Eigen::Isometry3d& X_BE_target,
   const Eigen::Vector3d x = R_reached.col(0);
   const Eigen::Vector3d p_wrist = p - d5 * z;
   bool position_reachable = false;
+  result.solutions.reserve(4);
 
   for (const double theta1 : {azimuth, azimuth + M_PI}) {
+    // The AL5D's q1 range is shorter than pi: usually only one candidate is
+    // in it, and the other is skipped before any work (q1 is re-checked with
+    // the rest below).
+    const double q1 = WrapToPi(theta1 - model.dh[0].theta_offset_rad);
+    if (q1 < model.limits[0].lower_rad - options.limit_tolerance_rad ||
+        q1 > model.limits[0].upper_rad + options.limit_tolerance_rad) {
+      // Still note whether the position is within reach, for the message.
+      const Eigen::Vector3d rel = p_wrist - Eigen::Vector3d(0.0, 0.0, model.base_height_m());
+      const double reach2 = (a2 + a3) * (a2 + a3) * (1.0 + options.reach_tolerance);
+      const double fold2 = (a2 - a3) * (a2 - a3) * (1.0 - options.reach_tolerance);
+      const double dist2 = rel.squaredNorm();
+      position_reachable |= dist2 <= reach2 && dist2 >= fold2;
+      continue;
+    }
     const ArmPlane plane(theta1);
     const double theta234 = plane.AngleOf(z) - M_PI / 2;
     // Wrist centre in the plane's angle coordinates, relative to the shoulder.
@@ -145,10 +164,16 @@ IkResult SolveIk(const LynxModel& model, const Eigen::Isometry3d& X_BE_target,
   }
 
   const JointVector q_ref = options.q_reference.value_or(JointVector::Zero());
-  std::stable_sort(result.solutions.begin(), result.solutions.end(),
-                   [&q_ref](const JointVector& a, const JointVector& b) {
-                     return (a - q_ref).squaredNorm() < (b - q_ref).squaredNorm();
-                   });
+  // Insertion sort: at most four entries, and no allocation (stable_sort's
+  // buffer cost more than the solve).
+  std::vector<JointVector>& sols = result.solutions;
+  for (std::size_t i = 1; i < sols.size(); ++i) {
+    for (std::size_t j = i; j > 0 && (sols[j] - q_ref).squaredNorm() <
+                                         (sols[j - 1] - q_ref).squaredNorm();
+         --j) {
+      std::swap(sols[j], sols[j - 1]);
+    }
+  }
 
   if (result.solutions.empty()) {
     result.status = IkStatus::kUnreachable;

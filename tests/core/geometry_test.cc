@@ -56,6 +56,14 @@ TEST(Geometry, WrapToPi) {
   EXPECT_DOUBLE_EQ(WrapToPi(-M_PI), M_PI);
   EXPECT_NEAR(WrapToPi(3 * M_PI / 2), -M_PI / 2, 1e-15);
   EXPECT_NEAR(WrapToPi(-7.0), -7.0 + 2 * M_PI, 1e-15);
+  // Every path agrees with the definition: the representative in (-pi, pi].
+  for (const double a : {3 * M_PI, -3 * M_PI, 5 * M_PI + 0.1, -5 * M_PI - 0.1, 1e6, -1e6,
+                         M_PI + 1e-15, -M_PI - 1e-15}) {
+    const double w = WrapToPi(a);
+    EXPECT_GT(w, -M_PI) << a;
+    EXPECT_LE(w, M_PI) << a;
+    EXPECT_NEAR(std::remainder(w - a, 2 * M_PI), 0.0, 1e-9) << a;
+  }
 }
 
 TEST(RandomStream, SameSeedSameStreamAndUnbiasedIndex) {
