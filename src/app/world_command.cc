@@ -11,6 +11,7 @@
 #include "command.h"
 #include "json_output.h"
 #include "lynxstack/core/block_randomizer.h"
+#include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/referee.h"
 #include "lynxstack/core/state_file.h"
 #include "score_report.h"
@@ -57,14 +58,26 @@ void RegisterWorldCommand(CLI::App& app, Action& action) {
       }
       std::cout << "seed " << flags->seed << ", "
                 << (flags->resting ? "ideal resting poses" : "spawn poses") << " (world frame, mm)\n";
-      std::cout << "name            kind     owner      x        y        z     white up\n";
+      // Which arm could grasp each block where it is (top and side grasps of
+      // lynxstack::FeasibleCubeGrasps, from each base frame).
+      const LynxModel model = LynxModel::Al5d();
+      const auto reach = [&model](const BlockState& b, Team team) -> std::string {
+        bool top = false, side = false;
+        for (const CubeGrasp& g : FeasibleCubeGrasps(model, X_WBase(team).inverse() * b.X_WB)) {
+          (g.kind == GraspKind::kTop ? top : side) = true;
+        }
+        return top && side ? "top+side" : top ? "top" : side ? "side" : "-";
+      };
+      std::cout << "name            kind     owner      x        y        z     white up  "
+                   "red can grasp  blue can grasp\n";
       for (const BlockState& b : blocks) {
         const BlockIdentity id = *ParseBlockName(b.name);
         const Eigen::Vector3d p = b.X_WB.translation() * 1e3;
-        char line[128];
-        std::snprintf(line, sizeof line, "%-15s %-8s %-6s %8.1f %8.1f %8.1f   %s\n",
+        char line[160];
+        std::snprintf(line, sizeof line, "%-15s %-8s %-6s %8.1f %8.1f %8.1f   %-8s  %-13s  %s\n",
                       b.name.c_str(), ToString(id.kind), id.owner ? ToString(*id.owner) : "-",
-                      p.x(), p.y(), p.z(), b.X_WB.linear()(2, 2) > 0.9 ? "yes" : "no");
+                      p.x(), p.y(), p.z(), b.X_WB.linear()(2, 2) > 0.9 ? "yes" : "no",
+                      reach(b, Team::kRed).c_str(), reach(b, Team::kBlue).c_str());
         std::cout << line;
       }
       if (!flags->out.empty()) std::cout << "wrote " << flags->out << "\n";

@@ -194,6 +194,22 @@ TEST(Cli, WorldIsDeterministicAndScoresToZero) {
   EXPECT_EQ(nlohmann::json::parse(j.out)["blocks"].size(), 13u);
 }
 
+// The example states in notebooks_data/states (make_examples.py).
+TEST(Cli, ScoresTheExampleStates) {
+  const std::string dir = std::string(LYNXSTACK_SOURCE_DIR) + "/notebooks_data/states/";
+  nlohmann::json j = nlohmann::json::parse(RunCli("score --json " + dir + "max_tower_blue.json").out);
+  EXPECT_EQ(j["blue"]["score"], 249);
+  EXPECT_EQ(j["winner"], "blue");
+  j = nlohmann::json::parse(RunCli("score --json " + dir + "two_towers_tie.json").out);
+  EXPECT_EQ(j["red"]["score"], 8);
+  EXPECT_EQ(j["blue"]["score"], 8);
+  EXPECT_EQ(j["winner"], "tie");
+  EXPECT_EQ(j["tiebreak"], "tie");
+  j = nlohmann::json::parse(
+      RunCli("score --json --rule supported " + dir + "max_tower_blue.json").out);
+  EXPECT_EQ(j["blue"]["score"], 249);
+}
+
 TEST(Cli, CannotWriteOutputIsARuntimeFailure) {
   const CliResult r = RunCli("world --out /nonexistent/dir/w.json");
   EXPECT_EQ(r.exit_code, 1);
