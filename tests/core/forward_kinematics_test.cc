@@ -1,6 +1,9 @@
 #include "lynxstack/core/forward_kinematics.h"
 
 
+#include <cmath>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "test_utils/compare_matrices.h"
@@ -38,6 +41,51 @@ TEST(ForwardKinematics, MatchesSpecReferencePositions) {
     const Eigen::Vector3d p = EndEffectorPose(model, c.q).translation();
     // The reference is rounded to 1 um: half a unit of its last digit.
     EXPECT_TRUE(CompareMatrices(p * 1e3, c.p_mm, 0.5e-3 + 1e-9)) << c.q.transpose();
+  }
+}
+
+// An independent closed form of the AL5D's geometry (no DH matrices): in the
+// vertical plane at azimuth q1, with s = q2 + q3 + q4, the upper arm points at
+// (sin q2, cos q2), the forearm at (cos(q2 + q3), -sin(q2 + q3)) and the
+// approach axis at (cos s, -sin s) in (radial, up) coordinates. The finger
+// axis is cos(q5) x4 + sin(q5) y4 with x4 = (sin s, cos s) in the plane and
+// y4 = -n the plane's negative normal.
+Eigen::Isometry3d ClosedFormPose(const LynxModel& m, const JointVector& q) {
+  const double s23 = q[1] + q[2], s = q[1] + q[2] + q[3];
+  const double r = m.upper_arm_length_m() * std::sin(q[1]) + m.forearm_length_m() * std::cos(s23) +
+                   m.wrist_to_tool_m() * std::cos(s);
+  const double z = m.base_height_m() + m.upper_arm_length_m() * std::cos(q[1]) -
+                   m.forearm_length_m() * std::sin(s23) - m.wrist_to_tool_m() * std::sin(s);
+  const Eigen::Vector3d e_r(std::cos(q[0]), std::sin(q[0]), 0), e_z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d n = e_z.cross(e_r);
+  const Eigen::Vector3d z_E = std::cos(s) * e_r - std::sin(s) * e_z;
+  const Eigen::Vector3d x4 = std::sin(s) * e_r + std::cos(s) * e_z;
+  const Eigen::Vector3d x_E = std::cos(q[4]) * x4 - std::sin(q[4]) * n;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x_E;
+  X.linear().col(1) = z_E.cross(x_E);
+  X.linear().col(2) = z_E;
+  X.translation() = r * e_r + z * e_z;
+  return X;
+}
+
+// The DH product agrees with the closed form to 1e-9 m (in fact to rounding)
+// at SPEC's reference configurations and at 10,000 seeded random ones; the
+// closed form at SPEC's configurations is checked against SPEC's printed
+// values above.
+TEST(ForwardKinematics, MatchesIndependentClosedFormTo1e9) {
+  const LynxModel model = LynxModel::Al5d();
+  std::vector<JointVector> qs = {Q(0, 0, 0, 0, 0),       Q(M_PI / 4, 0, 0, 0, 0),
+                                 Q(0, M_PI / 4, 0, 0, 0), Q(0, 0, M_PI / 4, 0, 0),
+                                 Q(0, 0, 0, M_PI / 2, 0), Q(0.5, 0.3, -0.4, 0.8, 0.2),
+                                 Q(-1, 0.6, 0.3, -0.9, 1.0)};
+  RandomStream rng(1);
+  for (int i = 0; i < 10000; ++i) qs.push_back(test::RandomConfiguration(model, rng));
+  for (const JointVector& q : qs) {
+    const Eigen::Isometry3d X = EndEffectorPose(model, q);
+    const Eigen::Isometry3d Y = ClosedFormPose(model, q);
+    ASSERT_TRUE(CompareMatrices(X.translation(), Y.translation(), 1e-9)) << q.transpose();
+    ASSERT_TRUE(CompareMatrices(X.linear(), Y.linear(), 1e-12)) << q.transpose();
   }
 }
 
