@@ -36,6 +36,7 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(src/core)
+add_subdirectory(sim)
 add_subdirectory(src/app)
 
 if(LYNXSTACK_BUILD_TESTS)

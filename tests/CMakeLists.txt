@@ -15,5 +15,6 @@ target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(core_tests PRIVATE lynxstack::core GTest::gtest_main lynxstack_warnings)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(sim)
 add_subdirectory(app)
 add_subdirectory(install_consumer)

@@ -1,0 +1,101 @@
+#pragma once
+
+// The MEAM 520 course world simulated in Bullet (double precision): two AL5D
+// arms as articulated bodies driven by the course's PID effort controllers,
+// parallel grippers that hold blocks by friction only, the turning table, the
+// six platforms and the 13 blocks. No Bullet type appears here.
+//
+// Time. The world clock starts when the blocks are spawned at their
+// randomised poses (block_randomizer.h); they settle for settle_time_s with
+// the arms at rest; then the match clock t starts at 0 and runs for
+// match_duration_s. Step() advances one control period (20 ms): the current
+// set-points of both arms are held over its physics steps (1 ms each).
+//
+// Ground truth (TrueBlockStates, TrueArmState) is for the referee, replays
+// and tests; policies get Observations (Observe), which carry only sensing.
+//
+// Deterministic: the same config gives the same trajectories, bit for bit
+// (one thread, fixed steps, seeded streams, no wall clock).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/core/referee.h"
+#include "lynxstack/sim/arm_io.h"
+#include "lynxstack/sim/sim_config.h"
+
+namespace lynxstack::sim {
+
+enum class SimEventKind {
+  kGrasp,         // a block came into contact with both fingers of an arm
+  kRelease,       // it left contact with them
+  kArmContact,    // the two arms touched (start of a contact)
+  kOutOfPlay,     // a block fell below the platforms (centre z < -0.5 m)
+};
+
+const char* ToString(SimEventKind kind);
+
+struct SimEvent {
+  double t_s = 0.0;  // match clock
+  SimEventKind kind = SimEventKind::kGrasp;
+  std::string arm;    // "red" or "blue" for grasp/release; empty otherwise
+  std::string block;  // the block, for grasp/release/out-of-play
+};
+
+// A named rigid part and its pose, for replays: each block, each arm link.
+struct BodyPose {
+  std::string name;
+  Eigen::Isometry3d X_W = Eigen::Isometry3d::Identity();
+};
+
+class CourseSim {
+ public:
+  // Builds the world, spawns the blocks and settles them. Throws
+  // std::invalid_argument if the config is not valid (SimConfig::IsValid).
+  explicit CourseSim(const SimConfig& config);
+  ~CourseSim();
+  CourseSim(const CourseSim&) = delete;
+  CourseSim& operator=(const CourseSim&) = delete;
+
+  const SimConfig& config() const;
+  double time_s() const;  // match clock
+  bool match_over() const;
+
+  // The set-points an arm's controllers track from the next step on. Arm
+  // positions are clamped to the joint limits and the gripper to
+  // [-15, 30] mm, as the course's controller did.
+  void SetCommand(Team team, const JointCommand& command);
+  const JointCommand& command(Team team) const;
+
+  // One control period of physics.
+  void Step();
+
+  // What `team`'s policy sees now (sensing since its previous observation).
+  Observation Observe(Team team);
+
+  // Ground truth.
+  ArmState TrueArmState(Team team) const;
+  std::vector<BlockState> TrueBlockStates() const;
+  // Linear (m/s) and angular (rad/s) velocity of each block, in the order of
+  // TrueBlockStates, as the course's get_object_state twists.
+  std::vector<Eigen::Matrix<double, 6, 1>> TrueBlockTwists() const;
+  // Every block and arm link, named "cube_static1", "red/link2",
+  // "blue/finger_left", ...
+  std::vector<BodyPose> BodyPoses() const;
+  // Whether `team`'s arm touched anything but itself within the last 0.3 s.
+  bool IsCollided(Team team) const;
+  // Events so far, in time order.
+  const std::vector<SimEvent>& events() const;
+  // The turntable's true rate (rad/s) and angle (rad) now.
+  double TurntableRate() const;
+
+  MatchScore Score(const RefereeOptions& options = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lynxstack::sim

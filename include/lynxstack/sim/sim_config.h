@@ -1,0 +1,83 @@
+#pragma once
+
+// Configuration of the simulated course world. Every field has the default
+// lynxstack runs with; IsValid says why a configuration cannot run.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace lynxstack::sim {
+
+// How the block poses a policy sees are measured. The course gave exact
+// poses at every control tick; a camera gives noisy, late, sometimes missing
+// ones, which is where estimation earns its keep.
+struct SensingConfig {
+  std::string name = "camera";
+  // Frames per second. Captures happen at multiples of 1/rate of match time.
+  double rate_hz = 30.0;
+  // A frame captured at t is delivered at t + latency (stamped with t).
+  double latency_s = 0.050;
+  // Standard deviation of the position noise, per world axis (m).
+  double position_noise_m = 0.001;
+  // Standard deviation of a rotation about the world z axis (rad).
+  double yaw_noise_rad = 1.0 * 3.14159265358979323846 / 180.0;
+  // Probability that one block is missing from one frame.
+  double dropout_probability = 0.02;
+
+  // The course's get_object_state: exact poses, one frame per control tick
+  // (50 Hz), no latency, no dropouts.
+  static SensingConfig Exact();
+  // The default: 30 Hz, 50 ms latency, 1 mm and 1 degree noise, 2 % dropouts.
+  static SensingConfig Camera();
+
+  bool IsValid(std::string* why) const;
+};
+
+// The turntable's rate about +z (counter-clockwise seen from above):
+// omega(t) = rate + drift * t, and after step_time_s it becomes step_rate
+// (+ drift * t). t is the world clock (from the start of settling).
+struct TurntableConfig {
+  double rate_rad_per_s = 0.5;
+  double drift_rad_per_s2 = 0.0;
+  double step_time_s = std::numeric_limits<double>::infinity();
+  double step_rate_rad_per_s = 0.0;
+
+  double RateAt(double t_s) const;
+  // The angle turned since t = 0, the integral of RateAt.
+  double AngleAt(double t_s) const;
+  bool IsValid(std::string* why) const;
+};
+
+// Physics settings. The defaults are those the physical validation tests
+// (tests/sim) pass with.
+struct PhysicsConfig {
+  double time_step_s = 0.001;   // the course's Gazebo ran at 1 kHz
+  int solver_iterations = 30;
+  double gravity_m_per_s2 = 9.81;
+  // Friction coefficients; Bullet multiplies those of the two bodies.
+  double block_friction = 1.0;
+  double finger_friction = 0.7;     // SPEC: 0.7 to 1.0
+  double surface_friction = 0.6;    // platforms, turntable, ground
+  double link_friction = 0.5;       // other arm links
+  double collision_margin_m = 0.0005;
+  bool allow_sleeping = false;      // bodies never deactivate by default
+
+  bool IsValid(std::string* why) const;
+};
+
+struct SimConfig {
+  std::uint64_t seed = 1;
+  SensingConfig sensing = SensingConfig::Camera();
+  TurntableConfig turntable;
+  PhysicsConfig physics;
+  // The blocks are dropped from their spawn poses and left to settle this
+  // long, arms at rest, before the match clock starts.
+  double settle_time_s = 1.0;
+  double control_period_s = 0.02;  // the course's 50 Hz control loop
+  double match_duration_s = 60.0;
+
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace lynxstack::sim
