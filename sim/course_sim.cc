@@ -109,6 +109,9 @@ struct CourseSim::Impl {
   std::vector<bool> out_of_play;
   bool arms_touching = false;
   std::vector<SimEvent> events;
+  // The course's set_pos: way-points applied one per control tick.
+  std::array<std::vector<JointCommand>, 2> waypoints;
+  std::array<std::size_t, 2> next_waypoint = {0, 0};
 
   explicit Impl(const SimConfig& c)
       : config(c),
@@ -203,7 +206,8 @@ struct CourseSim::Impl {
       shapes.push_back(std::move(hull));
     }
     // Blocks at their spawn poses.
-    const std::vector<BlockState> spawned = RandomizeBlocks(config.seed);
+    const std::vector<BlockState> spawned =
+        config.initial_blocks.empty() ? RandomizeBlocks(config.seed) : config.initial_blocks;
     for (std::size_t i = 0; i < spawned.size(); ++i) {
       const double h = 0.5 * course::kBlockEdgeM;
       auto box = std::make_unique<btBoxShape>(btVector3(h, h, h));
@@ -336,8 +340,42 @@ bool CourseSim::match_over() const {
   return impl_->match_time() >= impl_->config.match_duration_s - 1e-9;
 }
 
-void CourseSim::SetCommand(Team team, const JointCommand& command) {
-  impl_->arms[TeamIndex(team)]->SetCommand(command);
+bool CourseSim::SetCommand(Team team, const JointCommand& command) {
+  if (!command.q_ref.allFinite() || !command.qd_ref.allFinite() ||
+      !std::isfinite(command.gripper_mm)) {
+    return false;
+  }
+  const int a = TeamIndex(team);
+  impl_->waypoints[a].clear();
+  impl_->arms[a]->SetCommand(command);
+  return true;
+}
+
+bool CourseSim::SetPositionInterpolated(Team team, const JointVector& q_target,
+                                        double gripper_mm) {
+  if (!q_target.allFinite() || !std::isfinite(gripper_mm)) return false;
+  const int a = TeamIndex(team);
+  const LynxModel& model = impl_->model;
+  const JointVector goal = q_target.cwiseMax(model.lower_limits()).cwiseMin(model.upper_limits());
+  const JointVector start = impl_->arms[a]->State().q;
+  const double distance = (goal - start).cwiseAbs().maxCoeff();
+  // np.linspace(0, 1, max(ceil(80 * dist), 2)): way-points include both ends.
+  const int n = std::max(int(std::ceil(80.0 * distance)), 2);
+  std::vector<JointCommand>& w = impl_->waypoints[a];
+  w.clear();
+  for (int k = 0; k < n; ++k) {
+    JointCommand c;
+    c.q_ref = start + (goal - start) * (double(k) / double(n - 1));
+    c.gripper_mm = gripper_mm;  // the gripper is not interpolated
+    w.push_back(c);
+  }
+  impl_->next_waypoint[a] = 0;
+  return true;
+}
+
+bool CourseSim::Interpolating(Team team) const {
+  const int a = TeamIndex(team);
+  return impl_->next_waypoint[a] < impl_->waypoints[a].size();
 }
 
 const JointCommand& CourseSim::command(Team team) const {
@@ -345,6 +383,11 @@ const JointCommand& CourseSim::command(Team team) const {
 }
 
 void CourseSim::Step() {
+  for (int a = 0; a < 2; ++a) {
+    if (impl_->next_waypoint[a] < impl_->waypoints[a].size()) {
+      impl_->arms[a]->SetCommand(impl_->waypoints[a][impl_->next_waypoint[a]++]);
+    }
+  }
   for (std::int64_t k = 0; k < impl_->steps_per_control; ++k) impl_->PhysicsStep();
 }
 

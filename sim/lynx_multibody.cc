@@ -12,10 +12,11 @@ namespace {
 
 constexpr double kFingerThicknessM = 0.005;  // along x_E
 constexpr double kFingerWidthM = 0.016;      // along y_E
-// The finger pads span z_E in [-32, +8] mm: 40 mm long, tips 8 mm past the
+// The finger pads span z_E in [-35, +5] mm: 40 mm long, tips 5 mm past the
 // gripper centre, so a top grasp at a block's centre (bottom 10 mm below it)
-// keeps the tips 2 mm off the surface the block stands on.
-constexpr double kFingerTipZ = 0.008;
+// keeps the tips 5 mm off the surface the block stands on, more than the
+// arm's gravity sag (about 2 mm).
+constexpr double kFingerTipZ = 0.005;
 constexpr double kFingerTravelMaxM = 0.030;  // g = -15 mm
 constexpr double kBaseMassKg = 1.0;          // fixed base: mass does not matter
 

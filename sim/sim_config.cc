@@ -1,6 +1,7 @@
 #include "lynxstack/sim/sim_config.h"
 
 #include <cmath>
+#include <set>
 
 namespace lynxstack::sim {
 namespace {
@@ -102,6 +103,12 @@ bool SimConfig::IsValid(std::string* why) const {
   }
   if (!(std::isfinite(match_duration_s) && match_duration_s > 0.0 && match_duration_s <= 3600.0)) {
     return Fail(why, "match_duration_s must be in (0, 3600]");
+  }
+  std::set<std::string> names;
+  for (const BlockState& b : initial_blocks) {
+    if (!ParseBlockName(b.name)) return Fail(why, "initial block '" + b.name + "' is not a course block");
+    if (!names.insert(b.name).second) return Fail(why, "initial block '" + b.name + "' repeated");
+    if (!b.X_WB.matrix().allFinite()) return Fail(why, "initial block '" + b.name + "' pose not finite");
   }
   return Ok(why);
 }

@@ -40,14 +40,14 @@ TEST(LynxMultibody, LinkFramesMatchForwardKinematics) {
             << "link " << link + 1 << " q = " << q.transpose();
       }
       // Fingers: inner faces at +/-(23 mm - s) along x_E, the pads' tips
-      // 8 mm beyond the gripper centre along z_E.
+      // 5 mm beyond the gripper centre along z_E.
       const Eigen::Isometry3d X_WE = X_WBase(team) * fk.X_BF[kNumArmJoints];
       const ArmGeometry& g = arm.geometry();
       for (const int finger : {kLeftFinger, kRightFinger}) {
         const double sign = finger == kLeftFinger ? 1.0 : -1.0;
         const Eigen::Vector3d p_E = X_WE.inverse() * arm.ColliderPose(finger).translation();
         EXPECT_NEAR(sign * p_E.x() - g.finger.half_extents.x(), 0.023 - s, 1e-12);
-        EXPECT_NEAR(p_E.z() + g.finger.half_extents.z(), 0.008, 1e-12);
+        EXPECT_NEAR(p_E.z() + g.finger.half_extents.z(), 0.005, 1e-12);
         EXPECT_NEAR(p_E.y(), 0.0, 1e-12);
       }
       const ArmState state = arm.State();

@@ -65,9 +65,18 @@ class CourseSim {
 
   // The set-points an arm's controllers track from the next step on. Arm
   // positions are clamped to the joint limits and the gripper to
-  // [-15, 30] mm, as the course's controller did.
-  void SetCommand(Team team, const JointCommand& command);
+  // [-15, 30] mm, as the course's controller did. A command with a
+  // non-finite entry is refused (returns false) and the previous one kept.
+  bool SetCommand(Team team, const JointCommand& command);
   const JointCommand& command(Team team) const;
+
+  // The course's set_pos(): clamp to the limits, then move the arm set-point
+  // linearly from the measured configuration to the target over
+  // max(ceil(80 * max_i |dq_i|), 2) way-points, one per control tick (about
+  // 0.6 rad/s on the largest joint); the gripper jumps to its command.
+  // SetCommand cancels it. Refused (false, nothing changes) if not finite.
+  bool SetPositionInterpolated(Team team, const JointVector& q_target, double gripper_mm);
+  bool Interpolating(Team team) const;
 
   // One control period of physics.
   void Step();

@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
+
+#include "lynxstack/core/course_world.h"
 
 namespace lynxstack::sim {
 
@@ -67,7 +70,13 @@ struct PhysicsConfig {
 };
 
 struct SimConfig {
+  // Seeds the block randomiser and (through derived streams) the sensing.
   std::uint64_t seed = 1;
+  // If not empty, the blocks start at these poses instead of the
+  // randomiser's (a scenario: a tower to test, a block to grasp). Names must
+  // be course block names, each at most once; blocks not listed are not in
+  // the world.
+  std::vector<BlockState> initial_blocks;
   SensingConfig sensing = SensingConfig::Camera();
   TurntableConfig turntable;
   PhysicsConfig physics;
