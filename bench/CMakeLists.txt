@@ -6,3 +6,7 @@ add_executable(bench_kinematics kinematics_bench.cc)
 target_include_directories(bench_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(bench_kinematics PRIVATE lynxstack::core benchmark::benchmark
   ${orocos_kdl_LIBRARIES} lynxstack_warnings)
+
+# A 60 s match, arms idle and sweeping, at the default physics settings.
+add_executable(bench_sim sim_bench.cc)
+target_link_libraries(bench_sim PRIVATE lynxstack::sim benchmark::benchmark lynxstack_warnings)

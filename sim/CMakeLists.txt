@@ -10,6 +10,7 @@ add_library(lynxstack_sim STATIC
   camera.cc
   lynx_multibody.cc
   course_sim.cc
+  recorders.cc
 )
 add_library(lynxstack::sim ALIAS lynxstack_sim)
 set_target_properties(lynxstack_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME lynxstack_sim)
@@ -18,7 +19,8 @@ target_include_directories(lynxstack_sim PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lynxstack_sim
   PUBLIC lynxstack::core
-  PRIVATE $<BUILD_INTERFACE:PkgConfig::BULLET_F64> $<BUILD_INTERFACE:lynxstack_warnings>)
+  PRIVATE $<BUILD_INTERFACE:PkgConfig::BULLET_F64> nlohmann_json::nlohmann_json
+    $<BUILD_INTERFACE:lynxstack_warnings>)
 # A consumer of the installed static library links Bullet's double build.
 target_link_libraries(lynxstack_sim INTERFACE
   $<INSTALL_INTERFACE:BulletDynamics-float64>

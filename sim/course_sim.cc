@@ -237,11 +237,11 @@ struct CourseSim::Impl {
     arms[0] = std::make_unique<LynxMultibody>(world.get(), model, Team::kRed, kGroupRed,
                                               kGroupAll & ~kGroupRed, kTagRedBase,
                                               p.link_friction, p.finger_friction,
-                                              p.collision_margin_m);
+                                              p.finger_torsional_friction_m, p.collision_margin_m);
     arms[1] = std::make_unique<LynxMultibody>(world.get(), model, Team::kBlue, kGroupBlue,
                                               kGroupAll & ~kGroupBlue, kTagBlueBase,
                                               p.link_friction, p.finger_friction,
-                                              p.collision_margin_m);
+                                              p.finger_torsional_friction_m, p.collision_margin_m);
     steps_per_control = std::llround(config.control_period_s / p.time_step_s);
     settle_steps = std::llround(config.settle_time_s / p.time_step_s);
   }
@@ -420,12 +420,14 @@ std::vector<Eigen::Matrix<double, 6, 1>> CourseSim::TrueBlockTwists() const {
 
 std::vector<BodyPose> CourseSim::BodyPoses() const {
   std::vector<BodyPose> out;
-  for (const BlockState& b : impl_->TrueBlocks()) out.push_back({b.name, b.X_WB});
+  const Eigen::Vector3d block_half = Eigen::Vector3d::Constant(0.5 * course::kBlockEdgeM);
+  for (const BlockState& b : impl_->TrueBlocks()) out.push_back({b.name, b.X_WB, block_half});
   for (int a = 0; a < 2; ++a) {
     const LynxMultibody& arm = *impl_->arms[a];
     const std::string prefix = a == 0 ? "red/" : "blue/";
     for (int link = -1; link < internal::kNumMultibodyLinks; ++link) {
-      out.push_back({prefix + arm.collider_names()[std::size_t(link + 1)], arm.ColliderPose(link)});
+      out.push_back({prefix + arm.collider_names()[std::size_t(link + 1)], arm.ColliderPose(link),
+                     arm.ColliderHalfExtents(link)});
     }
   }
   return out;
@@ -439,6 +441,10 @@ const std::vector<SimEvent>& CourseSim::events() const { return impl_->events; }
 
 double CourseSim::TurntableRate() const {
   return impl_->config.turntable.RateAt(impl_->world_time());
+}
+
+double CourseSim::TurntableAngle() const {
+  return impl_->config.turntable.AngleAt(impl_->world_time());
 }
 
 MatchScore CourseSim::Score(const RefereeOptions& options) const {

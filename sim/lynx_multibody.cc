@@ -61,7 +61,7 @@ double LynxMultibody::CommandForFingerTravel(double travel_m) {
 LynxMultibody::LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& model,
                              Team team, int collision_group, int collision_mask,
                              int user_index_base, double link_friction, double finger_friction,
-                             double margin_m)
+                             double finger_torsional_friction_m, double margin_m)
     : world_(world), model_(model), geometry_(ArmGeometry::Al5d(model)) {
   const double base_mass = kBaseMassKg;
   body_ = std::make_unique<btMultiBody>(kNumMultibodyLinks, base_mass,
@@ -138,6 +138,12 @@ LynxMultibody::LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& m
   }
   add_collider(kLeftFinger, geometry_.finger.half_extents, finger_friction, "finger_left");
   add_collider(kRightFinger, geometry_.finger.half_extents, finger_friction, "finger_right");
+  // Bullet combines spinning friction as s0 mu1 + mu0 s1: with the blocks'
+  // spinning friction zero and their friction 1, a pad's torsional limit is
+  // finger_torsional_friction_m times the normal force.
+  for (const int finger : {kLeftFinger, kRightFinger}) {
+    body_->getLink(finger).m_collider->setSpinningFriction(finger_torsional_friction_m);
+  }
 
   for (int j = 0; j < kNumArmJoints; ++j) {
     limits_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
@@ -229,6 +235,12 @@ Eigen::Isometry3d LynxMultibody::ColliderPose(int link) const {
   const btMultiBodyLinkCollider* c =
       link < 0 ? body_->getBaseCollider() : body_->getLink(link).m_collider;
   return ToEigen(c->getWorldTransform());
+}
+
+Eigen::Vector3d LynxMultibody::ColliderHalfExtents(int link) const {
+  if (link < 0) return geometry_.base.half_extents;
+  if (link >= kNumArmJoints) return geometry_.finger.half_extents;
+  return geometry_.links[link].half_extents;
 }
 
 Eigen::Isometry3d LynxMultibody::LinkFramePose(int link) const {

@@ -57,7 +57,8 @@ class LynxMultibody {
   // tags each collider. Friction for the links and the fingers.
   LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& model, Team team,
                 int collision_group, int collision_mask, int user_index_base,
-                double link_friction, double finger_friction, double margin_m);
+                double link_friction, double finger_friction,
+                double finger_torsional_friction_m, double margin_m);
   ~LynxMultibody();
   LynxMultibody(const LynxMultibody&) = delete;
   LynxMultibody& operator=(const LynxMultibody&) = delete;
@@ -76,6 +77,8 @@ class LynxMultibody {
   Eigen::Isometry3d LinkFramePose(int link) const;
   // World pose of a collider (its box centre), link -1 is the base.
   Eigen::Isometry3d ColliderPose(int link) const;
+  // Half extents of a collider's box (link -1 is the base).
+  Eigen::Vector3d ColliderHalfExtents(int link) const;
   const ArmGeometry& geometry() const { return geometry_; }
   const std::vector<std::string>& collider_names() const { return names_; }
 

@@ -78,7 +78,8 @@ bool PhysicsConfig::IsValid(std::string* why) const {
   if (solver_iterations < 1 || solver_iterations > 1000) {
     return Fail(why, "physics solver_iterations must be in [1, 1000]");
   }
-  for (const double f : {block_friction, finger_friction, surface_friction, link_friction}) {
+  for (const double f : {block_friction, finger_friction, surface_friction, link_friction,
+                         finger_torsional_friction_m}) {
     if (!FiniteNonNegative(f)) return Fail(why, "friction coefficients must be >= 0");
   }
   if (!(collision_margin_m > 0.0 && collision_margin_m < 0.005)) {

@@ -30,5 +30,6 @@ using Action = std::function<int()>;
 void RegisterKinCommand(CLI::App& app, Action& action);
 void RegisterScoreCommand(CLI::App& app, Action& action);
 void RegisterWorldCommand(CLI::App& app, Action& action);
+void RegisterSimCommand(CLI::App& app, Action& action);
 
 }  // namespace lynxstack::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   RegisterKinCommand(app, action);
   RegisterScoreCommand(app, action);
   RegisterWorldCommand(app, action);
+  RegisterSimCommand(app, action);
 
   try {
     app.parse(argc, argv);

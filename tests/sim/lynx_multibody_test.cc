@@ -27,7 +27,7 @@ TEST(LynxMultibody, LinkFramesMatchForwardKinematics) {
   BareWorld w;
   const LynxModel model = LynxModel::Al5d();
   for (const Team team : {Team::kRed, Team::kBlue}) {
-    LynxMultibody arm(&w.world, model, team, 1, 1, 0, 0.5, 0.7, 0.0005);
+    LynxMultibody arm(&w.world, model, team, 1, 1, 0, 0.5, 0.7, 0.003, 0.0005);
     RandomStream rng(team == Team::kRed ? 1 : 2);
     for (int trial = 0; trial < 1000; ++trial) {
       const JointVector q = test::RandomConfiguration(model, rng);

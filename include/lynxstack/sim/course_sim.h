@@ -44,10 +44,12 @@ struct SimEvent {
   std::string block;  // the block, for grasp/release/out-of-play
 };
 
-// A named rigid part and its pose, for replays: each block, each arm link.
+// A named rigid part, its pose and its collision box, for replays and
+// viewers: each block, each arm link. Every part is a box centred on X_W.
 struct BodyPose {
   std::string name;
   Eigen::Isometry3d X_W = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d box_half_extents_m = Eigen::Vector3d::Zero();
 };
 
 class CourseSim {
@@ -97,8 +99,10 @@ class CourseSim {
   bool IsCollided(Team team) const;
   // Events so far, in time order.
   const std::vector<SimEvent>& events() const;
-  // The turntable's true rate (rad/s) and angle (rad) now.
+  // The turntable's true rate (rad/s) and the angle it has turned (rad)
+  // since the world clock started.
   double TurntableRate() const;
+  double TurntableAngle() const;
 
   MatchScore Score(const RefereeOptions& options = {}) const;
 

@@ -63,6 +63,13 @@ struct PhysicsConfig {
   double finger_friction = 0.7;     // SPEC: 0.7 to 1.0
   double surface_friction = 0.6;    // platforms, turntable, ground
   double link_friction = 0.5;       // other arm links
+  // Torsional friction of a finger pad's contact patch, as a length: the
+  // resisting torque about the contact normal is at most this times the
+  // normal force. A uniformly pressed disc of radius a gives (2/3) mu a;
+  // with mu = 0.7 and the ~7 mm patch of a 20 mm block, 3 mm. Bullet's point
+  // contacts alone under-resist this twist (a squeezed block pivoted about
+  // the squeeze axis in the validation runs without it).
+  double finger_torsional_friction_m = 0.003;
   double collision_margin_m = 0.0005;
   bool allow_sleeping = false;      // bodies never deactivate by default
 

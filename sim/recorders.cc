@@ -1,0 +1,152 @@
+#include "lynxstack/sim/recorders.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "lynxstack/core/course_world.h"
+
+namespace lynxstack::sim {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// Rounded to a micrometre and 1e-7 (about 0.01 mrad) so that a replay stays
+// small: every value is printed with the fewest digits that round-trip.
+double Round(double v, double unit) { return std::round(v / unit) * unit; }
+
+json PoseArray(const Eigen::Isometry3d& X) {
+  Eigen::Quaterniond q(X.linear());
+  if (q.w() < 0) q.coeffs() *= -1.0;
+  const Eigen::Vector3d p = X.translation();
+  const double um = 1e-6, uq = 1e-7;
+  return json::array({Round(p.x(), um), Round(p.y(), um), Round(p.z(), um), Round(q.w(), uq),
+                      Round(q.x(), uq), Round(q.y(), uq), Round(q.z(), uq)});
+}
+
+json Vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+void Check(std::ofstream& out, const std::string& path) {
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace
+
+ReplayWriter::ReplayWriter(const std::string& path, const CourseSim& sim)
+    : path_(path), out_(path, std::ios::binary) {
+  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+  const SimConfig& c = sim.config();
+  json header;
+  header["format"] = "lynxstack-replay";
+  header["version"] = kVersion;
+  header["units"] = "m";
+  header["seed"] = c.seed;
+  header["control_period_s"] = c.control_period_s;
+  header["match_duration_s"] = c.match_duration_s;
+  header["sensing"] = c.sensing.name;
+  header["pose_layout"] = "x y z qw qx qy qz";
+  json bodies = json::array();
+  for (const BodyPose& b : sim.BodyPoses()) {
+    bodies.push_back({{"name", b.name}, {"box_half_extents", Vector(b.box_half_extents_m)}});
+  }
+  header["bodies"] = bodies;
+  json platforms = json::array();
+  for (const Platform& p : CoursePlatforms()) {
+    platforms.push_back({{"kind", ToString(p.kind)},
+                         {"team", ToString(p.team)},
+                         {"top_center", Vector(p.top_center_W)},
+                         {"size", {course::kPlatformSizeM, course::kPlatformSizeM,
+                                   course::kPlatformThicknessM}}});
+  }
+  header["platforms"] = platforms;
+  header["turntable"] = {{"center", {0.0, 0.0}},
+                         {"radius", course::kTurntableRadiusM},
+                         {"top_z", course::kTurntableTopZM}};
+  header["robot_bases"] = {{"red", PoseArray(X_WBase(Team::kRed))},
+                           {"blue", PoseArray(X_WBase(Team::kBlue))}};
+  out_ << header.dump() << "\n";
+  Check(out_, path_);
+}
+
+void ReplayWriter::WriteEvents(const CourseSim& sim) {
+  const std::vector<SimEvent>& events = sim.events();
+  for (; events_written_ < events.size(); ++events_written_) {
+    const SimEvent& e = events[events_written_];
+    json line = {{"t", e.t_s}, {"event", ToString(e.kind)}};
+    if (!e.arm.empty()) line["arm"] = e.arm;
+    if (!e.block.empty()) line["block"] = e.block;
+    out_ << line.dump() << "\n";
+  }
+}
+
+void ReplayWriter::WriteFrame(const CourseSim& sim) {
+  WriteEvents(sim);
+  json poses = json::array();
+  for (const BodyPose& b : sim.BodyPoses()) poses.push_back(PoseArray(b.X_W));
+  json frame = {{"t", sim.time_s()},
+                {"turntable_angle", sim.TurntableAngle()},
+                {"gripper_mm",
+                 {{"red", sim.TrueArmState(Team::kRed).gripper_mm},
+                  {"blue", sim.TrueArmState(Team::kBlue).gripper_mm}}},
+                {"poses", poses}};
+  out_ << frame.dump() << "\n";
+  Check(out_, path_);
+}
+
+void ReplayWriter::Finish(const CourseSim& sim) {
+  WriteEvents(sim);
+  const MatchScore score = sim.Score();
+  json final_line = {{"final",
+                      {{"t", sim.time_s()},
+                       {"red_score", score.red.score},
+                       {"blue_score", score.blue.score},
+                       {"winner", ToString(score.winner)}}}};
+  out_ << final_line.dump() << "\n";
+  out_.flush();
+  Check(out_, path_);
+}
+
+SensingLogWriter::SensingLogWriter(const std::string& path, const SimConfig& c)
+    : path_(path), out_(path, std::ios::binary) {
+  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+  char line[512];
+  out_ << "# lynxstack sensing log v1 (written by lynxstack::sim::SensingLogWriter)\n";
+  out_ << "# seed=" << c.seed << "\n";
+  std::snprintf(line, sizeof line,
+                "# sensing=%s rate_hz=%.9g latency_s=%.9g position_noise_m=%.9g "
+                "yaw_noise_rad=%.9g dropout_probability=%.9g\n",
+                c.sensing.name.c_str(), c.sensing.rate_hz, c.sensing.latency_s,
+                c.sensing.position_noise_m, c.sensing.yaw_noise_rad, c.sensing.dropout_probability);
+  out_ << line;
+  std::snprintf(line, sizeof line,
+                "# true_turntable_rate_rad_per_s=%.17g\n# true_turntable_drift_rad_per_s2=%.17g\n"
+                "# true_turntable_center_m=0,0\n# true_turntable_top_z_m=%.9g\n",
+                c.turntable.rate_rad_per_s, c.turntable.drift_rad_per_s2, course::kTurntableTopZM);
+  out_ << line;
+  if (std::isfinite(c.turntable.step_time_s)) {
+    std::snprintf(line, sizeof line, "# true_turntable_step=%.17g s to %.17g rad/s (world clock)\n",
+                  c.turntable.step_time_s, c.turntable.step_rate_rad_per_s);
+    out_ << line;
+  }
+  std::snprintf(line, sizeof line, "# t is the match clock; the world clock is t + %.9g s\n",
+                c.settle_time_s);
+  out_ << line << "t,name,x,y,z,qw,qx,qy,qz\n";
+  Check(out_, path_);
+}
+
+void SensingLogWriter::Write(const std::vector<BlockSample>& samples) {
+  char line[256];
+  for (const BlockSample& s : samples) {
+    Eigen::Quaterniond q(s.X_WB.linear());
+    if (q.w() < 0) q.coeffs() *= -1.0;
+    const Eigen::Vector3d p = s.X_WB.translation();
+    std::snprintf(line, sizeof line, "%.6f,%s,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f\n",
+                  s.capture_time_s, s.name.c_str(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z());
+    out_ << line;
+  }
+  Check(out_, path_);
+}
+
+}  // namespace lynxstack::sim
