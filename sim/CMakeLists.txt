@@ -11,6 +11,7 @@ add_library(lynxstack_sim STATIC
   lynx_multibody.cc
   course_sim.cc
   recorders.cc
+  arm_controller.cc
 )
 add_library(lynxstack::sim ALIAS lynxstack_sim)
 set_target_properties(lynxstack_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME lynxstack_sim)

@@ -65,7 +65,7 @@ TEST(Cli, VersionAndHelp) {
   CliResult r = RunCli("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out, std::string("lynxstack ") + VersionString() + "\n");
-  for (const char* sub : {"", "kin", "kin fk", "kin ik", "score", "world"}) {
+  for (const char* sub : {"", "kin", "kin fk", "kin ik", "score", "world", "sim"}) {
     r = RunCli(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -208,6 +208,39 @@ TEST(Cli, ScoresTheExampleStates) {
   j = nlohmann::json::parse(
       RunCli("score --json --rule supported " + dir + "max_tower_blue.json").out);
   EXPECT_EQ(j["blue"]["score"], 249);
+}
+
+TEST(Cli, SimRunsTheWorldAndPrintsJson) {
+  const std::string replay = TempPath("replay.jsonl"), log = TempPath("log.csv");
+  const CliResult r =
+      RunCli("sim --seed 2 --duration 0.5 --sensing exact --json --replay " + replay + " --log " + log);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seed"], 2);
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), 0.5, 1e-9);
+  EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);
+  EXPECT_EQ(j["final_state"]["units"], "m");
+  EXPECT_EQ(j["final_state"]["blocks"].size(), 13u);
+  EXPECT_EQ(j["score"]["winner"], "tie");
+  EXPECT_NE(ReadAll(replay).find("lynxstack-replay"), std::string::npos);
+  EXPECT_NE(ReadAll(log).find("t,name,x,y,z,qw,qx,qy,qz"), std::string::npos);
+  // The JSON's final state is a state file 'score' reads.
+  WriteFile(TempPath("sim.json"), r.out);
+  EXPECT_EQ(RunCli("score " + TempPath("sim.json")).exit_code, 0);
+  // Same seed, same world.
+  const CliResult again = RunCli("sim --seed 2 --duration 0.5 --sensing exact --json");
+  EXPECT_EQ(nlohmann::json::parse(again.out)["final_state"], j["final_state"]);
+}
+
+TEST(Cli, SimBadFlags) {
+  for (const char* args : {"sim --sensing fuzzy", "sim --duration -1", "sim --seed x"}) {
+    const CliResult r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  }
+  const CliResult r = RunCli("sim --duration 0.1 --replay /nonexistent/dir/r.jsonl");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
 }
 
 TEST(Cli, CannotWriteOutputIsARuntimeFailure) {

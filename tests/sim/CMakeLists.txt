@@ -11,5 +11,5 @@ add_executable(sim_tests
 )
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(sim_tests PRIVATE lynxstack::sim PkgConfig::BULLET_F64_TESTS
-  GTest::gtest_main lynxstack_warnings)
+  GTest::gtest_main nlohmann_json::nlohmann_json lynxstack_warnings)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -5,7 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "lynxstack/sim/arm_controller.h"
+#include "lynxstack/sim/recorders.h"
 #include "sim_test_util.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 namespace lynxstack::sim {
 namespace {
@@ -181,6 +186,108 @@ TEST(CourseSim, MatchClockAndBodies) {
   // 13 blocks + 2 arms x (base, 5 links, 2 fingers).
   EXPECT_EQ(sim.BodyPoses().size(), 13u + 16u);
   EXPECT_EQ(sim.Score().winner, Winner::kTie);
+}
+
+TEST(ArmController, TheCourseInterface) {
+  SimConfig config;
+  config.sensing = SensingConfig::Exact();
+  CourseSim sim(config);
+  ArmController red(sim, Team::kRed), blue(sim, Team::kBlue);
+  EXPECT_TRUE(red.set_pos({0.5, 0.1, 0.1, 0.2, 0.0, 0.0}));
+  EXPECT_TRUE(blue.command({-0.2, 0.0, 0.0, 0.0, 0.0, 30.0}));
+  EXPECT_FALSE(blue.command({std::nan(""), 0, 0, 0, 0, 0}));
+  RunFor(sim, 2.0);
+  const auto [q, qd] = red.get_state();
+  EXPECT_NEAR(q[0], 0.5, 0.02);
+  EXPECT_EQ(q[0], std::round(q[0] * 1000) / 1000);  // rounded to 3 decimals
+  EXPECT_NEAR(q[5], 0.0, 1.0);                         // the gripper closed to g = 0
+  EXPECT_NEAR(red.get_opponent_state().first[0], -0.2, 0.02);
+  // Exact sensing: the latest poses are the truth, in mm.
+  const CourseObjectState objects = red.get_object_state();
+  ASSERT_EQ(objects.names.size(), 13u);
+  std::map<std::string, Eigen::Isometry3d> truth;
+  for (const BlockState& b : sim.TrueBlockStates()) truth[b.name] = b.X_WB;
+  for (std::size_t i = 0; i < objects.names.size(); ++i) {
+    Eigen::Matrix4d expected = truth[objects.names[i]].matrix();
+    expected.topRightCorner<3, 1>() *= 1e3;
+    EXPECT_TRUE(objects.poses_mm[i].isApprox(expected, 1e-12)) << objects.names[i];
+  }
+  // A turntable block's twist: v = omega x r, omega = 0.5 rad/s about z.
+  sim.Step();
+  const CourseObjectState next = red.get_object_state();
+  for (std::size_t i = 0; i < next.names.size(); ++i) {
+    if (next.names[i] != "cube_dynamic1") continue;
+    const Eigen::Vector3d r = next.poses_mm[i].topRightCorner<3, 1>() * 1e-3;
+    const Eigen::Vector3d v = Eigen::Vector3d(0, 0, 0.5).cross(Eigen::Vector3d(r.x(), r.y(), 0));
+    EXPECT_NEAR((next.twists[i].head<3>() - v).norm(), 0.0, 2e-3);
+    EXPECT_NEAR(next.twists[i][5], 0.5, 0.02);
+  }
+  EXPECT_FALSE(red.is_collided());
+}
+
+TEST(Recorders, ReplayAndSensingLogAreWellFormed) {
+  SimConfig config;
+  config.match_duration_s = 0.4;
+  CourseSim sim(config);
+  const std::string replay_path = ::testing::TempDir() + "lynxstack_replay_test.jsonl";
+  const std::string log_path = ::testing::TempDir() + "lynxstack_log_test.csv";
+  {
+    ReplayWriter replay(replay_path, sim);
+    SensingLogWriter log(log_path, config);
+    replay.WriteFrame(sim);
+    while (!sim.match_over()) {
+      sim.Step();
+      log.Write(sim.Observe(Team::kRed).blocks);
+      replay.WriteFrame(sim);
+    }
+    replay.Finish(sim);
+  }
+  std::ifstream in(replay_path);
+  std::string line;
+  std::vector<nlohmann::json> lines;
+  while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_EQ(lines[0]["format"], "lynxstack-replay");
+  EXPECT_EQ(lines[0]["version"], ReplayWriter::kVersion);
+  const std::size_t num_bodies = lines[0]["bodies"].size();
+  EXPECT_EQ(num_bodies, 29u);
+  int frames = 0;
+  for (std::size_t i = 1; i + 1 < lines.size(); ++i) {
+    if (!lines[i].contains("poses")) continue;
+    ++frames;
+    ASSERT_EQ(lines[i]["poses"].size(), num_bodies);
+    for (const auto& pose : lines[i]["poses"]) {
+      ASSERT_EQ(pose.size(), 7u);
+      const double qn = std::hypot(std::hypot(pose[3].get<double>(), pose[4].get<double>()),
+                                   std::hypot(pose[5].get<double>(), pose[6].get<double>()));
+      EXPECT_NEAR(qn, 1.0, 1e-6);  // quaternions rounded to 1e-7
+    }
+  }
+  EXPECT_EQ(frames, 21);  // t = 0, 0.02, ..., 0.4
+  EXPECT_TRUE(lines.back().contains("final"));
+
+  std::ifstream log(log_path);
+  int comments = 0, rows = 0;
+  bool header = false, rate_comment = false;
+  while (std::getline(log, line)) {
+    if (line.rfind("#", 0) == 0) {
+      ++comments;
+      rate_comment |= line == "# true_turntable_rate_rad_per_s=0.5";
+      continue;
+    }
+    if (!header) {
+      EXPECT_EQ(line, "t,name,x,y,z,qw,qx,qy,qz");
+      header = true;
+      continue;
+    }
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
+  }
+  EXPECT_TRUE(rate_comment);
+  EXPECT_GT(comments, 3);
+  // 30 Hz for 0.4 s: frames at 0, 1/30, ..., 11/30 delivered by 0.4 s (50 ms
+  // latency): 11 frames of 13 blocks, less the 2 % dropped.
+  EXPECT_NEAR(rows, 11 * 13, 8);
 }
 
 }  // namespace
