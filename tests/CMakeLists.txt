@@ -16,5 +16,6 @@ target_link_libraries(core_tests PRIVATE lynxstack::core GTest::gtest_main lynxs
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(sim)
+add_subdirectory(estimators)
 add_subdirectory(app)
 add_subdirectory(install_consumer)

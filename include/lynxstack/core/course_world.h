@@ -75,4 +75,13 @@ struct BlockState {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
 };
 
+// One measured block pose, stamped with the time it was captured (s), which
+// is earlier than when it was delivered by the sensing latency. What the
+// simulator's sensing produces and the estimators consume.
+struct BlockSample {
+  std::string name;
+  double capture_time_s = 0.0;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+};
+
 }  // namespace lynxstack

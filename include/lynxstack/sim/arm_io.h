@@ -30,13 +30,7 @@ struct JointCommand {
   double gripper_mm = 30.0;
 };
 
-// One measured block pose, stamped with the time it was captured (match
-// clock, s), which is earlier than when it is delivered by the latency.
-struct BlockSample {
-  std::string name;
-  double capture_time_s = 0.0;
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-};
+using lynxstack::BlockSample;
 
 // Everything a policy may know at one control tick. It holds measurements
 // only; the simulator's true block poses are not reachable from it.

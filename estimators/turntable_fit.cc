@@ -1,0 +1,455 @@
+#include "lynxstack/estimators/turntable_fit.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numeric>
+
+#include <ceres/ceres.h>
+
+#include "turntable_costs.h"
+
+namespace lynxstack::estimators {
+namespace {
+
+using internal::PositionCost;
+using internal::YawCost;
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + long(mid), v.end());
+  return v[mid];
+}
+
+// Circular mean of angles taken with period 2 pi / k (k = 1 for phases,
+// k = 4 for cube yaws).
+double CircularMean(const std::vector<double>& angles, double k) {
+  double s = 0.0, c = 0.0;
+  for (const double a : angles) {
+    s += std::sin(k * a);
+    c += std::cos(k * a);
+  }
+  return std::atan2(s, c) / k;
+}
+
+struct BlockData {
+  std::string name;
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> p;
+  std::vector<double> yaw;
+  std::vector<bool> use;  // not an outlier, not after leaving
+  BlockFitReport report;
+};
+
+// Unwrapped yaw sequence of a block (steps wrapped to a quarter turn).
+std::vector<double> UnwrappedYaw(const BlockData& b) {
+  std::vector<double> u(b.yaw.size());
+  for (std::size_t k = 0; k < b.yaw.size(); ++k) {
+    u[k] = k == 0 ? b.yaw[0] : u[k - 1] + WrapQuarterTurn(b.yaw[k] - b.yaw[k - 1]);
+  }
+  return u;
+}
+
+// Least-squares slope of y against t.
+double Slope(const std::vector<double>& t, const std::vector<double>& y) {
+  const double tm = std::accumulate(t.begin(), t.end(), 0.0) / double(t.size());
+  const double ym = std::accumulate(y.begin(), y.end(), 0.0) / double(y.size());
+  double num = 0.0, den = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    num += (t[k] - tm) * (y[k] - ym);
+    den += (t[k] - tm) * (t[k] - tm);
+  }
+  return den > 0 ? num / den : 0.0;
+}
+
+// Chords of a block's path, about half a second (or a third of its span)
+// long: midpoint and mean velocity.
+struct Chord {
+  Eigen::Vector2d mid;
+  Eigen::Vector2d velocity;
+};
+
+std::vector<Chord> Chords(const BlockData& b) {
+  std::vector<Chord> chords;
+  const double span = b.t.back() - b.t.front();
+  const double baseline = std::min(0.5, span / 3.0);
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < b.t.size(); ++k) {
+    j = std::max(j, k + 1);
+    while (j < b.t.size() && b.t[j] - b.t[k] < baseline) ++j;
+    if (j >= b.t.size()) break;
+    const double dt = b.t[j] - b.t[k];
+    chords.push_back({0.5 * (b.p[j] + b.p[k]).head<2>(), (b.p[j] - b.p[k]).head<2>() / dt});
+  }
+  return chords;
+}
+
+}  // namespace
+
+const char* ToString(FitStatus status) {
+  switch (status) {
+    case FitStatus::kOk: return "ok";
+    case FitStatus::kTooFewSamples: return "too_few_samples";
+    case FitStatus::kNoMovingBlocks: return "no_moving_blocks";
+    case FitStatus::kNotIdentifiable: return "not_identifiable";
+    case FitStatus::kSolverFailed: return "solver_failed";
+    case FitStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+bool TurntableFitOptions::IsValid(std::string* why) const {
+  const auto fail = [why](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(position_sigma_m > 0 && std::isfinite(position_sigma_m))) return fail("position sigma must be > 0");
+  if (!(yaw_sigma_rad > 0 && std::isfinite(yaw_sigma_rad))) return fail("yaw sigma must be > 0");
+  if (fixed_center_m && !fixed_center_m->allFinite()) return fail("fixed centre must be finite");
+  if (!(robust_scale_sigma > 0) || !(outlier_threshold_sigma > 0)) return fail("robust scale and outlier threshold must be > 0");
+  if (min_samples_per_block < 3 || max_iterations < 1) return fail("min_samples_per_block >= 3, max_iterations >= 1");
+  if (why) why->clear();
+  return true;
+}
+
+TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
+                                const TurntableFitOptions& options) {
+  TurntableFitResult result;
+  std::string why;
+  if (!options.IsValid(&why)) {
+    result.message = "invalid options: " + why;
+    return result;
+  }
+  // Group by block, in order of first appearance; sort each by time.
+  std::vector<BlockData> blocks;
+  std::map<std::string, std::size_t> index;
+  for (const BlockSample& s : samples) {
+    if (!std::isfinite(s.capture_time_s) || !s.X_WB.matrix().allFinite()) {
+      result.message = "sample of '" + s.name + "' is not finite";
+      return result;
+    }
+    auto [it, inserted] = index.try_emplace(s.name, blocks.size());
+    if (inserted) {
+      blocks.emplace_back();
+      blocks.back().name = s.name;
+    }
+    BlockData& b = blocks[it->second];
+    b.t.push_back(s.capture_time_s);
+    b.p.push_back(s.X_WB.translation());
+    b.yaw.push_back(CubeYaw(s.X_WB.linear()));
+  }
+  for (BlockData& b : blocks) {
+    std::vector<std::size_t> order(b.t.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&b](std::size_t i, std::size_t j) { return b.t[i] < b.t[j]; });
+    BlockData sorted;
+    for (const std::size_t i : order) {
+      sorted.t.push_back(b.t[i]);
+      sorted.p.push_back(b.p[i]);
+      sorted.yaw.push_back(b.yaw[i]);
+    }
+    b.t = sorted.t;
+    b.p = sorted.p;
+    b.yaw = sorted.yaw;
+    b.use.assign(b.t.size(), true);
+    b.report.name = b.name;
+    b.report.samples = int(b.t.size());
+  }
+
+  // (1) Which blocks move.
+  std::vector<BlockData*> moving;
+  for (BlockData& b : blocks) {
+    if (int(b.t.size()) < options.min_samples_per_block) continue;
+    std::vector<double> xs, ys;
+    for (const auto& p : b.p) {
+      xs.push_back(p.x());
+      ys.push_back(p.y());
+    }
+    const Eigen::Vector2d med(Median(xs), Median(ys));
+    std::vector<double> dist;
+    for (const auto& p : b.p) dist.push_back((p.head<2>() - med).norm());
+    // The 90th percentile of the distance from the median: robust to outliers.
+    std::sort(dist.begin(), dist.end());
+    const double spread = dist[std::size_t(0.9 * double(dist.size() - 1))];
+    const std::vector<double> u = UnwrappedYaw(b);
+    const double yaw_turn = std::abs(Slope(b.t, u)) * (b.t.back() - b.t.front());
+    b.report.on_table = 2.0 * spread > options.min_motion_m ||
+                        (options.use_yaw && yaw_turn > options.min_motion_yaw_rad);
+    if (b.report.on_table) moving.push_back(&b);
+  }
+  if (moving.empty()) {
+    result.status = blocks.empty() ? FitStatus::kTooFewSamples : FitStatus::kNoMovingBlocks;
+    result.message = blocks.empty() ? "no samples"
+                                    : "no block moves: nothing in the log is on a turning table";
+    for (BlockData& b : blocks) result.blocks.push_back(b.report);
+    return result;
+  }
+
+  // (2) Closed-form start.
+  double t_sum = 0.0;
+  int n = 0;
+  for (const BlockData* b : moving) {
+    for (const double t : b->t) {
+      t_sum += t;
+      ++n;
+    }
+  }
+  const double t_ref = t_sum / n;
+  double omega = 0.0;
+  std::vector<Chord> chords;
+  for (const BlockData* b : moving) {
+    const std::vector<Chord> c = Chords(*b);
+    chords.insert(chords.end(), c.begin(), c.end());
+  }
+  if (options.use_yaw) {
+    std::vector<double> rates;
+    for (const BlockData* b : moving) rates.push_back(Slope(b->t, UnwrappedYaw(*b)));
+    omega = Median(rates);
+  } else {
+    // v = omega z x (m - c): |v| / |m - c| would need c; use the chords'
+    // turning instead: the heading of successive chords advances at omega.
+    std::vector<double> rates;
+    for (const BlockData* b : moving) {
+      const std::vector<Chord> c = Chords(*b);
+      std::vector<double> t, heading;
+      double prev = 0.0;
+      for (std::size_t k = 0; k < c.size(); ++k) {
+        double h = std::atan2(c[k].velocity.y(), c[k].velocity.x());
+        if (k > 0) h = prev + std::remainder(h - prev, 2 * M_PI);
+        prev = h;
+        heading.push_back(h);
+        t.push_back(double(k));
+      }
+      if (c.size() >= 3) {
+        // Successive chords start one sample apart: the mean sample period.
+        const double period = (b->t.back() - b->t.front()) / double(b->t.size() - 1);
+        rates.push_back(Slope(t, heading) / period);
+      }
+    }
+    omega = Median(rates);
+  }
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  if (options.fixed_center_m) {
+    center = *options.fixed_center_m;
+  } else if (std::abs(omega) > 1e-3 && !chords.empty()) {
+    // c = m + (z x v) / omega for each chord; the median of each coordinate.
+    std::vector<double> cx, cy;
+    for (const Chord& c : chords) {
+      cx.push_back(c.mid.x() - c.velocity.y() / omega);
+      cy.push_back(c.mid.y() + c.velocity.x() / omega);
+    }
+    center = {Median(cx), Median(cy)};
+  }
+  std::vector<double> zs;
+  for (const BlockData* b : moving) {
+    for (const auto& p : b->p) zs.push_back(p.z());
+  }
+  double global[4] = {omega, center.x(), center.y(), Median(zs)};
+  std::vector<std::array<double, 3>> block_params(moving.size());
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const BlockData& b = *moving[i];
+    std::vector<double> radii, phases, yaws;
+    for (std::size_t k = 0; k < b.t.size(); ++k) {
+      const Eigen::Vector2d d = b.p[k].head<2>() - center;
+      radii.push_back(d.norm());
+      phases.push_back(std::atan2(d.y(), d.x()) - omega * (b.t[k] - t_ref));
+      yaws.push_back(b.yaw[k] - omega * (b.t[k] - t_ref));
+    }
+    block_params[i] = {Median(radii), CircularMean(phases, 1.0), CircularMean(yaws, 4.0)};
+  }
+
+  // Builds and solves the problem on the samples in use.
+  const double inv_sigma_p = 1.0 / options.position_sigma_m;
+  const double inv_sigma_yaw = 1.0 / options.yaw_sigma_rad;
+  struct Solved {
+    bool ok;
+    int iterations;
+    std::string message;
+  };
+  const auto solve = [&](bool robust, ceres::Problem* problem_out) -> Solved {
+    ceres::Problem& problem = *problem_out;
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      const BlockData& b = *moving[i];
+      for (std::size_t k = 0; k < b.t.size(); ++k) {
+        if (!b.use[k]) continue;
+        const double dt = b.t[k] - t_ref;
+        problem.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<PositionCost, 3, 4, 3>(new PositionCost(dt, b.p[k], inv_sigma_p)),
+            robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, global,
+            block_params[i].data());
+        if (options.use_yaw) {
+          problem.AddResidualBlock(
+              new ceres::AutoDiffCostFunction<YawCost, 1, 4, 3>(new YawCost(dt, b.yaw[k], inv_sigma_yaw)),
+              robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, global,
+              block_params[i].data());
+        }
+      }
+    }
+    if (options.fixed_center_m) problem.SetManifold(global, new ceres::SubsetManifold(4, {1, 2}));
+    if (!options.use_yaw) {
+      for (auto& bp : block_params) {
+        if (problem.HasParameterBlock(bp.data())) problem.SetManifold(bp.data(), new ceres::SubsetManifold(3, {2}));
+      }
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = options.max_iterations;
+    so.logging_type = ceres::SILENT;
+    so.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    return {summary.IsSolutionUsable(), int(summary.iterations.size()), summary.BriefReport()};
+  };
+
+  // (3) Robust solve.
+  {
+    ceres::Problem problem;
+    const Solved s = solve(true, &problem);
+    result.iterations += s.iterations;
+    if (!s.ok) {
+      result.status = FitStatus::kSolverFailed;
+      result.message = "robust solve failed: " + s.message;
+      return result;
+    }
+  }
+  // (4) Outliers, and blocks that left the table.
+  TurntableEstimate est;
+  est.omega_rad_per_s = global[0];
+  est.center_m = {global[1], global[2]};
+  est.height_m = global[3];
+  est.t_ref_s = t_ref;
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    BlockData& b = *moving[i];
+    const BlockTrack track{b.name, block_params[i][0], block_params[i][1], block_params[i][2]};
+    std::vector<bool> outlier(b.t.size());
+    for (std::size_t k = 0; k < b.t.size(); ++k) {
+      const double ep = (est.Position(track, b.t[k]) - b.p[k]).norm() * inv_sigma_p;
+      const double ey = options.use_yaw
+                            ? std::abs(WrapQuarterTurn(est.Yaw(track, b.t[k]) - b.yaw[k])) * inv_sigma_yaw
+                            : 0.0;
+      outlier[k] = ep > options.outlier_threshold_sigma || ey > options.outlier_threshold_sigma;
+    }
+    // The earliest k from which the samples are mostly outliers for good.
+    const std::size_t m = b.t.size();
+    std::size_t leave = m;
+    int tail_outliers = 0;
+    for (std::size_t k = m; k-- > 0;) {
+      tail_outliers += outlier[k] ? 1 : 0;
+      const int tail = int(m - k);
+      if (outlier[k] && tail >= options.left_min_samples &&
+          double(tail_outliers) >= options.left_min_outlier_share * tail) {
+        leave = k;
+      }
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      b.use[k] = k < leave && !outlier[k];
+      if (k < leave && outlier[k]) ++b.report.outliers;
+    }
+    if (leave < m) {
+      b.report.left_table = true;
+      b.report.left_at_s = b.t[leave];
+    }
+  }
+
+  // (5) Least squares on the rest, and its covariance.
+  ceres::Problem problem;
+  const Solved s = solve(false, &problem);
+  result.iterations += s.iterations;
+  if (!s.ok) {
+    result.status = FitStatus::kSolverFailed;
+    result.message = "final solve failed: " + s.message;
+    return result;
+  }
+  est.omega_rad_per_s = global[0];
+  est.center_m = {global[1], global[2]};
+  est.height_m = global[3];
+  double sum_p2 = 0.0, sum_y2 = 0.0, chi2 = 0.0;
+  int used = 0, outliers = 0;
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    BlockData& b = *moving[i];
+    BlockTrack track{b.name, block_params[i][0], block_params[i][1], 0.0};
+    track.yaw_rad = std::fmod(block_params[i][2], M_PI / 2);
+    if (track.yaw_rad < 0) track.yaw_rad += M_PI / 2;
+    if (track.radius_m < 0) {  // the same circle, phase turned by pi
+      track.radius_m = -track.radius_m;
+      track.phase_rad += M_PI;
+    }
+    track.phase_rad = std::remainder(track.phase_rad, 2 * M_PI);
+    for (std::size_t k = 0; k < b.t.size(); ++k) {
+      if (!b.use[k]) continue;
+      const double ep2 = (est.Position(track, b.t[k]) - b.p[k]).squaredNorm();
+      const double ey = options.use_yaw ? WrapQuarterTurn(est.Yaw(track, b.t[k]) - b.yaw[k]) : 0.0;
+      sum_p2 += ep2;
+      sum_y2 += ey * ey;
+      chi2 += ep2 * inv_sigma_p * inv_sigma_p + ey * ey * inv_sigma_yaw * inv_sigma_yaw;
+      ++used;
+      ++b.report.samples_used;
+    }
+    outliers += b.report.outliers;
+    b.report.radius_m = track.radius_m;
+    b.report.phase_rad = track.phase_rad;
+    b.report.yaw_rad = track.yaw_rad;
+    est.tracks.push_back(track);
+  }
+  const int residuals = used * (options.use_yaw ? 4 : 3);
+  const int params = 4 - (options.fixed_center_m ? 2 : 0) + int(moving.size()) * (options.use_yaw ? 3 : 2);
+  result.reduced_chi_square = residuals > params ? chi2 / double(residuals - params) : 0.0;
+  result.position_residual_rms_m = used > 0 ? std::sqrt(sum_p2 / used) : 0.0;
+  result.yaw_residual_rms_rad = used > 0 && options.use_yaw ? std::sqrt(sum_y2 / used) : 0.0;
+  result.samples_used = used;
+  result.outliers = outliers;
+  result.estimate = est;
+  if (used < 2 * options.min_samples_per_block) {
+    result.status = FitStatus::kTooFewSamples;
+    result.message = "only " + std::to_string(used) + " samples on the table after rejecting outliers";
+  }
+
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;  // pseudo-inverse: drop directions the data does not see
+  ceres::Covariance covariance(co);
+  std::vector<std::pair<const double*, const double*>> pairs = {{global, global}};
+  for (auto& bp : block_params) pairs.push_back({bp.data(), bp.data()});
+  const double scale =
+      options.scale_covariance_by_residuals ? std::max(result.reduced_chi_square, 1e-12) : 1.0;
+  if (covariance.Compute(pairs, &problem)) {
+    double g[16];
+    covariance.GetCovarianceBlock(global, global, g);
+    result.global_covariance = Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(g) * scale;
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      double c[9];
+      covariance.GetCovarianceBlock(block_params[i].data(), block_params[i].data(), c);
+      moving[i]->report.radius_std_m = std::sqrt(std::max(0.0, c[0] * scale));
+    }
+  } else {
+    result.warnings.push_back("covariance could not be computed");
+  }
+  result.omega_std_rad_per_s = std::sqrt(std::max(0.0, result.global_covariance(0, 0)));
+  result.center_std_m = {std::sqrt(std::max(0.0, result.global_covariance(1, 1))),
+                         std::sqrt(std::max(0.0, result.global_covariance(2, 2)))};
+  result.height_std_m = std::sqrt(std::max(0.0, result.global_covariance(3, 3)));
+  for (BlockData& b : blocks) result.blocks.push_back(b.report);
+  if (result.status == FitStatus::kTooFewSamples) return result;
+
+  const double omega_std = result.omega_std_rad_per_s;
+  if (!(omega_std <= options.max_relative_omega_std * std::abs(est.omega_rad_per_s) + 0.005)) {
+    double span = 0.0;
+    for (const BlockData* b : moving) span = std::max(span, b->t.back() - b->t.front());
+    result.status = FitStatus::kNotIdentifiable;
+    char m[200];
+    std::snprintf(m, sizeof m,
+                  "the arc is too short to identify the rate: %.3f rad over %.2f s "
+                  "(omega = %.4f +/- %.4f rad/s)",
+                  std::abs(est.omega_rad_per_s) * span, span, est.omega_rad_per_s, omega_std);
+    result.message = m;
+    return result;
+  }
+  result.status = FitStatus::kOk;
+  return result;
+}
+
+}  // namespace lynxstack::estimators

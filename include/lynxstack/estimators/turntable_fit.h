@@ -1,0 +1,109 @@
+#pragma once
+
+// Offline fit of the turntable model (turntable_model.h) to a whole log of
+// timestamped block poses, on Ceres.
+//
+// Residuals are scaled by the measurement sigmas, so the cost is a
+// chi-square and ceres::Covariance gives the parameters' covariance in
+// physical units: position residuals (p_model - p_obs) / sigma_p on x, y, z,
+// yaw residuals WrapQuarterTurn(yaw_model - yaw_obs) / sigma_yaw.
+//
+// Steps: (1) keep the blocks that move (the others are not on the table);
+// (2) a closed-form start: omega from the blocks' yaw rates (or chords), the
+// centre from the chords' normals, radii, phases and yaws by circular means;
+// (3) a Cauchy-robust solve; (4) samples beyond outlier_threshold_sigma are
+// outliers, and a block whose samples turn to outliers for good from some
+// time on left the table then (picked up, knocked off); (5) a plain
+// least-squares solve on what is left, and its covariance, scaled by the
+// reduced chi-square when the sigmas are not trusted.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/estimators/turntable_model.h"
+
+namespace lynxstack::estimators {
+
+struct TurntableFitOptions {
+  double position_sigma_m = 0.001;
+  double yaw_sigma_rad = 1.0 * M_PI / 180.0;
+  bool use_yaw = true;
+  // Holds the centre at this value (from an earlier calibration).
+  std::optional<Eigen::Vector2d> fixed_center_m;
+  double robust_scale_sigma = 3.0;      // Cauchy scale, in sigmas
+  double outlier_threshold_sigma = 5.0; // |residual| (3-D position: norm)
+  // A block is on the table if its positions span more than this, or its
+  // yaw turns by more than min_motion_yaw_rad.
+  double min_motion_m = 0.010;
+  double min_motion_yaw_rad = 0.3;
+  int min_samples_per_block = 10;
+  // Left the table: from some sample on, at least this many samples and this
+  // share of them are outliers.
+  int left_min_samples = 5;
+  double left_min_outlier_share = 0.8;
+  // The rate counts as identified when its standard deviation is below
+  // this share of |omega| (plus 0.005 rad/s).
+  double max_relative_omega_std = 0.1;
+  // Scale the covariance by the reduced chi-square (the sigmas given are
+  // then only relative weights). Off: the sigmas are trusted.
+  bool scale_covariance_by_residuals = false;
+  int max_iterations = 100;
+
+  bool IsValid(std::string* why) const;
+};
+
+enum class FitStatus {
+  kOk,
+  kTooFewSamples,     // not enough samples on moving blocks
+  kNoMovingBlocks,    // nothing in the log is on a turning table
+  kNotIdentifiable,   // the arc is too short to pin the rate down
+  kSolverFailed,
+  kInvalidInput,      // options not valid, or samples not finite
+};
+
+const char* ToString(FitStatus status);
+
+struct BlockFitReport {
+  std::string name;
+  bool on_table = false;  // false: it did not move, so it was left out
+  int samples = 0;        // samples of this block in the input
+  int samples_used = 0;
+  int outliers = 0;       // rejected as outliers (not counting after leaving)
+  bool left_table = false;
+  double left_at_s = 0.0;
+  double radius_m = 0.0;
+  double radius_std_m = 0.0;
+  double phase_rad = 0.0;
+  double yaw_rad = 0.0;
+};
+
+struct TurntableFitResult {
+  FitStatus status = FitStatus::kInvalidInput;
+  std::string message;
+  std::vector<std::string> warnings;
+  TurntableEstimate estimate;
+  double omega_std_rad_per_s = 0.0;
+  Eigen::Vector2d center_std_m = Eigen::Vector2d::Zero();
+  double height_std_m = 0.0;
+  // Covariance of (omega, c_x, c_y, h), physical units.
+  Eigen::Matrix4d global_covariance = Eigen::Matrix4d::Zero();
+  std::vector<BlockFitReport> blocks;
+  int samples_used = 0;
+  int outliers = 0;
+  double position_residual_rms_m = 0.0;
+  double yaw_residual_rms_rad = 0.0;
+  double reduced_chi_square = 0.0;
+  int iterations = 0;
+
+  bool ok() const { return status == FitStatus::kOk; }
+};
+
+// Never throws; bad input gives a status and a message.
+TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
+                                const TurntableFitOptions& options = {});
+
+}  // namespace lynxstack::estimators
