@@ -10,3 +10,8 @@ target_link_libraries(bench_kinematics PRIVATE lynxstack::core benchmark::benchm
 # A 60 s match, arms idle and sweeping, at the default physics settings.
 add_executable(bench_sim sim_bench.cc)
 target_link_libraries(bench_sim PRIVATE lynxstack::sim benchmark::benchmark lynxstack_warnings)
+
+# Accuracy of the turntable fit against the Cramer-Rao bound (not Google
+# Benchmark: it measures errors, not time).
+add_executable(bench_estimator_accuracy estimator_accuracy.cc)
+target_link_libraries(bench_estimator_accuracy PRIVATE lynxstack::estimators lynxstack_warnings)

@@ -7,6 +7,7 @@ add_library(lynxstack_estimators STATIC
   turntable_model.cc
   turntable_fit.cc
   synthetic_log.cc
+  cramer_rao.cc
 )
 add_library(lynxstack::estimators ALIAS lynxstack_estimators)
 set_target_properties(lynxstack_estimators PROPERTIES EXPORT_NAME estimators

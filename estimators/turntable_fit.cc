@@ -206,8 +206,20 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
     chords.insert(chords.end(), c.begin(), c.end());
   }
   if (options.use_yaw) {
+    // The median of local yaw rates over ~0.3 s baselines, all blocks: robust
+    // to a block that stops turning (picked up) part-way.
     std::vector<double> rates;
-    for (const BlockData* b : moving) rates.push_back(Slope(b->t, UnwrappedYaw(*b)));
+    for (const BlockData* b : moving) {
+      const std::vector<double> u = UnwrappedYaw(*b);
+      const double baseline = std::min(0.3, 0.5 * (b->t.back() - b->t.front()));
+      std::size_t j = 0;
+      for (std::size_t k = 0; k < b->t.size(); ++k) {
+        j = std::max(j, k + 1);
+        while (j < b->t.size() && b->t[j] - b->t[k] < baseline) ++j;
+        if (j >= b->t.size()) break;
+        rates.push_back((u[j] - u[k]) / (b->t[j] - b->t[k]));
+      }
+    }
     omega = Median(rates);
   } else {
     // v = omega z x (m - c): |v| / |m - c| would need c; use the chords'
@@ -355,6 +367,21 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
     }
   }
 
+  int kept = 0, total = 0;
+  for (const BlockData* b : moving) {
+    for (const bool u : b->use) {
+      kept += u ? 1 : 0;
+      ++total;
+    }
+  }
+  if (kept < 2 * options.min_samples_per_block || kept < total / 2) {
+    result.status = FitStatus::kSolverFailed;
+    result.message = "the samples do not fit a turning table: " + std::to_string(total - kept) +
+                     " of " + std::to_string(total) + " are outliers";
+    for (BlockData& b : blocks) result.blocks.push_back(b.report);
+    return result;
+  }
+
   // (5) Least squares on the rest, and its covariance.
   ceres::Problem problem;
   const Solved s = solve(false, &problem);
@@ -390,13 +417,15 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
       ++b.report.samples_used;
     }
     outliers += b.report.outliers;
+    if (b.report.samples_used == 0) continue;  // nothing left to describe it
     b.report.radius_m = track.radius_m;
     b.report.phase_rad = track.phase_rad;
     b.report.yaw_rad = track.yaw_rad;
     est.tracks.push_back(track);
   }
   const int residuals = used * (options.use_yaw ? 4 : 3);
-  const int params = 4 - (options.fixed_center_m ? 2 : 0) + int(moving.size()) * (options.use_yaw ? 3 : 2);
+  const int params =
+      4 - (options.fixed_center_m ? 2 : 0) + int(est.tracks.size()) * (options.use_yaw ? 3 : 2);
   result.reduced_chi_square = residuals > params ? chi2 / double(residuals - params) : 0.0;
   result.position_residual_rms_m = used > 0 ? std::sqrt(sum_p2 / used) : 0.0;
   result.yaw_residual_rms_rad = used > 0 && options.use_yaw ? std::sqrt(sum_y2 / used) : 0.0;
@@ -412,8 +441,11 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
   co.algorithm_type = ceres::DENSE_SVD;
   co.null_space_rank = -1;  // pseudo-inverse: drop directions the data does not see
   ceres::Covariance covariance(co);
+  // Only blocks still in the problem (a block can lose all its samples).
   std::vector<std::pair<const double*, const double*>> pairs = {{global, global}};
-  for (auto& bp : block_params) pairs.push_back({bp.data(), bp.data()});
+  for (auto& bp : block_params) {
+    if (problem.HasParameterBlock(bp.data())) pairs.push_back({bp.data(), bp.data()});
+  }
   const double scale =
       options.scale_covariance_by_residuals ? std::max(result.reduced_chi_square, 1e-12) : 1.0;
   if (covariance.Compute(pairs, &problem)) {
@@ -421,6 +453,7 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
     covariance.GetCovarianceBlock(global, global, g);
     result.global_covariance = Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(g) * scale;
     for (std::size_t i = 0; i < moving.size(); ++i) {
+      if (!problem.HasParameterBlock(block_params[i].data())) continue;
       double c[9];
       covariance.GetCovarianceBlock(block_params[i].data(), block_params[i].data(), c);
       moving[i]->report.radius_std_m = std::sqrt(std::max(0.0, c[0] * scale));

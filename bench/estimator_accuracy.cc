@@ -1,0 +1,134 @@
+// Accuracy of the offline turntable fit against the physical limit.
+//
+//   build/bin/bench_estimator_accuracy [--logs N] [--seed S] [--json]
+//
+// For each of N seeded synthetic logs (lynxstack::estimators::
+// MakeSyntheticLog) with known truth, drawn over rates, radii, noise levels
+// and window lengths, some with 10 % gross outliers of 5 cm and some with a
+// block lifted off mid-log, it fits the log and computes the Cramer-Rao
+// bound of omega at the truth (cramer_rao.h; for outlier logs, from the
+// inlier samples, for a lifted block, from its samples before the lift).
+// Reported per condition: RMS of (omega_hat - omega) / CRLB std (the
+// efficiency ratio: 1 is the limit), and the coverage of the reported
+// 1-sigma interval |omega_hat - omega| <= omega_std.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "lynxstack/core/random_stream.h"
+#include "lynxstack/estimators/cramer_rao.h"
+#include "lynxstack/estimators/synthetic_log.h"
+#include "lynxstack/estimators/turntable_fit.h"
+
+using namespace lynxstack;
+using namespace lynxstack::estimators;
+
+namespace {
+
+enum Condition { kGaussian, kOutliers, kRemoved, kNumConditions };
+const char* kConditionNames[] = {"gaussian", "outliers_10pct_5cm", "block_removed"};
+
+struct Tally {
+  int logs = 0, failed = 0, covered = 0;
+  double sum_ratio2 = 0.0;
+  double sum_err2 = 0.0, sum_crlb2 = 0.0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int logs = 1000;
+  std::uint64_t seed = 1;
+  bool json = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--logs") && i + 1 < argc) {
+      logs = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (!std::strcmp(argv[i], "--json")) {
+      json = true;
+    } else {
+      std::fprintf(stderr, "usage: %s [--logs N] [--seed S] [--json]\n", argv[0]);
+      return 2;
+    }
+  }
+  RandomStream rng(seed);
+  Tally tally[kNumConditions];
+  for (int k = 0; k < logs; ++k) {
+    const Condition condition = Condition(k % kNumConditions);
+    SyntheticLogSpec spec;
+    spec.truth.omega_rad_per_s = rng.Uniform(0.3, 1.0) * (rng.Uniform01() < 0.2 ? -1.0 : 1.0);
+    spec.truth.center_m = {rng.Uniform(-0.005, 0.005), rng.Uniform(-0.005, 0.005)};
+    spec.truth.height_m = 0.06;
+    const int num_blocks = 2 + int(rng.UniformIndex(4));  // 2..5
+    for (int b = 0; b < num_blocks; ++b) {
+      spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, b + 1), rng.Uniform(0.01, 0.085),
+                                   rng.Uniform(-M_PI, M_PI), rng.Uniform(0.0, M_PI / 2)});
+    }
+    spec.duration_s = rng.Uniform(1.0, 10.0);
+    spec.rate_hz = rng.Uniform01() < 0.5 ? 30.0 : 50.0;
+    spec.position_sigma_m = rng.Uniform(0.0005, 0.003);
+    spec.yaw_sigma_rad = rng.Uniform(0.5, 3.0) * M_PI / 180.0;
+    spec.t_start_s = rng.Uniform(0.0, 50.0);
+    spec.truth.t_ref_s = spec.t_start_s;
+    if (condition == kOutliers) spec.outlier_fraction = 0.10;
+    if (condition == kRemoved) {
+      spec.removed_track = 0;
+      spec.removal_time_s = spec.t_start_s + rng.Uniform(0.4, 0.7) * spec.duration_s;
+    }
+    const SyntheticLog log = MakeSyntheticLog(spec, rng.UniformIndex(1ull << 62));
+    TurntableFitOptions options;
+    options.position_sigma_m = spec.position_sigma_m;
+    options.yaw_sigma_rad = spec.yaw_sigma_rad;
+    if (std::getenv("LYNX_DEBUG")) std::fprintf(stderr, "log %d condition %d blocks %d dur %.2f\n", k, int(condition), num_blocks, spec.duration_s);
+    const TurntableFitResult fit = FitTurntable(log.samples, options);
+    // The bound from what an oracle would keep: inliers, before the lift.
+    std::vector<BlockSample> kept;
+    for (std::size_t i = 0; i < log.samples.size(); ++i) {
+      const BlockSample& s = log.samples[i];
+      if (log.is_outlier[i]) continue;
+      if (spec.removed_track && s.name == spec.truth.tracks[*spec.removed_track].name &&
+          s.capture_time_s >= spec.removal_time_s) {
+        continue;
+      }
+      kept.push_back(s);
+    }
+    const double crlb = OmegaCramerRaoStd(spec.truth, kept, options);
+    Tally& t = tally[condition];
+    ++t.logs;
+    if (!fit.ok()) {
+      ++t.failed;
+      continue;
+    }
+    const double err = fit.estimate.omega_rad_per_s - spec.truth.omega_rad_per_s;
+    t.sum_ratio2 += (err / crlb) * (err / crlb);
+    t.sum_err2 += err * err;
+    t.sum_crlb2 += crlb * crlb;
+    t.covered += std::abs(err) <= fit.omega_std_rad_per_s ? 1 : 0;
+  }
+  if (json) std::printf("{\"logs\": %d, \"seed\": %llu, \"conditions\": {", logs, (unsigned long long)seed);
+  else std::printf("%-20s %6s %7s %13s %10s %14s %14s\n", "condition", "logs", "failed",
+                   "rms(err/crlb)", "coverage", "rms err", "rms crlb");
+  for (int c = 0; c < kNumConditions; ++c) {
+    const Tally& t = tally[c];
+    const int ok = t.logs - t.failed;
+    const double ratio = ok > 0 ? std::sqrt(t.sum_ratio2 / ok) : NAN;
+    const double coverage = ok > 0 ? double(t.covered) / ok : NAN;
+    const double rms_err = ok > 0 ? std::sqrt(t.sum_err2 / ok) : NAN;
+    const double rms_crlb = ok > 0 ? std::sqrt(t.sum_crlb2 / ok) : NAN;
+    if (json) {
+      std::printf("%s\"%s\": {\"logs\": %d, \"failed\": %d, \"rms_error_over_crlb\": %.4f, "
+                  "\"coverage_1sigma\": %.4f, \"rms_error_rad_per_s\": %.3g, \"rms_crlb_rad_per_s\": %.3g}",
+                  c ? ", " : "", kConditionNames[c], t.logs, t.failed, ratio, coverage, rms_err, rms_crlb);
+    } else {
+      std::printf("%-20s %6d %7d %13.3f %9.1f%% %14.3g %14.3g\n", kConditionNames[c], t.logs, t.failed,
+                  ratio, 100 * coverage, rms_err, rms_crlb);
+    }
+  }
+  if (json) std::printf("}}\n");
+  return 0;
+}

@@ -1,0 +1,34 @@
+#pragma once
+
+// The Cramer-Rao lower bound of the turntable model's parameters: the
+// inverse of the Fisher information J^T J, J the Jacobian of the
+// sigma-scaled residuals (turntable_fit.h) at the true parameters, for the
+// sample times given. For Gaussian noise no unbiased estimator does better.
+// With a known centre and positions only it reduces to
+//   var(omega) >= sigma^2 / (sum_i r_i^2 * sum_k (t_k - tbar)^2)
+// for equal sample times across blocks (tests check this).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/estimators/turntable_fit.h"
+#include "lynxstack/estimators/turntable_model.h"
+
+namespace lynxstack::estimators {
+
+// Parameter order: omega, c_x, c_y (omitted with a fixed centre), h, then
+// (r_i, phi_i, psi_i) per track in the truth's order (psi_i omitted without
+// yaw). Samples of blocks without a track are ignored.
+Eigen::MatrixXd FisherInformation(const TurntableEstimate& truth,
+                                  const std::vector<BlockSample>& samples,
+                                  const TurntableFitOptions& options);
+
+// sqrt of the (0, 0) entry of the inverse Fisher information: the bound on
+// the standard deviation of omega (rad/s). Infinity if the information is
+// singular.
+double OmegaCramerRaoStd(const TurntableEstimate& truth, const std::vector<BlockSample>& samples,
+                         const TurntableFitOptions& options);
+
+}  // namespace lynxstack::estimators
