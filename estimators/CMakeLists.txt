@@ -8,6 +8,7 @@ add_library(lynxstack_estimators STATIC
   turntable_fit.cc
   synthetic_log.cc
   cramer_rao.cc
+  sensing_log.cc
 )
 add_library(lynxstack::estimators ALIAS lynxstack_estimators)
 set_target_properties(lynxstack_estimators PROPERTIES EXPORT_NAME estimators

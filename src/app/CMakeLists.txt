@@ -7,9 +7,10 @@ add_executable(lynxstack
   score_command.cc
   world_command.cc
   sim_command.cc
+  calibrate_command.cc
   json_output.cc
   score_report.cc
 )
 target_link_libraries(lynxstack PRIVATE
-  lynxstack::core lynxstack::sim CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
+  lynxstack::core lynxstack::sim lynxstack::estimators CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
 install(TARGETS lynxstack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

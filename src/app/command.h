@@ -31,5 +31,6 @@ void RegisterKinCommand(CLI::App& app, Action& action);
 void RegisterScoreCommand(CLI::App& app, Action& action);
 void RegisterWorldCommand(CLI::App& app, Action& action);
 void RegisterSimCommand(CLI::App& app, Action& action);
+void RegisterCalibrateCommand(CLI::App& app, Action& action);
 
 }  // namespace lynxstack::app

@@ -1,0 +1,156 @@
+#include "lynxstack/estimators/sensing_log.h"
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/Geometry>
+
+namespace lynxstack::estimators {
+namespace {
+
+const std::array<const char*, 9> kColumns = {"t", "name", "x", "y", "z", "qw", "qx", "qy", "qz"};
+
+std::string Trim(const std::string& s) {
+  const std::size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const std::size_t b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) fields.push_back(Trim(field));
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+}  // namespace
+
+SensingLog ParseSensingLog(const std::string& text, const std::string& source,
+                           double length_scale) {
+  SensingLog log;
+  std::istringstream in(text);
+  std::string line;
+  int line_number = 0;
+  std::array<int, 9> column_of{};  // column index of each of kColumns
+  bool have_header = false;
+  struct Last {
+    double t;
+    int line;
+  };
+  std::map<std::string, Last> last;
+  const auto fail = [&source](int n, const std::string& what) -> SensingLogError {
+    return SensingLogError(source + ":" + std::to_string(n) + ": " + what);
+  };
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::string trimmed = Trim(line);
+    if (trimmed.empty()) continue;
+    if (trimmed[0] == '#') {
+      const std::string body = Trim(trimmed.substr(1));
+      const std::size_t eq = body.find('=');
+      if (eq != std::string::npos && body.find(' ') > eq) {
+        log.comments[body.substr(0, eq)] = body.substr(eq + 1);
+      }
+      continue;
+    }
+    const std::vector<std::string> fields = Split(trimmed);
+    if (!have_header) {
+      column_of.fill(-1);
+      for (std::size_t c = 0; c < fields.size(); ++c) {
+        int which = -1;
+        for (std::size_t k = 0; k < kColumns.size(); ++k) {
+          if (fields[c] == kColumns[k]) which = int(k);
+        }
+        if (which < 0) {
+          throw fail(line_number, "header: unknown column '" + fields[c] +
+                                      "' (expected t,name,x,y,z,qw,qx,qy,qz)");
+        }
+        if (column_of[std::size_t(which)] >= 0) {
+          throw fail(line_number, "header: column '" + fields[c] + "' repeated");
+        }
+        column_of[std::size_t(which)] = int(c);
+      }
+      for (std::size_t k = 0; k < kColumns.size(); ++k) {
+        if (column_of[k] < 0) {
+          throw fail(line_number, std::string("header: missing column '") + kColumns[k] +
+                                      "' (expected t,name,x,y,z,qw,qx,qy,qz)");
+        }
+      }
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != kColumns.size()) {
+      throw fail(line_number, "expected 9 fields, found " + std::to_string(fields.size()));
+    }
+    double v[9] = {};
+    for (std::size_t k = 0; k < kColumns.size(); ++k) {
+      if (k == 1) continue;  // name
+      const std::string& f = fields[std::size_t(column_of[k])];
+      char* end = nullptr;
+      errno = 0;
+      const double x = std::strtod(f.c_str(), &end);
+      if (f.empty() || end != f.c_str() + f.size()) {
+        throw fail(line_number, std::string("field '") + kColumns[k] + "': not a number: '" + f + "'");
+      }
+      if (!std::isfinite(x) || errno == ERANGE) {
+        throw fail(line_number, std::string("field '") + kColumns[k] + "': not finite: '" + f + "'");
+      }
+      v[k] = x;
+    }
+    const std::string& name = fields[std::size_t(column_of[1])];
+    if (name.empty()) throw fail(line_number, "field 'name': empty");
+    Eigen::Quaterniond q(v[5], v[6], v[7], v[8]);
+    const double norm = q.norm();
+    if (std::abs(norm - 1.0) > 1e-3) {
+      char m[96];
+      std::snprintf(m, sizeof m, "quaternion is not a unit quaternion (norm %.6g)", norm);
+      throw fail(line_number, m);
+    }
+    q.normalize();
+    const double t = v[0];
+    const auto it = last.find(name);
+    if (it != last.end()) {
+      if (t < it->second.t) {
+        char m[160];
+        std::snprintf(m, sizeof m, "time goes backwards for %s: t = %.9g after t = %.9g on line %d",
+                      name.c_str(), t, it->second.t, it->second.line);
+        throw fail(line_number, m);
+      }
+      if (t == it->second.t) {
+        log.warnings.push_back(source + ":" + std::to_string(line_number) + ": duplicate of line " +
+                               std::to_string(it->second.line) + " (" + name +
+                               " at the same time); ignored");
+        continue;
+      }
+    }
+    last[name] = {t, line_number};
+    BlockSample s;
+    s.name = name;
+    s.capture_time_s = t;
+    s.X_WB.linear() = q.toRotationMatrix();
+    s.X_WB.translation() = Eigen::Vector3d(v[2], v[3], v[4]) * length_scale;
+    log.samples.push_back(s);
+  }
+  if (!have_header) {
+    throw SensingLogError(source + ":" + std::to_string(std::max(line_number, 1)) +
+                          ": empty log: no header line 't,name,x,y,z,qw,qx,qy,qz'");
+  }
+  return log;
+}
+
+SensingLog ReadSensingLog(const std::string& path, double length_scale) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SensingLogError(path + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseSensingLog(text.str(), path, length_scale);
+}
+
+}  // namespace lynxstack::estimators
