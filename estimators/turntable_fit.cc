@@ -345,18 +345,12 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
                             : 0.0;
       outlier[k] = ep > options.outlier_threshold_sigma || ey > options.outlier_threshold_sigma;
     }
-    // The earliest k from which the samples are mostly outliers for good.
+    // Left the table: the samples are outliers for good from some k on (a
+    // lifted block is more than 5 sigma off within a frame or two).
     const std::size_t m = b.t.size();
     std::size_t leave = m;
-    int tail_outliers = 0;
-    for (std::size_t k = m; k-- > 0;) {
-      tail_outliers += outlier[k] ? 1 : 0;
-      const int tail = int(m - k);
-      if (outlier[k] && tail >= options.left_min_samples &&
-          double(tail_outliers) >= options.left_min_outlier_share * tail) {
-        leave = k;
-      }
-    }
+    while (leave > 0 && outlier[leave - 1]) --leave;
+    if (int(m - leave) < options.left_min_samples) leave = m;
     for (std::size_t k = 0; k < m; ++k) {
       b.use[k] = k < leave && !outlier[k];
       if (k < leave && outlier[k]) ++b.report.outliers;

@@ -12,8 +12,8 @@
 // (2) a closed-form start: omega from the blocks' yaw rates (or chords), the
 // centre from the chords' normals, radii, phases and yaws by circular means;
 // (3) a Cauchy-robust solve; (4) samples beyond outlier_threshold_sigma are
-// outliers, and a block whose samples turn to outliers for good from some
-// time on left the table then (picked up, knocked off); (5) a plain
+// outliers, and a block whose samples are all outliers from some time on
+// left the table then (picked up, knocked off); (5) a plain
 // least-squares solve on what is left, and its covariance, scaled by the
 // reduced chi-square when the sigmas are not trusted.
 
@@ -41,10 +41,9 @@ struct TurntableFitOptions {
   double min_motion_m = 0.010;
   double min_motion_yaw_rad = 0.3;
   int min_samples_per_block = 10;
-  // Left the table: from some sample on, at least this many samples and this
-  // share of them are outliers.
+  // Left the table: every sample from some time on, at least this many, is
+  // an outlier.
   int left_min_samples = 5;
-  double left_min_outlier_share = 0.8;
   // The rate counts as identified when its standard deviation is below
   // this share of |omega| (plus 0.005 rad/s).
   double max_relative_omega_std = 0.1;
