@@ -15,3 +15,8 @@ target_link_libraries(bench_sim PRIVATE lynxstack::sim benchmark::benchmark lynx
 # Benchmark: it measures errors, not time).
 add_executable(bench_estimator_accuracy estimator_accuracy.cc)
 target_link_libraries(bench_estimator_accuracy PRIVATE lynxstack::estimators lynxstack_warnings)
+
+# The online tracker's Update against the offline fit of the same window.
+add_executable(bench_estimator_speed estimator_speed.cc)
+target_link_libraries(bench_estimator_speed PRIVATE lynxstack::estimators benchmark::benchmark
+  lynxstack_warnings)

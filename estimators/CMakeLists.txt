@@ -9,6 +9,7 @@ add_library(lynxstack_estimators STATIC
   synthetic_log.cc
   cramer_rao.cc
   sensing_log.cc
+  turntable_tracker.cc
 )
 add_library(lynxstack::estimators ALIAS lynxstack_estimators)
 set_target_properties(lynxstack_estimators PROPERTIES EXPORT_NAME estimators

@@ -7,45 +7,60 @@
 
 namespace lynxstack::estimators {
 
-Eigen::MatrixXd FisherInformation(const TurntableEstimate& truth,
-                                  const std::vector<BlockSample>& samples,
-                                  const TurntableFitOptions& options) {
+Eigen::MatrixXd ModelJacobian(const TurntableEstimate& e, std::size_t track, double t_s,
+                              const TurntableFitOptions& options) {
   const bool fixed = options.fixed_center_m.has_value();
   const int per_block = options.use_yaw ? 3 : 2;
   const int global = fixed ? 2 : 4;  // omega, [c_x, c_y], h
-  const int n = global + per_block * int(truth.tracks.size());
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
-  const double sp = 1.0 / options.position_sigma_m, sy = 1.0 / options.yaw_sigma_rad;
+  const int n = global + per_block * int(e.tracks.size());
   const int h_col = fixed ? 1 : 3;
+  const BlockTrack& tr = e.tracks[track];
+  const double dt = t_s - e.t_ref_s;
+  const double a = tr.phase_rad + e.omega_rad_per_s * dt;
+  const double ca = std::cos(a), sa = std::sin(a);
+  const int b = global + per_block * int(track);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(options.use_yaw ? 4 : 3, n);
+  J(0, 0) = -tr.radius_m * sa * dt;
+  J(1, 0) = tr.radius_m * ca * dt;
+  if (!fixed) {
+    J(0, 1) = 1.0;
+    J(1, 2) = 1.0;
+  }
+  J(2, h_col) = 1.0;
+  J(0, b) = ca;
+  J(1, b) = sa;
+  J(0, b + 1) = -tr.radius_m * sa;
+  J(1, b + 1) = tr.radius_m * ca;
+  if (options.use_yaw) {
+    J(3, 0) = dt;
+    J(3, b + 2) = 1.0;
+  }
+  return J;
+}
+
+Eigen::MatrixXd FisherInformation(const TurntableEstimate& truth,
+                                  const std::vector<BlockSample>& samples,
+                                  const TurntableFitOptions& options) {
+  const int per_block = options.use_yaw ? 3 : 2;
+  const int n = (options.fixed_center_m ? 2 : 4) + per_block * int(truth.tracks.size());
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
+  Eigen::Vector4d inv_sigma(1.0 / options.position_sigma_m, 1.0 / options.position_sigma_m,
+                            1.0 / options.position_sigma_m, 1.0 / options.yaw_sigma_rad);
   for (const BlockSample& s : samples) {
     int track = -1;
     for (std::size_t i = 0; i < truth.tracks.size(); ++i) {
       if (truth.tracks[i].name == s.name) track = int(i);
     }
     if (track < 0) continue;
-    const BlockTrack& tr = truth.tracks[std::size_t(track)];
-    const double dt = s.capture_time_s - truth.t_ref_s;
-    const double a = tr.phase_rad + truth.omega_rad_per_s * dt;
-    const double ca = std::cos(a), sa = std::sin(a);
-    const int b = global + per_block * track;
-    // Rows of J for this sample: d(residual)/d(parameter), residual scaled.
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(options.use_yaw ? 4 : 3, n);
-    J(0, 0) = -tr.radius_m * sa * dt * sp;
-    J(1, 0) = tr.radius_m * ca * dt * sp;
-    if (!fixed) {
-      J(0, 1) = sp;
-      J(1, 2) = sp;
+    const Eigen::MatrixXd J = ModelJacobian(truth, std::size_t(track), s.capture_time_s, options);
+    // J is zero but in at most 7 columns: accumulate those only.
+    for (Eigen::Index r = 0; r < J.rows(); ++r) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double ji = J(r, i) * inv_sigma[r];
+        if (ji == 0.0) continue;
+        for (Eigen::Index j = 0; j < n; ++j) F(i, j) += ji * J(r, j) * inv_sigma[r];
+      }
     }
-    J(2, h_col) = sp;
-    J(0, b) = ca * sp;
-    J(1, b) = sa * sp;
-    J(0, b + 1) = -tr.radius_m * sa * sp;
-    J(1, b + 1) = tr.radius_m * ca * sp;
-    if (options.use_yaw) {
-      J(3, 0) = dt * sy;
-      J(3, b + 2) = sy;
-    }
-    F.noalias() += J.transpose() * J;
   }
   return F;
 }

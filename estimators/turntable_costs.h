@@ -53,4 +53,18 @@ struct YawCost {
   double s;
 };
 
+// Both at once: three position residuals and the yaw residual, one
+// residual block per sample (the online tracker's, half the bookkeeping).
+struct PoseCost {
+  PoseCost(double dt_s, const Eigen::Vector3d& p_obs, double yaw_obs, double inv_sigma_p,
+           double inv_sigma_yaw)
+      : position(dt_s, p_obs, inv_sigma_p), yaw(dt_s, yaw_obs, inv_sigma_yaw) {}
+  template <typename T>
+  bool operator()(const T* g, const T* b, T* r) const {
+    return position(g, b, r) && yaw(g, b, r + 3);
+  }
+  PositionCost position;
+  YawCost yaw;
+};
+
 }  // namespace lynxstack::estimators::internal

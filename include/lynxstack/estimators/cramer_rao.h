@@ -18,6 +18,12 @@
 
 namespace lynxstack::estimators {
 
+// d(x, y, z, yaw)/d(parameters) of the model's prediction for one track at
+// time t (unscaled; 4 rows, yaw last; without yaw, 3 rows), in the
+// parameter order below.
+Eigen::MatrixXd ModelJacobian(const TurntableEstimate& estimate, std::size_t track, double t_s,
+                              const TurntableFitOptions& options);
+
 // Parameter order: omega, c_x, c_y (omitted with a fixed centre), h, then
 // (r_i, phi_i, psi_i) per track in the truth's order (psi_i omitted without
 // yaw). Samples of blocks without a track are ignored.

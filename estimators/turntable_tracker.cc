@@ -1,0 +1,219 @@
+#include "lynxstack/estimators/turntable_tracker.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include <Eigen/Cholesky>
+#include <ceres/ceres.h>
+
+#include "lynxstack/estimators/cramer_rao.h"
+#include "turntable_costs.h"
+
+namespace lynxstack::estimators {
+
+const char* ToString(TrackerStatus status) {
+  switch (status) {
+    case TrackerStatus::kOk: return "ok";
+    case TrackerStatus::kWaiting: return "waiting";
+    case TrackerStatus::kSolverFailed: return "solver_failed";
+    case TrackerStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+bool TrackerOptions::IsValid(std::string* why) const {
+  if (!(window_s > 0 && std::isfinite(window_s))) {
+    if (why) *why = "window must be > 0";
+    return false;
+  }
+  if (max_iterations < 1 || !(gate_sigma > 0) || gate_reject_count < 1) {
+    if (why) *why = "max_iterations, gate_sigma, gate_reject_count must be positive";
+    return false;
+  }
+  return fit.IsValid(why);
+}
+
+TurntableTracker::TurntableTracker(const TrackerOptions& options) : options_(options) {}
+
+double TurntableTracker::omega_std_rad_per_s() const {
+  return covariance_.size() > 0 ? std::sqrt(std::max(0.0, covariance_(0, 0))) : 0.0;
+}
+
+TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) {
+  std::string why;
+  if (!options_.IsValid(&why)) return TrackerStatus::kInvalidInput;
+  stats_.rejected_last_update = 0;
+  bool bad_sample = false;
+  double newest = window_.empty() ? -1e300 : window_.back().capture_time_s;
+  for (const BlockSample& s : samples) {
+    if (!std::isfinite(s.capture_time_s) || !s.X_WB.matrix().allFinite()) {
+      bad_sample = true;
+      continue;
+    }
+    if (has_estimate_) {
+      const BlockTrack* track = estimate_.Find(s.name);
+      if (track != nullptr) {
+        const std::size_t i = std::size_t(track - estimate_.tracks.data());
+        const double ep = (estimate_.Position(*track, s.capture_time_s) - s.X_WB.translation()).norm() /
+                          options_.fit.position_sigma_m;
+        const double ey =
+            options_.fit.use_yaw
+                ? std::abs(WrapQuarterTurn(estimate_.Yaw(*track, s.capture_time_s) -
+                                           CubeYaw(s.X_WB.linear()))) /
+                      options_.fit.yaw_sigma_rad
+                : 0.0;
+        // The gate widens with the prediction's own uncertainty.
+        const std::optional<PredictedPose> pred = Predict(s.name, s.capture_time_s);
+        const double widen = pred ? std::sqrt(pred->covariance.topLeftCorner<3, 3>().trace()) /
+                                        options_.fit.position_sigma_m
+                                  : 0.0;
+        if (ep > options_.gate_sigma + widen || ey > options_.gate_sigma) {
+          ++stats_.rejected_last_update;
+          if (++consecutive_rejects_[i] >= options_.gate_reject_count) {
+            stats_.dropped_blocks.push_back(s.name);
+            estimate_.tracks.erase(estimate_.tracks.begin() + long(i));
+            consecutive_rejects_.erase(consecutive_rejects_.begin() + long(i));
+            // Its samples leave the window too.
+            window_.erase(std::remove_if(window_.begin(), window_.end(),
+                                         [&s](const BlockSample& w) { return w.name == s.name; }),
+                          window_.end());
+          }
+          continue;
+        }
+        consecutive_rejects_[i] = 0;
+      }
+    }
+    window_.push_back(s);
+    newest = std::max(newest, s.capture_time_s);
+  }
+  while (!window_.empty() && window_.front().capture_time_s < newest - options_.window_s) {
+    window_.pop_front();
+  }
+  // Keep the window in time order (samples may arrive out of order).
+  std::stable_sort(window_.begin(), window_.end(), [](const BlockSample& a, const BlockSample& b) {
+    return a.capture_time_s < b.capture_time_s;
+  });
+  stats_.samples_in_window = int(window_.size());
+
+  if (!has_estimate_) {
+    TurntableFitOptions fit_options = options_.fit;
+    const std::vector<BlockSample> w(window_.begin(), window_.end());
+    const TurntableFitResult fit = FitTurntable(w, fit_options);
+    if (!fit.ok()) return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kWaiting;
+    estimate_ = fit.estimate;
+    consecutive_rejects_.assign(estimate_.tracks.size(), 0);
+    has_estimate_ = true;
+    ComputeCovariance();
+    return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
+  }
+  if (!Solve()) return TrackerStatus::kSolverFailed;
+  ComputeCovariance();
+  return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
+}
+
+bool TurntableTracker::Solve() {
+  // Re-reference the phases to the window's mean time.
+  double t_sum = 0.0;
+  for (const BlockSample& s : window_) t_sum += s.capture_time_s;
+  const double t_ref = window_.empty() ? estimate_.t_ref_s : t_sum / double(window_.size());
+  const double shift = estimate_.omega_rad_per_s * (t_ref - estimate_.t_ref_s);
+  double global[4] = {estimate_.omega_rad_per_s, estimate_.center_m.x(), estimate_.center_m.y(),
+                      estimate_.height_m};
+  std::vector<std::array<double, 3>> blocks;
+  for (const BlockTrack& t : estimate_.tracks) {
+    blocks.push_back({t.radius_m, t.phase_rad + shift, t.yaw_rad + shift});
+  }
+  // New blocks in the window are not tracked until a re-start; the window
+  // keeps their samples.
+  // One loss for every residual block (the problem does not own it).
+  ceres::CauchyLoss loss(options_.fit.robust_scale_sigma);
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  const double inv_p = 1.0 / options_.fit.position_sigma_m;
+  const double inv_y = 1.0 / options_.fit.yaw_sigma_rad;
+  int residuals = 0;
+  for (const BlockSample& s : window_) {
+    const BlockTrack* track = estimate_.Find(s.name);
+    if (track == nullptr) continue;
+    double* b = blocks[std::size_t(track - estimate_.tracks.data())].data();
+    const double dt = s.capture_time_s - t_ref;
+    if (options_.fit.use_yaw) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<internal::PoseCost, 4, 4, 3>(
+                                   new internal::PoseCost(dt, s.X_WB.translation(),
+                                                          CubeYaw(s.X_WB.linear()), inv_p, inv_y)),
+                               &loss, global, b);
+    } else {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<internal::PositionCost, 3, 4, 3>(
+                                   new internal::PositionCost(dt, s.X_WB.translation(), inv_p)),
+                               &loss, global, b);
+    }
+    ++residuals;
+  }
+  if (residuals < 3) return false;
+  if (options_.fit.fixed_center_m) {
+    global[1] = options_.fit.fixed_center_m->x();
+    global[2] = options_.fit.fixed_center_m->y();
+    problem.SetManifold(global, new ceres::SubsetManifold(4, {1, 2}));
+  }
+  if (!options_.fit.use_yaw) {
+    for (auto& b : blocks) {
+      if (problem.HasParameterBlock(b.data())) problem.SetManifold(b.data(), new ceres::SubsetManifold(3, {2}));
+    }
+  }
+  ceres::Solver::Options so;
+  // 19 parameters against hundreds of residuals: the normal equations are
+  // small and well conditioned after the sigma scaling.
+  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = options_.max_iterations;
+  so.logging_type = ceres::SILENT;
+  so.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  stats_.iterations = int(summary.iterations.size());
+  if (!summary.IsSolutionUsable()) return false;
+  estimate_.omega_rad_per_s = global[0];
+  estimate_.center_m = {global[1], global[2]};
+  estimate_.height_m = global[3];
+  estimate_.t_ref_s = t_ref;
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    BlockTrack& t = estimate_.tracks[i];
+    t.radius_m = blocks[i][0];
+    t.phase_rad = std::remainder(blocks[i][1], 2 * M_PI);
+    t.yaw_rad = std::fmod(blocks[i][2], M_PI / 2);
+    if (t.yaw_rad < 0) t.yaw_rad += M_PI / 2;
+  }
+  return true;
+}
+
+void TurntableTracker::ComputeCovariance() {
+  const std::vector<BlockSample> w(window_.begin(), window_.end());
+  const Eigen::MatrixXd F = FisherInformation(estimate_, w, options_.fit);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(F);
+  if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 0) {
+    covariance_ = ldlt.solve(Eigen::MatrixXd::Identity(F.rows(), F.cols()));
+  } else {
+    covariance_ = Eigen::MatrixXd::Constant(F.rows(), F.cols(), 0.0);
+    covariance_.diagonal().setConstant(std::numeric_limits<double>::infinity());
+  }
+}
+
+std::optional<PredictedPose> TurntableTracker::Predict(const std::string& block, double t_s) const {
+  if (!has_estimate_ || !std::isfinite(t_s)) return std::nullopt;
+  const BlockTrack* track = estimate_.Find(block);
+  if (track == nullptr) return std::nullopt;
+  PredictedPose out;
+  out.p_W = estimate_.Position(*track, t_s);
+  out.yaw_rad = estimate_.Yaw(*track, t_s);
+  if (covariance_.rows() > 0) {
+    const Eigen::MatrixXd J =
+        ModelJacobian(estimate_, std::size_t(track - estimate_.tracks.data()), t_s, options_.fit);
+    const Eigen::MatrixXd C = J * covariance_ * J.transpose();
+    out.covariance.topLeftCorner(C.rows(), C.cols()) = C;
+  }
+  return out;
+}
+
+}  // namespace lynxstack::estimators

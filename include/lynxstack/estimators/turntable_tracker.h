@@ -1,0 +1,95 @@
+#pragma once
+
+// Online turntable tracker: the turntable model (turntable_model.h) fitted
+// on a sliding window of the latest samples, warm-started from the previous
+// estimate, on Ceres. What the policies use.
+//
+// Update(samples) appends the new samples, drops those older than the
+// window, gates each new sample against the current prediction (rejected
+// beyond gate_sigma: an outlier, or a block leaving the table; a block
+// rejected gate_reject_count times running is dropped from the model), and
+// re-solves. Until a first estimate exists, the offline fit (FitTurntable)
+// starts it from the window. Predict(block, t) gives the block's position,
+// yaw and their covariance at any time, propagated from the parameters'
+// Gauss-Newton covariance (J^T J)^-1 of the sigma-scaled residuals.
+//
+// Never throws: statuses say what happened; on a failed solve the previous
+// estimate is kept.
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/estimators/turntable_fit.h"
+#include "lynxstack/estimators/turntable_model.h"
+
+namespace lynxstack::estimators {
+
+struct TrackerOptions {
+  double window_s = 1.0;
+  TurntableFitOptions fit;  // sigmas, fixed centre, yaw on/off
+  int max_iterations = 10;
+  double gate_sigma = 5.0;
+  int gate_reject_count = 5;
+
+  bool IsValid(std::string* why) const;
+};
+
+enum class TrackerStatus {
+  kOk,             // solved; the estimate is current
+  kWaiting,        // not enough data for a first estimate yet
+  kSolverFailed,   // the solve failed; the previous estimate is kept
+  kInvalidInput,   // options invalid, or a sample not finite (ignored)
+};
+
+const char* ToString(TrackerStatus status);
+
+// A predicted block pose: position (m, world) and yaw (rad, mod pi/2) with
+// the covariance of (x, y, z, yaw).
+struct PredictedPose {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();
+};
+
+struct TrackerStatistics {
+  int samples_in_window = 0;
+  int rejected_last_update = 0;
+  int iterations = 0;
+  std::vector<std::string> dropped_blocks;  // dropped as off the table
+};
+
+class TurntableTracker {
+ public:
+  explicit TurntableTracker(const TrackerOptions& options = {});
+
+  TrackerStatus Update(const std::vector<BlockSample>& samples);
+
+  bool has_estimate() const { return has_estimate_; }
+  const TurntableEstimate& estimate() const { return estimate_; }
+  double omega_std_rad_per_s() const;
+  // Covariance of the parameters in the order of cramer_rao.h.
+  const Eigen::MatrixXd& covariance() const { return covariance_; }
+  const TrackerStatistics& statistics() const { return stats_; }
+
+  // nullopt if there is no estimate or the block is not tracked.
+  std::optional<PredictedPose> Predict(const std::string& block, double t_s) const;
+
+ private:
+  bool Solve();
+  void ComputeCovariance();
+
+  TrackerOptions options_;
+  std::deque<BlockSample> window_;
+  bool has_estimate_ = false;
+  TurntableEstimate estimate_;
+  Eigen::MatrixXd covariance_;
+  std::vector<int> consecutive_rejects_;  // per track
+  TrackerStatistics stats_;
+};
+
+}  // namespace lynxstack::estimators

@@ -1,0 +1,112 @@
+#include "lynxstack/estimators/turntable_tracker.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "lynxstack/estimators/synthetic_log.h"
+
+namespace lynxstack::estimators {
+namespace {
+
+SyntheticLogSpec Table(double omega) {
+  SyntheticLogSpec spec;
+  spec.truth.omega_rad_per_s = omega;
+  spec.truth.center_m = {0.001, -0.002};
+  spec.truth.height_m = 0.06;
+  const double radii[] = {0.06, 0.07, 0.05, 0.065, 0.02};
+  for (int i = 0; i < 5; ++i) {
+    spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, i + 1), radii[i], 1.2 * i, 0.3 * i});
+  }
+  spec.duration_s = 8.0;
+  return spec;
+}
+
+// Feeds a log to the tracker in 20 ms ticks, as the control loop would.
+template <typename OnTick>
+void Replay(const SyntheticLog& log, TurntableTracker& tracker, OnTick on_tick) {
+  std::size_t k = 0;
+  for (double t = 0.02; k < log.samples.size(); t += 0.02) {
+    std::vector<BlockSample> batch;
+    while (k < log.samples.size() && log.samples[k].capture_time_s <= t + 1e-9) {
+      batch.push_back(log.samples[k++]);
+    }
+    const TrackerStatus status = tracker.Update(batch);
+    on_tick(t, status);
+  }
+}
+
+TEST(TurntableTracker, TracksTheRateWithHonestUncertainty) {
+  const SyntheticLogSpec spec = Table(0.7);
+  const SyntheticLog log = MakeSyntheticLog(spec, 1);
+  TurntableTracker tracker;
+  int ok = 0, within_2sigma = 0, predictions = 0, prediction_within_3sigma = 0;
+  Replay(log, tracker, [&](double t, TrackerStatus status) {
+    if (t < 1.0) return;  // the first window
+    ASSERT_EQ(status, TrackerStatus::kOk) << t;
+    ++ok;
+    const double err = tracker.estimate().omega_rad_per_s - 0.7;
+    within_2sigma += std::abs(err) <= 2 * tracker.omega_std_rad_per_s() ? 1 : 0;
+    // Predict block 1 half a second ahead: the x error against its sigma.
+    const std::optional<PredictedPose> p = tracker.Predict("cube_dynamic1", t + 0.5);
+    ASSERT_TRUE(p.has_value());
+    const Eigen::Vector3d truth = spec.truth.Position(spec.truth.tracks[0], t + 0.5);
+    ++predictions;
+    prediction_within_3sigma +=
+        std::abs(p->p_W.x() - truth.x()) <= 3 * std::sqrt(p->covariance(0, 0)) ? 1 : 0;
+  });
+  EXPECT_GT(ok, 300);
+  // Successive windows overlap, so these are not independent; the bounds
+  // are loose versions of 95 % and 99.7 %.
+  EXPECT_GT(double(within_2sigma) / ok, 0.85);
+  EXPECT_GT(double(prediction_within_3sigma) / predictions, 0.95);
+  EXPECT_LT(tracker.omega_std_rad_per_s(), 0.01);
+}
+
+TEST(TurntableTracker, GatesOutliersAndDropsABlockThatLeaves) {
+  SyntheticLogSpec spec = Table(0.5);
+  spec.outlier_fraction = 0.1;
+  spec.removed_track = 1;
+  spec.removal_time_s = 5.0;
+  const SyntheticLog log = MakeSyntheticLog(spec, 2);
+  TurntableTracker tracker;
+  int rejected = 0;
+  double max_err = 0.0;
+  Replay(log, tracker, [&](double t, TrackerStatus status) {
+    rejected += tracker.statistics().rejected_last_update;
+    if (t > 2.0 && status == TrackerStatus::kOk) {
+      max_err = std::max(max_err, std::abs(tracker.estimate().omega_rad_per_s - 0.5));
+    }
+  });
+  EXPECT_GT(rejected, 0);
+  EXPECT_LT(max_err, 0.02);
+  ASSERT_EQ(tracker.statistics().dropped_blocks.size(), 1u);
+  EXPECT_EQ(tracker.statistics().dropped_blocks[0], "cube_dynamic2");
+  EXPECT_FALSE(tracker.Predict("cube_dynamic2", 8.0).has_value());
+  EXPECT_TRUE(tracker.Predict("cube_dynamic1", 8.0).has_value());
+}
+
+TEST(TurntableTracker, FixedCentreAndBadSamples) {
+  const SyntheticLogSpec spec = Table(0.4);
+  const SyntheticLog log = MakeSyntheticLog(spec, 3);
+  TrackerOptions options;
+  options.fit.fixed_center_m = spec.truth.center_m;
+  TurntableTracker tracker(options);
+  Replay(log, tracker, [](double, TrackerStatus) {});
+  ASSERT_TRUE(tracker.has_estimate());
+  EXPECT_EQ(tracker.estimate().center_m, spec.truth.center_m);
+  EXPECT_NEAR(tracker.estimate().omega_rad_per_s, 0.4, 5 * tracker.omega_std_rad_per_s());
+  BlockSample bad = log.samples.back();
+  bad.X_WB.translation().x() = std::nan("");
+  EXPECT_EQ(tracker.Update({bad}), TrackerStatus::kInvalidInput);
+  EXPECT_TRUE(std::isfinite(tracker.estimate().omega_rad_per_s));
+  EXPECT_FALSE(tracker.Predict("cube_dynamic1", std::nan("")).has_value());
+  TurntableTracker waiting;
+  EXPECT_EQ(waiting.Update({log.samples[0]}), TrackerStatus::kWaiting);
+  EXPECT_FALSE(waiting.Predict("cube_dynamic1", 0.0).has_value());
+}
+
+}  // namespace
+}  // namespace lynxstack::estimators
