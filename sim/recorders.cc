@@ -108,31 +108,47 @@ void ReplayWriter::Finish(const CourseSim& sim) {
   Check(out_, path_);
 }
 
-SensingLogWriter::SensingLogWriter(const std::string& path, const SimConfig& c)
-    : path_(path), out_(path, std::ios::binary) {
-  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+namespace {
+
+std::vector<std::string> ConfigComments(const SimConfig& c) {
   char line[512];
-  out_ << "# lynxstack sensing log v1 (written by lynxstack::sim::SensingLogWriter)\n";
-  out_ << "# seed=" << c.seed << "\n";
+  std::vector<std::string> out = {"lynxstack sensing log v1 (written by lynxstack::sim::SensingLogWriter)",
+                                  "seed=" + std::to_string(c.seed)};
   std::snprintf(line, sizeof line,
-                "# sensing=%s rate_hz=%.9g latency_s=%.9g position_noise_m=%.9g "
-                "yaw_noise_rad=%.9g dropout_probability=%.9g\n",
+                "sensing=%s rate_hz=%.9g latency_s=%.9g position_noise_m=%.9g "
+                "yaw_noise_rad=%.9g dropout_probability=%.9g",
                 c.sensing.name.c_str(), c.sensing.rate_hz, c.sensing.latency_s,
                 c.sensing.position_noise_m, c.sensing.yaw_noise_rad, c.sensing.dropout_probability);
-  out_ << line;
-  std::snprintf(line, sizeof line,
-                "# true_turntable_rate_rad_per_s=%.17g\n# true_turntable_drift_rad_per_s2=%.17g\n"
-                "# true_turntable_center_m=0,0\n# true_turntable_top_z_m=%.9g\n",
-                c.turntable.rate_rad_per_s, c.turntable.drift_rad_per_s2, course::kTurntableTopZM);
-  out_ << line;
+  out.push_back(line);
+  std::snprintf(line, sizeof line, "true_turntable_rate_rad_per_s=%.17g", c.turntable.rate_rad_per_s);
+  out.push_back(line);
+  std::snprintf(line, sizeof line, "true_turntable_drift_rad_per_s2=%.17g", c.turntable.drift_rad_per_s2);
+  out.push_back(line);
+  out.push_back("true_turntable_center_m=0,0");
+  std::snprintf(line, sizeof line, "true_turntable_top_z_m=%.9g", course::kTurntableTopZM);
+  out.push_back(line);
   if (std::isfinite(c.turntable.step_time_s)) {
-    std::snprintf(line, sizeof line, "# true_turntable_step=%.17g s to %.17g rad/s (world clock)\n",
+    std::snprintf(line, sizeof line, "true_turntable_step=%.17g s to %.17g rad/s (world clock)",
                   c.turntable.step_time_s, c.turntable.step_rate_rad_per_s);
-    out_ << line;
+    out.push_back(line);
   }
-  std::snprintf(line, sizeof line, "# t is the match clock; the world clock is t + %.9g s\n",
+  std::snprintf(line, sizeof line, "t is the match clock; the world clock is t + %.9g s",
                 c.settle_time_s);
-  out_ << line << "t,name,x,y,z,qw,qx,qy,qz\n";
+  out.push_back(line);
+  return out;
+}
+
+}  // namespace
+
+SensingLogWriter::SensingLogWriter(const std::string& path, const SimConfig& c)
+    : SensingLogWriter(path, ConfigComments(c)) {}
+
+SensingLogWriter::SensingLogWriter(const std::string& path,
+                                   const std::vector<std::string>& comment_lines)
+    : path_(path), out_(path, std::ios::binary) {
+  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+  for (const std::string& line : comment_lines) out_ << "# " << line << "\n";
+  out_ << "t,name,x,y,z,qw,qx,qy,qz\n";
   Check(out_, path_);
 }
 

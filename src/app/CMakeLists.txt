@@ -8,6 +8,7 @@ add_executable(lynxstack
   world_command.cc
   sim_command.cc
   calibrate_command.cc
+  synthlog_command.cc
   json_output.cc
   score_report.cc
 )

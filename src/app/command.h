@@ -32,5 +32,6 @@ void RegisterScoreCommand(CLI::App& app, Action& action);
 void RegisterWorldCommand(CLI::App& app, Action& action);
 void RegisterSimCommand(CLI::App& app, Action& action);
 void RegisterCalibrateCommand(CLI::App& app, Action& action);
+void RegisterSynthlogCommand(CLI::App& app, Action& action);
 
 }  // namespace lynxstack::app

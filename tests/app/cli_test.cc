@@ -65,7 +65,7 @@ TEST(Cli, VersionAndHelp) {
   CliResult r = RunCli("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out, std::string("lynxstack ") + VersionString() + "\n");
-  for (const char* sub : {"", "kin", "kin fk", "kin ik", "score", "world", "sim"}) {
+  for (const char* sub : {"", "kin", "kin fk", "kin ik", "score", "world", "sim", "calibrate", "synthlog"}) {
     r = RunCli(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -241,6 +241,78 @@ TEST(Cli, SimBadFlags) {
   const CliResult r = RunCli("sim --duration 0.1 --replay /nonexistent/dir/r.jsonl");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(CountLines(r.err), 1) << r.err;
+}
+
+TEST(Cli, CalibrateRecoversTheTruthOfASyntheticLog) {
+  const std::string log = TempPath("synth.csv");
+  ASSERT_EQ(RunCli("synthlog --out " + log + " --omega 0.7 --cx 0.003 --seed 4 --outliers 0.1").exit_code, 0);
+  const CliResult r = RunCli("calibrate --json " + log);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_NEAR(j["omega"].get<double>(), 0.7, 5 * j["omega_std"].get<double>());
+  EXPECT_NEAR(j["center"][0].get<double>(), 0.003, 5 * j["center_std"][0].get<double>());
+  EXPECT_EQ(j["blocks"].size(), 5u);
+  EXPECT_GT(j["outliers"].get<int>(), 0);
+  for (const char* key : {"omega", "omega_std", "center", "center_std", "blocks", "residual_rms", "status"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["blocks"][0].contains("radius") && j["blocks"][0].contains("samples"));
+  // A fixed centre, in the log's units (metres here).
+  const CliResult fixed = RunCli("calibrate --json --fix-center 0.003,0 " + log);
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  const nlohmann::json jf = nlohmann::json::parse(fixed.out);
+  EXPECT_EQ(jf["center"][0], 0.003);
+  EXPECT_TRUE(jf["center_fixed"].get<bool>());
+  const CliResult text = RunCli("calibrate " + log);
+  EXPECT_NE(text.out.find("omega"), std::string::npos);
+}
+
+TEST(Cli, CalibrateBadLogsSayWhatAndWhere) {
+  const std::string path = TempPath("bad_log.csv");
+  const std::string header = "t,name,x,y,z,qw,qx,qy,qz\n";
+  const std::string row = "0.0,cube_dynamic1,0.06,0,0.06,1,0,0,0\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"", ":1: empty log"},
+      {"t,name,x,y,z,qw,qx,qy\n" + row, ":1: header: missing column 'qz'"},
+      {"t,nmae,x,y,z,qw,qx,qy,qz\n" + row, ":1: header: unknown column 'nmae'"},
+      {header + "0.0,cube_dynamic1,abc,0,0.06,1,0,0,0\n", ":2: field 'x': not a number"},
+      {header + "0.0,cube_dynamic1,nan,0,0.06,1,0,0,0\n", ":2: field 'x': not finite"},
+      {header + "0.0,cube_dynamic1,inf,0,0.06,1,0,0,0\n", ":2: field 'x': not finite"},
+      {header + "0.0,cube_dynamic1,0.06,0,0.06,0.9,0,0,0\n", ":2: quaternion is not a unit quaternion"},
+      {header + row + "-1.0,cube_dynamic1,0.06,0,0.06,1,0,0,0\n", ":3: time goes backwards"},
+  };
+  for (const auto& [text, expected] : cases) {
+    WriteFile(path, text);
+    const CliResult r = RunCli("calibrate " + path);
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_EQ(CountLines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(path + expected), std::string::npos) << r.err;
+  }
+  // Duplicated rows: a warning, then the fit.
+  const std::string synth = TempPath("dup.csv");
+  ASSERT_EQ(RunCli("synthlog --out " + synth + " --duration 5").exit_code, 0);
+  std::string text = ReadAll(synth);
+  const std::size_t last_line = text.rfind('\n', text.size() - 2);
+  text += text.substr(last_line + 1);
+  WriteFile(synth, text);
+  CliResult r = RunCli("calibrate " + synth);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("duplicate of line"), std::string::npos) << r.err;
+  // Too few samples; an arc too short to identify the rate: exit 1 with the
+  // reason.
+  ASSERT_EQ(RunCli("synthlog --out " + synth + " --duration 0.1").exit_code, 0);
+  r = RunCli("calibrate " + synth);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  ASSERT_EQ(RunCli("synthlog --out " + synth + " --duration 0.5 --omega 0.02 --rate 40 "
+                   "--sigma-pos 0.003 --sigma-yaw-deg 5").exit_code, 0);
+  r = RunCli("calibrate --sigma-pos 0.003 --sigma-yaw-deg 5 " + synth);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("not_identifiable"), std::string::npos) << r.err;
+  EXPECT_EQ(RunCli("calibrate --fix-center 1 " + synth).exit_code, 2);
+  EXPECT_EQ(RunCli("calibrate /nonexistent/log.csv").exit_code, 2);
 }
 
 TEST(Cli, CannotWriteOutputIsARuntimeFailure) {

@@ -39,7 +39,10 @@ class ReplayWriter {
 // quaternion (w >= 0).
 class SensingLogWriter {
  public:
+  // Comments from the simulation's config (seed, sensing, true turntable).
   SensingLogWriter(const std::string& path, const SimConfig& config);
+  // Comment lines given (each written as "# " + line).
+  SensingLogWriter(const std::string& path, const std::vector<std::string>& comment_lines);
   void Write(const std::vector<BlockSample>& samples);
 
  private:
