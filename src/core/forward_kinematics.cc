@@ -44,4 +44,29 @@ LynxJacobian GeometricJacobian(const LynxModel& model, const JointVector& q) {
   return J;
 }
 
+LynxJacobian TwistJacobianWrtQ(const LynxModel& model, const JointVector& q,
+                               const JointVector& qdot) {
+  const LynxFramePoses frames = ForwardKinematicsAllFrames(model, q);
+  const Eigen::Vector3d p_E = frames.X_BF[kNumArmJoints].translation();
+  std::array<Eigen::Vector3d, kNumArmJoints> z, o;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    z[j] = frames.X_BF[j].linear().col(2);
+    o[j] = frames.X_BF[j].translation();
+  }
+  LynxJacobian D = LynxJacobian::Zero();
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    const Eigen::Vector3d dp_E = z[i].cross(p_E - o[i]);
+    for (int j = 0; j < kNumArmJoints; ++j) {
+      Eigen::Vector3d dz = Eigen::Vector3d::Zero(), d_o = Eigen::Vector3d::Zero();
+      if (i < j) {
+        dz = z[i].cross(z[j]);
+        d_o = z[i].cross(o[j] - o[i]);
+      }
+      D.block<3, 1>(0, i) += (dz.cross(p_E - o[j]) + z[j].cross(dp_E - d_o)) * qdot[j];
+      D.block<3, 1>(3, i) += dz * qdot[j];
+    }
+  }
+  return D;
+}
+
 }  // namespace lynxstack

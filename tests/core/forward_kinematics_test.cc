@@ -140,5 +140,27 @@ TEST(GeometricJacobian, MatchesFiniteDifferences) {
   }
 }
 
+// d(J qdot)/dq against central differences of J(q) qdot (h = 1e-6: the
+// truncation error is O(h^2) ~ 1e-12, rounding O(eps / h) ~ 1e-10).
+TEST(GeometricJacobian, TwistDerivativeMatchesFiniteDifferences) {
+  const LynxModel model = LynxModel::Al5d();
+  RandomStream rng(99);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const JointVector q = test::RandomConfiguration(model, rng);
+    JointVector qd;
+    for (int i = 0; i < kNumArmJoints; ++i) qd[i] = rng.Uniform(-3.0, 3.0);
+    const LynxJacobian D = TwistJacobianWrtQ(model, q, qd);
+    LynxJacobian D_fd;
+    for (int i = 0; i < kNumArmJoints; ++i) {
+      JointVector qp = q, qm = q;
+      qp[i] += h;
+      qm[i] -= h;
+      D_fd.col(i) = (GeometricJacobian(model, qp) * qd - GeometricJacobian(model, qm) * qd) / (2 * h);
+    }
+    ASSERT_TRUE(CompareMatrices(D, D_fd, 1e-8)) << "q = " << q.transpose();
+  }
+}
+
 }  // namespace
 }  // namespace lynxstack

@@ -39,4 +39,12 @@ Eigen::Isometry3d EndEffectorPose(const LynxModel& model, const JointVector& q);
 using LynxJacobian = Eigen::Matrix<double, 6, kNumArmJoints>;
 LynxJacobian GeometricJacobian(const LynxModel& model, const JointVector& q);
 
+// The derivative of the end-effector twist J(q) qdot with respect to q at a
+// fixed qdot: column i is d(J(q) qdot)/dq_i. With z_j, o_j the axis and
+// origin of DH frame j (which moves with joints 0..j-1):
+//   dz_j/dq_i = z_i x z_j and do_j/dq_i = z_i x (o_j - o_i) for i < j, else 0;
+//   dp_E/dq_i = z_i x (p_E - o_i).
+LynxJacobian TwistJacobianWrtQ(const LynxModel& model, const JointVector& q,
+                               const JointVector& qdot);
+
 }  // namespace lynxstack
