@@ -38,6 +38,7 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(src/core)
 add_subdirectory(sim)
 add_subdirectory(estimators)
+add_subdirectory(ocp)
 add_subdirectory(src/app)
 
 if(LYNXSTACK_BUILD_TESTS)

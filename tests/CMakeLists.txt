@@ -17,5 +17,6 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(sim)
 add_subdirectory(estimators)
+add_subdirectory(ocp)
 add_subdirectory(app)
 add_subdirectory(install_consumer)

@@ -19,6 +19,7 @@ class BlockMotion {
   // matters) and its rate (rad/s).
   virtual double Yaw(double t_s) const = 0;
   virtual double YawRate(double t_s) const = 0;
+  virtual double YawAcceleration(double t_s) const = 0;
 };
 
 // A block riding a turntable: centre c (base frame), rate omega (rad/s
@@ -36,6 +37,7 @@ class TurntableBlockMotion final : public BlockMotion {
   Eigen::Vector3d Acceleration(double t_s) const override;
   double Yaw(double t_s) const override { return psi0_ + omega_ * (t_s - t_ref_); }
   double YawRate(double) const override { return omega_; }
+  double YawAcceleration(double) const override { return 0.0; }
 
  private:
   Eigen::Vector2d c_;

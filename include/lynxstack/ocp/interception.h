@@ -1,0 +1,134 @@
+#pragma once
+
+// Interception of a moving block, as a small nonlinear program solved by
+// Ipopt: a joint trajectory from the arm's current state that arrives above
+// the block, descends onto it, and meets it moving with it.
+//
+// The trajectory, from t0 (all in the robot's base frame):
+//   approach  [t0, t_a],       t_a = t0 + T (T free):   a QuinticSegment from
+//             (q0, qd0) to (q_a, qd_a);
+//   descent   [t_a, t_g],      t_g = t_a + tau_d:        a QuinticSegment from
+//             (q_a, qd_a) to (q_g, qd_g);
+//   co-moving [t_g, t_g + tau_c]: q_g + qd_g (t - t_g), while the fingers close.
+// At t_a the gripper hovers approach_height above the block, pointing down,
+// its fingers across two faces, moving with the block; at t_g the same at
+// the block's centre. Decision variables x = (q_a, qd_a, q_g, qd_g, T): 21.
+//
+// Equalities (10 at each of t_a and t_g): p_E(q) = p_block(t) + h e_z (3);
+// z_E . e_r = 0 (the approach axis vertical: z_E always lies in the arm's
+// plane, so one equation); x_E . m(t) = 0 with m normal to the chosen face
+// normal (fingers across two faces); J_v(q) qd = v_block(t) (3); omega_E . n
+// = 0 (stays vertical) and omega_E . e_z = yaw rate (turns with the block).
+// Inequalities at samples of both segments: joint position, velocity and
+// acceleration limits (tightened by limit_margin, so that the trajectory
+// between samples stays inside the true limits); in the second half of the
+// approach the gripper and the wrist centre stay above keep_out_z; during the
+// descent the gripper stays within corridor_radius of the block's vertical
+// and not below its centre; after t_g + tau_c the gripper is still within
+// co_move_tolerance of the block. Objective: T + effort_weight * (the sum of
+// squared sampled accelerations times their time step): the soonest
+// interception, then the gentlest.
+//
+// First derivatives are exact (analytic kinematics: GeometricJacobian,
+// TwistJacobianWrtQ; QuinticSegment's derivatives; the block motion's); the
+// Hessian is Ipopt's limited-memory approximation.
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/block_motion.h"
+#include "lynxstack/ocp/quintic_segment.h"
+
+namespace lynxstack::ocp {
+
+struct InterceptionOptions {
+  double approach_height_m = 0.03;
+  double descent_duration_s = 0.25;
+  double co_move_duration_s = 0.3;
+  double min_approach_duration_s = 0.15;
+  double max_approach_duration_s = 3.0;
+  // Acceleration limits (rad/s^2). The course gives effort limits (10 N m),
+  // not accelerations: these are what the course's PID can follow with its
+  // effort limit on the arm's inertia (docs/ARCHITECTURE.md), capped at 20
+  // rad/s^2 on the big joints, the rate at which SPEC's gripper still holds
+  // a block (tests/sim, the velocity-limit swing).
+  JointVector acceleration_limits = (JointVector() << 20, 20, 30, 50, 50).finished();
+  double limit_margin = 0.02;        // sampled limits tightened by 2 %
+  int samples_per_segment = 16;
+  double keep_out_z_m = 0.085;       // base frame; the turntable's blocks reach 0.07
+  double corridor_radius_m = 0.005;
+  double co_move_tolerance_m = 0.003;
+  double effort_weight = 1e-3;
+  int max_iterations = 100;
+  double tolerance = 1e-6;
+
+  bool IsValid(std::string* why) const;
+};
+
+enum class InterceptionStatus {
+  kSolved,
+  kAcceptable,       // Ipopt's "solved to acceptable level"
+  kNoStart,          // the block is not reachable from the top at any tried time
+  kInfeasible,
+  kIterationLimit,
+  kSolverError,
+  kInvalidInput,
+};
+
+const char* ToString(InterceptionStatus status);
+
+struct InterceptionPlan {
+  double t0_s = 0.0;
+  QuinticSegment approach;
+  QuinticSegment descent;
+  double co_move_duration_s = 0.0;
+  int face_index = 0;  // the block face the fingers close across, 0..3
+
+  double t_approach_s() const { return t0_s + approach.duration_s; }
+  double t_grasp_s() const { return t_approach_s() + descent.duration_s; }
+  double t_end_s() const { return t_grasp_s() + co_move_duration_s; }
+  // Joint positions and velocities at t (clamped to [t0, t_end]).
+  void Sample(double t_s, JointVector* q, JointVector* qd) const;
+};
+
+struct InterceptionResult {
+  InterceptionStatus status = InterceptionStatus::kInvalidInput;
+  std::string message;
+  InterceptionPlan plan;
+  int iterations = 0;
+  double objective = 0.0;
+  double constraint_violation = 0.0;
+  bool ok() const {
+    return status == InterceptionStatus::kSolved || status == InterceptionStatus::kAcceptable;
+  }
+};
+
+// Solves interception problems; keeps Ipopt's application between solves and
+// the last solution, so a re-plan (the same block, a later t0, an updated
+// prediction) warm-starts from it. One planner per thread: MUMPS, Ipopt's
+// linear solver, is not thread-safe (DESIGN.md).
+class InterceptionPlanner {
+ public:
+  explicit InterceptionPlanner(const LynxModel& model, const InterceptionOptions& options = {});
+  ~InterceptionPlanner();
+  InterceptionPlanner(const InterceptionPlanner&) = delete;
+  InterceptionPlanner& operator=(const InterceptionPlanner&) = delete;
+
+  // A cold solve from (q0, qd0) at t0 towards `block`. Never throws.
+  InterceptionResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
+                          const BlockMotion& block);
+  // A warm re-solve from the last plan (shifted to the new t0) when there is
+  // one, else a cold solve.
+  InterceptionResult Replan(const JointVector& q0, const JointVector& qd0, double t0_s,
+                            const BlockMotion& block);
+  void Reset();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lynxstack::ocp

@@ -1,0 +1,308 @@
+#include "interception_nlp.h"
+
+#include <cmath>
+
+#include "lynxstack/core/forward_kinematics.h"
+
+namespace lynxstack::ocp::internal {
+namespace {
+
+using Mat5x = Eigen::Matrix<double, 5, kNumVariables>;
+
+struct Kinematics {
+  LynxFramePoses frames;
+  LynxJacobian J;
+  Eigen::Vector3d p_E, x_E, z_E, e_r, n, o4;
+  explicit Kinematics(const LynxModel& model, const JointVector& q)
+      : frames(ForwardKinematicsAllFrames(model, q)), J(GeometricJacobian(model, q)) {
+    const Eigen::Isometry3d& X_BE = frames.X_BF[kNumArmJoints];
+    p_E = X_BE.translation();
+    x_E = X_BE.linear().col(0);
+    z_E = X_BE.linear().col(2);
+    e_r = frames.X_BF[1].linear().col(0);  // the arm plane's outward direction
+    n = frames.X_BF[1].linear().col(2);    // its normal, the pitch axis
+    o4 = frames.X_BF[4].translation();     // the wrist centre
+  }
+  // d(o4)/dq (3 x 5): joint i < 4 moves it by z_i x (o4 - o_i).
+  Eigen::Matrix<double, 3, 5> WristJacobian() const {
+    Eigen::Matrix<double, 3, 5> W = Eigen::Matrix<double, 3, 5>::Zero();
+    for (int i = 0; i < 4; ++i) {
+      W.col(i) = frames.X_BF[i].linear().col(2).cross(o4 - frames.X_BF[i].translation());
+    }
+    return W;
+  }
+};
+
+// Rows of a segment sample's derivatives with respect to x.
+void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col, int v1_col,
+                     int t_col, Mat5x* rows) {
+  rows->setZero();
+  for (int i = 0; i < 5; ++i) {
+    if (q0_col >= 0) (*rows)(i, q0_col + i) = s.d_q0;
+    if (v0_col >= 0) (*rows)(i, v0_col + i) = s.d_v0;
+    (*rows)(i, q1_col + i) = s.d_q1;
+    (*rows)(i, v1_col + i) = s.d_v1;
+    if (t_col >= 0) (*rows)(i, t_col) = s.d_T[i];
+  }
+}
+
+}  // namespace
+
+InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptions& options,
+                                 const JointVector& q0, const JointVector& qd0, double t0_s,
+                                 const BlockMotion& block, int face_index)
+    : model_(model), options_(options), q0_(q0), qd0_(qd0), t0_(t0_s), block_(block),
+      face_(face_index) {
+  const int K = options_.samples_per_segment;
+  const int interior = K - 1;
+  const int keep_out_samples = interior - (K / 2 - 1);  // k = K/2 .. K-1
+  m_ = 20 + interior * 15 + keep_out_samples * 2 + interior * 17 + 1 + 5;
+}
+
+void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  lower->resize(kNumVariables);
+  upper->resize(kNumVariables);
+  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits(), v = model_.velocity_limits();
+  lower->segment<5>(0) = lo;
+  upper->segment<5>(0) = hi;
+  lower->segment<5>(5) = -v;
+  upper->segment<5>(5) = v;
+  lower->segment<5>(10) = lo;
+  upper->segment<5>(10) = hi;
+  lower->segment<5>(15) = -v;
+  upper->segment<5>(15) = v;
+  (*lower)[kT] = options_.min_approach_duration_s;
+  (*upper)[kT] = options_.max_approach_duration_s;
+}
+
+void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  lower->setZero(m_);
+  upper->setZero(m_);
+  const double margin = options_.limit_margin;
+  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
+  const JointVector range = hi - lo;
+  const JointVector q_lo = lo + 0.5 * margin * range, q_hi = hi - 0.5 * margin * range;
+  const JointVector v = (1.0 - margin) * model_.velocity_limits();
+  const JointVector a = (1.0 - margin) * options_.acceleration_limits;
+  const double big = 1e19;  // Ipopt's "no bound"
+  int r = 20;  // the equalities have [0, 0]
+  const int K = options_.samples_per_segment;
+  for (int seg = 0; seg < 2; ++seg) {
+    for (int k = 1; k < K; ++k) {
+      lower->segment<5>(r) = q_lo;
+      upper->segment<5>(r) = q_hi;
+      lower->segment<5>(r + 5) = -v;
+      upper->segment<5>(r + 5) = v;
+      lower->segment<5>(r + 10) = -a;
+      upper->segment<5>(r + 10) = a;
+      r += 15;
+      if (seg == 0 && k >= K / 2) {
+        (*lower)[r] = options_.keep_out_z_m;
+        (*upper)[r] = big;
+        (*lower)[r + 1] = options_.keep_out_z_m;
+        (*upper)[r + 1] = big;
+        r += 2;
+      }
+      if (seg == 1) {
+        (*lower)[r] = -big;
+        (*upper)[r] = options_.corridor_radius_m * options_.corridor_radius_m;
+        (*lower)[r + 1] = -0.001;
+        (*upper)[r + 1] = big;
+        r += 2;
+      }
+    }
+  }
+  (*lower)[r] = -big;
+  (*upper)[r] = options_.co_move_tolerance_m * options_.co_move_tolerance_m;
+  r += 1;
+  lower->segment<5>(r) = lo;
+  upper->segment<5>(r) = hi;
+}
+
+double InterceptionNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  const InterceptionPlan plan = ToPlan(x);
+  const int K = options_.samples_per_segment;
+  const double w = options_.effort_weight;
+  double f = x[kT];
+  if (gradient) {
+    gradient->setZero(kNumVariables);
+    (*gradient)[kT] = 1.0;
+  }
+  Mat5x rows;
+  for (int seg = 0; seg < 2; ++seg) {
+    const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
+    const double dt = s.duration_s / K;
+    for (int k = 1; k < K; ++k) {
+      const SegmentPoint p = s.At(double(k) / K);
+      const double a2 = p.qdd.value.squaredNorm();
+      f += w * dt * a2;
+      if (!gradient) continue;
+      if (seg == 0) {
+        FillSegmentRows(p.qdd, -1, -1, 0, 5, kT, &rows);
+        (*gradient)[kT] += w * a2 / K;
+      } else {
+        FillSegmentRows(p.qdd, 0, 5, 10, 15, -1, &rows);
+      }
+      *gradient += w * dt * 2.0 * (rows.transpose() * p.qdd.value);
+    }
+  }
+  return f;
+}
+
+void InterceptionNlp::PoseEqualities(const JointVector& q, const Mat5x& Q, const JointVector& qd,
+                                     const Mat5x& Qd, double t, double height, double* g,
+                                     Eigen::Ref<RowBlock> J) const {
+  const Kinematics k(model_, q);
+  const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
+  const double psi = block_.Yaw(t) + face_ * M_PI / 2;
+  const double psi_dot = block_.YawRate(t);
+  const Eigen::Vector3d m(-std::sin(psi), std::cos(psi), 0.0);
+  const Eigen::Vector3d m_dot = psi_dot * Eigen::Vector3d(-std::cos(psi), -std::sin(psi), 0.0);
+  const Eigen::Matrix<double, 3, 5> Jv = k.J.topRows<3>(), Jw = k.J.bottomRows<3>();
+  const LynxJacobian D = TwistJacobianWrtQ(model_, q, qd);
+  const Eigen::Vector3d v = Jv * qd, w = Jw * qd;
+  // dt/dx: t = t0 + T (+ const) for both points.
+  Eigen::Matrix<double, 1, kNumVariables> dt = Eigen::Matrix<double, 1, kNumVariables>::Zero();
+  dt[kT] = 1.0;
+
+  // Position.
+  const Eigen::Vector3d p_target = block_.Position(t) + height * e_z;
+  for (int i = 0; i < 3; ++i) g[i] = k.p_E[i] - p_target[i];
+  J.topRows<3>() = Jv * Q - block_.Velocity(t) * dt;
+  // Vertical approach axis: z_E . e_r = 0.
+  g[3] = k.z_E.dot(k.e_r);
+  Eigen::Matrix<double, 1, 5> d;
+  for (int i = 0; i < 5; ++i) {
+    d[i] = Jw.col(i).cross(k.z_E).dot(k.e_r) + (i == 0 ? k.z_E.dot(k.n) : 0.0);
+  }
+  J.row(3) = d * Q;
+  // Fingers across the chosen faces: x_E . m(t) = 0.
+  g[4] = k.x_E.dot(m);
+  for (int i = 0; i < 5; ++i) d[i] = Jw.col(i).cross(k.x_E).dot(m);
+  J.row(4) = d * Q + k.x_E.dot(m_dot) * dt;
+  // Linear velocity of the gripper = the block's.
+  const Eigen::Vector3d v_block = block_.Velocity(t);
+  for (int i = 0; i < 3; ++i) g[5 + i] = v[i] - v_block[i];
+  J.middleRows<3>(5) = D.topRows<3>() * Q + Jv * Qd - block_.Acceleration(t) * dt;
+  // Angular velocity: no tilting (omega . n = 0), turning with the block.
+  const Eigen::Matrix<double, 3, kNumVariables> dw = D.bottomRows<3>() * Q + Jw * Qd;
+  g[8] = w.dot(k.n);
+  J.row(8) = k.n.transpose() * dw;
+  J.row(8) += -w.dot(k.e_r) * Q.row(0);  // dn/dq1 = -e_r
+  g[9] = w.dot(e_z) - psi_dot;
+  J.row(9) = e_z.transpose() * dw - block_.YawAcceleration(t) * dt;
+}
+
+void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
+                                  Eigen::MatrixXd* jacobian) const {
+  g->setZero(m_);
+  RowBlock Jfull;
+  if (jacobian) Jfull.setZero(m_, kNumVariables);
+  const InterceptionPlan plan = ToPlan(x);
+  const double t_a = t0_ + x[kT];
+  const double tau_d = options_.descent_duration_s;
+  const JointVector qa = x.segment<5>(0), va = x.segment<5>(5), qg = x.segment<5>(10),
+                    vg = x.segment<5>(15);
+  Mat5x Q = Mat5x::Zero(), Qd = Mat5x::Zero();
+  RowBlock scratch(10, kNumVariables);
+  // Approach and grasp equalities.
+  for (int point = 0; point < 2; ++point) {
+    Q.setZero();
+    Qd.setZero();
+    const int base = point == 0 ? 0 : 10;
+    for (int i = 0; i < 5; ++i) {
+      Q(i, base + i) = 1.0;
+      Qd(i, base + 5 + i) = 1.0;
+    }
+    const double t = point == 0 ? t_a : t_a + tau_d;
+    const double h = point == 0 ? options_.approach_height_m : 0.0;
+    PoseEqualities(point == 0 ? qa : qg, Q, point == 0 ? va : vg, Qd, t, h, g->data() + base,
+                   scratch);
+    if (jacobian) Jfull.middleRows(base, 10) = scratch;
+  }
+  int r = 20;
+  const int K = options_.samples_per_segment;
+  Mat5x rows;
+  Eigen::Matrix<double, 1, kNumVariables> dt = Eigen::Matrix<double, 1, kNumVariables>::Zero();
+  dt[kT] = 1.0;
+  for (int seg = 0; seg < 2; ++seg) {
+    const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
+    for (int k = 1; k < K; ++k) {
+      const double sk = double(k) / K;
+      const SegmentPoint p = s.At(sk);
+      g->segment<5>(r) = p.q.value;
+      g->segment<5>(r + 5) = p.qd.value;
+      g->segment<5>(r + 10) = p.qdd.value;
+      if (jacobian) {
+        const int q0c = seg == 0 ? -1 : 0, v0c = seg == 0 ? -1 : 5, q1c = seg == 0 ? 0 : 10,
+                  v1c = seg == 0 ? 5 : 15, tc = seg == 0 ? kT : -1;
+        FillSegmentRows(p.q, q0c, v0c, q1c, v1c, tc, &rows);
+        Jfull.middleRows<5>(r) = rows;
+        Q = rows;
+        FillSegmentRows(p.qd, q0c, v0c, q1c, v1c, tc, &rows);
+        Jfull.middleRows<5>(r + 5) = rows;
+        FillSegmentRows(p.qdd, q0c, v0c, q1c, v1c, tc, &rows);
+        Jfull.middleRows<5>(r + 10) = rows;
+      }
+      r += 15;
+      if (seg == 0 && k >= K / 2) {
+        const Kinematics kin(model_, p.q.value);
+        (*g)[r] = kin.p_E.z();
+        (*g)[r + 1] = kin.o4.z();
+        if (jacobian) {
+          Jfull.row(r) = kin.J.row(2) * Q;
+          Jfull.row(r + 1) = kin.WristJacobian().row(2) * Q;
+        }
+        r += 2;
+      }
+      if (seg == 1) {
+        const double t = t_a + sk * tau_d;
+        const Kinematics kin(model_, p.q.value);
+        const Eigen::Vector3d e = kin.p_E - block_.Position(t);
+        const Eigen::Vector3d vb = block_.Velocity(t);
+        (*g)[r] = e.head<2>().squaredNorm();
+        (*g)[r + 1] = e.z();
+        if (jacobian) {
+          const Eigen::Matrix<double, 3, kNumVariables> de = kin.J.topRows<3>() * Q - vb * dt;
+          Jfull.row(r) = 2.0 * e.head<2>().transpose() * de.topRows<2>();
+          Jfull.row(r + 1) = de.row(2);
+        }
+        r += 2;
+      }
+    }
+  }
+  // Co-moving: still on the block after tau_c.
+  const double tau_c = options_.co_move_duration_s;
+  const JointVector qc = qg + tau_c * vg;
+  Mat5x Qc = Mat5x::Zero();
+  for (int i = 0; i < 5; ++i) {
+    Qc(i, 10 + i) = 1.0;
+    Qc(i, 15 + i) = tau_c;
+  }
+  {
+    const double t = t_a + tau_d + tau_c;
+    const Kinematics kin(model_, qc);
+    const Eigen::Vector3d e = kin.p_E - block_.Position(t);
+    (*g)[r] = e.squaredNorm();
+    if (jacobian) {
+      Jfull.row(r) = 2.0 * e.transpose() * (kin.J.topRows<3>() * Qc - block_.Velocity(t) * dt);
+    }
+    r += 1;
+    g->segment<5>(r) = qc;
+    if (jacobian) Jfull.middleRows<5>(r) = Qc;
+  }
+  if (jacobian) *jacobian = Jfull;
+}
+
+InterceptionPlan InterceptionNlp::ToPlan(const Eigen::VectorXd& x) const {
+  InterceptionPlan plan;
+  plan.t0_s = t0_;
+  plan.face_index = face_;
+  plan.approach = {q0_, qd0_, x.segment<5>(0), x.segment<5>(5), x[kT]};
+  plan.descent = {x.segment<5>(0), x.segment<5>(5), x.segment<5>(10), x.segment<5>(15),
+                  options_.descent_duration_s};
+  plan.co_move_duration_s = options_.co_move_duration_s;
+  return plan;
+}
+
+}  // namespace lynxstack::ocp::internal

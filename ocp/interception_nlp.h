@@ -1,0 +1,52 @@
+#pragma once
+
+// Internal to lynxstack::ocp: the interception NLP of interception.h,
+// evaluated with Eigen (no Ipopt types): values, bounds, exact gradient and
+// dense constraint Jacobian.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/block_motion.h"
+#include "lynxstack/ocp/interception.h"
+
+namespace lynxstack::ocp::internal {
+
+inline constexpr int kNumVariables = 21;  // q_a, qd_a, q_g, qd_g, T
+inline constexpr int kT = 20;
+
+class InterceptionNlp {
+ public:
+  InterceptionNlp(const LynxModel& model, const InterceptionOptions& options, const JointVector& q0,
+                  const JointVector& qd0, double t0_s, const BlockMotion& block, int face_index);
+
+  int num_constraints() const { return m_; }
+  void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
+  void ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
+
+  double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const;
+  // g(x) and, if jacobian is not null, dg/dx (m x 21, dense).
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jacobian) const;
+
+  InterceptionPlan ToPlan(const Eigen::VectorXd& x) const;
+
+ private:
+  using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, kNumVariables>;
+  // The ten pose and velocity equalities at configuration q(x), velocity
+  // qd(x) and block time t(x).
+  void PoseEqualities(const JointVector& q, const Eigen::Matrix<double, 5, kNumVariables>& Q,
+                      const JointVector& qd, const Eigen::Matrix<double, 5, kNumVariables>& Qd,
+                      double t, double height, double* g, Eigen::Ref<RowBlock> J) const;
+
+  LynxModel model_;
+  InterceptionOptions options_;
+  JointVector q0_, qd0_;
+  double t0_;
+  const BlockMotion& block_;
+  int face_;
+  int m_ = 0;
+};
+
+}  // namespace lynxstack::ocp::internal

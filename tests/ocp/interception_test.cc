@@ -1,0 +1,194 @@
+#include "lynxstack/ocp/interception.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "interception_nlp.h"
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/random_stream.h"
+#include "test_utils/compare_matrices.h"
+
+namespace lynxstack::ocp {
+namespace {
+
+// A block on the turntable seen from red's base: the table's centre is at
+// (0.2, 0.2) in red's base frame; its top at 0.05, block centres at 0.06.
+TurntableBlockMotion Block(double phase, double omega = 0.5, double radius = 0.06) {
+  return TurntableBlockMotion({0.2, 0.2}, omega, radius, phase, 0.3, 0.06, 0.0);
+}
+
+TEST(QuinticSegment, BoundaryValuesAndDerivatives) {
+  QuinticSegment s;
+  s.q0 << 0.1, -0.2, 0.3, 0.0, 1.0;
+  s.v0 << 1.0, 0.0, -1.0, 0.5, 0.0;
+  s.q1 << -0.4, 0.5, 0.0, 1.0, -1.0;
+  s.v1 << 0.0, 0.2, 0.0, -0.3, 2.0;
+  s.duration_s = 0.8;
+  const SegmentPoint a = s.At(0.0), b = s.At(1.0);
+  EXPECT_TRUE(test::CompareMatrices(a.q.value, s.q0, 1e-15));
+  EXPECT_TRUE(test::CompareMatrices(a.qd.value, s.v0, 1e-15));
+  EXPECT_TRUE(test::CompareMatrices(a.qdd.value, JointVector::Zero(), 1e-14));
+  EXPECT_TRUE(test::CompareMatrices(b.q.value, s.q1, 1e-14));
+  EXPECT_TRUE(test::CompareMatrices(b.qd.value, s.v1, 1e-14));
+  EXPECT_TRUE(test::CompareMatrices(b.qdd.value, JointVector::Zero(), 1e-13));
+  // d/dT at fixed s against central differences (h = 1e-6).
+  for (const double sk : {0.1, 0.37, 0.8}) {
+    QuinticSegment p = s, m = s;
+    p.duration_s += 1e-6;
+    m.duration_s -= 1e-6;
+    const SegmentPoint x = s.At(sk), xp = p.At(sk), xm = m.At(sk);
+    EXPECT_TRUE(test::CompareMatrices(x.q.d_T, (xp.q.value - xm.q.value) / 2e-6, 1e-7));
+    EXPECT_TRUE(test::CompareMatrices(x.qd.d_T, (xp.qd.value - xm.qd.value) / 2e-6, 1e-7));
+    EXPECT_TRUE(test::CompareMatrices(x.qdd.d_T, (xp.qdd.value - xm.qdd.value) / 2e-6, 1e-6));
+    // Velocity is the time derivative of position.
+    const double ds = 1e-6;
+    const JointVector dq = (s.At(sk + ds).q.value - s.At(sk - ds).q.value) / (2 * ds * s.duration_s);
+    EXPECT_TRUE(test::CompareMatrices(x.qd.value, dq, 1e-7));
+  }
+}
+
+// The objective's gradient and every constraint's Jacobian against central
+// differences, at 50 seeded points near a cold start (h = 1e-6; the
+// functions are smooth with O(1) curvature in these units, so truncation is
+// ~1e-12 and rounding ~1e-10: tolerance 1e-6 relative to the row's scale).
+TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
+  const LynxModel model = LynxModel::Al5d();
+  const InterceptionOptions options;
+  const TurntableBlockMotion block = Block(-2.4);
+  JointVector q0 = JointVector::Zero(), qd0 = JointVector::Zero();
+  qd0[0] = 0.2;
+  const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1);
+  RandomStream rng(17);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd x(internal::kNumVariables);
+    for (int i = 0; i < 20; ++i) x[i] = rng.Uniform(-0.8, 0.8);
+    x[internal::kT] = rng.Uniform(0.4, 2.0);
+    Eigen::VectorXd grad, g;
+    Eigen::MatrixXd J;
+    nlp.Objective(x, &grad);
+    nlp.Constraints(x, &g, &J);
+    const double h = 1e-6;
+    for (int j = 0; j < internal::kNumVariables; ++j) {
+      Eigen::VectorXd xp = x, xm = x, gp, gm;
+      xp[j] += h;
+      xm[j] -= h;
+      const double df = (nlp.Objective(xp, nullptr) - nlp.Objective(xm, nullptr)) / (2 * h);
+      EXPECT_NEAR(grad[j], df, 1e-6 * (1.0 + std::abs(df))) << "objective, variable " << j;
+      nlp.Constraints(xp, &gp, nullptr);
+      nlp.Constraints(xm, &gm, nullptr);
+      const Eigen::VectorXd dg = (gp - gm) / (2 * h);
+      for (int r = 0; r < nlp.num_constraints(); ++r) {
+        ASSERT_NEAR(J(r, j), dg[r], 1e-6 * (1.0 + std::abs(dg[r])))
+            << "constraint " << r << ", variable " << j << ", trial " << trial;
+      }
+    }
+  }
+}
+
+// Checks a plan independently, at a 1 ms step: limits, and the grasp.
+void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMotion& block,
+                                     const InterceptionOptions& options) {
+  const LynxModel model = LynxModel::Al5d();
+  const double dt = 1e-3;
+  JointVector q, qd, q_prev, qd_prev;
+  plan.Sample(plan.t0_s, &q_prev, &qd_prev);
+  double worst_pos = 0, worst_vel = 0, worst_acc = 0;
+  for (double t = plan.t0_s + dt; t <= plan.t_grasp_s() + 1e-12; t += dt) {
+    plan.Sample(t, &q, &qd);
+    for (int i = 0; i < kNumArmJoints; ++i) {
+      worst_pos = std::max({worst_pos, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
+      worst_vel = std::max(worst_vel, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
+      worst_acc = std::max(worst_acc, std::abs(qd[i] - qd_prev[i]) / dt - options.acceleration_limits[i]);
+    }
+    q_prev = q;
+    qd_prev = qd;
+  }
+  EXPECT_LE(worst_pos, 0.0);
+  EXPECT_LE(worst_vel, 0.0);
+  // Finite-difference acceleration over 1 ms: within 0.1 rad/s^2 of exact.
+  EXPECT_LE(worst_acc, 0.1);
+  // At the grasp: on the block, pointing down, moving with it.
+  plan.Sample(plan.t_grasp_s(), &q, &qd);
+  const Eigen::Isometry3d X = EndEffectorPose(model, q);
+  const double tg = plan.t_grasp_s();
+  EXPECT_LT((X.translation() - block.Position(tg)).norm(), 1e-4);
+  EXPECT_LT((X.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-4);
+  const Eigen::Vector3d v = (GeometricJacobian(model, q) * qd).head<3>();
+  EXPECT_LT((v - block.Velocity(tg)).norm(), 1e-4);
+  // The fingers close across two faces: x_E along a face normal.
+  const double yaw_E = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+  EXPECT_NEAR(std::remainder(yaw_E - block.Yaw(tg), M_PI / 2), 0.0, 1e-4);
+  // Above the block's top before the descent starts... and hovering 3 cm
+  // above it at the approach point.
+  plan.Sample(plan.t_approach_s(), &q, &qd);
+  const Eigen::Vector3d pa = EndEffectorPose(model, q).translation();
+  EXPECT_LT((pa - block.Position(plan.t_approach_s()) - Eigen::Vector3d(0, 0, 0.03)).norm(), 1e-4);
+  // Still on the block at the end of the co-moving phase.
+  plan.Sample(plan.t_end_s(), &q, &qd);
+  EXPECT_LT((EndEffectorPose(model, q).translation() - block.Position(plan.t_end_s())).norm(),
+            options.co_move_tolerance_m + 1e-6);
+}
+
+TEST(InterceptionPlanner, InterceptsABlockOnTheTurntable) {
+  const LynxModel model = LynxModel::Al5d();
+  InterceptionPlanner planner(model);
+  const InterceptionOptions options;
+  // Blocks at phases where they pass in front of red's arm.
+  int solved = 0;
+  for (const double phase : {-2.6, -2.2, -1.8, -3.0}) {
+    const TurntableBlockMotion block = Block(phase);
+    const InterceptionResult r = planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
+    if (!r.ok()) {
+      ADD_FAILURE() << "phase " << phase << ": " << ToString(r.status) << " " << r.message;
+      continue;
+    }
+    ++solved;
+    SCOPED_TRACE("phase " + std::to_string(phase));
+    EXPECT_LT(r.constraint_violation, 1e-5);
+    ExpectPlanHonoursItsConstraints(r.plan, block, options);
+  }
+  EXPECT_EQ(solved, 4);
+}
+
+TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {
+  const LynxModel model = LynxModel::Al5d();
+  InterceptionPlanner planner(model);
+  const TurntableBlockMotion block = Block(-2.4);
+  const InterceptionResult cold = planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
+  ASSERT_TRUE(cold.ok()) << cold.message;
+  // 20 ms later, the arm where the plan put it, the rate re-estimated 1 %
+  // higher and the phase 2 mrad off.
+  JointVector q, qd;
+  cold.plan.Sample(0.02, &q, &qd);
+  const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), 0.505, 0.06, -2.4 + 0.002, 0.3, 0.06, 0.0);
+  const InterceptionResult warm = planner.Replan(q, qd, 0.02, updated);
+  ASSERT_TRUE(warm.ok()) << warm.message;
+  EXPECT_LT(warm.iterations, cold.iterations);
+  ExpectPlanHonoursItsConstraints(warm.plan, updated, InterceptionOptions{});
+  // The grasp time moves little.
+  EXPECT_NEAR(warm.plan.t_grasp_s(), cold.plan.t_grasp_s(), 0.1);
+}
+
+TEST(InterceptionPlanner, StatusesInsteadOfThrowing) {
+  const LynxModel model = LynxModel::Al5d();
+  InterceptionPlanner planner(model);
+  // A block far out of reach.
+  const TurntableBlockMotion far(Eigen::Vector2d(1.0, 1.0), 0.5, 0.06, 0.0, 0.0, 0.06, 0.0);
+  EXPECT_EQ(planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, far).status,
+            InterceptionStatus::kNoStart);
+  JointVector bad = JointVector::Zero();
+  bad[1] = std::nan("");
+  EXPECT_EQ(planner.Plan(bad, JointVector::Zero(), 0.0, Block(-2.4)).status,
+            InterceptionStatus::kInvalidInput);
+  InterceptionOptions options;
+  options.samples_per_segment = 1;
+  InterceptionPlanner bad_options(model, options);
+  EXPECT_EQ(bad_options.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, Block(-2.4)).status,
+            InterceptionStatus::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace lynxstack::ocp
