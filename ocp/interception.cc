@@ -75,7 +75,7 @@ class IpoptInterception final : public Ipopt::TNLP {
   IpoptInterception(const InterceptionNlp& nlp, const Eigen::VectorXd& x0,
                     const Eigen::VectorXd* z_l, const Eigen::VectorXd* z_u,
                     const Eigen::VectorXd* lambda)
-      : nlp_(nlp), x0_(x0), warm_(z_l != nullptr) {
+      : nlp_(nlp), x0_(x0), warm_(z_l != nullptr), structure_(nlp.JacobianStructure()) {
     if (warm_) {
       z_l0_ = *z_l;
       z_u0_ = *z_u;
@@ -87,7 +87,7 @@ class IpoptInterception final : public Ipopt::TNLP {
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = kNumVariables;
     m = nlp_.num_constraints();
-    nnz_jac_g = n * m;
+    nnz_jac_g = Ipopt::Index(structure_.size());
     nnz_h_lag = 0;
     index_style = C_STYLE;
     return true;
@@ -143,18 +143,19 @@ class IpoptInterception final : public Ipopt::TNLP {
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Index,
                   Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override {
     if (values == nullptr) {
-      for (Ipopt::Index r = 0, k = 0; r < m; ++r) {
-        for (Ipopt::Index c = 0; c < n; ++c, ++k) {
-          i_row[k] = r;
-          j_col[k] = c;
-        }
+      for (std::size_t k = 0; k < structure_.size(); ++k) {
+        i_row[k] = structure_[k].first;
+        j_col[k] = structure_[k].second;
       }
       return true;
     }
+    (void)m;
     Eigen::VectorXd g;
     Eigen::MatrixXd J;
     nlp_.Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &g, &J);
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values, m, n) = J;
+    for (std::size_t k = 0; k < structure_.size(); ++k) {
+      values[k] = J(structure_[k].first, structure_[k].second);
+    }
     return J.allFinite();
   }
 
@@ -179,6 +180,7 @@ class IpoptInterception final : public Ipopt::TNLP {
   Eigen::VectorXd x0_;
   bool warm_;
   Eigen::VectorXd z_l0_, z_u0_, lambda0_;
+  std::vector<std::pair<int, int>> structure_;
 };
 
 // Joint velocities that move the gripper with the block: J_v qd = v, no

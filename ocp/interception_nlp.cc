@@ -294,6 +294,51 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
   if (jacobian) *jacobian = Jfull;
 }
 
+std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
+  std::vector<std::pair<int, int>> nz;
+  const auto add = [&nz](int row, std::initializer_list<int> cols) {
+    for (const int c : cols) nz.emplace_back(row, c);
+  };
+  const auto add_range = [&nz](int row, int first, int last) {  // [first, last)
+    for (int c = first; c < last; ++c) nz.emplace_back(row, c);
+  };
+  int r = 0;
+  for (int point = 0; point < 2; ++point) {
+    for (int k = 0; k < 10; ++k, ++r) {
+      add_range(r, point * 10, point * 10 + 10);
+      add(r, {kT});
+    }
+  }
+  const int K = options_.samples_per_segment;
+  for (int seg = 0; seg < 2; ++seg) {
+    for (int k = 1; k < K; ++k) {
+      for (int kind = 0; kind < 3; ++kind) {  // q, qd, qdd
+        for (int i = 0; i < 5; ++i, ++r) {
+          if (seg == 0) {
+            add(r, {i, 5 + i, kT});
+          } else {
+            add(r, {i, 5 + i, 10 + i, 15 + i});
+          }
+        }
+      }
+      if (seg == 0 && k >= K / 2) {
+        for (int j = 0; j < 2; ++j, ++r) {
+          add_range(r, 0, 10);
+          add(r, {kT});
+        }
+      }
+      if (seg == 1) {
+        for (int j = 0; j < 2; ++j, ++r) add_range(r, 0, kNumVariables);
+      }
+    }
+  }
+  add_range(r, 10, 20);
+  add(r, {kT});
+  ++r;
+  for (int i = 0; i < 5; ++i, ++r) add(r, {10 + i, 15 + i});
+  return nz;
+}
+
 InterceptionPlan InterceptionNlp::ToPlan(const Eigen::VectorXd& x) const {
   InterceptionPlan plan;
   plan.t0_s = t0_;

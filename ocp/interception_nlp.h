@@ -32,6 +32,12 @@ class InterceptionNlp {
 
   InterceptionPlan ToPlan(const Eigen::VectorXd& x) const;
 
+  // The Jacobian's structural non-zeros, row by row (each row's columns in
+  // increasing order): joint-sample rows touch only their joint's end
+  // values (and T), kinematic rows their configuration's variables and T.
+  // Entries outside it are zero for every x (a test checks).
+  std::vector<std::pair<int, int>> JacobianStructure() const;
+
  private:
   using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, kNumVariables>;
   // The ten pose and velocity equalities at configuration q(x), velocity

@@ -70,6 +70,10 @@ TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
     Eigen::MatrixXd J;
     nlp.Objective(x, &grad);
     nlp.Constraints(x, &g, &J);
+    // Outside the declared structure the Jacobian is exactly zero.
+    Eigen::MatrixXd outside = J;
+    for (const auto& [row, col] : nlp.JacobianStructure()) outside(row, col) = 0.0;
+    ASSERT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
     const double h = 1e-6;
     for (int j = 0; j < internal::kNumVariables; ++j) {
       Eigen::VectorXd xp = x, xm = x, gp, gm;
