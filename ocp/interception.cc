@@ -1,6 +1,7 @@
 #include "lynxstack/ocp/interception.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 
@@ -10,8 +11,6 @@
 
 #include "interception_nlp.h"
 #include "lynxstack/core/forward_kinematics.h"
-#include "lynxstack/core/geometry.h"
-#include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::ocp {
 
@@ -183,30 +182,6 @@ class IpoptInterception final : public Ipopt::TNLP {
   std::vector<std::pair<int, int>> structure_;
 };
 
-// Joint velocities that move the gripper with the block: J_v qd = v, no
-// tilting (omega . n = 0), turning at the yaw rate.
-JointVector MatchingVelocity(const LynxModel& model, const JointVector& q, const Eigen::Vector3d& v,
-                             double yaw_rate) {
-  const LynxJacobian J = GeometricJacobian(model, q);
-  const Eigen::Vector3d n = ForwardKinematicsAllFrames(model, q).X_BF[1].linear().col(2);
-  Eigen::Matrix<double, 5, 5> A;
-  A.topRows<3>() = J.topRows<3>();
-  A.row(3) = n.transpose() * J.bottomRows<3>();
-  A.row(4) = Eigen::Vector3d::UnitZ().transpose() * J.bottomRows<3>();
-  Eigen::Matrix<double, 5, 1> b;
-  b << v, 0.0, yaw_rate;
-  return A.colPivHouseholderQr().solve(b);
-}
-
-Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
-  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0), z(0, 0, -1);
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return MakePose(R, p);
-}
-
 InterceptionStatus FromIpopt(Ipopt::SolverReturn s) {
   switch (s) {
     case Ipopt::SUCCESS: return InterceptionStatus::kSolved;
@@ -234,13 +209,17 @@ struct InterceptionPlanner::Impl {
   Impl(const LynxModel& m, const InterceptionOptions& o) : model(m), options(o) {
     app = IpoptApplicationFactory();
     app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetIntegerValue("print_level", 0);
+    app->Options()->SetIntegerValue("print_level", std::getenv("LYNX_IPOPT_PRINT") ? 5 : 0);
+    if (std::getenv("LYNX_IPOPT_PRINT")) app->Options()->SetStringValue("print_timing_statistics", "yes");
     app->Options()->SetStringValue("hessian_approximation", "limited-memory");
     app->Options()->SetNumericValue("tol", o.tolerance);
     app->Options()->SetNumericValue("constr_viol_tol", o.tolerance);
     app->Options()->SetIntegerValue("max_iter", o.max_iterations);
     app->Options()->SetStringValue("mu_strategy", "adaptive");
     app->Options()->SetStringValue("linear_solver", "mumps");
+    // MUMPS allocates mumps_mem_percent % more workspace than its estimate on
+    // every factorisation (default 1000): most of the per-iteration cost here.
+    app->Options()->SetIntegerValue("mumps_mem_percent", 1);
     app_ok = app->Initialize() == Ipopt::Solve_Succeeded;
   }
 
@@ -269,7 +248,7 @@ struct InterceptionPlanner::Impl {
       x0 = last_x;
       x0[kT] = std::max(options.min_approach_duration_s, last_x[kT] - (t0 - last_t0));
       face = last_face;
-    } else if (!ColdStart(q0, t0, block, &x0, &face)) {
+    } else if (!internal::ColdStartGuess(model, options, q0, t0, block, &x0, &face)) {
       result.status = InterceptionStatus::kNoStart;
       result.message = "no top grasp of the block is reachable within the horizon";
       return result;
@@ -317,39 +296,6 @@ struct InterceptionPlanner::Impl {
     return result;
   }
 
-  // Tries approach durations in turn: at each, the top grasps of the block's
-  // predicted poses at t_a (raised) and t_g, face by face, nearest to q0.
-  bool ColdStart(const JointVector& q0, double t0, const BlockMotion& block, Eigen::VectorXd* x0,
-                 int* face) const {
-    IkOptions ik;
-    ik.q_reference = q0;
-    const JointVector vmax = model.velocity_limits();
-    for (const double T : {0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 2.5}) {
-      if (T < options.min_approach_duration_s || T > options.max_approach_duration_s) continue;
-      const double ta = t0 + T, tg = ta + options.descent_duration_s;
-      double best = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 4; ++k) {
-        const Eigen::Vector3d pa = block.Position(ta) + options.approach_height_m * Eigen::Vector3d::UnitZ();
-        const IkResult a = SolveIk(model, TopPose(pa, block.Yaw(ta) + k * M_PI / 2), ik);
-        const IkResult g = SolveIk(model, TopPose(block.Position(tg), block.Yaw(tg) + k * M_PI / 2), ik);
-        if (!a.exact() || !g.exact()) continue;
-        const JointVector qa = a.solutions.front(), qg = g.solutions.front();
-        // Plausible within T at 70 % of the velocity limits.
-        if (((qa - q0).cwiseAbs().cwiseQuotient(vmax)).maxCoeff() > 0.7 * T) continue;
-        const double cost = (qa - q0).norm();
-        if (cost >= best) continue;
-        best = cost;
-        *face = k;
-        x0->segment<5>(0) = qa;
-        x0->segment<5>(5) = MatchingVelocity(model, qa, block.Velocity(ta), block.YawRate(ta));
-        x0->segment<5>(10) = qg;
-        x0->segment<5>(15) = MatchingVelocity(model, qg, block.Velocity(tg), block.YawRate(tg));
-        (*x0)[kT] = T;
-      }
-      if (std::isfinite(best)) return true;
-    }
-    return false;
-  }
 };
 
 InterceptionPlanner::InterceptionPlanner(const LynxModel& model, const InterceptionOptions& options)

@@ -3,6 +3,10 @@
 #include <cmath>
 
 #include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
+
+#include <limits>
 
 namespace lynxstack::ocp::internal {
 namespace {
@@ -348,6 +352,69 @@ InterceptionPlan InterceptionNlp::ToPlan(const Eigen::VectorXd& x) const {
                   options_.descent_duration_s};
   plan.co_move_duration_s = options_.co_move_duration_s;
   return plan;
+}
+
+namespace {
+
+// Joint velocities that move the gripper with the block: J_v qd = v, no
+// tilting (omega . n = 0), turning at the yaw rate.
+JointVector MatchingVelocity(const LynxModel& model, const JointVector& q, const Eigen::Vector3d& v,
+                             double yaw_rate) {
+  const LynxJacobian J = GeometricJacobian(model, q);
+  const Eigen::Vector3d n = ForwardKinematicsAllFrames(model, q).X_BF[1].linear().col(2);
+  Eigen::Matrix<double, 5, 5> A;
+  A.topRows<3>() = J.topRows<3>();
+  A.row(3) = n.transpose() * J.bottomRows<3>();
+  A.row(4) = Eigen::Vector3d::UnitZ().transpose() * J.bottomRows<3>();
+  Eigen::Matrix<double, 5, 1> b;
+  b << v, 0.0, yaw_rate;
+  return A.colPivHouseholderQr().solve(b);
+}
+
+Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
+  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0), z(0, 0, -1);
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return MakePose(R, p);
+}
+
+}  // namespace
+
+// Tries approach durations in turn: at each, the top grasps of the block's
+// predicted poses at t_a (raised) and t_g, face by face, nearest to q0.
+bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
+                  const JointVector& q0, double t0, const BlockMotion& block, Eigen::VectorXd* x0,
+                  int* face) {
+  IkOptions ik;
+  ik.q_reference = q0;
+  const JointVector vmax = model.velocity_limits();
+  for (const double T : {0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 2.5}) {
+    if (T < options.min_approach_duration_s || T > options.max_approach_duration_s) continue;
+    const double ta = t0 + T, tg = ta + options.descent_duration_s;
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d pa = block.Position(ta) + options.approach_height_m * Eigen::Vector3d::UnitZ();
+      const IkResult a = SolveIk(model, TopPose(pa, block.Yaw(ta) + k * M_PI / 2), ik);
+      const IkResult g = SolveIk(model, TopPose(block.Position(tg), block.Yaw(tg) + k * M_PI / 2), ik);
+      if (!a.exact() || !g.exact()) continue;
+      const JointVector qa = a.solutions.front(), qg = g.solutions.front();
+      // Plausible within T at 70 % of the velocity limits.
+      if (((qa - q0).cwiseAbs().cwiseQuotient(vmax)).maxCoeff() > 0.7 * T) continue;
+      const double cost = (qa - q0).norm();
+      if (cost >= best) continue;
+      best = cost;
+      *face = k;
+      x0->segment<5>(0) = qa;
+      x0->segment<5>(5) = MatchingVelocity(model, qa, block.Velocity(ta), block.YawRate(ta));
+      x0->segment<5>(10) = qg;
+      x0->segment<5>(15) = MatchingVelocity(model, qg, block.Velocity(tg), block.YawRate(tg));
+      (*x0)[kT] = T;
+    }
+    if (std::isfinite(best)) return true;
+  }
+  return false;
 }
 
 }  // namespace lynxstack::ocp::internal

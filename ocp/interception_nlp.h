@@ -55,4 +55,12 @@ class InterceptionNlp {
   int m_ = 0;
 };
 
+// A starting point: tries approach durations 0.5 to 2.5 s; at each, the top
+// grasps of the block's predicted poses at t_a (raised) and t_g, face by
+// face, nearest to q0 and plausible at 70 % of the velocity limits, with the
+// joint velocities that move the gripper with the block. False if none.
+bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
+                    const JointVector& q0, double t0, const BlockMotion& block, Eigen::VectorXd* x0,
+                    int* face);
+
 }  // namespace lynxstack::ocp::internal

@@ -9,9 +9,10 @@ add_executable(lynxstack
   sim_command.cc
   calibrate_command.cc
   synthlog_command.cc
+  bench_command.cc
   json_output.cc
   score_report.cc
 )
 target_link_libraries(lynxstack PRIVATE
-  lynxstack::core lynxstack::sim lynxstack::estimators CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
+  lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
 install(TARGETS lynxstack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

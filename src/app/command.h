@@ -33,5 +33,6 @@ void RegisterWorldCommand(CLI::App& app, Action& action);
 void RegisterSimCommand(CLI::App& app, Action& action);
 void RegisterCalibrateCommand(CLI::App& app, Action& action);
 void RegisterSynthlogCommand(CLI::App& app, Action& action);
+void RegisterBenchCommand(CLI::App& app, Action& action);
 
 }  // namespace lynxstack::app

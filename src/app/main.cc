@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   RegisterSimCommand(app, action);
   RegisterCalibrateCommand(app, action);
   RegisterSynthlogCommand(app, action);
+  RegisterBenchCommand(app, action);
 
   try {
     app.parse(argc, argv);

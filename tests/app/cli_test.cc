@@ -65,7 +65,8 @@ TEST(Cli, VersionAndHelp) {
   CliResult r = RunCli("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out, std::string("lynxstack ") + VersionString() + "\n");
-  for (const char* sub : {"", "kin", "kin fk", "kin ik", "score", "world", "sim", "calibrate", "synthlog"}) {
+  for (const char* sub : {"", "kin", "kin fk", "kin ik", "score", "world", "sim", "calibrate",
+                          "synthlog", "bench", "bench ocp"}) {
     r = RunCli(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -313,6 +314,21 @@ TEST(Cli, CalibrateBadLogsSayWhatAndWhere) {
   EXPECT_NE(r.err.find("not_identifiable"), std::string::npos) << r.err;
   EXPECT_EQ(RunCli("calibrate --fix-center 1 " + synth).exit_code, 2);
   EXPECT_EQ(RunCli("calibrate /nonexistent/log.csv").exit_code, 2);
+}
+
+TEST(Cli, BenchOcpPrintsBothSolvers) {
+  const CliResult r = RunCli("bench ocp --problems 4 --seed 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["problems"], 4);
+  for (const char* solver : {"ipopt", "slsqp"}) {
+    for (const char* key : {"success_rate", "cold_ms", "iterations"}) {
+      EXPECT_TRUE(j[solver].contains(key)) << solver << " " << key;
+    }
+    EXPECT_TRUE(j[solver]["cold_ms"].contains("p99"));
+  }
+  EXPECT_TRUE(j["ipopt"].contains("warm_ms"));
+  EXPECT_EQ(RunCli("bench ocp --problems 0").exit_code, 2);
 }
 
 TEST(Cli, CannotWriteOutputIsARuntimeFailure) {

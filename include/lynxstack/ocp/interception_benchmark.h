@@ -1,0 +1,37 @@
+#pragma once
+
+// The interception benchmark (`lynxstack bench ocp`): seeded, realistic
+// problems solved by lynxstack's Ipopt planner, cold and warm, and by NLopt's
+// SLSQP on the same NLP from the same starting points, in one run. Wall
+// times are measured (steady clock) as metrics only.
+
+#include <cstdint>
+#include <string>
+
+namespace lynxstack::ocp {
+
+struct Quantiles {
+  double median = 0.0, p90 = 0.0, p99 = 0.0;
+};
+
+struct SolverStats {
+  int attempted = 0;
+  int succeeded = 0;
+  double success_rate = 0.0;  // over feasible problems
+  Quantiles cold_ms;
+  Quantiles warm_ms;          // Ipopt only (SLSQP has no warm start here)
+  Quantiles iterations;       // Ipopt iterations or SLSQP objective evaluations
+};
+
+struct InterceptionBenchmarkResult {
+  int problems = 0;
+  int feasible = 0;  // solved by at least one solver
+  int no_start = 0;  // no reachable top grasp within the horizon (not counted)
+  SolverStats ipopt;
+  SolverStats slsqp;
+  int warm_succeeded = 0;
+};
+
+InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed);
+
+}  // namespace lynxstack::ocp

@@ -1,0 +1,128 @@
+#include "lynxstack/ocp/interception_benchmark.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "interception_nlp.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
+#include "lynxstack/core/random_stream.h"
+#include "lynxstack/ocp/interception.h"
+#include "slsqp_interception.h"
+
+namespace lynxstack::ocp {
+namespace {
+
+double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+Quantiles Of(std::vector<double> v) {
+  Quantiles q;
+  if (v.empty()) return q;
+  std::sort(v.begin(), v.end());
+  const auto at = [&v](double p) { return v[std::size_t(std::floor(p * double(v.size() - 1)))]; };
+  q.median = at(0.5);
+  q.p90 = at(0.9);
+  q.p99 = at(0.99);
+  return q;
+}
+
+// Where a match leaves red's arm: at rest, hovering over its static
+// platforms or its goal, or over the turntable, gripper down.
+JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
+  const int kind = int(rng.UniformIndex(4));
+  if (kind == 0) return JointVector::Zero();
+  // Base-frame hover points (red's layout: static A (300, -50), static B
+  // (200, -175), goal (100, -300), turntable (200, 200), mm).
+  const Eigen::Vector3d centers[] = {{0.30, -0.05, 0.08}, {0.10, -0.30, 0.12}, {0.20, 0.10, 0.12}};
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const Eigen::Vector3d p = centers[kind - 1] + Eigen::Vector3d(rng.Uniform(-0.04, 0.04),
+                                                                  rng.Uniform(-0.04, 0.04),
+                                                                  rng.Uniform(0.0, 0.05));
+    const double yaw = rng.Uniform(-M_PI, M_PI);
+    Eigen::Matrix3d R;
+    R.col(0) << std::cos(yaw), std::sin(yaw), 0;
+    R.col(2) << 0, 0, -1;
+    R.col(1) = R.col(2).cross(R.col(0));
+    const IkResult ik = SolveIk(model, MakePose(R, p));
+    if (ik.exact()) return ik.solutions.front();
+  }
+  return JointVector::Zero();
+}
+
+}  // namespace
+
+InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed) {
+  const LynxModel model = LynxModel::Al5d();
+  const InterceptionOptions options;
+  InterceptionPlanner planner(model, options);
+  RandomStream rng(seed);
+  InterceptionBenchmarkResult out;
+  std::vector<double> ipopt_cold, ipopt_warm, ipopt_iters, slsqp_cold, slsqp_evals;
+  for (int k = 0; k < problems; ++k) {
+    ++out.problems;
+    const double omega = rng.Uniform(0.3, 1.0);
+    const double radius = rng.Uniform(0.01, 0.085);
+    const double phase = rng.Uniform(-M_PI, M_PI);
+    const double yaw = rng.Uniform(0.0, M_PI / 2);
+    const TurntableBlockMotion block(Eigen::Vector2d(0.2, 0.2), omega, radius, phase, yaw, 0.06, 0.0);
+    const JointVector q0 = StartConfiguration(model, rng);
+    const JointVector qd0 = JointVector::Zero();
+    // The perturbation a re-estimate brings 20 ms later.
+    const double d_omega = 0.005 * omega * rng.Gaussian();
+    const double d_phase = 0.002 * rng.Gaussian();
+    const double d_radius = 0.0005 * rng.Gaussian();
+
+    Eigen::VectorXd x0(internal::kNumVariables);
+    int face = 0;
+    if (!internal::ColdStartGuess(model, options, q0, 0.0, block, &x0, &face)) {
+      ++out.no_start;
+      continue;
+    }
+    planner.Reset();
+    auto t_start = std::chrono::steady_clock::now();
+    const InterceptionResult cold = planner.Plan(q0, qd0, 0.0, block);
+    auto t_end = std::chrono::steady_clock::now();
+    ++out.ipopt.attempted;
+    if (cold.ok()) {
+      ++out.ipopt.succeeded;
+      ipopt_cold.push_back(Ms(t_start, t_end));
+      ipopt_iters.push_back(cold.iterations);
+      JointVector q, qd;
+      cold.plan.Sample(0.02, &q, &qd);
+      const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), omega + d_omega, radius + d_radius,
+                                         phase + d_phase, yaw, 0.06, 0.0);
+      t_start = std::chrono::steady_clock::now();
+      const InterceptionResult warm = planner.Replan(q, qd, 0.02, updated);
+      t_end = std::chrono::steady_clock::now();
+      if (warm.ok()) {
+        ++out.warm_succeeded;
+        ipopt_warm.push_back(Ms(t_start, t_end));
+      }
+    }
+    const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, face);
+    t_start = std::chrono::steady_clock::now();
+    const internal::SlsqpOutcome s = internal::SolveWithSlsqp(nlp, x0, options.tolerance, 2000);
+    t_end = std::chrono::steady_clock::now();
+    ++out.slsqp.attempted;
+    if (s.success) {
+      ++out.slsqp.succeeded;
+      slsqp_cold.push_back(Ms(t_start, t_end));
+      slsqp_evals.push_back(s.evaluations);
+    }
+    if (cold.ok() || s.success) ++out.feasible;
+  }
+  out.ipopt.success_rate = out.feasible ? double(out.ipopt.succeeded) / out.feasible : 0.0;
+  out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
+  out.ipopt.cold_ms = Of(ipopt_cold);
+  out.ipopt.warm_ms = Of(ipopt_warm);
+  out.ipopt.iterations = Of(ipopt_iters);
+  out.slsqp.cold_ms = Of(slsqp_cold);
+  out.slsqp.iterations = Of(slsqp_evals);
+  return out;
+}
+
+}  // namespace lynxstack::ocp

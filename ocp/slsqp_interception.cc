@@ -1,0 +1,105 @@
+#include "slsqp_interception.h"
+
+#include <algorithm>
+#include <vector>
+
+#include <nlopt.hpp>
+
+namespace lynxstack::ocp::internal {
+namespace {
+
+struct Context {
+  const InterceptionNlp* nlp;
+  std::vector<int> rows;     // inequality k comes from constraint rows[k]...
+  std::vector<double> sign;  // ...as sign * (g - bound) <= 0
+  std::vector<double> bound;
+  int evaluations = 0;
+};
+
+double Objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Context*>(data);
+  ++c->evaluations;
+  Eigen::VectorXd g;
+  const double f = c->nlp->Objective(Eigen::Map<const Eigen::VectorXd>(x, n), grad ? &g : nullptr);
+  if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = g;
+  return f;
+}
+
+void Equalities(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Context*>(data);
+  Eigen::VectorXd g;
+  Eigen::MatrixXd J;
+  c->nlp->Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &g, grad ? &J : nullptr);
+  for (unsigned i = 0; i < m; ++i) {
+    result[i] = g[i];
+    if (grad) {
+      for (unsigned j = 0; j < n; ++j) grad[i * n + j] = J(i, j);
+    }
+  }
+}
+
+void Inequalities(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<Context*>(data);
+  Eigen::VectorXd g;
+  Eigen::MatrixXd J;
+  c->nlp->Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &g, grad ? &J : nullptr);
+  for (unsigned k = 0; k < m; ++k) {
+    const int r = c->rows[k];
+    result[k] = c->sign[k] * (g[r] - c->bound[k]);
+    if (grad) {
+      for (unsigned j = 0; j < n; ++j) grad[k * n + j] = c->sign[k] * J(r, j);
+    }
+  }
+}
+
+}  // namespace
+
+SlsqpOutcome SolveWithSlsqp(const InterceptionNlp& nlp, const Eigen::VectorXd& x0, double tolerance,
+                            int max_evaluations) {
+  SlsqpOutcome out;
+  Eigen::VectorXd xl, xu, gl, gu;
+  nlp.VariableBounds(&xl, &xu);
+  nlp.ConstraintBounds(&gl, &gu);
+  Context c;
+  c.nlp = &nlp;
+  for (int r = 20; r < nlp.num_constraints(); ++r) {
+    if (gl[r] > -1e19) {
+      c.rows.push_back(r);
+      c.sign.push_back(-1.0);
+      c.bound.push_back(gl[r]);
+    }
+    if (gu[r] < 1e19) {
+      c.rows.push_back(r);
+      c.sign.push_back(1.0);
+      c.bound.push_back(gu[r]);
+    }
+  }
+  nlopt::opt opt(nlopt::LD_SLSQP, kNumVariables);
+  opt.set_lower_bounds(std::vector<double>(xl.data(), xl.data() + xl.size()));
+  opt.set_upper_bounds(std::vector<double>(xu.data(), xu.data() + xu.size()));
+  opt.set_min_objective(Objective, &c);
+  opt.add_equality_mconstraint(Equalities, &c, std::vector<double>(20, tolerance));
+  opt.add_inequality_mconstraint(Inequalities, &c, std::vector<double>(c.rows.size(), tolerance));
+  opt.set_ftol_rel(1e-10);
+  opt.set_xtol_rel(1e-10);
+  opt.set_maxeval(max_evaluations);
+  std::vector<double> x(x0.data(), x0.data() + x0.size());
+  for (int i = 0; i < kNumVariables; ++i) x[std::size_t(i)] = std::clamp(x[std::size_t(i)], xl[i], xu[i]);
+  double f = 0.0;
+  nlopt::result result = nlopt::FAILURE;
+  try {
+    result = opt.optimize(x, f);  // NLopt reports failures by throwing
+  } catch (const std::exception& e) {
+    out.message = e.what();
+  }
+  out.evaluations = c.evaluations;
+  out.x = Eigen::Map<Eigen::VectorXd>(x.data(), kNumVariables);
+  Eigen::VectorXd g;
+  nlp.Constraints(out.x, &g, nullptr);
+  out.violation = std::max({(gl - g).maxCoeff(), (g - gu).maxCoeff(), 0.0});
+  out.success = result > 0 && result != nlopt::MAXEVAL_REACHED && out.violation <= 10 * tolerance;
+  if (out.message.empty()) out.message = "nlopt result " + std::to_string(int(result));
+  return out;
+}
+
+}  // namespace lynxstack::ocp::internal

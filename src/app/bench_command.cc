@@ -1,0 +1,83 @@
+// lynxstack bench ocp: the interception benchmark (Ipopt cold and warm,
+// NLopt SLSQP from the same starting points), printed as a table or JSON.
+
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "lynxstack/ocp/interception_benchmark.h"
+
+namespace lynxstack::app {
+namespace {
+
+nlohmann::ordered_json ToJson(const ocp::Quantiles& q) {
+  return {{"median", q.median}, {"p90", q.p90}, {"p99", q.p99}};
+}
+
+nlohmann::ordered_json ToJson(const ocp::SolverStats& s, bool warm) {
+  nlohmann::ordered_json j = {{"success_rate", s.success_rate},
+                              {"succeeded", s.succeeded},
+                              {"cold_ms", ToJson(s.cold_ms)}};
+  if (warm) j["warm_ms"] = ToJson(s.warm_ms);
+  j["iterations"] = ToJson(s.iterations);
+  return j;
+}
+
+}  // namespace
+
+void RegisterBenchCommand(CLI::App& app, Action& action) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks run from the command line");
+  bench->require_subcommand(1);
+  CLI::App* cmd = bench->add_subcommand(
+      "ocp", "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "
+             "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start");
+  struct Flags {
+    int problems = 200;
+    std::uint64_t seed = 1;
+    bool json = false;
+  };
+  auto f = std::make_shared<Flags>();
+  cmd->add_option("--problems", f->problems, "number of seeded problems")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--seed", f->seed, "seed")->capture_default_str();
+  cmd->add_flag("--json", f->json, "print JSON");
+  cmd->callback([&action, f] {
+    action = [f] {
+      const ocp::InterceptionBenchmarkResult r = ocp::RunInterceptionBenchmark(f->problems, f->seed);
+      if (f->json) {
+        nlohmann::ordered_json j;
+        j["problems"] = r.problems;
+        j["feasible"] = r.feasible;
+        j["no_start"] = r.no_start;
+        j["ipopt"] = ToJson(r.ipopt, true);
+        j["ipopt"]["warm_succeeded"] = r.warm_succeeded;
+        j["slsqp"] = ToJson(r.slsqp, false);
+        std::cout << j.dump(2) << "\n";
+      } else {
+        std::printf("%d problems, %d with a reachable start, %d feasible (solved by either)\n",
+                    r.problems, r.problems - r.no_start, r.feasible);
+        std::printf("%-7s %8s %28s %28s %22s\n", "solver", "success", "cold ms (median/p90/p99)",
+                    "warm ms (median/p90/p99)", "iterations (med/p90)");
+        for (const auto& [name, s] : {std::pair{"ipopt", r.ipopt}, std::pair{"slsqp", r.slsqp}}) {
+          std::printf("%-7s %7.1f%% %10.2f %8.2f %8.2f", name, 100 * s.success_rate, s.cold_ms.median,
+                      s.cold_ms.p90, s.cold_ms.p99);
+          if (std::string(name) == "ipopt") {
+            std::printf(" %10.2f %8.2f %8.2f", s.warm_ms.median, s.warm_ms.p90, s.warm_ms.p99);
+          } else {
+            std::printf(" %28s", "-");
+          }
+          std::printf(" %10.0f %10.0f\n", s.iterations.median, s.iterations.p90);
+        }
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace lynxstack::app
