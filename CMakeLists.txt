@@ -35,6 +35,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+include(cmake/LynxstackModule.cmake)
 add_subdirectory(src/core)
 add_subdirectory(sim)
 add_subdirectory(estimators)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "interception_nlp.h"
+#include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
@@ -42,12 +43,7 @@ JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
     const Eigen::Vector3d p = centers[kind - 1] + Eigen::Vector3d(rng.Uniform(-0.04, 0.04),
                                                                   rng.Uniform(-0.04, 0.04),
                                                                   rng.Uniform(0.0, 0.05));
-    const double yaw = rng.Uniform(-M_PI, M_PI);
-    Eigen::Matrix3d R;
-    R.col(0) << std::cos(yaw), std::sin(yaw), 0;
-    R.col(2) << 0, 0, -1;
-    R.col(1) = R.col(2).cross(R.col(0));
-    const IkResult ik = SolveIk(model, MakePose(R, p));
+    const IkResult ik = SolveIk(model, MakePose(TopGraspRotation(rng.Uniform(-M_PI, M_PI)), p));
     if (ik.exact()) return ik.solutions.front();
   }
   return JointVector::Zero();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
@@ -372,12 +373,7 @@ JointVector MatchingVelocity(const LynxModel& model, const JointVector& q, const
 }
 
 Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
-  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0), z(0, 0, -1);
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return MakePose(R, p);
+  return MakePose(TopGraspRotation(yaw), p);
 }
 
 }  // namespace

@@ -4,30 +4,15 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET_F64 REQUIRED IMPORTED_TARGET bullet-float64)
 
-add_library(lynxstack_sim STATIC
-  sim_config.cc
-  joint_controller.cc
-  camera.cc
-  lynx_multibody.cc
-  course_sim.cc
-  recorders.cc
-  arm_controller.cc
-)
-add_library(lynxstack::sim ALIAS lynxstack_sim)
-set_target_properties(lynxstack_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME lynxstack_sim)
-target_include_directories(lynxstack_sim PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lynxstack_sim
+lynxstack_add_module(NAME sim
+  SOURCES
+    sim_config.cc
+    joint_controller.cc
+    camera.cc
+    lynx_multibody.cc
+    course_sim.cc
+    recorders.cc
+    arm_controller.cc
   PUBLIC lynxstack::core
-  PRIVATE $<BUILD_INTERFACE:PkgConfig::BULLET_F64> nlohmann_json::nlohmann_json
-    $<BUILD_INTERFACE:lynxstack_warnings>)
-# A consumer of the installed static library links Bullet's double build.
-target_link_libraries(lynxstack_sim INTERFACE
-  $<INSTALL_INTERFACE:BulletDynamics-float64>
-  $<INSTALL_INTERFACE:BulletCollision-float64>
-  $<INSTALL_INTERFACE:LinearMath-float64>)
-
-install(TARGETS lynxstack_sim EXPORT lynxstackTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  PRIVATE PkgConfig::BULLET_F64 nlohmann_json::nlohmann_json
+  INSTALL_LINK BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)

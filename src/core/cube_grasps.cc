@@ -19,6 +19,11 @@ Eigen::Matrix3d FrameFromAxes(const Eigen::Vector3d& x, const Eigen::Vector3d& z
 
 }  // namespace
 
+Eigen::Matrix3d TopGraspRotation(double yaw_rad) {
+  return FrameFromAxes(Eigen::Vector3d(std::cos(yaw_rad), std::sin(yaw_rad), 0.0),
+                       -Eigen::Vector3d::UnitZ());
+}
+
 const char* ToString(GraspKind kind) {
   return kind == GraspKind::kTop ? "top" : "side";
 }

@@ -106,6 +106,13 @@ TEST(CubeGrasps, FarBlockOnlyFromTheSide) {
   for (const CubeGrasp& g : grasps) EXPECT_EQ(g.kind, GraspKind::kSide);
 }
 
+TEST(CubeGrasps, TopGraspRotationPointsDownWithFingersAtTheYaw) {
+  const Eigen::Matrix3d R = TopGraspRotation(0.3);
+  EXPECT_TRUE(IsRotation(R, 1e-15));
+  EXPECT_TRUE(CompareMatrices(R.col(2), Eigen::Vector3d(0, 0, -1), 0.0));
+  EXPECT_TRUE(CompareMatrices(R.col(0), Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0), 1e-16));
+}
+
 TEST(CubeGrasps, UnreachableBlockHasNoGrasp) {
   const LynxModel model = LynxModel::Al5d();
   EXPECT_TRUE(FeasibleCubeGrasps(model, MakePose(Eigen::Matrix3d::Identity(), {0.6, 0, 0})).empty());

@@ -12,7 +12,7 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build
     -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
-if(NOT last_output MATCHES "x_mm=255.325 blocks=13")
+if(NOT last_output MATCHES "x_mm=255.325 blocks=13 winner=tie fit=too_few_samples plan=no_start")
   message(FATAL_ERROR "consumer printed: ${last_output}")
 endif()
 message(STATUS "consumer: ${last_output}")

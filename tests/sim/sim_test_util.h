@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "lynxstack/core/course_world.h"
+#include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/sim/course_sim.h"
@@ -33,12 +34,7 @@ inline JointVector IkWorld(Team team, const Eigen::Isometry3d& X_WE) {
 // A top-grasp end-effector pose (z_E down) at p_W with the fingers closing
 // along the world direction at yaw (rad).
 inline Eigen::Isometry3d TopGraspPose(const Eigen::Vector3d& p_W, double yaw) {
-  const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0.0), z(0, 0, -1);
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return MakePose(R, p_W);
+  return MakePose(TopGraspRotation(yaw), p_W);
 }
 
 // IK for a top grasp at p_W, trying the fingers along yaw, yaw + pi/2, ...

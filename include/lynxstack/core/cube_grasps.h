@@ -49,6 +49,11 @@ struct CubeGraspOptions {
   std::optional<JointVector> q_reference;
 };
 
+// The end-effector rotation of a top grasp: approach axis z_E straight down,
+// fingers closing along the horizontal direction at yaw (rad) in the frame
+// the rotation is expressed in.
+Eigen::Matrix3d TopGraspRotation(double yaw_rad);
+
 // Every reachable, aligned grasp of the cube whose pose in the base frame is
 // X_BC, one entry per (grasp, IK solution): top grasps first, then side
 // grasps, each kind sorted by distance to q_reference. Empty if none.
