@@ -84,7 +84,6 @@ int main(int argc, char** argv) {
     TurntableFitOptions options;
     options.position_sigma_m = spec.position_sigma_m;
     options.yaw_sigma_rad = spec.yaw_sigma_rad;
-    if (std::getenv("LYNX_DEBUG")) std::fprintf(stderr, "log %d condition %d blocks %d dur %.2f\n", k, int(condition), num_blocks, spec.duration_s);
     const TurntableFitResult fit = FitTurntable(log.samples, options);
     // The bound from what an oracle would keep: inliers, before the lift.
     std::vector<BlockSample> kept;

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include <gtest/gtest.h>
 
@@ -219,17 +218,17 @@ GraspOutcome GraspAndSwing(double yaw_offset_rad, double height_above_centre_m,
   {
     const Eigen::Matrix3d R_EB = block_rotation_in_gripper();
     out.rotation_slip_rad = RotationAngleBetween(held_R_EB, R_EB);
-    // Nearest signed permutation: each row's largest entry gives the axis.
-    Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
-    for (int r = 0; r < 3; ++r) {
-      Eigen::Index c;
-      R_EB.row(r).cwiseAbs().maxCoeff(&c);
-      P(r, c) = R_EB(r, c) > 0 ? 1.0 : -1.0;
-    }
-    out.misalignment_rad = RotationAngleBetween(P, R_EB);
-    if (std::getenv("LYNX_DEBUG")) {
-      std::printf("misalignment %.4f rad, rotation slip %.4f rad\n", out.misalignment_rad,
-                  out.rotation_slip_rad);
+    // The nearest of the cube's 24 rotational symmetries (signed
+    // permutation matrices with det +1).
+    out.misalignment_rad = M_PI;
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (const auto& perm : perms) {
+      for (int signs = 0; signs < 8; ++signs) {
+        Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
+        for (int r = 0; r < 3; ++r) P(r, perm[r]) = (signs >> r) & 1 ? -1.0 : 1.0;
+        if (P.determinant() < 0) continue;
+        out.misalignment_rad = std::min(out.misalignment_rad, RotationAngleBetween(P, R_EB));
+      }
     }
   }
   out.held_at_end = std::abs(p_E.x()) < 0.015 && std::abs(p_E.y()) < 0.010 &&
@@ -273,6 +272,7 @@ TEST(PhysicalValidation, DiagonalGripJamsTheBlockOffAxis) {
   EXPECT_TRUE(g.lifted);
   EXPECT_GT(g.misalignment_rad, 10.0 * M_PI / 180.0);
   ::testing::Test::RecordProperty("held_at_end", g.held_at_end ? "true" : "false");
+  ::testing::Test::RecordProperty("misalignment_rad", std::to_string(g.misalignment_rad));
 }
 
 // Step responses of the course's PID, direct command() steps. The base yaw
