@@ -242,6 +242,7 @@ struct CourseSim::Impl {
                                               kGroupAll & ~kGroupBlue, kTagBlueBase,
                                               p.link_friction, p.finger_friction,
                                               p.finger_torsional_friction_m, p.collision_margin_m);
+    for (auto& arm : arms) arm->set_implicit_damping(p.implicit_joint_damping);
     steps_per_control = std::llround(config.control_period_s / p.time_step_s);
     settle_steps = std::llround(config.settle_time_s / p.time_step_s);
   }
@@ -268,6 +269,9 @@ struct CourseSim::Impl {
     for (auto& arm : arms) arm->ApplyControl(dt);
     world->stepSimulation(dt, 0, dt);
     ++step_count;
+    if (config.physics.implicit_joint_damping && step_count % steps_per_control == 1) {
+      for (auto& arm : arms) arm->UpdateInverseInertia();
+    }
     ScanContacts();
     const double t = match_time();
     if (t >= -1e-12) {

@@ -187,14 +187,32 @@ void LynxMultibody::ApplyControl(double dt_s) {
   body_->clearForcesAndTorques();
   for (int j = 0; j < kNumArmJoints; ++j) {
     const double tau = controllers_[j].Update(command_.q_ref[j], command_.qd_ref[j],
-                                              body_->getJointPos(j), body_->getJointVel(j), dt_s);
+                                              body_->getJointPos(j), body_->getJointVel(j), dt_s,
+                                              implicit_damping_ ? inverse_inertia_[j] : 0.0);
     body_->addJointTorque(j, tau);
   }
   const double s_ref = FingerTravelForCommand(command_.gripper_mm);
   for (const int finger : {kLeftFinger, kRightFinger}) {
-    const double force = controllers_[finger].Update(s_ref, 0.0, body_->getJointPos(finger),
-                                                     body_->getJointVel(finger), dt_s);
+    const double force = controllers_[finger].Update(
+        s_ref, 0.0, body_->getJointPos(finger), body_->getJointVel(finger), dt_s,
+        implicit_damping_ ? inverse_inertia_[finger] : 0.0);
     body_->addJointTorque(finger, force);
+  }
+}
+
+void LynxMultibody::UpdateInverseInertia() {
+  // Unit joint force j -> joint accelerations: column j of M^-1 (the base is
+  // fixed; its six entries come first in Bullet's layout).
+  const int n = 6 + kNumMultibodyLinks;
+  btAlignedObjectArray<btScalar> force, out, scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  force.resize(n, 0.0);
+  out.resize(n, 0.0);
+  for (int j = 0; j < kNumMultibodyLinks; ++j) {
+    force[6 + j] = 1.0;
+    body_->calcAccelerationDeltasMultiDof(&force[0], &out[0], scratch_r, scratch_v);
+    force[6 + j] = 0.0;
+    inverse_inertia_[std::size_t(j)] = std::max(0.0, double(out[6 + j]));
   }
 }
 

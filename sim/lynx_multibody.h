@@ -68,6 +68,10 @@ class LynxMultibody {
 
   // Computes the controllers' efforts for a step of dt_s and applies them.
   void ApplyControl(double dt_s);
+  // Refreshes each joint's (M^-1)_jj from Bullet's articulated-body
+  // factorisation of the last step, for implicit damping (call after a step).
+  void UpdateInverseInertia();
+  void set_implicit_damping(bool on) { implicit_damping_ = on; }
 
   ArmState State() const;
   // Places the arm at q (rad) and finger travel s (m), at rest (tests).
@@ -98,6 +102,8 @@ class LynxMultibody {
   std::array<Eigen::Vector3d, kNumMultibodyLinks> com_in_dh_;  // COM in DH frame
   std::vector<std::string> names_;  // "base", "link1".."link5", "finger_left", ...
   JointCommand command_;
+  bool implicit_damping_ = false;
+  std::array<double, kNumMultibodyLinks> inverse_inertia_{};  // 0 until the first update
 };
 
 }  // namespace lynxstack::sim::internal

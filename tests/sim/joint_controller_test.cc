@@ -30,5 +30,15 @@ TEST(JointController, PidTermsAndSaturation) {
   EXPECT_NEAR(c.Update(0.0, 2.0, 0.0, 0.0, 0.001), 6.0, 1e-12);
 }
 
+// Implicit damping divides the unsaturated effort by 1 + D dt (M^-1)_jj.
+TEST(JointController, ImplicitDampingScalesTheEffort) {
+  const PidGains gains{50.0, 0.0, 2.0, 0.0};
+  JointController explicit_c(gains, {}), implicit_c(gains, {});
+  const double e = explicit_c.Update(0.1, 0.0, 0.0, 0.5, 0.002);
+  const double i = implicit_c.Update(0.1, 0.0, 0.0, 0.5, 0.002, 400.0);
+  EXPECT_NEAR(e, 50 * 0.1 - 2 * 0.5, 1e-12);
+  EXPECT_NEAR(i, e / (1.0 + 2.0 * 0.002 * 400.0), 1e-12);
+}
+
 }  // namespace
 }  // namespace lynxstack::sim

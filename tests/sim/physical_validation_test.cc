@@ -120,8 +120,9 @@ struct GraspOutcome {
 };
 
 GraspOutcome GraspAndSwing(double yaw_offset_rad, double height_above_centre_m,
-                           double block_yaw_rad = 0.3) {
+                           double block_yaw_rad = 0.3, const PhysicsConfig& physics = {}) {
   SimConfig config;
+  config.physics = physics;
   config.sensing = SensingConfig::Exact();
   const Eigen::Vector3d block_W =
       FindPlatform(PlatformKind::kStaticA, Team::kRed).top_center_W + Eigen::Vector3d(0, 0, 0.010);
@@ -259,6 +260,25 @@ TEST(PhysicalValidation, SqueezedBlockStaysInTheGripperAtVelocityLimits) {
   ::testing::Test::RecordProperty("misalignment_rad", std::to_string(g.misalignment_rad));
   ::testing::Test::RecordProperty("squeeze_axis_shift_m", std::to_string(g.squeeze_axis_shift_m));
   }
+}
+
+// At 2 ms steps the light wrist's explicit damping is at its stability limit
+// (D dt (M^-1)_55 = 1.9) and the squeezed block is lost in the swing; with
+// the damping taken implicitly (PhysicsConfig::implicit_joint_damping) it is
+// carried. (Not the default: at 2 ms the slide along the pads, 2.3 to
+// 2.8 mm, and the shoulder's step overshoot, 16 %, exceed the bounds the
+// 1 ms default is held to; docs/BENCHMARKS.md.)
+TEST(PhysicalValidation, ImplicitDampingKeepsTheGripAtTwoMillisecondSteps) {
+  PhysicsConfig physics;
+  physics.time_step_s = 0.002;
+  physics.implicit_joint_damping = true;
+  const GraspOutcome held = GraspAndSwing(0.0, 0.0, 0.3, physics);
+  EXPECT_TRUE(held.lifted);
+  EXPECT_TRUE(held.held_at_end);
+  EXPECT_LT(held.slip_max_m, 0.005);
+  physics.implicit_joint_damping = false;
+  const GraspOutcome lost = GraspAndSwing(0.0, 0.0, 0.3, physics);
+  EXPECT_FALSE(lost.lifted && lost.held_at_end && lost.slip_max_m < 0.005);
 }
 
 // A grip across the diagonal closes the pads on two vertical edges. The

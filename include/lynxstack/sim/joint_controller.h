@@ -35,8 +35,12 @@ class JointController {
       : gains_(gains), limits_(limits) {}
 
   // The saturated effort for this physics step of length dt_s; advances the
-  // integral state.
-  double Update(double q_ref, double qd_ref, double q, double qd, double dt_s);
+  // integral state. With inverse_inertia > 0 (the joint's (M^-1)_jj) the
+  // damping is taken implicitly, at the end-of-step velocity
+  // qd + dt (M^-1)_jj tau, which divides the effort by 1 + D dt (M^-1)_jj:
+  // stable at any step, where the explicit form needs D dt (M^-1)_jj < 2.
+  double Update(double q_ref, double qd_ref, double q, double qd, double dt_s,
+                double inverse_inertia = 0.0);
 
   void Reset() { integral_ = 0.0; }
 

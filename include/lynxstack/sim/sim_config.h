@@ -72,6 +72,9 @@ struct PhysicsConfig {
   double finger_torsional_friction_m = 0.003;
   double collision_margin_m = 0.0005;
   bool allow_sleeping = false;      // bodies never deactivate by default
+  // The joint controllers' damping taken implicitly (JointController), which
+  // keeps the light wrist stable at steps beyond 2 ms.
+  bool implicit_joint_damping = false;
 
   bool IsValid(std::string* why) const;
 };
