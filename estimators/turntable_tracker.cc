@@ -109,8 +109,69 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
     return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
   }
   if (!Solve()) return TrackerStatus::kSolverFailed;
+  AdoptNewBlocks();
   ComputeCovariance();
   return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
+}
+
+void TurntableTracker::AdoptNewBlocks() {
+  // Samples of blocks not in the model, by block.
+  std::map<std::string, std::vector<const BlockSample*>> untracked;
+  for (const BlockSample& s : window_) {
+    if (estimate_.Find(s.name) == nullptr) untracked[s.name].push_back(&s);
+  }
+  for (const auto& [name, samples] : untracked) {
+    if (int(samples.size()) < options_.fit.min_samples_per_block) continue;
+    // On the table: it turns (yaw) or travels (position) as the fit's start
+    // requires (turntable_fit.h), over the window.
+    double yaw_turn = 0.0, prev = CubeYaw(samples.front()->X_WB.linear());
+    double max_dist = 0.0;
+    for (const BlockSample* s : samples) {
+      const double y = CubeYaw(s->X_WB.linear());
+      yaw_turn += WrapQuarterTurn(y - prev);
+      prev = y;
+      max_dist = std::max(max_dist, (s->X_WB.translation() - samples.front()->X_WB.translation()).head<2>().norm());
+    }
+    const bool moving = max_dist > options_.fit.min_motion_m ||
+                        (options_.fit.use_yaw && std::abs(yaw_turn) > options_.fit.min_motion_yaw_rad);
+    if (!moving) continue;
+    // Its track under the current rate and centre: radius and phase and yaw
+    // at t_ref by medians and circular means.
+    std::vector<double> radii;
+    double ps = 0, pc = 0, ys = 0, yc = 0;
+    for (const BlockSample* s : samples) {
+      const Eigen::Vector2d d = s->X_WB.translation().head<2>() - estimate_.center_m;
+      const double dt = s->capture_time_s - estimate_.t_ref_s;
+      radii.push_back(d.norm());
+      const double phase = std::atan2(d.y(), d.x()) - estimate_.omega_rad_per_s * dt;
+      const double yaw = CubeYaw(s->X_WB.linear()) - estimate_.omega_rad_per_s * dt;
+      ps += std::sin(phase);
+      pc += std::cos(phase);
+      ys += std::sin(4 * yaw);
+      yc += std::cos(4 * yaw);
+    }
+    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
+    double yaw0 = std::atan2(ys, yc) / 4;
+    if (yaw0 < 0) yaw0 += M_PI / 2;
+    const BlockTrack track{name, radii[radii.size() / 2], std::atan2(ps, pc), yaw0};
+    // Only if its samples ride the table as the model says (a block lifted
+    // off moves, but not on a circle at the table's rate): 90 % within the
+    // gate.
+    int fit = 0;
+    for (const BlockSample* s : samples) {
+      const double ep = (estimate_.Position(track, s->capture_time_s) - s->X_WB.translation()).norm() /
+                        options_.fit.position_sigma_m;
+      const double ey = options_.fit.use_yaw
+                            ? std::abs(WrapQuarterTurn(estimate_.Yaw(track, s->capture_time_s) -
+                                                       CubeYaw(s->X_WB.linear()))) /
+                                  options_.fit.yaw_sigma_rad
+                            : 0.0;
+      fit += ep <= options_.gate_sigma && ey <= options_.gate_sigma ? 1 : 0;
+    }
+    if (fit < 0.9 * double(samples.size())) continue;
+    estimate_.tracks.push_back(track);
+    consecutive_rejects_.push_back(0);
+  }
 }
 
 bool TurntableTracker::Solve() {
@@ -125,8 +186,8 @@ bool TurntableTracker::Solve() {
   for (const BlockTrack& t : estimate_.tracks) {
     blocks.push_back({t.radius_m, t.phase_rad + shift, t.yaw_rad + shift});
   }
-  // New blocks in the window are not tracked until a re-start; the window
-  // keeps their samples.
+  // Blocks not yet in the model are left out of this solve (AdoptNewBlocks
+  // adds them after it).
   // One loss for every residual block (the problem does not own it).
   ceres::CauchyLoss loss(options_.fit.robust_scale_sigma);
   ceres::Problem::Options po;

@@ -9,7 +9,8 @@
 // beyond gate_sigma: an outlier, or a block leaving the table; a block
 // rejected gate_reject_count times running is dropped from the model), and
 // re-solves. Until a first estimate exists, the offline fit (FitTurntable)
-// starts it from the window. Predict(block, t) gives the block's position,
+// starts it from the window; blocks that show up, or become identifiable,
+// later join the model (AdoptNewBlocks). Predict(block, t) gives the block's position,
 // yaw and their covariance at any time, propagated from the parameters'
 // Gauss-Newton covariance (J^T J)^-1 of the sigma-scaled residuals.
 //
@@ -81,6 +82,10 @@ class TurntableTracker {
 
  private:
   bool Solve();
+  // Blocks in the window but not in the model that turn or travel enough
+  // (the offline fit's motion test) join it, their tracks started from the
+  // current rate and centre; the next solve refines them.
+  void AdoptNewBlocks();
   void ComputeCovariance();
 
   TrackerOptions options_;
