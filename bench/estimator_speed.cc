@@ -45,6 +45,8 @@ void BM_TrackerUpdate_1sWindow_5Blocks_30Hz(benchmark::State& state) {
     failures += tracker.Update(frame) == TrackerStatus::kOk ? 0 : 1;
   }
   state.counters["samples_in_window"] = tracker.statistics().samples_in_window;
+  state.counters["tracks"] = double(tracker.estimate().tracks.size());
+  state.counters["iterations"] = tracker.statistics().iterations;
   state.counters["failures"] = failures;
 }
 BENCHMARK(BM_TrackerUpdate_1sWindow_5Blocks_30Hz)->Iterations(3000);

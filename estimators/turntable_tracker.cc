@@ -192,6 +192,7 @@ bool TurntableTracker::Solve() {
   ceres::CauchyLoss loss(options_.fit.robust_scale_sigma);
   ceres::Problem::Options po;
   po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.disable_all_safety_checks = true;  // the inputs were checked in Update
   ceres::Problem problem(po);
   const double inv_p = 1.0 / options_.fit.position_sigma_m;
   const double inv_y = 1.0 / options_.fit.yaw_sigma_rad;

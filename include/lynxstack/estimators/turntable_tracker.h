@@ -33,7 +33,7 @@ namespace lynxstack::estimators {
 struct TrackerOptions {
   double window_s = 1.0;
   TurntableFitOptions fit;  // sigmas, fixed centre, yaw on/off
-  int max_iterations = 10;
+  int max_iterations = 1;  // per Update: one warm Gauss-Newton step
   double gate_sigma = 5.0;
   int gate_reject_count = 5;
 
