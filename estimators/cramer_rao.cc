@@ -53,12 +53,20 @@ Eigen::MatrixXd FisherInformation(const TurntableEstimate& truth,
     }
     if (track < 0) continue;
     const Eigen::MatrixXd J = ModelJacobian(truth, std::size_t(track), s.capture_time_s, options);
-    // J is zero but in at most 7 columns: accumulate those only.
+    // Each row of J is zero but in at most 7 columns: accumulate the outer
+    // product of those only.
     for (Eigen::Index r = 0; r < J.rows(); ++r) {
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double ji = J(r, i) * inv_sigma[r];
-        if (ji == 0.0) continue;
-        for (Eigen::Index j = 0; j < n; ++j) F(i, j) += ji * J(r, j) * inv_sigma[r];
+      int cols[8];
+      double vals[8];
+      int k = 0;
+      for (Eigen::Index i = 0; i < n && k < 8; ++i) {
+        if (J(r, i) != 0.0) {
+          cols[k] = int(i);
+          vals[k++] = J(r, i) * inv_sigma[r];
+        }
+      }
+      for (int a = 0; a < k; ++a) {
+        for (int b = 0; b < k; ++b) F(cols[a], cols[b]) += vals[a] * vals[b];
       }
     }
   }
