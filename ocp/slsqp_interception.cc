@@ -14,6 +14,19 @@ struct Context {
   std::vector<double> sign;  // ...as sign * (g - bound) <= 0
   std::vector<double> bound;
   int evaluations = 0;
+  // NLopt asks for the equalities and the inequalities at the same x in two
+  // calls: evaluate the constraints (and their Jacobian) once per x.
+  Eigen::VectorXd x_cached, g;
+  Eigen::MatrixXd J;
+  bool has_jacobian = false;
+
+  void Evaluate(unsigned n, const double* x, bool need_jacobian) {
+    const Eigen::Map<const Eigen::VectorXd> xv(x, n);
+    if (x_cached.size() == xv.size() && x_cached == xv && (has_jacobian || !need_jacobian)) return;
+    nlp->Constraints(xv, &g, need_jacobian ? &J : nullptr);
+    x_cached = xv;
+    has_jacobian = need_jacobian;
+  }
 };
 
 double Objective(unsigned n, const double* x, double* grad, void* data) {
@@ -27,27 +40,23 @@ double Objective(unsigned n, const double* x, double* grad, void* data) {
 
 void Equalities(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
-  Eigen::VectorXd g;
-  Eigen::MatrixXd J;
-  c->nlp->Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &g, grad ? &J : nullptr);
+  c->Evaluate(n, x, grad != nullptr);
   for (unsigned i = 0; i < m; ++i) {
-    result[i] = g[i];
+    result[i] = c->g[i];
     if (grad) {
-      for (unsigned j = 0; j < n; ++j) grad[i * n + j] = J(i, j);
+      for (unsigned j = 0; j < n; ++j) grad[i * n + j] = c->J(i, j);
     }
   }
 }
 
 void Inequalities(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
-  Eigen::VectorXd g;
-  Eigen::MatrixXd J;
-  c->nlp->Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &g, grad ? &J : nullptr);
+  c->Evaluate(n, x, grad != nullptr);
   for (unsigned k = 0; k < m; ++k) {
     const int r = c->rows[k];
-    result[k] = c->sign[k] * (g[r] - c->bound[k]);
+    result[k] = c->sign[k] * (c->g[r] - c->bound[k]);
     if (grad) {
-      for (unsigned j = 0; j < n; ++j) grad[k * n + j] = c->sign[k] * J(r, j);
+      for (unsigned j = 0; j < n; ++j) grad[k * n + j] = c->sign[k] * c->J(r, j);
     }
   }
 }
