@@ -10,6 +10,7 @@ lynxstack_add_module(NAME estimators
     synthetic_log.cc
     cramer_rao.cc
     sensing_log.cc
+    track_cost.cc
     turntable_tracker.cc
   PUBLIC lynxstack::core
   PRIVATE Ceres::ceres

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include <Eigen/Cholesky>
 #include <ceres/ceres.h>
 
 #include "lynxstack/estimators/cramer_rao.h"
-#include "turntable_costs.h"
+#include "track_cost.h"
 
 namespace lynxstack::estimators {
 
@@ -88,9 +89,10 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
     window_.push_back(s);
     newest = std::max(newest, s.capture_time_s);
   }
-  while (!window_.empty() && window_.front().capture_time_s < newest - options_.window_s) {
-    window_.pop_front();
-  }
+  window_.erase(window_.begin(),
+                std::find_if(window_.begin(), window_.end(), [&](const BlockSample& w) {
+                  return w.capture_time_s >= newest - options_.window_s;
+                }));
   // Keep the window in time order (samples may arrive out of order).
   std::stable_sort(window_.begin(), window_.end(), [](const BlockSample& a, const BlockSample& b) {
     return a.capture_time_s < b.capture_time_s;
@@ -99,8 +101,7 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
 
   if (!has_estimate_) {
     TurntableFitOptions fit_options = options_.fit;
-    const std::vector<BlockSample> w(window_.begin(), window_.end());
-    const TurntableFitResult fit = FitTurntable(w, fit_options);
+    const TurntableFitResult fit = FitTurntable(window_, fit_options);
     if (!fit.ok()) return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kWaiting;
     estimate_ = fit.estimate;
     consecutive_rejects_.assign(estimate_.tracks.size(), 0);
@@ -187,32 +188,28 @@ bool TurntableTracker::Solve() {
     blocks.push_back({t.radius_m, t.phase_rad + shift, t.yaw_rad + shift});
   }
   // Blocks not yet in the model are left out of this solve (AdoptNewBlocks
-  // adds them after it).
-  // One loss for every residual block (the problem does not own it).
-  ceres::CauchyLoss loss(options_.fit.robust_scale_sigma);
-  ceres::Problem::Options po;
-  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  po.disable_all_safety_checks = true;  // the inputs were checked in Update
-  ceres::Problem problem(po);
-  const double inv_p = 1.0 / options_.fit.position_sigma_m;
-  const double inv_y = 1.0 / options_.fit.yaw_sigma_rad;
+  // adds them after it). One residual block per track (track_cost.h): the
+  // same Cauchy objective as one block per sample, at a fraction of Ceres'
+  // bookkeeping.
+  std::vector<std::vector<internal::TrackSample>> per_track(estimate_.tracks.size());
   int residuals = 0;
   for (const BlockSample& s : window_) {
     const BlockTrack* track = estimate_.Find(s.name);
     if (track == nullptr) continue;
-    double* b = blocks[std::size_t(track - estimate_.tracks.data())].data();
-    const double dt = s.capture_time_s - t_ref;
-    if (options_.fit.use_yaw) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<internal::PoseCost, 4, 4, 3>(
-                                   new internal::PoseCost(dt, s.X_WB.translation(),
-                                                          CubeYaw(s.X_WB.linear()), inv_p, inv_y)),
-                               &loss, global, b);
-    } else {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<internal::PositionCost, 3, 4, 3>(
-                                   new internal::PositionCost(dt, s.X_WB.translation(), inv_p)),
-                               &loss, global, b);
-    }
+    per_track[std::size_t(track - estimate_.tracks.data())].push_back(
+        {s.capture_time_s - t_ref, s.X_WB.translation(), CubeYaw(s.X_WB.linear())});
     ++residuals;
+  }
+  ceres::Problem::Options po;
+  po.disable_all_safety_checks = true;  // the inputs were checked in Update
+  ceres::Problem problem(po);
+  for (std::size_t i = 0; i < per_track.size(); ++i) {
+    if (per_track[i].empty()) continue;
+    problem.AddResidualBlock(
+        new internal::TrackCost(std::move(per_track[i]), 1.0 / options_.fit.position_sigma_m,
+                                1.0 / options_.fit.yaw_sigma_rad, options_.fit.use_yaw,
+                                options_.fit.robust_scale_sigma),
+        nullptr, global, blocks[i].data());
   }
   if (residuals < 3) return false;
   if (options_.fit.fixed_center_m) {
@@ -226,9 +223,11 @@ bool TurntableTracker::Solve() {
     }
   }
   ceres::Solver::Options so;
-  // 19 parameters against hundreds of residuals: the normal equations are
-  // small and well conditioned after the sigma scaling.
-  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  // 19 parameters against hundreds of residuals; each residual block holds
+  // one track's (r, phi, psi), so the Schur complement eliminates those and
+  // solves for the 4 global parameters (measured faster than the dense
+  // normal equations, docs/BENCHMARKS.md).
+  so.linear_solver_type = ceres::DENSE_SCHUR;
   so.max_num_iterations = options_.max_iterations;
   so.logging_type = ceres::SILENT;
   so.num_threads = 1;
@@ -251,8 +250,7 @@ bool TurntableTracker::Solve() {
 }
 
 void TurntableTracker::ComputeCovariance() {
-  const std::vector<BlockSample> w(window_.begin(), window_.end());
-  const Eigen::MatrixXd F = FisherInformation(estimate_, w, options_.fit);
+  const Eigen::MatrixXd F = FisherInformation(estimate_, window_, options_.fit);
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(F);
   if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 0) {
     covariance_ = ldlt.solve(Eigen::MatrixXd::Identity(F.rows(), F.cols()));
@@ -269,11 +267,12 @@ std::optional<PredictedPose> TurntableTracker::Predict(const std::string& block,
   PredictedPose out;
   out.p_W = estimate_.Position(*track, t_s);
   out.yaw_rad = estimate_.Yaw(*track, t_s);
-  if (covariance_.rows() > 0) {
-    const Eigen::MatrixXd J =
-        ModelJacobian(estimate_, std::size_t(track - estimate_.tracks.data()), t_s, options_.fit);
-    const Eigen::MatrixXd C = J * covariance_ * J.transpose();
-    out.covariance.topLeftCorner(C.rows(), C.cols()) = C;
+  if (covariance_.rows() > 0 && !covariance_.allFinite()) {
+    // The information was singular (ComputeCovariance): nothing is known.
+    out.covariance.diagonal().setConstant(std::numeric_limits<double>::infinity());
+  } else if (covariance_.rows() > 0) {
+    out.covariance = PropagateCovariance(estimate_, std::size_t(track - estimate_.tracks.data()),
+                                         t_s, options_.fit, covariance_);
   }
   return out;
 }

@@ -105,5 +105,31 @@ TEST(CramerRao, FisherInformationMatchesNumericJacobian) {
   EXPECT_LT((F - F_num).cwiseAbs().maxCoeff(), 1e-6 * F.cwiseAbs().maxCoeff());
 }
 
+// The sparse propagation equals the dense J C J^T, with and without a
+// fixed centre and yaw.
+TEST(CramerRao, PropagateCovarianceEqualsDenseProduct) {
+  const TurntableEstimate truth = Truth();
+  for (int variant = 0; variant < 4; ++variant) {
+    TurntableFitOptions options;
+    if (variant & 1) options.fixed_center_m = Eigen::Vector2d(0.001, 0.002);
+    options.use_yaw = (variant & 2) == 0;
+    const int n = int(ModelJacobian(truth, 0, 0.0, options).cols());
+    const Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n);
+    const Eigen::MatrixXd C = A * A.transpose() + Eigen::MatrixXd::Identity(n, n);
+    for (std::size_t track = 0; track < truth.tracks.size(); ++track) {
+      for (const double t : {0.0, 1.3, 2.7}) {
+        const Eigen::MatrixXd J = ModelJacobian(truth, track, t, options);
+        const Eigen::MatrixXd dense = J * C * J.transpose();
+        const Eigen::Matrix4d sparse = PropagateCovariance(truth, track, t, options, C);
+        EXPECT_LT((sparse.topLeftCorner(J.rows(), J.rows()) - dense).cwiseAbs().maxCoeff(),
+                  1e-12 * dense.cwiseAbs().maxCoeff());
+        if (!options.use_yaw) {
+          EXPECT_EQ(sparse.row(3).cwiseAbs().sum() + sparse.col(3).cwiseAbs().sum(), 0.0);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lynxstack::estimators

@@ -24,6 +24,14 @@ namespace lynxstack::estimators {
 Eigen::MatrixXd ModelJacobian(const TurntableEstimate& estimate, std::size_t track, double t_s,
                               const TurntableFitOptions& options);
 
+// J C J^T for J = ModelJacobian(estimate, track, t_s, options) and C a
+// covariance of the parameters: the covariance of (x, y, z, yaw) (without
+// yaw the last row and column are zero). Uses J's sparsity (at most 4
+// non-zeros a row).
+Eigen::Matrix4d PropagateCovariance(const TurntableEstimate& estimate, std::size_t track, double t_s,
+                                    const TurntableFitOptions& options,
+                                    const Eigen::MatrixXd& covariance);
+
 // Parameter order: omega, c_x, c_y (omitted with a fixed centre), h, then
 // (r_i, phi_i, psi_i) per track in the truth's order (psi_i omitted without
 // yaw). Samples of blocks without a track are ignored.

@@ -17,7 +17,6 @@
 // Never throws: statuses say what happened; on a failed solve the previous
 // estimate is kept.
 
-#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,7 +88,7 @@ class TurntableTracker {
   void ComputeCovariance();
 
   TrackerOptions options_;
-  std::deque<BlockSample> window_;
+  std::vector<BlockSample> window_;  // in time order
   bool has_estimate_ = false;
   TurntableEstimate estimate_;
   Eigen::MatrixXd covariance_;
