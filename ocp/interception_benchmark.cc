@@ -1,5 +1,6 @@
 #include "lynxstack/ocp/interception_benchmark.h"
 
+#include <cstdlib>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -51,13 +52,14 @@ JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
 
 }  // namespace
 
-InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed) {
+InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed,
+                                                     const InterceptionOptions& options) {
   const LynxModel model = LynxModel::Al5d();
-  const InterceptionOptions options;
   InterceptionPlanner planner(model, options);
   RandomStream rng(seed);
   InterceptionBenchmarkResult out;
-  std::vector<double> ipopt_cold, ipopt_warm, ipopt_iters, slsqp_cold, slsqp_evals;
+  std::vector<double> ipopt_cold, ipopt_warm, ipopt_iters, ipopt_warm_iters, slsqp_cold, slsqp_evals;
+  int refined = 0, slsqp_refined = 0;
   for (int k = 0; k < problems; ++k) {
     ++out.problems;
     const double omega = rng.Uniform(0.3, 1.0);
@@ -87,6 +89,7 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
       ++out.ipopt.succeeded;
       ipopt_cold.push_back(Ms(t_start, t_end));
       ipopt_iters.push_back(cold.iterations);
+      refined += cold.refinements > 0 ? 1 : 0;
       JointVector q, qd;
       cold.plan.Sample(0.02, &q, &qd);
       const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), omega + d_omega, radius + d_radius,
@@ -97,11 +100,28 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
       if (warm.ok()) {
         ++out.warm_succeeded;
         ipopt_warm.push_back(Ms(t_start, t_end));
+        ipopt_warm_iters.push_back(warm.iterations);
       }
     }
-    const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, face);
+    // SLSQP with the same check-and-refine pass as the planner.
     t_start = std::chrono::steady_clock::now();
-    const internal::SlsqpOutcome s = internal::SolveWithSlsqp(nlp, x0, options.tolerance, 2000);
+    internal::SampleGrid grid = internal::SampleGrid::Uniform(options.samples_per_segment);
+    internal::SlsqpOutcome s;
+    int evaluations = 0;
+    Eigen::VectorXd x = x0;
+    for (int pass = 0; pass <= options.max_refinements; ++pass) {
+      const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, face, grid);
+      s = internal::SolveWithSlsqp(nlp, x, options.tolerance, 2000);
+      evaluations += s.evaluations;
+      if (!s.success) break;
+      const internal::SampleGrid more = nlp.Violations(s.x);
+      if (more.empty()) break;
+      s.success = false;  // unless the refined problem solves
+      if (pass == 0) ++slsqp_refined;
+      grid = grid.Merged(more);
+      x = s.x;
+    }
+    s.evaluations = evaluations;
     t_end = std::chrono::steady_clock::now();
     ++out.slsqp.attempted;
     if (s.success) {
@@ -116,6 +136,9 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
   out.ipopt.cold_ms = Of(ipopt_cold);
   out.ipopt.warm_ms = Of(ipopt_warm);
   out.ipopt.iterations = Of(ipopt_iters);
+  out.ipopt.warm_iterations = Of(ipopt_warm_iters);
+  out.ipopt.refined_fraction = out.ipopt.succeeded ? double(refined) / out.ipopt.succeeded : 0.0;
+  out.slsqp.refined_fraction = out.slsqp.attempted ? double(slsqp_refined) / out.slsqp.attempted : 0.0;
   out.slsqp.cold_ms = Of(slsqp_cold);
   out.slsqp.iterations = Of(slsqp_evals);
   return out;

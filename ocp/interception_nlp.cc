@@ -1,5 +1,6 @@
 #include "interception_nlp.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lynxstack/core/cube_grasps.h"
@@ -53,15 +54,44 @@ void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col,
 
 }  // namespace
 
+SampleGrid SampleGrid::Uniform(int samples_per_segment) {
+  SampleGrid g;
+  for (int k = 1; k < samples_per_segment; ++k) {
+    g.approach.push_back(double(k) / samples_per_segment);
+    g.descent.push_back(double(k) / samples_per_segment);
+  }
+  return g;
+}
+
+SampleGrid SampleGrid::Merged(const SampleGrid& more) const {
+  const auto merge = [](std::vector<double> a, const std::vector<double>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    std::sort(a.begin(), a.end());
+    std::vector<double> out;
+    for (const double v : a) {
+      if (out.empty() || v - out.back() > 1e-12) out.push_back(v);
+    }
+    return out;
+  };
+  return {merge(approach, more.approach), merge(descent, more.descent)};
+}
+
+namespace {
+
+// The keep-out holds over the second half of the approach (the first half
+// starts wherever the arm is, possibly low).
+bool InKeepOut(double s) { return s >= 0.5; }
+
+}  // namespace
+
 InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptions& options,
                                  const JointVector& q0, const JointVector& qd0, double t0_s,
-                                 const BlockMotion& block, int face_index)
+                                 const BlockMotion& block, int face_index, const SampleGrid& grid)
     : model_(model), options_(options), q0_(q0), qd0_(qd0), t0_(t0_s), block_(block),
-      face_(face_index) {
-  const int K = options_.samples_per_segment;
-  const int interior = K - 1;
-  const int keep_out_samples = interior - (K / 2 - 1);  // k = K/2 .. K-1
-  m_ = 20 + interior * 15 + keep_out_samples * 2 + interior * 17 + 1 + 5;
+      face_(face_index), grid_(grid) {
+  m_ = 20 + 1 + 5;
+  for (const double sk : grid_.approach) m_ += 15 + (InKeepOut(sk) ? 2 : 0);
+  m_ += 17 * int(grid_.descent.size());
 }
 
 void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -91,9 +121,8 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
   const JointVector a = (1.0 - margin) * options_.acceleration_limits;
   const double big = 1e19;  // Ipopt's "no bound"
   int r = 20;  // the equalities have [0, 0]
-  const int K = options_.samples_per_segment;
   for (int seg = 0; seg < 2; ++seg) {
-    for (int k = 1; k < K; ++k) {
+    for (const double sk : seg == 0 ? grid_.approach : grid_.descent) {
       lower->segment<5>(r) = q_lo;
       upper->segment<5>(r) = q_hi;
       lower->segment<5>(r + 5) = -v;
@@ -101,7 +130,7 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
       lower->segment<5>(r + 10) = -a;
       upper->segment<5>(r + 10) = a;
       r += 15;
-      if (seg == 0 && k >= K / 2) {
+      if (seg == 0 && InKeepOut(sk)) {
         (*lower)[r] = options_.keep_out_z_m;
         (*upper)[r] = big;
         (*lower)[r + 1] = options_.keep_out_z_m;
@@ -126,7 +155,9 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
 
 double InterceptionNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
   const InterceptionPlan plan = ToPlan(x);
-  const int K = options_.samples_per_segment;
+  // The effort's quadrature has its own fixed grid, so that refining the
+  // constraint grid does not change the objective.
+  const int K = options_.check_samples_per_segment;
   const double w = options_.effort_weight;
   double f = x[kT];
   if (gradient) {
@@ -226,14 +257,12 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     if (jacobian) Jfull.middleRows(base, 10) = scratch;
   }
   int r = 20;
-  const int K = options_.samples_per_segment;
   Mat5x rows;
   Eigen::Matrix<double, 1, kNumVariables> dt = Eigen::Matrix<double, 1, kNumVariables>::Zero();
   dt[kT] = 1.0;
   for (int seg = 0; seg < 2; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
-    for (int k = 1; k < K; ++k) {
-      const double sk = double(k) / K;
+    for (const double sk : seg == 0 ? grid_.approach : grid_.descent) {
       const SegmentPoint p = s.At(sk);
       g->segment<5>(r) = p.q.value;
       g->segment<5>(r + 5) = p.qd.value;
@@ -250,7 +279,7 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         Jfull.middleRows<5>(r + 10) = rows;
       }
       r += 15;
-      if (seg == 0 && k >= K / 2) {
+      if (seg == 0 && InKeepOut(sk)) {
         const Kinematics kin(model_, p.q.value);
         (*g)[r] = kin.p_E.z();
         (*g)[r + 1] = kin.o4.z();
@@ -314,9 +343,8 @@ std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
       add(r, {kT});
     }
   }
-  const int K = options_.samples_per_segment;
   for (int seg = 0; seg < 2; ++seg) {
-    for (int k = 1; k < K; ++k) {
+    for (const double sk : seg == 0 ? grid_.approach : grid_.descent) {
       for (int kind = 0; kind < 3; ++kind) {  // q, qd, qdd
         for (int i = 0; i < 5; ++i, ++r) {
           if (seg == 0) {
@@ -326,7 +354,7 @@ std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
           }
         }
       }
-      if (seg == 0 && k >= K / 2) {
+      if (seg == 0 && InKeepOut(sk)) {
         for (int j = 0; j < 2; ++j, ++r) {
           add_range(r, 0, 10);
           add(r, {kT});
@@ -353,6 +381,63 @@ InterceptionPlan InterceptionNlp::ToPlan(const Eigen::VectorXd& x) const {
                   options_.descent_duration_s};
   plan.co_move_duration_s = options_.co_move_duration_s;
   return plan;
+}
+
+std::vector<RowKey> InterceptionNlp::RowKeys() const {
+  std::vector<RowKey> keys;
+  for (int j = 0; j < 20; ++j) keys.emplace_back(0, 0.0, j);
+  for (const double sk : grid_.approach) {
+    for (int j = 0; j < 15 + (InKeepOut(sk) ? 2 : 0); ++j) keys.emplace_back(1, sk, j);
+  }
+  for (const double sk : grid_.descent) {
+    for (int j = 0; j < 17; ++j) keys.emplace_back(2, sk, j);
+  }
+  for (int j = 0; j < 6; ++j) keys.emplace_back(3, 0.0, j);
+  return keys;
+}
+
+SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
+  const InterceptionPlan plan = ToPlan(x);
+  const double margin = options_.limit_margin;
+  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
+  const JointVector range = hi - lo;
+  // Half the NLP's tightening: the grid enforces the margin, the check
+  // accepts half of it, so a point enters the grid only if it uses more.
+  const JointVector q_lo = lo + 0.25 * margin * range, q_hi = hi - 0.25 * margin * range;
+  const JointVector v = (1.0 - 0.5 * margin) * model_.velocity_limits();
+  const JointVector a = (1.0 - 0.5 * margin) * options_.acceleration_limits;
+  const double t_a = t0_ + x[kT];
+  const int K = options_.check_samples_per_segment;
+  SampleGrid out;
+  const auto in_grid = [](const std::vector<double>& g, double s) {
+    for (const double gs : g) {
+      if (std::abs(gs - s) < 1e-9) return true;
+    }
+    return false;
+  };
+  for (int seg = 0; seg < 2; ++seg) {
+    const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
+    const std::vector<double>& grid = seg == 0 ? grid_.approach : grid_.descent;
+    for (int k = 1; k < K; ++k) {
+      const double sk = double(k) / K;
+      if (in_grid(grid, sk)) continue;
+      const SegmentPoint p = s.At(sk);
+      bool bad = (p.q.value - q_hi).maxCoeff() > 0 || (q_lo - p.q.value).maxCoeff() > 0 ||
+                 (p.qd.value.cwiseAbs() - v).maxCoeff() > 0 ||
+                 (p.qdd.value.cwiseAbs() - a).maxCoeff() > 0;
+      if (!bad && seg == 0 && InKeepOut(sk)) {
+        const Kinematics kin(model_, p.q.value);
+        bad = std::min(kin.p_E.z(), kin.o4.z()) < options_.keep_out_z_m - 0.001;
+      }
+      if (!bad && seg == 1) {
+        const Kinematics kin(model_, p.q.value);
+        const Eigen::Vector3d e = kin.p_E - block_.Position(t_a + sk * options_.descent_duration_s);
+        bad = e.head<2>().norm() > options_.corridor_radius_m + 0.001 || e.z() < -0.002;
+      }
+      if (bad) (seg == 0 ? out.approach : out.descent).push_back(sk);
+    }
+  }
+  return out;
 }
 
 namespace {

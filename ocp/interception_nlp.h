@@ -4,6 +4,7 @@
 // evaluated with Eigen (no Ipopt types): values, bounds, exact gradient and
 // dense constraint Jacobian.
 
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,10 +18,28 @@ namespace lynxstack::ocp::internal {
 inline constexpr int kNumVariables = 21;  // q_a, qd_a, q_g, qd_g, T
 inline constexpr int kT = 20;
 
+// Where the sampled inequalities are imposed: normalised times s in (0, 1)
+// of the approach and the descent segments, each list increasing.
+struct SampleGrid {
+  std::vector<double> approach, descent;
+  // s = k / K, k = 1 .. K - 1, on both segments.
+  static SampleGrid Uniform(int samples_per_segment);
+  // The union (each list sorted, duplicates within 1e-12 dropped).
+  SampleGrid Merged(const SampleGrid& more) const;
+  bool empty() const { return approach.empty() && descent.empty(); }
+};
+
+// A constraint row's identity across grids: (part, s, index within the
+// part's block). part 0: the 20 equalities; 1: an approach sample; 2: a
+// descent sample; 3: the co-moving rows. For carrying multipliers over when
+// the grid is refined.
+using RowKey = std::tuple<int, double, int>;
+
 class InterceptionNlp {
  public:
   InterceptionNlp(const LynxModel& model, const InterceptionOptions& options, const JointVector& q0,
-                  const JointVector& qd0, double t0_s, const BlockMotion& block, int face_index);
+                  const JointVector& qd0, double t0_s, const BlockMotion& block, int face_index,
+                  const SampleGrid& grid);
 
   int num_constraints() const { return m_; }
   void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
@@ -31,6 +50,16 @@ class InterceptionNlp {
   void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jacobian) const;
 
   InterceptionPlan ToPlan(const Eigen::VectorXd& x) const;
+
+  // The check pass: the points of a uniform grid of
+  // options.check_samples_per_segment per segment, not already in this
+  // NLP's grid, where the trajectory of x breaks a sampled constraint by more
+  // than half its margin (joint limits at (1 - margin / 2), the keep-out and
+  // the corridor by 1 mm). Empty: x is good between the samples too.
+  SampleGrid Violations(const Eigen::VectorXd& x) const;
+
+  std::vector<RowKey> RowKeys() const;
+  const SampleGrid& grid() const { return grid_; }
 
   // The Jacobian's structural non-zeros, row by row (each row's columns in
   // increasing order): joint-sample rows touch only their joint's end
@@ -52,6 +81,7 @@ class InterceptionNlp {
   double t0_;
   const BlockMotion& block_;
   int face_;
+  SampleGrid grid_;
   int m_ = 0;
 };
 

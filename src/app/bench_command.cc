@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,8 @@ nlohmann::ordered_json ToJson(const ocp::SolverStats& s, bool warm) {
                               {"cold_ms", ToJson(s.cold_ms)}};
   if (warm) j["warm_ms"] = ToJson(s.warm_ms);
   j["iterations"] = ToJson(s.iterations);
+  if (warm) j["warm_iterations"] = ToJson(s.warm_iterations);
+  j["refined_fraction"] = s.refined_fraction;
   return j;
 }
 
@@ -40,6 +43,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
     int problems = 200;
     std::uint64_t seed = 1;
     bool json = false;
+    std::string hessian = "difference";
   };
   auto f = std::make_shared<Flags>();
   cmd->add_option("--problems", f->problems, "number of seeded problems")
@@ -47,12 +51,21 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--seed", f->seed, "seed")->capture_default_str();
   cmd->add_flag("--json", f->json, "print JSON");
+  cmd->add_option("--hessian", f->hessian,
+                  "Ipopt's Hessian: central differences of the exact gradient, or L-BFGS")
+      ->check(CLI::IsMember({"difference", "lbfgs"}))
+      ->capture_default_str();
   cmd->callback([&action, f] {
     action = [f] {
-      const ocp::InterceptionBenchmarkResult r = ocp::RunInterceptionBenchmark(f->problems, f->seed);
+      ocp::InterceptionOptions options;
+      options.hessian = f->hessian == "lbfgs" ? ocp::HessianMode::kLimitedMemory
+                                              : ocp::HessianMode::kCentralDifferenceOfGradient;
+      const ocp::InterceptionBenchmarkResult r =
+          ocp::RunInterceptionBenchmark(f->problems, f->seed, options);
       if (f->json) {
         nlohmann::ordered_json j;
         j["problems"] = r.problems;
+        j["hessian"] = f->hessian;
         j["feasible"] = r.feasible;
         j["no_start"] = r.no_start;
         j["ipopt"] = ToJson(r.ipopt, true);
@@ -74,6 +87,11 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
           }
           std::printf(" %10.0f %10.0f\n", s.iterations.median, s.iterations.p90);
         }
+        std::printf("ipopt warm iterations median %.0f, p90 %.0f; refined by the check pass: "
+                    "ipopt %.1f%%, slsqp %.1f%% (Hessian: %s)\n",
+                    r.ipopt.warm_iterations.median, r.ipopt.warm_iterations.p90,
+                    100 * r.ipopt.refined_fraction, 100 * r.slsqp.refined_fraction,
+                    f->hessian.c_str());
       }
       return kExitOk;
     };

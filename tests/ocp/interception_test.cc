@@ -7,7 +7,9 @@
 #include "interception_nlp.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
 #include "test_utils/compare_matrices.h"
 
@@ -60,7 +62,11 @@ TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
   const TurntableBlockMotion block = Block(-2.4);
   JointVector q0 = JointVector::Zero(), qd0 = JointVector::Zero();
   qd0[0] = 0.2;
-  const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1);
+  // A grid with the coarse points and uneven ones, both halves of the
+  // approach (the keep-out rows start at s = 0.5).
+  internal::SampleGrid grid = internal::SampleGrid::Uniform(4);
+  grid = grid.Merged({{0.1, 0.6, 0.93}, {0.3, 0.71}});
+  const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1, grid);
   RandomStream rng(17);
   for (int trial = 0; trial < 50; ++trial) {
     Eigen::VectorXd x(internal::kNumVariables);
@@ -112,6 +118,24 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
   }
   EXPECT_LE(worst_pos, 0.0);
   EXPECT_LE(worst_vel, 0.0);
+  // Keep-out over the second half of the approach (gripper and wrist
+  // centre), corridor during the descent: the check pass holds them to 1 mm
+  // on its 32-point grid; 2 mm between its points.
+  double lowest = 1e9, widest = 0.0, deepest = 1e9;
+  for (double t = plan.t0_s + 0.5 * plan.approach.duration_s; t <= plan.t_approach_s(); t += dt) {
+    plan.Sample(t, &q, &qd);
+    const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
+    lowest = std::min({lowest, f.X_BF[kNumArmJoints].translation().z(), f.X_BF[4].translation().z()});
+  }
+  for (double t = plan.t_approach_s(); t <= plan.t_grasp_s(); t += dt) {
+    plan.Sample(t, &q, &qd);
+    const Eigen::Vector3d e = EndEffectorPose(model, q).translation() - block.Position(t);
+    widest = std::max(widest, e.head<2>().norm());
+    deepest = std::min(deepest, e.z());
+  }
+  EXPECT_GE(lowest, options.keep_out_z_m - 0.002);
+  EXPECT_LE(widest, options.corridor_radius_m + 0.002);
+  EXPECT_GE(deepest, -0.003);
   // Finite-difference acceleration over 1 ms: within 0.1 rad/s^2 of exact.
   EXPECT_LE(worst_acc, 0.1);
   // At the grasp: on the block, pointing down, moving with it.
@@ -174,6 +198,41 @@ TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {
   ExpectPlanHonoursItsConstraints(warm.plan, updated, InterceptionOptions{});
   // The grasp time moves little.
   EXPECT_NEAR(warm.plan.t_grasp_s(), cold.plan.t_grasp_s(), 0.1);
+}
+
+// Seeded problems as a match poses them (any phase, 0.3 to 1.0 rad/s, the
+// arm at rest at its start or hovering over the table), on a deliberately
+// coarse grid (one sample per segment): the check pass must refine some,
+// and every plan returned must hold between its samples. With both
+// Hessians.
+TEST(InterceptionPlanner, CheckPassRefinesUntilTheTrajectoryHoldsBetweenSamples) {
+  const LynxModel model = LynxModel::Al5d();
+  for (const HessianMode hessian : {HessianMode::kCentralDifferenceOfGradient, HessianMode::kLimitedMemory}) {
+    InterceptionOptions options;
+    options.samples_per_segment = 2;
+    options.hessian = hessian;
+    InterceptionPlanner planner(model, options);
+    RandomStream rng(5);
+    int solved = 0, refined = 0;
+    for (int k = 0; k < 12; ++k) {
+      const TurntableBlockMotion block({0.2, 0.2}, rng.Uniform(0.3, 1.0), rng.Uniform(0.02, 0.08),
+                                       rng.Uniform(-M_PI, M_PI), rng.Uniform(0, M_PI / 2), 0.06, 0.0);
+      JointVector q0 = JointVector::Zero();
+      if (k % 2 == 1) {
+        const IkResult ik = SolveIk(model, MakePose(TopGraspRotation(0.0), Eigen::Vector3d(0.2, 0.1, 0.12)));
+        ASSERT_TRUE(ik.exact());
+        q0 = ik.solutions.front();
+      }
+      const InterceptionResult r = planner.Plan(q0, JointVector::Zero(), 0.0, block);
+      if (!r.ok()) continue;
+      ++solved;
+      refined += r.refinements > 0 ? 1 : 0;
+      SCOPED_TRACE("problem " + std::to_string(k));
+      ExpectPlanHonoursItsConstraints(r.plan, block, options);
+    }
+    EXPECT_GE(solved, 6);
+    EXPECT_GE(refined, 1);
+  }
 }
 
 TEST(InterceptionPlanner, StatusesInsteadOfThrowing) {

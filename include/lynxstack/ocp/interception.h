@@ -20,8 +20,9 @@
 // normal (fingers across two faces); J_v(q) qd = v_block(t) (3); omega_E . n
 // = 0 (stays vertical) and omega_E . e_z = yaw rate (turns with the block).
 // Inequalities at samples of both segments: joint position, velocity and
-// acceleration limits (tightened by limit_margin, so that the trajectory
-// between samples stays inside the true limits); in the second half of the
+// acceleration limits (tightened by limit_margin; the samples are refined
+// until the trajectory keeps within half the margin on a fine grid, so
+// that it stays inside the true limits between samples); in the second half of the
 // approach the gripper and the wrist centre stay above keep_out_z; during the
 // descent the gripper stays within corridor_radius of the block's vertical
 // and not below its centre; after t_g + tau_c the gripper is still within
@@ -31,7 +32,8 @@
 //
 // First derivatives are exact (analytic kinematics: GeometricJacobian,
 // TwistJacobianWrtQ; QuinticSegment's derivatives; the block motion's); the
-// Hessian is Ipopt's limited-memory approximation.
+// Hessian of the Lagrangian is central differences of that exact gradient
+// (HessianMode; Ipopt's limited-memory approximation is the other choice).
 
 #include <memory>
 #include <string>
@@ -43,6 +45,16 @@
 #include "lynxstack/ocp/quintic_segment.h"
 
 namespace lynxstack::ocp {
+
+// The Hessian of the Lagrangian Ipopt is given.
+enum class HessianMode {
+  // Central differences (step 1e-5) of the exact gradient of the
+  // Lagrangian, grad f + J^T lambda: 42 Jacobian evaluations per Hessian,
+  // accurate to ~1e-9 relative; fewer linear solves per Ipopt iteration than
+  // the quasi-Newton update (docs/BENCHMARKS.md: what each bought).
+  kCentralDifferenceOfGradient,
+  kLimitedMemory,  // Ipopt's L-BFGS
+};
 
 struct InterceptionOptions {
   double approach_height_m = 0.03;
@@ -57,13 +69,21 @@ struct InterceptionOptions {
   // a block (tests/sim, the velocity-limit swing).
   JointVector acceleration_limits = (JointVector() << 20, 20, 30, 50, 50).finished();
   double limit_margin = 0.02;        // sampled limits tightened by 2 %
-  int samples_per_segment = 16;
+  // The sampled inequalities start on a coarse grid (samples_per_segment
+  // intervals per segment); each solution is checked on a fine one
+  // (check_samples_per_segment, also the effort's quadrature), the fine
+  // points that break a constraint by more than half its margin join the
+  // grid and the problem is re-solved warm, at most max_refinements times.
+  int samples_per_segment = 4;
+  int check_samples_per_segment = 32;
+  int max_refinements = 4;
   double keep_out_z_m = 0.085;       // base frame; the turntable's blocks reach 0.07
   double corridor_radius_m = 0.005;
   double co_move_tolerance_m = 0.003;
   double effort_weight = 1e-3;
   int max_iterations = 100;
   double tolerance = 1e-6;
+  HessianMode hessian = HessianMode::kCentralDifferenceOfGradient;
 
   bool IsValid(std::string* why) const;
 };
@@ -73,7 +93,7 @@ enum class InterceptionStatus {
   kAcceptable,       // Ipopt's "solved to acceptable level"
   kNoStart,          // the block is not reachable from the top at any tried time
   kInfeasible,
-  kIterationLimit,
+  kIterationLimit,   // Ipopt's iteration limit, or the check pass still failing after max_refinements
   kSolverError,
   kInvalidInput,
 };
@@ -98,7 +118,9 @@ struct InterceptionResult {
   InterceptionStatus status = InterceptionStatus::kInvalidInput;
   std::string message;
   InterceptionPlan plan;
-  int iterations = 0;
+  int iterations = 0;   // Ipopt iterations, summed over the refinements
+  int refinements = 0;  // re-solves after a failed check
+  int grid_points = 0;  // samples per solve at the end (both segments)
   double objective = 0.0;
   double constraint_violation = 0.0;
   bool ok() const {

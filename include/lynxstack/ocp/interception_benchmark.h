@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string>
 
+#include "lynxstack/ocp/interception.h"
+
 namespace lynxstack::ocp {
 
 struct Quantiles {
@@ -21,6 +23,8 @@ struct SolverStats {
   Quantiles cold_ms;
   Quantiles warm_ms;          // Ipopt only (SLSQP has no warm start here)
   Quantiles iterations;       // Ipopt iterations or SLSQP objective evaluations
+  Quantiles warm_iterations;  // Ipopt only
+  double refined_fraction = 0.0;  // of successful cold solves, those the check pass refined
 };
 
 struct InterceptionBenchmarkResult {
@@ -32,6 +36,7 @@ struct InterceptionBenchmarkResult {
   int warm_succeeded = 0;
 };
 
-InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed);
+InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed,
+                                                     const InterceptionOptions& options = {});
 
 }  // namespace lynxstack::ocp
