@@ -9,6 +9,9 @@ lynxstack_add_module(NAME ocp
   SOURCES
     block_motion.cc
     quintic_segment.cc
+    planning.cc
+    trajectory_nlp.cc
+    ipopt_runner.cc
     interception_nlp.cc
     interception.cc
     slsqp_interception.cc

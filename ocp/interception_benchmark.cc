@@ -105,7 +105,7 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
     }
     // SLSQP with the same check-and-refine pass as the planner.
     t_start = std::chrono::steady_clock::now();
-    internal::SampleGrid grid = internal::SampleGrid::Uniform(options.samples_per_segment);
+    internal::SampleGrid grid = internal::SampleGrid::Uniform(2, options.samples_per_segment);
     internal::SlsqpOutcome s;
     int evaluations = 0;
     Eigen::VectorXd x = x0;

@@ -11,70 +11,6 @@
 #include <limits>
 
 namespace lynxstack::ocp::internal {
-namespace {
-
-using Mat5x = Eigen::Matrix<double, 5, kNumVariables>;
-
-struct Kinematics {
-  LynxFramePoses frames;
-  LynxJacobian J;
-  Eigen::Vector3d p_E, x_E, z_E, e_r, n, o4;
-  explicit Kinematics(const LynxModel& model, const JointVector& q)
-      : frames(ForwardKinematicsAllFrames(model, q)), J(GeometricJacobian(model, q)) {
-    const Eigen::Isometry3d& X_BE = frames.X_BF[kNumArmJoints];
-    p_E = X_BE.translation();
-    x_E = X_BE.linear().col(0);
-    z_E = X_BE.linear().col(2);
-    e_r = frames.X_BF[1].linear().col(0);  // the arm plane's outward direction
-    n = frames.X_BF[1].linear().col(2);    // its normal, the pitch axis
-    o4 = frames.X_BF[4].translation();     // the wrist centre
-  }
-  // d(o4)/dq (3 x 5): joint i < 4 moves it by z_i x (o4 - o_i).
-  Eigen::Matrix<double, 3, 5> WristJacobian() const {
-    Eigen::Matrix<double, 3, 5> W = Eigen::Matrix<double, 3, 5>::Zero();
-    for (int i = 0; i < 4; ++i) {
-      W.col(i) = frames.X_BF[i].linear().col(2).cross(o4 - frames.X_BF[i].translation());
-    }
-    return W;
-  }
-};
-
-// Rows of a segment sample's derivatives with respect to x.
-void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col, int v1_col,
-                     int t_col, Mat5x* rows) {
-  rows->setZero();
-  for (int i = 0; i < 5; ++i) {
-    if (q0_col >= 0) (*rows)(i, q0_col + i) = s.d_q0;
-    if (v0_col >= 0) (*rows)(i, v0_col + i) = s.d_v0;
-    (*rows)(i, q1_col + i) = s.d_q1;
-    (*rows)(i, v1_col + i) = s.d_v1;
-    if (t_col >= 0) (*rows)(i, t_col) = s.d_T[i];
-  }
-}
-
-}  // namespace
-
-SampleGrid SampleGrid::Uniform(int samples_per_segment) {
-  SampleGrid g;
-  for (int k = 1; k < samples_per_segment; ++k) {
-    g.approach.push_back(double(k) / samples_per_segment);
-    g.descent.push_back(double(k) / samples_per_segment);
-  }
-  return g;
-}
-
-SampleGrid SampleGrid::Merged(const SampleGrid& more) const {
-  const auto merge = [](std::vector<double> a, const std::vector<double>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    std::sort(a.begin(), a.end());
-    std::vector<double> out;
-    for (const double v : a) {
-      if (out.empty() || v - out.back() > 1e-12) out.push_back(v);
-    }
-    return out;
-  };
-  return {merge(approach, more.approach), merge(descent, more.descent)};
-}
 
 namespace {
 
@@ -90,8 +26,8 @@ InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptio
     : model_(model), options_(options), q0_(q0), qd0_(qd0), t0_(t0_s), block_(block),
       face_(face_index), grid_(grid) {
   m_ = 20 + 1 + 5;
-  for (const double sk : grid_.approach) m_ += 15 + (InKeepOut(sk) ? 2 : 0);
-  m_ += 17 * int(grid_.descent.size());
+  for (const double sk : grid_.segments[0]) m_ += 15 + (InKeepOut(sk) ? 2 : 0);
+  m_ += 17 * int(grid_.segments[1].size());
 }
 
 void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -122,7 +58,7 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
   const double big = 1e19;  // Ipopt's "no bound"
   int r = 20;  // the equalities have [0, 0]
   for (int seg = 0; seg < 2; ++seg) {
-    for (const double sk : seg == 0 ? grid_.approach : grid_.descent) {
+    for (const double sk : seg == 0 ? grid_.segments[0] : grid_.segments[1]) {
       lower->segment<5>(r) = q_lo;
       upper->segment<5>(r) = q_hi;
       lower->segment<5>(r + 5) = -v;
@@ -262,7 +198,7 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
   dt[kT] = 1.0;
   for (int seg = 0; seg < 2; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
-    for (const double sk : seg == 0 ? grid_.approach : grid_.descent) {
+    for (const double sk : seg == 0 ? grid_.segments[0] : grid_.segments[1]) {
       const SegmentPoint p = s.At(sk);
       g->segment<5>(r) = p.q.value;
       g->segment<5>(r + 5) = p.qd.value;
@@ -344,7 +280,7 @@ std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
     }
   }
   for (int seg = 0; seg < 2; ++seg) {
-    for (const double sk : seg == 0 ? grid_.approach : grid_.descent) {
+    for (const double sk : seg == 0 ? grid_.segments[0] : grid_.segments[1]) {
       for (int kind = 0; kind < 3; ++kind) {  // q, qd, qdd
         for (int i = 0; i < 5; ++i, ++r) {
           if (seg == 0) {
@@ -386,10 +322,10 @@ InterceptionPlan InterceptionNlp::ToPlan(const Eigen::VectorXd& x) const {
 std::vector<RowKey> InterceptionNlp::RowKeys() const {
   std::vector<RowKey> keys;
   for (int j = 0; j < 20; ++j) keys.emplace_back(0, 0.0, j);
-  for (const double sk : grid_.approach) {
+  for (const double sk : grid_.segments[0]) {
     for (int j = 0; j < 15 + (InKeepOut(sk) ? 2 : 0); ++j) keys.emplace_back(1, sk, j);
   }
-  for (const double sk : grid_.descent) {
+  for (const double sk : grid_.segments[1]) {
     for (int j = 0; j < 17; ++j) keys.emplace_back(2, sk, j);
   }
   for (int j = 0; j < 6; ++j) keys.emplace_back(3, 0.0, j);
@@ -409,6 +345,7 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
   const double t_a = t0_ + x[kT];
   const int K = options_.check_samples_per_segment;
   SampleGrid out;
+  out.segments.resize(2);
   const auto in_grid = [](const std::vector<double>& g, double s) {
     for (const double gs : g) {
       if (std::abs(gs - s) < 1e-9) return true;
@@ -417,7 +354,7 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
   };
   for (int seg = 0; seg < 2; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
-    const std::vector<double>& grid = seg == 0 ? grid_.approach : grid_.descent;
+    const std::vector<double>& grid = grid_.segments[std::size_t(seg)];
     for (int k = 1; k < K; ++k) {
       const double sk = double(k) / K;
       if (in_grid(grid, sk)) continue;
@@ -434,7 +371,7 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
         const Eigen::Vector3d e = kin.p_E - block_.Position(t_a + sk * options_.descent_duration_s);
         bad = e.head<2>().norm() > options_.corridor_radius_m + 0.001 || e.z() < -0.002;
       }
-      if (bad) (seg == 0 ? out.approach : out.descent).push_back(sk);
+      if (bad) out.segments[std::size_t(seg)].push_back(sk);
     }
   }
   return out;

@@ -12,42 +12,24 @@
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/block_motion.h"
 #include "lynxstack/ocp/interception.h"
+#include "trajectory_nlp.h"
 
 namespace lynxstack::ocp::internal {
 
-inline constexpr int kNumVariables = 21;  // q_a, qd_a, q_g, qd_g, T
-inline constexpr int kT = 20;
-
-// Where the sampled inequalities are imposed: normalised times s in (0, 1)
-// of the approach and the descent segments, each list increasing.
-struct SampleGrid {
-  std::vector<double> approach, descent;
-  // s = k / K, k = 1 .. K - 1, on both segments.
-  static SampleGrid Uniform(int samples_per_segment);
-  // The union (each list sorted, duplicates within 1e-12 dropped).
-  SampleGrid Merged(const SampleGrid& more) const;
-  bool empty() const { return approach.empty() && descent.empty(); }
-};
-
-// A constraint row's identity across grids: (part, s, index within the
-// part's block). part 0: the 20 equalities; 1: an approach sample; 2: a
-// descent sample; 3: the co-moving rows. For carrying multipliers over when
-// the grid is refined.
-using RowKey = std::tuple<int, double, int>;
-
-class InterceptionNlp {
+// Segments: 0 the approach, 1 the descent.
+class InterceptionNlp final : public TrajectoryNlp {
  public:
   InterceptionNlp(const LynxModel& model, const InterceptionOptions& options, const JointVector& q0,
                   const JointVector& qd0, double t0_s, const BlockMotion& block, int face_index,
                   const SampleGrid& grid);
 
-  int num_constraints() const { return m_; }
-  void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
-  void ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
-
-  double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const;
-  // g(x) and, if jacobian is not null, dg/dx (m x 21, dense).
-  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jacobian) const;
+  int num_constraints() const override { return m_; }
+  int num_equalities() const override { return 20; }
+  void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
+  void ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
+  double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const override;
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
+                   Eigen::MatrixXd* jacobian) const override;
 
   InterceptionPlan ToPlan(const Eigen::VectorXd& x) const;
 
@@ -56,16 +38,15 @@ class InterceptionNlp {
   // NLP's grid, where the trajectory of x breaks a sampled constraint by more
   // than half its margin (joint limits at (1 - margin / 2), the keep-out and
   // the corridor by 1 mm). Empty: x is good between the samples too.
-  SampleGrid Violations(const Eigen::VectorXd& x) const;
-
-  std::vector<RowKey> RowKeys() const;
+  SampleGrid Violations(const Eigen::VectorXd& x) const override;
+  std::vector<RowKey> RowKeys() const override;
   const SampleGrid& grid() const { return grid_; }
 
   // The Jacobian's structural non-zeros, row by row (each row's columns in
   // increasing order): joint-sample rows touch only their joint's end
   // values (and T), kinematic rows their configuration's variables and T.
   // Entries outside it are zero for every x (a test checks).
-  std::vector<std::pair<int, int>> JacobianStructure() const;
+  std::vector<std::pair<int, int>> JacobianStructure() const override;
 
  private:
   using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, kNumVariables>;

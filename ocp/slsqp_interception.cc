@@ -9,7 +9,7 @@ namespace lynxstack::ocp::internal {
 namespace {
 
 struct Context {
-  const InterceptionNlp* nlp;
+  const TrajectoryNlp* nlp;
   std::vector<int> rows;     // inequality k comes from constraint rows[k]...
   std::vector<double> sign;  // ...as sign * (g - bound) <= 0
   std::vector<double> bound;
@@ -63,7 +63,7 @@ void Inequalities(unsigned m, double* result, unsigned n, const double* x, doubl
 
 }  // namespace
 
-SlsqpOutcome SolveWithSlsqp(const InterceptionNlp& nlp, const Eigen::VectorXd& x0, double tolerance,
+SlsqpOutcome SolveWithSlsqp(const TrajectoryNlp& nlp, const Eigen::VectorXd& x0, double tolerance,
                             int max_evaluations) {
   SlsqpOutcome out;
   Eigen::VectorXd xl, xu, gl, gu;
@@ -71,7 +71,7 @@ SlsqpOutcome SolveWithSlsqp(const InterceptionNlp& nlp, const Eigen::VectorXd& x
   nlp.ConstraintBounds(&gl, &gu);
   Context c;
   c.nlp = &nlp;
-  for (int r = 20; r < nlp.num_constraints(); ++r) {
+  for (int r = nlp.num_equalities(); r < nlp.num_constraints(); ++r) {
     if (gl[r] > -1e19) {
       c.rows.push_back(r);
       c.sign.push_back(-1.0);
@@ -87,7 +87,8 @@ SlsqpOutcome SolveWithSlsqp(const InterceptionNlp& nlp, const Eigen::VectorXd& x
   opt.set_lower_bounds(std::vector<double>(xl.data(), xl.data() + xl.size()));
   opt.set_upper_bounds(std::vector<double>(xu.data(), xu.data() + xu.size()));
   opt.set_min_objective(Objective, &c);
-  opt.add_equality_mconstraint(Equalities, &c, std::vector<double>(20, tolerance));
+  opt.add_equality_mconstraint(Equalities, &c,
+                               std::vector<double>(std::size_t(nlp.num_equalities()), tolerance));
   opt.add_inequality_mconstraint(Inequalities, &c, std::vector<double>(c.rows.size(), tolerance));
   opt.set_ftol_rel(1e-10);
   opt.set_xtol_rel(1e-10);

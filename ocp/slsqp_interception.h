@@ -1,13 +1,14 @@
 #pragma once
 
-// Internal to lynxstack::ocp: the interception NLP solved by NLopt's SLSQP,
-// the benchmark's peer. Same NLP, same starting point, same derivatives.
+// Internal to lynxstack::ocp: a trajectory NLP (trajectory_nlp.h) solved by
+// NLopt's SLSQP, the benchmark's peer. Same NLP, same starting point, same
+// derivatives.
 
 #include <string>
 
 #include <Eigen/Core>
 
-#include "interception_nlp.h"
+#include "trajectory_nlp.h"
 
 namespace lynxstack::ocp::internal {
 
@@ -19,7 +20,7 @@ struct SlsqpOutcome {
   std::string message;
 };
 
-SlsqpOutcome SolveWithSlsqp(const InterceptionNlp& nlp, const Eigen::VectorXd& x0, double tolerance,
+SlsqpOutcome SolveWithSlsqp(const TrajectoryNlp& nlp, const Eigen::VectorXd& x0, double tolerance,
                             int max_evaluations);
 
 }  // namespace lynxstack::ocp::internal

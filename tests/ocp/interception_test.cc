@@ -64,8 +64,8 @@ TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
   qd0[0] = 0.2;
   // A grid with the coarse points and uneven ones, both halves of the
   // approach (the keep-out rows start at s = 0.5).
-  internal::SampleGrid grid = internal::SampleGrid::Uniform(4);
-  grid = grid.Merged({{0.1, 0.6, 0.93}, {0.3, 0.71}});
+  internal::SampleGrid grid = internal::SampleGrid::Uniform(2, 4);
+  grid = grid.Merged({{{0.1, 0.6, 0.93}, {0.3, 0.71}}});
   const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1, grid);
   RandomStream rng(17);
   for (int trial = 0; trial < 50; ++trial) {

@@ -42,19 +42,10 @@
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/block_motion.h"
+#include "lynxstack/ocp/planning.h"
 #include "lynxstack/ocp/quintic_segment.h"
 
 namespace lynxstack::ocp {
-
-// The Hessian of the Lagrangian Ipopt is given.
-enum class HessianMode {
-  // Central differences (step 1e-5) of the exact gradient of the
-  // Lagrangian, grad f + J^T lambda: 42 Jacobian evaluations per Hessian,
-  // accurate to ~1e-9 relative; fewer linear solves per Ipopt iteration than
-  // the quasi-Newton update (docs/BENCHMARKS.md: what each bought).
-  kCentralDifferenceOfGradient,
-  kLimitedMemory,  // Ipopt's L-BFGS
-};
 
 struct InterceptionOptions {
   double approach_height_m = 0.03;
@@ -88,17 +79,7 @@ struct InterceptionOptions {
   bool IsValid(std::string* why) const;
 };
 
-enum class InterceptionStatus {
-  kSolved,
-  kAcceptable,       // Ipopt's "solved to acceptable level"
-  kNoStart,          // the block is not reachable from the top at any tried time
-  kInfeasible,
-  kIterationLimit,   // Ipopt's iteration limit, or the check pass still failing after max_refinements
-  kSolverError,
-  kInvalidInput,
-};
-
-const char* ToString(InterceptionStatus status);
+using InterceptionStatus = PlanStatus;  // kNoStart: no top grasp reachable within the horizon
 
 struct InterceptionPlan {
   double t0_s = 0.0;

@@ -1,0 +1,285 @@
+#include "ipopt_runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+namespace lynxstack::ocp::internal {
+namespace {
+
+// Ipopt's view of a TrajectoryNlp: sparse Jacobian from the NLP's structure;
+// the Hessian of the Lagrangian by central differences of its exact
+// gradient, or none (L-BFGS).
+class IpoptTrajectory final : public Ipopt::TNLP {
+ public:
+  IpoptTrajectory(const TrajectoryNlp& nlp, bool exact_hessian, const PrimalDual& start)
+      : nlp_(nlp), exact_hessian_(exact_hessian), start_(start),
+        warm_(start.lambda.size() == nlp.num_constraints()), structure_(nlp.JacobianStructure()) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = kNumVariables;
+    m = nlp_.num_constraints();
+    nnz_jac_g = Ipopt::Index(structure_.size());
+    nnz_h_lag = exact_hessian_ ? kNumVariables * (kNumVariables + 1) / 2 : 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+    Eigen::VectorXd lo, hi;
+    nlp_.VariableBounds(&lo, &hi);
+    Eigen::Map<Eigen::VectorXd>(x_l, n) = lo;
+    Eigen::Map<Eigen::VectorXd>(x_u, n) = hi;
+    nlp_.ConstraintBounds(&lo, &hi);
+    Eigen::Map<Eigen::VectorXd>(g_l, m) = lo;
+    Eigen::Map<Eigen::VectorXd>(g_u, m) = hi;
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override {
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = start_.x;
+    if ((init_z || init_lambda) && !warm_) return false;
+    if (init_z) {
+      Eigen::Map<Eigen::VectorXd>(z_L, n) = start_.z_l;
+      Eigen::Map<Eigen::VectorXd>(z_U, n) = start_.z_u;
+    }
+    if (init_lambda) Eigen::Map<Eigen::VectorXd>(lambda, m) = start_.lambda;
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& obj) override {
+    obj = nlp_.Objective(Eigen::Map<const Eigen::VectorXd>(x, n), nullptr);
+    return std::isfinite(obj);
+  }
+
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad) override {
+    Eigen::VectorXd g;
+    nlp_.Objective(Eigen::Map<const Eigen::VectorXd>(x, n), &g);
+    Eigen::Map<Eigen::VectorXd>(grad, n) = g;
+    return g.allFinite();
+  }
+
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
+    Eigen::VectorXd gv;
+    nlp_.Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &gv, nullptr);
+    Eigen::Map<Eigen::VectorXd>(g, m) = gv;
+    return gv.allFinite();
+  }
+
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
+                  Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (std::size_t k = 0; k < structure_.size(); ++k) {
+        i_row[k] = structure_[k].first;
+        j_col[k] = structure_[k].second;
+      }
+      return true;
+    }
+    Eigen::VectorXd g;
+    Eigen::MatrixXd J;
+    nlp_.Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &g, &J);
+    for (std::size_t k = 0; k < structure_.size(); ++k) {
+      values[k] = J(structure_[k].first, structure_[k].second);
+    }
+    return J.allFinite();
+  }
+
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index m,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* i_row,
+              Ipopt::Index* j_col, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      int k = 0;
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j <= i; ++j, ++k) {
+          i_row[k] = i;
+          j_col[k] = j;
+        }
+      }
+      return true;
+    }
+    // H = d/dx (obj_factor grad f + J^T lambda), by central differences of
+    // the exact gradient (step 1e-5 on O(1) variables: truncation ~1e-10,
+    // rounding ~1e-11), symmetrised; Ipopt takes the lower triangle.
+    const Eigen::Map<const Eigen::VectorXd> lam(lambda, m);
+    const auto grad_l = [&](const Eigen::VectorXd& xv) {
+      Eigen::VectorXd gf, g;
+      Eigen::MatrixXd J;
+      nlp_.Objective(xv, &gf);
+      nlp_.Constraints(xv, &g, &J);
+      return Eigen::VectorXd(obj_factor * gf + J.transpose() * lam);
+    };
+    const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(x, n);
+    Eigen::MatrixXd H(n, n);
+    const double h = 1e-5;
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd xp = x0, xm = x0;
+      xp[j] += h;
+      xm[j] -= h;
+      H.col(j) = (grad_l(xp) - grad_l(xm)) / (2 * h);
+    }
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j <= i; ++j, ++k) values[k] = 0.5 * (H(i, j) + H(j, i));
+    }
+    return H.allFinite();
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number obj_value,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    status_ = status;
+    solution_.x = Eigen::Map<const Eigen::VectorXd>(x, n);
+    solution_.z_l = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+    solution_.z_u = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+    solution_.lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    objective_ = obj_value;
+  }
+
+  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
+  PrimalDual solution_;
+  double objective_ = 0.0;
+
+ private:
+  const TrajectoryNlp& nlp_;
+  bool exact_hessian_;
+  PrimalDual start_;
+  bool warm_;
+  std::vector<std::pair<int, int>> structure_;
+};
+
+RunStatus FromIpopt(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS: return RunStatus::kSolved;
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return RunStatus::kAcceptable;
+    case Ipopt::LOCAL_INFEASIBILITY: return RunStatus::kInfeasible;
+    case Ipopt::MAXITER_EXCEEDED:
+    case Ipopt::CPUTIME_EXCEEDED: return RunStatus::kIterationLimit;
+    default: return RunStatus::kSolverError;
+  }
+}
+
+const char* Name(RunStatus s) {
+  switch (s) {
+    case RunStatus::kSolved: return "solved";
+    case RunStatus::kAcceptable: return "acceptable";
+    case RunStatus::kInfeasible: return "infeasible";
+    case RunStatus::kIterationLimit: return "iteration_limit";
+    case RunStatus::kSolverError: return "solver_error";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+struct IpoptRunner::Impl {
+  RunSettings settings;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool app_ok = false;
+
+  explicit Impl(const RunSettings& s) : settings(s) {
+    app = IpoptApplicationFactory();
+    app->Options()->SetStringValue("sb", "yes");
+    app->Options()->SetIntegerValue("print_level", std::getenv("LYNX_IPOPT_PRINT") ? 5 : 0);
+    if (std::getenv("LYNX_IPOPT_PRINT")) app->Options()->SetStringValue("print_timing_statistics", "yes");
+    app->Options()->SetStringValue("hessian_approximation",
+                                   s.exact_hessian ? "exact" : "limited-memory");
+    app->Options()->SetNumericValue("tol", s.tolerance);
+    app->Options()->SetNumericValue("constr_viol_tol", s.tolerance);
+    app->Options()->SetIntegerValue("max_iter", s.max_iterations);
+    app->Options()->SetStringValue("linear_solver", "mumps");
+    // MUMPS allocates mumps_mem_percent % more workspace than its estimate on
+    // every factorisation (default 1000); DESIGN.md.
+    app->Options()->SetIntegerValue("mumps_mem_percent", 1);
+    app_ok = app->Initialize() == Ipopt::Solve_Succeeded;
+  }
+
+  // One Ipopt solve; fills out's status, message, solution, objective,
+  // violation, and adds the iterations.
+  void SolveOnce(const TrajectoryNlp& nlp, const PrimalDual& start, RunOutcome* out) {
+    const bool warm = start.lambda.size() == nlp.num_constraints();
+    app->Options()->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    if (warm) {
+      app->Options()->SetNumericValue("warm_start_bound_push", 1e-9);
+      app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-9);
+      app->Options()->SetNumericValue("mu_init", 1e-6);
+      // Near the solution with a small barrier: the monotone update skips
+      // the adaptive oracle's extra work (docs/BENCHMARKS.md).
+      app->Options()->SetStringValue("mu_strategy", "monotone");
+    } else {
+      app->Options()->SetNumericValue("mu_init", 0.1);
+      // From afar, adaptive: half the iterations of monotone here.
+      app->Options()->SetStringValue("mu_strategy", "adaptive");
+    }
+    Ipopt::SmartPtr<IpoptTrajectory> tnlp = new IpoptTrajectory(nlp, settings.exact_hessian, start);
+    app->OptimizeTNLP(tnlp);  // the status is read from finalize_solution
+    out->status = FromIpopt(tnlp->status_);
+    out->iterations += IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
+    if (tnlp->solution_.x.size() != kNumVariables) {
+      out->status = RunStatus::kSolverError;
+      out->message = "Ipopt returned no solution";
+      return;
+    }
+    out->solution = tnlp->solution_;
+    out->objective = tnlp->objective_;
+    Eigen::VectorXd g, lo, hi;
+    nlp.Constraints(out->solution.x, &g, nullptr);
+    nlp.ConstraintBounds(&lo, &hi);
+    out->constraint_violation = std::max({(lo - g).maxCoeff(), (g - hi).maxCoeff(), 0.0});
+    if (!out->ok()) out->message = std::string("Ipopt: ") + Name(out->status);
+  }
+};
+
+IpoptRunner::IpoptRunner(const RunSettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
+IpoptRunner::~IpoptRunner() = default;
+bool IpoptRunner::initialised() const { return impl_->app_ok; }
+
+RunOutcome IpoptRunner::SolveRefined(
+    const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make, SampleGrid grid,
+    const PrimalDual& start) {
+  RunOutcome out;
+  if (!impl_->app_ok) {
+    out.message = "Ipopt failed to initialise";
+    return out;
+  }
+  PrimalDual from = start;
+  for (int pass = 0;; ++pass) {
+    const std::unique_ptr<TrajectoryNlp> nlp = make(grid);
+    out.grid = grid;
+    impl_->SolveOnce(*nlp, from, &out);
+    if (!out.ok()) return out;
+    const SampleGrid more = nlp->Violations(out.solution.x);
+    if (more.empty()) return out;
+    if (pass == impl_->settings.max_refinements) {
+      out.status = RunStatus::kIterationLimit;
+      out.message = "the trajectory still breaks its limits between samples after " +
+                    std::to_string(pass) + " refinements";
+      return out;
+    }
+    // Re-solve on the refined grid from this solution; the rows it had
+    // keep their multipliers, new rows start at zero.
+    const std::vector<RowKey> old_keys = nlp->RowKeys();
+    grid = grid.Merged(more);
+    const std::vector<RowKey> new_keys = make(grid)->RowKeys();
+    std::map<RowKey, int> index;
+    for (std::size_t i = 0; i < old_keys.size(); ++i) index[old_keys[i]] = int(i);
+    from = out.solution;
+    from.lambda.setZero(long(new_keys.size()));
+    for (std::size_t i = 0; i < new_keys.size(); ++i) {
+      const auto it = index.find(new_keys[i]);
+      if (it != index.end()) from.lambda[long(i)] = out.solution.lambda[it->second];
+    }
+    ++out.refinements;
+  }
+}
+
+}  // namespace lynxstack::ocp::internal

@@ -1,0 +1,88 @@
+#include "trajectory_nlp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lynxstack::ocp::internal {
+
+SampleGrid SampleGrid::Uniform(int count, int samples_per_segment) {
+  SampleGrid g;
+  g.segments.resize(std::size_t(count));
+  for (auto& segment : g.segments) {
+    for (int k = 1; k < samples_per_segment; ++k) segment.push_back(double(k) / samples_per_segment);
+  }
+  return g;
+}
+
+SampleGrid SampleGrid::Merged(const SampleGrid& more) const {
+  SampleGrid out = *this;
+  out.segments.resize(std::max(segments.size(), more.segments.size()));
+  for (std::size_t i = 0; i < more.segments.size(); ++i) {
+    std::vector<double> a = out.segments[i];
+    a.insert(a.end(), more.segments[i].begin(), more.segments[i].end());
+    std::sort(a.begin(), a.end());
+    out.segments[i].clear();
+    for (const double v : a) {
+      if (out.segments[i].empty() || v - out.segments[i].back() > 1e-12) out.segments[i].push_back(v);
+    }
+  }
+  return out;
+}
+
+bool SampleGrid::empty() const { return points() == 0; }
+
+int SampleGrid::points() const {
+  int n = 0;
+  for (const auto& s : segments) n += int(s.size());
+  return n;
+}
+
+Kinematics::Kinematics(const LynxModel& model, const JointVector& q)
+    : frames(ForwardKinematicsAllFrames(model, q)), J(GeometricJacobian(model, q)) {
+  const Eigen::Isometry3d& X_BE = frames.X_BF[kNumArmJoints];
+  p_E = X_BE.translation();
+  x_E = X_BE.linear().col(0);
+  z_E = X_BE.linear().col(2);
+  e_r = frames.X_BF[1].linear().col(0);  // the arm plane's outward direction
+  n = frames.X_BF[1].linear().col(2);    // its normal, the pitch axis
+  o4 = frames.X_BF[4].translation();     // the wrist centre
+}
+
+Eigen::Matrix<double, 3, 5> Kinematics::WristJacobian() const {
+  // Joint i < 4 moves the wrist centre by z_i x (o4 - o_i); the wrist roll
+  // does not move it.
+  Eigen::Matrix<double, 3, 5> W = Eigen::Matrix<double, 3, 5>::Zero();
+  for (int i = 0; i < 4; ++i) {
+    W.col(i) = frames.X_BF[i].linear().col(2).cross(o4 - frames.X_BF[i].translation());
+  }
+  return W;
+}
+
+void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col, int v1_col,
+                     int t_col, Mat5x* rows) {
+  rows->setZero();
+  for (int i = 0; i < 5; ++i) {
+    if (q0_col >= 0) (*rows)(i, q0_col + i) = s.d_q0;
+    if (v0_col >= 0) (*rows)(i, v0_col + i) = s.d_v0;
+    if (q1_col >= 0) (*rows)(i, q1_col + i) = s.d_q1;
+    if (v1_col >= 0) (*rows)(i, v1_col + i) = s.d_v1;
+    if (t_col >= 0) (*rows)(i, t_col) = s.d_T[i];
+  }
+}
+
+void GripperDownEqualities(const Kinematics& k, double psi, double* g,
+                           Eigen::Matrix<double, 2, 5>* dg_dq) {
+  const Eigen::Matrix<double, 3, 5> Jw = k.J.bottomRows<3>();
+  const Eigen::Vector3d m(-std::sin(psi), std::cos(psi), 0.0);
+  // A rotation about joint axis w_i turns z_E by w_i x z_E; e_r turns with
+  // the base joint only, d e_r / d q1 = e_z x e_r, whose product with z_E
+  // is z_E . n here.
+  g[0] = k.z_E.dot(k.e_r);
+  g[1] = k.x_E.dot(m);
+  for (int i = 0; i < 5; ++i) {
+    (*dg_dq)(0, i) = Jw.col(i).cross(k.z_E).dot(k.e_r) + (i == 0 ? k.z_E.dot(k.n) : 0.0);
+    (*dg_dq)(1, i) = Jw.col(i).cross(k.x_E).dot(m);
+  }
+}
+
+}  // namespace lynxstack::ocp::internal
