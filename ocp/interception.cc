@@ -28,14 +28,7 @@ bool InterceptionOptions::IsValid(std::string* why) const {
   if (!(min_approach_duration_s > 0 && max_approach_duration_s > min_approach_duration_s)) {
     return fail("need 0 < min_approach_duration < max_approach_duration");
   }
-  if (samples_per_segment < 2 || check_samples_per_segment < samples_per_segment ||
-      max_refinements < 0) {
-    return fail("need 2 <= samples_per_segment <= check_samples_per_segment, max_refinements >= 0");
-  }
-  if (!(acceleration_limits.minCoeff() > 0) || max_iterations < 1 ||
-      !(tolerance > 0) || !(limit_margin >= 0 && limit_margin < 0.5)) {
-    return fail("acceleration limits > 0, iterations >= 1, tolerance > 0, margin in [0, 0.5)");
-  }
+  if (!trajectory.IsValid(why)) return false;
   if (why) why->clear();
   return true;
 }
@@ -71,10 +64,10 @@ InterceptionStatus FromRun(internal::RunStatus s) {
 
 internal::RunSettings Settings(const InterceptionOptions& o) {
   internal::RunSettings s;
-  s.exact_hessian = o.hessian != HessianMode::kLimitedMemory;
-  s.tolerance = o.tolerance;
-  s.max_iterations = o.max_iterations;
-  s.max_refinements = o.max_refinements;
+  s.exact_hessian = o.trajectory.hessian != HessianMode::kLimitedMemory;
+  s.tolerance = o.trajectory.tolerance;
+  s.max_iterations = o.trajectory.max_iterations;
+  s.max_refinements = o.trajectory.max_refinements;
   return s;
 }
 
@@ -129,7 +122,7 @@ struct InterceptionPlanner::Impl {
     // The grid: the last solve's for a re-plan (its multipliers fit it), the
     // coarse one otherwise.
     const internal::SampleGrid grid =
-        use_warm ? last_grid : internal::SampleGrid::Uniform(2, options.samples_per_segment);
+        use_warm ? last_grid : internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
     const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
       return std::make_unique<InterceptionNlp>(model, options, q0, qd0, t0, block, face, g);
     };

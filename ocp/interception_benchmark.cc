@@ -105,13 +105,13 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
     }
     // SLSQP with the same check-and-refine pass as the planner.
     t_start = std::chrono::steady_clock::now();
-    internal::SampleGrid grid = internal::SampleGrid::Uniform(2, options.samples_per_segment);
+    internal::SampleGrid grid = internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
     internal::SlsqpOutcome s;
     int evaluations = 0;
     Eigen::VectorXd x = x0;
-    for (int pass = 0; pass <= options.max_refinements; ++pass) {
+    for (int pass = 0; pass <= options.trajectory.max_refinements; ++pass) {
       const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, face, grid);
-      s = internal::SolveWithSlsqp(nlp, x, options.tolerance, 2000);
+      s = internal::SolveWithSlsqp(nlp, x, options.trajectory.tolerance, 2000);
       evaluations += s.evaluations;
       if (!s.success) break;
       const internal::SampleGrid more = nlp.Violations(s.x);

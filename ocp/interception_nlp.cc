@@ -49,12 +49,12 @@ void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* up
 void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
   lower->setZero(m_);
   upper->setZero(m_);
-  const double margin = options_.limit_margin;
+  const double margin = options_.trajectory.limit_margin;
   const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
   const JointVector range = hi - lo;
   const JointVector q_lo = lo + 0.5 * margin * range, q_hi = hi - 0.5 * margin * range;
   const JointVector v = (1.0 - margin) * model_.velocity_limits();
-  const JointVector a = (1.0 - margin) * options_.acceleration_limits;
+  const JointVector a = (1.0 - margin) * options_.trajectory.acceleration_limits;
   const double big = 1e19;  // Ipopt's "no bound"
   int r = 20;  // the equalities have [0, 0]
   for (int seg = 0; seg < 2; ++seg) {
@@ -93,8 +93,8 @@ double InterceptionNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gra
   const InterceptionPlan plan = ToPlan(x);
   // The effort's quadrature has its own fixed grid, so that refining the
   // constraint grid does not change the objective.
-  const int K = options_.check_samples_per_segment;
-  const double w = options_.effort_weight;
+  const int K = options_.trajectory.check_samples_per_segment;
+  const double w = options_.trajectory.effort_weight;
   double f = x[kT];
   if (gradient) {
     gradient->setZero(kNumVariables);
@@ -334,16 +334,16 @@ std::vector<RowKey> InterceptionNlp::RowKeys() const {
 
 SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
   const InterceptionPlan plan = ToPlan(x);
-  const double margin = options_.limit_margin;
+  const double margin = options_.trajectory.limit_margin;
   const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
   const JointVector range = hi - lo;
   // Half the NLP's tightening: the grid enforces the margin, the check
   // accepts half of it, so a point enters the grid only if it uses more.
   const JointVector q_lo = lo + 0.25 * margin * range, q_hi = hi - 0.25 * margin * range;
   const JointVector v = (1.0 - 0.5 * margin) * model_.velocity_limits();
-  const JointVector a = (1.0 - 0.5 * margin) * options_.acceleration_limits;
+  const JointVector a = (1.0 - 0.5 * margin) * options_.trajectory.acceleration_limits;
   const double t_a = t0_ + x[kT];
-  const int K = options_.check_samples_per_segment;
+  const int K = options_.trajectory.check_samples_per_segment;
   SampleGrid out;
   out.segments.resize(2);
   const auto in_grid = [](const std::vector<double>& g, double s) {

@@ -34,7 +34,7 @@ class InterceptionNlp final : public TrajectoryNlp {
   InterceptionPlan ToPlan(const Eigen::VectorXd& x) const;
 
   // The check pass: the points of a uniform grid of
-  // options.check_samples_per_segment per segment, not already in this
+  // options.trajectory.check_samples_per_segment per segment, not already in this
   // NLP's grid, where the trajectory of x breaks a sampled constraint by more
   // than half its margin (joint limits at (1 - margin / 2), the keep-out and
   // the corridor by 1 mm). Empty: x is good between the samples too.

@@ -58,7 +58,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
   cmd->callback([&action, f] {
     action = [f] {
       ocp::InterceptionOptions options;
-      options.hessian = f->hessian == "lbfgs" ? ocp::HessianMode::kLimitedMemory
+      options.trajectory.hessian = f->hessian == "lbfgs" ? ocp::HessianMode::kLimitedMemory
                                               : ocp::HessianMode::kCentralDifferenceOfGradient;
       const ocp::InterceptionBenchmarkResult r =
           ocp::RunInterceptionBenchmark(f->problems, f->seed, options);

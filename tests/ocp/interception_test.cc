@@ -111,7 +111,7 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
     for (int i = 0; i < kNumArmJoints; ++i) {
       worst_pos = std::max({worst_pos, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
       worst_vel = std::max(worst_vel, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
-      worst_acc = std::max(worst_acc, std::abs(qd[i] - qd_prev[i]) / dt - options.acceleration_limits[i]);
+      worst_acc = std::max(worst_acc, std::abs(qd[i] - qd_prev[i]) / dt - options.trajectory.acceleration_limits[i]);
     }
     q_prev = q;
     qd_prev = qd;
@@ -209,8 +209,8 @@ TEST(InterceptionPlanner, CheckPassRefinesUntilTheTrajectoryHoldsBetweenSamples)
   const LynxModel model = LynxModel::Al5d();
   for (const HessianMode hessian : {HessianMode::kCentralDifferenceOfGradient, HessianMode::kLimitedMemory}) {
     InterceptionOptions options;
-    options.samples_per_segment = 2;
-    options.hessian = hessian;
+    options.trajectory.samples_per_segment = 2;
+    options.trajectory.hessian = hessian;
     InterceptionPlanner planner(model, options);
     RandomStream rng(5);
     int solved = 0, refined = 0;
@@ -247,7 +247,7 @@ TEST(InterceptionPlanner, StatusesInsteadOfThrowing) {
   EXPECT_EQ(planner.Plan(bad, JointVector::Zero(), 0.0, Block(-2.4)).status,
             InterceptionStatus::kInvalidInput);
   InterceptionOptions options;
-  options.samples_per_segment = 1;
+  options.trajectory.samples_per_segment = 1;
   InterceptionPlanner bad_options(model, options);
   EXPECT_EQ(bad_options.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, Block(-2.4)).status,
             InterceptionStatus::kInvalidInput);

@@ -53,28 +53,10 @@ struct InterceptionOptions {
   double co_move_duration_s = 0.3;
   double min_approach_duration_s = 0.15;
   double max_approach_duration_s = 3.0;
-  // Acceleration limits (rad/s^2). The course gives effort limits (10 N m),
-  // not accelerations: these are what the course's PID can follow with its
-  // effort limit on the arm's inertia (docs/ARCHITECTURE.md), capped at 20
-  // rad/s^2 on the big joints, the rate at which SPEC's gripper still holds
-  // a block (tests/sim, the velocity-limit swing).
-  JointVector acceleration_limits = (JointVector() << 20, 20, 30, 50, 50).finished();
-  double limit_margin = 0.02;        // sampled limits tightened by 2 %
-  // The sampled inequalities start on a coarse grid (samples_per_segment
-  // intervals per segment); each solution is checked on a fine one
-  // (check_samples_per_segment, also the effort's quadrature), the fine
-  // points that break a constraint by more than half its margin join the
-  // grid and the problem is re-solved warm, at most max_refinements times.
-  int samples_per_segment = 4;
-  int check_samples_per_segment = 32;
-  int max_refinements = 4;
+  TrajectorySettings trajectory;  // limits, sample grid, solver (planning.h)
   double keep_out_z_m = 0.085;       // base frame; the turntable's blocks reach 0.07
   double corridor_radius_m = 0.005;
   double co_move_tolerance_m = 0.003;
-  double effort_weight = 1e-3;
-  int max_iterations = 100;
-  double tolerance = 1e-6;
-  HessianMode hessian = HessianMode::kCentralDifferenceOfGradient;
 
   bool IsValid(std::string* why) const;
 };

@@ -3,6 +3,10 @@
 // What lynxstack's trajectory planners (interception.h, point_to_point.h)
 // share: their statuses (returned, never thrown) and the Hessian choice.
 
+#include <string>
+
+#include "lynxstack/core/lynx_model.h"
+
 namespace lynxstack::ocp {
 
 enum class PlanStatus {
@@ -26,6 +30,31 @@ enum class HessianMode {
   kCentralDifferenceOfGradient,
   kLimitedMemory,  // Ipopt's L-BFGS
 };
+// What every trajectory problem of ocp/ shares: the joint limits beyond the
+// model's, the sample grid and its check pass, the objective's effort
+// weight, and the solver's settings.
+struct TrajectorySettings {
+  // Acceleration limits (rad/s^2). The course gives effort limits (10 N m),
+  // not accelerations: these are what the course's PID can follow with its
+  // effort limit on the arm's inertia (docs/ARCHITECTURE.md), capped at 20
+  // rad/s^2 on the big joints, the rate at which SPEC's gripper still holds
+  // a block (tests/sim, the velocity-limit swing).
+  JointVector acceleration_limits = (JointVector() << 20, 20, 30, 50, 50).finished();
+  double limit_margin = 0.02;        // sampled limits tightened by 2 %
+  // The sampled inequalities start on a coarse grid (samples_per_segment
+  // intervals per segment); each solution is checked on a fine one
+  // (check_samples_per_segment, also the effort's quadrature), the fine
+  // points that break a constraint by more than half its margin join the
+  // grid and the problem is re-solved warm, at most max_refinements times.
+  int samples_per_segment = 4;
+  int check_samples_per_segment = 32;
+  int max_refinements = 4;
+  double effort_weight = 1e-3;     // objective: duration + weight * integral of |qdd|^2
+  int max_iterations = 100;         // per Ipopt solve
+  double tolerance = 1e-6;
+  HessianMode hessian = HessianMode::kCentralDifferenceOfGradient;
 
+  bool IsValid(std::string* why) const;
+};
 
 }  // namespace lynxstack::ocp
