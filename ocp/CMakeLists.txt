@@ -14,6 +14,8 @@ lynxstack_add_module(NAME ocp
     ipopt_runner.cc
     interception_nlp.cc
     interception.cc
+    point_to_point_nlp.cc
+    point_to_point.cc
     slsqp_interception.cc
     interception_benchmark.cc
   PUBLIC lynxstack::core

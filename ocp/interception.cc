@@ -62,15 +62,6 @@ InterceptionStatus FromRun(internal::RunStatus s) {
   return InterceptionStatus::kSolverError;
 }
 
-internal::RunSettings Settings(const InterceptionOptions& o) {
-  internal::RunSettings s;
-  s.exact_hessian = o.trajectory.hessian != HessianMode::kLimitedMemory;
-  s.tolerance = o.trajectory.tolerance;
-  s.max_iterations = o.trajectory.max_iterations;
-  s.max_refinements = o.trajectory.max_refinements;
-  return s;
-}
-
 }  // namespace
 
 struct InterceptionPlanner::Impl {
@@ -84,7 +75,7 @@ struct InterceptionPlanner::Impl {
   internal::SampleGrid last_grid;
   internal::PrimalDual last;
 
-  Impl(const LynxModel& m, const InterceptionOptions& o) : model(m), options(o), runner(Settings(o)) {}
+  Impl(const LynxModel& m, const InterceptionOptions& o) : model(m), options(o), runner(o.trajectory) {}
 
   InterceptionResult Solve(const JointVector& q0, const JointVector& qd0, double t0,
                            const BlockMotion& block, bool warm) {

@@ -182,17 +182,19 @@ const char* Name(RunStatus s) {
 }  // namespace
 
 struct IpoptRunner::Impl {
-  RunSettings settings;
+  TrajectorySettings settings;
+  bool exact_hessian;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   bool app_ok = false;
 
-  explicit Impl(const RunSettings& s) : settings(s) {
+  explicit Impl(const TrajectorySettings& s)
+      : settings(s), exact_hessian(s.hessian != HessianMode::kLimitedMemory) {
     app = IpoptApplicationFactory();
     app->Options()->SetStringValue("sb", "yes");
     app->Options()->SetIntegerValue("print_level", std::getenv("LYNX_IPOPT_PRINT") ? 5 : 0);
     if (std::getenv("LYNX_IPOPT_PRINT")) app->Options()->SetStringValue("print_timing_statistics", "yes");
     app->Options()->SetStringValue("hessian_approximation",
-                                   s.exact_hessian ? "exact" : "limited-memory");
+                                   exact_hessian ? "exact" : "limited-memory");
     app->Options()->SetNumericValue("tol", s.tolerance);
     app->Options()->SetNumericValue("constr_viol_tol", s.tolerance);
     app->Options()->SetIntegerValue("max_iter", s.max_iterations);
@@ -220,7 +222,7 @@ struct IpoptRunner::Impl {
       // From afar, adaptive: half the iterations of monotone here.
       app->Options()->SetStringValue("mu_strategy", "adaptive");
     }
-    Ipopt::SmartPtr<IpoptTrajectory> tnlp = new IpoptTrajectory(nlp, settings.exact_hessian, start);
+    Ipopt::SmartPtr<IpoptTrajectory> tnlp = new IpoptTrajectory(nlp, exact_hessian, start);
     app->OptimizeTNLP(tnlp);  // the status is read from finalize_solution
     out->status = FromIpopt(tnlp->status_);
     out->iterations += IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
@@ -239,7 +241,7 @@ struct IpoptRunner::Impl {
   }
 };
 
-IpoptRunner::IpoptRunner(const RunSettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
+IpoptRunner::IpoptRunner(const TrajectorySettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
 IpoptRunner::~IpoptRunner() = default;
 bool IpoptRunner::initialised() const { return impl_->app_ok; }
 

@@ -10,18 +10,12 @@
 
 #include <Eigen/Core>
 
+#include "lynxstack/ocp/planning.h"
 #include "trajectory_nlp.h"
 
 namespace lynxstack::ocp::internal {
 
 enum class RunStatus { kSolved, kAcceptable, kInfeasible, kIterationLimit, kSolverError };
-
-struct RunSettings {
-  bool exact_hessian = true;  // central differences of the exact gradient; else L-BFGS
-  double tolerance = 1e-6;
-  int max_iterations = 100;
-  int max_refinements = 4;
-};
 
 // A primal-dual point: where a solve ended, or where the next starts.
 struct PrimalDual {
@@ -43,7 +37,7 @@ struct RunOutcome {
 // One IpoptApplication, reused across solves. Not thread-safe (MUMPS).
 class IpoptRunner {
  public:
-  explicit IpoptRunner(const RunSettings& settings);
+  explicit IpoptRunner(const TrajectorySettings& settings);
   ~IpoptRunner();
   IpoptRunner(const IpoptRunner&) = delete;
   IpoptRunner& operator=(const IpoptRunner&) = delete;

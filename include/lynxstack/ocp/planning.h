@@ -1,7 +1,8 @@
 #pragma once
 
 // What lynxstack's trajectory planners (interception.h, point_to_point.h)
-// share: their statuses (returned, never thrown) and the Hessian choice.
+// share: their statuses (returned, never thrown), the Hessian choice, and
+// the limits, sample grid and solver settings of TrajectorySettings.
 
 #include <string>
 
@@ -30,6 +31,7 @@ enum class HessianMode {
   kCentralDifferenceOfGradient,
   kLimitedMemory,  // Ipopt's L-BFGS
 };
+
 // What every trajectory problem of ocp/ shares: the joint limits beyond the
 // model's, the sample grid and its check pass, the objective's effort
 // weight, and the solver's settings.

@@ -1,0 +1,101 @@
+#pragma once
+
+// Point-to-point moves between two gripper-down poses (a static pick, a
+// carry to the goal, a place on the tower), as a small nonlinear program
+// solved by Ipopt with the interception planner's machinery.
+//
+// The trajectory, from t0 (all in the robot's base frame), with the arm
+// gripper-down over its start point p_s:
+//   lift      [t0, t_l],  t_l = t0 + tau_l:   QuinticSegment (q0, qd0) -> (q_l, qd_l)
+//   transfer  [t_l, t_h], t_h = t_l + T (T free):          (q_l, qd_l) -> (q_h, qd_h)
+//   descent   [t_h, t_g], t_g = t_h + tau_d:               (q_h, qd_h) -> (q_g, 0)
+// q_g is the target's configuration (inverse kinematics nearest q0), at
+// rest. x = (q_l, qd_l, q_h, qd_h, T): 21 variables.
+//
+// Equalities: at t_l the gripper is at p_s raised to z_l = max(p_s.z +
+// lift_height, clearance_z), pointing down, its fingers at the start's
+// yaw; at t_h at the target raised to z_h = max(p_t.z + approach_height,
+// clearance_z), pointing down, at the target's yaw (5 + 5). Sampled
+// inequalities (TrajectorySettings' grid and check pass): joint position,
+// velocity and acceleration limits on all three segments; during the lift
+// and the descent the gripper within corridor_radius of the vertical line
+// through p_s (p_t) and not below it; during the transfer the gripper and
+// the wrist centre at or above clearance_z (above the tower when stacking:
+// no sweeping through it). tau_l and tau_d follow from the vertical
+// distances at vertical_speed (at least min_vertical_duration). Objective:
+// T + effort_weight * the integral of |qdd|^2 over the three segments.
+//
+// Exact first derivatives (as interception.h); the Hessian per
+// TrajectorySettings::hessian.
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/planning.h"
+#include "lynxstack/ocp/quintic_segment.h"
+
+namespace lynxstack::ocp {
+
+struct PointToPointOptions {
+  double lift_height_m = 0.04;
+  double approach_height_m = 0.04;
+  double clearance_z_m = 0.085;  // base frame; the turntable's blocks reach 0.07
+  double vertical_speed_m_per_s = 0.15;
+  double min_vertical_duration_s = 0.25;
+  double min_transfer_duration_s = 0.15;
+  double max_transfer_duration_s = 4.0;
+  double corridor_radius_m = 0.005;
+  TrajectorySettings trajectory;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct PointToPointPlan {
+  double t0_s = 0.0;
+  QuinticSegment lift, transfer, descent;
+
+  double t_lift_s() const { return t0_s + lift.duration_s; }
+  double t_hover_s() const { return t_lift_s() + transfer.duration_s; }
+  double t_end_s() const { return t_hover_s() + descent.duration_s; }
+  // Joint positions and velocities at t (clamped to [t0, t_end]; at rest at
+  // the target after t_end).
+  void Sample(double t_s, JointVector* q, JointVector* qd) const;
+};
+
+struct PointToPointResult {
+  PlanStatus status = PlanStatus::kInvalidInput;
+  std::string message;
+  PointToPointPlan plan;
+  int iterations = 0;   // Ipopt iterations, summed over the refinements
+  int refinements = 0;  // re-solves after a failed check
+  double objective = 0.0;
+  double constraint_violation = 0.0;
+  bool ok() const { return status == PlanStatus::kSolved || status == PlanStatus::kAcceptable; }
+};
+
+// One planner per thread (MUMPS is not thread-safe).
+class PointToPointPlanner {
+ public:
+  explicit PointToPointPlanner(const LynxModel& model, const PointToPointOptions& options = {});
+  ~PointToPointPlanner();
+  PointToPointPlanner(const PointToPointPlanner&) = delete;
+  PointToPointPlanner& operator=(const PointToPointPlanner&) = delete;
+
+  // From (q0, qd0) at t0, the gripper pointing down (within 5 degrees), to
+  // the gripper-down pose X_BE_target (its z axis must point down within 5
+  // degrees; its x axis's heading is the fingers' yaw). Never throws:
+  // kInvalidInput for a non-finite state or a start or target not gripper
+  // down, kNoStart when the target, its hover point or the lift point has
+  // no exact inverse kinematics.
+  PointToPointResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
+                          const Eigen::Isometry3d& X_BE_target);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lynxstack::ocp

@@ -1,0 +1,147 @@
+#include "lynxstack/ocp/point_to_point.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ipopt_runner.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/inverse_kinematics.h"
+#include "point_to_point_nlp.h"
+
+namespace lynxstack::ocp {
+
+using internal::kNumVariables;
+
+bool PointToPointOptions::IsValid(std::string* why) const {
+  const auto fail = [why](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(lift_height_m >= 0 && approach_height_m >= 0 && std::isfinite(clearance_z_m))) {
+    return fail("lift and approach heights must be >= 0, the clearance finite");
+  }
+  if (!(vertical_speed_m_per_s > 0 && min_vertical_duration_s > 0 && corridor_radius_m > 0)) {
+    return fail("vertical speed, minimum vertical duration and corridor radius must be > 0");
+  }
+  if (!(min_transfer_duration_s > 0 && max_transfer_duration_s > min_transfer_duration_s)) {
+    return fail("need 0 < min_transfer_duration < max_transfer_duration");
+  }
+  return trajectory.IsValid(why);
+}
+
+void PointToPointPlan::Sample(double t_s, JointVector* q, JointVector* qd) const {
+  const double t = std::clamp(t_s, t0_s, t_end_s());
+  const QuinticSegment& s = t <= t_lift_s() ? lift : t <= t_hover_s() ? transfer : descent;
+  const double start = t <= t_lift_s() ? t0_s : t <= t_hover_s() ? t_lift_s() : t_hover_s();
+  const SegmentPoint p = s.At((t - start) / s.duration_s);
+  *q = p.q.value;
+  *qd = p.qd.value;
+}
+
+namespace {
+
+PlanStatus FromRun(internal::RunStatus s) {
+  switch (s) {
+    case internal::RunStatus::kSolved: return PlanStatus::kSolved;
+    case internal::RunStatus::kAcceptable: return PlanStatus::kAcceptable;
+    case internal::RunStatus::kInfeasible: return PlanStatus::kInfeasible;
+    case internal::RunStatus::kIterationLimit: return PlanStatus::kIterationLimit;
+    case internal::RunStatus::kSolverError: return PlanStatus::kSolverError;
+  }
+  return PlanStatus::kSolverError;
+}
+
+// The gripper points down within 5 degrees: z_E . (-e_z) >= cos 5 deg.
+bool GripperDown(const Eigen::Matrix3d& R_BE) { return -R_BE(2, 2) >= std::cos(5.0 * M_PI / 180.0); }
+
+// The heading of the gripper's x axis (the fingers' closing direction).
+double Heading(const Eigen::Matrix3d& R_BE) { return std::atan2(R_BE(1, 0), R_BE(0, 0)); }
+
+}  // namespace
+
+struct PointToPointPlanner::Impl {
+  LynxModel model;
+  PointToPointOptions options;
+  internal::IpoptRunner runner;
+
+  Impl(const LynxModel& m, const PointToPointOptions& o) : model(m), options(o), runner(o.trajectory) {}
+
+  PointToPointResult Plan(const JointVector& q0, const JointVector& qd0, double t0,
+                          const Eigen::Isometry3d& X_BE_target) {
+    PointToPointResult result;
+    std::string why;
+    if (!options.IsValid(&why)) {
+      result.message = "invalid options: " + why;
+      return result;
+    }
+    if (!q0.allFinite() || !qd0.allFinite() || !std::isfinite(t0) ||
+        !X_BE_target.matrix().allFinite()) {
+      result.message = "arm state, time or target not finite";
+      return result;
+    }
+    const Eigen::Isometry3d X_BE_start = EndEffectorPose(model, q0);
+    if (!GripperDown(X_BE_start.linear())) {
+      result.message = "the start is not gripper-down (within 5 degrees)";
+      return result;
+    }
+    if (!GripperDown(X_BE_target.linear())) {
+      result.message = "the target is not gripper-down (within 5 degrees)";
+      return result;
+    }
+    internal::PointToPointEnds ends;
+    ends.q0 = q0;
+    ends.qd0 = qd0;
+    ends.t0_s = t0;
+    IkOptions ik;
+    ik.q_reference = q0;
+    const IkResult target = SolveIk(model, X_BE_target, ik);
+    if (!target.exact()) {
+      result.status = PlanStatus::kNoStart;
+      result.message = "the target pose has no exact inverse kinematics";
+      return result;
+    }
+    ends.q_g = target.solutions.front();
+    ends.p_start = X_BE_start.translation();
+    ends.p_target = EndEffectorPose(model, ends.q_g).translation();
+    ends.yaw_start = Heading(X_BE_start.linear());
+    ends.yaw_target = Heading(X_BE_target.linear());
+    ends.z_lift = std::max(ends.p_start.z() + options.lift_height_m, options.clearance_z_m);
+    ends.z_hover = std::max(ends.p_target.z() + options.approach_height_m, options.clearance_z_m);
+    ends.tau_lift_s = std::max(options.min_vertical_duration_s,
+                               (ends.z_lift - ends.p_start.z()) / options.vertical_speed_m_per_s);
+    ends.tau_descent_s = std::max(options.min_vertical_duration_s,
+                                  (ends.z_hover - ends.p_target.z()) / options.vertical_speed_m_per_s);
+    internal::PrimalDual start;
+    if (!internal::PointToPointStartGuess(model, options, ends, &start.x)) {
+      result.status = PlanStatus::kNoStart;
+      result.message = "the lift or the hover point has no exact inverse kinematics";
+      return result;
+    }
+    const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+      return std::make_unique<internal::PointToPointNlp>(model, options, ends, g);
+    };
+    const internal::SampleGrid grid = internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment);
+    const internal::RunOutcome run = runner.SolveRefined(make, grid, start);
+    result.status = FromRun(run.status);
+    result.message = run.message;
+    result.iterations = run.iterations;
+    result.refinements = run.refinements;
+    result.objective = run.objective;
+    result.constraint_violation = run.constraint_violation;
+    if (run.solution.x.size() == kNumVariables) {
+      result.plan = internal::PointToPointNlp(model, options, ends, run.grid).ToPlan(run.solution.x);
+    }
+    return result;
+  }
+};
+
+PointToPointPlanner::PointToPointPlanner(const LynxModel& model, const PointToPointOptions& options)
+    : impl_(std::make_unique<Impl>(model, options)) {}
+PointToPointPlanner::~PointToPointPlanner() = default;
+
+PointToPointResult PointToPointPlanner::Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
+                                             const Eigen::Isometry3d& X_BE_target) {
+  return impl_->Plan(q0, qd0, t0_s, X_BE_target);
+}
+
+}  // namespace lynxstack::ocp

@@ -1,0 +1,299 @@
+#include "point_to_point_nlp.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
+
+namespace lynxstack::ocp::internal {
+namespace {
+
+constexpr double kNoBound = 1e19;  // Ipopt's "no bound"
+constexpr int kRowsPerSample = 17;  // 15 joint rows, 2 geometric
+
+}  // namespace
+
+PointToPointNlp::PointToPointNlp(const LynxModel& model, const PointToPointOptions& options,
+                                 const PointToPointEnds& ends, const SampleGrid& grid)
+    : model_(model), options_(options), ends_(ends), grid_(grid) {
+  grid_.segments.resize(3);
+  m_ = 10 + kRowsPerSample * grid_.points();
+}
+
+PointToPointNlp::Columns PointToPointNlp::SegmentColumns(int segment) {
+  switch (segment) {
+    case 0: return {-1, -1, 0, 5, -1};       // lift: from the given start state
+    case 1: return {0, 5, 10, 15, kT};       // transfer: free duration T
+    default: return {10, 15, -1, -1, -1};    // descent: to the target at rest
+  }
+}
+
+void PointToPointNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  lower->resize(kNumVariables);
+  upper->resize(kNumVariables);
+  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits(), v = model_.velocity_limits();
+  for (int base : {0, 10}) {
+    lower->segment<5>(base) = lo;
+    upper->segment<5>(base) = hi;
+    lower->segment<5>(base + 5) = -v;
+    upper->segment<5>(base + 5) = v;
+  }
+  (*lower)[kT] = options_.min_transfer_duration_s;
+  (*upper)[kT] = options_.max_transfer_duration_s;
+}
+
+void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  lower->setZero(m_);
+  upper->setZero(m_);
+  const TrajectorySettings& ts = options_.trajectory;
+  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
+  const JointVector range = hi - lo;
+  const JointVector q_lo = lo + 0.5 * ts.limit_margin * range, q_hi = hi - 0.5 * ts.limit_margin * range;
+  const JointVector v = (1.0 - ts.limit_margin) * model_.velocity_limits();
+  const JointVector a = (1.0 - ts.limit_margin) * ts.acceleration_limits;
+  const double r2 = options_.corridor_radius_m * options_.corridor_radius_m;
+  int r = 10;
+  for (int seg = 0; seg < 3; ++seg) {
+    for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
+      lower->segment<5>(r) = q_lo;
+      upper->segment<5>(r) = q_hi;
+      lower->segment<5>(r + 5) = -v;
+      upper->segment<5>(r + 5) = v;
+      lower->segment<5>(r + 10) = -a;
+      upper->segment<5>(r + 10) = a;
+      if (seg == 1) {  // gripper and wrist above the clearance height
+        (*lower)[r + 15] = options_.clearance_z_m;
+        (*upper)[r + 15] = kNoBound;
+        (*lower)[r + 16] = options_.clearance_z_m;
+        (*upper)[r + 16] = kNoBound;
+      } else {  // within the corridor, not below its bottom
+        (*lower)[r + 15] = -kNoBound;
+        (*upper)[r + 15] = r2;
+        (*lower)[r + 16] = -0.001;
+        (*upper)[r + 16] = kNoBound;
+      }
+      r += kRowsPerSample;
+    }
+  }
+}
+
+PointToPointPlan PointToPointNlp::ToPlan(const Eigen::VectorXd& x) const {
+  PointToPointPlan plan;
+  plan.t0_s = ends_.t0_s;
+  plan.lift = {ends_.q0, ends_.qd0, x.segment<5>(0), x.segment<5>(5), ends_.tau_lift_s};
+  plan.transfer = {x.segment<5>(0), x.segment<5>(5), x.segment<5>(10), x.segment<5>(15), x[kT]};
+  plan.descent = {x.segment<5>(10), x.segment<5>(15), ends_.q_g, JointVector::Zero(),
+                  ends_.tau_descent_s};
+  return plan;
+}
+
+double PointToPointNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  const PointToPointPlan plan = ToPlan(x);
+  // The effort's quadrature has the check grid's fixed points, so refining
+  // the constraint grid does not change the objective.
+  const int K = options_.trajectory.check_samples_per_segment;
+  const double w = options_.trajectory.effort_weight;
+  double f = x[kT];
+  if (gradient) {
+    gradient->setZero(kNumVariables);
+    (*gradient)[kT] = 1.0;
+  }
+  Mat5x rows;
+  for (int seg = 0; seg < 3; ++seg) {
+    const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
+    const Columns c = SegmentColumns(seg);
+    const double dt = s.duration_s / K;
+    for (int k = 1; k < K; ++k) {
+      const SegmentPoint p = s.At(double(k) / K);
+      const double a2 = p.qdd.value.squaredNorm();
+      f += w * dt * a2;
+      if (!gradient) continue;
+      FillSegmentRows(p.qdd, c.q0, c.v0, c.q1, c.v1, c.t, &rows);
+      *gradient += w * dt * 2.0 * (rows.transpose() * p.qdd.value);
+      if (c.t >= 0) (*gradient)[kT] += w * a2 / K;  // d(dt)/dT = 1 / K
+    }
+  }
+  return f;
+}
+
+void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
+                                  Eigen::MatrixXd* jacobian) const {
+  g->setZero(m_);
+  if (jacobian) jacobian->setZero(m_, kNumVariables);
+  // The lift point and the hover point: position and gripper down.
+  for (int point = 0; point < 2; ++point) {
+    const int col = point == 0 ? 0 : 10, row = 5 * point;
+    const Kinematics k(model_, x.segment<5>(col));
+    const Eigen::Vector3d& p = point == 0 ? ends_.p_start : ends_.p_target;
+    const Eigen::Vector3d target(p.x(), p.y(), point == 0 ? ends_.z_lift : ends_.z_hover);
+    g->segment<3>(row) = k.p_E - target;
+    Eigen::Matrix<double, 2, 5> D;
+    GripperDownEqualities(k, point == 0 ? ends_.yaw_start : ends_.yaw_target, g->data() + row + 3, &D);
+    if (jacobian) {
+      jacobian->block<3, 5>(row, col) = k.J.topRows<3>();
+      jacobian->block<2, 5>(row + 3, col) = D;
+    }
+  }
+  const PointToPointPlan plan = ToPlan(x);
+  Mat5x Q, rows;
+  int r = 10;
+  for (int seg = 0; seg < 3; ++seg) {
+    const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
+    const Columns c = SegmentColumns(seg);
+    for (const double sk : grid_.segments[std::size_t(seg)]) {
+      const SegmentPoint p = s.At(sk);
+      g->segment<5>(r) = p.q.value;
+      g->segment<5>(r + 5) = p.qd.value;
+      g->segment<5>(r + 10) = p.qdd.value;
+      if (jacobian) {
+        FillSegmentRows(p.q, c.q0, c.v0, c.q1, c.v1, c.t, &Q);
+        jacobian->middleRows<5>(r) = Q;
+        FillSegmentRows(p.qd, c.q0, c.v0, c.q1, c.v1, c.t, &rows);
+        jacobian->middleRows<5>(r + 5) = rows;
+        FillSegmentRows(p.qdd, c.q0, c.v0, c.q1, c.v1, c.t, &rows);
+        jacobian->middleRows<5>(r + 10) = rows;
+      }
+      const Kinematics k(model_, p.q.value);
+      if (seg == 1) {
+        (*g)[r + 15] = k.p_E.z();
+        (*g)[r + 16] = k.o4.z();
+        if (jacobian) {
+          jacobian->row(r + 15) = k.J.row(2) * Q;
+          jacobian->row(r + 16) = k.WristJacobian().row(2) * Q;
+        }
+      } else {
+        const Eigen::Vector3d e = k.p_E - (seg == 0 ? ends_.p_start : ends_.p_target);
+        (*g)[r + 15] = e.head<2>().squaredNorm();
+        (*g)[r + 16] = e.z();
+        if (jacobian) {
+          const Eigen::Matrix<double, 3, kNumVariables> de = k.J.topRows<3>() * Q;
+          jacobian->row(r + 15) = 2.0 * e.head<2>().transpose() * de.topRows<2>();
+          jacobian->row(r + 16) = de.row(2);
+        }
+      }
+      r += kRowsPerSample;
+    }
+  }
+}
+
+std::vector<std::pair<int, int>> PointToPointNlp::JacobianStructure() const {
+  std::vector<std::pair<int, int>> nz;
+  for (int r = 0; r < 10; ++r) {
+    for (int c = 0; c < 5; ++c) nz.emplace_back(r, (r < 5 ? 0 : 10) + c);
+  }
+  int r = 10;
+  for (int seg = 0; seg < 3; ++seg) {
+    const Columns c = SegmentColumns(seg);
+    // Columns of joint i's rows, increasing; the geometric rows touch all
+    // the joints' columns.
+    const auto joint_cols = [&c](int i) {
+      std::vector<int> cols;
+      for (const int base : {c.q0, c.v0, c.q1, c.v1}) {
+        if (base >= 0) cols.push_back(base + i);
+      }
+      if (c.t >= 0) cols.push_back(c.t);
+      return cols;
+    };
+    std::vector<int> all;
+    for (int i = 0; i < 5; ++i) {
+      for (const int col : joint_cols(i)) all.push_back(col);
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
+      for (int kind = 0; kind < 3; ++kind) {
+        for (int i = 0; i < 5; ++i, ++r) {
+          for (const int col : joint_cols(i)) nz.emplace_back(r, col);
+        }
+      }
+      for (int j = 0; j < 2; ++j, ++r) {
+        for (const int col : all) nz.emplace_back(r, col);
+      }
+    }
+  }
+  return nz;
+}
+
+std::vector<RowKey> PointToPointNlp::RowKeys() const {
+  std::vector<RowKey> keys;
+  for (int j = 0; j < 10; ++j) keys.emplace_back(0, 0.0, j);
+  for (int seg = 0; seg < 3; ++seg) {
+    for (const double sk : grid_.segments[std::size_t(seg)]) {
+      for (int j = 0; j < kRowsPerSample; ++j) keys.emplace_back(1 + seg, sk, j);
+    }
+  }
+  return keys;
+}
+
+SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
+  const PointToPointPlan plan = ToPlan(x);
+  const TrajectorySettings& ts = options_.trajectory;
+  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
+  const JointVector range = hi - lo;
+  // Half the NLP's tightening, as interception_nlp.cc's check.
+  const JointVector q_lo = lo + 0.25 * ts.limit_margin * range, q_hi = hi - 0.25 * ts.limit_margin * range;
+  const JointVector v = (1.0 - 0.5 * ts.limit_margin) * model_.velocity_limits();
+  const JointVector a = (1.0 - 0.5 * ts.limit_margin) * ts.acceleration_limits;
+  const int K = ts.check_samples_per_segment;
+  SampleGrid out;
+  out.segments.resize(3);
+  for (int seg = 0; seg < 3; ++seg) {
+    const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
+    const std::vector<double>& grid = grid_.segments[std::size_t(seg)];
+    for (int k = 1; k < K; ++k) {
+      const double sk = double(k) / K;
+      if (std::any_of(grid.begin(), grid.end(), [sk](double g) { return std::abs(g - sk) < 1e-9; })) {
+        continue;
+      }
+      const SegmentPoint p = s.At(sk);
+      bool bad = (p.q.value - q_hi).maxCoeff() > 0 || (q_lo - p.q.value).maxCoeff() > 0 ||
+                 (p.qd.value.cwiseAbs() - v).maxCoeff() > 0 ||
+                 (p.qdd.value.cwiseAbs() - a).maxCoeff() > 0;
+      if (!bad) {
+        const Kinematics kin(model_, p.q.value);
+        if (seg == 1) {
+          bad = std::min(kin.p_E.z(), kin.o4.z()) < options_.clearance_z_m - 0.001;
+        } else {
+          const Eigen::Vector3d e = kin.p_E - (seg == 0 ? ends_.p_start : ends_.p_target);
+          bad = e.head<2>().norm() > options_.corridor_radius_m + 0.001 || e.z() < -0.002;
+        }
+      }
+      if (bad) out.segments[std::size_t(seg)].push_back(sk);
+    }
+  }
+  return out;
+}
+
+bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& options,
+                            const PointToPointEnds& ends, Eigen::VectorXd* x0) {
+  IkOptions ik;
+  ik.q_reference = ends.q0;
+  const IkResult lift = SolveIk(
+      model, MakePose(TopGraspRotation(ends.yaw_start),
+                      Eigen::Vector3d(ends.p_start.x(), ends.p_start.y(), ends.z_lift)), ik);
+  ik.q_reference = ends.q_g;
+  const IkResult hover = SolveIk(
+      model, MakePose(TopGraspRotation(ends.yaw_target),
+                      Eigen::Vector3d(ends.p_target.x(), ends.p_target.y(), ends.z_hover)), ik);
+  if (!lift.exact() || !hover.exact()) return false;
+  const JointVector q_l = lift.solutions.front(), q_h = hover.solutions.front();
+  // A rest-to-rest quintic over distance d in time T peaks at 1.875 d / T
+  // in velocity and 5.77 d / T^2 in acceleration: 70 % of the limits.
+  const JointVector d = (q_h - q_l).cwiseAbs();
+  double T = options.min_transfer_duration_s;
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    T = std::max(T, 1.875 * d[i] / (0.7 * model.limits[i].velocity_rad_per_s));
+    T = std::max(T, std::sqrt(5.7735 * d[i] / (0.7 * options.trajectory.acceleration_limits[i])));
+  }
+  x0->resize(kNumVariables);
+  x0->segment<5>(0) = q_l;
+  x0->segment<5>(5).setZero();
+  x0->segment<5>(10) = q_h;
+  x0->segment<5>(15).setZero();
+  (*x0)[kT] = std::min(T, options.max_transfer_duration_s);
+  return true;
+}
+
+}  // namespace lynxstack::ocp::internal

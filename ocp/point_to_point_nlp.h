@@ -1,0 +1,66 @@
+#pragma once
+
+// Internal to lynxstack::ocp: the point-to-point NLP of point_to_point.h.
+// Segments: 0 the lift, 1 the transfer, 2 the descent.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/point_to_point.h"
+#include "trajectory_nlp.h"
+
+namespace lynxstack::ocp::internal {
+
+// The fixed data of one move: where from, where to, the derived heights
+// and durations (point_to_point.h).
+struct PointToPointEnds {
+  JointVector q0, qd0, q_g;
+  double t0_s = 0.0;
+  Eigen::Vector3d p_start, p_target;  // gripper positions at q0 and at q_g
+  double yaw_start = 0.0, yaw_target = 0.0;
+  double z_lift = 0.0, z_hover = 0.0;
+  double tau_lift_s = 0.0, tau_descent_s = 0.0;
+};
+
+class PointToPointNlp final : public TrajectoryNlp {
+ public:
+  PointToPointNlp(const LynxModel& model, const PointToPointOptions& options,
+                  const PointToPointEnds& ends, const SampleGrid& grid);
+
+  int num_constraints() const override { return m_; }
+  int num_equalities() const override { return 10; }
+  void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
+  void ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
+  double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const override;
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
+                   Eigen::MatrixXd* jacobian) const override;
+  std::vector<std::pair<int, int>> JacobianStructure() const override;
+  SampleGrid Violations(const Eigen::VectorXd& x) const override;
+  std::vector<RowKey> RowKeys() const override;
+
+  PointToPointPlan ToPlan(const Eigen::VectorXd& x) const;
+
+ private:
+  // The segment's columns in x of (q0, v0, q1, v1, T); -1 for constants.
+  struct Columns {
+    int q0, v0, q1, v1, t;
+  };
+  static Columns SegmentColumns(int segment);
+
+  LynxModel model_;
+  PointToPointOptions options_;
+  PointToPointEnds ends_;
+  SampleGrid grid_;
+  int m_ = 0;
+};
+
+// The starting point: q_l, q_h by inverse kinematics of the lift and hover
+// poses (nearest q0 and q_g), at rest, T from the joint distance at 70 % of
+// the velocity and acceleration limits. False if either pose has no exact
+// solution.
+bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& options,
+                            const PointToPointEnds& ends, Eigen::VectorXd* x0);
+
+}  // namespace lynxstack::ocp::internal

@@ -1,0 +1,191 @@
+#include "lynxstack/ocp/point_to_point.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
+#include "lynxstack/core/random_stream.h"
+#include "point_to_point_nlp.h"
+
+namespace lynxstack::ocp {
+namespace {
+
+// A block centre on one of red's plates, in red's base frame, `layer`
+// blocks up (0: on the plate).
+Eigen::Vector3d OnPlate(PlatformKind kind, int layer = 0) {
+  const Eigen::Vector3d top = X_WBase(Team::kRed).inverse() * FindPlatform(kind, Team::kRed).top_center_W;
+  return top + Eigen::Vector3d(0, 0, course::kBlockEdgeM * (0.5 + layer));
+}
+
+Eigen::Isometry3d Down(const Eigen::Vector3d& p, double yaw) { return MakePose(TopGraspRotation(yaw), p); }
+
+JointVector At(const Eigen::Isometry3d& X) {
+  const IkResult ik = SolveIk(LynxModel::Al5d(), X);
+  EXPECT_TRUE(ik.exact());
+  return ik.exact() ? ik.solutions.front() : JointVector::Zero();
+}
+
+// The NLP's gradient and Jacobian against central differences at 50
+// seeded points (as interception_test.cc), its structure exact.
+TEST(PointToPointNlp, ExactDerivativesMatchFiniteDifferences) {
+  const LynxModel model = LynxModel::Al5d();
+  const PointToPointOptions options;
+  internal::PointToPointEnds ends;
+  ends.q0 = At(Down(OnPlate(PlatformKind::kStaticA), 0.3));
+  ends.qd0 << 0.1, 0.0, -0.2, 0.0, 0.3;
+  ends.q_g = At(Down(OnPlate(PlatformKind::kStaticB), -0.4));
+  ends.p_start = EndEffectorPose(model, ends.q0).translation();
+  ends.p_target = EndEffectorPose(model, ends.q_g).translation();
+  ends.yaw_start = 0.3;
+  ends.yaw_target = -0.4;
+  ends.z_lift = 0.09;
+  ends.z_hover = 0.09;
+  ends.tau_lift_s = 0.4;
+  ends.tau_descent_s = 0.5;
+  internal::SampleGrid grid = internal::SampleGrid::Uniform(3, 4);
+  grid = grid.Merged({{{0.1}, {0.33, 0.9}, {0.6}}});
+  const internal::PointToPointNlp nlp(model, options, ends, grid);
+  RandomStream rng(23);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd x(internal::kNumVariables);
+    for (int i = 0; i < 20; ++i) x[i] = rng.Uniform(-0.8, 0.8);
+    x[internal::kT] = rng.Uniform(0.3, 2.0);
+    Eigen::VectorXd grad, g;
+    Eigen::MatrixXd J;
+    nlp.Objective(x, &grad);
+    nlp.Constraints(x, &g, &J);
+    Eigen::MatrixXd outside = J;
+    for (const auto& [row, col] : nlp.JacobianStructure()) outside(row, col) = 0.0;
+    ASSERT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
+    const double h = 1e-6;
+    for (int j = 0; j < internal::kNumVariables; ++j) {
+      Eigen::VectorXd xp = x, xm = x, gp, gm;
+      xp[j] += h;
+      xm[j] -= h;
+      const double df = (nlp.Objective(xp, nullptr) - nlp.Objective(xm, nullptr)) / (2 * h);
+      EXPECT_NEAR(grad[j], df, 1e-6 * (1.0 + std::abs(df))) << "objective, variable " << j;
+      nlp.Constraints(xp, &gp, nullptr);
+      nlp.Constraints(xm, &gm, nullptr);
+      const Eigen::VectorXd dg = (gp - gm) / (2 * h);
+      for (int r = 0; r < nlp.num_constraints(); ++r) {
+        ASSERT_NEAR(J(r, j), dg[r], 1e-6 * (1.0 + std::abs(dg[r])))
+            << "constraint " << r << ", variable " << j << ", trial " << trial;
+      }
+    }
+  }
+}
+
+// Checks a move independently at a 1 ms step: joint limits; vertical lift
+// and descent (within the corridor + 2 mm, not more than 3 mm below their
+// ends); the transfer at or above the clearance (- 2 mm), gripper and
+// wrist; the target reached gripper-down at its yaw, at rest.
+void ExpectMoveHonoursItsConstraints(const PointToPointPlan& plan, const JointVector& q0,
+                                     const Eigen::Isometry3d& X_target,
+                                     const PointToPointOptions& options) {
+  const LynxModel model = LynxModel::Al5d();
+  const double dt = 1e-3;
+  JointVector q, qd, qd_prev;
+  plan.Sample(plan.t0_s, &q, &qd_prev);
+  const Eigen::Vector3d p_start = EndEffectorPose(model, q0).translation();
+  double worst_pos = 0, worst_vel = 0, worst_acc = 0, widest = 0, deepest = 1e9, lowest = 1e9;
+  for (double t = plan.t0_s + dt; t <= plan.t_end_s() + 1e-12; t += dt) {
+    plan.Sample(t, &q, &qd);
+    for (int i = 0; i < kNumArmJoints; ++i) {
+      worst_pos = std::max({worst_pos, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
+      worst_vel = std::max(worst_vel, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
+      worst_acc = std::max(worst_acc, std::abs(qd[i] - qd_prev[i]) / dt - options.trajectory.acceleration_limits[i]);
+    }
+    qd_prev = qd;
+    const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
+    const Eigen::Vector3d p = f.X_BF[kNumArmJoints].translation();
+    if (t <= plan.t_lift_s() || t >= plan.t_hover_s()) {
+      const Eigen::Vector3d e = p - (t <= plan.t_lift_s() ? p_start : X_target.translation());
+      widest = std::max(widest, e.head<2>().norm());
+      deepest = std::min(deepest, e.z());
+    } else {
+      lowest = std::min({lowest, p.z(), f.X_BF[4].translation().z()});
+    }
+  }
+  EXPECT_LE(worst_pos, 0.0);
+  EXPECT_LE(worst_vel, 0.0);
+  EXPECT_LE(worst_acc, 0.1);  // finite-difference acceleration over 1 ms
+  EXPECT_LE(widest, options.corridor_radius_m + 0.002);
+  EXPECT_GE(deepest, -0.003);
+  EXPECT_GE(lowest, options.clearance_z_m - 0.002);
+  plan.Sample(plan.t_end_s(), &q, &qd);
+  const Eigen::Isometry3d X = EndEffectorPose(model, q);
+  EXPECT_LT((X.translation() - X_target.translation()).norm(), 1e-6);
+  EXPECT_LT((X.linear() - X_target.linear()).norm(), 1e-6);
+  EXPECT_LT(qd.norm(), 1e-9);
+}
+
+struct Move {
+  const char* what;
+  Eigen::Isometry3d from, to;
+  double clearance_z_m;
+  double approach_height_m = 0.04;
+};
+
+TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
+  const LynxModel model = LynxModel::Al5d();
+  const Eigen::Vector3d goal = OnPlate(PlatformKind::kGoal);
+  const Move moves[] = {
+      {"hover to a static pick", Down(Eigen::Vector3d(0.2, 0.1, 0.12), 0.0),
+       Down(OnPlate(PlatformKind::kStaticA), 0.4), 0.085},
+      {"static A to the goal", Down(OnPlate(PlatformKind::kStaticA), 0.4), Down(goal, 0.2), 0.085},
+      // Onto a one-block tower: the carried block's centre stays 2 cm above
+      // the tower's top (its bottom 1 cm). The hover is 2 cm above the
+      // target (a top grasp over the goal reaches centres up to ~0.095 m).
+      {"static B onto the tower", Down(OnPlate(PlatformKind::kStaticB), -0.3),
+       Down(OnPlate(PlatformKind::kGoal, 1), 0.2), goal.z() + 0.5 * course::kBlockEdgeM + 0.02, 0.02},
+      // Low to low, side by side: the case one quintic could not do.
+      {"static A to static B", Down(OnPlate(PlatformKind::kStaticA), 0.0),
+       Down(OnPlate(PlatformKind::kStaticB), 0.7), 0.085},
+  };
+  for (const Move& m : moves) {
+    SCOPED_TRACE(m.what);
+    PointToPointOptions options;
+    options.clearance_z_m = m.clearance_z_m;
+    options.approach_height_m = m.approach_height_m;
+    PointToPointPlanner planner(model, options);
+    const JointVector q0 = At(m.from);
+    const PointToPointResult r = planner.Plan(q0, JointVector::Zero(), 1.5, m.to);
+    ASSERT_TRUE(r.ok()) << ToString(r.status) << " " << r.message;
+    EXPECT_LT(r.constraint_violation, 1e-5);
+    EXPECT_DOUBLE_EQ(r.plan.t0_s, 1.5);
+    ExpectMoveHonoursItsConstraints(r.plan, q0, m.to, options);
+  }
+}
+
+TEST(PointToPointPlanner, StatusesInsteadOfThrowing) {
+  const LynxModel model = LynxModel::Al5d();
+  PointToPointPlanner planner(model);
+  const JointVector q0 = At(Down(OnPlate(PlatformKind::kStaticA), 0.0));
+  // Out of reach.
+  EXPECT_EQ(planner.Plan(q0, JointVector::Zero(), 0.0, Down(Eigen::Vector3d(0.8, 0.0, 0.05), 0.0)).status,
+            PlanStatus::kNoStart);
+  // A start that is not gripper-down (the zero configuration points up).
+  EXPECT_EQ(planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0,
+                         Down(OnPlate(PlatformKind::kStaticB), 0.0)).status,
+            PlanStatus::kInvalidInput);
+  // A target that is not gripper-down.
+  EXPECT_EQ(planner.Plan(q0, JointVector::Zero(), 0.0, Eigen::Isometry3d(Eigen::Translation3d(0.2, 0.0, 0.1))).status,
+            PlanStatus::kInvalidInput);
+  JointVector bad = q0;
+  bad[2] = std::nan("");
+  EXPECT_EQ(planner.Plan(bad, JointVector::Zero(), 0.0, Down(OnPlate(PlatformKind::kStaticB), 0.0)).status,
+            PlanStatus::kInvalidInput);
+  PointToPointOptions options;
+  options.vertical_speed_m_per_s = 0.0;
+  PointToPointPlanner bad_options(model, options);
+  EXPECT_EQ(bad_options.Plan(q0, JointVector::Zero(), 0.0, Down(OnPlate(PlatformKind::kStaticB), 0.0)).status,
+            PlanStatus::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace lynxstack::ocp
