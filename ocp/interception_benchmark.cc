@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "interception_nlp.h"
@@ -12,6 +13,8 @@
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
 #include "lynxstack/ocp/interception.h"
+#include "lynxstack/ocp/point_to_point.h"
+#include "point_to_point_nlp.h"
 #include "slsqp_interception.h"
 
 namespace lynxstack::ocp {
@@ -50,7 +53,103 @@ JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
   return JointVector::Zero();
 }
 
+// A gripper-down pose over one of red's places (0 static A, 1 static B,
+// 2 goal: a block's centre, up to 3 cm off the plate's centre; 3 over the
+// turntable at 9 to 12 cm), any yaw, reachable exactly; false after 20
+// tries.
+bool RandomPlace(const LynxModel& model, int place, RandomStream& rng, Eigen::Isometry3d* X) {
+  const Eigen::Vector3d centres[] = {{0.30, -0.05, 0.01}, {0.20, -0.175, 0.03}, {0.10, -0.30, 0.05},
+                                     {0.20, 0.10, 0.09}};
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    Eigen::Vector3d p = centres[place] + Eigen::Vector3d(rng.Uniform(-0.03, 0.03), rng.Uniform(-0.03, 0.03), 0.0);
+    if (place == 3) p.z() += rng.Uniform(0.0, 0.03);
+    *X = MakePose(TopGraspRotation(rng.Uniform(-M_PI, M_PI)), p);
+    if (SolveIk(model, *X).exact()) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t seed,
+                                                     const TrajectorySettings& settings) {
+  const LynxModel model = LynxModel::Al5d();
+  PointToPointOptions options;
+  options.trajectory = settings;
+  PointToPointPlanner planner(model, options);
+  RandomStream rng(seed);
+  PointToPointBenchmarkResult out;
+  std::vector<double> ipopt_ms, ipopt_iters, slsqp_ms, slsqp_evals;
+  int ipopt_refined = 0, slsqp_refined = 0;
+  for (int k = 0; k < problems; ++k) {
+    ++out.problems;
+    const int from = int(rng.UniformIndex(4));
+    const int to = (from + 1 + int(rng.UniformIndex(3))) % 4;  // another place
+    Eigen::Isometry3d X_from, X_to;
+    if (!RandomPlace(model, from, rng, &X_from) || !RandomPlace(model, to, rng, &X_to)) {
+      ++out.no_start;
+      continue;
+    }
+    const JointVector q0 = SolveIk(model, X_from).solutions.front();
+    auto t_start = std::chrono::steady_clock::now();
+    const PointToPointResult r = planner.Plan(q0, JointVector::Zero(), 0.0, X_to);
+    auto t_end = std::chrono::steady_clock::now();
+    if (r.status == PlanStatus::kNoStart) {
+      ++out.no_start;
+      continue;
+    }
+    ++out.ipopt.attempted;
+    if (r.ok()) {
+      ++out.ipopt.succeeded;
+      ipopt_ms.push_back(Ms(t_start, t_end));
+      ipopt_iters.push_back(r.iterations);
+      ipopt_refined += r.refinements > 0 ? 1 : 0;
+    }
+    // SLSQP from the same start on the same NLP, same check pass; the time
+    // includes the ends and the start guess, as the planner's does.
+    t_start = std::chrono::steady_clock::now();
+    internal::PointToPointEnds ends;
+    std::string message;
+    internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, X_to, &ends, &message);
+    Eigen::VectorXd x;
+    bool success = false;
+    int evaluations = 0, passes = 0;
+    if (message.empty() && internal::PointToPointStartGuess(model, options, ends, &x)) {
+      internal::SampleGrid grid = internal::SampleGrid::Uniform(3, settings.samples_per_segment);
+      for (int pass = 0; pass <= settings.max_refinements; ++pass, ++passes) {
+        const internal::PointToPointNlp nlp(model, options, ends, grid);
+        const internal::SlsqpOutcome s = internal::SolveWithSlsqp(nlp, x, settings.tolerance, 2000);
+        evaluations += s.evaluations;
+        if (!s.success) break;
+        const internal::SampleGrid more = nlp.Violations(s.x);
+        if (more.empty()) {
+          success = true;
+          break;
+        }
+        grid = grid.Merged(more);
+        x = s.x;
+      }
+    }
+    t_end = std::chrono::steady_clock::now();
+    ++out.slsqp.attempted;
+    if (success) {
+      ++out.slsqp.succeeded;
+      slsqp_ms.push_back(Ms(t_start, t_end));
+      slsqp_evals.push_back(evaluations);
+      slsqp_refined += passes > 0 ? 1 : 0;
+    }
+    if (r.ok() || success) ++out.feasible;
+  }
+  out.ipopt.success_rate = out.feasible ? double(out.ipopt.succeeded) / out.feasible : 0.0;
+  out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
+  out.ipopt.cold_ms = Of(ipopt_ms);
+  out.ipopt.iterations = Of(ipopt_iters);
+  out.ipopt.refined_fraction = out.ipopt.succeeded ? double(ipopt_refined) / out.ipopt.succeeded : 0.0;
+  out.slsqp.cold_ms = Of(slsqp_ms);
+  out.slsqp.iterations = Of(slsqp_evals);
+  out.slsqp.refined_fraction = out.slsqp.succeeded ? double(slsqp_refined) / out.slsqp.succeeded : 0.0;
+  return out;
+}
 
 InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed,
                                                      const InterceptionOptions& options) {

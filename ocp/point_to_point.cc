@@ -51,12 +51,6 @@ PlanStatus FromRun(internal::RunStatus s) {
   return PlanStatus::kSolverError;
 }
 
-// The gripper points down within 5 degrees: z_E . (-e_z) >= cos 5 deg.
-bool GripperDown(const Eigen::Matrix3d& R_BE) { return -R_BE(2, 2) >= std::cos(5.0 * M_PI / 180.0); }
-
-// The heading of the gripper's x axis (the fingers' closing direction).
-double Heading(const Eigen::Matrix3d& R_BE) { return std::atan2(R_BE(1, 0), R_BE(0, 0)); }
-
 }  // namespace
 
 struct PointToPointPlanner::Impl {
@@ -79,38 +73,10 @@ struct PointToPointPlanner::Impl {
       result.message = "arm state, time or target not finite";
       return result;
     }
-    const Eigen::Isometry3d X_BE_start = EndEffectorPose(model, q0);
-    if (!GripperDown(X_BE_start.linear())) {
-      result.message = "the start is not gripper-down (within 5 degrees)";
-      return result;
-    }
-    if (!GripperDown(X_BE_target.linear())) {
-      result.message = "the target is not gripper-down (within 5 degrees)";
-      return result;
-    }
     internal::PointToPointEnds ends;
-    ends.q0 = q0;
-    ends.qd0 = qd0;
-    ends.t0_s = t0;
-    IkOptions ik;
-    ik.q_reference = q0;
-    const IkResult target = SolveIk(model, X_BE_target, ik);
-    if (!target.exact()) {
-      result.status = PlanStatus::kNoStart;
-      result.message = "the target pose has no exact inverse kinematics";
-      return result;
-    }
-    ends.q_g = target.solutions.front();
-    ends.p_start = X_BE_start.translation();
-    ends.p_target = EndEffectorPose(model, ends.q_g).translation();
-    ends.yaw_start = Heading(X_BE_start.linear());
-    ends.yaw_target = Heading(X_BE_target.linear());
-    ends.z_lift = std::max(ends.p_start.z() + options.lift_height_m, options.clearance_z_m);
-    ends.z_hover = std::max(ends.p_target.z() + options.approach_height_m, options.clearance_z_m);
-    ends.tau_lift_s = std::max(options.min_vertical_duration_s,
-                               (ends.z_lift - ends.p_start.z()) / options.vertical_speed_m_per_s);
-    ends.tau_descent_s = std::max(options.min_vertical_duration_s,
-                                  (ends.z_hover - ends.p_target.z()) / options.vertical_speed_m_per_s);
+    result.status = internal::MakePointToPointEnds(model, options, q0, qd0, t0, X_BE_target, &ends,
+                                                   &result.message);
+    if (!result.message.empty()) return result;
     internal::PrimalDual start;
     if (!internal::PointToPointStartGuess(model, options, ends, &start.x)) {
       result.status = PlanStatus::kNoStart;

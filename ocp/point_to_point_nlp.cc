@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
@@ -264,6 +265,54 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
     }
   }
   return out;
+}
+
+namespace {
+
+// The gripper points down within 5 degrees: z_E . (-e_z) >= cos 5 deg.
+bool GripperDown(const Eigen::Matrix3d& R_BE) { return -R_BE(2, 2) >= std::cos(5.0 * M_PI / 180.0); }
+
+// The heading of the gripper's x axis (the fingers' closing direction).
+double Heading(const Eigen::Matrix3d& R_BE) { return std::atan2(R_BE(1, 0), R_BE(0, 0)); }
+
+}  // namespace
+
+PlanStatus MakePointToPointEnds(const LynxModel& model, const PointToPointOptions& options,
+                                const JointVector& q0, const JointVector& qd0, double t0,
+                                const Eigen::Isometry3d& X_BE_target, PointToPointEnds* ends,
+                                std::string* message) {
+  message->clear();
+  const Eigen::Isometry3d X_BE_start = EndEffectorPose(model, q0);
+  if (!GripperDown(X_BE_start.linear())) {
+    *message = "the start is not gripper-down (within 5 degrees)";
+    return PlanStatus::kInvalidInput;
+  }
+  if (!GripperDown(X_BE_target.linear())) {
+    *message = "the target is not gripper-down (within 5 degrees)";
+    return PlanStatus::kInvalidInput;
+  }
+  ends->q0 = q0;
+  ends->qd0 = qd0;
+  ends->t0_s = t0;
+  IkOptions ik;
+  ik.q_reference = q0;
+  const IkResult target = SolveIk(model, X_BE_target, ik);
+  if (!target.exact()) {
+    *message = "the target pose has no exact inverse kinematics";
+    return PlanStatus::kNoStart;
+  }
+  ends->q_g = target.solutions.front();
+  ends->p_start = X_BE_start.translation();
+  ends->p_target = EndEffectorPose(model, ends->q_g).translation();
+  ends->yaw_start = Heading(X_BE_start.linear());
+  ends->yaw_target = Heading(X_BE_target.linear());
+  ends->z_lift = std::max(ends->p_start.z() + options.lift_height_m, options.clearance_z_m);
+  ends->z_hover = std::max(ends->p_target.z() + options.approach_height_m, options.clearance_z_m);
+  ends->tau_lift_s = std::max(options.min_vertical_duration_s,
+                             (ends->z_lift - ends->p_start.z()) / options.vertical_speed_m_per_s);
+  ends->tau_descent_s = std::max(options.min_vertical_duration_s,
+                                (ends->z_hover - ends->p_target.z()) / options.vertical_speed_m_per_s);
+  return PlanStatus::kSolved;
 }
 
 bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& options,

@@ -3,6 +3,7 @@
 // Internal to lynxstack::ocp: the point-to-point NLP of point_to_point.h.
 // Segments: 0 the lift, 1 the transfer, 2 the descent.
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -55,6 +56,15 @@ class PointToPointNlp final : public TrajectoryNlp {
   SampleGrid grid_;
   int m_ = 0;
 };
+
+// The ends of a move from (q0, qd0) at t0 to X_BE_target (point_to_point.h):
+// the target's configuration, the heights and the vertical durations.
+// kSolved with an empty message, or kInvalidInput (not gripper-down) or
+// kNoStart (no exact inverse kinematics of the target) with one.
+PlanStatus MakePointToPointEnds(const LynxModel& model, const PointToPointOptions& options,
+                                const JointVector& q0, const JointVector& qd0, double t0,
+                                const Eigen::Isometry3d& X_BE_target, PointToPointEnds* ends,
+                                std::string* message);
 
 // The starting point: q_l, q_h by inverse kinematics of the lift and hover
 // poses (nearest q0 and q_g), at rest, T from the joint distance at 70 % of

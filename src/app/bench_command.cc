@@ -38,7 +38,8 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
   bench->require_subcommand(1);
   CLI::App* cmd = bench->add_subcommand(
       "ocp", "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "
-             "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start");
+             "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start; "
+             "then as many point-to-point moves between the course's places, both solvers");
   struct Flags {
     int problems = 200;
     std::uint64_t seed = 1;
@@ -62,6 +63,8 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
                                               : ocp::HessianMode::kCentralDifferenceOfGradient;
       const ocp::InterceptionBenchmarkResult r =
           ocp::RunInterceptionBenchmark(f->problems, f->seed, options);
+      const ocp::PointToPointBenchmarkResult p2p =
+          ocp::RunPointToPointBenchmark(f->problems, f->seed, options.trajectory);
       if (f->json) {
         nlohmann::ordered_json j;
         j["problems"] = r.problems;
@@ -71,6 +74,11 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
         j["ipopt"] = ToJson(r.ipopt, true);
         j["ipopt"]["warm_succeeded"] = r.warm_succeeded;
         j["slsqp"] = ToJson(r.slsqp, false);
+        j["point_to_point"] = {{"problems", p2p.problems},
+                               {"feasible", p2p.feasible},
+                               {"no_start", p2p.no_start},
+                               {"ipopt", ToJson(p2p.ipopt, false)},
+                               {"slsqp", ToJson(p2p.slsqp, false)}};
         std::cout << j.dump(2) << "\n";
       } else {
         std::printf("%d problems, %d with a reachable start, %d feasible (solved by either)\n",
@@ -92,6 +100,15 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
                     r.ipopt.warm_iterations.median, r.ipopt.warm_iterations.p90,
                     100 * r.ipopt.refined_fraction, 100 * r.slsqp.refined_fraction,
                     f->hessian.c_str());
+        std::printf("\npoint-to-point: %d problems, %d with reachable ends, %d feasible (solved by either)\n",
+                    p2p.problems, p2p.problems - p2p.no_start, p2p.feasible);
+        std::printf("%-7s %8s %28s %22s %10s\n", "solver", "success", "ms (median/p90/p99)",
+                    "iterations (med/p90)", "refined");
+        for (const auto& [name, s] : {std::pair{"ipopt", p2p.ipopt}, std::pair{"slsqp", p2p.slsqp}}) {
+          std::printf("%-7s %7.1f%% %10.2f %8.2f %8.2f %10.0f %10.0f %9.1f%%\n", name,
+                      100 * s.success_rate, s.cold_ms.median, s.cold_ms.p90, s.cold_ms.p99,
+                      s.iterations.median, s.iterations.p90, 100 * s.refined_fraction);
+        }
       }
       return kExitOk;
     };

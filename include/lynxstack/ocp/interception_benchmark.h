@@ -9,6 +9,7 @@
 #include <string>
 
 #include "lynxstack/ocp/interception.h"
+#include "lynxstack/ocp/planning.h"
 
 namespace lynxstack::ocp {
 
@@ -35,6 +36,20 @@ struct InterceptionBenchmarkResult {
   SolverStats slsqp;
   int warm_succeeded = 0;
 };
+
+// Point-to-point moves (point_to_point.h) between seeded gripper-down poses
+// over red's static platforms, its goal and the turntable: Ipopt, and SLSQP
+// on the same NLP from the same start with the same check pass.
+struct PointToPointBenchmarkResult {
+  int problems = 0;
+  int feasible = 0;  // solved by at least one solver
+  int no_start = 0;  // a place with no exact inverse kinematics in 20 tries, or no lift or hover point
+  SolverStats ipopt;  // cold only
+  SolverStats slsqp;
+};
+
+PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t seed,
+                                                     const TrajectorySettings& settings = {});
 
 InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t seed,
                                                      const InterceptionOptions& options = {});
