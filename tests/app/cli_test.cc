@@ -328,7 +328,13 @@ TEST(Cli, BenchOcpPrintsBothSolvers) {
     EXPECT_TRUE(j[solver]["cold_ms"].contains("p99"));
   }
   EXPECT_TRUE(j["ipopt"].contains("warm_ms"));
+  EXPECT_EQ(j["hessian"], "difference");
+  EXPECT_EQ(j["point_to_point"]["problems"], 4);
+  for (const char* solver : {"ipopt", "slsqp"}) {
+    EXPECT_TRUE(j["point_to_point"][solver]["cold_ms"].contains("median")) << solver;
+  }
   EXPECT_EQ(RunCli("bench ocp --problems 0").exit_code, 2);
+  EXPECT_EQ(RunCli("bench ocp --problems 2 --hessian newton").exit_code, 2);
 }
 
 TEST(Cli, CannotWriteOutputIsARuntimeFailure) {
