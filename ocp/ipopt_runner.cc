@@ -17,8 +17,8 @@ namespace {
 // gradient, or none (L-BFGS).
 class IpoptTrajectory final : public Ipopt::TNLP {
  public:
-  IpoptTrajectory(const TrajectoryNlp& nlp, bool exact_hessian, const PrimalDual& start)
-      : nlp_(nlp), exact_hessian_(exact_hessian), start_(start),
+  IpoptTrajectory(const TrajectoryNlp& nlp, HessianMode hessian, const PrimalDual& start)
+      : nlp_(nlp), hessian_(hessian), exact_hessian_(hessian != HessianMode::kLimitedMemory), start_(start),
         warm_(start.lambda.size() == nlp.num_constraints()), structure_(nlp.JacobianStructure()) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -119,12 +119,22 @@ class IpoptTrajectory final : public Ipopt::TNLP {
     };
     const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(x, n);
     Eigen::MatrixXd H(n, n);
-    const double h = 1e-5;
-    for (int j = 0; j < n; ++j) {
-      Eigen::VectorXd xp = x0, xm = x0;
-      xp[j] += h;
-      xm[j] -= h;
-      H.col(j) = (grad_l(xp) - grad_l(xm)) / (2 * h);
+    if (hessian_ == HessianMode::kForwardDifferenceOfGradient) {
+      const double h = 1e-7;
+      const Eigen::VectorXd g0 = grad_l(x0);
+      for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd xp = x0;
+        xp[j] += h;
+        H.col(j) = (grad_l(xp) - g0) / h;
+      }
+    } else {
+      const double h = 1e-5;
+      for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd xp = x0, xm = x0;
+        xp[j] += h;
+        xm[j] -= h;
+        H.col(j) = (grad_l(xp) - grad_l(xm)) / (2 * h);
+      }
     }
     int k = 0;
     for (int i = 0; i < n; ++i) {
@@ -151,6 +161,7 @@ class IpoptTrajectory final : public Ipopt::TNLP {
 
  private:
   const TrajectoryNlp& nlp_;
+  HessianMode hessian_;
   bool exact_hessian_;
   PrimalDual start_;
   bool warm_;
@@ -222,7 +233,7 @@ struct IpoptRunner::Impl {
       // From afar, adaptive: half the iterations of monotone here.
       app->Options()->SetStringValue("mu_strategy", "adaptive");
     }
-    Ipopt::SmartPtr<IpoptTrajectory> tnlp = new IpoptTrajectory(nlp, exact_hessian, start);
+    Ipopt::SmartPtr<IpoptTrajectory> tnlp = new IpoptTrajectory(nlp, settings.hessian, start);
     app->OptimizeTNLP(tnlp);  // the status is read from finalize_solution
     out->status = FromIpopt(tnlp->status_);
     out->iterations += IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;

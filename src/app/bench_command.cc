@@ -44,7 +44,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
     int problems = 200;
     std::uint64_t seed = 1;
     bool json = false;
-    std::string hessian = "difference";
+    std::string hessian = "forward";
   };
   auto f = std::make_shared<Flags>();
   cmd->add_option("--problems", f->problems, "number of seeded problems")
@@ -54,13 +54,14 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
   cmd->add_flag("--json", f->json, "print JSON");
   cmd->add_option("--hessian", f->hessian,
                   "Ipopt's Hessian: central differences of the exact gradient, or L-BFGS")
-      ->check(CLI::IsMember({"difference", "lbfgs"}))
+      ->check(CLI::IsMember({"difference", "forward", "lbfgs"}))
       ->capture_default_str();
   cmd->callback([&action, f] {
     action = [f] {
       ocp::InterceptionOptions options;
-      options.trajectory.hessian = f->hessian == "lbfgs" ? ocp::HessianMode::kLimitedMemory
-                                              : ocp::HessianMode::kCentralDifferenceOfGradient;
+      options.trajectory.hessian = f->hessian == "lbfgs"     ? ocp::HessianMode::kLimitedMemory
+                                   : f->hessian == "forward" ? ocp::HessianMode::kForwardDifferenceOfGradient
+                                                             : ocp::HessianMode::kCentralDifferenceOfGradient;
       const ocp::InterceptionBenchmarkResult r =
           ocp::RunInterceptionBenchmark(f->problems, f->seed, options);
       const ocp::PointToPointBenchmarkResult p2p =

@@ -328,7 +328,7 @@ TEST(Cli, BenchOcpPrintsBothSolvers) {
     EXPECT_TRUE(j[solver]["cold_ms"].contains("p99"));
   }
   EXPECT_TRUE(j["ipopt"].contains("warm_ms"));
-  EXPECT_EQ(j["hessian"], "difference");
+  EXPECT_EQ(j["hessian"], "forward");
   EXPECT_EQ(j["point_to_point"]["problems"], 4);
   for (const char* solver : {"ipopt", "slsqp"}) {
     EXPECT_TRUE(j["point_to_point"][solver]["cold_ms"].contains("median")) << solver;

@@ -29,6 +29,8 @@ enum class HessianMode {
   // accurate to ~1e-9 relative; fewer linear solves per Ipopt iteration than
   // the quasi-Newton update (docs/BENCHMARKS.md: what each bought).
   kCentralDifferenceOfGradient,
+  // Forward differences (step 1e-7): 22 evaluations, accurate to ~1e-7.
+  kForwardDifferenceOfGradient,
   kLimitedMemory,  // Ipopt's L-BFGS
 };
 
@@ -54,7 +56,7 @@ struct TrajectorySettings {
   double effort_weight = 1e-3;     // objective: duration + weight * integral of |qdd|^2
   int max_iterations = 100;         // per Ipopt solve
   double tolerance = 1e-6;
-  HessianMode hessian = HessianMode::kCentralDifferenceOfGradient;
+  HessianMode hessian = HessianMode::kForwardDifferenceOfGradient;
 
   bool IsValid(std::string* why) const;
 };
