@@ -25,6 +25,7 @@ bool InterceptionOptions::IsValid(std::string* why) const {
   if (!(approach_height_m > 0 && descent_duration_s > 0 && co_move_duration_s >= 0)) {
     return fail("approach height and descent duration must be > 0");
   }
+  if (cold_start_retries < 0) return fail("cold_start_retries must be >= 0");
   if (!(min_approach_duration_s > 0 && max_approach_duration_s > min_approach_duration_s)) {
     return fail("need 0 < min_approach_duration < max_approach_duration");
   }
@@ -94,30 +95,42 @@ struct InterceptionPlanner::Impl {
       result.message = "Ipopt failed to initialise";
       return result;
     }
-    internal::PrimalDual start;
-    int face = 0;
     const bool use_warm = warm && has_last;
-    if (use_warm) {
-      // Shift in time: the approach point keeps its absolute time.
-      start = last;
-      start.x[kT] = std::max(options.min_approach_duration_s, last.x[kT] - (t0 - last_t0));
-      face = last_face;
-    } else {
-      start.x.resize(kNumVariables);
-      if (!internal::ColdStartGuess(model, options, q0, t0, block, &start.x, &face)) {
-        result.status = InterceptionStatus::kNoStart;
-        result.message = "no top grasp of the block is reachable within the horizon";
-        return result;
+    internal::RunOutcome run;
+    int face = 0;
+    // A cold plan that fails is retried from the next plausible approach
+    // duration (ColdStartGuess's skip), up to cold_start_retries times; a
+    // warm re-plan that fails returns its status (the caller keeps the last
+    // good plan).
+    for (int attempt = 0; attempt <= (use_warm ? 0 : options.cold_start_retries); ++attempt) {
+      internal::PrimalDual start;
+      if (use_warm) {
+        // Shift in time: the approach point keeps its absolute time.
+        start = last;
+        start.x[kT] = std::max(options.min_approach_duration_s, last.x[kT] - (t0 - last_t0));
+        face = last_face;
+      } else {
+        start.x.resize(kNumVariables);
+        if (!internal::ColdStartGuess(model, options, q0, t0, block, &start.x, &face, attempt)) {
+          if (attempt > 0) break;  // keep the failed run's status
+          result.status = InterceptionStatus::kNoStart;
+          result.message = "no top grasp of the block is reachable within the horizon";
+          return result;
+        }
       }
+      // The grid: the last solve's for a re-plan (its multipliers fit it),
+      // the coarse one otherwise.
+      const internal::SampleGrid grid =
+          use_warm ? last_grid : internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
+      const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+        return std::make_unique<InterceptionNlp>(model, options, q0, qd0, t0, block, face, g);
+      };
+      const int iterations_so_far = run.iterations;
+      run = runner.SolveRefined(make, grid, start);
+      run.iterations += iterations_so_far;
+      if (!use_warm) result.cold_starts = attempt + 1;
+      if (run.ok()) break;
     }
-    // The grid: the last solve's for a re-plan (its multipliers fit it), the
-    // coarse one otherwise.
-    const internal::SampleGrid grid =
-        use_warm ? last_grid : internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
-    const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
-      return std::make_unique<InterceptionNlp>(model, options, q0, qd0, t0, block, face, g);
-    };
-    const internal::RunOutcome run = runner.SolveRefined(make, grid, start);
     result.status = FromRun(run.status);
     result.message = run.message;
     result.iterations = run.iterations;

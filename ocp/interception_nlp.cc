@@ -403,8 +403,8 @@ Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
 // Tries approach durations in turn: at each, the top grasps of the block's
 // predicted poses at t_a (raised) and t_g, face by face, nearest to q0.
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
-                  const JointVector& q0, double t0, const BlockMotion& block, Eigen::VectorXd* x0,
-                  int* face) {
+                    const JointVector& q0, double t0, const BlockMotion& block, Eigen::VectorXd* x0,
+                    int* face, int skip) {
   IkOptions ik;
   ik.q_reference = q0;
   const JointVector vmax = model.velocity_limits();
@@ -430,7 +430,7 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
       x0->segment<5>(15) = MatchingVelocity(model, qg, block.Velocity(tg), block.YawRate(tg));
       (*x0)[kT] = T;
     }
-    if (std::isfinite(best)) return true;
+    if (std::isfinite(best) && skip-- == 0) return true;
   }
   return false;
 }

@@ -235,6 +235,27 @@ TEST(InterceptionPlanner, CheckPassRefinesUntilTheTrajectoryHoldsBetweenSamples)
   }
 }
 
+// The retry starts: skip = k gives the (k+1)-th approach duration with a
+// plausible grasp, later than the k-th; beyond the last, none.
+TEST(InterceptionNlp, ColdStartGuessSkipsToLaterApproachDurations) {
+  const LynxModel model = LynxModel::Al5d();
+  const InterceptionOptions options;
+  const TurntableBlockMotion block = Block(-2.4);
+  double previous_T = 0.0;
+  int found = 0;
+  for (int skip = 0; skip < 10; ++skip) {
+    Eigen::VectorXd x(internal::kNumVariables);
+    int face = -1;
+    if (!internal::ColdStartGuess(model, options, JointVector::Zero(), 0.0, block, &x, &face, skip)) break;
+    ++found;
+    EXPECT_GT(x[internal::kT], previous_T) << "skip " << skip;
+    EXPECT_GE(face, 0);
+    previous_T = x[internal::kT];
+  }
+  EXPECT_GE(found, 2);
+  EXPECT_LT(found, 10);  // seven durations are tried
+}
+
 TEST(InterceptionPlanner, StatusesInsteadOfThrowing) {
   const LynxModel model = LynxModel::Al5d();
   InterceptionPlanner planner(model);

@@ -32,8 +32,8 @@
 //
 // First derivatives are exact (analytic kinematics: GeometricJacobian,
 // TwistJacobianWrtQ; QuinticSegment's derivatives; the block motion's); the
-// Hessian of the Lagrangian is central differences of that exact gradient
-// (HessianMode; Ipopt's limited-memory approximation is the other choice).
+// Hessian of the Lagrangian is forward differences of that exact gradient
+// by default (TrajectorySettings::hessian, planning.h).
 
 #include <memory>
 #include <string>
@@ -57,6 +57,7 @@ struct InterceptionOptions {
   double keep_out_z_m = 0.085;       // base frame; the turntable's blocks reach 0.07
   double corridor_radius_m = 0.005;
   double co_move_tolerance_m = 0.003;
+  int cold_start_retries = 2;        // a failed cold Plan restarts from the next approach duration
 
   bool IsValid(std::string* why) const;
 };
@@ -82,7 +83,8 @@ struct InterceptionResult {
   std::string message;
   InterceptionPlan plan;
   int iterations = 0;   // Ipopt iterations, summed over the refinements
-  int refinements = 0;  // re-solves after a failed check
+  int refinements = 0;  // re-solves after a failed check (of the last start)
+  int cold_starts = 0;  // starting points tried (cold Plan; 0 for a warm re-plan)
   int grid_points = 0;  // samples per solve at the end (both segments)
   double objective = 0.0;
   double constraint_violation = 0.0;
