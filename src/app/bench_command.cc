@@ -12,6 +12,7 @@
 
 #include "command.h"
 #include "lynxstack/ocp/interception_benchmark.h"
+#include "lynxstack/ocp/point_to_point.h"
 
 namespace lynxstack::app {
 namespace {
@@ -64,8 +65,10 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
                                                              : ocp::HessianMode::kCentralDifferenceOfGradient;
       const ocp::InterceptionBenchmarkResult r =
           ocp::RunInterceptionBenchmark(f->problems, f->seed, options);
+      ocp::TrajectorySettings p2p_settings = ocp::PointToPointOptions{}.trajectory;
+      p2p_settings.hessian = options.trajectory.hessian;
       const ocp::PointToPointBenchmarkResult p2p =
-          ocp::RunPointToPointBenchmark(f->problems, f->seed, options.trajectory);
+          ocp::RunPointToPointBenchmark(f->problems, f->seed, p2p_settings);
       if (f->json) {
         nlohmann::ordered_json j;
         j["problems"] = r.problems;

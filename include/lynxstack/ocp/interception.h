@@ -53,7 +53,14 @@ struct InterceptionOptions {
   double co_move_duration_s = 0.3;
   double min_approach_duration_s = 0.15;
   double max_approach_duration_s = 3.0;
-  TrajectorySettings trajectory;  // limits, sample grid, solver (planning.h)
+  // Limits, sample grid, solver (planning.h); here the coarse grid is one
+  // sample per segment (s = 1/2), the check pass adding the rest: cold
+  // median 16.5 -> 10.8 ms against the default 4 (docs/BENCHMARKS.md).
+  TrajectorySettings trajectory = [] {
+    TrajectorySettings t;
+    t.samples_per_segment = 2;
+    return t;
+  }();
   double keep_out_z_m = 0.085;       // base frame; the turntable's blocks reach 0.07
   double corridor_radius_m = 0.005;
   double co_move_tolerance_m = 0.003;
