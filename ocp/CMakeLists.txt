@@ -14,6 +14,7 @@ lynxstack_add_module(NAME ocp
     ipopt_runner.cc
     interception_nlp.cc
     interception.cc
+    finger_clearance.cc
     point_to_point_nlp.cc
     point_to_point.cc
     slsqp_interception.cc

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "interception_nlp.h"
+#include "finger_clearance.h"
 #include "ipopt_runner.h"
 #include "lynxstack/core/forward_kinematics.h"
 
@@ -79,7 +80,8 @@ struct InterceptionPlanner::Impl {
   Impl(const LynxModel& m, const InterceptionOptions& o) : model(m), options(o), runner(o.trajectory) {}
 
   InterceptionResult Solve(const JointVector& q0, const JointVector& qd0, double t0,
-                           const BlockMotion& block, bool warm) {
+                           const BlockMotion& block, const std::vector<const BlockMotion*>& others,
+                           bool warm) {
     InterceptionResult result;
     std::string why;
     if (!options.IsValid(&why)) {
@@ -111,10 +113,13 @@ struct InterceptionPlanner::Impl {
         face = last_face;
       } else {
         start.x.resize(kNumVariables);
-        if (!internal::ColdStartGuess(model, options, q0, t0, block, &start.x, &face, attempt)) {
+        if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &start.x, &face, attempt)) {
           if (attempt > 0) break;  // keep the failed run's status
           result.status = InterceptionStatus::kNoStart;
-          result.message = "no top grasp of the block is reachable within the horizon";
+          result.message = others.empty()
+                               ? "no top grasp of the block is reachable within the horizon"
+                               : "no top grasp of the block is reachable within the horizon with the "
+                                 "open fingers clear of the other blocks";
           return result;
         }
       }
@@ -142,6 +147,22 @@ struct InterceptionPlanner::Impl {
       result.plan = InterceptionNlp(model, options, q0, qd0, t0, block, face, run.grid)
                         .ToPlan(run.solution.x);
     }
+    // The fingers, open, clear the other blocks from the approach point to
+    // the end of the co-moving phase (checked on the plan at 10 ms).
+    if (run.ok() && !others.empty()) {
+      for (double t = result.plan.t_approach_s(); t <= result.plan.t_end_s(); t += 0.01) {
+        JointVector q, qd;
+        result.plan.Sample(t, &q, &qd);
+        const Eigen::Isometry3d X = EndEffectorPose(model, q);
+        const double psi = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+        if (internal::ClearanceToOthers(model.gripper, X.translation(), psi, others, t) <
+            internal::kFingerClearanceMarginM) {
+          result.status = InterceptionStatus::kInfeasible;
+          result.message = "the open fingers would touch another block at t = " + std::to_string(t);
+          return result;
+        }
+      }
+    }
     if (run.ok()) {
       has_last = true;
       last_t0 = t0;
@@ -158,13 +179,15 @@ InterceptionPlanner::InterceptionPlanner(const LynxModel& model, const Intercept
 InterceptionPlanner::~InterceptionPlanner() = default;
 
 InterceptionResult InterceptionPlanner::Plan(const JointVector& q0, const JointVector& qd0,
-                                             double t0_s, const BlockMotion& block) {
-  return impl_->Solve(q0, qd0, t0_s, block, false);
+                                             double t0_s, const BlockMotion& block,
+                                             const std::vector<const BlockMotion*>& others) {
+  return impl_->Solve(q0, qd0, t0_s, block, others, false);
 }
 
 InterceptionResult InterceptionPlanner::Replan(const JointVector& q0, const JointVector& qd0,
-                                               double t0_s, const BlockMotion& block) {
-  return impl_->Solve(q0, qd0, t0_s, block, true);
+                                               double t0_s, const BlockMotion& block,
+                                               const std::vector<const BlockMotion*>& others) {
+  return impl_->Solve(q0, qd0, t0_s, block, others, true);
 }
 
 void InterceptionPlanner::Reset() { impl_->has_last = false; }

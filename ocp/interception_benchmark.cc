@@ -175,7 +175,7 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
 
     Eigen::VectorXd x0(internal::kNumVariables);
     int face = 0;
-    if (!internal::ColdStartGuess(model, options, q0, 0.0, block, &x0, &face)) {
+    if (!internal::ColdStartGuess(model, options, q0, 0.0, block, {}, &x0, &face)) {
       ++out.no_start;
       continue;
     }

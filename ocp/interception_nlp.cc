@@ -7,6 +7,7 @@
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
+#include "finger_clearance.h"
 
 #include <limits>
 
@@ -403,8 +404,9 @@ Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
 // Tries approach durations in turn: at each, the top grasps of the block's
 // predicted poses at t_a (raised) and t_g, face by face, nearest to q0.
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
-                    const JointVector& q0, double t0, const BlockMotion& block, Eigen::VectorXd* x0,
-                    int* face, int skip) {
+                    const JointVector& q0, double t0, const BlockMotion& block,
+                    const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
+                    int skip) {
   IkOptions ik;
   ik.q_reference = q0;
   const JointVector vmax = model.velocity_limits();
@@ -413,6 +415,11 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
     const double ta = t0 + T, tg = ta + options.descent_duration_s;
     double best = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 4; ++k) {
+      // The open fingers must come down clear of the neighbours.
+      if (ClearanceToOthers(model.gripper, block.Position(tg), block.Yaw(tg) + k * M_PI / 2, others, tg) <
+          kFingerClearanceMarginM) {
+        continue;
+      }
       const Eigen::Vector3d pa = block.Position(ta) + options.approach_height_m * Eigen::Vector3d::UnitZ();
       const IkResult a = SolveIk(model, TopPose(pa, block.Yaw(ta) + k * M_PI / 2), ik);
       const IkResult g = SolveIk(model, TopPose(block.Position(tg), block.Yaw(tg) + k * M_PI / 2), ik);

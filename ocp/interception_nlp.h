@@ -69,11 +69,13 @@ class InterceptionNlp final : public TrajectoryNlp {
 // A starting point: tries approach durations 0.5 to 2.5 s; at each, the top
 // grasps of the block's predicted poses at t_a (raised) and t_g, face by
 // face, nearest to q0 and plausible at 70 % of the velocity limits, with the
-// joint velocities that move the gripper with the block. The first duration
-// with a plausible grasp, or with skip > 0 the one after `skip` such
-// durations (for a retry). False if none.
+// joint velocities that move the gripper with the block; only faces whose
+// open fingers clear the `others` at the grasp (finger_clearance.h). The
+// first duration with a plausible grasp, or with skip > 0 the one after
+// `skip` such durations (for a retry). False if none.
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
-                    const JointVector& q0, double t0, const BlockMotion& block, Eigen::VectorXd* x0,
-                    int* face, int skip = 0);
+                    const JointVector& q0, double t0, const BlockMotion& block,
+                    const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
+                    int skip = 0);
 
 }  // namespace lynxstack::ocp::internal

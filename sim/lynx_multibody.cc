@@ -10,8 +10,6 @@
 namespace lynxstack::sim::internal {
 namespace {
 
-constexpr double kFingerThicknessM = 0.005;  // along x_E
-constexpr double kFingerWidthM = 0.016;      // along y_E
 // The finger pads span z_E in [-35, +5] mm: 40 mm long, tips 5 mm past the
 // gripper centre, so a top grasp at a block's centre (bottom 10 mm below it)
 // keeps the tips 5 mm off the surface the block stands on, more than the
@@ -44,9 +42,9 @@ ArmGeometry ArmGeometry::Al5d(const LynxModel& model) {
   // Gripper palm, in E: from 42 to 32 mm behind the gripper centre.
   g.links[4] = {{0.0, 0.0, -0.037}, {0.030, 0.012, 0.005}};
   const double pad_half_length = 0.020;
-  g.finger = {{model.gripper.open_half_width_m + kFingerThicknessM / 2, 0.0,
+  g.finger = {{model.gripper.open_half_width_m + model.gripper.finger_thickness_m / 2, 0.0,
                kFingerTipZ - pad_half_length},
-              {kFingerThicknessM / 2, kFingerWidthM / 2, pad_half_length}};
+              {model.gripper.finger_thickness_m / 2, model.gripper.finger_width_m / 2, pad_half_length}};
   return g;
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "finger_clearance.h"
 #include "interception_nlp.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -246,7 +247,7 @@ TEST(InterceptionNlp, ColdStartGuessSkipsToLaterApproachDurations) {
   for (int skip = 0; skip < 10; ++skip) {
     Eigen::VectorXd x(internal::kNumVariables);
     int face = -1;
-    if (!internal::ColdStartGuess(model, options, JointVector::Zero(), 0.0, block, &x, &face, skip)) break;
+    if (!internal::ColdStartGuess(model, options, JointVector::Zero(), 0.0, block, {}, &x, &face, skip)) break;
     ++found;
     EXPECT_GT(x[internal::kT], previous_T) << "skip " << skip;
     EXPECT_GE(face, 0);
@@ -254,6 +255,62 @@ TEST(InterceptionNlp, ColdStartGuessSkipsToLaterApproachDurations) {
   }
   EXPECT_GE(found, 2);
   EXPECT_LT(found, 10);  // seven durations are tried
+}
+
+// The open fingers' footprint against a neighbour's circumscribed disc
+// (finger_clearance.h), at hand-computed points: fingers from 23 to 28 mm
+// along x_E, 16 mm wide; the disc's radius 10 sqrt(2) mm.
+TEST(FingerClearance, RectangleToDiscDistances) {
+  const GripperModel g;
+  const double r = 0.01 * std::sqrt(2.0);
+  const Eigen::Vector2d o(0.1, 0.2);
+  // The target itself, at the centre: 23 mm to the inner faces.
+  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o), 0.023 - r, 1e-12);
+  // Beyond a finger along x_E, on both sides.
+  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o + Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o - Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
+  // In a finger's footprint: overlap by the radius.
+  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o + Eigen::Vector2d(0.025, 0.003)), -r, 1e-12);
+  // Along y_E: to the finger's corner.
+  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o + Eigen::Vector2d(0, 0.03)),
+              std::hypot(0.023, 0.022) - r, 1e-12);
+  // Turning the gripper a quarter turn swaps the two.
+  EXPECT_NEAR(internal::OpenFingerClearance(g, o, M_PI / 2, o + Eigen::Vector2d(0, 0.05)), 0.05 - 0.028 - r, 1e-12);
+}
+
+// A neighbour 26 mm outwards on the table blocks the face whose fingers
+// close radially; the planner closes them across the other pair, and the
+// fingers clear it all the way down. Neighbours on four sides: no face.
+TEST(InterceptionPlanner, OpenFingersClearTheNeighbours) {
+  const LynxModel model = LynxModel::Al5d();
+  InterceptionPlanner planner(model);
+  const double phase = -2.4, radius = 0.05;
+  const TurntableBlockMotion target({0.2, 0.2}, 0.5, radius, phase, phase, 0.06, 0.0);
+  const TurntableBlockMotion outside({0.2, 0.2}, 0.5, radius + 0.026, phase, phase, 0.06, 0.0);
+  const InterceptionResult r = planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target, {&outside});
+  ASSERT_TRUE(r.ok()) << r.message;
+  JointVector q, qd;
+  double worst = 1e9;
+  for (double t = r.plan.t_approach_s(); t <= r.plan.t_end_s(); t += 0.002) {
+    r.plan.Sample(t, &q, &qd);
+    const Eigen::Isometry3d X = EndEffectorPose(model, q);
+    const double psi = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+    worst = std::min(worst, internal::ClearanceToOthers(model.gripper, X.translation(), psi, {&outside}, t));
+  }
+  EXPECT_GE(worst, internal::kFingerClearanceMarginM - 1e-4);
+  // The fingers close tangentially: x_E across the radial direction.
+  r.plan.Sample(r.plan.t_grasp_s(), &q, &qd);
+  const Eigen::Isometry3d X = EndEffectorPose(model, q);
+  const Eigen::Vector2d radial = (target.Position(r.plan.t_grasp_s()).head<2>() - Eigen::Vector2d(0.2, 0.2)).normalized();
+  EXPECT_LT(std::abs(X.linear().col(0).head<2>().dot(radial)), 0.05);
+  // Neighbours on all four sides, 26 mm off: no face clears them.
+  const double dphi = 0.026 / radius;
+  const TurntableBlockMotion inside({0.2, 0.2}, 0.5, radius - 0.026, phase, phase, 0.06, 0.0);
+  const TurntableBlockMotion ahead({0.2, 0.2}, 0.5, radius, phase + dphi, phase + dphi, 0.06, 0.0);
+  const TurntableBlockMotion behind({0.2, 0.2}, 0.5, radius, phase - dphi, phase - dphi, 0.06, 0.0);
+  EXPECT_EQ(planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target,
+                         {&outside, &inside, &ahead, &behind}).status,
+            InterceptionStatus::kNoStart);
 }
 
 TEST(InterceptionPlanner, StatusesInsteadOfThrowing) {

@@ -51,6 +51,10 @@ struct GripperModel {
   double command_max_mm = 30.0;
   double open_half_width_m = 0.023;
   double finger_length_m = 0.040;
+  // The pads' cross-section (SPEC gives none; the simulator's and the
+  // planners' choice): thickness along x_E, width along y_E.
+  double finger_thickness_m = 0.005;
+  double finger_width_m = 0.016;
   double finger_mass_kg = 0.05;
   double finger_force_limit_N = 100.0;
   double friction_coefficient = 0.7;  // lower end of the course's 0.7..1.0

@@ -37,6 +37,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -111,13 +112,18 @@ class InterceptionPlanner {
   InterceptionPlanner(const InterceptionPlanner&) = delete;
   InterceptionPlanner& operator=(const InterceptionPlanner&) = delete;
 
-  // A cold solve from (q0, qd0) at t0 towards `block`. Never throws.
+  // A cold solve from (q0, qd0) at t0 towards `block`. `others`: the other
+  // blocks near it (predictions, same frame); the fingers come down on a
+  // face whose open fingers clear them by 2 mm (kNoStart if no face does),
+  // and a plan that would touch one is kInfeasible. Never throws.
   InterceptionResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
-                          const BlockMotion& block);
+                          const BlockMotion& block,
+                          const std::vector<const BlockMotion*>& others = {});
   // A warm re-solve from the last plan (shifted to the new t0) when there is
   // one, else a cold solve.
   InterceptionResult Replan(const JointVector& q0, const JointVector& qd0, double t0_s,
-                            const BlockMotion& block);
+                            const BlockMotion& block,
+                            const std::vector<const BlockMotion*>& others = {});
   void Reset();
 
  private:
