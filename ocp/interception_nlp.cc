@@ -32,30 +32,15 @@ InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptio
 }
 
 void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
-  lower->resize(kNumVariables);
-  upper->resize(kNumVariables);
-  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits(), v = model_.velocity_limits();
-  lower->segment<5>(0) = lo;
-  upper->segment<5>(0) = hi;
-  lower->segment<5>(5) = -v;
-  upper->segment<5>(5) = v;
-  lower->segment<5>(10) = lo;
-  upper->segment<5>(10) = hi;
-  lower->segment<5>(15) = -v;
-  upper->segment<5>(15) = v;
-  (*lower)[kT] = options_.min_approach_duration_s;
-  (*upper)[kT] = options_.max_approach_duration_s;
+  StateVariableBounds(model_, options_.min_approach_duration_s, options_.max_approach_duration_s, lower, upper);
 }
 
 void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
   lower->setZero(m_);
   upper->setZero(m_);
-  const double margin = options_.trajectory.limit_margin;
+  const SampledLimits limits(model_, options_.trajectory, 1.0);
+  const JointVector &q_lo = limits.q_lo, &q_hi = limits.q_hi, &v = limits.v, &a = limits.a;
   const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
-  const JointVector range = hi - lo;
-  const JointVector q_lo = lo + 0.5 * margin * range, q_hi = hi - 0.5 * margin * range;
-  const JointVector v = (1.0 - margin) * model_.velocity_limits();
-  const JointVector a = (1.0 - margin) * options_.trajectory.acceleration_limits;
   const double big = 1e19;  // Ipopt's "no bound"
   int r = 20;  // the equalities have [0, 0]
   for (int seg = 0; seg < 2; ++seg) {
@@ -92,33 +77,13 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
 
 double InterceptionNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
   const InterceptionPlan plan = ToPlan(x);
-  // The effort's quadrature has its own fixed grid, so that refining the
-  // constraint grid does not change the objective.
-  const int K = options_.trajectory.check_samples_per_segment;
-  const double w = options_.trajectory.effort_weight;
   double f = x[kT];
   if (gradient) {
     gradient->setZero(kNumVariables);
     (*gradient)[kT] = 1.0;
   }
-  Mat5x rows;
-  for (int seg = 0; seg < 2; ++seg) {
-    const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
-    const double dt = s.duration_s / K;
-    for (int k = 1; k < K; ++k) {
-      const SegmentPoint p = s.At(double(k) / K);
-      const double a2 = p.qdd.value.squaredNorm();
-      f += w * dt * a2;
-      if (!gradient) continue;
-      if (seg == 0) {
-        FillSegmentRows(p.qdd, -1, -1, 0, 5, kT, &rows);
-        (*gradient)[kT] += w * a2 / K;
-      } else {
-        FillSegmentRows(p.qdd, 0, 5, 10, 15, -1, &rows);
-      }
-      *gradient += w * dt * 2.0 * (rows.transpose() * p.qdd.value);
-    }
-  }
+  AddEffort(plan.approach, {-1, -1, 0, 5, kT}, options_.trajectory, &f, gradient);
+  AddEffort(plan.descent, {0, 5, 10, 15, -1}, options_.trajectory, &f, gradient);
   return f;
 }
 
@@ -335,14 +300,9 @@ std::vector<RowKey> InterceptionNlp::RowKeys() const {
 
 SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
   const InterceptionPlan plan = ToPlan(x);
-  const double margin = options_.trajectory.limit_margin;
-  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
-  const JointVector range = hi - lo;
   // Half the NLP's tightening: the grid enforces the margin, the check
   // accepts half of it, so a point enters the grid only if it uses more.
-  const JointVector q_lo = lo + 0.25 * margin * range, q_hi = hi - 0.25 * margin * range;
-  const JointVector v = (1.0 - 0.5 * margin) * model_.velocity_limits();
-  const JointVector a = (1.0 - 0.5 * margin) * options_.trajectory.acceleration_limits;
+  const SampledLimits limits(model_, options_.trajectory, 0.5);
   const double t_a = t0_ + x[kT];
   const int K = options_.trajectory.check_samples_per_segment;
   SampleGrid out;
@@ -360,9 +320,7 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
       const double sk = double(k) / K;
       if (in_grid(grid, sk)) continue;
       const SegmentPoint p = s.At(sk);
-      bool bad = (p.q.value - q_hi).maxCoeff() > 0 || (q_lo - p.q.value).maxCoeff() > 0 ||
-                 (p.qd.value.cwiseAbs() - v).maxCoeff() > 0 ||
-                 (p.qdd.value.cwiseAbs() - a).maxCoeff() > 0;
+      bool bad = !limits.Hold(p);
       if (!bad && seg == 0 && InKeepOut(sk)) {
         const Kinematics kin(model_, p.q.value);
         bad = std::min(kin.p_E.z(), kin.o4.z()) < options_.keep_out_z_m - 0.001;

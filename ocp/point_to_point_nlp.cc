@@ -23,7 +23,7 @@ PointToPointNlp::PointToPointNlp(const LynxModel& model, const PointToPointOptio
   m_ = 10 + kRowsPerSample * grid_.points();
 }
 
-PointToPointNlp::Columns PointToPointNlp::SegmentColumns(int segment) {
+SegmentColumns PointToPointNlp::Columns(int segment) {
   switch (segment) {
     case 0: return {-1, -1, 0, 5, -1};       // lift: from the given start state
     case 1: return {0, 5, 10, 15, kT};       // transfer: free duration T
@@ -32,28 +32,14 @@ PointToPointNlp::Columns PointToPointNlp::SegmentColumns(int segment) {
 }
 
 void PointToPointNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
-  lower->resize(kNumVariables);
-  upper->resize(kNumVariables);
-  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits(), v = model_.velocity_limits();
-  for (int base : {0, 10}) {
-    lower->segment<5>(base) = lo;
-    upper->segment<5>(base) = hi;
-    lower->segment<5>(base + 5) = -v;
-    upper->segment<5>(base + 5) = v;
-  }
-  (*lower)[kT] = options_.min_transfer_duration_s;
-  (*upper)[kT] = options_.max_transfer_duration_s;
+  StateVariableBounds(model_, options_.min_transfer_duration_s, options_.max_transfer_duration_s, lower, upper);
 }
 
 void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
   lower->setZero(m_);
   upper->setZero(m_);
-  const TrajectorySettings& ts = options_.trajectory;
-  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
-  const JointVector range = hi - lo;
-  const JointVector q_lo = lo + 0.5 * ts.limit_margin * range, q_hi = hi - 0.5 * ts.limit_margin * range;
-  const JointVector v = (1.0 - ts.limit_margin) * model_.velocity_limits();
-  const JointVector a = (1.0 - ts.limit_margin) * ts.acceleration_limits;
+  const SampledLimits limits(model_, options_.trajectory, 1.0);
+  const JointVector &q_lo = limits.q_lo, &q_hi = limits.q_hi, &v = limits.v, &a = limits.a;
   const double r2 = options_.corridor_radius_m * options_.corridor_radius_m;
   int r = 10;
   for (int seg = 0; seg < 3; ++seg) {
@@ -92,30 +78,14 @@ PointToPointPlan PointToPointNlp::ToPlan(const Eigen::VectorXd& x) const {
 
 double PointToPointNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
   const PointToPointPlan plan = ToPlan(x);
-  // The effort's quadrature has the check grid's fixed points, so refining
-  // the constraint grid does not change the objective.
-  const int K = options_.trajectory.check_samples_per_segment;
-  const double w = options_.trajectory.effort_weight;
   double f = x[kT];
   if (gradient) {
     gradient->setZero(kNumVariables);
     (*gradient)[kT] = 1.0;
   }
-  Mat5x rows;
-  for (int seg = 0; seg < 3; ++seg) {
-    const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
-    const Columns c = SegmentColumns(seg);
-    const double dt = s.duration_s / K;
-    for (int k = 1; k < K; ++k) {
-      const SegmentPoint p = s.At(double(k) / K);
-      const double a2 = p.qdd.value.squaredNorm();
-      f += w * dt * a2;
-      if (!gradient) continue;
-      FillSegmentRows(p.qdd, c.q0, c.v0, c.q1, c.v1, c.t, &rows);
-      *gradient += w * dt * 2.0 * (rows.transpose() * p.qdd.value);
-      if (c.t >= 0) (*gradient)[kT] += w * a2 / K;  // d(dt)/dT = 1 / K
-    }
-  }
+  AddEffort(plan.lift, Columns(0), options_.trajectory, &f, gradient);
+  AddEffort(plan.transfer, Columns(1), options_.trajectory, &f, gradient);
+  AddEffort(plan.descent, Columns(2), options_.trajectory, &f, gradient);
   return f;
 }
 
@@ -142,7 +112,7 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
   int r = 10;
   for (int seg = 0; seg < 3; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
-    const Columns c = SegmentColumns(seg);
+    const SegmentColumns c = Columns(seg);
     for (const double sk : grid_.segments[std::size_t(seg)]) {
       const SegmentPoint p = s.At(sk);
       g->segment<5>(r) = p.q.value;
@@ -186,7 +156,7 @@ std::vector<std::pair<int, int>> PointToPointNlp::JacobianStructure() const {
   }
   int r = 10;
   for (int seg = 0; seg < 3; ++seg) {
-    const Columns c = SegmentColumns(seg);
+    const SegmentColumns c = Columns(seg);
     // Columns of joint i's rows, increasing; the geometric rows touch all
     // the joints' columns.
     const auto joint_cols = [&c](int i) {
@@ -231,12 +201,8 @@ std::vector<RowKey> PointToPointNlp::RowKeys() const {
 SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
   const PointToPointPlan plan = ToPlan(x);
   const TrajectorySettings& ts = options_.trajectory;
-  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
-  const JointVector range = hi - lo;
   // Half the NLP's tightening, as interception_nlp.cc's check.
-  const JointVector q_lo = lo + 0.25 * ts.limit_margin * range, q_hi = hi - 0.25 * ts.limit_margin * range;
-  const JointVector v = (1.0 - 0.5 * ts.limit_margin) * model_.velocity_limits();
-  const JointVector a = (1.0 - 0.5 * ts.limit_margin) * ts.acceleration_limits;
+  const SampledLimits limits(model_, ts, 0.5);
   const int K = ts.check_samples_per_segment;
   SampleGrid out;
   out.segments.resize(3);
@@ -249,9 +215,7 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
         continue;
       }
       const SegmentPoint p = s.At(sk);
-      bool bad = (p.q.value - q_hi).maxCoeff() > 0 || (q_lo - p.q.value).maxCoeff() > 0 ||
-                 (p.qd.value.cwiseAbs() - v).maxCoeff() > 0 ||
-                 (p.qdd.value.cwiseAbs() - a).maxCoeff() > 0;
+      bool bad = !limits.Hold(p);
       if (!bad) {
         const Kinematics kin(model_, p.q.value);
         if (seg == 1) {

@@ -44,11 +44,8 @@ class PointToPointNlp final : public TrajectoryNlp {
   PointToPointPlan ToPlan(const Eigen::VectorXd& x) const;
 
  private:
-  // The segment's columns in x of (q0, v0, q1, v1, T); -1 for constants.
-  struct Columns {
-    int q0, v0, q1, v1, t;
-  };
-  static Columns SegmentColumns(int segment);
+  // Segment 0, 1 or 2's columns in x.
+  static SegmentColumns Columns(int segment);
 
   LynxModel model_;
   PointToPointOptions options_;

@@ -70,6 +70,53 @@ void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col,
   }
 }
 
+SampledLimits::SampledLimits(const LynxModel& model, const TrajectorySettings& settings,
+                             double fraction) {
+  const double m = fraction * settings.limit_margin;
+  const JointVector lo = model.lower_limits(), hi = model.upper_limits();
+  q_lo = lo + 0.5 * m * (hi - lo);
+  q_hi = hi - 0.5 * m * (hi - lo);
+  v = (1.0 - m) * model.velocity_limits();
+  a = (1.0 - m) * settings.acceleration_limits;
+}
+
+bool SampledLimits::Hold(const SegmentPoint& p) const {
+  return (p.q.value - q_hi).maxCoeff() <= 0 && (q_lo - p.q.value).maxCoeff() <= 0 &&
+         (p.qd.value.cwiseAbs() - v).maxCoeff() <= 0 && (p.qdd.value.cwiseAbs() - a).maxCoeff() <= 0;
+}
+
+void StateVariableBounds(const LynxModel& model, double t_min, double t_max, Eigen::VectorXd* lower,
+                         Eigen::VectorXd* upper) {
+  lower->resize(kNumVariables);
+  upper->resize(kNumVariables);
+  const JointVector lo = model.lower_limits(), hi = model.upper_limits(), v = model.velocity_limits();
+  for (const int base : {0, 10}) {
+    lower->segment<5>(base) = lo;
+    upper->segment<5>(base) = hi;
+    lower->segment<5>(base + 5) = -v;
+    upper->segment<5>(base + 5) = v;
+  }
+  (*lower)[kT] = t_min;
+  (*upper)[kT] = t_max;
+}
+
+void AddEffort(const QuinticSegment& segment, const SegmentColumns& c,
+               const TrajectorySettings& settings, double* f, Eigen::VectorXd* gradient) {
+  const int K = settings.check_samples_per_segment;
+  const double w = settings.effort_weight;
+  const double dt = segment.duration_s / K;
+  Mat5x rows;
+  for (int k = 1; k < K; ++k) {
+    const SegmentPoint p = segment.At(double(k) / K);
+    const double a2 = p.qdd.value.squaredNorm();
+    *f += w * dt * a2;
+    if (gradient == nullptr) continue;
+    FillSegmentRows(p.qdd, c.q0, c.v0, c.q1, c.v1, c.t, &rows);
+    *gradient += w * dt * 2.0 * (rows.transpose() * p.qdd.value);
+    if (c.t >= 0) (*gradient)[c.t] += w * a2 / K;  // d(dt)/dT = 1 / K
+  }
+}
+
 void GripperDownEqualities(const Kinematics& k, double psi, double* g,
                            Eigen::Matrix<double, 2, 5>* dg_dq) {
   const Eigen::Matrix<double, 3, 5> Jw = k.J.bottomRows<3>();

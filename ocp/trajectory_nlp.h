@@ -15,6 +15,7 @@
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/planning.h"
 #include "lynxstack/ocp/quintic_segment.h"
 
 namespace lynxstack::ocp::internal {
@@ -77,6 +78,34 @@ using Mat5x = Eigen::Matrix<double, 5, kNumVariables>;
 // value is a constant, not a variable.
 void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col, int v1_col,
                      int t_col, Mat5x* rows);
+
+// Where a segment's end values and duration sit in x: columns of (q0, v0,
+// q1, v1) and T, -1 for the constants.
+struct SegmentColumns {
+  int q0, v0, q1, v1, t;
+};
+
+// The joint limits a sampled point keeps, tightened by `fraction` of the
+// settings' margin (1 in the NLP's rows, 1/2 in the check pass): position
+// within [lo + m r / 2, hi - m r / 2] (r the range), |velocity| and
+// |acceleration| within (1 - m) of their limits, m = fraction * margin.
+struct SampledLimits {
+  JointVector q_lo, q_hi, v, a;
+  SampledLimits(const LynxModel& model, const TrajectorySettings& settings, double fraction);
+  bool Hold(const SegmentPoint& p) const;
+};
+
+// The bounds of x: both end states within the joint position and velocity
+// limits, T in [t_min, t_max].
+void StateVariableBounds(const LynxModel& model, double t_min, double t_max, Eigen::VectorXd* lower,
+                         Eigen::VectorXd* upper);
+
+// Adds the effort term of the objective for one segment: weight * the
+// integral of |qdd|^2, by the rectangle rule on the check grid's K points
+// (fixed, so refining the constraint grid does not change the objective),
+// to f and, if not null, its gradient.
+void AddEffort(const QuinticSegment& segment, const SegmentColumns& columns,
+               const TrajectorySettings& settings, double* f, Eigen::VectorXd* gradient);
 
 // The two equalities of a gripper-down pose with its fingers closing
 // across the faces whose normal has heading psi: z_E . e_r = 0 and

@@ -6,6 +6,7 @@
 
 #include "finger_clearance.h"
 #include "interception_nlp.h"
+#include "nlp_derivative_check.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/cube_grasps.h"
@@ -54,9 +55,7 @@ TEST(QuinticSegment, BoundaryValuesAndDerivatives) {
 }
 
 // The objective's gradient and every constraint's Jacobian against central
-// differences, at 50 seeded points near a cold start (h = 1e-6; the
-// functions are smooth with O(1) curvature in these units, so truncation is
-// ~1e-12 and rounding ~1e-10: tolerance 1e-6 relative to the row's scale).
+// differences at 50 seeded points (nlp_derivative_check.h).
 TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
   const LynxModel model = LynxModel::Al5d();
   const InterceptionOptions options;
@@ -68,35 +67,7 @@ TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
   internal::SampleGrid grid = internal::SampleGrid::Uniform(2, 4);
   grid = grid.Merged({{{0.1, 0.6, 0.93}, {0.3, 0.71}}});
   const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1, grid);
-  RandomStream rng(17);
-  for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd x(internal::kNumVariables);
-    for (int i = 0; i < 20; ++i) x[i] = rng.Uniform(-0.8, 0.8);
-    x[internal::kT] = rng.Uniform(0.4, 2.0);
-    Eigen::VectorXd grad, g;
-    Eigen::MatrixXd J;
-    nlp.Objective(x, &grad);
-    nlp.Constraints(x, &g, &J);
-    // Outside the declared structure the Jacobian is exactly zero.
-    Eigen::MatrixXd outside = J;
-    for (const auto& [row, col] : nlp.JacobianStructure()) outside(row, col) = 0.0;
-    ASSERT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
-    const double h = 1e-6;
-    for (int j = 0; j < internal::kNumVariables; ++j) {
-      Eigen::VectorXd xp = x, xm = x, gp, gm;
-      xp[j] += h;
-      xm[j] -= h;
-      const double df = (nlp.Objective(xp, nullptr) - nlp.Objective(xm, nullptr)) / (2 * h);
-      EXPECT_NEAR(grad[j], df, 1e-6 * (1.0 + std::abs(df))) << "objective, variable " << j;
-      nlp.Constraints(xp, &gp, nullptr);
-      nlp.Constraints(xm, &gm, nullptr);
-      const Eigen::VectorXd dg = (gp - gm) / (2 * h);
-      for (int r = 0; r < nlp.num_constraints(); ++r) {
-        ASSERT_NEAR(J(r, j), dg[r], 1e-6 * (1.0 + std::abs(dg[r])))
-            << "constraint " << r << ", variable " << j << ", trial " << trial;
-      }
-    }
-  }
+  test::ExpectExactDerivatives(nlp, 17, 50, 0.4, 2.0);
 }
 
 // Checks a plan independently, at a 1 ms step: limits, and the grasp.

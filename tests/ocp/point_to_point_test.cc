@@ -10,6 +10,7 @@
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
+#include "nlp_derivative_check.h"
 #include "point_to_point_nlp.h"
 
 namespace lynxstack::ocp {
@@ -50,34 +51,7 @@ TEST(PointToPointNlp, ExactDerivativesMatchFiniteDifferences) {
   internal::SampleGrid grid = internal::SampleGrid::Uniform(3, 4);
   grid = grid.Merged({{{0.1}, {0.33, 0.9}, {0.6}}});
   const internal::PointToPointNlp nlp(model, options, ends, grid);
-  RandomStream rng(23);
-  for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd x(internal::kNumVariables);
-    for (int i = 0; i < 20; ++i) x[i] = rng.Uniform(-0.8, 0.8);
-    x[internal::kT] = rng.Uniform(0.3, 2.0);
-    Eigen::VectorXd grad, g;
-    Eigen::MatrixXd J;
-    nlp.Objective(x, &grad);
-    nlp.Constraints(x, &g, &J);
-    Eigen::MatrixXd outside = J;
-    for (const auto& [row, col] : nlp.JacobianStructure()) outside(row, col) = 0.0;
-    ASSERT_EQ(outside.cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
-    const double h = 1e-6;
-    for (int j = 0; j < internal::kNumVariables; ++j) {
-      Eigen::VectorXd xp = x, xm = x, gp, gm;
-      xp[j] += h;
-      xm[j] -= h;
-      const double df = (nlp.Objective(xp, nullptr) - nlp.Objective(xm, nullptr)) / (2 * h);
-      EXPECT_NEAR(grad[j], df, 1e-6 * (1.0 + std::abs(df))) << "objective, variable " << j;
-      nlp.Constraints(xp, &gp, nullptr);
-      nlp.Constraints(xm, &gm, nullptr);
-      const Eigen::VectorXd dg = (gp - gm) / (2 * h);
-      for (int r = 0; r < nlp.num_constraints(); ++r) {
-        ASSERT_NEAR(J(r, j), dg[r], 1e-6 * (1.0 + std::abs(dg[r])))
-            << "constraint " << r << ", variable " << j << ", trial " << trial;
-      }
-    }
-  }
+  test::ExpectExactDerivatives(nlp, 23, 50, 0.3, 2.0);
 }
 
 // Checks a move independently at a 1 ms step: joint limits; vertical lift
