@@ -61,7 +61,7 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
       }
       if (seg == 1) {
         (*lower)[r] = -big;
-        (*upper)[r] = options_.corridor_radius_m * options_.corridor_radius_m;
+        (*upper)[r] = 1.0;  // |e_xy|^2 / R^2
         (*lower)[r + 1] = -0.001;
         (*upper)[r + 1] = big;
         r += 2;
@@ -69,7 +69,7 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
     }
   }
   (*lower)[r] = -big;
-  (*upper)[r] = options_.co_move_tolerance_m * options_.co_move_tolerance_m;
+  (*upper)[r] = 1.0;  // |e|^2 / tol^2
   r += 1;
   lower->segment<5>(r) = lo;
   upper->segment<5>(r) = hi;
@@ -196,11 +196,15 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         const Kinematics kin(model_, p.q.value);
         const Eigen::Vector3d e = kin.p_E - block_.Position(t);
         const Eigen::Vector3d vb = block_.Velocity(t);
-        (*g)[r] = e.head<2>().squaredNorm();
+        // Normalised by the radius, so that Ipopt's absolute constraint
+        // tolerance is relative to it (a squared distance in m^2 would
+        // let 1e-6 m^2 through, 0.1 mm at 5 mm).
+        const double inv_r2 = 1.0 / (options_.corridor_radius_m * options_.corridor_radius_m);
+        (*g)[r] = e.head<2>().squaredNorm() * inv_r2;
         (*g)[r + 1] = e.z();
         if (jacobian) {
           const Eigen::Matrix<double, 3, kNumVariables> de = kin.J.topRows<3>() * Q - vb * dt;
-          Jfull.row(r) = 2.0 * e.head<2>().transpose() * de.topRows<2>();
+          Jfull.row(r) = 2.0 * inv_r2 * e.head<2>().transpose() * de.topRows<2>();
           Jfull.row(r + 1) = de.row(2);
         }
         r += 2;
@@ -219,9 +223,10 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     const double t = t_a + tau_d + tau_c;
     const Kinematics kin(model_, qc);
     const Eigen::Vector3d e = kin.p_E - block_.Position(t);
-    (*g)[r] = e.squaredNorm();
+    const double inv_tol2 = 1.0 / (options_.co_move_tolerance_m * options_.co_move_tolerance_m);
+    (*g)[r] = e.squaredNorm() * inv_tol2;  // normalised, as the corridor's
     if (jacobian) {
-      Jfull.row(r) = 2.0 * e.transpose() * (kin.J.topRows<3>() * Qc - block_.Velocity(t) * dt);
+      Jfull.row(r) = 2.0 * inv_tol2 * e.transpose() * (kin.J.topRows<3>() * Qc - block_.Velocity(t) * dt);
     }
     r += 1;
     g->segment<5>(r) = qc;

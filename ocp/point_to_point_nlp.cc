@@ -40,7 +40,6 @@ void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
   upper->setZero(m_);
   const SampledLimits limits(model_, options_.trajectory, 1.0);
   const JointVector &q_lo = limits.q_lo, &q_hi = limits.q_hi, &v = limits.v, &a = limits.a;
-  const double r2 = options_.corridor_radius_m * options_.corridor_radius_m;
   int r = 10;
   for (int seg = 0; seg < 3; ++seg) {
     for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
@@ -57,7 +56,7 @@ void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
         (*upper)[r + 16] = kNoBound;
       } else {  // within the corridor, not below its bottom
         (*lower)[r + 15] = -kNoBound;
-        (*upper)[r + 15] = r2;
+        (*upper)[r + 15] = 1.0;  // |e_xy|^2 / R^2
         (*lower)[r + 16] = -0.001;
         (*upper)[r + 16] = kNoBound;
       }
@@ -136,11 +135,13 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         }
       } else {
         const Eigen::Vector3d e = k.p_E - (seg == 0 ? ends_.p_start : ends_.p_target);
-        (*g)[r + 15] = e.head<2>().squaredNorm();
+        // Normalised by the radius (interception_nlp.cc: the tolerance).
+        const double inv_r2 = 1.0 / (options_.corridor_radius_m * options_.corridor_radius_m);
+        (*g)[r + 15] = e.head<2>().squaredNorm() * inv_r2;
         (*g)[r + 16] = e.z();
         if (jacobian) {
           const Eigen::Matrix<double, 3, kNumVariables> de = k.J.topRows<3>() * Q;
-          jacobian->row(r + 15) = 2.0 * e.head<2>().transpose() * de.topRows<2>();
+          jacobian->row(r + 15) = 2.0 * inv_r2 * e.head<2>().transpose() * de.topRows<2>();
           jacobian->row(r + 16) = de.row(2);
         }
       }
