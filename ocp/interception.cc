@@ -29,6 +29,9 @@ bool InterceptionOptions::IsValid(std::string* why) const {
   if (!(corridor_radius_m > 0 && co_move_tolerance_m > 0 && std::isfinite(keep_out_z_m))) {
     return fail("corridor radius and co-moving tolerance must be > 0, the keep-out height finite");
   }
+  if (!(keep_out_radius_m > 0 && keep_out_falloff_m > 0 && keep_out_center_m.allFinite())) {
+    return fail("keep-out radius and falloff must be > 0, its centre finite");
+  }
   if (cold_start_retries < 0) return fail("cold_start_retries must be >= 0");
   if (!(min_approach_duration_s > 0 && max_approach_duration_s > min_approach_duration_s)) {
     return fail("need 0 < min_approach_duration < max_approach_duration");

@@ -13,13 +13,6 @@
 
 namespace lynxstack::ocp::internal {
 
-namespace {
-
-// The keep-out holds over the second half of the approach (the first half
-// starts wherever the arm is, possibly low).
-bool InKeepOut(double s) { return s >= 0.5; }
-
-}  // namespace
 
 InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptions& options,
                                  const JointVector& q0, const JointVector& qd0, double t0_s,
@@ -27,7 +20,7 @@ InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptio
     : model_(model), options_(options), q0_(q0), qd0_(qd0), t0_(t0_s), block_(block),
       face_(face_index), grid_(grid) {
   m_ = 20 + 1 + 5;
-  for (const double sk : grid_.segments[0]) m_ += 15 + (InKeepOut(sk) ? 2 : 0);
+  m_ += 17 * int(grid_.segments[0].size());
   m_ += 17 * int(grid_.segments[1].size());
 }
 
@@ -44,7 +37,7 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
   const double big = 1e19;  // Ipopt's "no bound"
   int r = 20;  // the equalities have [0, 0]
   for (int seg = 0; seg < 2; ++seg) {
-    for (const double sk : seg == 0 ? grid_.segments[0] : grid_.segments[1]) {
+    for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
       lower->segment<5>(r) = q_lo;
       upper->segment<5>(r) = q_hi;
       lower->segment<5>(r + 5) = -v;
@@ -52,7 +45,7 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
       lower->segment<5>(r + 10) = -a;
       upper->segment<5>(r + 10) = a;
       r += 15;
-      if (seg == 0 && InKeepOut(sk)) {
+      if (seg == 0) {
         (*lower)[r] = options_.keep_out_z_m;
         (*upper)[r] = big;
         (*lower)[r + 1] = options_.keep_out_z_m;
@@ -181,13 +174,16 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         Jfull.middleRows<5>(r + 10) = rows;
       }
       r += 15;
-      if (seg == 0 && InKeepOut(sk)) {
+      if (seg == 0) {
         const Kinematics kin(model_, p.q.value);
-        (*g)[r] = kin.p_E.z();
-        (*g)[r + 1] = kin.o4.z();
+        const Eigen::Matrix<double, 3, kNumVariables> dp_E = kin.J.topRows<3>() * Q;
+        const Eigen::Matrix<double, 3, kNumVariables> dp_W = kin.WristJacobian() * Q;
+        Eigen::Matrix<double, 1, kNumVariables> row_E, row_W;
+        (*g)[r] = KeepOutRow(kin.p_E, &dp_E, &row_E);
+        (*g)[r + 1] = KeepOutRow(kin.o4, &dp_W, &row_W);
         if (jacobian) {
-          Jfull.row(r) = kin.J.row(2) * Q;
-          Jfull.row(r + 1) = kin.WristJacobian().row(2) * Q;
+          Jfull.row(r) = row_E;
+          Jfull.row(r + 1) = row_W;
         }
         r += 2;
       }
@@ -251,7 +247,7 @@ std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
     }
   }
   for (int seg = 0; seg < 2; ++seg) {
-    for (const double sk : seg == 0 ? grid_.segments[0] : grid_.segments[1]) {
+    for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
       for (int kind = 0; kind < 3; ++kind) {  // q, qd, qdd
         for (int i = 0; i < 5; ++i, ++r) {
           if (seg == 0) {
@@ -261,7 +257,7 @@ std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
           }
         }
       }
-      if (seg == 0 && InKeepOut(sk)) {
+      if (seg == 0) {
         for (int j = 0; j < 2; ++j, ++r) {
           add_range(r, 0, 10);
           add(r, {kT});
@@ -290,11 +286,28 @@ InterceptionPlan InterceptionNlp::ToPlan(const Eigen::VectorXd& x) const {
   return plan;
 }
 
+double InterceptionNlp::KeepOutRow(const Eigen::Vector3d& p,
+                                   const Eigen::Matrix<double, 3, kNumVariables>* dp_dx,
+                                   Eigen::Matrix<double, 1, kNumVariables>* row) const {
+  // g = z + k max(0, u)^2, u = |p_xy - c|^2 - R^2, k such that g - z reaches
+  // keep_out_z at falloff beyond R: the bound keep_out_z holds over the
+  // disc and falls to the ground within the falloff (C1 at the rim).
+  const double R = options_.keep_out_radius_m, F = options_.keep_out_falloff_m;
+  const double u_f = (R + F) * (R + F) - R * R;
+  const double k = options_.keep_out_z_m / (u_f * u_f);
+  const Eigen::Vector2d d = p.head<2>() - options_.keep_out_center_m;
+  const double u = std::max(0.0, d.squaredNorm() - R * R);
+  if (row != nullptr) {
+    *row = dp_dx->row(2) + (2.0 * k * u * 2.0) * (d.transpose() * dp_dx->topRows<2>());
+  }
+  return p.z() + k * u * u;
+}
+
 std::vector<RowKey> InterceptionNlp::RowKeys() const {
   std::vector<RowKey> keys;
   for (int j = 0; j < 20; ++j) keys.emplace_back(0, 0.0, j);
   for (const double sk : grid_.segments[0]) {
-    for (int j = 0; j < 15 + (InKeepOut(sk) ? 2 : 0); ++j) keys.emplace_back(1, sk, j);
+    for (int j = 0; j < 15 + 2; ++j) keys.emplace_back(1, sk, j);
   }
   for (const double sk : grid_.segments[1]) {
     for (int j = 0; j < 17; ++j) keys.emplace_back(2, sk, j);
@@ -326,9 +339,10 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
       if (in_grid(grid, sk)) continue;
       const SegmentPoint p = s.At(sk);
       bool bad = !limits.Hold(p);
-      if (!bad && seg == 0 && InKeepOut(sk)) {
+      if (!bad && seg == 0) {
         const Kinematics kin(model_, p.q.value);
-        bad = std::min(kin.p_E.z(), kin.o4.z()) < options_.keep_out_z_m - 0.001;
+        bad = std::min(KeepOutRow(kin.p_E, nullptr, nullptr), KeepOutRow(kin.o4, nullptr, nullptr)) <
+              options_.keep_out_z_m - 0.001;
       }
       if (!bad && seg == 1) {
         const Kinematics kin(model_, p.q.value);

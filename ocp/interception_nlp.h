@@ -56,6 +56,11 @@ class InterceptionNlp final : public TrajectoryNlp {
                       const JointVector& qd, const Eigen::Matrix<double, 5, kNumVariables>& Qd,
                       double t, double height, double* g, Eigen::Ref<RowBlock> J) const;
 
+  // The keep-out row of a point p (the gripper or the wrist centre) with
+  // dp/dx = *dp_dx, and its row of the Jacobian if row is not null.
+  double KeepOutRow(const Eigen::Vector3d& p, const Eigen::Matrix<double, 3, kNumVariables>* dp_dx,
+                    Eigen::Matrix<double, 1, kNumVariables>* row) const;
+
   LynxModel model_;
   InterceptionOptions options_;
   JointVector q0_, qd0_;

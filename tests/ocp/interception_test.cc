@@ -90,14 +90,22 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
   }
   EXPECT_LE(worst_pos, 0.0);
   EXPECT_LE(worst_vel, 0.0);
-  // Keep-out over the second half of the approach (gripper and wrist
-  // centre), corridor during the descent: the check pass holds them to 1 mm
-  // on its 32-point grid; 2 mm between its points.
+  // Keep-out over the turntable during the approach (gripper and wrist
+  // centre: above keep_out_z within its radius, the bound falling to the
+  // ground over the falloff beyond), corridor during the descent: the check
+  // pass holds them to 1 mm on its 32-point grid; 2 mm between its points.
+  const auto keep_out_margin = [&options](const Eigen::Vector3d& p) {
+    const double R = options.keep_out_radius_m, F = options.keep_out_falloff_m;
+    const double u_f = (R + F) * (R + F) - R * R;
+    const double u = std::max(0.0, (p.head<2>() - options.keep_out_center_m).squaredNorm() - R * R);
+    return p.z() - (options.keep_out_z_m - options.keep_out_z_m * (u / u_f) * (u / u_f));
+  };
   double lowest = 1e9, widest = 0.0, deepest = 1e9;
-  for (double t = plan.t0_s + 0.5 * plan.approach.duration_s; t <= plan.t_approach_s(); t += dt) {
+  for (double t = plan.t0_s; t <= plan.t_approach_s(); t += dt) {
     plan.Sample(t, &q, &qd);
     const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
-    lowest = std::min({lowest, f.X_BF[kNumArmJoints].translation().z(), f.X_BF[4].translation().z()});
+    lowest = std::min({lowest, keep_out_margin(f.X_BF[kNumArmJoints].translation()),
+                       keep_out_margin(f.X_BF[4].translation())});
   }
   for (double t = plan.t_approach_s(); t <= plan.t_grasp_s(); t += dt) {
     plan.Sample(t, &q, &qd);
@@ -105,7 +113,7 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
     widest = std::max(widest, e.head<2>().norm());
     deepest = std::min(deepest, e.z());
   }
-  EXPECT_GE(lowest, options.keep_out_z_m - 0.002);
+  EXPECT_GE(lowest, -0.002);
   EXPECT_LE(widest, options.corridor_radius_m + 0.002);
   EXPECT_GE(deepest, -0.003);
   // Finite-difference acceleration over 1 ms: within 0.1 rad/s^2 of exact.
@@ -186,12 +194,15 @@ TEST(InterceptionPlanner, CheckPassRefinesUntilTheTrajectoryHoldsBetweenSamples)
     InterceptionPlanner planner(model, options);
     RandomStream rng(5);
     int solved = 0, refined = 0;
-    for (int k = 0; k < 12; ++k) {
+    for (int k = 0; k < 15; ++k) {
       const TurntableBlockMotion block({0.2, 0.2}, rng.Uniform(0.3, 1.0), rng.Uniform(0.02, 0.08),
                                        rng.Uniform(-M_PI, M_PI), rng.Uniform(0, M_PI / 2), 0.06, 0.0);
+      // At rest at q = 0, hovering over the table's near edge, or low over
+      // static A beside it (the approach may have to climb over the table).
       JointVector q0 = JointVector::Zero();
-      if (k % 2 == 1) {
-        const IkResult ik = SolveIk(model, MakePose(TopGraspRotation(0.0), Eigen::Vector3d(0.2, 0.1, 0.12)));
+      const Eigen::Vector3d starts[] = {{0.2, 0.1, 0.12}, {0.3, -0.05, 0.03}};
+      if (k % 3 > 0) {
+        const IkResult ik = SolveIk(model, MakePose(TopGraspRotation(0.0), starts[k % 3 - 1]));
         ASSERT_TRUE(ik.exact());
         q0 = ik.solutions.front();
       }

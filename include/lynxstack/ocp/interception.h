@@ -22,8 +22,9 @@
 // Inequalities at samples of both segments: joint position, velocity and
 // acceleration limits (tightened by limit_margin; the samples are refined
 // until the trajectory keeps within half the margin on a fine grid, so
-// that it stays inside the true limits between samples); in the second half of the
-// approach the gripper and the wrist centre stay above keep_out_z; during the
+// that it stays inside the true limits between samples); during the whole
+// approach the gripper and the wrist centre stay above keep_out_z where they
+// are over the turntable (InterceptionOptions); during the
 // descent the gripper stays within corridor_radius of the block's vertical
 // and not below its centre; after t_g + tau_c the gripper is still within
 // co_move_tolerance of the block. Objective: T + effort_weight * (the sum of
@@ -62,7 +63,16 @@ struct InterceptionOptions {
     t.samples_per_segment = 2;
     return t;
   }();
-  double keep_out_z_m = 0.085;       // base frame; the turntable's blocks reach 0.07
+  // The keep-out over the turntable, for the gripper and the wrist centre
+  // over the whole approach: z >= keep_out_z within keep_out_radius of
+  // keep_out_center (base frame; the turntable's centre is at (0.2, 0.2) in
+  // either robot's base frame, its radius 0.1 m, its blocks' tops at 0.07
+  // m), the bound falling smoothly to the ground within keep_out_falloff
+  // beyond it: z + k max(0, |p_xy - c|^2 - R^2)^2 >= keep_out_z.
+  double keep_out_z_m = 0.085;
+  Eigen::Vector2d keep_out_center_m = Eigen::Vector2d(0.2, 0.2);
+  double keep_out_radius_m = 0.13;
+  double keep_out_falloff_m = 0.03;
   double corridor_radius_m = 0.005;
   double co_move_tolerance_m = 0.003;
   int cold_start_retries = 2;        // a failed cold Plan restarts from the next approach duration
