@@ -1,6 +1,7 @@
 #include "interception_nlp.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "lynxstack/core/cube_grasps.h"
@@ -20,7 +21,7 @@ InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptio
     : model_(model), options_(options), q0_(q0), qd0_(qd0), t0_(t0_s), block_(block),
       face_(face_index), grid_(grid) {
   m_ = 20 + 1 + 5;
-  m_ += 17 * int(grid_.segments[0].size());
+  m_ += (15 + kKeepOutPoints) * int(grid_.segments[0].size());
   m_ += 17 * int(grid_.segments[1].size());
 }
 
@@ -46,11 +47,10 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
       upper->segment<5>(r + 10) = a;
       r += 15;
       if (seg == 0) {
-        (*lower)[r] = options_.keep_out_z_m;
-        (*upper)[r] = big;
-        (*lower)[r + 1] = options_.keep_out_z_m;
-        (*upper)[r + 1] = big;
-        r += 2;
+        for (int j = 0; j < kKeepOutPoints; ++j, ++r) {
+          (*lower)[r] = options_.keep_out_z_m;
+          (*upper)[r] = big;
+        }
       }
       if (seg == 1) {
         (*lower)[r] = -big;
@@ -175,17 +175,17 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
       }
       r += 15;
       if (seg == 0) {
+        // The gripper, the wrist centre and the elbow over the table.
         const Kinematics kin(model_, p.q.value);
-        const Eigen::Matrix<double, 3, kNumVariables> dp_E = kin.J.topRows<3>() * Q;
-        const Eigen::Matrix<double, 3, kNumVariables> dp_W = kin.WristJacobian() * Q;
-        Eigen::Matrix<double, 1, kNumVariables> row_E, row_W;
-        (*g)[r] = KeepOutRow(kin.p_E, &dp_E, &row_E);
-        (*g)[r + 1] = KeepOutRow(kin.o4, &dp_W, &row_W);
-        if (jacobian) {
-          Jfull.row(r) = row_E;
-          Jfull.row(r + 1) = row_W;
+        const std::array<Eigen::Vector3d, kKeepOutPoints> points = {kin.p_E, kin.o4, kin.frames.X_BF[2].translation()};
+        const std::array<Eigen::Matrix<double, 3, 5>, kKeepOutPoints> jacobians = {
+            kin.J.topRows<3>(), kin.PointJacobian(4), kin.PointJacobian(2)};
+        for (int j = 0; j < kKeepOutPoints; ++j, ++r) {
+          const Eigen::Matrix<double, 3, kNumVariables> dp = jacobians[std::size_t(j)] * Q;
+          Eigen::Matrix<double, 1, kNumVariables> row;
+          (*g)[r] = KeepOutRow(points[std::size_t(j)], &dp, &row);
+          if (jacobian) Jfull.row(r) = row;
         }
-        r += 2;
       }
       if (seg == 1) {
         const double t = t_a + sk * tau_d;
@@ -258,7 +258,7 @@ std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
         }
       }
       if (seg == 0) {
-        for (int j = 0; j < 2; ++j, ++r) {
+        for (int j = 0; j < kKeepOutPoints; ++j, ++r) {
           add_range(r, 0, 10);
           add(r, {kT});
         }
@@ -307,7 +307,7 @@ std::vector<RowKey> InterceptionNlp::RowKeys() const {
   std::vector<RowKey> keys;
   for (int j = 0; j < 20; ++j) keys.emplace_back(0, 0.0, j);
   for (const double sk : grid_.segments[0]) {
-    for (int j = 0; j < 15 + 2; ++j) keys.emplace_back(1, sk, j);
+    for (int j = 0; j < 15 + kKeepOutPoints; ++j) keys.emplace_back(1, sk, j);
   }
   for (const double sk : grid_.segments[1]) {
     for (int j = 0; j < 17; ++j) keys.emplace_back(2, sk, j);
@@ -341,7 +341,8 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
       bool bad = !limits.Hold(p);
       if (!bad && seg == 0) {
         const Kinematics kin(model_, p.q.value);
-        bad = std::min(KeepOutRow(kin.p_E, nullptr, nullptr), KeepOutRow(kin.o4, nullptr, nullptr)) <
+        bad = std::min({KeepOutRow(kin.p_E, nullptr, nullptr), KeepOutRow(kin.o4, nullptr, nullptr),
+                        KeepOutRow(kin.frames.X_BF[2].translation(), nullptr, nullptr)}) <
               options_.keep_out_z_m - 0.001;
       }
       if (!bad && seg == 1) {

@@ -17,6 +17,8 @@
 namespace lynxstack::ocp::internal {
 
 // Segments: 0 the approach, 1 the descent.
+// Keep-out rows per approach sample: the gripper, the wrist centre, the elbow.
+inline constexpr int kKeepOutPoints = 3;
 class InterceptionNlp final : public TrajectoryNlp {
  public:
   InterceptionNlp(const LynxModel& model, const InterceptionOptions& options, const JointVector& q0,

@@ -48,12 +48,13 @@ Kinematics::Kinematics(const LynxModel& model, const JointVector& q)
   o4 = frames.X_BF[4].translation();     // the wrist centre
 }
 
-Eigen::Matrix<double, 3, 5> Kinematics::WristJacobian() const {
-  // Joint i < 4 moves the wrist centre by z_i x (o4 - o_i); the wrist roll
-  // does not move it.
+Eigen::Matrix<double, 3, 5> Kinematics::PointJacobian(int k) const {
+  // Joint i < k moves frame k's origin by z_i x (o_k - o_i); the later ones
+  // do not move it.
+  const Eigen::Vector3d o_k = frames.X_BF[std::size_t(k)].translation();
   Eigen::Matrix<double, 3, 5> W = Eigen::Matrix<double, 3, 5>::Zero();
-  for (int i = 0; i < 4; ++i) {
-    W.col(i) = frames.X_BF[i].linear().col(2).cross(o4 - frames.X_BF[i].translation());
+  for (int i = 0; i < k; ++i) {
+    W.col(i) = frames.X_BF[std::size_t(i)].linear().col(2).cross(o_k - frames.X_BF[std::size_t(i)].translation());
   }
   return W;
 }

@@ -68,7 +68,9 @@ struct Kinematics {
   Eigen::Vector3d p_E, x_E, z_E, e_r, n, o4;
   Kinematics(const LynxModel& model, const JointVector& q);
   // d(o4)/dq (3 x 5): the wrist centre's Jacobian.
-  Eigen::Matrix<double, 3, 5> WristJacobian() const;
+  Eigen::Matrix<double, 3, 5> WristJacobian() const { return PointJacobian(4); }
+  // d(o_k)/dq (3 x 5) of DH frame k's origin (2: the elbow, 4: the wrist centre).
+  Eigen::Matrix<double, 3, 5> PointJacobian(int k) const;
 };
 
 using Mat5x = Eigen::Matrix<double, 5, kNumVariables>;

@@ -90,8 +90,8 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
   }
   EXPECT_LE(worst_pos, 0.0);
   EXPECT_LE(worst_vel, 0.0);
-  // Keep-out over the turntable during the approach (gripper and wrist
-  // centre: above keep_out_z within its radius, the bound falling to the
+  // Keep-out over the turntable during the approach (gripper, wrist centre
+  // and elbow: above keep_out_z within its radius, the bound falling to the
   // ground over the falloff beyond), corridor during the descent: the check
   // pass holds them to 1 mm on its 32-point grid; 2 mm between its points.
   const auto keep_out_margin = [&options](const Eigen::Vector3d& p) {
@@ -105,7 +105,7 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
     plan.Sample(t, &q, &qd);
     const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
     lowest = std::min({lowest, keep_out_margin(f.X_BF[kNumArmJoints].translation()),
-                       keep_out_margin(f.X_BF[4].translation())});
+                       keep_out_margin(f.X_BF[4].translation()), keep_out_margin(f.X_BF[2].translation())});
   }
   for (double t = plan.t_approach_s(); t <= plan.t_grasp_s(); t += dt) {
     plan.Sample(t, &q, &qd);

@@ -23,8 +23,8 @@
 // acceleration limits (tightened by limit_margin; the samples are refined
 // until the trajectory keeps within half the margin on a fine grid, so
 // that it stays inside the true limits between samples); during the whole
-// approach the gripper and the wrist centre stay above keep_out_z where they
-// are over the turntable (InterceptionOptions); during the
+// approach the gripper, the wrist centre and the elbow stay above
+// keep_out_z where they are over the turntable (InterceptionOptions); during the
 // descent the gripper stays within corridor_radius of the block's vertical
 // and not below its centre; after t_g + tau_c the gripper is still within
 // co_move_tolerance of the block. Objective: T + effort_weight * (the sum of
@@ -63,8 +63,8 @@ struct InterceptionOptions {
     t.samples_per_segment = 2;
     return t;
   }();
-  // The keep-out over the turntable, for the gripper and the wrist centre
-  // over the whole approach: z >= keep_out_z within keep_out_radius of
+  // The keep-out over the turntable, for the gripper, the wrist centre and
+  // the elbow over the whole approach: z >= keep_out_z within keep_out_radius of
   // keep_out_center (base frame; the turntable's centre is at (0.2, 0.2) in
   // either robot's base frame, its radius 0.1 m, its blocks' tops at 0.07
   // m), the bound falling smoothly to the ground within keep_out_falloff
