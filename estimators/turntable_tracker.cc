@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <ceres/ceres.h>
@@ -13,6 +14,21 @@
 #include "track_cost.h"
 
 namespace lynxstack::estimators {
+namespace {
+
+// A sample's errors against a track's prediction, in sigmas: the 3-D
+// position error's norm and the wrapped yaw error (0 without yaw).
+std::pair<double, double> ErrorInSigmas(const TurntableEstimate& e, const BlockTrack& track,
+                                        const BlockSample& s, const TurntableFitOptions& o) {
+  const double ep = (e.Position(track, s.capture_time_s) - s.X_WB.translation()).norm() / o.position_sigma_m;
+  const double ey =
+      o.use_yaw
+          ? std::abs(WrapQuarterTurn(e.Yaw(track, s.capture_time_s) - CubeYaw(s.X_WB.linear()))) / o.yaw_sigma_rad
+          : 0.0;
+  return {ep, ey};
+}
+
+}  // namespace
 
 const char* ToString(TrackerStatus status) {
   switch (status) {
@@ -57,14 +73,7 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
       const BlockTrack* track = estimate_.Find(s.name);
       if (track != nullptr) {
         const std::size_t i = std::size_t(track - estimate_.tracks.data());
-        const double ep = (estimate_.Position(*track, s.capture_time_s) - s.X_WB.translation()).norm() /
-                          options_.fit.position_sigma_m;
-        const double ey =
-            options_.fit.use_yaw
-                ? std::abs(WrapQuarterTurn(estimate_.Yaw(*track, s.capture_time_s) -
-                                           CubeYaw(s.X_WB.linear()))) /
-                      options_.fit.yaw_sigma_rad
-                : 0.0;
+        const auto [ep, ey] = ErrorInSigmas(estimate_, *track, s, options_.fit);
         // The gate widens with the prediction's own uncertainty.
         const std::optional<PredictedPose> pred = Predict(s.name, s.capture_time_s);
         const double widen = pred ? std::sqrt(pred->covariance.topLeftCorner<3, 3>().trace()) /
@@ -160,13 +169,7 @@ void TurntableTracker::AdoptNewBlocks() {
     // gate.
     int fit = 0;
     for (const BlockSample* s : samples) {
-      const double ep = (estimate_.Position(track, s->capture_time_s) - s->X_WB.translation()).norm() /
-                        options_.fit.position_sigma_m;
-      const double ey = options_.fit.use_yaw
-                            ? std::abs(WrapQuarterTurn(estimate_.Yaw(track, s->capture_time_s) -
-                                                       CubeYaw(s->X_WB.linear()))) /
-                                  options_.fit.yaw_sigma_rad
-                            : 0.0;
+      const auto [ep, ey] = ErrorInSigmas(estimate_, track, *s, options_.fit);
       fit += ep <= options_.gate_sigma && ey <= options_.gate_sigma ? 1 : 0;
     }
     if (fit < 0.9 * double(samples.size())) continue;

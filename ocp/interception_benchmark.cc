@@ -112,33 +112,24 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
     std::string message;
     internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, X_to, &ends, &message);
     Eigen::VectorXd x;
-    bool success = false;
-    int evaluations = 0, passes = 0;
+    internal::SlsqpRefinedOutcome s;
     if (message.empty() && internal::PointToPointStartGuess(model, options, ends, &x)) {
-      internal::SampleGrid grid = internal::SampleGrid::Uniform(3, settings.samples_per_segment);
-      for (int pass = 0; pass <= settings.max_refinements; ++pass, ++passes) {
-        const internal::PointToPointNlp nlp(model, options, ends, grid);
-        const internal::SlsqpOutcome s = internal::SolveWithSlsqp(nlp, x, settings.tolerance, 2000);
-        evaluations += s.evaluations;
-        if (!s.success) break;
-        const internal::SampleGrid more = nlp.Violations(s.x);
-        if (more.empty()) {
-          success = true;
-          break;
-        }
-        grid = grid.Merged(more);
-        x = s.x;
-      }
+      s = internal::SolveWithSlsqpRefined(
+          [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+            return std::make_unique<internal::PointToPointNlp>(model, options, ends, g);
+          },
+          internal::SampleGrid::Uniform(3, settings.samples_per_segment), x, settings.tolerance,
+          settings.max_refinements);
     }
     t_end = std::chrono::steady_clock::now();
     ++out.slsqp.attempted;
-    if (success) {
+    if (s.success) {
       ++out.slsqp.succeeded;
       slsqp_ms.push_back(Ms(t_start, t_end));
-      slsqp_evals.push_back(evaluations);
-      slsqp_refined += passes > 0 ? 1 : 0;
+      slsqp_evals.push_back(s.evaluations);
+      slsqp_refined += s.failed_checks > 0 ? 1 : 0;
     }
-    if (r.ok() || success) ++out.feasible;
+    if (r.ok() || s.success) ++out.feasible;
   }
   out.ipopt.success_rate = out.feasible ? double(out.ipopt.succeeded) / out.feasible : 0.0;
   out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
@@ -204,24 +195,14 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
     }
     // SLSQP with the same check-and-refine pass as the planner.
     t_start = std::chrono::steady_clock::now();
-    internal::SampleGrid grid = internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
-    internal::SlsqpOutcome s;
-    int evaluations = 0;
-    Eigen::VectorXd x = x0;
-    for (int pass = 0; pass <= options.trajectory.max_refinements; ++pass) {
-      const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, face, grid);
-      s = internal::SolveWithSlsqp(nlp, x, options.trajectory.tolerance, 2000);
-      evaluations += s.evaluations;
-      if (!s.success) break;
-      const internal::SampleGrid more = nlp.Violations(s.x);
-      if (more.empty()) break;
-      s.success = false;  // unless the refined problem solves
-      if (pass == 0) ++slsqp_refined;
-      grid = grid.Merged(more);
-      x = s.x;
-    }
-    s.evaluations = evaluations;
+    const internal::SlsqpRefinedOutcome s = internal::SolveWithSlsqpRefined(
+        [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+          return std::make_unique<internal::InterceptionNlp>(model, options, q0, qd0, 0.0, block, face, g);
+        },
+        internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment), x0,
+        options.trajectory.tolerance, options.trajectory.max_refinements);
     t_end = std::chrono::steady_clock::now();
+    slsqp_refined += s.failed_checks > 0 ? 1 : 0;
     ++out.slsqp.attempted;
     if (s.success) {
       ++out.slsqp.succeeded;

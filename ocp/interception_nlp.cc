@@ -33,39 +33,27 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
   lower->setZero(m_);
   upper->setZero(m_);
   const SampledLimits limits(model_, options_.trajectory, 1.0);
-  const JointVector &q_lo = limits.q_lo, &q_hi = limits.q_hi, &v = limits.v, &a = limits.a;
-  const JointVector lo = model_.lower_limits(), hi = model_.upper_limits();
-  const double big = 1e19;  // Ipopt's "no bound"
   int r = 20;  // the equalities have [0, 0]
   for (int seg = 0; seg < 2; ++seg) {
     for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
-      lower->segment<5>(r) = q_lo;
-      upper->segment<5>(r) = q_hi;
-      lower->segment<5>(r + 5) = -v;
-      upper->segment<5>(r + 5) = v;
-      lower->segment<5>(r + 10) = -a;
-      upper->segment<5>(r + 10) = a;
+      limits.SetRowBounds(r, lower, upper);
       r += 15;
       if (seg == 0) {
         for (int j = 0; j < kKeepOutPoints; ++j, ++r) {
           (*lower)[r] = options_.keep_out_z_m;
-          (*upper)[r] = big;
+          (*upper)[r] = kNoBound;
         }
-      }
-      if (seg == 1) {
-        (*lower)[r] = -big;
-        (*upper)[r] = 1.0;  // |e_xy|^2 / R^2
-        (*lower)[r + 1] = -0.001;
-        (*upper)[r + 1] = big;
+      } else {
+        CorridorBounds(r, lower, upper);
         r += 2;
       }
     }
   }
-  (*lower)[r] = -big;
+  (*lower)[r] = -kNoBound;
   (*upper)[r] = 1.0;  // |e|^2 / tol^2
   r += 1;
-  lower->segment<5>(r) = lo;
-  upper->segment<5>(r) = hi;
+  lower->segment<5>(r) = model_.lower_limits();
+  upper->segment<5>(r) = model_.upper_limits();
 }
 
 double InterceptionNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
@@ -87,7 +75,6 @@ void InterceptionNlp::PoseEqualities(const JointVector& q, const Mat5x& Q, const
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
   const double psi = block_.Yaw(t) + face_ * M_PI / 2;
   const double psi_dot = block_.YawRate(t);
-  const Eigen::Vector3d m(-std::sin(psi), std::cos(psi), 0.0);
   const Eigen::Vector3d m_dot = psi_dot * Eigen::Vector3d(-std::cos(psi), -std::sin(psi), 0.0);
   const Eigen::Matrix<double, 3, 5> Jv = k.J.topRows<3>(), Jw = k.J.bottomRows<3>();
   const LynxJacobian D = TwistJacobianWrtQ(model_, q, qd);
@@ -100,17 +87,12 @@ void InterceptionNlp::PoseEqualities(const JointVector& q, const Mat5x& Q, const
   const Eigen::Vector3d p_target = block_.Position(t) + height * e_z;
   for (int i = 0; i < 3; ++i) g[i] = k.p_E[i] - p_target[i];
   J.topRows<3>() = Jv * Q - block_.Velocity(t) * dt;
-  // Vertical approach axis: z_E . e_r = 0.
-  g[3] = k.z_E.dot(k.e_r);
-  Eigen::Matrix<double, 1, 5> d;
-  for (int i = 0; i < 5; ++i) {
-    d[i] = Jw.col(i).cross(k.z_E).dot(k.e_r) + (i == 0 ? k.z_E.dot(k.n) : 0.0);
-  }
-  J.row(3) = d * Q;
-  // Fingers across the chosen faces: x_E . m(t) = 0.
-  g[4] = k.x_E.dot(m);
-  for (int i = 0; i < 5; ++i) d[i] = Jw.col(i).cross(k.x_E).dot(m);
-  J.row(4) = d * Q + k.x_E.dot(m_dot) * dt;
+  // Gripper down, fingers across the chosen faces (z_E . e_r = 0,
+  // x_E . m(t) = 0); m turns with the block.
+  Eigen::Matrix<double, 2, 5> down;
+  GripperDownEqualities(k, psi, g + 3, &down);
+  J.row(3) = down.row(0) * Q;
+  J.row(4) = down.row(1) * Q + k.x_E.dot(m_dot) * dt;
   // Linear velocity of the gripper = the block's.
   const Eigen::Vector3d v_block = block_.Velocity(t);
   for (int i = 0; i < 3; ++i) g[5 + i] = v[i] - v_block[i];
@@ -181,28 +163,25 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         const std::array<Eigen::Matrix<double, 3, 5>, kKeepOutPoints> jacobians = {
             kin.J.topRows<3>(), kin.PointJacobian(4), kin.PointJacobian(2)};
         for (int j = 0; j < kKeepOutPoints; ++j, ++r) {
+          if (!jacobian) {
+            (*g)[r] = KeepOutRow(points[std::size_t(j)], nullptr, nullptr);
+            continue;
+          }
           const Eigen::Matrix<double, 3, kNumVariables> dp = jacobians[std::size_t(j)] * Q;
           Eigen::Matrix<double, 1, kNumVariables> row;
           (*g)[r] = KeepOutRow(points[std::size_t(j)], &dp, &row);
-          if (jacobian) Jfull.row(r) = row;
+          Jfull.row(r) = row;
         }
       }
       if (seg == 1) {
         const double t = t_a + sk * tau_d;
         const Kinematics kin(model_, p.q.value);
         const Eigen::Vector3d e = kin.p_E - block_.Position(t);
-        const Eigen::Vector3d vb = block_.Velocity(t);
-        // Normalised by the radius, so that Ipopt's absolute constraint
-        // tolerance is relative to it (a squared distance in m^2 would
-        // let 1e-6 m^2 through, 0.1 mm at 5 mm).
-        const double inv_r2 = 1.0 / (options_.corridor_radius_m * options_.corridor_radius_m);
-        (*g)[r] = e.head<2>().squaredNorm() * inv_r2;
-        (*g)[r + 1] = e.z();
-        if (jacobian) {
-          const Eigen::Matrix<double, 3, kNumVariables> de = kin.J.topRows<3>() * Q - vb * dt;
-          Jfull.row(r) = 2.0 * inv_r2 * e.head<2>().transpose() * de.topRows<2>();
-          Jfull.row(r + 1) = de.row(2);
-        }
+        Eigen::Matrix<double, 3, kNumVariables> de = Eigen::Matrix<double, 3, kNumVariables>::Zero();
+        if (jacobian) de = kin.J.topRows<3>() * Q - block_.Velocity(t) * dt;
+        Eigen::Matrix<double, 2, kNumVariables> rows2;
+        CorridorRows(e, de, options_.corridor_radius_m, g->data() + r, jacobian ? &rows2 : nullptr);
+        if (jacobian) Jfull.middleRows<2>(r) = rows2;
         r += 2;
       }
     }
@@ -325,18 +304,12 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
   const int K = options_.trajectory.check_samples_per_segment;
   SampleGrid out;
   out.segments.resize(2);
-  const auto in_grid = [](const std::vector<double>& g, double s) {
-    for (const double gs : g) {
-      if (std::abs(gs - s) < 1e-9) return true;
-    }
-    return false;
-  };
   for (int seg = 0; seg < 2; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
     const std::vector<double>& grid = grid_.segments[std::size_t(seg)];
     for (int k = 1; k < K; ++k) {
       const double sk = double(k) / K;
-      if (in_grid(grid, sk)) continue;
+      if (InGrid(grid, sk)) continue;
       const SegmentPoint p = s.At(sk);
       bool bad = !limits.Hold(p);
       if (!bad && seg == 0) {
@@ -348,7 +321,7 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
       if (!bad && seg == 1) {
         const Kinematics kin(model_, p.q.value);
         const Eigen::Vector3d e = kin.p_E - block_.Position(t_a + sk * options_.descent_duration_s);
-        bad = e.head<2>().norm() > options_.corridor_radius_m + 0.001 || e.z() < -0.002;
+        bad = !CorridorHolds(e, options_.corridor_radius_m);
       }
       if (bad) out.segments[std::size_t(seg)].push_back(sk);
     }

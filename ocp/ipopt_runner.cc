@@ -267,8 +267,8 @@ RunOutcome IpoptRunner::SolveRefined(
     return out;
   }
   PrimalDual from = start;
+  std::unique_ptr<TrajectoryNlp> nlp = make(grid);
   for (int pass = 0;; ++pass) {
-    const std::unique_ptr<TrajectoryNlp> nlp = make(grid);
     out.grid = grid;
     impl_->SolveOnce(*nlp, from, &out);
     if (!out.ok()) return out;
@@ -282,9 +282,9 @@ RunOutcome IpoptRunner::SolveRefined(
     }
     // Re-solve on the refined grid from this solution; the rows it had
     // keep their multipliers, new rows start at zero.
-    const std::vector<RowKey> old_keys = nlp->RowKeys();
     grid = grid.Merged(more);
-    const std::vector<RowKey> new_keys = make(grid)->RowKeys();
+    std::unique_ptr<TrajectoryNlp> refined = make(grid);
+    const std::vector<RowKey> old_keys = nlp->RowKeys(), new_keys = refined->RowKeys();
     std::map<RowKey, int> index;
     for (std::size_t i = 0; i < old_keys.size(); ++i) index[old_keys[i]] = int(i);
     from = out.solution;
@@ -293,6 +293,7 @@ RunOutcome IpoptRunner::SolveRefined(
       const auto it = index.find(new_keys[i]);
       if (it != index.end()) from.lambda[long(i)] = out.solution.lambda[it->second];
     }
+    nlp = std::move(refined);
     ++out.refinements;
   }
 }

@@ -11,7 +11,6 @@
 namespace lynxstack::ocp::internal {
 namespace {
 
-constexpr double kNoBound = 1e19;  // Ipopt's "no bound"
 constexpr int kRowsPerSample = 17;  // 15 joint rows, 2 geometric
 
 }  // namespace
@@ -39,26 +38,17 @@ void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
   lower->setZero(m_);
   upper->setZero(m_);
   const SampledLimits limits(model_, options_.trajectory, 1.0);
-  const JointVector &q_lo = limits.q_lo, &q_hi = limits.q_hi, &v = limits.v, &a = limits.a;
   int r = 10;
   for (int seg = 0; seg < 3; ++seg) {
     for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
-      lower->segment<5>(r) = q_lo;
-      upper->segment<5>(r) = q_hi;
-      lower->segment<5>(r + 5) = -v;
-      upper->segment<5>(r + 5) = v;
-      lower->segment<5>(r + 10) = -a;
-      upper->segment<5>(r + 10) = a;
+      limits.SetRowBounds(r, lower, upper);
       if (seg == 1) {  // gripper and wrist above the clearance height
         (*lower)[r + 15] = options_.clearance_z_m;
         (*upper)[r + 15] = kNoBound;
         (*lower)[r + 16] = options_.clearance_z_m;
         (*upper)[r + 16] = kNoBound;
       } else {  // within the corridor, not below its bottom
-        (*lower)[r + 15] = -kNoBound;
-        (*upper)[r + 15] = 1.0;  // |e_xy|^2 / R^2
-        (*lower)[r + 16] = -0.001;
-        (*upper)[r + 16] = kNoBound;
+        CorridorBounds(r + 15, lower, upper);
       }
       r += kRowsPerSample;
     }
@@ -131,19 +121,15 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         (*g)[r + 16] = k.o4.z();
         if (jacobian) {
           jacobian->row(r + 15) = k.J.row(2) * Q;
-          jacobian->row(r + 16) = k.WristJacobian().row(2) * Q;
+          jacobian->row(r + 16) = k.PointJacobian(4).row(2) * Q;
         }
       } else {
         const Eigen::Vector3d e = k.p_E - (seg == 0 ? ends_.p_start : ends_.p_target);
-        // Normalised by the radius (interception_nlp.cc: the tolerance).
-        const double inv_r2 = 1.0 / (options_.corridor_radius_m * options_.corridor_radius_m);
-        (*g)[r + 15] = e.head<2>().squaredNorm() * inv_r2;
-        (*g)[r + 16] = e.z();
-        if (jacobian) {
-          const Eigen::Matrix<double, 3, kNumVariables> de = k.J.topRows<3>() * Q;
-          jacobian->row(r + 15) = 2.0 * inv_r2 * e.head<2>().transpose() * de.topRows<2>();
-          jacobian->row(r + 16) = de.row(2);
-        }
+        Eigen::Matrix<double, 3, kNumVariables> de = Eigen::Matrix<double, 3, kNumVariables>::Zero();
+        if (jacobian) de = k.J.topRows<3>() * Q;
+        Eigen::Matrix<double, 2, kNumVariables> rows2;
+        CorridorRows(e, de, options_.corridor_radius_m, g->data() + r + 15, jacobian ? &rows2 : nullptr);
+        if (jacobian) jacobian->middleRows<2>(r + 15) = rows2;
       }
       r += kRowsPerSample;
     }
@@ -212,9 +198,7 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
     const std::vector<double>& grid = grid_.segments[std::size_t(seg)];
     for (int k = 1; k < K; ++k) {
       const double sk = double(k) / K;
-      if (std::any_of(grid.begin(), grid.end(), [sk](double g) { return std::abs(g - sk) < 1e-9; })) {
-        continue;
-      }
+      if (InGrid(grid, sk)) continue;
       const SegmentPoint p = s.At(sk);
       bool bad = !limits.Hold(p);
       if (!bad) {
@@ -223,7 +207,7 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
           bad = std::min(kin.p_E.z(), kin.o4.z()) < options_.clearance_z_m - 0.001;
         } else {
           const Eigen::Vector3d e = kin.p_E - (seg == 0 ? ends_.p_start : ends_.p_target);
-          bad = e.head<2>().norm() > options_.corridor_radius_m + 0.001 || e.z() < -0.002;
+          bad = !CorridorHolds(e, options_.corridor_radius_m);
         }
       }
       if (bad) out.segments[std::size_t(seg)].push_back(sk);

@@ -112,4 +112,25 @@ SlsqpOutcome SolveWithSlsqp(const TrajectoryNlp& nlp, const Eigen::VectorXd& x0,
   return out;
 }
 
+SlsqpRefinedOutcome SolveWithSlsqpRefined(
+    const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make, SampleGrid grid,
+    Eigen::VectorXd x0, double tolerance, int max_refinements) {
+  SlsqpRefinedOutcome out;
+  for (int pass = 0; pass <= max_refinements; ++pass) {
+    const std::unique_ptr<TrajectoryNlp> nlp = make(grid);
+    const SlsqpOutcome s = SolveWithSlsqp(*nlp, x0, tolerance, 2000);
+    out.evaluations += s.evaluations;
+    if (!s.success) return out;
+    const SampleGrid more = nlp->Violations(s.x);
+    if (more.empty()) {
+      out.success = true;
+      return out;
+    }
+    ++out.failed_checks;
+    grid = grid.Merged(more);
+    x0 = s.x;
+  }
+  return out;
+}
+
 }  // namespace lynxstack::ocp::internal

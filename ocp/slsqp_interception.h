@@ -4,6 +4,8 @@
 // NLopt's SLSQP, the benchmark's peer. Same NLP, same starting point, same
 // derivatives.
 
+#include <functional>
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -19,6 +21,18 @@ struct SlsqpOutcome {
   Eigen::VectorXd x;
   std::string message;
 };
+
+// SLSQP with the planners' check-and-refine pass (ipopt_runner.h): solves
+// make(grid) from x0, and while the solution fails Violations (at most
+// max_refinements times) re-solves on the refined grid from it.
+struct SlsqpRefinedOutcome {
+  bool success = false;  // the last solve succeeded and passed the check
+  int evaluations = 0;   // objective evaluations, over all solves
+  int failed_checks = 0;  // solutions the check pass refused
+};
+SlsqpRefinedOutcome SolveWithSlsqpRefined(
+    const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make, SampleGrid grid,
+    Eigen::VectorXd x0, double tolerance, int max_refinements);
 
 SlsqpOutcome SolveWithSlsqp(const TrajectoryNlp& nlp, const Eigen::VectorXd& x0, double tolerance,
                             int max_evaluations);

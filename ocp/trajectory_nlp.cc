@@ -101,6 +101,41 @@ void StateVariableBounds(const LynxModel& model, double t_min, double t_max, Eig
   (*upper)[kT] = t_max;
 }
 
+void SampledLimits::SetRowBounds(int r, Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
+  lower->segment<5>(r) = q_lo;
+  upper->segment<5>(r) = q_hi;
+  lower->segment<5>(r + 5) = -v;
+  upper->segment<5>(r + 5) = v;
+  lower->segment<5>(r + 10) = -a;
+  upper->segment<5>(r + 10) = a;
+}
+
+bool InGrid(const std::vector<double>& grid, double s) {
+  return std::any_of(grid.begin(), grid.end(), [s](double g) { return std::abs(g - s) < 1e-9; });
+}
+
+void CorridorRows(const Eigen::Vector3d& e, const Eigen::Matrix<double, 3, kNumVariables>& de,
+                  double radius_m, double* g, Eigen::Matrix<double, 2, kNumVariables>* dg_dx) {
+  const double inv_r2 = 1.0 / (radius_m * radius_m);
+  g[0] = e.head<2>().squaredNorm() * inv_r2;
+  g[1] = e.z();
+  if (dg_dx != nullptr) {
+    dg_dx->row(0) = 2.0 * inv_r2 * e.head<2>().transpose() * de.topRows<2>();
+    dg_dx->row(1) = de.row(2);
+  }
+}
+
+void CorridorBounds(int r, Eigen::VectorXd* lower, Eigen::VectorXd* upper) {
+  (*lower)[r] = -kNoBound;
+  (*upper)[r] = 1.0;
+  (*lower)[r + 1] = -0.001;
+  (*upper)[r + 1] = kNoBound;
+}
+
+bool CorridorHolds(const Eigen::Vector3d& e, double radius_m) {
+  return e.head<2>().norm() <= radius_m + 0.001 && e.z() >= -0.002;
+}
+
 void AddEffort(const QuinticSegment& segment, const SegmentColumns& c,
                const TrajectorySettings& settings, double* f, Eigen::VectorXd* gradient) {
   const int K = settings.check_samples_per_segment;

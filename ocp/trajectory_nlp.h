@@ -22,6 +22,7 @@ namespace lynxstack::ocp::internal {
 
 inline constexpr int kNumVariables = 21;  // two end states (q, qd) and a duration
 inline constexpr int kT = 20;
+inline constexpr double kNoBound = 1e19;  // Ipopt's (and the SLSQP peer's) "no bound"
 
 // Normalised times s in (0, 1) where each segment's inequalities are
 // imposed, each list increasing.
@@ -67,8 +68,6 @@ struct Kinematics {
   LynxJacobian J;
   Eigen::Vector3d p_E, x_E, z_E, e_r, n, o4;
   Kinematics(const LynxModel& model, const JointVector& q);
-  // d(o4)/dq (3 x 5): the wrist centre's Jacobian.
-  Eigen::Matrix<double, 3, 5> WristJacobian() const { return PointJacobian(4); }
   // d(o_k)/dq (3 x 5) of DH frame k's origin (2: the elbow, 4: the wrist centre).
   Eigen::Matrix<double, 3, 5> PointJacobian(int k) const;
 };
@@ -95,7 +94,24 @@ struct SampledLimits {
   JointVector q_lo, q_hi, v, a;
   SampledLimits(const LynxModel& model, const TrajectorySettings& settings, double fraction);
   bool Hold(const SegmentPoint& p) const;
+  // The bounds of a sample's 15 joint rows (q, qd, qdd) from row r.
+  void SetRowBounds(int r, Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
 };
+
+// Whether s is one of the grid's points (within 1e-9).
+bool InGrid(const std::vector<double>& grid, double s);
+
+// The two corridor rows of a vertical descent or lift, e the gripper's
+// offset from the corridor's bottom point and de = de/dx: |e_xy|^2 / R^2
+// (bounds [-inf, 1]; divided by R^2 so that Ipopt's absolute constraint
+// tolerance is relative to the radius: on m^2 it let 0.1 mm through at
+// 5 mm) and e_z (bounds [-1 mm, inf]). g[0..1] and, if dg_dx is not null,
+// their Jacobian rows.
+void CorridorRows(const Eigen::Vector3d& e, const Eigen::Matrix<double, 3, kNumVariables>& de,
+                  double radius_m, double* g, Eigen::Matrix<double, 2, kNumVariables>* dg_dx);
+void CorridorBounds(int r, Eigen::VectorXd* lower, Eigen::VectorXd* upper);
+// The check pass's corridor test: within R + 1 mm, not 2 mm below.
+bool CorridorHolds(const Eigen::Vector3d& e, double radius_m);
 
 // The bounds of x: both end states within the joint position and velocity
 // limits, T in [t_min, t_max].

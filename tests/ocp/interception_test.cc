@@ -6,7 +6,7 @@
 
 #include "finger_clearance.h"
 #include "interception_nlp.h"
-#include "nlp_derivative_check.h"
+#include "trajectory_checks.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/cube_grasps.h"
@@ -55,7 +55,7 @@ TEST(QuinticSegment, BoundaryValuesAndDerivatives) {
 }
 
 // The objective's gradient and every constraint's Jacobian against central
-// differences at 50 seeded points (nlp_derivative_check.h).
+// differences at 50 seeded points (trajectory_checks.h).
 TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
   const LynxModel model = LynxModel::Al5d();
   const InterceptionOptions options;
@@ -75,21 +75,12 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
                                      const InterceptionOptions& options) {
   const LynxModel model = LynxModel::Al5d();
   const double dt = 1e-3;
-  JointVector q, qd, q_prev, qd_prev;
-  plan.Sample(plan.t0_s, &q_prev, &qd_prev);
-  double worst_pos = 0, worst_vel = 0, worst_acc = 0;
-  for (double t = plan.t0_s + dt; t <= plan.t_grasp_s() + 1e-12; t += dt) {
-    plan.Sample(t, &q, &qd);
-    for (int i = 0; i < kNumArmJoints; ++i) {
-      worst_pos = std::max({worst_pos, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
-      worst_vel = std::max(worst_vel, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
-      worst_acc = std::max(worst_acc, std::abs(qd[i] - qd_prev[i]) / dt - options.trajectory.acceleration_limits[i]);
-    }
-    q_prev = q;
-    qd_prev = qd;
-  }
-  EXPECT_LE(worst_pos, 0.0);
-  EXPECT_LE(worst_vel, 0.0);
+  JointVector q, qd;
+  const test::JointLimitExcess worst = test::WorstJointLimitExcess(
+      [&plan](double t, JointVector* q_t, JointVector* qd_t) { plan.Sample(t, q_t, qd_t); }, plan.t0_s,
+      plan.t_grasp_s(), options.trajectory.acceleration_limits);
+  EXPECT_LE(worst.position, 0.0);
+  EXPECT_LE(worst.velocity, 0.0);
   // Keep-out over the turntable during the approach (gripper, wrist centre
   // and elbow: above keep_out_z within its radius, the bound falling to the
   // ground over the falloff beyond), corridor during the descent: the check
@@ -117,7 +108,7 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
   EXPECT_LE(widest, options.corridor_radius_m + 0.002);
   EXPECT_GE(deepest, -0.003);
   // Finite-difference acceleration over 1 ms: within 0.1 rad/s^2 of exact.
-  EXPECT_LE(worst_acc, 0.1);
+  EXPECT_LE(worst.acceleration, 0.1);
   // At the grasp: on the block, pointing down, moving with it.
   plan.Sample(plan.t_grasp_s(), &q, &qd);
   const Eigen::Isometry3d X = EndEffectorPose(model, q);

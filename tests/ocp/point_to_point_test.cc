@@ -10,7 +10,7 @@
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
-#include "nlp_derivative_check.h"
+#include "trajectory_checks.h"
 #include "point_to_point_nlp.h"
 
 namespace lynxstack::ocp {
@@ -63,18 +63,14 @@ void ExpectMoveHonoursItsConstraints(const PointToPointPlan& plan, const JointVe
                                      const PointToPointOptions& options) {
   const LynxModel model = LynxModel::Al5d();
   const double dt = 1e-3;
-  JointVector q, qd, qd_prev;
-  plan.Sample(plan.t0_s, &q, &qd_prev);
+  JointVector q, qd;
+  const test::JointLimitExcess worst = test::WorstJointLimitExcess(
+      [&plan](double t, JointVector* q_t, JointVector* qd_t) { plan.Sample(t, q_t, qd_t); }, plan.t0_s,
+      plan.t_end_s(), options.trajectory.acceleration_limits);
   const Eigen::Vector3d p_start = EndEffectorPose(model, q0).translation();
-  double worst_pos = 0, worst_vel = 0, worst_acc = 0, widest = 0, deepest = 1e9, lowest = 1e9;
+  double widest = 0, deepest = 1e9, lowest = 1e9;
   for (double t = plan.t0_s + dt; t <= plan.t_end_s() + 1e-12; t += dt) {
     plan.Sample(t, &q, &qd);
-    for (int i = 0; i < kNumArmJoints; ++i) {
-      worst_pos = std::max({worst_pos, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
-      worst_vel = std::max(worst_vel, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
-      worst_acc = std::max(worst_acc, std::abs(qd[i] - qd_prev[i]) / dt - options.trajectory.acceleration_limits[i]);
-    }
-    qd_prev = qd;
     const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
     const Eigen::Vector3d p = f.X_BF[kNumArmJoints].translation();
     if (t <= plan.t_lift_s() || t >= plan.t_hover_s()) {
@@ -85,9 +81,9 @@ void ExpectMoveHonoursItsConstraints(const PointToPointPlan& plan, const JointVe
       lowest = std::min({lowest, p.z(), f.X_BF[4].translation().z()});
     }
   }
-  EXPECT_LE(worst_pos, 0.0);
-  EXPECT_LE(worst_vel, 0.0);
-  EXPECT_LE(worst_acc, 0.1);  // finite-difference acceleration over 1 ms
+  EXPECT_LE(worst.position, 0.0);
+  EXPECT_LE(worst.velocity, 0.0);
+  EXPECT_LE(worst.acceleration, 0.1);  // finite-difference acceleration over 1 ms
   EXPECT_LE(widest, options.corridor_radius_m + 0.002);
   EXPECT_GE(deepest, -0.003);
   EXPECT_GE(lowest, options.clearance_z_m - 0.002);

@@ -1,5 +1,6 @@
-#include "nlp_derivative_check.h"
+#include "trajectory_checks.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,25 @@ void ExpectExactDerivatives(const ocp::internal::TrajectoryNlp& nlp, std::uint64
       }
     }
   }
+}
+
+JointLimitExcess WorstJointLimitExcess(const std::function<void(double, JointVector*, JointVector*)>& sample,
+                                       double t0, double t1, const JointVector& acceleration_limits) {
+  const LynxModel model = LynxModel::Al5d();
+  const double dt = 1e-3;
+  JointVector q, qd, qd_prev;
+  sample(t0, &q, &qd_prev);
+  JointLimitExcess worst;
+  for (double t = t0 + dt; t <= t1 + 1e-12; t += dt) {
+    sample(t, &q, &qd);
+    for (int i = 0; i < kNumArmJoints; ++i) {
+      worst.position = std::max({worst.position, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
+      worst.velocity = std::max(worst.velocity, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
+      worst.acceleration = std::max(worst.acceleration, std::abs(qd[i] - qd_prev[i]) / dt - acceleration_limits[i]);
+    }
+    qd_prev = qd;
+  }
+  return worst;
 }
 
 }  // namespace lynxstack::test
