@@ -50,6 +50,7 @@ constexpr double kCollidedWindowS = 0.3;     // the course's is_collided window
 constexpr double kOutOfPlayZ = -0.5;
 constexpr double kContactDistanceM = 1e-4;   // a manifold point this close touches
 constexpr double kTurntableHeightM = 0.05;   // a pedestal from the floor plane
+constexpr double kGroundHalfThicknessM = 0.05;
 
 int TeamIndex(Team t) { return t == Team::kRed ? 0 : 1; }
 
@@ -160,9 +161,15 @@ struct CourseSim::Impl {
     solver_info.m_solverMode |=
         SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
 
-    // Floor far below: blocks that fall are out of play.
-    AddStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), course::kGroundZM),
-              Eigen::Isometry3d::Identity(), p.surface_friction, kGroupStatic, kTagStatic);
+    // Floor far below: blocks that fall are out of play. A 10 x 10 m slab,
+    // not an infinite plane, whose bounding box would pair it with every
+    // body in the broadphase (3 % of the step).
+    {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = Eigen::Vector3d(0, 0, course::kGroundZM - kGroundHalfThicknessM);
+      AddStatic(std::make_unique<btBoxShape>(btVector3(5.0, 5.0, kGroundHalfThicknessM)), X,
+                p.surface_friction, kGroupStatic, kTagStatic);
+    }
     // Platforms: 100 x 100 x 10 mm plates, top faces at their heights.
     for (const Platform& platform : CoursePlatforms()) {
       auto box = std::make_unique<btBoxShape>(btVector3(0.5 * course::kPlatformSizeM,
@@ -221,6 +228,11 @@ struct CourseSim::Impl {
       info.m_restitution = 0.0;
       auto body = std::make_unique<btRigidBody>(info);
       if (!p.allow_sleeping) body->setActivationState(DISABLE_DEACTIVATION);
+      // Every contact of a block (with the table, a platform, a block, a
+      // finger) is then anchored: PhysicsConfig::friction_anchors.
+      if (p.friction_anchors) {
+        body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+      }
       body->setUserIndex(kTagBlockBase + int(i));
       world->addRigidBody(body.get(), kGroupBlock, kGroupAll);
       shapes.push_back(std::move(box));
@@ -242,7 +254,7 @@ struct CourseSim::Impl {
                                               kGroupAll & ~kGroupBlue, kTagBlueBase,
                                               p.link_friction, p.finger_friction,
                                               p.finger_torsional_friction_m, p.collision_margin_m);
-    for (auto& arm : arms) arm->set_implicit_damping(p.implicit_joint_damping);
+    for (auto& arm : arms) arm->set_implicit_control(p.implicit_joint_control);
     steps_per_control = std::llround(config.control_period_s / p.time_step_s);
     settle_steps = std::llround(config.settle_time_s / p.time_step_s);
   }
@@ -269,8 +281,11 @@ struct CourseSim::Impl {
     for (auto& arm : arms) arm->ApplyControl(dt);
     world->stepSimulation(dt, 0, dt);
     ++step_count;
-    if (config.physics.implicit_joint_damping && step_count % steps_per_control == 1) {
-      for (auto& arm : arms) arm->UpdateInverseInertia();
+    // Bullet's articulated-body factorisation is that of the step just
+    // taken; refreshed once a control period (until the first, M^-1 = 0 and
+    // the laws are explicit).
+    if (config.physics.implicit_joint_control && step_count % steps_per_control == 1) {
+      for (auto& arm : arms) arm->UpdateInverseMass();
     }
     ScanContacts();
     const double t = match_time();

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 
+#include <Eigen/LU>
+
 namespace lynxstack::sim {
 
-double JointController::Update(double q_ref, double qd_ref, double q, double qd,
-                               double dt_s, double inverse_inertia) {
+JointLaw JointController::Linearize(double q_ref, double qd_ref, double q, double qd,
+                                    double dt_s) {
   const double error = q_ref - q;
   integral_ += error * dt_s;
   // As control_toolbox::Pid without its antiwindup option (the default):
@@ -15,15 +17,58 @@ double JointController::Update(double q_ref, double qd_ref, double q, double qd,
   if (gains_.integral_clamp > 0.0) {
     i_term = std::clamp(i_term, -gains_.integral_clamp, gains_.integral_clamp);
   }
-  double effort = gains_.p * error + i_term + gains_.d * (qd_ref - qd);
-  if (inverse_inertia > 0.0) effort /= 1.0 + gains_.d * dt_s * inverse_inertia;
-  double lo = -limits_.effort, hi = limits_.effort;
-  if (qd > limits_.velocity) hi = std::min(hi, 0.0);
-  if (qd < -limits_.velocity) lo = std::max(lo, 0.0);
-  if (q >= limits_.upper) hi = std::min(hi, 0.0);
-  if (q <= limits_.lower) lo = std::max(lo, 0.0);
-  effort = std::clamp(effort, lo, hi);
-  return effort;
+  JointLaw law;
+  law.u = gains_.p * error + i_term + gains_.d * qd_ref;
+  law.p = gains_.p;
+  law.d = gains_.d;
+  law.lower = -limits_.effort;
+  law.upper = limits_.effort;
+  if (qd > limits_.velocity) law.upper = std::min(law.upper, 0.0);
+  if (qd < -limits_.velocity) law.lower = std::max(law.lower, 0.0);
+  if (q >= limits_.upper) law.upper = std::min(law.upper, 0.0);
+  if (q <= limits_.lower) law.lower = std::max(law.lower, 0.0);
+  law.velocity_limit = limits_.velocity;
+  return law;
+}
+
+double JointController::Update(double q_ref, double qd_ref, double q, double qd, double dt_s) {
+  const JointLaw law = Linearize(q_ref, qd_ref, q, qd, dt_s);
+  return std::clamp(law.u - law.d * qd, law.lower, law.upper);
+}
+
+CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,
+                                   const CoupledVector& a0, const CoupledVector& qd,
+                                   double dt_s) {
+  const int n = int(A.rows());
+  CoupledVector tau = CoupledVector::Zero(n);
+  // Projected Gauss-Seidel. Given the other efforts, joint i's end velocity
+  // is c + a tau_i (a = dt A_ii > 0), and its rule has a closed form: the
+  // law's tau = (u - k c) / (1 + k a); if that drives v+ past the limit, the
+  // effort that just reaches it (or none, if reaching it needs braking);
+  // then the saturation interval. Dividing row i by k_i makes the linear
+  // part K^-1 + dt A, symmetric positive definite, on which (projected)
+  // Gauss-Seidel converges.
+  for (int sweep = 0; sweep < kMaxImplicitSweeps; ++sweep) {
+    double change = 0.0, size = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const JointLaw& law = laws[i];
+      const double k = law.d + law.p * dt_s;
+      const double a = dt_s * A(i, i);
+      const double c = qd[i] + dt_s * (a0[i] + A.row(i).dot(tau) - A(i, i) * tau[i]);
+      double t = (law.u - k * c) / (1.0 + k * a);
+      const double v = c + a * t;
+      if (std::abs(v) > law.velocity_limit && t * v > 0.0) {
+        const double t_cap = ((v > 0.0 ? 1.0 : -1.0) * law.velocity_limit - c) / a;
+        t = t_cap * t > 0.0 ? t_cap : 0.0;
+      }
+      t = std::clamp(t, law.lower, law.upper);
+      change = std::max(change, std::abs(t - tau[i]));
+      size = std::max(size, std::abs(t));
+      tau[i] = t;
+    }
+    if (change <= 1e-13 * (1.0 + size)) break;
+  }
+  return tau;
 }
 
 }  // namespace lynxstack::sim

@@ -183,22 +183,34 @@ void LynxMultibody::SetCommand(const JointCommand& command) {
 
 void LynxMultibody::ApplyControl(double dt_s) {
   body_->clearForcesAndTorques();
-  for (int j = 0; j < kNumArmJoints; ++j) {
-    const double tau = controllers_[j].Update(command_.q_ref[j], command_.qd_ref[j],
-                                              body_->getJointPos(j), body_->getJointVel(j), dt_s,
-                                              implicit_damping_ ? inverse_inertia_[j] : 0.0);
-    body_->addJointTorque(j, tau);
-  }
+  std::array<JointLaw, kNumMultibodyLinks> laws;
+  CoupledVector qd(kNumMultibodyLinks);
   const double s_ref = FingerTravelForCommand(command_.gripper_mm);
-  for (const int finger : {kLeftFinger, kRightFinger}) {
-    const double force = controllers_[finger].Update(
-        s_ref, 0.0, body_->getJointPos(finger), body_->getJointVel(finger), dt_s,
-        implicit_damping_ ? inverse_inertia_[finger] : 0.0);
-    body_->addJointTorque(finger, force);
+  for (int j = 0; j < kNumMultibodyLinks; ++j) {
+    const bool finger = j >= kNumArmJoints;
+    qd[j] = body_->getJointVel(j);
+    laws[std::size_t(j)] = controllers_[std::size_t(j)].Linearize(
+        finger ? s_ref : command_.q_ref[j], finger ? 0.0 : command_.qd_ref[j],
+        body_->getJointPos(j), qd[j], dt_s);
   }
+  CoupledVector tau(kNumMultibodyLinks);
+  if (implicit_control_) {
+    CoupledVector a0 = CoupledVector::Zero(kNumMultibodyLinks);
+    if (have_previous_step_) a0 = (qd - qd_previous_) / dt_s - inverse_mass_ * tau_previous_;
+    tau = SolveImplicitEfforts(laws.data(), inverse_mass_, a0, qd, dt_s);
+  } else {
+    for (int j = 0; j < kNumMultibodyLinks; ++j) {
+      const JointLaw& law = laws[std::size_t(j)];
+      tau[j] = std::clamp(law.u - law.d * qd[j], law.lower, law.upper);
+    }
+  }
+  for (int j = 0; j < kNumMultibodyLinks; ++j) body_->addJointTorque(j, tau[j]);
+  qd_previous_ = qd;
+  tau_previous_ = tau;
+  have_previous_step_ = true;
 }
 
-void LynxMultibody::UpdateInverseInertia() {
+void LynxMultibody::UpdateInverseMass() {
   // Unit joint force j -> joint accelerations: column j of M^-1 (the base is
   // fixed; its six entries come first in Bullet's layout).
   const int n = 6 + kNumMultibodyLinks;
@@ -210,7 +222,7 @@ void LynxMultibody::UpdateInverseInertia() {
     force[6 + j] = 1.0;
     body_->calcAccelerationDeltasMultiDof(&force[0], &out[0], scratch_r, scratch_v);
     force[6 + j] = 0.0;
-    inverse_inertia_[std::size_t(j)] = std::max(0.0, double(out[6 + j]));
+    for (int i = 0; i < kNumMultibodyLinks; ++i) inverse_mass_(i, j) = out[6 + i];
   }
 }
 
@@ -237,6 +249,7 @@ void LynxMultibody::SetConfiguration(const JointVector& q, double finger_travel_
     body_->setJointVel(finger, 0.0);
   }
   for (auto& c : controllers_) c.Reset();
+  have_previous_step_ = false;
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
   world_to_local.resize(kNumMultibodyLinks + 1);

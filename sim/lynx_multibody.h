@@ -66,12 +66,17 @@ class LynxMultibody {
   void SetCommand(const JointCommand& command);
   const JointCommand& command() const { return command_; }
 
-  // Computes the controllers' efforts for a step of dt_s and applies them.
+  // Computes the controllers' efforts for a step of dt_s and applies them:
+  // the explicit PID laws, or with implicit control the laws taken at the
+  // end of the step, coupled through M^-1 (SolveImplicitEfforts). The
+  // acceleration the efforts do not cause (gravity, Coriolis, contacts) is
+  // the last step's: (qd - qd_prev) / dt - M^-1 tau_prev.
   void ApplyControl(double dt_s);
-  // Refreshes each joint's (M^-1)_jj from Bullet's articulated-body
-  // factorisation of the last step, for implicit damping (call after a step).
-  void UpdateInverseInertia();
-  void set_implicit_damping(bool on) { implicit_damping_ = on; }
+  // Recomputes M^-1 from Bullet's articulated-body factorisation of the
+  // last step (call after a step). For implicit control; M changes little
+  // within a control period, so CourseSim calls this once per period.
+  void UpdateInverseMass();
+  void set_implicit_control(bool on) { implicit_control_ = on; }
 
   ArmState State() const;
   // Places the arm at q (rad) and finger travel s (m), at rest (tests).
@@ -102,8 +107,12 @@ class LynxMultibody {
   std::array<Eigen::Vector3d, kNumMultibodyLinks> com_in_dh_;  // COM in DH frame
   std::vector<std::string> names_;  // "base", "link1".."link5", "finger_left", ...
   JointCommand command_;
-  bool implicit_damping_ = false;
-  std::array<double, kNumMultibodyLinks> inverse_inertia_{};  // 0 until the first update
+  bool implicit_control_ = false;
+  CoupledMatrix inverse_mass_ = CoupledMatrix::Zero(kNumMultibodyLinks, kNumMultibodyLinks);
+  // The step before's start velocity and efforts, for the bias acceleration.
+  bool have_previous_step_ = false;
+  CoupledVector qd_previous_ = CoupledVector::Zero(kNumMultibodyLinks);
+  CoupledVector tau_previous_ = CoupledVector::Zero(kNumMultibodyLinks);
 };
 
 }  // namespace lynxstack::sim::internal

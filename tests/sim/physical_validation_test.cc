@@ -63,6 +63,8 @@ TEST(PhysicalValidation, DynamicBlocksRideTheTurntableFor60s) {
     const Eigen::Vector2d p1 = end[i].X_WB.translation().head<2>();
     const double lag = std::remainder(std::atan2(p0.y(), p0.x()) + turned -
                                           std::atan2(p1.y(), p1.x()), 2 * M_PI);
+    std::printf("%s: radial drift %.3f mm, phase lag %.4f rad\n", end[i].name.c_str(),
+                1e3 * std::abs(p1.norm() - p0.norm()), lag);
     EXPECT_LT(std::abs(p1.norm() - p0.norm()), 0.002) << end[i].name;
     // A block at the centre has no phase; judge its drift instead.
     if (p0.norm() > 0.01) {
@@ -94,6 +96,8 @@ TEST(PhysicalValidation, NineBlockTowerStands60sWithoutSleeping) {
   const Eigen::Vector3d top_start = sim.TrueBlockStates().back().X_WB.translation();
   RunFor(sim, 60.0);
   const std::vector<BlockState> end = sim.TrueBlockStates();
+  std::printf("tower top drift after 60 s: %.3f mm\n",
+              1e3 * (end.back().X_WB.translation() - top_start).norm());
   EXPECT_LT((end.back().X_WB.translation() - top_start).norm(), 0.002);
   // Every layer still counts, white faces up: the 249 maximum.
   EXPECT_EQ(sim.Score().blue.score, 249);
@@ -232,6 +236,11 @@ GraspOutcome GraspAndSwing(double yaw_offset_rad, double height_above_centre_m,
       }
     }
   }
+  std::printf("grasp yaw offset %.2f, block yaw %.2f: slip %.2f mm, squeeze-axis shift %.2f mm, "
+              "turned %.1f deg in the grip, %.1f deg from face-aligned, peak %.2f rad/s\n",
+              yaw_offset_rad, block_yaw_rad, 1e3 * out.slip_max_m, 1e3 * out.squeeze_axis_shift_m,
+              out.rotation_slip_rad * 180 / M_PI, out.misalignment_rad * 180 / M_PI,
+              out.peak_speed_rad_per_s);
   out.held_at_end = std::abs(p_E.x()) < 0.015 && std::abs(p_E.y()) < 0.010 &&
                     p_E.z() > -0.035 && p_E.z() < 0.015;
   return out;
@@ -250,35 +259,27 @@ TEST(PhysicalValidation, SqueezedBlockStaysInTheGripperAtVelocityLimits) {
   // the squeeze axis the fingers give: 2 P delta = (2 m_finger + m_block) a,
   // about 6 mm at 6 m/s^2; it is recorded, not bounded.
   EXPECT_LT(g.slip_max_m, 0.002);
-  // ...and turns less than 6 degrees in it, about the squeeze axis. This
-  // bound is what the solver gives, not physics: the pads' friction should
-  // hold the block still, and the twist shrinks with solver iterations
-  // (measured at these four yaws: at most 5.6 degrees at the default 30
-  // iterations, 2.7 at 60). How well the block was aligned at the lift, a
-  // matter of the grasp, is recorded.
-  EXPECT_LT(g.rotation_slip_rad, 6.0 * M_PI / 180.0);
+  // ...and turns less than 2 degrees in it, about the squeeze axis: the
+  // pads' friction holds the block still (measured at these four yaws: at
+  // most 0.4 degrees; up to 5.6 degrees at 1 ms before the friction anchors,
+  // shrinking with solver iterations). How well the block was aligned at the
+  // lift, a matter of the grasp, is recorded.
+  EXPECT_LT(g.rotation_slip_rad, 2.0 * M_PI / 180.0);
   ::testing::Test::RecordProperty("misalignment_rad", std::to_string(g.misalignment_rad));
   ::testing::Test::RecordProperty("squeeze_axis_shift_m", std::to_string(g.squeeze_axis_shift_m));
   }
 }
 
-// At 2 ms steps the light wrist's explicit damping is at its stability limit
-// (D dt (M^-1)_55 = 1.9) and the squeezed block is lost in the swing; with
-// the damping taken implicitly (PhysicsConfig::implicit_joint_damping) it is
-// carried. (Not the default: at 2 ms the slide along the pads, 2.3 to
-// 2.8 mm, and the shoulder's step overshoot, 16 %, exceed the bounds the
-// 1 ms default is held to; docs/BENCHMARKS.md.)
-TEST(PhysicalValidation, ImplicitDampingKeepsTheGripAtTwoMillisecondSteps) {
+// Velocity-level friction lets a carried block creep by about a dt^2 / 2
+// each step; the friction anchors (PhysicsConfig::friction_anchors) hold it.
+TEST(PhysicalValidation, FrictionAnchorsStopTheCarriedBlockCreeping) {
   PhysicsConfig physics;
-  physics.time_step_s = 0.002;
-  physics.implicit_joint_damping = true;
-  const GraspOutcome held = GraspAndSwing(0.0, 0.0, 0.3, physics);
-  EXPECT_TRUE(held.lifted);
-  EXPECT_TRUE(held.held_at_end);
-  EXPECT_LT(held.slip_max_m, 0.005);
-  physics.implicit_joint_damping = false;
-  const GraspOutcome lost = GraspAndSwing(0.0, 0.0, 0.3, physics);
-  EXPECT_FALSE(lost.lifted && lost.held_at_end && lost.slip_max_m < 0.005);
+  const GraspOutcome anchored = GraspAndSwing(0.0, 0.0, 0.3, physics);
+  physics.friction_anchors = false;
+  const GraspOutcome creeping = GraspAndSwing(0.0, 0.0, 0.3, physics);
+  EXPECT_TRUE(anchored.held_at_end);
+  EXPECT_LT(anchored.slip_max_m, 0.0005);
+  EXPECT_GT(creeping.slip_max_m, 0.001);
 }
 
 // A grip across the diagonal closes the pads on two vertical edges. The
@@ -295,6 +296,21 @@ TEST(PhysicalValidation, DiagonalGripJamsTheBlockOffAxis) {
   ::testing::Test::RecordProperty("misalignment_rad", std::to_string(g.misalignment_rad));
 }
 
+// A fingertip grip: the gripper 14 mm above the block's centre, so the pads
+// (tips 5 mm past the gripper centre) overlap its top 1 mm. The seed report
+// expected such grips to fail; the physics says they hold (the pads' twist
+// resistance, about mu N L / 4 = 1.4 mN m each over the 16 mm strip,
+// exceeds the 0.76 mN m of gravity and swing at the centre 9 mm below;
+// docs/ARCHITECTURE.md), and so does the simulator (its contact points
+// along the strip resist the twist even without the pads' torsional
+// friction: measured).
+TEST(PhysicalValidation, FingertipGripWithOneMillimetreOfOverlapIsCarried) {
+  const GraspOutcome g = GraspAndSwing(0.0, 0.014);
+  EXPECT_TRUE(g.lifted);
+  EXPECT_TRUE(g.held_at_end);
+  EXPECT_LT(g.rotation_slip_rad, 10.0 * M_PI / 180.0);
+}
+
 // Step responses of the course's PID, direct command() steps. The base yaw
 // carries no gravity load, so it must settle on its set-point; the shoulder
 // carries the arm, and its I-term is clamped at 1 N m (SPEC), so it settles
@@ -308,33 +324,42 @@ struct StepResponse {
   double drift_last_s = 0.0;  // |q(10 s) - q(9 s)| (rad)
 };
 
-StepResponse StepJoint(int joint, double target) {
+// The joint's position at every control tick over 10 s after a step of its
+// set-point, from q = 0 held for 1 s.
+std::vector<double> StepTrajectory(int joint, double target, const PhysicsConfig& physics) {
   SimConfig config;
+  config.physics = physics;
   config.initial_blocks = {{"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
   CourseSim sim(config);
   RunFor(sim, 1.0);
-  const double q0 = sim.TrueArmState(Team::kRed).q[joint];
+  std::vector<double> q{sim.TrueArmState(Team::kRed).q[joint]};
   JointCommand c;
   c.q_ref.setZero();
   c.q_ref[joint] = target;
   sim.SetCommand(Team::kRed, c);
-  StepResponse r;
-  double t10 = -1, t90 = -1, peak = q0, q_9s = 0;
-  const double step = target - q0;
   for (int k = 1; k <= 500; ++k) {  // 10 s
     sim.Step();
-    const double q = sim.TrueArmState(Team::kRed).q[joint];
-    const double t = k * config.control_period_s;
-    if (t10 < 0 && (q - q0) / step >= 0.1) t10 = t;
-    if (t90 < 0 && (q - q0) / step >= 0.9) t90 = t;
-    peak = std::max(peak, q);
-    if (k == 450) q_9s = q;
+    q.push_back(sim.TrueArmState(Team::kRed).q[joint]);
   }
-  const double q_end = sim.TrueArmState(Team::kRed).q[joint];
+  return q;
+}
+
+StepResponse StepJoint(int joint, double target) {
+  const std::vector<double> q = StepTrajectory(joint, target, PhysicsConfig{});
+  const double dt = SimConfig{}.control_period_s;
+  StepResponse r;
+  double t10 = -1, t90 = -1, peak = q[0];
+  const double step = target - q[0];
+  for (std::size_t k = 1; k < q.size(); ++k) {
+    const double t = double(k) * dt;
+    if (t10 < 0 && (q[k] - q[0]) / step >= 0.1) t10 = t;
+    if (t90 < 0 && (q[k] - q[0]) / step >= 0.9) t90 = t;
+    peak = std::max(peak, q[k]);
+  }
   r.rise_10_90_s = t90 < 0 ? -1.0 : t90 - t10;
   r.overshoot = (peak - target) / step;
-  r.final_error = target - q_end;
-  r.drift_last_s = std::abs(q_end - q_9s);
+  r.final_error = target - q.back();
+  r.drift_last_s = std::abs(q.back() - q[q.size() - 51]);
   const std::string name = "joint" + std::to_string(joint + 1);
   ::testing::Test::RecordProperty(name + "_rise_10_90_s", std::to_string(r.rise_10_90_s));
   ::testing::Test::RecordProperty(name + "_overshoot", std::to_string(r.overshoot));
@@ -362,6 +387,36 @@ TEST(PhysicalValidation, ShoulderStepSettlesShortByTheClampedIntegral) {
   // torque of the arm (about 2.5 N m at this pose) over P.
   EXPECT_LT(r.final_error, 0.0);
   EXPECT_GT(r.final_error, -2.5 / 50.0);
+}
+
+// The default step (2 ms) against the same laws at 0.5 ms: the largest
+// difference of the joint's position over the 10 s after a step of its
+// set-point, as a fraction of the step, sampled at the control ticks. A
+// light joint's saturated step runs at its velocity limit, which the
+// implicit laws hold at the end of every step; the explicit rule lets it
+// overshoot by (tau_max / I) dt a step, so the explicit laws at the course's
+// 1 ms differ from the converged response there (joints 4 and 5: 11 and
+// 19 %, printed).
+TEST(PhysicalValidation, StepResponsesMatchAHalfMillisecondReference) {
+  PhysicsConfig reference;
+  reference.time_step_s = 0.0005;
+  PhysicsConfig explicit_1ms;
+  explicit_1ms.time_step_s = 0.001;
+  explicit_1ms.implicit_joint_control = false;
+  for (const auto& [joint, target] : {std::pair{0, 0.5}, std::pair{1, 0.3}, std::pair{2, -0.4},
+                                      std::pair{3, 0.5}, std::pair{4, 0.5}}) {
+    const std::vector<double> ref = StepTrajectory(joint, target, reference);
+    const std::vector<double> fast = StepTrajectory(joint, target, PhysicsConfig{});
+    const std::vector<double> expl = StepTrajectory(joint, target, explicit_1ms);
+    double err_fast = 0.0, err_explicit = 0.0;
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      err_fast = std::max(err_fast, std::abs(fast[k] - ref[k]) / std::abs(target));
+      err_explicit = std::max(err_explicit, std::abs(expl[k] - ref[k]) / std::abs(target));
+    }
+    std::printf("joint%d step: largest deviation from the 0.5 ms reference %.2f %% "
+                "(explicit laws at 1 ms: %.2f %%)\n", joint + 1, 100 * err_fast, 100 * err_explicit);
+    EXPECT_LT(err_fast, 0.02) << "joint " << joint + 1;
+  }
 }
 
 // Both grippers driven to the turntable's centre meet there.

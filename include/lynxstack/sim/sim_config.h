@@ -55,8 +55,12 @@ struct TurntableConfig {
 // Physics settings. The defaults are those the physical validation tests
 // (tests/sim) pass with.
 struct PhysicsConfig {
-  double time_step_s = 0.001;   // the course's Gazebo ran at 1 kHz
-  int solver_iterations = 30;
+  // 2 ms steps, 20 solver iterations: every physical validation check passes
+  // here with margin (docs/BENCHMARKS.md has the search). The course's
+  // Gazebo ran at 1 kHz; at 2 ms the step responses match a 0.5 ms
+  // reference (a test), with implicit joint control and friction anchors.
+  double time_step_s = 0.002;
+  int solver_iterations = 20;
   double gravity_m_per_s2 = 9.81;
   // Friction coefficients; Bullet multiplies those of the two bodies.
   double block_friction = 1.0;
@@ -72,9 +76,19 @@ struct PhysicsConfig {
   double finger_torsional_friction_m = 0.003;
   double collision_margin_m = 0.0005;
   bool allow_sleeping = false;      // bodies never deactivate by default
-  // The joint controllers' damping taken implicitly (JointController), which
-  // keeps the light wrist stable at steps beyond 2 ms.
-  bool implicit_joint_damping = false;
+  // The joint controllers' PID laws taken at the end of each step, coupled
+  // through the arm's inverse mass matrix (SolveImplicitEfforts). The
+  // explicit laws need D dt (M^-1)_jj < 2 (the wrist's is 1.9 at 2 ms), and
+  // their velocity rule lets light joints overshoot their limits by
+  // (tau_max / I) dt a step.
+  bool implicit_joint_control = true;
+  // Static friction that holds position, not only velocity: every contact of
+  // a block (table, platform, block, finger pad) keeps its points while its
+  // force is inside the friction cone, and the solver corrects their
+  // tangential drift (Bullet's CF_HAS_FRICTION_ANCHOR, friction ERP 0.2).
+  // Without them a block carried on a curve creeps by about a dt^2 / 2 a
+  // step (2.3 mm along the pads over the validation's swings at 2 ms).
+  bool friction_anchors = true;
 
   bool IsValid(std::string* why) const;
 };
