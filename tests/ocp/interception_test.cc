@@ -105,6 +105,16 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
     deepest = std::min(deepest, e.z());
   }
   EXPECT_GE(lowest, -0.002);
+  // The point keep-out above, 3.5 cm over the table, is meant to keep the
+  // arm's volume (links as capsules, the palm and open fingers as a box)
+  // above the table's top for the whole plan, the descent and grasp
+  // included (the finger tips then 5 mm above it).
+  double volume_clearance = 1e9;
+  for (double t = plan.t0_s; t <= plan.t_end_s(); t += dt) {
+    plan.Sample(t, &q, &qd);
+    volume_clearance = std::min(volume_clearance, test::ClearanceAboveTurntable(model, q));
+  }
+  EXPECT_GE(volume_clearance, 0.0);
   EXPECT_LE(widest, options.corridor_radius_m + 0.002);
   EXPECT_GE(deepest, -0.003);
   // Finite-difference acceleration over 1 ms: within 0.1 rad/s^2 of exact.

@@ -99,6 +99,7 @@ struct Move {
   Eigen::Isometry3d from, to;
   double clearance_z_m;
   double approach_height_m = 0.04;
+  int tower_layers = 0;  // blocks already on the goal below the target
 };
 
 TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
@@ -112,7 +113,7 @@ TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
       // the tower's top (its bottom 1 cm). The hover is 2 cm above the
       // target (a top grasp over the goal reaches centres up to ~0.095 m).
       {"static B onto the tower", Down(OnPlate(PlatformKind::kStaticB), -0.3),
-       Down(OnPlate(PlatformKind::kGoal, 1), 0.2), goal.z() + 0.5 * course::kBlockEdgeM + 0.02, 0.02},
+       Down(OnPlate(PlatformKind::kGoal, 1), 0.2), goal.z() + 0.5 * course::kBlockEdgeM + 0.02, 0.02, 1},
       // Low to low, side by side: the case one quintic could not do.
       {"static A to static B", Down(OnPlate(PlatformKind::kStaticA), 0.0),
        Down(OnPlate(PlatformKind::kStaticB), 0.7), 0.085},
@@ -129,6 +130,25 @@ TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
     EXPECT_LT(r.constraint_violation, 1e-5);
     EXPECT_DOUBLE_EQ(r.plan.t0_s, 1.5);
     ExpectMoveHonoursItsConstraints(r.plan, q0, m.to, options);
+    // The arm's volume (links as capsules, palm and open fingers as a box)
+    // stays out of the tower below the target, for the whole move (at the
+    // end the finger tips are 5 mm above its top), and above the
+    // turntable's top.
+    if (m.tower_layers > 0) {
+      const Eigen::Vector3d goal_top = OnPlate(PlatformKind::kGoal) - Eigen::Vector3d(0, 0, 0.01);
+      const double top_z = goal_top.z() + course::kBlockEdgeM * m.tower_layers;
+      double clearance = 1e9;
+      JointVector q, qd;
+      for (double t = r.plan.t0_s; t <= r.plan.t_end_s(); t += 1e-3) {
+        r.plan.Sample(t, &q, &qd);
+        // The tower's blocks, any yaw: their circumscribed radius.
+        clearance = std::min(clearance, test::ClearanceToColumn(model, q, goal_top.head<2>(),
+                                                                 0.5 * std::sqrt(2.0) * course::kBlockEdgeM, top_z));
+        EXPECT_GE(test::ClearanceAboveTurntable(model, q), 0.0);
+      }
+      EXPECT_GE(clearance, 0.0);
+      std::printf("%s: the arm's volume clears the tower by %.1f mm\n", m.what, 1e3 * clearance);
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/random_stream.h"
 
 namespace lynxstack::test {
@@ -58,6 +59,45 @@ JointLimitExcess WorstJointLimitExcess(const std::function<void(double, JointVec
     qd_prev = qd;
   }
   return worst;
+}
+
+std::vector<ArmPoint> ArmVolumePoints(const LynxModel& model, const JointVector& q) {
+  const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
+  std::vector<ArmPoint> points;
+  const auto capsule = [&points](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
+    const int n = std::max(1, int(std::ceil((b - a).norm() / 0.005)));
+    for (int k = 0; k <= n; ++k) points.push_back({a + (b - a) * (double(k) / n), r});
+  };
+  capsule(f.X_BF[1].translation(), f.X_BF[2].translation(), 0.0216);
+  capsule(f.X_BF[2].translation(), f.X_BF[4].translation(), 0.0180);
+  const Eigen::Isometry3d& X_BE = f.X_BF[kNumArmJoints];
+  capsule(f.X_BF[4].translation(), X_BE * Eigen::Vector3d(0.0, 0.0, -0.032), 0.0170);
+  for (const double x : {-0.030, 0.030})
+    for (const double y : {-0.012, 0.012})
+      for (const double z : {-0.042, 0.005}) points.push_back({X_BE * Eigen::Vector3d(x, y, z), 0.0});
+  return points;
+}
+
+double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q) {
+  const Eigen::Vector2d center(0.2, 0.2);
+  const double radius = 0.1, top_z = 0.05;
+  double lowest = 1e9;
+  for (const ArmPoint& a : ArmVolumePoints(model, q)) {
+    if ((a.p.head<2>() - center).norm() > radius + a.radius_m) continue;
+    lowest = std::min(lowest, a.p.z() - a.radius_m - top_z);
+  }
+  return lowest;
+}
+
+double ClearanceToColumn(const LynxModel& model, const JointVector& q, const Eigen::Vector2d& center_xy,
+                         double radius_m, double top_z) {
+  double lowest = 1e9;
+  for (const ArmPoint& a : ArmVolumePoints(model, q)) {
+    const double horizontal = (a.p.head<2>() - center_xy).norm() - radius_m;
+    const double vertical = a.p.z() - top_z;
+    lowest = std::min(lowest, std::max(horizontal, vertical) - a.radius_m);
+  }
+  return lowest;
 }
 
 }  // namespace lynxstack::test

@@ -6,6 +6,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "trajectory_nlp.h"
 
@@ -29,5 +32,32 @@ struct JointLimitExcess {
 };
 JointLimitExcess WorstJointLimitExcess(const std::function<void(double, JointVector*, JointVector*)>& sample,
                                        double t0, double t1, const JointVector& acceleration_limits);
+
+// The arm as volumes, for checks of the keep-outs the planners state for
+// points: each link from joint to joint (shoulder to elbow, elbow to wrist
+// centre, wrist centre to the palm's front, 32 mm behind the gripper
+// centre) as a capsule of its box's
+// circumscribed radius in the simulator (sim/lynx_multibody.cc: 21.6, 18.0
+// and 17.0 mm), sampled every 5 mm, and the gripper (palm and open fingers)
+// as the corners of its box in E: x_E within +/- 30 mm, y_E within
+// +/- 12 mm, z_E from -42 mm (the palm's back) to +5 mm (the finger tips).
+// Returns the points (base frame) and their radii (0 for corners).
+struct ArmPoint {
+  Eigen::Vector3d p;
+  double radius_m;
+};
+std::vector<ArmPoint> ArmVolumePoints(const LynxModel& model, const JointVector& q);
+
+// The lowest clearance of the arm's volume above the turntable's top over
+// the table (points within its radius + their own of its centre, xy), in
+// red's base frame: centre (0.2, 0.2), radius 0.1 m, top at z = 0.05 m.
+// Large where no point is over the table.
+double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q);
+
+// The lowest clearance of the arm's volume to a vertical column (a tower:
+// xy within `radius_m` of `center_xy`, z up to `top_z`): per point the
+// larger of its horizontal and its vertical gap, less its radius.
+double ClearanceToColumn(const LynxModel& model, const JointVector& q, const Eigen::Vector2d& center_xy,
+                         double radius_m, double top_z);
 
 }  // namespace lynxstack::test
