@@ -229,9 +229,13 @@ struct CourseSim::Impl {
       auto body = std::make_unique<btRigidBody>(info);
       if (!p.allow_sleeping) body->setActivationState(DISABLE_DEACTIVATION);
       // Every contact of a block (with the table, a platform, a block, a
-      // finger) is then anchored: PhysicsConfig::friction_anchors.
+      // finger) is then anchored, and soft: PhysicsConfig.
       if (p.friction_anchors) {
         body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+      }
+      if (p.block_contact_stiffness_N_per_m > 0.0) {
+        body->setContactStiffnessAndDamping(p.block_contact_stiffness_N_per_m,
+                                            p.block_contact_damping_N_s_per_m);
       }
       body->setUserIndex(kTagBlockBase + int(i));
       world->addRigidBody(body.get(), kGroupBlock, kGroupAll);

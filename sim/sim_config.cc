@@ -82,6 +82,10 @@ bool PhysicsConfig::IsValid(std::string* why) const {
                          finger_torsional_friction_m}) {
     if (!FiniteNonNegative(f)) return Fail(why, "friction coefficients must be >= 0");
   }
+  if (!FiniteNonNegative(block_contact_stiffness_N_per_m) ||
+      !FiniteNonNegative(block_contact_damping_N_s_per_m)) {
+    return Fail(why, "block contact stiffness and damping must be >= 0");
+  }
   if (!(collision_margin_m > 0.0 && collision_margin_m < 0.005)) {
     return Fail(why, "collision margin must be in (0, 5 mm)");
   }

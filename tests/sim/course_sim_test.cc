@@ -132,7 +132,13 @@ TEST(CourseSim, RejectsInvalidConfigAndNonFiniteCommands) {
   config.physics.time_step_s = 0.0;
   EXPECT_THROW(CourseSim{config}, std::invalid_argument);
   config = SimConfig{};
-  config.control_period_s = 0.0205;  // not a whole number of 1 ms steps
+  config.control_period_s = 0.0205;  // not a whole number of physics steps
+  EXPECT_THROW(CourseSim{config}, std::invalid_argument);
+  config = SimConfig{};
+  config.physics.block_contact_damping_N_s_per_m = -1.0;
+  EXPECT_THROW(CourseSim{config}, std::invalid_argument);
+  config = SimConfig{};
+  config.physics.block_contact_stiffness_N_per_m = std::nan("");
   EXPECT_THROW(CourseSim{config}, std::invalid_argument);
   config = SimConfig{};
   config.initial_blocks = {{"cube_static1", {}}, {"cube_static1", {}}};

@@ -77,30 +77,34 @@ TEST(PhysicalValidation, DynamicBlocksRideTheTurntableFor60s) {
 }
 
 // A 9-block tower on the blue goal, each layer offset by up to 1 mm and
-// turned by up to 3 degrees (seeded), stands 60 s with sleeping disabled:
-// the top block drifts under 2 mm.
+// turned by up to 3 degrees (three seeds, among them the two that drifted
+// most in a search over nine), stands 60 s with sleeping disabled: the top
+// block drifts under 2 mm.
 TEST(PhysicalValidation, NineBlockTowerStands60sWithoutSleeping) {
-  SimConfig config;
-  ASSERT_FALSE(config.physics.allow_sleeping);
-  RandomStream rng(9);
-  const Eigen::Vector3d top = FindPlatform(PlatformKind::kGoal, Team::kBlue).top_center_W;
-  std::vector<std::string> names;
-  for (int n : {1, 3, 5, 7}) names.push_back(BlockName(BlockKind::kStatic, n));
-  for (int n = 1; n <= 5; ++n) names.push_back(BlockName(BlockKind::kDynamic, n));
-  for (int k = 0; k < 9; ++k) {
-    const Eigen::Vector3d p(top.x() + rng.Uniform(-0.001, 0.001), top.y() + rng.Uniform(-0.001, 0.001),
-                            top.z() + 0.010 + 0.020 * k);
-    config.initial_blocks.push_back({names[k], MakePose(RotZ(rng.Uniform(-0.05, 0.05)), p)});
+  for (const int seed : {9, 7, 2}) {
+    SCOPED_TRACE("tower seed " + std::to_string(seed));
+    SimConfig config;
+    ASSERT_FALSE(config.physics.allow_sleeping);
+    RandomStream rng{std::uint64_t(seed)};
+    const Eigen::Vector3d top = FindPlatform(PlatformKind::kGoal, Team::kBlue).top_center_W;
+    std::vector<std::string> names;
+    for (int n : {1, 3, 5, 7}) names.push_back(BlockName(BlockKind::kStatic, n));
+    for (int n = 1; n <= 5; ++n) names.push_back(BlockName(BlockKind::kDynamic, n));
+    for (int k = 0; k < 9; ++k) {
+      const Eigen::Vector3d p(top.x() + rng.Uniform(-0.001, 0.001), top.y() + rng.Uniform(-0.001, 0.001),
+                              top.z() + 0.010 + 0.020 * k);
+      config.initial_blocks.push_back({names[k], MakePose(RotZ(rng.Uniform(-0.05, 0.05)), p)});
+    }
+    CourseSim sim(config);
+    const Eigen::Vector3d top_start = sim.TrueBlockStates().back().X_WB.translation();
+    RunFor(sim, 60.0);
+    const std::vector<BlockState> end = sim.TrueBlockStates();
+    std::printf("tower (seed %d) top drift after 60 s: %.3f mm\n", seed,
+                1e3 * (end.back().X_WB.translation() - top_start).norm());
+    EXPECT_LT((end.back().X_WB.translation() - top_start).norm(), 0.002);
+    // Every layer still counts, white faces up: the 249 maximum.
+    EXPECT_EQ(sim.Score().blue.score, 249);
   }
-  CourseSim sim(config);
-  const Eigen::Vector3d top_start = sim.TrueBlockStates().back().X_WB.translation();
-  RunFor(sim, 60.0);
-  const std::vector<BlockState> end = sim.TrueBlockStates();
-  std::printf("tower top drift after 60 s: %.3f mm\n",
-              1e3 * (end.back().X_WB.translation() - top_start).norm());
-  EXPECT_LT((end.back().X_WB.translation() - top_start).norm(), 0.002);
-  // Every layer still counts, white faces up: the 249 maximum.
-  EXPECT_EQ(sim.Score().blue.score, 249);
 }
 
 // Grasp scenario on red's static platform A: one block, the arm picks it
@@ -389,9 +393,11 @@ TEST(PhysicalValidation, ShoulderStepSettlesShortByTheClampedIntegral) {
   EXPECT_GT(r.final_error, -2.5 / 50.0);
 }
 
-// The default step (2 ms) against the same laws at 0.5 ms: the largest
+// The default step (4 ms) against the same laws at 0.5 ms: the largest
 // difference of the joint's position over the 10 s after a step of its
-// set-point, as a fraction of the step, sampled at the control ticks. A
+// set-point, as a fraction of the step, sampled at the control ticks (the
+// implicit laws are first order in the step: 1.3 % at 2 ms, 2.4 % at 4 ms,
+// on the elbow). A
 // light joint's saturated step runs at its velocity limit, which the
 // implicit laws hold at the end of every step; the explicit rule lets it
 // overshoot by (tau_max / I) dt a step, so the explicit laws at the course's
@@ -415,7 +421,7 @@ TEST(PhysicalValidation, StepResponsesMatchAHalfMillisecondReference) {
     }
     std::printf("joint%d step: largest deviation from the 0.5 ms reference %.2f %% "
                 "(explicit laws at 1 ms: %.2f %%)\n", joint + 1, 100 * err_fast, 100 * err_explicit);
-    EXPECT_LT(err_fast, 0.02) << "joint " << joint + 1;
+    EXPECT_LT(err_fast, 0.03) << "joint " << joint + 1;
   }
 }
 

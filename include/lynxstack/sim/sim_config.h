@@ -55,12 +55,13 @@ struct TurntableConfig {
 // Physics settings. The defaults are those the physical validation tests
 // (tests/sim) pass with.
 struct PhysicsConfig {
-  // 2 ms steps, 20 solver iterations: every physical validation check passes
+  // 4 ms steps, 25 solver iterations: every physical validation check passes
   // here with margin (docs/BENCHMARKS.md has the search). The course's
-  // Gazebo ran at 1 kHz; at 2 ms the step responses match a 0.5 ms
-  // reference (a test), with implicit joint control and friction anchors.
-  double time_step_s = 0.002;
-  int solver_iterations = 20;
+  // Gazebo ran at 1 kHz; at 4 ms the step responses follow a 0.5 ms
+  // reference to 2.4 % (a test), with implicit joint control, friction
+  // anchors and soft block contacts.
+  double time_step_s = 0.004;
+  int solver_iterations = 25;
   double gravity_m_per_s2 = 9.81;
   // Friction coefficients; Bullet multiplies those of the two bodies.
   double block_friction = 1.0;
@@ -89,6 +90,19 @@ struct PhysicsConfig {
   // Without them a block carried on a curve creeps by about a dt^2 / 2 a
   // step (2.3 mm along the pads over the validation's swings at 2 ms).
   bool friction_anchors = true;
+  // Each contact point of a block is a spring-damper (Bullet's contact
+  // stiffness and damping, integrated implicitly as ERP and CFM) instead of
+  // a rigid constraint; 0 stiffness makes them rigid. Per point 2000 N/m and
+  // 7.6 N s/m, critically damped for the block's 7.3 g (Bullet puts two
+  // blocks' stiffnesses in series, 1000 N/m, and adds their dampings). A
+  // block resting on its 4 corner points has a 1 ms time constant
+  // (sqrt(4 k / m) = 1050 rad/s; MuJoCo's default is 20 ms) and sinks 9 um;
+  // the top of a 9-block tower sits 0.81 mm low (0.28 mm with rigid
+  // contacts, from the collision margins). Rigid contacts let a 9-block
+  // tower rock and fall at 4 ms steps, at some solver iteration counts and
+  // not others.
+  double block_contact_stiffness_N_per_m = 2000.0;
+  double block_contact_damping_N_s_per_m = 7.6;
 
   bool IsValid(std::string* why) const;
 };
