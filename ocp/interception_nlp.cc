@@ -107,7 +107,7 @@ void InterceptionNlp::PoseEqualities(const JointVector& q, const Mat5x& Q, const
 }
 
 void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
-                                  Eigen::MatrixXd* jacobian) const {
+                                  Eigen::MatrixXd* jacobian, const std::vector<bool>* needed_rows) const {
   g->setZero(m_);
   RowBlock Jfull;
   if (jacobian) Jfull.setZero(m_, kNumVariables);
@@ -139,7 +139,12 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
   dt[kT] = 1.0;
   for (int seg = 0; seg < 2; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
+    const int block_rows = 15 + (seg == 0 ? kKeepOutPoints : 2);
     for (const double sk : seg == 0 ? grid_.segments[0] : grid_.segments[1]) {
+      if (!AnyRowNeeded(needed_rows, r, block_rows)) {
+        r += block_rows;
+        continue;
+      }
       const SegmentPoint p = s.At(sk);
       g->segment<5>(r) = p.q.value;
       g->segment<5>(r + 5) = p.qd.value;

@@ -30,8 +30,8 @@ class InterceptionNlp final : public TrajectoryNlp {
   void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
   void ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
   double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const override;
-  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
-                   Eigen::MatrixXd* jacobian) const override;
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jacobian,
+                   const std::vector<bool>* needed_rows = nullptr) const override;
 
   InterceptionPlan ToPlan(const Eigen::VectorXd& x) const;
 

@@ -12,6 +12,10 @@
 namespace lynxstack::ocp::internal {
 namespace {
 
+// Multipliers below this fraction of the largest are left out of the
+// differenced Hessian (eval_h).
+constexpr double kNegligibleMultiplier = 1e-6;
+
 // Ipopt's view of a TrajectoryNlp: sparse Jacobian from the NLP's structure;
 // the Hessian of the Lagrangian by central differences of its exact
 // gradient, or none (L-BFGS).
@@ -110,11 +114,17 @@ class IpoptTrajectory final : public Ipopt::TNLP {
     // the exact gradient (step 1e-5 on O(1) variables: truncation ~1e-10,
     // rounding ~1e-11), symmetrised; Ipopt takes the lower triangle.
     const Eigen::Map<const Eigen::VectorXd> lam(lambda, m);
+    // Rows whose multiplier is below 1e-6 of the largest (inactive
+    // inequalities near the optimum: mu / slack) add nothing the
+    // differencing can resolve to the Hessian: their kinematics are skipped.
+    const double lambda_floor = kNegligibleMultiplier * std::max(1.0, lam.cwiseAbs().maxCoeff());
+    std::vector<bool> needed(static_cast<std::size_t>(m));
+    for (int i = 0; i < m; ++i) needed[std::size_t(i)] = std::abs(lambda[i]) > lambda_floor;
     const auto grad_l = [&](const Eigen::VectorXd& xv) {
       Eigen::VectorXd gf, g;
       Eigen::MatrixXd J;
       nlp_.Objective(xv, &gf);
-      nlp_.Constraints(xv, &g, &J);
+      nlp_.Constraints(xv, &g, &J, &needed);
       return Eigen::VectorXd(obj_factor * gf + J.transpose() * lam);
     };
     const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(x, n);

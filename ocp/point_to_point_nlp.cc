@@ -79,7 +79,7 @@ double PointToPointNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gra
 }
 
 void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
-                                  Eigen::MatrixXd* jacobian) const {
+                                  Eigen::MatrixXd* jacobian, const std::vector<bool>* needed_rows) const {
   g->setZero(m_);
   if (jacobian) jacobian->setZero(m_, kNumVariables);
   // The lift point and the hover point: position and gripper down.
@@ -103,6 +103,10 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
     const SegmentColumns c = Columns(seg);
     for (const double sk : grid_.segments[std::size_t(seg)]) {
+      if (!AnyRowNeeded(needed_rows, r, kRowsPerSample)) {
+        r += kRowsPerSample;
+        continue;
+      }
       const SegmentPoint p = s.At(sk);
       g->segment<5>(r) = p.q.value;
       g->segment<5>(r + 5) = p.qd.value;

@@ -35,8 +35,8 @@ class PointToPointNlp final : public TrajectoryNlp {
   void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
   void ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const override;
   double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const override;
-  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
-                   Eigen::MatrixXd* jacobian) const override;
+  void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jacobian,
+                   const std::vector<bool>* needed_rows = nullptr) const override;
   std::vector<std::pair<int, int>> JacobianStructure() const override;
   SampleGrid Violations(const Eigen::VectorXd& x) const override;
   std::vector<RowKey> RowKeys() const override;

@@ -110,6 +110,14 @@ void SampledLimits::SetRowBounds(int r, Eigen::VectorXd* lower, Eigen::VectorXd*
   upper->segment<5>(r + 10) = a;
 }
 
+bool AnyRowNeeded(const std::vector<bool>* needed_rows, int first, int count) {
+  if (needed_rows == nullptr) return true;
+  for (int r = first; r < first + count; ++r) {
+    if ((*needed_rows)[std::size_t(r)]) return true;
+  }
+  return false;
+}
+
 bool InGrid(const std::vector<double>& grid, double s) {
   return std::any_of(grid.begin(), grid.end(), [s](double g) { return std::abs(g - s) < 1e-9; });
 }

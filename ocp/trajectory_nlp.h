@@ -49,9 +49,12 @@ class TrajectoryNlp {
   virtual void VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const = 0;
   virtual void ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const = 0;
   virtual double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const = 0;
-  // g(x) and, if jacobian is not null, dg/dx (m x 21, dense).
-  virtual void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
-                           Eigen::MatrixXd* jacobian) const = 0;
+  // g(x) and, if jacobian is not null, dg/dx (m x 21, dense). With
+  // needed_rows, a sample's block of rows none of which is needed may be
+  // left zero in both (its kinematics not computed): the differenced
+  // Hessian of the Lagrangian skips rows whose multipliers are negligible.
+  virtual void Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jacobian,
+                           const std::vector<bool>* needed_rows = nullptr) const = 0;
   // The Jacobian's structural non-zeros (entries outside are zero for
   // every x; tests check).
   virtual std::vector<std::pair<int, int>> JacobianStructure() const = 0;
@@ -97,6 +100,10 @@ struct SampledLimits {
   // The bounds of a sample's 15 joint rows (q, qd, qdd) from row r.
   void SetRowBounds(int r, Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;
 };
+
+// Whether any of rows [first, first + count) is needed (all are without a
+// mask).
+bool AnyRowNeeded(const std::vector<bool>* needed_rows, int first, int count);
 
 // Whether s is one of the grid's points (within 1e-9).
 bool InGrid(const std::vector<double>& grid, double s);
