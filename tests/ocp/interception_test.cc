@@ -68,6 +68,7 @@ TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
   grid = grid.Merged({{{0.1, 0.6, 0.93}, {0.3, 0.71}}});
   const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1, grid);
   test::ExpectExactDerivatives(nlp, 17, 50, 0.4, 2.0);
+  test::ExpectMaskedRowsMatch(nlp, 17, 10, 0.4, 2.0);
 }
 
 // Checks a plan independently, at a 1 ms step: limits, and the grasp.

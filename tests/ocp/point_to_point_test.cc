@@ -52,6 +52,7 @@ TEST(PointToPointNlp, ExactDerivativesMatchFiniteDifferences) {
   grid = grid.Merged({{{0.1}, {0.33, 0.9}, {0.6}}});
   const internal::PointToPointNlp nlp(model, options, ends, grid);
   test::ExpectExactDerivatives(nlp, 23, 50, 0.3, 2.0);
+  test::ExpectMaskedRowsMatch(nlp, 23, 10, 0.3, 2.0);
 }
 
 // Checks a move independently at a 1 ms step: joint limits; vertical lift

@@ -42,6 +42,35 @@ void ExpectExactDerivatives(const ocp::internal::TrajectoryNlp& nlp, std::uint64
   }
 }
 
+void ExpectMaskedRowsMatch(const ocp::internal::TrajectoryNlp& nlp, std::uint64_t seed, int points,
+                           double t_lo, double t_hi) {
+  RandomStream rng(seed);
+  const int m = nlp.num_constraints();
+  std::vector<bool> needed(static_cast<std::size_t>(m), false);
+  for (int r = 0; r < m / 2; ++r) needed[std::size_t(r)] = true;
+  int zeroed = 0;
+  for (int trial = 0; trial < points; ++trial) {
+    Eigen::VectorXd x(ocp::internal::kNumVariables);
+    for (int i = 0; i < 20; ++i) x[i] = rng.Uniform(-0.8, 0.8);
+    x[ocp::internal::kT] = rng.Uniform(t_lo, t_hi);
+    Eigen::VectorXd g, g_masked;
+    Eigen::MatrixXd J, J_masked;
+    nlp.Constraints(x, &g, &J);
+    nlp.Constraints(x, &g_masked, &J_masked, &needed);
+    for (int r = 0; r < m; ++r) {
+      const bool same = g_masked[r] == g[r] && J_masked.row(r) == J.row(r);
+      if (needed[std::size_t(r)]) {
+        ASSERT_TRUE(same) << "needed row " << r << ", trial " << trial;
+      } else if (!same) {
+        ASSERT_EQ(g_masked[r], 0.0) << "row " << r;
+        ASSERT_EQ(J_masked.row(r).cwiseAbs().sum(), 0.0) << "row " << r;
+        ++zeroed;
+      }
+    }
+  }
+  EXPECT_GT(zeroed, 0);  // some block was skipped
+}
+
 JointLimitExcess WorstJointLimitExcess(const std::function<void(double, JointVector*, JointVector*)>& sample,
                                        double t0, double t1, const JointVector& acceleration_limits) {
   const LynxModel model = LynxModel::Al5d();

@@ -23,6 +23,12 @@ namespace lynxstack::test {
 void ExpectExactDerivatives(const ocp::internal::TrajectoryNlp& nlp, std::uint64_t seed, int points,
                             double t_lo, double t_hi);
 
+// With a mask of needed rows (the first half, at seeded points), every
+// needed row of g and J is as without the mask, every row left out is the
+// same or zero (a skipped sample block), and some block is skipped.
+void ExpectMaskedRowsMatch(const ocp::internal::TrajectoryNlp& nlp, std::uint64_t seed, int points,
+                           double t_lo, double t_hi);
+
 // The worst excess over the joint limits (0 if none) of a trajectory
 // sampled every 1 ms from t0 + 1 ms to t1: position and velocity against
 // the model's limits, the finite-difference acceleration over 1 ms against
