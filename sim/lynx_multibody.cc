@@ -12,8 +12,8 @@ namespace {
 
 // The finger pads span z_E in [-35, +5] mm: 40 mm long, tips 5 mm past the
 // gripper centre, so a top grasp at a block's centre (bottom 10 mm below it)
-// keeps the tips 5 mm off the surface the block stands on, more than the
-// arm's gravity sag (about 2 mm).
+// keeps the tips 5 mm off the surface the block stands on, less the arm's
+// gravity sag (up to 4.7 mm at red's static A: docs/ARCHITECTURE.md).
 constexpr double kFingerTipZ = 0.005;
 constexpr double kFingerTravelMaxM = 0.030;  // g = -15 mm
 constexpr double kBaseMassKg = 1.0;          // fixed base: mass does not matter
