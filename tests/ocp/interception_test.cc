@@ -109,13 +109,20 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
   // The point keep-out above, 3.5 cm over the table, is meant to keep the
   // arm's volume (links as capsules, the palm and open fingers as a box)
   // above the table's top for the whole plan, the descent and grasp
-  // included (the finger tips then 5 mm above it).
-  double volume_clearance = 1e9;
+  // included (measured at least 4.3 mm: the finger tips at the grasp)...
+  double volume_clearance = 1e9, over_blocks = 1e9;
   for (double t = plan.t0_s; t <= plan.t_end_s(); t += dt) {
     plan.Sample(t, &q, &qd);
     volume_clearance = std::min(volume_clearance, test::ClearanceAboveTurntable(model, q));
+    if (t <= plan.t_approach_s()) {
+      over_blocks = std::min(over_blocks, test::ClearanceAboveTurntable(model, q, 0.07));
+    }
   }
   EXPECT_GE(volume_clearance, 0.0);
+  // ...and, until the descent starts, above the tops of any blocks on the
+  // table (z = 0.07 m; measured at least 15 mm, the finger tips at the
+  // approach point): no link passes through another block.
+  EXPECT_GE(over_blocks, 0.0);
   EXPECT_LE(widest, options.corridor_radius_m + 0.002);
   EXPECT_GE(deepest, -0.003);
   // Finite-difference acceleration over 1 ms: within 0.1 rad/s^2 of exact.

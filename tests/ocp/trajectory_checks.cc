@@ -107,9 +107,9 @@ std::vector<ArmPoint> ArmVolumePoints(const LynxModel& model, const JointVector&
   return points;
 }
 
-double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q) {
+double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q, double top_z) {
   const Eigen::Vector2d center(0.2, 0.2);
-  const double radius = 0.1, top_z = 0.05;
+  const double radius = 0.1;
   double lowest = 1e9;
   for (const ArmPoint& a : ArmVolumePoints(model, q)) {
     if ((a.p.head<2>() - center).norm() > radius + a.radius_m) continue;

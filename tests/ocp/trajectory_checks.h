@@ -54,11 +54,12 @@ struct ArmPoint {
 };
 std::vector<ArmPoint> ArmVolumePoints(const LynxModel& model, const JointVector& q);
 
-// The lowest clearance of the arm's volume above the turntable's top over
-// the table (points within its radius + their own of its centre, xy), in
-// red's base frame: centre (0.2, 0.2), radius 0.1 m, top at z = 0.05 m.
-// Large where no point is over the table.
-double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q);
+// The lowest clearance of the arm's volume above a height over the
+// turntable (points within its radius + their own of its centre, xy), in
+// red's base frame: centre (0.2, 0.2), radius 0.1 m; by default its top,
+// z = 0.05 m (0.07 m is the top of the blocks on it). Large where no point
+// is over the table.
+double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q, double top_z = 0.05);
 
 // The lowest clearance of the arm's volume to a vertical column (a tower:
 // xy within `radius_m` of `center_xy`, z up to `top_z`): per point the
