@@ -57,7 +57,8 @@ CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,
       const double c = qd[i] + dt_s * (a0[i] + A.row(i).dot(tau) - A(i, i) * tau[i]);
       double t = (law.u - k * c) / (1.0 + k * a);
       const double v = c + a * t;
-      if (std::abs(v) > law.velocity_limit && t * v > 0.0) {
+      // (a = 0 before the arm's first M^-1: the effort cannot move v+.)
+      if (a > 0.0 && std::abs(v) > law.velocity_limit && t * v > 0.0) {
         const double t_cap = ((v > 0.0 ? 1.0 : -1.0) * law.velocity_limit - c) / a;
         t = t_cap * t > 0.0 ? t_cap : 0.0;
       }
