@@ -1,8 +1,7 @@
 #include "lynxstack/sim/joint_controller.h"
 
 #include <algorithm>
-
-#include <Eigen/LU>
+#include <cmath>
 
 namespace lynxstack::sim {
 
@@ -46,8 +45,10 @@ CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,
   // law's tau = (u - k c) / (1 + k a); if that drives v+ past the limit, the
   // effort that just reaches it (or none, if reaching it needs braking);
   // then the saturation interval. Dividing row i by k_i makes the linear
-  // part K^-1 + dt A, symmetric positive definite, on which (projected)
-  // Gauss-Seidel converges.
+  // part K^-1 + dt A, symmetric positive definite, on which Gauss-Seidel
+  // projected on fixed bounds converges; the velocity caps make the bounds
+  // depend on the other efforts, and it converged in every case tested
+  // (tests/sim/joint_controller_test.cc: 2000 seeded cases).
   for (int sweep = 0; sweep < kMaxImplicitSweeps; ++sweep) {
     double change = 0.0, size = 0.0;
     for (int i = 0; i < n; ++i) {
