@@ -13,7 +13,13 @@
 #include <limits>
 
 namespace lynxstack::ocp::internal {
+namespace {
 
+// Where the approach (from the fixed start to the approach point, over T)
+// and the descent (approach point to grasp) take their ends from x.
+constexpr SegmentColumns kColumns[2] = {{-1, -1, 0, 5, kT}, {0, 5, 10, 15, -1}};
+
+}  // namespace
 
 InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptions& options,
                                  const JointVector& q0, const JointVector& qd0, double t0_s,
@@ -63,8 +69,8 @@ double InterceptionNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gra
     gradient->setZero(kNumVariables);
     (*gradient)[kT] = 1.0;
   }
-  AddEffort(plan.approach, {-1, -1, 0, 5, kT}, options_.trajectory, &f, gradient);
-  AddEffort(plan.descent, {0, 5, 10, 15, -1}, options_.trajectory, &f, gradient);
+  AddEffort(plan.approach, kColumns[0], options_.trajectory, &f, gradient);
+  AddEffort(plan.descent, kColumns[1], options_.trajectory, &f, gradient);
   return f;
 }
 
@@ -134,7 +140,7 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     if (jacobian) Jfull.middleRows(base, 10) = scratch;
   }
   int r = 20;
-  Mat5x rows;
+  std::array<Mat5x, 3> joint_rows;
   Eigen::Matrix<double, 1, kNumVariables> dt = Eigen::Matrix<double, 1, kNumVariables>::Zero();
   dt[kT] = 1.0;
   for (int seg = 0; seg < 2; ++seg) {
@@ -146,19 +152,10 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         continue;
       }
       const SegmentPoint p = s.At(sk);
-      g->segment<5>(r) = p.q.value;
-      g->segment<5>(r + 5) = p.qd.value;
-      g->segment<5>(r + 10) = p.qdd.value;
+      JointSampleRows(p, kColumns[seg], r, g, jacobian ? &joint_rows : nullptr);
       if (jacobian) {
-        const int q0c = seg == 0 ? -1 : 0, v0c = seg == 0 ? -1 : 5, q1c = seg == 0 ? 0 : 10,
-                  v1c = seg == 0 ? 5 : 15, tc = seg == 0 ? kT : -1;
-        FillSegmentRows(p.q, q0c, v0c, q1c, v1c, tc, &rows);
-        Jfull.middleRows<5>(r) = rows;
-        Q = rows;
-        FillSegmentRows(p.qd, q0c, v0c, q1c, v1c, tc, &rows);
-        Jfull.middleRows<5>(r + 5) = rows;
-        FillSegmentRows(p.qdd, q0c, v0c, q1c, v1c, tc, &rows);
-        Jfull.middleRows<5>(r + 10) = rows;
+        for (int kind = 0; kind < 3; ++kind) Jfull.middleRows<5>(r + 5 * kind) = joint_rows[std::size_t(kind)];
+        Q = joint_rows[0];
       }
       r += 15;
       if (seg == 0) {

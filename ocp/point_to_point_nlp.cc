@@ -97,7 +97,7 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     }
   }
   const PointToPointPlan plan = ToPlan(x);
-  Mat5x Q, rows;
+  std::array<Mat5x, 3> joint_rows;
   int r = 10;
   for (int seg = 0; seg < 3; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
@@ -108,17 +108,11 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         continue;
       }
       const SegmentPoint p = s.At(sk);
-      g->segment<5>(r) = p.q.value;
-      g->segment<5>(r + 5) = p.qd.value;
-      g->segment<5>(r + 10) = p.qdd.value;
+      JointSampleRows(p, c, r, g, jacobian ? &joint_rows : nullptr);
       if (jacobian) {
-        FillSegmentRows(p.q, c.q0, c.v0, c.q1, c.v1, c.t, &Q);
-        jacobian->middleRows<5>(r) = Q;
-        FillSegmentRows(p.qd, c.q0, c.v0, c.q1, c.v1, c.t, &rows);
-        jacobian->middleRows<5>(r + 5) = rows;
-        FillSegmentRows(p.qdd, c.q0, c.v0, c.q1, c.v1, c.t, &rows);
-        jacobian->middleRows<5>(r + 10) = rows;
+        for (int kind = 0; kind < 3; ++kind) jacobian->middleRows<5>(r + 5 * kind) = joint_rows[std::size_t(kind)];
       }
+      const Mat5x& Q = joint_rows[0];
       const Kinematics k(model_, p.q.value);
       if (seg == 1) {
         (*g)[r + 15] = k.p_E.z();

@@ -71,6 +71,17 @@ void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col,
   }
 }
 
+void JointSampleRows(const SegmentPoint& p, const SegmentColumns& c, int r, Eigen::VectorXd* g,
+                     std::array<Mat5x, 3>* rows) {
+  g->segment<5>(r) = p.q.value;
+  g->segment<5>(r + 5) = p.qd.value;
+  g->segment<5>(r + 10) = p.qdd.value;
+  if (rows == nullptr) return;
+  FillSegmentRows(p.q, c.q0, c.v0, c.q1, c.v1, c.t, &(*rows)[0]);
+  FillSegmentRows(p.qd, c.q0, c.v0, c.q1, c.v1, c.t, &(*rows)[1]);
+  FillSegmentRows(p.qdd, c.q0, c.v0, c.q1, c.v1, c.t, &(*rows)[2]);
+}
+
 SampledLimits::SampledLimits(const LynxModel& model, const TrajectorySettings& settings,
                              double fraction) {
   const double m = fraction * settings.limit_margin;

@@ -7,6 +7,7 @@
 // refines (docs/ARCHITECTURE.md). The Ipopt adapter and the refine loop
 // (ipopt_runner.h) and the SLSQP peer see only this interface.
 
+#include <array>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -88,6 +89,12 @@ void FillSegmentRows(const SegmentSample& s, int q0_col, int v0_col, int q1_col,
 struct SegmentColumns {
   int q0, v0, q1, v1, t;
 };
+
+// A sample's 15 joint rows: its q, qd and qdd into g[r, r + 15) and, if
+// rows is not null, their derivatives with respect to x ((*rows)[0] for q,
+// which the geometric rows chain through, [1] for qd, [2] for qdd).
+void JointSampleRows(const SegmentPoint& p, const SegmentColumns& c, int r, Eigen::VectorXd* g,
+                     std::array<Mat5x, 3>* rows);
 
 // The joint limits a sampled point keeps, tightened by `fraction` of the
 // settings' margin (1 in the NLP's rows, 1/2 in the check pass): position

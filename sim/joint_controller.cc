@@ -30,9 +30,10 @@ JointLaw JointController::Linearize(double q_ref, double qd_ref, double q, doubl
   return law;
 }
 
+double JointLaw::ExplicitEffort(double qd) const { return std::clamp(u - d * qd, lower, upper); }
+
 double JointController::Update(double q_ref, double qd_ref, double q, double qd, double dt_s) {
-  const JointLaw law = Linearize(q_ref, qd_ref, q, qd, dt_s);
-  return std::clamp(law.u - law.d * qd, law.lower, law.upper);
+  return Linearize(q_ref, qd_ref, q, qd, dt_s).ExplicitEffort(qd);
 }
 
 CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,

@@ -199,10 +199,7 @@ void LynxMultibody::ApplyControl(double dt_s) {
     if (have_previous_step_) a0 = (qd - qd_previous_) / dt_s - inverse_mass_ * tau_previous_;
     tau = SolveImplicitEfforts(laws.data(), inverse_mass_, a0, qd, dt_s);
   } else {
-    for (int j = 0; j < kNumMultibodyLinks; ++j) {
-      const JointLaw& law = laws[std::size_t(j)];
-      tau[j] = std::clamp(law.u - law.d * qd[j], law.lower, law.upper);
-    }
+    for (int j = 0; j < kNumMultibodyLinks; ++j) tau[j] = laws[std::size_t(j)].ExplicitEffort(qd[j]);
   }
   for (int j = 0; j < kNumMultibodyLinks; ++j) body_->addJointTorque(j, tau[j]);
   qd_previous_ = qd;

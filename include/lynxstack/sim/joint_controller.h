@@ -46,6 +46,9 @@ struct JointLaw {
   double upper = 0.0;
   // |v| the effort may not drive the joint past (implicit form only).
   double velocity_limit = std::numeric_limits<double>::infinity();
+
+  // The explicit law's saturated effort at the step's start velocity qd.
+  double ExplicitEffort(double qd) const;
 };
 
 class JointController {
