@@ -10,6 +10,7 @@ lynxstack_add_module(NAME sim
     joint_controller.cc
     camera.cc
     lynx_multibody.cc
+    bullet_world.cc
     course_sim.cc
     recorders.cc
     arm_controller.cc

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
 
 #include "bullet_convert.h"
+#include "bullet_world.h"
 #include "camera.h"
 #include "lynx_multibody.h"
 #include "lynxstack/core/block_randomizer.h"
@@ -88,9 +88,9 @@ struct CourseSim::Impl {
   // Bullet, in construction order; destroyed in reverse.
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
-  std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<btBroadphaseInterface> broadphase;
+  std::unique_ptr<internal::IslandSolver> solver;
+  std::unique_ptr<internal::CourseDynamicsWorld> world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
   std::unique_ptr<btRigidBody> turntable;
@@ -149,10 +149,10 @@ struct CourseSim::Impl {
     const PhysicsConfig& p = config.physics;
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
-    broadphase = std::make_unique<btDbvtBroadphase>();
-    solver = std::make_unique<btMultiBodyConstraintSolver>();
-    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
-                                                       solver.get(), collision_config.get());
+    broadphase = internal::MakeCourseBroadphase();
+    solver = std::make_unique<internal::IslandSolver>(p.uncoupled_solver_iterations);
+    world = std::make_unique<internal::CourseDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                            solver.get(), collision_config.get());
     world->setGravity(btVector3(0, 0, -p.gravity_m_per_s2));
     btContactSolverInfo& solver_info = world->getSolverInfo();
     solver_info.m_numIterations = p.solver_iterations;
@@ -160,6 +160,9 @@ struct CourseSim::Impl {
     // friction-direction caching.
     solver_info.m_solverMode |=
         SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+    // Each island on its own, with the iterations its coupling needs
+    // (internal::IslandSolver).
+    solver_info.m_minimumSolverBatchSize = 1;
 
     // Floor far below: blocks that fall are out of play. A 10 x 10 m slab,
     // not an infinite plane, whose bounding box would pair it with every
@@ -180,26 +183,17 @@ struct CourseSim::Impl {
       X.translation() = platform.top_center_W - Eigen::Vector3d(0, 0, 0.5 * course::kPlatformThicknessM);
       AddStatic(std::move(box), X, p.surface_friction, kGroupStatic, kTagStatic);
     }
-    // Turntable: a 32-sided prism (polyhedral, so contacts are clipped face
-    // to face), shrunk by the margin so that its outer surface is exact.
+    // Turntable: a cylinder, 100 mm in radius, its top at 50 mm. Its contact
+    // points come from GJK one a step and persist in the manifold (a resting
+    // block keeps its 4). A 32-sided prism clipped face to face rode the
+    // blocks as well (radial drift at most 0.06 mm in 60 s either way) for
+    // 2.4 times the instructions in GJK, whose support point on a hull
+    // visits every vertex.
     {
-      auto hull = std::make_unique<btConvexHullShape>();
-      const int kSides = 32;
-      const double m = p.collision_margin_m;
-      // Vertices on the 100 mm circle: the inscribed radius is
-      // R cos(pi / 32) = 99.5 mm, within 0.5 mm of the circle.
-      const double radius = course::kTurntableRadiusM - m;
-      const double half_height = 0.5 * kTurntableHeightM - m;
-      for (int k = 0; k < kSides; ++k) {
-        const double a = 2.0 * M_PI * k / kSides;
-        for (const double z : {-half_height, half_height}) {
-          hull->addPoint(btVector3(radius * std::cos(a), radius * std::sin(a), z), false);
-        }
-      }
-      hull->recalcLocalAabb();
-      hull->setMargin(m);
-      hull->initializePolyhedralFeatures();
-      btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, hull.get());
+      auto cylinder = std::make_unique<btCylinderShapeZ>(
+          btVector3(course::kTurntableRadiusM, course::kTurntableRadiusM, 0.5 * kTurntableHeightM));
+      cylinder->setMargin(p.collision_margin_m);
+      btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, cylinder.get());
       info.m_startWorldTransform = ToBt(TurntablePose(0.0));
       info.m_friction = p.surface_friction;
       info.m_restitution = 0.0;
@@ -210,7 +204,7 @@ struct CourseSim::Impl {
       turntable->setUserIndex(kTagTurntable);
       world->addRigidBody(turntable.get(), kGroupTurntable,
                           kGroupAll & ~(kGroupStatic | kGroupTurntable));
-      shapes.push_back(std::move(hull));
+      shapes.push_back(std::move(cylinder));
     }
     // Blocks at their spawn poses.
     const std::vector<BlockState> spawned =
@@ -227,7 +221,11 @@ struct CourseSim::Impl {
       info.m_friction = p.block_friction;
       info.m_restitution = 0.0;
       auto body = std::make_unique<btRigidBody>(info);
-      if (!p.allow_sleeping) body->setActivationState(DISABLE_DEACTIVATION);
+      if (p.allow_sleeping) {
+        body->setSleepingThresholds(p.sleep_linear_speed_m_per_s, p.sleep_angular_speed_rad_per_s);
+      } else {
+        body->setActivationState(DISABLE_DEACTIVATION);
+      }
       // Every contact of a block (with the table, a platform, a block, a
       // finger) is then anchored, and soft: PhysicsConfig.
       if (p.friction_anchors) {
@@ -438,6 +436,12 @@ std::vector<Eigen::Matrix<double, 6, 1>> CourseSim::TrueBlockTwists() const {
     v << ToEigen(b->getLinearVelocity()), ToEigen(b->getAngularVelocity());
     out.push_back(v);
   }
+  return out;
+}
+
+std::vector<bool> CourseSim::BlocksAsleep() const {
+  std::vector<bool> out;
+  for (const auto& b : impl_->blocks) out.push_back(b->getActivationState() == ISLAND_SLEEPING);
   return out;
 }
 

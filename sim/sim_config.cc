@@ -78,6 +78,13 @@ bool PhysicsConfig::IsValid(std::string* why) const {
   if (solver_iterations < 1 || solver_iterations > 1000) {
     return Fail(why, "physics solver_iterations must be in [1, 1000]");
   }
+  if (uncoupled_solver_iterations < 1 || uncoupled_solver_iterations > solver_iterations) {
+    return Fail(why, "physics uncoupled_solver_iterations must be in [1, solver_iterations]");
+  }
+  if (!(sleep_linear_speed_m_per_s >= 0.0 && sleep_linear_speed_m_per_s < 0.1) ||
+      !(sleep_angular_speed_rad_per_s >= 0.0 && sleep_angular_speed_rad_per_s < 1.0)) {
+    return Fail(why, "physics sleep thresholds must be in [0, 0.1 m/s) and [0, 1 rad/s)");
+  }
   for (const double f : {block_friction, finger_friction, surface_friction, link_friction,
                          finger_torsional_friction_m}) {
     if (!FiniteNonNegative(f)) return Fail(why, "friction coefficients must be >= 0");

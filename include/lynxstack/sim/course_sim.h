@@ -92,6 +92,9 @@ class CourseSim {
   // Linear (m/s) and angular (rad/s) velocity of each block, in the order of
   // TrueBlockStates, as the course's get_object_state twists.
   std::vector<Eigen::Matrix<double, 6, 1>> TrueBlockTwists() const;
+  // Whether each block is asleep (PhysicsConfig::allow_sleeping), in the
+  // order of TrueBlockStates: a diagnostic of the simulation's work.
+  std::vector<bool> BlocksAsleep() const;
   // Every block and arm link, named "cube_static1", "red/link2",
   // "blue/finger_left", ...
   std::vector<BodyPose> BodyPoses() const;

@@ -61,7 +61,12 @@ struct PhysicsConfig {
   // reference to 2.4 % (a test), with implicit joint control, friction
   // anchors and soft block contacts.
   double time_step_s = 0.004;
+  // Gauss-Seidel iterations for an island of coupled bodies (a stack, an arm
+  // and what it touches); an island of uncoupled bodies, each touching only
+  // static or kinematic bodies (a block resting on a platform or riding the
+  // turntable), gets the second count (internal::IslandSolver).
   int solver_iterations = 25;
+  int uncoupled_solver_iterations = 10;
   double gravity_m_per_s2 = 9.81;
   // Friction coefficients; Bullet multiplies those of the two bodies.
   double block_friction = 1.0;
@@ -76,7 +81,17 @@ struct PhysicsConfig {
   // the squeeze axis in the validation runs without it).
   double finger_torsional_friction_m = 0.003;
   double collision_margin_m = 0.0005;
-  bool allow_sleeping = false;      // bodies never deactivate by default
+  // A block whose speeds stay under these thresholds for 2 s (Bullet's
+  // deactivation time) sleeps, with everything in its island, until a
+  // moving body's box reaches it: a block resting on a platform costs
+  // nothing until an arm comes. A resting block's speeds are microns per
+  // second; a block tipping or sliding passes 2 mm/s or 0.05 rad/s within
+  // a few steps. The turntable, kinematic, keeps the blocks on it awake;
+  // the arms never sleep. Bullet's defaults (0.8 m/s, 1 rad/s) are for
+  // metre-scale bodies.
+  bool allow_sleeping = true;
+  double sleep_linear_speed_m_per_s = 0.002;
+  double sleep_angular_speed_rad_per_s = 0.05;
   // The joint controllers' PID laws taken at the end of each step, coupled
   // through the arm's inverse mass matrix (SolveImplicitEfforts). The
   // explicit laws need D dt (M^-1)_jj < 2 (the wrist's is 1.9 at 2 ms), and
