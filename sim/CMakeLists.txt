@@ -11,6 +11,7 @@ lynxstack_add_module(NAME sim
     camera.cc
     lynx_multibody.cc
     bullet_world.cc
+    box_cylinder_collision.cc
     course_sim.cc
     recorders.cc
     arm_controller.cc

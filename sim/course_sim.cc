@@ -6,6 +6,7 @@
 
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 
+#include "box_cylinder_collision.h"
 #include "bullet_convert.h"
 #include "bullet_world.h"
 #include "camera.h"
@@ -87,6 +88,8 @@ struct CourseSim::Impl {
 
   // Bullet, in construction order; destroyed in reverse.
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
+  internal::BoxCylinderCreateFunc box_cylinder{/*swapped=*/false};
+  internal::BoxCylinderCreateFunc cylinder_box{/*swapped=*/true};
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btBroadphaseInterface> broadphase;
   std::unique_ptr<internal::IslandSolver> solver;
@@ -149,6 +152,9 @@ struct CourseSim::Impl {
     const PhysicsConfig& p = config.physics;
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
+    // Blocks and links on the turntable: corner contacts on its top face.
+    dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &box_cylinder);
+    dispatcher->registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &cylinder_box);
     broadphase = internal::MakeCourseBroadphase();
     solver = std::make_unique<internal::IslandSolver>(p.uncoupled_solver_iterations);
     world = std::make_unique<internal::CourseDynamicsWorld>(dispatcher.get(), broadphase.get(),

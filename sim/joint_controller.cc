@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/LU>
+
 namespace lynxstack::sim {
 
 JointLaw JointController::Linearize(double q_ref, double qd_ref, double q, double qd,
@@ -40,7 +42,24 @@ CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,
                                    const CoupledVector& a0, const CoupledVector& qd,
                                    double dt_s) {
   const int n = int(A.rows());
-  CoupledVector tau = CoupledVector::Zero(n);
+  // Warm start: the implicit laws with no limit binding, solved directly,
+  //   (1 + dt K A) tau = u - K (qd + dt a0),
+  // nonsingular (its eigenvalues are those of 1 + dt K^1/2 A K^1/2, >= 1),
+  // then clamped. Where no limit binds this is the answer and the first
+  // sweep confirms it; elsewhere the sweeps start near it.
+  CoupledVector tau(n);
+  {
+    CoupledMatrix B(n, n);
+    CoupledVector rhs(n);
+    for (int i = 0; i < n; ++i) {
+      const double k = laws[i].d + laws[i].p * dt_s;
+      B.row(i) = (dt_s * k) * A.row(i);
+      B(i, i) += 1.0;
+      rhs[i] = laws[i].u - k * (qd[i] + dt_s * a0[i]);
+    }
+    tau = B.partialPivLu().solve(rhs);
+    for (int i = 0; i < n; ++i) tau[i] = std::clamp(tau[i], laws[i].lower, laws[i].upper);
+  }
   // Projected Gauss-Seidel. Given the other efforts, joint i's end velocity
   // is c + a tau_i (a = dt A_ii > 0), and its rule has a closed form: the
   // law's tau = (u - k c) / (1 + k a); if that drives v+ past the limit, the

@@ -2,11 +2,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET_F64_TESTS REQUIRED IMPORTED_TARGET bullet-float64)
 
 # The physical validation of the simulator. Some tests reach the internals
-# (sim/lynx_multibody.h to place the arm directly, sim/bullet_world.h).
+# (sim/lynx_multibody.h to place the arm directly, sim/bullet_world.h,
+# sim/box_cylinder_collision.h).
 add_executable(sim_tests
   joint_controller_test.cc
   lynx_multibody_test.cc
   bullet_world_test.cc
+  box_cylinder_collision_test.cc
   course_sim_test.cc
   physical_validation_test.cc
 )
