@@ -1,6 +1,7 @@
 // The simulated course world's speed: a 60 s match with both arms idle and
 // with both arms sweeping through their workspace, at the default physics
-// settings (those the physical validation tests pass with), in one run.
+// settings (those the physical validation tests pass with), in one run; and
+// the same two with sleeping off, for comparison.
 //
 //   build/bin/bench_sim --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 //
@@ -31,13 +32,14 @@ JointCommand Sweep(const LynxModel& model, double t, double phase) {
   return c;
 }
 
-void RunMatch(benchmark::State& state, bool sweeping) {
+void RunMatch(benchmark::State& state, bool sweeping, bool sleeping = true) {
   const LynxModel model = LynxModel::Al5d();
   double simulated_s = 0.0, wall_s = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     SimConfig config;
     config.seed = 7;
+    config.physics.allow_sleeping = sleeping;
     CourseSim sim(config);
     while (!sim.match_over()) {
       if (sweeping) {
@@ -56,8 +58,13 @@ void RunMatch(benchmark::State& state, bool sweeping) {
 
 void BM_Match60s_ArmsIdle(benchmark::State& state) { RunMatch(state, false); }
 void BM_Match60s_ArmsSweeping(benchmark::State& state) { RunMatch(state, true); }
+// For comparison, not a default: every body awake all match.
+void BM_Match60s_ArmsIdle_NoSleeping(benchmark::State& state) { RunMatch(state, false, false); }
+void BM_Match60s_ArmsSweeping_NoSleeping(benchmark::State& state) { RunMatch(state, true, false); }
 BENCHMARK(BM_Match60s_ArmsIdle)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Match60s_ArmsSweeping)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Match60s_ArmsIdle_NoSleeping)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Match60s_ArmsSweeping_NoSleeping)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace lynxstack::sim

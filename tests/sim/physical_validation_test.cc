@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -274,10 +275,13 @@ TEST(PhysicalValidation, SqueezedBlockStaysInTheGripperAtVelocityLimits) {
   // about 6 mm at 6 m/s^2; it is recorded, not bounded.
   EXPECT_LT(g.slip_max_m, 0.002);
   // ...and turns less than 3 degrees in it, about the squeeze axis: the
-  // pads' friction holds the block (over 48 yaws: median 0.6, p90 1.3, at
-  // most 2.7 degrees; up to 5.6 degrees at 1 ms before the friction
-  // anchors). A 3 degree turn moves a corner 0.5 mm. How well the block was
-  // aligned at the lift, a matter of the grasp, is recorded.
+  // pads' friction holds the block (DISABLED_GripOver48Yaws: median 0.66,
+  // p90 1.35, at most 1.89 degrees; at most 2.05 at the previous session's
+  // defaults, 2.7 in an intermediate build: the twist is sensitive to the
+  // solver's row order, so the bound is not set at the lucky end; up to 5.6
+  // degrees at 1 ms before the friction anchors). A 3 degree turn moves a
+  // corner 0.5 mm. How well the block was aligned at the lift, a matter of
+  // the grasp, is recorded.
   EXPECT_LT(g.rotation_slip_rad, 3.0 * M_PI / 180.0);
   ::testing::Test::RecordProperty("misalignment_rad", std::to_string(g.misalignment_rad));
   ::testing::Test::RecordProperty("squeeze_axis_shift_m", std::to_string(g.squeeze_axis_shift_m));
@@ -287,8 +291,8 @@ TEST(PhysicalValidation, SqueezedBlockStaysInTheGripperAtVelocityLimits) {
 // Velocity-level friction lets a carried block creep by about a dt^2 / 2
 // each step; the friction anchors (PhysicsConfig::friction_anchors) hold it.
 // Over four block yaws, anchored: at most 1.5 mm each; without anchors the
-// mean slip is over 3 mm (over 48 yaws: anchored median 0.7 and at most
-// 1.2 mm; without, median 5.9 and up to 9 mm).
+// mean slip is over 3 mm (DISABLED_GripOver48Yaws: anchored median 0.66 and
+// at most 1.29 mm; without, median 6.0 and up to 8.6 mm).
 TEST(PhysicalValidation, FrictionAnchorsStopTheCarriedBlockCreeping) {
   PhysicsConfig creeping_physics;
   creeping_physics.friction_anchors = false;
@@ -316,6 +320,36 @@ TEST(PhysicalValidation, ARestingBlockSleepsAndTheArmWakesIt) {
   PhysicsConfig awake;
   awake.allow_sleeping = false;
   EXPECT_FALSE(GraspAndSwing(0.0, 0.0, 0.3, awake, 3.0).asleep_before_approach);
+}
+
+// The figures the two tests above quote: 48 block yaws over [0, 1.5) rad,
+// with and without the friction anchors (about 10 s, so not run by default):
+//   build/bin/sim_tests --gtest_also_run_disabled_tests
+//     --gtest_filter='PhysicalValidation.DISABLED_GripOver48Yaws'
+// It holds every anchored grip to the squeezed-block test's bounds.
+TEST(PhysicalValidation, DISABLED_GripOver48Yaws) {
+  for (const bool anchors : {true, false}) {
+    PhysicsConfig physics;
+    physics.friction_anchors = anchors;
+    std::vector<double> slip_mm, turn_deg;
+    const int n = 48;
+    for (int k = 0; k < n; ++k) {
+      const GraspOutcome g = GraspAndSwing(0.0, 0.0, 1.5 * k / n, physics);
+      slip_mm.push_back(1e3 * g.slip_max_m);
+      turn_deg.push_back(g.rotation_slip_rad * 180 / M_PI);
+      if (anchors) {
+        EXPECT_TRUE(g.held_at_end);
+        EXPECT_LT(g.slip_max_m, 0.002);
+        EXPECT_LT(g.rotation_slip_rad, 3.0 * M_PI / 180.0);
+      }
+    }
+    std::sort(slip_mm.begin(), slip_mm.end());
+    std::sort(turn_deg.begin(), turn_deg.end());
+    std::printf("%s, 48 yaws: slip median %.2f, p90 %.2f, max %.2f mm; turned median %.2f, p90 %.2f, "
+                "max %.2f deg\n",
+                anchors ? "anchored" : "no anchors", slip_mm[n / 2], slip_mm[n * 9 / 10],
+                slip_mm[n - 1], turn_deg[n / 2], turn_deg[n * 9 / 10], turn_deg[n - 1]);
+  }
 }
 
 // A grip across the diagonal closes the pads on two vertical edges. The
