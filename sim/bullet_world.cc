@@ -60,10 +60,24 @@ void IslandSolver::solveMultiBodyGroup(btCollisionObject** bodies, int num_bodie
   }
   ++uncoupled_islands_solved_;
   btContactSolverInfo uncoupled_info = info;
-  uncoupled_info.m_numIterations = uncoupled_iterations_;
+  uncoupled_info.m_leastSquaresResidualThreshold = uncoupled_residual_m2_per_s2_;
+  solving_uncoupled_ = true;
   btMultiBodyConstraintSolver::solveMultiBodyGroup(
       bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints,
       multibody_constraints, num_multibody_constraints, uncoupled_info, debug_drawer, dispatcher);
+  solving_uncoupled_ = false;
+}
+
+btScalar IslandSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
+                                            int num_bodies, btPersistentManifold** manifolds,
+                                            int num_manifolds, btTypedConstraint** constraints,
+                                            int num_constraints, const btContactSolverInfo& info,
+                                            btIDebugDraw* debug_drawer) {
+  ++sweeps_;
+  if (solving_uncoupled_) ++uncoupled_sweeps_;
+  return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds,
+                                                           num_manifolds, constraints,
+                                                           num_constraints, info, debug_drawer);
 }
 
 }  // namespace lynxstack::sim::internal

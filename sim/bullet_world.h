@@ -39,14 +39,19 @@ class CourseDynamicsWorld : public btMultiBodyDynamicsWorld {
 };
 
 // Solves every island on its own (the world's m_minimumSolverBatchSize must
-// be 1). An island with no joint constraint in which no two dynamic bodies
-// touch, every contact being with a static or kinematic body, is a set of
-// independent bodies, each a small problem of its own contact points:
-// it is solved with `uncoupled_iterations`. Every other island (a stack,
-// an arm with what it touches) gets the world's m_numIterations.
+// be 1), with the world's m_numIterations at most. An island with no joint
+// constraint in which no two dynamic bodies touch, every contact being with
+// a static or kinematic body, is a set of independent bodies, each a small
+// problem of its own contact points, on which the sweeps converge in a few
+// iterations: it stops once a sweep's velocity corrections, summed in
+// squares over its rows, fall below `uncoupled_residual_m2_per_s2` (Bullet's
+// least-squares residual). Every other island (a stack, an arm with what it
+// touches) runs all its iterations: there the sweeps converge slowly, and a
+// small correction does not mean a small error.
 class IslandSolver : public btMultiBodyConstraintSolver {
  public:
-  explicit IslandSolver(int uncoupled_iterations) : uncoupled_iterations_(uncoupled_iterations) {}
+  explicit IslandSolver(double uncoupled_residual_m2_per_s2)
+      : uncoupled_residual_m2_per_s2_(uncoupled_residual_m2_per_s2) {}
 
   void solveMultiBodyGroup(btCollisionObject** bodies, int num_bodies,
                            btPersistentManifold** manifolds, int num_manifolds,
@@ -55,14 +60,23 @@ class IslandSolver : public btMultiBodyConstraintSolver {
                            int num_multibody_constraints, const btContactSolverInfo& info,
                            btIDebugDraw* debug_drawer, btDispatcher* dispatcher) override;
 
-  // Islands solved so far, and how many of them were uncoupled.
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                btPersistentManifold** manifolds, int num_manifolds,
+                                btTypedConstraint** constraints, int num_constraints,
+                                const btContactSolverInfo& info, btIDebugDraw* debug_drawer) override;
+
+  // Islands solved so far, and the Gauss-Seidel sweeps they took; of them,
+  // the uncoupled ones.
   long islands_solved() const { return islands_solved_; }
+  long sweeps() const { return sweeps_; }
   long uncoupled_islands_solved() const { return uncoupled_islands_solved_; }
+  long uncoupled_sweeps() const { return uncoupled_sweeps_; }
 
  private:
-  int uncoupled_iterations_;
-  long islands_solved_ = 0;
-  long uncoupled_islands_solved_ = 0;
+  double uncoupled_residual_m2_per_s2_;
+  bool solving_uncoupled_ = false;
+  long islands_solved_ = 0, sweeps_ = 0;
+  long uncoupled_islands_solved_ = 0, uncoupled_sweeps_ = 0;
 };
 
 }  // namespace lynxstack::sim::internal

@@ -156,7 +156,7 @@ struct CourseSim::Impl {
     dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &box_cylinder);
     dispatcher->registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &cylinder_box);
     broadphase = internal::MakeCourseBroadphase();
-    solver = std::make_unique<internal::IslandSolver>(p.uncoupled_solver_iterations);
+    solver = std::make_unique<internal::IslandSolver>(p.uncoupled_residual_m2_per_s2);
     world = std::make_unique<internal::CourseDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                             solver.get(), collision_config.get());
     world->setGravity(btVector3(0, 0, -p.gravity_m_per_s2));
@@ -166,7 +166,7 @@ struct CourseSim::Impl {
     // friction-direction caching.
     solver_info.m_solverMode |=
         SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
-    // Each island on its own, with the iterations its coupling needs
+    // Each island on its own; uncoupled ones stop when converged
     // (internal::IslandSolver).
     solver_info.m_minimumSolverBatchSize = 1;
 

@@ -78,8 +78,8 @@ bool PhysicsConfig::IsValid(std::string* why) const {
   if (solver_iterations < 1 || solver_iterations > 1000) {
     return Fail(why, "physics solver_iterations must be in [1, 1000]");
   }
-  if (uncoupled_solver_iterations < 1 || uncoupled_solver_iterations > solver_iterations) {
-    return Fail(why, "physics uncoupled_solver_iterations must be in [1, solver_iterations]");
+  if (!(uncoupled_residual_m2_per_s2 >= 0.0 && uncoupled_residual_m2_per_s2 < 1e-2)) {
+    return Fail(why, "physics uncoupled_residual_m2_per_s2 must be in [0, 0.01)");
   }
   if (!(sleep_linear_speed_m_per_s >= 0.0 && sleep_linear_speed_m_per_s < 0.1) ||
       !(sleep_angular_speed_rad_per_s >= 0.0 && sleep_angular_speed_rad_per_s < 1.0)) {

@@ -20,7 +20,7 @@ struct PlateWorld {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   std::unique_ptr<btBroadphaseInterface> broadphase = MakeCourseBroadphase();
-  IslandSolver solver{4};
+  IslandSolver solver{1e-8};
   CourseDynamicsWorld world{&dispatcher, broadphase.get(), &solver, &config};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
@@ -80,10 +80,10 @@ TEST(CourseDynamicsWorld, PairsOnlyObjectsThatCanTouch) {
             2 * kHalfEdgeM + 0.002);
 }
 
-// Bodies that touch only static ones are uncoupled islands, each solved
-// with the uncoupled iteration count; a two-block stack is one coupled
-// island. Either way a block dropped 5 mm comes to rest on what is under
-// it, the contacts found in time by the tight boxes.
+// Bodies that touch only static ones are uncoupled islands, which stop
+// sweeping once converged; a two-block stack is one coupled island, which
+// runs all 25 sweeps. Either way a block dropped 5 mm comes to rest on
+// what is under it, the contacts found in time by the tight boxes.
 TEST(IslandSolver, UncoupledAndCoupledIslands) {
   PlateWorld w;
   btRigidBody* lone_a = w.AddBlock(-0.03, kHalfEdgeM + 0.005);
@@ -101,11 +101,17 @@ TEST(IslandSolver, UncoupledAndCoupledIslands) {
   EXPECT_GT(islands, 3 * 200);
   EXPECT_GT(uncoupled, 2 * 200);
   EXPECT_LT(uncoupled, islands - 200);
-  // The stack is coupled in the last step: one more coupled island.
+  // One more step at rest: one more coupled island (the stack, 25 sweeps)
+  // and two uncoupled ones, converged in a few.
   const long coupled_before = islands - uncoupled;
+  const long sweeps = w.solver.sweeps(), uncoupled_sweeps = w.solver.uncoupled_sweeps();
   w.world.stepSimulation(0.004, 0, 0.004);
   EXPECT_EQ(w.solver.islands_solved() - w.solver.uncoupled_islands_solved(), coupled_before + 1);
   EXPECT_EQ(w.solver.uncoupled_islands_solved(), uncoupled + 2);
+  const long new_uncoupled_sweeps = w.solver.uncoupled_sweeps() - uncoupled_sweeps;
+  EXPECT_EQ(w.solver.sweeps() - sweeps - new_uncoupled_sweeps, 25);
+  EXPECT_GE(new_uncoupled_sweeps, 2);
+  EXPECT_LE(new_uncoupled_sweeps, 2 * 8);
 }
 
 }  // namespace

@@ -47,6 +47,27 @@ TEST(PhysicalValidation, BlocksSettleAtSpecHeightsAndOrientations) {
   }
 }
 
+// The blocks are dropped from their spawn poses and land as a converged
+// solve lands them: within 3 mm of where 100 solver iterations in every
+// island put them. Landings are sensitive (25 against 40 iterations: up to
+// 2.5 mm apart); at the defaults 1.1 to 2.2 mm over seeds 1-6, and a fixed
+// 10 iterations for uncoupled islands put them 3.8 to 6.3 mm off.
+TEST(PhysicalValidation, DroppedBlocksLandWhereAConvergedSolveLandsThem) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    SimConfig config;
+    config.seed = seed;
+    SimConfig converged = config;
+    converged.physics.solver_iterations = 100;
+    converged.physics.uncoupled_residual_m2_per_s2 = 0.0;
+    const std::vector<BlockState> landed = CourseSim(config).TrueBlockStates();
+    const std::vector<BlockState> reference = CourseSim(converged).TrueBlockStates();
+    for (std::size_t i = 0; i < landed.size(); ++i) {
+      EXPECT_LT((landed[i].X_WB.translation() - reference[i].X_WB.translation()).norm(), 0.003)
+          << "seed " << seed << " " << landed[i].name;
+    }
+  }
+}
+
 // The dynamic blocks ride the turntable for 60 s without sliding: radial
 // drift under 2 mm, phase lag under 0.02 rad (the bounds).
 TEST(PhysicalValidation, DynamicBlocksRideTheTurntableFor60s) {

@@ -62,11 +62,16 @@ struct PhysicsConfig {
   // anchors and soft block contacts.
   double time_step_s = 0.004;
   // Gauss-Seidel iterations for an island of coupled bodies (a stack, an arm
-  // and what it touches); an island of uncoupled bodies, each touching only
-  // static or kinematic bodies (a block resting on a platform or riding the
-  // turntable), gets the second count (internal::IslandSolver).
+  // and what it touches). An island of uncoupled bodies, each touching only
+  // static or kinematic bodies (a block resting on a platform, riding the
+  // turntable or landing alone), stops early, once a sweep's velocity
+  // corrections summed in squares fall below the residual (m^2/s^2; 1e-8:
+  // 0.1 mm/s in all, 0.4 um of motion a step). Dropped blocks then settle
+  // where a 100-iteration solve puts them as closely as at 25 iterations
+  // (2.2 mm, the landings' own sensitivity); a fixed 10 iterations put them
+  // up to 6.3 mm off (internal::IslandSolver; a test).
   int solver_iterations = 25;
-  int uncoupled_solver_iterations = 10;
+  double uncoupled_residual_m2_per_s2 = 1e-8;
   double gravity_m_per_s2 = 9.81;
   // Friction coefficients; Bullet multiplies those of the two bodies.
   double block_friction = 1.0;
