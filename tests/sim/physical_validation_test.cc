@@ -373,6 +373,29 @@ TEST(PhysicalValidation, DISABLED_GripOver48Yaws) {
   }
 }
 
+// Friction alone holds a squeezed block, so it holds exactly when the
+// pads' friction cone can carry the load. At g = -5 each pad presses about
+// 0.52 N (P = 50 N/m, 10.4 mm short of its set-point), so the pair can carry
+// 2 mu 0.52 N: with mu = 0.05, 0.052 N, less than the block's weight
+// (0.072 N), and the block slides out of the grip as it is lifted and
+// falls; with mu = 0.1, 0.104 N, more than its weight and the swings' load
+// (m sqrt(g^2 + a^2) = 0.084 N at 6 m/s^2), and it is carried. The hand
+// figures put the thresholds at mu = 0.069 to lift and 0.081 to carry; the
+// simulator lifts from 0.075 (not at 0.070: the lift's own acceleration adds
+// to g) and carries from 0.09 (not at 0.08), in steps of 0.005 and 0.01.
+TEST(PhysicalValidation, TheGripHoldsExactlyWhereItsFrictionConeCarriesTheLoad) {
+  PhysicsConfig slippery;
+  slippery.finger_friction = 0.05;
+  const GraspOutcome slips = GraspAndSwing(0.0, 0.0, 0.3, slippery);
+  EXPECT_FALSE(slips.lifted);
+  EXPECT_FALSE(slips.held_at_end);
+  PhysicsConfig enough;
+  enough.finger_friction = 0.1;
+  const GraspOutcome holds = GraspAndSwing(0.0, 0.0, 0.3, enough);
+  EXPECT_TRUE(holds.lifted);
+  EXPECT_TRUE(holds.held_at_end);
+}
+
 // A grip across the diagonal closes the pads on two vertical edges. The
 // seed report saw such a block dropped; here (SPEC's 0.5 N squeeze, friction
 // 0.7) it jams, turned and tilted between the pads, and is carried through
