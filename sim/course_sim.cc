@@ -189,12 +189,11 @@ struct CourseSim::Impl {
       X.translation() = platform.top_center_W - Eigen::Vector3d(0, 0, 0.5 * course::kPlatformThicknessM);
       AddStatic(std::move(box), X, p.surface_friction, kGroupStatic, kTagStatic);
     }
-    // Turntable: a cylinder, 100 mm in radius, its top at 50 mm. Its contact
-    // points come from GJK one a step and persist in the manifold (a resting
-    // block keeps its 4). A 32-sided prism clipped face to face rode the
-    // blocks as well (radial drift at most 0.06 mm in 60 s either way) for
-    // 2.4 times the instructions in GJK, whose support point on a hull
-    // visits every vertex.
+    // Turntable: a cylinder, 100 mm in radius, its top at 50 mm. A box over
+    // its flat top touches it at its corners, as a block on a platform does
+    // (box_cylinder_collision.h); elsewhere GJK. (A 32-sided prism, before,
+    // cost 2.4 times the cylinder's GJK: its support point visits every
+    // vertex.)
     {
       auto cylinder = std::make_unique<btCylinderShapeZ>(
           btVector3(course::kTurntableRadiusM, course::kTurntableRadiusM, 0.5 * kTurntableHeightM));

@@ -141,6 +141,15 @@ TEST(CourseSim, RejectsInvalidConfigAndNonFiniteCommands) {
   config.physics.block_contact_stiffness_N_per_m = std::nan("");
   EXPECT_THROW(CourseSim{config}, std::invalid_argument);
   config = SimConfig{};
+  config.physics.uncoupled_residual_m2_per_s2 = std::nan("");
+  EXPECT_THROW(CourseSim{config}, std::invalid_argument);
+  config = SimConfig{};
+  config.physics.sleep_linear_speed_m_per_s = -0.001;
+  EXPECT_THROW(CourseSim{config}, std::invalid_argument);
+  config = SimConfig{};
+  config.physics.sleep_angular_speed_rad_per_s = 2.0;
+  EXPECT_THROW(CourseSim{config}, std::invalid_argument);
+  config = SimConfig{};
   config.initial_blocks = {{"cube_static1", {}}, {"cube_static1", {}}};
   EXPECT_THROW(CourseSim{config}, std::invalid_argument);
 
