@@ -15,9 +15,10 @@ std::unique_ptr<btBroadphaseInterface> MakeCourseBroadphase() {
 }
 
 void CourseDynamicsWorld::updateAabbs() {
+  const bool full = m_collisionObjects.size() != objects_at_full_update_;
   for (int i = 0; i < m_collisionObjects.size(); ++i) {
     btCollisionObject* object = m_collisionObjects[i];
-    if (static_boxes_done_ && (object->isStaticObject() || !object->isActive())) continue;
+    if (!full && (object->isStaticObject() || !object->isActive())) continue;
     const btCollisionShape* shape = object->getCollisionShape();
     btVector3 lo, hi;
     shape->getAabb(object->getWorldTransform(), lo, hi);
@@ -35,7 +36,7 @@ void CourseDynamicsWorld::updateAabbs() {
     m_broadphasePairCache->setAabb(object->getBroadphaseHandle(), lo - padding, hi + padding,
                                    m_dispatcher1);
   }
-  static_boxes_done_ = true;
+  objects_at_full_update_ = m_collisionObjects.size();
 }
 
 void IslandSolver::solveMultiBodyGroup(btCollisionObject** bodies, int num_bodies,

@@ -28,14 +28,15 @@ std::unique_ptr<btBroadphaseInterface> MakeCourseBroadphase();
 // the distance within which Bullet generates its contact points
 // (btCollisionShape::getContactBreakingThreshold; 0.35 mm for a block):
 // two objects pair exactly when a contact between them could be made.
-// Static objects' boxes are computed once; sleeping bodies do not move.
+// Static objects' boxes are computed once (again whenever objects are added
+// or removed); sleeping bodies do not move.
 class CourseDynamicsWorld : public btMultiBodyDynamicsWorld {
  public:
   using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
   void updateAabbs() override;
 
  private:
-  bool static_boxes_done_ = false;
+  int objects_at_full_update_ = -1;
 };
 
 // Solves every island on its own (the world's m_minimumSolverBatchSize must
