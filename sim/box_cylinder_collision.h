@@ -10,9 +10,10 @@
 // than 2 mm into the face) Bullet's GJK convex-convex algorithm makes the
 // contacts, into the same manifold.
 //
-// Why: GJK on a resting face-to-face contact found one point a step (the
-// manifold kept four) and cost 11.5 thousand instructions a pair and step,
-// 12 % of a match with the arms idle; the corners cost about a tenth.
+// Why: GJK on a resting face-to-face contact found one arbitrary point of
+// the face a step (the manifold kept four) and cost 11.5 thousand
+// instructions a pair and step, 12 % of a match with the arms idle; the
+// corners, with the manifold's bookkeeping, cost 3.5 thousand.
 
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
