@@ -100,13 +100,15 @@ TEST(PhysicalValidation, DynamicBlocksRideTheTurntableFor60s) {
 
 // A 9-block tower on the blue goal, each layer offset by up to 1 mm and
 // turned by up to 3 degrees (three seeds, among them the two that drifted
-// most in a search over nine), stands 60 s with sleeping disabled: the top
-// block drifts under 2 mm.
-TEST(PhysicalValidation, NineBlockTowerStands60sWithoutSleeping) {
+// most in a search over nine), stands 60 s with sleeping disabled (the
+// issue's condition) and at the defaults, sleeping allowed: the top block
+// drifts under 2 mm.
+TEST(PhysicalValidation, NineBlockTowerStands60sWithAndWithoutSleeping) {
+  for (const bool sleeping : {false, true})
   for (const int seed : {9, 7, 2}) {
-    SCOPED_TRACE("tower seed " + std::to_string(seed));
+    SCOPED_TRACE("tower seed " + std::to_string(seed) + (sleeping ? ", sleeping" : ""));
     SimConfig config;
-    config.physics.allow_sleeping = false;
+    config.physics.allow_sleeping = sleeping;
     RandomStream rng{std::uint64_t(seed)};
     const Eigen::Vector3d top = FindPlatform(PlatformKind::kGoal, Team::kBlue).top_center_W;
     std::vector<std::string> names;
@@ -121,8 +123,8 @@ TEST(PhysicalValidation, NineBlockTowerStands60sWithoutSleeping) {
     const Eigen::Vector3d top_start = sim.TrueBlockStates().back().X_WB.translation();
     RunFor(sim, 60.0);
     const std::vector<BlockState> end = sim.TrueBlockStates();
-    std::printf("tower (seed %d) top drift after 60 s: %.3f mm\n", seed,
-                1e3 * (end.back().X_WB.translation() - top_start).norm());
+    std::printf("tower (seed %d%s) top drift after 60 s: %.3f mm\n", seed,
+                sleeping ? ", sleeping" : "", 1e3 * (end.back().X_WB.translation() - top_start).norm());
     EXPECT_LT((end.back().X_WB.translation() - top_start).norm(), 0.002);
     // Every layer still counts, white faces up: the 249 maximum.
     EXPECT_EQ(sim.Score().blue.score, 249);
