@@ -49,9 +49,9 @@ TEST(PhysicalValidation, BlocksSettleAtSpecHeightsAndOrientations) {
 
 // The blocks are dropped from their spawn poses and land as a converged
 // solve lands them: within 3 mm of where 100 solver iterations in every
-// island put them. Landings are sensitive (25 against 40 iterations: up to
-// 2.5 mm apart); at the defaults 1.1 to 2.2 mm over seeds 1-6, and a fixed
-// 10 iterations for uncoupled islands put them 3.8 to 6.3 mm off.
+// island put them. Landings are sensitive (40 and 100 iterations land them
+// up to 2.5 mm apart); at the defaults 1.1 to 2.2 mm over seeds 1-6, and a
+// fixed 10 iterations for uncoupled islands put them 3.8 to 6.3 mm off.
 TEST(PhysicalValidation, DroppedBlocksLandWhereAConvergedSolveLandsThem) {
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
     SimConfig config;
