@@ -53,19 +53,15 @@ void IslandSolver::solveMultiBodyGroup(btCollisionObject** bodies, int num_bodie
                 manifolds[m]->getBody0()->isStaticOrKinematicObject() ||
                 manifolds[m]->getBody1()->isStaticOrKinematicObject();
   }
-  if (!uncoupled) {
-    btMultiBodyConstraintSolver::solveMultiBodyGroup(
-        bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints,
-        multibody_constraints, num_multibody_constraints, info, debug_drawer, dispatcher);
-    return;
+  btContactSolverInfo island_info = info;
+  if (uncoupled) {
+    ++uncoupled_islands_solved_;
+    island_info.m_leastSquaresResidualThreshold = uncoupled_residual_m2_per_s2_;
   }
-  ++uncoupled_islands_solved_;
-  btContactSolverInfo uncoupled_info = info;
-  uncoupled_info.m_leastSquaresResidualThreshold = uncoupled_residual_m2_per_s2_;
-  solving_uncoupled_ = true;
+  solving_uncoupled_ = uncoupled;
   btMultiBodyConstraintSolver::solveMultiBodyGroup(
       bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints,
-      multibody_constraints, num_multibody_constraints, uncoupled_info, debug_drawer, dispatcher);
+      multibody_constraints, num_multibody_constraints, island_info, debug_drawer, dispatcher);
   solving_uncoupled_ = false;
 }
 

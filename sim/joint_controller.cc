@@ -47,15 +47,16 @@ CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,
   // nonsingular (its eigenvalues are those of 1 + dt K^1/2 A K^1/2, >= 1),
   // then clamped. Where no limit binds this is the answer and the first
   // sweep confirms it; elsewhere the sweeps start near it.
+  CoupledVector k(n);  // the laws' gains on the end-of-step velocity
+  for (int i = 0; i < n; ++i) k[i] = laws[i].d + laws[i].p * dt_s;
   CoupledVector tau(n);
   {
     CoupledMatrix B(n, n);
     CoupledVector rhs(n);
     for (int i = 0; i < n; ++i) {
-      const double k = laws[i].d + laws[i].p * dt_s;
-      B.row(i) = (dt_s * k) * A.row(i);
+      B.row(i) = (dt_s * k[i]) * A.row(i);
       B(i, i) += 1.0;
-      rhs[i] = laws[i].u - k * (qd[i] + dt_s * a0[i]);
+      rhs[i] = laws[i].u - k[i] * (qd[i] + dt_s * a0[i]);
     }
     tau = B.partialPivLu().solve(rhs);
     for (int i = 0; i < n; ++i) tau[i] = std::clamp(tau[i], laws[i].lower, laws[i].upper);
@@ -73,10 +74,9 @@ CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,
     double change = 0.0, size = 0.0;
     for (int i = 0; i < n; ++i) {
       const JointLaw& law = laws[i];
-      const double k = law.d + law.p * dt_s;
       const double a = dt_s * A(i, i);
       const double c = qd[i] + dt_s * (a0[i] + A.row(i).dot(tau) - A(i, i) * tau[i]);
-      double t = (law.u - k * c) / (1.0 + k * a);
+      double t = (law.u - k[i] * c) / (1.0 + k[i] * a);
       const double v = c + a * t;
       // (a = 0 before the arm's first M^-1: the effort cannot move v+.)
       if (a > 0.0 && std::abs(v) > law.velocity_limit && t * v > 0.0) {

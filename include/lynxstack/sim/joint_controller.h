@@ -84,8 +84,9 @@ using CoupledVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxCoupledJoi
 //   (1 + dt K A) tau = u - K (qd + dt a0).
 // Where the law would drive v+ past its velocity limit, the effort that just
 // reaches the limit instead (none, if reaching it needs braking harder than
-// coasting); then the saturation interval. Solved by projected Gauss-Seidel
-// to a relative change of 1e-13 (at most kMaxImplicitSweeps sweeps), so the
+// coasting); then the saturation interval. Solved by projected Gauss-Seidel,
+// warm-started from the direct solve of the laws with no limit binding, to
+// a relative change of 1e-13 (at most kMaxImplicitSweeps sweeps), so the
 // result is the implicit law's effort wherever neither limit binds. Where
 // the explicit law needs D dt (M^-1)_jj < 2 to be stable, this is stable at
 // any step; and it holds the velocity limit at the end of each step, where
