@@ -10,11 +10,11 @@
 namespace lynxstack::sim::internal {
 namespace {
 
-// The finger pads span z_E in [-35, +5] mm: 40 mm long, tips 5 mm past the
-// gripper centre, so a top grasp at a block's centre (bottom 10 mm below it)
+// The finger pads span z_E in [-35, +5] mm (centred on
+// LynxModel::finger_com_z_E_m, 40 mm long): tips 5 mm past the gripper
+// centre, so a top grasp at a block's centre (bottom 10 mm below it)
 // keeps the tips 5 mm off the surface the block stands on, less the arm's
 // gravity sag (up to 4.7 mm at red's static A: docs/ARCHITECTURE.md).
-constexpr double kFingerTipZ = 0.005;
 constexpr double kFingerTravelMaxM = 0.030;  // g = -15 mm
 constexpr double kBaseMassKg = 1.0;          // fixed base: mass does not matter
 
@@ -30,20 +30,22 @@ Eigen::Vector3d BoxInertia(double mass, const Eigen::Vector3d& half) {
 ArmGeometry ArmGeometry::Al5d(const LynxModel& model) {
   const double a2 = model.upper_arm_length_m(), a3 = model.forearm_length_m();
   ArmGeometry g;
+  // Each box is centred on its link's centre of mass (LynxModel::link_com_m).
+  const auto& c = model.link_com_m;
   // The servo base around the base frame's origin.
   g.base = {{0.0, 0.0, 0.0}, {0.045, 0.045, 0.035}};
   // Frame 1 at the shoulder: x radial, y down, z the pitch axis.
-  g.links[0] = {{0.0, 0.015, 0.0}, {0.025, 0.015, 0.025}};
+  g.links[0] = {c[0], {0.025, 0.015, 0.025}};
   // Upper arm and forearm from the previous joint to this frame's origin.
-  g.links[1] = {{-a2 / 2, 0.0, 0.0}, {a2 / 2 - 0.008, 0.012, 0.018}};
-  g.links[2] = {{-a3 / 2, 0.0, 0.0}, {a3 / 2 - 0.008, 0.010, 0.015}};
+  g.links[1] = {c[1], {a2 / 2 - 0.008, 0.012, 0.018}};
+  g.links[2] = {c[2], {a3 / 2 - 0.008, 0.010, 0.015}};
   // Wrist: from the wrist centre 34 mm along the approach axis z4.
-  g.links[3] = {{0.0, 0.0, 0.017}, {0.012, 0.012, 0.015}};
+  g.links[3] = {c[3], {0.012, 0.012, 0.015}};
   // Gripper palm, in E: from 42 to 32 mm behind the gripper centre.
-  g.links[4] = {{0.0, 0.0, -0.037}, {0.030, 0.012, 0.005}};
+  g.links[4] = {c[4], {0.030, 0.012, 0.005}};
   const double pad_half_length = 0.020;
   g.finger = {{model.gripper.open_half_width_m + model.gripper.finger_thickness_m / 2, 0.0,
-               kFingerTipZ - pad_half_length},
+               model.finger_com_z_E_m},
               {model.gripper.finger_thickness_m / 2, model.gripper.finger_width_m / 2, pad_half_length}};
   return g;
 }

@@ -7,6 +7,7 @@ add_executable(lynxstack
   score_command.cc
   world_command.cc
   sim_command.cc
+  match_command.cc
   calibrate_command.cc
   synthlog_command.cc
   bench_command.cc
@@ -14,5 +15,5 @@ add_executable(lynxstack
   score_report.cc
 )
 target_link_libraries(lynxstack PRIVATE
-  lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
+  lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp lynxstack::control CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
 install(TARGETS lynxstack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -34,5 +34,6 @@ void RegisterSimCommand(CLI::App& app, Action& action);
 void RegisterCalibrateCommand(CLI::App& app, Action& action);
 void RegisterSynthlogCommand(CLI::App& app, Action& action);
 void RegisterBenchCommand(CLI::App& app, Action& action);
+void RegisterMatchCommand(CLI::App& app, Action& action);
 
 }  // namespace lynxstack::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   RegisterKinCommand(app, action);
   RegisterScoreCommand(app, action);
   RegisterWorldCommand(app, action);
+  RegisterMatchCommand(app, action);
   RegisterSimCommand(app, action);
   RegisterCalibrateCommand(app, action);
   RegisterSynthlogCommand(app, action);

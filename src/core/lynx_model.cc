@@ -30,6 +30,10 @@ LynxModel LynxModel::Al5d() {
               {50.0, 100.0, 3.0, 1.0},
               {50.0, 0.01, 2.0, 1.0},
               {50.0, 0.005, 1.0, 1.0}}};
+  const double a2 = m.dh[1].a_m, a3 = m.dh[2].a_m;
+  m.link_com_m = {Eigen::Vector3d(0.0, 0.015, 0.0), Eigen::Vector3d(-a2 / 2, 0.0, 0.0),
+                  Eigen::Vector3d(-a3 / 2, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.017),
+                  Eigen::Vector3d(0.0, 0.0, -0.037)};
   return m;
 }
 

@@ -72,6 +72,13 @@ struct LynxModel {
   std::array<PidGains, kNumArmJoints> gains;
   double link_mass_kg = 0.3;
   double link_inertia_kg_m2 = 1e-3;  // on each principal axis
+  // Each link's centre of mass in its own DH frame (m): SPEC gives the
+  // masses, not where they sit; these are the centres of the simulator's
+  // link boxes (the base servo, the upper arm and forearm at their middles,
+  // the wrist, the palm). The fingers' centres sit finger_com_z_E_m along
+  // z_E (their pads' middles), symmetric about the gripper axis.
+  std::array<Eigen::Vector3d, kNumArmJoints> link_com_m;
+  double finger_com_z_E_m = -0.015;
   GripperModel gripper;
 
   // The course's AL5D: DH table, limits and controller gains of SPEC.md.

@@ -1,0 +1,21 @@
+# lynxstack::control: the match controller, above the simulator's interface
+# (observations in, joint commands out), the estimators and the planners.
+lynxstack_add_module(NAME control
+  SOURCES
+    joint_path.cc
+    servo.cc
+    arm_dynamics.cc
+    arm_history.cc
+    arm_motion.cc
+    block_memory.cc
+    clearance.cc
+    grasp_geometry.cc
+    pick_skill.cc
+    place_skill.cc
+    placement.cc
+    tower.cc
+    skill_policy.cc
+    optimal_policy.cc
+    policy.cc
+    match.cc
+  PUBLIC lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp)

@@ -1,0 +1,157 @@
+#include "lynxstack/control/arm_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/inverse_kinematics.h"
+
+namespace lynxstack::control {
+
+ArmMotion::ArmMotion(const LynxModel& model, const ServoOptions& servo)
+    : model_(model), servo_(model, servo) {}
+
+void ArmMotion::Reset(double t_s, const JointVector& q_measured, const JointVector& q_ref_in_effect) {
+  path_ = JointPath::Hold(t_s, q_measured);
+  servo_.Reset(q_ref_in_effect, q_measured);
+  last_t_s_ = t_s;
+  started_ = true;
+}
+
+void ArmMotion::Reference(double t_s, JointVector* q, JointVector* qd) const {
+  path_.Sample(t_s, q, qd);
+}
+
+JointVector ArmMotion::ReferenceQ(double t_s) const {
+  JointVector q, qd;
+  path_.Sample(t_s, &q, &qd);
+  return q;
+}
+
+double ArmMotion::MoveTo(double t_s, const JointVector& q1, const MotionLimits& limits) {
+  JointVector q0, qd0;
+  path_.Sample(t_s, &q0, &qd0);
+  double T = RestToRestDuration(model_, q0, q1, limits.acceleration_rad_per_s2,
+                                limits.velocity_fraction);
+  // A start in motion: enough time to turn the start velocity around at the
+  // acceleration limit.
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    T = std::max(T, 1.5 * std::abs(qd0[i]) / limits.acceleration_rad_per_s2[i]);
+  }
+  T = std::max(T, limits.min_duration_s);
+  JointPath p = JointPath::StartingAt(t_s, q0, qd0);
+  p.Append(q1, JointVector::Zero(), T);
+  path_ = p;
+  return t_s + T;
+}
+
+double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector<Column>& columns,
+                           double margin_m, const MotionLimits& limits,
+                           const Eigen::Isometry3d* X_EC_held) {
+  const JointPath before = path_;
+  JointVector q0, qd0;
+  before.Sample(t_s, &q0, &qd0);
+  // A start already closer than the margin (just above the tower after a
+  // release) only has to get no closer.
+  const double start_clearance =
+      PathClearance(model_, JointPath::Hold(t_s, q0), t_s, t_s, columns, X_EC_held);
+  const double required = std::min(margin_m, start_clearance - 1e-3);
+  const double t_end = MoveTo(t_s, q1, limits);
+  if (PathClearance(model_, path_, t_s, t_end, columns, X_EC_held) >= required) return t_end;
+  // Via the raised start and target, above the columns the direct move
+  // would enter; higher if the move between them still dips into one.
+  double top = 0.0;
+  for (const Column& c : columns) {
+    if (PathClearance(model_, path_, t_s, t_end, {c}, X_EC_held) < required) {
+      top = std::max(top, c.top_z_m);
+    }
+  }
+  const auto raised = [&](const JointVector& q, double z_safe, JointVector* out) {
+    Eigen::Isometry3d X = EndEffectorPose(model_, q);
+    double lowest = X.translation().z();
+    for (const Eigen::Vector3d& p : GripperPoints(model_, q, X_EC_held)) lowest = std::min(lowest, p.z());
+    X.translation().z() += std::max(0.0, z_safe - lowest);
+    IkOptions ik;
+    ik.q_reference = q;
+    const IkResult r = SolveIk(model_, X, ik);
+    if (!r.exact()) return false;
+    *out = r.solutions.front();
+    return true;
+  };
+  const auto leg = [&](const JointVector& from, const JointVector& to) {
+    return std::max(limits.min_duration_s,
+                    RestToRestDuration(model_, from, to, limits.acceleration_rad_per_s2,
+                                       limits.velocity_fraction));
+  };
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const double z_safe = top + margin_m + 0.01 * (attempt + 1);
+    JointVector a, b;
+    if (!raised(q0, z_safe, &a) || !raised(q1, z_safe, &b)) break;
+    path_ = before;
+    MoveTo(t_s, a, limits);
+    JointPath p = path_;
+    // Through the via points without stopping: each via's velocity is the
+    // mean of its two legs' mean velocities where they agree in sign.
+    const double Tab = leg(a, b), Tb1 = leg(b, q1);
+    JointVector vb = JointVector::Zero();
+    for (int i = 0; i < kNumArmJoints; ++i) {
+      const double u = (b[i] - a[i]) / Tab, w = (q1[i] - b[i]) / Tb1;
+      if (u * w > 0) vb[i] = 0.5 * (u + w);
+    }
+    p.Append(b, vb, Tab);
+    p.Append(q1, JointVector::Zero(), Tb1);
+    path_ = p;
+    if (PathClearance(model_, path_, t_s, path_.t_end_s(), columns, X_EC_held) >= required - 1e-3) {
+      return path_.t_end_s();
+    }
+  }
+  path_ = before;
+  return -1.0;
+}
+
+bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double duration_s,
+                         double knot_dt_s) {
+  JointVector q0, qd0;
+  path_.Sample(t_s, &q0, &qd0);
+  const Eigen::Isometry3d X0 = EndEffectorPose(model_, q0);
+  const Eigen::Quaterniond r0(X0.linear()), r1(X_BE_end.linear());
+  const int n = std::max(1, int(std::ceil(duration_s / knot_dt_s)));
+  std::vector<JointVector> knots = {q0};
+  IkOptions ik;
+  for (int k = 1; k <= n; ++k) {
+    const double tau = double(k) / n;
+    const double s = tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = r0.slerp(s, r1).toRotationMatrix();
+    X.translation() = (1.0 - s) * X0.translation() + s * X_BE_end.translation();
+    ik.q_reference = knots.back();
+    const IkResult r = SolveIk(model_, X, ik);
+    if (!r.exact()) return false;
+    knots.push_back(r.solutions.front());
+  }
+  const double h = duration_s / n;
+  JointPath p = JointPath::StartingAt(t_s, q0, qd0);
+  for (int k = 1; k <= n; ++k) {
+    const JointVector v = k == n ? JointVector::Zero() : JointVector((knots[k + 1] - knots[k - 1]) / (2 * h));
+    p.Append(knots[k], v, h);
+  }
+  path_ = p;
+  return true;
+}
+
+sim::JointCommand ArmMotion::Command(const sim::Observation& o) {
+  if (!started_) Reset(o.t_s, o.own.q, o.own.q);
+  const double dt = std::max(1e-3, o.t_s - last_t_s_);
+  last_t_s_ = o.t_s;
+  // The set-point is held over the coming period: aim at its middle.
+  constexpr double kPeriodS = 0.02;
+  JointVector q, qd, qdd;
+  path_.Sample(o.t_s + 0.5 * kPeriodS, &q, &qd, &qdd);
+  sim::JointCommand c;
+  c.q_ref = servo_.SetPoint(q, qd, qdd, o.own.q, dt);
+  c.gripper_mm = gripper_mm_;
+  return c;
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,57 @@
+#include "lynxstack/control/match.h"
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+
+#include "lynxstack/sim/recorders.h"
+
+namespace lynxstack::control {
+
+bool MatchOptions::IsValid(std::string* why) const {
+  if (!(duration_s > 0.0 && duration_s <= 3600.0)) {
+    if (why) *why = "duration must be in (0, 3600] s";
+    return false;
+  }
+  return sensing.IsValid(why);
+}
+
+MatchResult PlayMatch(const MatchOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("invalid match options: " + why);
+  const auto wall_start = std::chrono::steady_clock::now();
+  sim::SimConfig config;
+  config.seed = options.seed;
+  config.sensing = options.sensing;
+  config.match_duration_s = options.duration_s;
+  sim::CourseSim world(config);
+  std::optional<sim::ReplayWriter> replay;
+  if (!options.replay_path.empty()) replay.emplace(options.replay_path, world);
+
+  std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed);
+  std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue);
+  if (replay) replay->WriteFrame(world);
+  while (!world.match_over()) {
+    // Both observe the same instant; both commands apply over the next period.
+    const sim::Observation o_red = world.Observe(Team::kRed);
+    const sim::Observation o_blue = world.Observe(Team::kBlue);
+    world.SetCommand(Team::kRed, red->Step(o_red));
+    world.SetCommand(Team::kBlue, blue->Step(o_blue));
+    world.Step();
+    if (replay) replay->WriteFrame(world);
+  }
+  if (replay) replay->Finish(world);
+
+  MatchResult result;
+  result.score = world.Score();
+  result.red = {options.red, red->statistics()};
+  result.blue = {options.blue, blue->statistics()};
+  result.events = world.events();
+  result.final_blocks = world.TrueBlockStates();
+  result.sim_time_s = world.time_s();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,108 @@
+#include "lynxstack/control/optimal_policy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lynxstack/control/grasp_geometry.h"
+#include "lynxstack/control/pick_skill.h"
+#include "lynxstack/control/place_skill.h"
+#include "lynxstack/control/placement.h"
+#include "lynxstack/control/tower.h"
+#include "lynxstack/core/cube_grasps.h"
+
+namespace lynxstack::control {
+namespace {
+
+constexpr double kRetryAfterS = 3.0;
+
+// The columns every move keeps above: the blocks on the platforms and the
+// turntable and the tower (all but `except`).
+std::vector<Column> Obstacles(const BlockMemory& memory, const std::string& except) {
+  std::vector<Column> columns;
+  for (const RememberedBlock& b : memory.blocks()) {
+    if (b.name == except || b.place == BlockPlace::kHeld || b.place == BlockPlace::kGone) continue;
+    columns.push_back(BlockColumn(b.X_BC.translation(), 0.01));
+  }
+  return columns;
+}
+
+}  // namespace
+
+OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
+    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true), options_(options) {}
+
+OptimalPolicy::~OptimalPolicy() = default;
+
+std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
+  if (holding_) return DecidePlace(ctx);
+  return DecidePick(ctx);
+}
+
+std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  const JointVector q_ref = ctx.arm.ReferenceQ(t);
+  const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
+  struct Best {
+    const RememberedBlock* block = nullptr;
+    CubeGrasp grasp;
+    double cost = std::numeric_limits<double>::infinity();
+  } best;
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.kind != BlockKind::kStatic || b.owner != team()) continue;
+    if (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB) continue;
+    const auto failed = failed_at_s_.find(b.name);
+    if (failed != failed_at_s_.end() && t - failed->second < kRetryAfterS) continue;
+    CubeGraspOptions go;
+    go.include_side_grasps = false;
+    go.q_reference = q_ref;
+    for (const CubeGrasp& g : FeasibleCubeGrasps(model(), b.X_BC, go)) {
+      const Eigen::Isometry3d X_EC(g.X_BE.inverse() * b.X_BC);
+      const std::optional<PlacementChoice> place =
+          ChoosePlacement(model(), X_EC, tower.next_B, 0.03, g.q);
+      if (!place) continue;
+      const double cost = (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
+      if (cost < best.cost) best = {&b, g, cost};
+    }
+  }
+  if (best.block == nullptr) return nullptr;
+  PickOptions po;
+  po.squeeze_mm = options_.squeeze_mm;
+  holding_.reset();
+  return std::make_unique<TopPickSkill>(best.block->name, best.grasp.X_BE, best.grasp.q,
+                                        Obstacles(ctx.memory, best.block->name), po);
+}
+
+std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
+  const std::optional<PlacementChoice> place =
+      ChoosePlacement(model(), holding_->X_EC, tower.next_B, 0.03, ctx.arm.ReferenceQ(t));
+  if (!place) {
+    holding_.reset();  // nowhere to put it: let go where it is (counted as a drop)
+    ++stats().drops;
+    ctx.arm.set_gripper_mm(30.0);
+    return nullptr;
+  }
+  return std::make_unique<PlaceSkill>(*holding_, tower.next_B, place->R_BE,
+                                      Obstacles(ctx.memory, holding_->name));
+}
+
+void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  if (auto* pick = dynamic_cast<TopPickSkill*>(&skill)) {
+    if (status == SkillStatus::kSucceeded) {
+      holding_ = pick->held();
+    } else {
+      failed_at_s_[pick->block()] = t;
+      ctx.arm.set_gripper_mm(30.0);
+    }
+    return;
+  }
+  if (dynamic_cast<PlaceSkill*>(&skill) != nullptr) {
+    holding_.reset();
+    ctx.arm.set_gripper_mm(30.0);
+  }
+}
+
+}  // namespace lynxstack::control

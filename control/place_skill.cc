@@ -1,0 +1,94 @@
+#include "lynxstack/control/place_skill.h"
+
+#include <utility>
+
+#include "lynxstack/core/inverse_kinematics.h"
+
+namespace lynxstack::control {
+
+PlaceSkill::PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
+                       const Eigen::Matrix3d& R_BE_place, std::vector<Column> obstacles,
+                       const PlaceOptions& options)
+    : held_(held), p_B_target_(p_B_target), R_BE_place_(R_BE_place),
+      obstacles_(std::move(obstacles)), options_(options) {}
+
+Eigen::Isometry3d PlaceSkill::GripperTarget() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R_BE_place_;
+  // The block's centre is X_BE * p_EC: solve X_BE * p_EC = target (raised by
+  // the release gap).
+  const Eigen::Vector3d target = p_B_target_ + options_.release_gap_m * Eigen::Vector3d::UnitZ();
+  X.translation() = target - R_BE_place_ * held_.X_EC.translation();
+  return X;
+}
+
+SkillStatus PlaceSkill::Step(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  const RememberedBlock* b = ctx.memory.Find(held_.name);
+  if (b == nullptr) return Fail("the block was never seen");
+  switch (phase_) {
+    case Phase::kStart: {
+      ++ctx.stats.places_attempted;
+      Eigen::Isometry3d X_above = GripperTarget();
+      X_above.translation().z() += options_.approach_height_m;
+      IkOptions ik;
+      ik.q_reference = arm.ReferenceQ(t);
+      const IkResult above = SolveIk(arm.model(), X_above, ik);
+      if (!above.exact()) return Fail("the point above the target is out of reach");
+      phase_end_s_ = arm.MoveClear(t, above.solutions.front(), obstacles_,
+                                   options_.clearance_margin_m, options_.limits, &held_.X_EC);
+      if (phase_end_s_ < 0) return Fail("no clear move above the target");
+      phase_ = Phase::kTransfer;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kTransfer:
+      if (b->place != BlockPlace::kHeld) {
+        ++ctx.stats.drops;
+        return Fail("dropped on the way to the tower");
+      }
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      if (!arm.MoveLine(t, GripperTarget(), options_.descend_duration_s)) {
+        return Fail("no straight descent onto the target");
+      }
+      phase_ = Phase::kDescend;
+      return SkillStatus::kRunning;
+    case Phase::kDescend:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      arm.set_gripper_mm(options_.open_mm);
+      released_ = true;
+      release_time_s_ = t;
+      phase_end_s_ = t + options_.release_duration_s;
+      phase_ = Phase::kRelease;
+      return SkillStatus::kRunning;
+    case Phase::kRelease: {
+      if (t < phase_end_s_) return SkillStatus::kRunning;
+      Eigen::Isometry3d X_up = GripperTarget();
+      X_up.translation().z() += options_.retreat_height_m;
+      if (!arm.MoveLine(t, X_up, options_.retreat_duration_s)) return Fail("no straight retreat");
+      phase_ = Phase::kRetreat;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kRetreat:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      phase_end_s_ = t + options_.verify_timeout_s;
+      phase_ = Phase::kVerify;
+      [[fallthrough]];
+    case Phase::kVerify: {
+      const bool fresh = b->latest.capture_time_s > release_time_s_ + options_.release_duration_s;
+      const double off = (b->X_BC.translation() - p_B_target_).norm();
+      if (fresh && b->place == BlockPlace::kOwnGoal && off < options_.placed_tolerance_m) {
+        ++ctx.stats.places_succeeded;
+        return SkillStatus::kSucceeded;
+      }
+      if (t >= phase_end_s_) {
+        return Fail("the block is not where it was put (" + std::to_string(1e3 * off) + " mm off, " +
+                    ToString(b->place) + ")");
+      }
+      return SkillStatus::kRunning;
+    }
+  }
+  return Fail("unknown phase");
+}
+
+}  // namespace lynxstack::control

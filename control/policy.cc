@@ -1,0 +1,50 @@
+#include "lynxstack/control/policy.h"
+
+#include "lynxstack/control/optimal_policy.h"
+
+namespace lynxstack::control {
+namespace {
+
+// The arm holds its start configuration, gripper open: it is still there as
+// an obstacle.
+class NonePolicy final : public Policy {
+ public:
+  PolicyKind kind() const override { return PolicyKind::kNone; }
+  sim::JointCommand Step(const sim::Observation&) override { return {}; }
+  const PolicyStatistics& statistics() const override { return stats_; }
+
+ private:
+  PolicyStatistics stats_;
+};
+
+}  // namespace
+
+const char* ToString(PolicyKind kind) {
+  switch (kind) {
+    case PolicyKind::kNone: return "none";
+    case PolicyKind::kSeed: return "seed";
+    case PolicyKind::kOptimal: return "optimal";
+  }
+  return "unknown";
+}
+
+bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
+  for (PolicyKind k : {PolicyKind::kNone, PolicyKind::kSeed, PolicyKind::kOptimal}) {
+    if (text == ToString(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team) {
+  switch (kind) {
+    case PolicyKind::kNone: return std::make_unique<NonePolicy>();
+    case PolicyKind::kSeed: return std::make_unique<NonePolicy>();  // TODO seed
+    case PolicyKind::kOptimal: return std::make_unique<OptimalPolicy>(team);
+  }
+  return std::make_unique<NonePolicy>();
+}
+
+}  // namespace lynxstack::control

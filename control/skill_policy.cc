@@ -1,0 +1,54 @@
+#include "lynxstack/control/skill_policy.h"
+
+#include <chrono>
+
+namespace lynxstack::control {
+
+SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker)
+    : team_(team), model_(LynxModel::Al5d()), arm_(model_, servo), memory_(team),
+      use_tracker_(use_tracker) {}
+
+sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
+  if (!started_) {
+    // The course starts every arm at rest under the set-point q = 0.
+    arm_.Reset(o.t_s, o.own.q, JointVector::Zero());
+    started_ = true;
+  }
+  history_.Add(o.t_s, o.own.q);
+  memory_.Update(o, model_, history_, arm_.gripper_mm() < 10.0);
+  if (use_tracker_ && !o.blocks.empty()) {
+    const auto start = std::chrono::steady_clock::now();
+    tracker_.Update(o.blocks);
+    stats_.estimator_update_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ++stats_.estimator_updates;
+  }
+  SkillContext ctx{o, memory_, history_, tracker_, arm_, stats_};
+  // A skill that ends hands over to the next within the same tick (at most
+  // a few, so a policy that keeps failing cannot loop).
+  for (int k = 0; k < 3; ++k) {
+    if (!skill_) {
+      skill_ = Decide(ctx);
+      skill_start_s_ = o.t_s;
+    }
+    if (!skill_) break;
+    const SkillStatus status = skill_->Step(ctx);
+    if (status == SkillStatus::kRunning) break;
+    if (status == SkillStatus::kFailed) ++stats_.skill_failures;
+    stats_.skills.push_back({skill_start_s_, o.t_s, skill_->name(), skill_->target(),
+                             status == SkillStatus::kSucceeded, skill_->failure()});
+    Finished(*skill_, status, ctx);
+    skill_.reset();
+  }
+  sim::JointCommand c = arm_.Command(o);
+  if (!c.q_ref.allFinite() || !std::isfinite(c.gripper_mm)) {
+    ++stats_.safe_holds;
+    c.q_ref = o.own.q;
+    c.gripper_mm = std::isfinite(c.gripper_mm) ? c.gripper_mm : o.own.gripper_mm;
+    arm_.Reset(o.t_s, o.own.q, o.own.q);
+  }
+  c.qd_ref.setZero();
+  return c;
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,79 @@
+#pragma once
+
+// What a policy remembers of the blocks: the latest sensed pose of each, when
+// it was captured, and where that puts the block as this team sees the
+// course (its own platforms, the turntable, its goal, its gripper). Built
+// from Observations only; the simulator's truth is not reachable from here.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lynxstack/control/arm_history.h"
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/core/lynx_model.h"
+#include "lynxstack/sim/arm_io.h"
+
+namespace lynxstack::control {
+
+enum class BlockPlace {
+  kOwnStaticA,
+  kOwnStaticB,
+  kTurntable,
+  kOwnGoal,      // inside the own goal's scoring box (z > 40 mm)
+  kHeld,         // between the own fingers
+  kElsewhere,    // anywhere else in play (the opponent's side, in the air, ...)
+  kGone,         // fell out of play, or not seen for longer than gone_after_s
+};
+
+const char* ToString(BlockPlace place);
+
+struct RememberedBlock {
+  std::string name;
+  BlockKind kind = BlockKind::kStatic;
+  std::optional<Team> owner;  // static blocks only
+  BlockSample latest;         // world frame
+  BlockPlace place = BlockPlace::kElsewhere;
+  // Pose in the own base frame.
+  Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
+  // The block's pose in the own gripper frame E when it was captured (from
+  // the arm's measured configuration at the capture time).
+  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
+  // Whether the white face (the block's +z) points up (world z > 0.9).
+  bool white_up() const { return latest.X_WB.linear()(2, 2) > 0.9; }
+};
+
+struct BlockMemoryOptions {
+  double gone_after_s = 1.0;        // unseen this long: gone
+  double held_distance_m = 0.015;   // centre this close to the gripper centre: held
+  double platform_margin_m = 0.005; // beyond a plate's edge and still on it
+};
+
+class BlockMemory {
+ public:
+  explicit BlockMemory(Team team, const BlockMemoryOptions& options = {});
+
+  // Takes the observation's samples, then classifies every block seen so
+  // far. `history` has the own arm's measured configurations (the gripper's
+  // pose at each sample's capture time); gripper_closed says whether the
+  // gripper is commanded closed.
+  void Update(const sim::Observation& o, const LynxModel& model, const ArmHistory& history,
+              bool gripper_closed);
+
+  const std::vector<RememberedBlock>& blocks() const { return blocks_; }
+  const RememberedBlock* Find(const std::string& name) const;
+  Team team() const { return team_; }
+  const Eigen::Isometry3d& X_BW() const { return X_BW_; }
+
+ private:
+  BlockPlace Classify(const RememberedBlock& b, double t_s, bool gripper_closed) const;
+
+  Team team_;
+  BlockMemoryOptions options_;
+  Eigen::Isometry3d X_BW_;
+  std::vector<RememberedBlock> blocks_;
+};
+
+}  // namespace lynxstack::control

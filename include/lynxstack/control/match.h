@@ -1,0 +1,49 @@
+#pragma once
+
+// One simulated match: the course world in Bullet, a policy per team, the
+// course's 50 Hz loop (observe, decide, command, step), the referee at the
+// end. Deterministic: the same options give the same match, bit for bit
+// (wall times aside, which are measured, never used).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lynxstack/control/policy.h"
+#include "lynxstack/core/referee.h"
+#include "lynxstack/sim/course_sim.h"
+#include "lynxstack/sim/sim_config.h"
+
+namespace lynxstack::control {
+
+struct MatchOptions {
+  std::uint64_t seed = 1;
+  double duration_s = 60.0;
+  sim::SensingConfig sensing = sim::SensingConfig::Camera();
+  PolicyKind red = PolicyKind::kOptimal;
+  PolicyKind blue = PolicyKind::kSeed;
+  std::string replay_path;  // empty: no replay
+
+  bool IsValid(std::string* why) const;
+};
+
+struct TeamResult {
+  PolicyKind policy = PolicyKind::kNone;
+  PolicyStatistics stats;
+};
+
+struct MatchResult {
+  MatchScore score;
+  TeamResult red, blue;
+  std::vector<sim::SimEvent> events;
+  std::vector<BlockState> final_blocks;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  const TeamResult& team(Team t) const { return t == Team::kRed ? red : blue; }
+};
+
+// Plays the match. Throws std::invalid_argument for invalid options and
+// std::runtime_error if the replay cannot be written (outside the loop).
+MatchResult PlayMatch(const MatchOptions& options);
+
+}  // namespace lynxstack::control

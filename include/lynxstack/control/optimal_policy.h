@@ -1,0 +1,41 @@
+#pragma once
+
+// lynxstack's policy: the turntable tracker's predictions, Ipopt's
+// interception plans, placements on the measured top of the tower with the
+// grip that turns the white face up, and a choice of the next block by the
+// points it adds per second of work. docs/ARCHITECTURE.md, "The match
+// controller", says how it decides.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "lynxstack/control/skill_policy.h"
+
+namespace lynxstack::control {
+
+struct OptimalPolicyOptions {
+  double squeeze_mm = -15.0;
+};
+
+class OptimalPolicy final : public SkillPolicy {
+ public:
+  explicit OptimalPolicy(Team team, const OptimalPolicyOptions& options = {});
+  ~OptimalPolicy() override;
+  PolicyKind kind() const override { return PolicyKind::kOptimal; }
+
+ private:
+  std::unique_ptr<Skill> Decide(SkillContext& ctx) override;
+  void Finished(Skill& skill, SkillStatus status, SkillContext& ctx) override;
+
+  std::unique_ptr<Skill> DecidePick(SkillContext& ctx);
+  std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
+
+  OptimalPolicyOptions options_;
+  std::optional<HeldBlock> holding_;
+  // Blocks whose pick failed, and when: not tried again for a while.
+  std::map<std::string, double> failed_at_s_;
+};
+
+}  // namespace lynxstack::control

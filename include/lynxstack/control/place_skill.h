@@ -1,0 +1,62 @@
+#pragma once
+
+// Placing a held block on the tower (the seed report's 1.4, with the centre
+// taken from the measured top block, its 3.1.1): to a point above the
+// target, straight down until the block's bottom is a hair above the top it
+// lands on, open, straight up. The gripper's pose is the one that puts the
+// block's centre (where the grip actually holds it, HeldBlock::X_EC) on the
+// target. Success is judged from the sensing: after the release the block
+// is seen in the goal, where it was put.
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lynxstack/control/clearance.h"
+#include "lynxstack/control/skill.h"
+
+namespace lynxstack::control {
+
+struct PlaceOptions {
+  double approach_height_m = 0.03;  // the block's centre above the target
+  double descend_duration_s = 0.25;
+  double release_gap_m = 0.001;     // the block's bottom above the top it lands on
+  double open_mm = 30.0;
+  double release_duration_s = 0.15;
+  double retreat_height_m = 0.04;
+  double retreat_duration_s = 0.2;
+  double verify_timeout_s = 0.3;
+  double placed_tolerance_m = 0.006;  // seen within this of the target
+  double clearance_margin_m = 0.01;
+  MotionLimits limits;
+};
+
+class PlaceSkill : public Skill {
+ public:
+  // p_B_target: where the block's centre goes (base frame); R_BE_place the
+  // gripper's rotation there; obstacles to keep clear of on the way.
+  PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
+             const Eigen::Matrix3d& R_BE_place, std::vector<Column> obstacles,
+             const PlaceOptions& options = {});
+  const char* name() const override { return "place"; }
+  SkillStatus Step(SkillContext& ctx) override;
+  // The gripper pose that puts the block at the target.
+  Eigen::Isometry3d GripperTarget() const;
+  // Whether the block was released (it is no longer held, whatever the outcome).
+  bool released() const { return released_; }
+  std::string target() const override { return held_.name; }
+
+ private:
+  enum class Phase { kStart, kTransfer, kDescend, kRelease, kRetreat, kVerify };
+  HeldBlock held_;
+  Eigen::Vector3d p_B_target_;
+  Eigen::Matrix3d R_BE_place_;
+  std::vector<Column> obstacles_;
+  PlaceOptions options_;
+  Phase phase_ = Phase::kStart;
+  double phase_end_s_ = 0.0;
+  double release_time_s_ = 0.0;
+  bool released_ = false;
+};
+
+}  // namespace lynxstack::control

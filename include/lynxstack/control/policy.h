@@ -1,0 +1,38 @@
+#pragma once
+
+// A match policy: what one team's controller does with what it observes.
+// Step() is called once per control tick (the course's 50 Hz) with that
+// tick's Observation and returns the command for the next period. A policy
+// sees nothing else: the simulator's ground truth is not reachable from an
+// Observation.
+
+#include <memory>
+#include <string>
+
+#include "lynxstack/control/statistics.h"
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/sim/arm_io.h"
+
+namespace lynxstack::control {
+
+enum class PolicyKind {
+  kNone,     // holds the start pose (still an obstacle)
+  kSeed,     // the seed report's strategy (seed_policy.h)
+  kOptimal,  // lynxstack's (optimal_policy.h)
+};
+
+const char* ToString(PolicyKind kind);
+// "none", "seed", "optimal"; false for anything else.
+bool ParsePolicyKind(const std::string& text, PolicyKind* kind);
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual PolicyKind kind() const = 0;
+  virtual sim::JointCommand Step(const sim::Observation& o) = 0;
+  virtual const PolicyStatistics& statistics() const = 0;
+};
+
+std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team);
+
+}  // namespace lynxstack::control

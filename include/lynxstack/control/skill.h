@@ -1,0 +1,60 @@
+#pragma once
+
+// A skill is one step of a match plan (pick a static block, intercept a
+// turning one, place on the tower, ...): a small state machine that the
+// policy steps once per control tick. It moves the arm through ArmMotion and
+// says, from observations only, whether it is still running, succeeded or
+// failed (with a reason). A failed skill leads to a re-decision.
+
+#include <string>
+
+#include "lynxstack/control/arm_history.h"
+#include "lynxstack/control/arm_motion.h"
+#include "lynxstack/control/block_memory.h"
+#include "lynxstack/control/statistics.h"
+#include "lynxstack/estimators/turntable_tracker.h"
+#include "lynxstack/sim/arm_io.h"
+
+namespace lynxstack::control {
+
+enum class SkillStatus { kRunning, kSucceeded, kFailed };
+
+const char* ToString(SkillStatus status);
+
+// What a skill sees and drives during one tick.
+struct SkillContext {
+  const sim::Observation& obs;
+  const BlockMemory& memory;
+  const ArmHistory& history;
+  const estimators::TurntableTracker& tracker;
+  ArmMotion& arm;
+  PolicyStatistics& stats;
+};
+
+class Skill {
+ public:
+  virtual ~Skill() = default;
+  virtual const char* name() const = 0;
+  virtual SkillStatus Step(SkillContext& ctx) = 0;
+  // The block the skill is about (empty if none).
+  virtual std::string target() const { return {}; }
+  // Why the skill failed (empty while running or after success).
+  const std::string& failure() const { return failure_; }
+
+ protected:
+  SkillStatus Fail(std::string why) {
+    failure_ = std::move(why);
+    return SkillStatus::kFailed;
+  }
+
+ private:
+  std::string failure_;
+};
+
+// A block held in the gripper: its pose in E, measured after the lift.
+struct HeldBlock {
+  std::string name;
+  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace lynxstack::control

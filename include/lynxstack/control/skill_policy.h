@@ -1,0 +1,55 @@
+#pragma once
+
+// What the seed and optimal policies share: each tick it records the arm's
+// measured state, updates the block memory (and, if the policy uses one,
+// the turntable tracker), steps the current skill, asks the policy for the
+// next one when it ends, and turns the arm's motion into a command. The
+// command is checked before it leaves: a non-finite set-point is replaced
+// by holding the measured configuration, and counted.
+
+#include <memory>
+#include <optional>
+
+#include "lynxstack/control/arm_history.h"
+#include "lynxstack/control/arm_motion.h"
+#include "lynxstack/control/block_memory.h"
+#include "lynxstack/control/policy.h"
+#include "lynxstack/control/skill.h"
+#include "lynxstack/estimators/turntable_tracker.h"
+
+namespace lynxstack::control {
+
+class SkillPolicy : public Policy {
+ public:
+  sim::JointCommand Step(const sim::Observation& o) final;
+  const PolicyStatistics& statistics() const final { return stats_; }
+
+ protected:
+  SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker);
+
+  // The next skill, or nullptr to hold still this tick.
+  virtual std::unique_ptr<Skill> Decide(SkillContext& ctx) = 0;
+  // Called when the current skill ends (succeeded or failed).
+  virtual void Finished(Skill& skill, SkillStatus status, SkillContext& ctx) = 0;
+
+  Team team() const { return team_; }
+  const LynxModel& model() const { return model_; }
+  const BlockMemory& memory() const { return memory_; }
+  const estimators::TurntableTracker& tracker() const { return tracker_; }
+  PolicyStatistics& stats() { return stats_; }
+
+ private:
+  Team team_;
+  LynxModel model_;
+  ArmMotion arm_;
+  ArmHistory history_;
+  BlockMemory memory_;
+  bool use_tracker_;
+  estimators::TurntableTracker tracker_;
+  PolicyStatistics stats_;
+  std::unique_ptr<Skill> skill_;
+  double skill_start_s_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace lynxstack::control

@@ -1,0 +1,42 @@
+#pragma once
+
+// What a policy counts during a match: attempts and successes of each skill,
+// failures by kind, and the planners' and estimator's work. Wall times are
+// recorded as metrics only; no decision reads them.
+
+#include <string>
+#include <vector>
+
+namespace lynxstack::control {
+
+// A skill that ended: when, which, how, and why if it failed.
+struct SkillRecord {
+  double t_start_s = 0.0;
+  double t_end_s = 0.0;
+  std::string skill;
+  std::string target;  // the block it was about
+  bool succeeded = false;
+  std::string failure;
+};
+
+struct PolicyStatistics {
+  int picks_attempted = 0;  // static blocks, from a platform
+  int picks_succeeded = 0;
+  int interceptions_attempted = 0;  // turntable blocks: the gripper went down on one
+  int interceptions_succeeded = 0;  // ... and lifted it
+  int places_attempted = 0;
+  int places_succeeded = 0;
+  int drops = 0;            // a held block stopped following the gripper
+  int towers_toppled = 0;   // the own tower lost blocks it had
+  int regrasps = 0;
+  int collisions = 0;       // backed off after is_collided
+  int skill_failures = 0;   // every failed skill (each led to a re-decision)
+  int estimator_updates = 0;
+  int planner_failures = 0;
+  int safe_holds = 0;       // commands replaced by a hold (non-finite)
+  std::vector<double> planner_solve_ms;  // every planner solve
+  std::vector<double> estimator_update_ms;
+  std::vector<SkillRecord> skills;  // in order
+};
+
+}  // namespace lynxstack::control

@@ -1,0 +1,183 @@
+// lynxstack match: play one simulated match between two policies and print
+// the referee's scoreboard and each team's statistics.
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "json_output.h"
+#include "lynxstack/control/match.h"
+#include "score_report.h"
+
+namespace lynxstack::app {
+namespace {
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * double(v.size() - 1);
+  const std::size_t i = std::size_t(pos);
+  const double w = pos - double(i);
+  return i + 1 < v.size() ? (1 - w) * v[i] + w * v[i + 1] : v[i];
+}
+
+nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamScore& score,
+                                  const MatchScore& match, Team t) {
+  const control::PolicyStatistics& s = team.stats;
+  nlohmann::ordered_json j;
+  j["policy"] = control::ToString(team.policy);
+  j["score"] = score.score;
+  j["picks_attempted"] = s.picks_attempted;
+  j["picks_succeeded"] = s.picks_succeeded;
+  j["interceptions_attempted"] = s.interceptions_attempted;
+  j["interceptions_succeeded"] = s.interceptions_succeeded;
+  j["places_attempted"] = s.places_attempted;
+  j["places_succeeded"] = s.places_succeeded;
+  j["drops"] = s.drops;
+  j["towers_toppled"] = s.towers_toppled;
+  j["regrasps"] = s.regrasps;
+  j["collisions"] = s.collisions;
+  j["skill_failures"] = s.skill_failures;
+  j["safe_holds"] = s.safe_holds;
+  j["planner"] = {{"solves", s.planner_solve_ms.size()},
+                  {"failures", s.planner_failures},
+                  {"median_ms", Quantile(s.planner_solve_ms, 0.5)},
+                  {"p90_ms", Quantile(s.planner_solve_ms, 0.9)},
+                  {"max_ms", Quantile(s.planner_solve_ms, 1.0)}};
+  j["estimator"] = {{"updates", s.estimator_updates},
+                    {"median_ms", Quantile(s.estimator_update_ms, 0.5)},
+                    {"p90_ms", Quantile(s.estimator_update_ms, 0.9)}};
+  nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
+  for (const BlockScore& b : match.blocks) {
+    if (b.scored_for != t) continue;
+    blocks.push_back({{"name", b.name},
+                      {"kind", ToString(b.kind)},
+                      {"altitude_mm", b.altitude_mm},
+                      {"side_bonus", b.side_bonus},
+                      {"points", b.points}});
+  }
+  j["blocks"] = blocks;
+  return j;
+}
+
+void PrintTeam(const char* label, const control::TeamResult& team, std::ostream& out) {
+  const control::PolicyStatistics& s = team.stats;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s (%s): picks %d/%d, interceptions %d/%d, places %d/%d, drops %d, towers "
+                "toppled %d, regrasps %d, collisions %d, failed skills %d, safe holds %d\n"
+                "    planner: %zu solves (%d failed), median %.1f ms, p90 %.1f ms, max %.1f ms; "
+                "estimator: %d updates, median %.2f ms\n",
+                label, control::ToString(team.policy), s.picks_succeeded, s.picks_attempted,
+                s.interceptions_succeeded, s.interceptions_attempted, s.places_succeeded,
+                s.places_attempted, s.drops, s.towers_toppled, s.regrasps, s.collisions,
+                s.skill_failures, s.safe_holds, s.planner_solve_ms.size(), s.planner_failures,
+                Quantile(s.planner_solve_ms, 0.5), Quantile(s.planner_solve_ms, 0.9),
+                Quantile(s.planner_solve_ms, 1.0), s.estimator_updates,
+                Quantile(s.estimator_update_ms, 0.5));
+  out << line;
+}
+
+}  // namespace
+
+void RegisterMatchCommand(CLI::App& app, Action& action) {
+  CLI::App* cmd = app.add_subcommand(
+      "match", "Play one simulated 60 s match between two policies; print the referee's "
+               "scoreboard and each team's statistics");
+  struct Flags {
+    std::string red = "optimal";
+    std::string blue = "seed";
+    std::uint64_t seed = 1;
+    double duration_s = 60.0;
+    std::string sensing = "camera";
+    std::string replay;
+    bool json = false;
+    bool verbose = false;
+  };
+  auto flags = std::make_shared<Flags>();
+  const std::vector<std::string> policies = {"optimal", "seed", "none"};
+  cmd->add_option("--red", flags->red, "red's policy")
+      ->check(CLI::IsMember(policies))
+      ->capture_default_str();
+  cmd->add_option("--blue", flags->blue, "blue's policy")
+      ->check(CLI::IsMember(policies))
+      ->capture_default_str();
+  cmd->add_option("--seed", flags->seed, "world seed (blocks and sensing)")->capture_default_str();
+  cmd->add_option("--duration", flags->duration_s, "match length (s of simulated time)")
+      ->check(CLI::Range(0.02, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--sensing", flags->sensing,
+                  "exact: the course's exact poses at 50 Hz; camera: 30 Hz, 50 ms latency, "
+                  "1 mm and 1 degree noise, 2 % dropouts")
+      ->check(CLI::IsMember({"exact", "camera"}))
+      ->capture_default_str();
+  cmd->add_option("--replay", flags->replay, "write a replay (JSON Lines, docs/REPLAY_FORMAT.md)");
+  cmd->add_flag("--json", flags->json, "print the result as JSON");
+  cmd->add_flag("--verbose", flags->verbose, "also list every skill each policy ran");
+  cmd->callback([&action, flags] {
+    action = [flags] {
+      control::MatchOptions options;
+      options.seed = flags->seed;
+      options.duration_s = flags->duration_s;
+      options.sensing = flags->sensing == "exact" ? sim::SensingConfig::Exact()
+                                                  : sim::SensingConfig::Camera();
+      if (!control::ParsePolicyKind(flags->red, &options.red) ||
+          !control::ParsePolicyKind(flags->blue, &options.blue)) {
+        throw BadInput("match: unknown policy");
+      }
+      options.replay_path = flags->replay;
+      std::string why;
+      if (!options.IsValid(&why)) throw BadInput("match: " + why);
+      const control::MatchResult r = control::PlayMatch(options);
+      if (flags->json) {
+        nlohmann::ordered_json out;
+        out["seed"] = flags->seed;
+        out["duration_s"] = flags->duration_s;
+        out["sensing"] = options.sensing.name;
+        out["red"] = TeamToJson(r.red, r.score.red, r.score, Team::kRed);
+        out["blue"] = TeamToJson(r.blue, r.score.blue, r.score, Team::kBlue);
+        out["winner"] = ToString(r.score.winner);
+        out["tiebreak"] = r.score.decided_by == DecidedBy::kScore
+                              ? nlohmann::ordered_json(nullptr)
+                              : nlohmann::ordered_json(ToString(r.score.decided_by));
+        out["wall_time_s"] = r.wall_time_s;
+        std::cout << out.dump(2) << "\n";
+      } else {
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "seed %llu: red %s against blue %s, %.0f s, sensing %s; %.2f s of wall time\n\n",
+                      static_cast<unsigned long long>(flags->seed), flags->red.c_str(),
+                      flags->blue.c_str(), r.sim_time_s, options.sensing.name.c_str(),
+                      r.wall_time_s);
+        std::cout << line;
+        PrintScoreReport(r.score, std::cout);
+        std::cout << "\n";
+        PrintTeam("red ", r.red, std::cout);
+        PrintTeam("blue", r.blue, std::cout);
+        if (flags->verbose) {
+          for (const auto* team : {&r.red, &r.blue}) {
+            std::cout << "\n" << (team == &r.red ? "red" : "blue") << " skills:\n";
+            for (const control::SkillRecord& k : team->stats.skills) {
+              std::snprintf(line, sizeof line, "  %6.2f-%6.2f %-12s %-14s %s%s\n", k.t_start_s,
+                            k.t_end_s, k.skill.c_str(), k.target.c_str(),
+                            k.succeeded ? "ok" : "FAILED: ", k.failure.c_str());
+              std::cout << line;
+            }
+          }
+        }
+        if (!flags->replay.empty()) std::cout << "\nreplay written to " << flags->replay << "\n";
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace lynxstack::app
