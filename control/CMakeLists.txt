@@ -12,6 +12,8 @@ lynxstack_add_module(NAME control
     grasp_geometry.cc
     pick_skill.cc
     place_skill.cc
+    intercept_skill.cc
+    turntable_prediction.cc
     placement.cc
     tower.cc
     skill_policy.cc

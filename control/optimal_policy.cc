@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "lynxstack/control/grasp_geometry.h"
+#include "lynxstack/control/intercept_skill.h"
+#include "lynxstack/control/turntable_prediction.h"
 #include "lynxstack/control/pick_skill.h"
 #include "lynxstack/control/place_skill.h"
 #include "lynxstack/control/placement.h"
@@ -30,7 +32,8 @@ std::vector<Column> Obstacles(const BlockMemory& memory, const std::string& exce
 }  // namespace
 
 OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
-    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true), options_(options) {}
+    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true), options_(options),
+      planner_(std::make_unique<ocp::InterceptionPlanner>(model())) {}
 
 OptimalPolicy::~OptimalPolicy() = default;
 
@@ -65,7 +68,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
       if (cost < best.cost) best = {&b, g, cost};
     }
   }
-  if (best.block == nullptr) return nullptr;
+  if (best.block == nullptr) return DecideIntercept(ctx);
   PickOptions po;
   po.squeeze_mm = options_.squeeze_mm;
   holding_.reset();
@@ -88,6 +91,35 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
                                       Obstacles(ctx.memory, holding_->name));
 }
 
+unsigned OptimalPolicy::WhiteFaceMask(const SkillContext& ctx, const std::string& block) const {
+  const RememberedBlock* b = ctx.memory.Find(block);
+  const estimators::TurntableEstimate& e = ctx.tracker.estimate();
+  const estimators::BlockTrack* track = e.Find(block);
+  if (b == nullptr || track == nullptr) return ocp::kAllFaces;
+  const double white = WhiteFaceHeading(b->X_BC.linear());
+  if (!std::isfinite(white)) return ocp::kAllFaces;
+  // Both headings turn at the table's rate: compare them at the sample's time.
+  const double yaw = BlockMotionInBase(e, *track, ctx.memory.X_BW()).Yaw(b->latest.capture_time_s);
+  const double quarter = M_PI / 2;
+  const long k = std::lround((TopGraspYawForWhiteOnTop(white) - yaw) / quarter);
+  return 1u << unsigned(((k % 4) + 4) % 4);
+}
+
+std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
+  if (!ctx.tracker.has_estimate()) return nullptr;
+  // The first tracked block on the table (a choice by time and value comes next).
+  for (const estimators::BlockTrack& track : ctx.tracker.estimate().tracks) {
+    const RememberedBlock* b = ctx.memory.Find(track.name);
+    if (b == nullptr || b->place != BlockPlace::kTurntable) continue;
+    const auto failed = failed_at_s_.find(b->name);
+    if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) continue;
+    InterceptOptions io;
+    io.squeeze_mm = options_.squeeze_mm;
+    return std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io);
+  }
+  return nullptr;
+}
+
 void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   if (auto* pick = dynamic_cast<TopPickSkill*>(&skill)) {
@@ -95,6 +127,15 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
       holding_ = pick->held();
     } else {
       failed_at_s_[pick->block()] = t;
+      ctx.arm.set_gripper_mm(30.0);
+    }
+    return;
+  }
+  if (auto* intercept = dynamic_cast<InterceptSkill*>(&skill)) {
+    if (status == SkillStatus::kSucceeded) {
+      holding_ = intercept->held();
+    } else {
+      failed_at_s_[intercept->target()] = t;
       ctx.arm.set_gripper_mm(30.0);
     }
     return;

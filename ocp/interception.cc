@@ -87,7 +87,7 @@ struct InterceptionPlanner::Impl {
 
   InterceptionResult Solve(const JointVector& q0, const JointVector& qd0, double t0,
                            const BlockMotion& block, const std::vector<const BlockMotion*>& others,
-                           bool warm) {
+                           bool warm, unsigned face_mask = kAllFaces) {
     InterceptionResult result;
     std::string why;
     if (!options.IsValid(&why)) {
@@ -119,7 +119,8 @@ struct InterceptionPlanner::Impl {
         face = last_face;
       } else {
         start.x.resize(kNumVariables);
-        if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &start.x, &face, attempt)) {
+        if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &start.x, &face, attempt,
+                                      face_mask)) {
           if (attempt > 0) break;  // keep the failed run's status
           result.status = InterceptionStatus::kNoStart;
           result.message = others.empty()
@@ -186,8 +187,9 @@ InterceptionPlanner::~InterceptionPlanner() = default;
 
 InterceptionResult InterceptionPlanner::Plan(const JointVector& q0, const JointVector& qd0,
                                              double t0_s, const BlockMotion& block,
-                                             const std::vector<const BlockMotion*>& others) {
-  return impl_->Solve(q0, qd0, t0_s, block, others, false);
+                                             const std::vector<const BlockMotion*>& others,
+                                             unsigned face_mask) {
+  return impl_->Solve(q0, qd0, t0_s, block, others, false, face_mask);
 }
 
 InterceptionResult InterceptionPlanner::Replan(const JointVector& q0, const JointVector& qd0,

@@ -359,7 +359,7 @@ Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
                     const JointVector& q0, double t0, const BlockMotion& block,
                     const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
-                    int skip) {
+                    int skip, unsigned face_mask) {
   IkOptions ik;
   ik.q_reference = q0;
   const JointVector vmax = model.velocity_limits();
@@ -368,6 +368,7 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
     const double ta = t0 + T, tg = ta + options.descent_duration_s;
     double best = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 4; ++k) {
+      if ((face_mask & (1u << k)) == 0) continue;
       // The open fingers must come down clear of the neighbours.
       if (ClearanceToOthers(model.gripper, block.Position(tg), block.Yaw(tg) + k * M_PI / 2, others, tg) <
           kFingerClearanceMarginM) {

@@ -79,10 +79,11 @@ class InterceptionNlp final : public TrajectoryNlp {
 // joint velocities that move the gripper with the block; only faces whose
 // open fingers clear the `others` at the grasp (finger_clearance.h). The
 // first duration with a plausible grasp, or with skip > 0 the one after
-// `skip` such durations (for a retry). False if none.
+// `skip` such durations (for a retry). Only the faces whose bit is set in
+// face_mask (bit k: face k) are tried. False if none.
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
                     const JointVector& q0, double t0, const BlockMotion& block,
                     const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
-                    int skip = 0);
+                    int skip = 0, unsigned face_mask = kAllFaces);
 
 }  // namespace lynxstack::ocp::internal

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "lynxstack/control/skill_policy.h"
+#include "lynxstack/ocp/interception.h"
 
 namespace lynxstack::control {
 
@@ -31,8 +32,13 @@ class OptimalPolicy final : public SkillPolicy {
 
   std::unique_ptr<Skill> DecidePick(SkillContext& ctx);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
+  std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
+  // The faces whose grasp turns the block's white face up under the
+  // stacking grip (kAllFaces if none can).
+  unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
 
   OptimalPolicyOptions options_;
+  std::unique_ptr<ocp::InterceptionPlanner> planner_;
   std::optional<HeldBlock> holding_;
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;

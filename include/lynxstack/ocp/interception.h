@@ -82,6 +82,10 @@ struct InterceptionOptions {
 
 using InterceptionStatus = PlanStatus;  // kNoStart: no top grasp reachable within the horizon
 
+// Which faces a plan may close the fingers across: bit k for face k (the
+// fingers along the block motion's yaw + k pi/2).
+inline constexpr unsigned kAllFaces = 0xF;
+
 struct InterceptionPlan {
   double t0_s = 0.0;
   QuinticSegment approach;
@@ -125,10 +129,12 @@ class InterceptionPlanner {
   // A cold solve from (q0, qd0) at t0 towards `block`. `others`: the other
   // blocks near it (predictions, same frame); the fingers come down on a
   // face whose open fingers clear them by 2 mm (kNoStart if no face does),
-  // and a plan that would touch one is kInfeasible. Never throws.
+  // and a plan that would touch one is kInfeasible. Only the faces in
+  // face_mask are tried (kNoStart if none of them has a start). Never throws.
   InterceptionResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
                           const BlockMotion& block,
-                          const std::vector<const BlockMotion*>& others = {});
+                          const std::vector<const BlockMotion*>& others = {},
+                          unsigned face_mask = kAllFaces);
   // A warm re-solve from the last plan (shifted to the new t0) when there is
   // one, else a cold solve.
   InterceptionResult Replan(const JointVector& q0, const JointVector& qd0, double t0_s,

@@ -1,0 +1,138 @@
+#include "lynxstack/control/intercept_skill.h"
+
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "lynxstack/control/turntable_prediction.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/inverse_kinematics.h"
+
+namespace lynxstack::control {
+
+InterceptSkill::InterceptSkill(std::string block, ocp::InterceptionPlanner& planner,
+                               unsigned face_mask, const InterceptOptions& options)
+    : block_(std::move(block)), planner_(planner), face_mask_(face_mask), options_(options) {
+  held_.name = block_;
+}
+
+bool InterceptSkill::PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const {
+  const estimators::TurntableEstimate& e = ctx.tracker.estimate();
+  const estimators::BlockTrack* track = e.Find(block_);
+  if (!ctx.tracker.has_estimate() || track == nullptr) return false;
+  *p_B = BlockMotionInBase(e, *track, ctx.memory.X_BW()).Position(plan_.t_grasp_s());
+  return true;
+}
+
+bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
+  const double t = ctx.obs.t_s;
+  const estimators::TurntableEstimate& e = ctx.tracker.estimate();
+  const estimators::BlockTrack* track = e.Find(block_);
+  if (!ctx.tracker.has_estimate() || track == nullptr) {
+    *why = "the tracker has no estimate of the block";
+    return false;
+  }
+  const Eigen::Isometry3d& X_BW = ctx.memory.X_BW();
+  const ocp::TurntableBlockMotion motion = BlockMotionInBase(e, *track, X_BW);
+  std::vector<ocp::TurntableBlockMotion> neighbours;
+  for (const estimators::BlockTrack& other : e.tracks) {
+    if (other.name != block_) neighbours.push_back(BlockMotionInBase(e, other, X_BW));
+  }
+  std::vector<const ocp::BlockMotion*> others;
+  for (const auto& n : neighbours) others.push_back(&n);
+  JointVector q0, qd0;
+  ctx.arm.Reference(t, &q0, &qd0);
+  const auto start = std::chrono::steady_clock::now();
+  const ocp::InterceptionResult r = warm ? planner_.Replan(q0, qd0, t, motion, others)
+                                         : planner_.Plan(q0, qd0, t, motion, others, face_mask_);
+  ctx.stats.planner_solve_ms.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  last_plan_s_ = t;
+  if (!r.ok()) {
+    ++ctx.stats.planner_failures;
+    *why = std::string("interception plan: ") + ocp::ToString(r.status) + " (" + r.message + ")";
+    return false;
+  }
+  plan_ = r.plan;
+  planned_grasp_B_ = motion.Position(plan_.t_grasp_s());
+  ctx.arm.Follow(JointPath::FromPlan(plan_));
+  return true;
+}
+
+SkillStatus InterceptSkill::Step(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  switch (phase_) {
+    case Phase::kPlan: {
+      std::string why;
+      arm.set_gripper_mm(options_.open_mm);
+      planner_.Reset();
+      if (!Solve(ctx, /*warm=*/false, &why)) return Fail(why);
+      ++ctx.stats.interceptions_attempted;
+      phase_ = Phase::kApproach;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kApproach: {
+      Eigen::Vector3d predicted;
+      if (!PredictGrasp(ctx, &predicted)) return Fail("the tracker lost the block");
+      const double deviation = (predicted - planned_grasp_B_).norm();
+      const bool may_replan = t < plan_.t_approach_s() - options_.replan_cutoff_s &&
+                              replans_ < options_.max_replans &&
+                              t - last_plan_s_ >= options_.replan_min_interval_s;
+      if (deviation > options_.replan_tolerance_m && may_replan) {
+        std::string why;
+        ++replans_;
+        if (!Solve(ctx, /*warm=*/true, &why) && deviation > options_.abort_deviation_m) {
+          return Fail(why);
+        }
+      } else if (deviation > options_.abort_deviation_m && t < plan_.t_approach_s()) {
+        return Fail("the prediction moved " + std::to_string(1e3 * deviation) +
+                    " mm with no re-plan left");
+      }
+      if (t < plan_.t_grasp_s()) return SkillStatus::kRunning;
+      arm.set_gripper_mm(options_.squeeze_mm);
+      phase_ = Phase::kCoMove;
+      [[fallthrough]];
+    }
+    case Phase::kCoMove: {
+      if (t < plan_.t_end_s()) return SkillStatus::kRunning;
+      // Straight up, or up and towards the base when straight up has no IK
+      // (the far side of the table).
+      const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
+      const Eigen::Vector3d radial = Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+      bool lifted = false;
+      for (const double pull : {0.0, 0.02, 0.04}) {
+        Eigen::Isometry3d X_up = X;
+        X_up.translation() += options_.lift_height_m * Eigen::Vector3d::UnitZ() - pull * radial;
+        if (arm.MoveLine(t, X_up, options_.lift_duration_s)) {
+          lifted = true;
+          break;
+        }
+      }
+      if (!lifted) return Fail("no lift from the grasp");
+      phase_ = Phase::kLift;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kLift:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      phase_end_s_ = t + options_.verify_timeout_s;
+      phase_ = Phase::kVerify;
+      [[fallthrough]];
+    case Phase::kVerify: {
+      const RememberedBlock* b = ctx.memory.Find(block_);
+      if (b != nullptr && b->latest.capture_time_s >= phase_end_s_ - options_.verify_timeout_s &&
+          b->place == BlockPlace::kHeld &&
+          b->latest.X_WB.translation().z() >
+              course::kTurntableTopZM + 0.5 * course::kBlockEdgeM + options_.min_lifted_height_m) {
+        held_.X_EC = b->X_EC;
+        ++ctx.stats.interceptions_succeeded;
+        return SkillStatus::kSucceeded;
+      }
+      if (t >= phase_end_s_) return Fail("the block is not in the gripper after the lift");
+      return SkillStatus::kRunning;
+    }
+  }
+  return Fail("unknown phase");
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,73 @@
+#pragma once
+
+// Taking a block off the turning table: the tracker's prediction of the
+// block (turntable_prediction.h), Ipopt's interception plan from the arm's
+// reference state (ocp/interception.h: approach to a hover point moving
+// with the block, descent onto it, co-moving while the fingers close), warm
+// re-plans while approaching when the prediction of the grasp moves by more
+// than a tolerance, then a lift straight up (pulled towards the base when
+// straight up has no inverse kinematics). Success is judged from the
+// sensing: after the lift the block is seen between the fingers, above the
+// table.
+//
+// Re-plans happen on events, not every tick, within a budget: each costs
+// milliseconds of Ipopt and shifts the grasp a little later.
+
+#include <string>
+#include <vector>
+
+#include "lynxstack/control/skill.h"
+#include "lynxstack/ocp/interception.h"
+
+namespace lynxstack::control {
+
+struct InterceptOptions {
+  double replan_tolerance_m = 0.002;   // the predicted grasp moved this far
+  double replan_min_interval_s = 0.1;
+  int max_replans = 8;
+  double replan_cutoff_s = 0.05;       // no re-plan later than this before the descent
+  double abort_deviation_m = 0.008;    // a prediction this far off with no new plan: give up
+  double squeeze_mm = -15.0;
+  double open_mm = 30.0;
+  double lift_height_m = 0.05;
+  double lift_duration_s = 0.3;
+  double verify_timeout_s = 0.3;
+  double min_lifted_height_m = 0.02;   // above the table's blocks' centres
+};
+
+class InterceptSkill : public Skill {
+ public:
+  // `planner` is the policy's (one per process: MUMPS). face_mask as
+  // InterceptionPlanner::Plan.
+  InterceptSkill(std::string block, ocp::InterceptionPlanner& planner, unsigned face_mask,
+                 const InterceptOptions& options = {});
+  const char* name() const override { return "intercept"; }
+  SkillStatus Step(SkillContext& ctx) override;
+  std::string target() const override { return block_; }
+  const HeldBlock& held() const { return held_; }
+  int replans() const { return replans_; }
+  // The planned grasp time and the gripper's position then (base frame), for
+  // overlays; zero before a plan.
+  double t_grasp_s() const { return plan_.t_grasp_s(); }
+
+ private:
+  enum class Phase { kPlan, kApproach, kCoMove, kLift, kVerify };
+  // Plans (cold or warm) from the arm's reference at t; records the time.
+  bool Solve(SkillContext& ctx, bool warm, std::string* why);
+  // The prediction of the block's centre at the plan's grasp time, base frame.
+  bool PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const;
+
+  std::string block_;
+  ocp::InterceptionPlanner& planner_;
+  unsigned face_mask_;
+  InterceptOptions options_;
+  Phase phase_ = Phase::kPlan;
+  ocp::InterceptionPlan plan_;
+  Eigen::Vector3d planned_grasp_B_ = Eigen::Vector3d::Zero();
+  double last_plan_s_ = -1e9;
+  int replans_ = 0;
+  double phase_end_s_ = 0.0;
+  HeldBlock held_;
+};
+
+}  // namespace lynxstack::control
