@@ -111,7 +111,7 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
 }
 
 bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double duration_s,
-                         double knot_dt_s) {
+                         double knot_dt_s, double max_orientation_error_rad) {
   JointVector q0, qd0;
   path_.Sample(t_s, &q0, &qd0);
   const Eigen::Isometry3d X0 = EndEffectorPose(model_, q0);
@@ -127,7 +127,7 @@ bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double d
     X.translation() = (1.0 - s) * X0.translation() + s * X_BE_end.translation();
     ik.q_reference = knots.back();
     const IkResult r = SolveIk(model_, X, ik);
-    if (!r.exact()) return false;
+    if (!r.has_solution() || r.orientation_error_rad > max_orientation_error_rad) return false;
     knots.push_back(r.solutions.front());
   }
   const double h = duration_s / n;

@@ -125,6 +125,7 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
           b->latest.X_WB.translation().z() >
               course::kTurntableTopZM + 0.5 * course::kBlockEdgeM + options_.min_lifted_height_m) {
         held_.X_EC = b->X_EC;
+        held_.X_EC.translation() = b->p_E_mean;
         ++ctx.stats.interceptions_succeeded;
         return SkillStatus::kSucceeded;
       }

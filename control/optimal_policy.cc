@@ -17,6 +17,7 @@ namespace lynxstack::control {
 namespace {
 
 constexpr double kRetryAfterS = 3.0;
+constexpr int kMaxPlaceFailures = 3;
 
 // The columns every move keeps above: the blocks on the platforms and the
 // turntable and the tower (all but `except`).
@@ -59,10 +60,12 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     CubeGraspOptions go;
     go.include_side_grasps = false;
     go.q_reference = q_ref;
-    for (const CubeGrasp& g : FeasibleCubeGrasps(model(), b.X_BC, go)) {
-      const Eigen::Isometry3d X_EC(g.X_BE.inverse() * b.X_BC);
+    Eigen::Isometry3d X_BC = b.X_BC;
+    X_BC.translation() = b.p_B_mean;
+    for (const CubeGrasp& g : FeasibleCubeGrasps(model(), X_BC, go)) {
+      const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
       const std::optional<PlacementChoice> place =
-          ChoosePlacement(model(), X_EC, tower.next_B, 0.03, g.q);
+          ChoosePlacement(model(), X_EC, tower.next_B, 0.03, g.q, GoalCenterB(team()));
       if (!place) continue;
       const double cost = (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
       if (cost < best.cost) best = {&b, g, cost};
@@ -80,14 +83,15 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
   const std::optional<PlacementChoice> place =
-      ChoosePlacement(model(), holding_->X_EC, tower.next_B, 0.03, ctx.arm.ReferenceQ(t));
+      ChoosePlacement(model(), holding_->X_EC, tower.next_B, 0.03, ctx.arm.ReferenceQ(t),
+                      GoalCenterB(team()));
   if (!place) {
     holding_.reset();  // nowhere to put it: let go where it is (counted as a drop)
     ++stats().drops;
     ctx.arm.set_gripper_mm(30.0);
     return nullptr;
   }
-  return std::make_unique<PlaceSkill>(*holding_, tower.next_B, place->R_BE,
+  return std::make_unique<PlaceSkill>(*holding_, tower.next_B, place->R_BE, place->stacking_grip,
                                       Obstacles(ctx.memory, holding_->name));
 }
 
@@ -140,7 +144,16 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
     }
     return;
   }
-  if (dynamic_cast<PlaceSkill*>(&skill) != nullptr) {
+  if (auto* place = dynamic_cast<PlaceSkill*>(&skill)) {
+    // A place that failed before letting go keeps the block for another
+    // try, a few times; the block is let go only where it was (a drop).
+    const RememberedBlock* b = ctx.memory.Find(place->target());
+    if (status == SkillStatus::kFailed && !place->released() && b != nullptr &&
+        b->place == BlockPlace::kHeld && ++place_failures_ < kMaxPlaceFailures) {
+      return;
+    }
+    if (status == SkillStatus::kFailed && !place->released()) ++stats().drops;
+    place_failures_ = 0;
     holding_.reset();
     ctx.arm.set_gripper_mm(30.0);
   }

@@ -82,6 +82,7 @@ SkillStatus TopPickSkill::Step(SkillContext& ctx) {
           b->place == BlockPlace::kHeld &&
           b->X_BC.translation().z() > block_z_before_ + 0.5 * options_.lift_height_m) {
         held_.X_EC = b->X_EC;
+        held_.X_EC.translation() = b->p_E_mean;
         ++ctx.stats.picks_succeeded;
         return SkillStatus::kSucceeded;
       }

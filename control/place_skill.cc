@@ -2,24 +2,21 @@
 
 #include <utility>
 
+#include "lynxstack/control/placement.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
 
 PlaceSkill::PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
-                       const Eigen::Matrix3d& R_BE_place, std::vector<Column> obstacles,
-                       const PlaceOptions& options)
+                       const Eigen::Matrix3d& R_BE_place, bool stacking_grip,
+                       std::vector<Column> obstacles, const PlaceOptions& options)
     : held_(held), p_B_target_(p_B_target), R_BE_place_(R_BE_place),
-      obstacles_(std::move(obstacles)), options_(options) {}
+      stacking_grip_(stacking_grip), obstacles_(std::move(obstacles)), options_(options) {}
 
 Eigen::Isometry3d PlaceSkill::GripperTarget() const {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R_BE_place_;
-  // The block's centre is X_BE * p_EC: solve X_BE * p_EC = target (raised by
-  // the release gap).
-  const Eigen::Vector3d target = p_B_target_ + options_.release_gap_m * Eigen::Vector3d::UnitZ();
-  X.translation() = target - R_BE_place_ * held_.X_EC.translation();
-  return X;
+  return GripperPoseForBlock(held_.X_EC,
+                             p_B_target_ + options_.release_gap_m * Eigen::Vector3d::UnitZ(),
+                             R_BE_place_, stacking_grip_);
 }
 
 SkillStatus PlaceSkill::Step(SkillContext& ctx) {
@@ -47,6 +44,8 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
         ++ctx.stats.drops;
         return Fail("dropped on the way to the tower");
       }
+      // The grip's offset, averaged over the samples while carried.
+      if (b->samples_in_mean_E > 0) held_.X_EC.translation() = b->p_E_mean;
       if (!arm.Done(t)) return SkillStatus::kRunning;
       if (!arm.MoveLine(t, GripperTarget(), options_.descend_duration_s)) {
         return Fail("no straight descent onto the target");

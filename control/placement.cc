@@ -3,36 +3,50 @@
 #include <cmath>
 #include <limits>
 
+#include "lynxstack/control/clearance.h"
 #include "lynxstack/control/grasp_geometry.h"
+#include "lynxstack/core/course_world.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
 
+Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
+                                      const Eigen::Vector3d& p_B_target,
+                                      const Eigen::Matrix3d& R_BE, bool stacking_grip) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R_BE;
+  X.translation() = p_B_target - R_BE * X_EC.translation();
+  if (stacking_grip) {
+    for (int k = 0; k < 4; ++k) {
+      X.linear() = StackingGripRotation(X.translation());
+      X.translation() = p_B_target - X.linear() * X_EC.translation();
+    }
+  }
+  return X;
+}
+
 std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
                                                const Eigen::Isometry3d& X_EC,
                                                const Eigen::Vector3d& p_B_target,
                                                double approach_height_m,
-                                               const JointVector& q_reference) {
+                                               const JointVector& q_reference,
+                                               const Eigen::Vector3d& plate_center_B) {
   std::optional<PlacementChoice> best;
   double best_cost = std::numeric_limits<double>::infinity();
-  const auto consider = [&](Eigen::Matrix3d R_BE, bool stacking) {
+  const auto consider = [&](const Eigen::Matrix3d& R, bool stacking) {
     IkOptions ik;
     ik.q_reference = q_reference;
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = p_B_target - R_BE * X_EC.translation();
-    if (stacking) {
-      // z_E must point from the base axis at the gripper's own centre, which
-      // moves with the rotation: a fixed point, a few iterations (the block
-      // is millimetres off the gripper centre, 0.3 m from the base).
-      for (int k = 0; k < 4; ++k) {
-        R_BE = StackingGripRotation(X.translation());
-        X.translation() = p_B_target - R_BE * X_EC.translation();
-      }
-    }
-    X.linear() = R_BE;
+    Eigen::Isometry3d X = GripperPoseForBlock(X_EC, p_B_target, R, stacking);
+    const Eigen::Matrix3d R_BE = X.linear();
     const IkResult at = SolveIk(model, X, ik);
     if (!at.exact()) return;
+    // Clear of the plate under the target.
+    const double half = 0.5 * course::kPlatformSizeM + 0.002;
+    for (const Eigen::Vector3d& p : GripperPoints(model, at.solutions.front())) {
+      const Eigen::Vector2d d = (p - plate_center_B).head<2>();
+      if (std::abs(d.x()) < half && std::abs(d.y()) < half && p.z() < plate_center_B.z() + 0.002) return;
+    }
     X.translation().z() += approach_height_m;
     if (!SolveIk(model, X, ik).exact()) return;
     PlacementChoice c;

@@ -9,7 +9,8 @@ Eigen::Vector3d GoalCenterB(Team team) {
   return X_WBase(team).inverse() * FindPlatform(PlatformKind::kGoal, team).top_center_W;
 }
 
-TowerView ViewTower(const BlockMemory& memory, const Eigen::Vector2d& base_xy_B) {
+TowerView ViewTower(const BlockMemory& memory, const Eigen::Vector2d& base_xy_B, double axis_pull,
+                    double max_step_m) {
   const double edge = course::kBlockEdgeM;
   const double plate_z = GoalCenterB(memory.team()).z();
   std::vector<const RememberedBlock*> in_goal;
@@ -25,7 +26,7 @@ TowerView ViewTower(const BlockMemory& memory, const Eigen::Vector2d& base_xy_B)
   Eigen::Vector2d axis = base_xy_B;
   double z_expected = plate_z + 0.5 * edge;
   for (const RememberedBlock* b : in_goal) {
-    const Eigen::Vector3d p = b->X_BC.translation();
+    const Eigen::Vector3d p = b->p_B_mean;
     if ((p.head<2>() - axis).norm() > (v.blocks.empty() ? 2.0 * edge : 0.5 * edge)) continue;
     if (std::abs(p.z() - z_expected) > 0.5 * edge) continue;
     if (v.blocks.empty()) v.bottom_B = p;
@@ -38,7 +39,12 @@ TowerView ViewTower(const BlockMemory& memory, const Eigen::Vector2d& base_xy_B)
   if (v.blocks.empty()) {
     v.next_B = Eigen::Vector3d(base_xy_B.x(), base_xy_B.y(), plate_z + 0.5 * edge);
   } else {
-    v.next_B = v.top_B + Eigen::Vector3d(0.0, 0.0, edge);
+    // Above the top block, pulled back towards the tower's axis (the bottom
+    // block's vertical) so that placement errors do not add up layer by
+    // layer into a lean; never more than max_step_m off the top block.
+    Eigen::Vector2d step = axis_pull * (v.bottom_B - v.top_B).head<2>();
+    if (step.norm() > max_step_m) step *= max_step_m / step.norm();
+    v.next_B = v.top_B + Eigen::Vector3d(step.x(), step.y(), edge);
     v.lean_m = (v.top_B - v.bottom_B).head<2>().norm();
   }
   return v;

@@ -56,9 +56,13 @@ class ArmMotion {
   // The gripper from the reference's pose at t along a straight line to
   // X_BE_end (positions blended by a quintic time scaling, orientation
   // slerped), by inverse kinematics nearest the previous sample every
-  // knot_dt_s. False, changing nothing, if a sample has no exact IK.
+  // knot_dt_s. A knot's orientation may be the nearest one the arm reaches
+  // (IK's projection: the slerp between two reachable orientations need not
+  // be reachable, e.g. for the stacking grip, whose z_E must point at the
+  // gripper from the base axis) when that is within max_orientation_error_rad.
+  // False, changing nothing, if a knot has no such solution.
   bool MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double duration_s,
-                double knot_dt_s = 0.04);
+                double knot_dt_s = 0.04, double max_orientation_error_rad = 0.02);
 
   void set_gripper_mm(double g) { gripper_mm_ = g; }
   double gripper_mm() const { return gripper_mm_; }

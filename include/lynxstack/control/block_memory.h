@@ -41,6 +41,15 @@ struct RememberedBlock {
   // The block's pose in the own gripper frame E when it was captured (from
   // the arm's measured configuration at the capture time).
   Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
+  // Averages over the samples since the block last moved: its centre in B
+  // while it rests (on a platform or the tower), its centre in E while held.
+  // A sample more than BlockMemoryOptions::still_tolerance_m from the
+  // average restarts it. Sensing noise averages out (1 mm a sample on the
+  // camera preset).
+  Eigen::Vector3d p_B_mean = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_E_mean = Eigen::Vector3d::Zero();
+  int samples_in_mean_B = 0;
+  int samples_in_mean_E = 0;
   // Whether the white face (the block's +z) points up (world z > 0.9).
   bool white_up() const { return latest.X_WB.linear()(2, 2) > 0.9; }
 };
@@ -49,6 +58,8 @@ struct BlockMemoryOptions {
   double gone_after_s = 1.0;        // unseen this long: gone
   double held_distance_m = 0.015;   // centre this close to the gripper centre: held
   double platform_margin_m = 0.005; // beyond a plate's edge and still on it
+  double still_tolerance_m = 0.003;
+  int max_samples_in_mean = 25;
 };
 
 class BlockMemory {

@@ -40,6 +40,7 @@ class OptimalPolicy final : public SkillPolicy {
   OptimalPolicyOptions options_;
   std::unique_ptr<ocp::InterceptionPlanner> planner_;
   std::optional<HeldBlock> holding_;
+  int place_failures_ = 0;  // of the block held
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
 };

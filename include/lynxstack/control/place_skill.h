@@ -34,10 +34,11 @@ struct PlaceOptions {
 class PlaceSkill : public Skill {
  public:
   // p_B_target: where the block's centre goes (base frame); R_BE_place the
-  // gripper's rotation there; obstacles to keep clear of on the way.
+  // gripper's rotation there, or the stacking grip (placement.h:
+  // GripperPoseForBlock); obstacles to keep clear of on the way.
   PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
-             const Eigen::Matrix3d& R_BE_place, std::vector<Column> obstacles,
-             const PlaceOptions& options = {});
+             const Eigen::Matrix3d& R_BE_place, bool stacking_grip,
+             std::vector<Column> obstacles, const PlaceOptions& options = {});
   const char* name() const override { return "place"; }
   SkillStatus Step(SkillContext& ctx) override;
   // The gripper pose that puts the block at the target.
@@ -51,6 +52,7 @@ class PlaceSkill : public Skill {
   HeldBlock held_;
   Eigen::Vector3d p_B_target_;
   Eigen::Matrix3d R_BE_place_;
+  bool stacking_grip_;
   std::vector<Column> obstacles_;
   PlaceOptions options_;
   Phase phase_ = Phase::kStart;

@@ -20,14 +20,26 @@ struct PlacementChoice {
   JointVector q;          // at the target
 };
 
+// The gripper pose that puts a block held at X_EC (its pose in E) with its
+// centre at p_B_target: gripper down at R_BE, or (stacking_grip) the
+// stacking grip, whose z_E points from the base axis at the gripper's own
+// centre, which moves with the rotation (a fixed point, a few iterations:
+// the block is millimetres off the gripper centre, 0.3 m from the base).
+Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
+                                      const Eigen::Vector3d& p_B_target,
+                                      const Eigen::Matrix3d& R_BE, bool stacking_grip);
+
 // X_EC: the block's pose in the gripper frame (it keeps it while held).
 // p_B_target: the block's centre on the tower; approach_height_m: the
 // approach point above it must be reachable too. q_reference ranks IK
-// solutions. nullopt if no grip reaches.
+// solutions. A grip whose palm or fingers would come within 2 mm of the
+// plate under the target (plate_top_z_m, its footprint around the target's
+// vertical) is not taken. nullopt if no grip reaches.
 std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
                                                const Eigen::Isometry3d& X_EC,
                                                const Eigen::Vector3d& p_B_target,
                                                double approach_height_m,
-                                               const JointVector& q_reference);
+                                               const JointVector& q_reference,
+                                               const Eigen::Vector3d& plate_center_B);
 
 }  // namespace lynxstack::control

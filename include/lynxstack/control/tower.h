@@ -24,9 +24,13 @@ struct TowerView {
 };
 
 // The tower whose bottom is nearest `base_xy_B` (the goal's centre by
-// default) in the own goal. Blocks in the box but not on that tower's axis
-// (more than half an edge off it) are not counted in it.
-TowerView ViewTower(const BlockMemory& memory, const Eigen::Vector2d& base_xy_B);
+// default) in the own goal, from the blocks' averaged centres. Blocks in
+// the box but not on that tower (more than half an edge off the block below
+// or not one edge above it) are not counted in it. The next block goes on
+// the top one, moved towards the bottom one's vertical by axis_pull of
+// their horizontal offset, at most max_step_m.
+TowerView ViewTower(const BlockMemory& memory, const Eigen::Vector2d& base_xy_B,
+                    double axis_pull = 0.5, double max_step_m = 0.003);
 
 // The own goal's centre on its plate, base frame.
 Eigen::Vector3d GoalCenterB(Team team);
