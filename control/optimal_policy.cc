@@ -34,7 +34,11 @@ std::vector<Column> Obstacles(const BlockMemory& memory, const std::string& exce
 
 OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
     : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true), options_(options),
-      planner_(std::make_unique<ocp::InterceptionPlanner>(model())) {}
+      planner_(std::make_unique<ocp::InterceptionPlanner>(model(), [&] {
+        ocp::InterceptionOptions o;
+        o.approach_gripper_mm = options.intercept_open_mm;
+        return o;
+      }())) {}
 
 OptimalPolicy::~OptimalPolicy() = default;
 
@@ -119,6 +123,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) continue;
     InterceptOptions io;
     io.squeeze_mm = options_.squeeze_mm;
+    io.open_mm = options_.intercept_open_mm;
     return std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io);
   }
   return nullptr;

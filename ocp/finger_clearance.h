@@ -5,7 +5,8 @@
 //
 // In the horizontal plane each open finger is a rectangle in the gripper's
 // frame, x in [w_o, w_o + thickness] (and mirrored), |y| <= width / 2, with
-// w_o the open half width (GripperModel); a neighbouring 20 mm cube, any
+// w_o the half opening of the pads (GripperModel::HalfOpeningM of the
+// command the gripper comes down with); a neighbouring 20 mm cube, any
 // yaw, is its circumscribed disc (radius 10 sqrt(2) mm). The clearance is
 // the smaller of the two rectangle-to-disc distances; negative when they
 // overlap.
@@ -20,14 +21,15 @@
 namespace lynxstack::ocp::internal {
 
 // p_E: the gripper centre, psi: the heading of its x axis (both horizontal,
-// base frame); p_block: the neighbour's centre.
-double OpenFingerClearance(const GripperModel& gripper, const Eigen::Vector2d& p_E, double psi,
-                           const Eigen::Vector2d& p_block);
+// base frame); p_block: the neighbour's centre; half_opening_m: w_o.
+double OpenFingerClearance(const GripperModel& gripper, double half_opening_m,
+                           const Eigen::Vector2d& p_E, double psi, const Eigen::Vector2d& p_block);
 
 // The smallest clearance to any of `others` at time t (+infinity if none),
 // the gripper at p_E heading psi; only neighbours whose top the finger tips
 // (5 mm past the gripper centre) are below, within 2 mm, count.
-double ClearanceToOthers(const GripperModel& gripper, const Eigen::Vector3d& p_E, double psi,
+double ClearanceToOthers(const GripperModel& gripper, double half_opening_m,
+                         const Eigen::Vector3d& p_E, double psi,
                          const std::vector<const BlockMotion*>& others, double t_s);
 
 // Fingers must clear neighbours by this much (m).

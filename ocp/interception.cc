@@ -33,6 +33,9 @@ bool InterceptionOptions::IsValid(std::string* why) const {
     return fail("keep-out radius and falloff must be > 0, its centre finite");
   }
   if (cold_start_retries < 0) return fail("cold_start_retries must be >= 0");
+  if (!(approach_gripper_mm >= 13.5 && approach_gripper_mm <= 30.0)) {
+    return fail("approach_gripper_mm must be in [13.5, 30] (the fingers 2 mm clear of the block)");
+  }
   if (!(min_approach_duration_s > 0 && max_approach_duration_s > min_approach_duration_s)) {
     return fail("need 0 < min_approach_duration < max_approach_duration");
   }
@@ -162,7 +165,9 @@ struct InterceptionPlanner::Impl {
         result.plan.Sample(t, &q, &qd);
         const Eigen::Isometry3d X = EndEffectorPose(model, q);
         const double psi = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
-        if (internal::ClearanceToOthers(model.gripper, X.translation(), psi, others, t) <
+        if (internal::ClearanceToOthers(model.gripper,
+                                        model.gripper.HalfOpeningM(options.approach_gripper_mm),
+                                        X.translation(), psi, others, t) <
             internal::kFingerClearanceMarginM) {
           result.status = InterceptionStatus::kInfeasible;
           result.message = "the open fingers would touch another block at t = " + std::to_string(t);

@@ -370,7 +370,8 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
     for (int k = 0; k < 4; ++k) {
       if ((face_mask & (1u << k)) == 0) continue;
       // The open fingers must come down clear of the neighbours.
-      if (ClearanceToOthers(model.gripper, block.Position(tg), block.Yaw(tg) + k * M_PI / 2, others, tg) <
+      if (ClearanceToOthers(model.gripper, model.gripper.HalfOpeningM(options.approach_gripper_mm),
+                            block.Position(tg), block.Yaw(tg) + k * M_PI / 2, others, tg) <
           kFingerClearanceMarginM) {
         continue;
       }

@@ -256,17 +256,17 @@ TEST(FingerClearance, RectangleToDiscDistances) {
   const double r = 0.01 * std::sqrt(2.0);
   const Eigen::Vector2d o(0.1, 0.2);
   // The target itself, at the centre: 23 mm to the inner faces.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o), 0.023 - r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o), 0.023 - r, 1e-12);
   // Beyond a finger along x_E, on both sides.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o + Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
-  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o - Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o - Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
   // In a finger's footprint: overlap by the radius.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o + Eigen::Vector2d(0.025, 0.003)), -r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0.025, 0.003)), -r, 1e-12);
   // Along y_E: to the finger's corner.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, o, 0.0, o + Eigen::Vector2d(0, 0.03)),
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0, 0.03)),
               std::hypot(0.023, 0.022) - r, 1e-12);
   // Turning the gripper a quarter turn swaps the two.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, o, M_PI / 2, o + Eigen::Vector2d(0, 0.05)), 0.05 - 0.028 - r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, M_PI / 2, o + Eigen::Vector2d(0, 0.05)), 0.05 - 0.028 - r, 1e-12);
 }
 
 // A neighbour 26 mm outwards on the table blocks the face whose fingers
@@ -286,7 +286,7 @@ TEST(InterceptionPlanner, OpenFingersClearTheNeighbours) {
     r.plan.Sample(t, &q, &qd);
     const Eigen::Isometry3d X = EndEffectorPose(model, q);
     const double psi = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
-    worst = std::min(worst, internal::ClearanceToOthers(model.gripper, X.translation(), psi, {&outside}, t));
+    worst = std::min(worst, internal::ClearanceToOthers(model.gripper, model.gripper.open_half_width_m, X.translation(), psi, {&outside}, t));
   }
   EXPECT_GE(worst, internal::kFingerClearanceMarginM - 1e-4);
   // The fingers close tangentially: x_E across the radial direction.

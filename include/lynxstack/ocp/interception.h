@@ -75,6 +75,10 @@ struct InterceptionOptions {
   double keep_out_falloff_m = 0.03;
   double corridor_radius_m = 0.005;
   double co_move_tolerance_m = 0.003;
+  // The gripper command (mm) the fingers come down with: fully open by
+  // default; less open, the pads clear more neighbours (they are checked at
+  // this opening), and must still clear the block by 2 mm a side (>= 13.5).
+  double approach_gripper_mm = 30.0;
   int cold_start_retries = 2;        // a failed cold Plan restarts from the next approach duration
 
   bool IsValid(std::string* why) const;
