@@ -59,13 +59,16 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
   const double required = std::min(margin_m, start_clearance - 1e-3);
   const double t_end = MoveTo(t_s, q1, limits);
   if (PathClearance(model_, path_, t_s, t_end, columns, X_EC_held) >= required) return t_end;
-  // Via the raised start and target, above the columns the direct move
-  // would enter; higher if the move between them still dips into one.
-  double top = 0.0;
+  // Via the start and the target raised above the columns the direct move
+  // would enter, each end above those nearer to it; higher if the move
+  // between them still dips into one.
+  const Eigen::Vector2d p_start = EndEffectorPose(model_, q0).translation().head<2>();
+  const Eigen::Vector2d p_end = EndEffectorPose(model_, q1).translation().head<2>();
+  double top_start = -1.0, top_end = -1.0;
   for (const Column& c : columns) {
-    if (PathClearance(model_, path_, t_s, t_end, {c}, X_EC_held) < required) {
-      top = std::max(top, c.top_z_m);
-    }
+    if (PathClearance(model_, path_, t_s, t_end, {c}, X_EC_held) >= required) continue;
+    double& top = (c.center_B - p_start).norm() < (c.center_B - p_end).norm() ? top_start : top_end;
+    top = std::max(top, c.top_z_m);
   }
   const auto raised = [&](const JointVector& q, double z_safe, JointVector* out) {
     Eigen::Isometry3d X = EndEffectorPose(model_, q);
@@ -85,9 +88,15 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
                                        limits.velocity_fraction));
   };
   for (int attempt = 0; attempt < 3; ++attempt) {
-    const double z_safe = top + margin_m + 0.01 * (attempt + 1);
-    JointVector a, b;
-    if (!raised(q0, z_safe, &a) || !raised(q1, z_safe, &b)) break;
+    const double extra = margin_m + 0.01 * (attempt + 1);
+    JointVector a = q0, b = q1;
+    if (top_start >= 0.0 && !raised(q0, top_start + extra, &a)) break;
+    if (top_end >= 0.0 && !raised(q1, top_end + extra, &b)) break;
+    if (attempt > 0) {
+      // Still dipping between them: both above everything in the way.
+      const double top = std::max(top_start, top_end) + extra;
+      if (!raised(q0, top, &a) || !raised(q1, top, &b)) break;
+    }
     path_ = before;
     MoveTo(t_s, a, limits);
     JointPath p = path_;

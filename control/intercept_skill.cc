@@ -43,8 +43,12 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
   JointVector q0, qd0;
   ctx.arm.Reference(t, &q0, &qd0);
   const auto start = std::chrono::steady_clock::now();
-  const ocp::InterceptionResult r = warm ? planner_.Replan(q0, qd0, t, motion, others)
-                                         : planner_.Plan(q0, qd0, t, motion, others, face_mask_);
+  ocp::InterceptionResult r = warm ? planner_.Replan(q0, qd0, t, motion, others)
+                                   : planner_.Plan(q0, qd0, t, motion, others, face_mask_);
+  // The preferred faces (the white face's) may all be blocked: any face then.
+  if (!warm && !r.ok() && face_mask_ != ocp::kAllFaces) {
+    r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces);
+  }
   ctx.stats.planner_solve_ms.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   last_plan_s_ = t;

@@ -69,7 +69,8 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     for (const CubeGrasp& g : FeasibleCubeGrasps(model(), X_BC, go)) {
       const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
       const std::optional<PlacementChoice> place =
-          ChoosePlacement(model(), X_EC, tower.next_B, 0.03, g.q, GoalCenterB(team()));
+          ChoosePlacement(model(), X_EC, tower.next_B, place_options_.release_gap_m,
+                          place_options_.approach_height_m, g.q, GoalCenterB(team()));
       if (!place) continue;
       const double cost = (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
       if (cost < best.cost) best = {&b, g, cost};
@@ -87,8 +88,8 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
   const std::optional<PlacementChoice> place =
-      ChoosePlacement(model(), holding_->X_EC, tower.next_B, 0.03, ctx.arm.ReferenceQ(t),
-                      GoalCenterB(team()));
+      ChoosePlacement(model(), holding_->X_EC, tower.next_B, place_options_.release_gap_m,
+                      place_options_.approach_height_m, ctx.arm.ReferenceQ(t), GoalCenterB(team()));
   if (!place) {
     holding_.reset();  // nowhere to put it: let go where it is (counted as a drop)
     ++stats().drops;
@@ -96,7 +97,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
     return nullptr;
   }
   return std::make_unique<PlaceSkill>(*holding_, tower.next_B, place->R_BE, place->stacking_grip,
-                                      Obstacles(ctx.memory, holding_->name));
+                                      Obstacles(ctx.memory, holding_->name), place_options_);
 }
 
 unsigned OptimalPolicy::WhiteFaceMask(const SkillContext& ctx, const std::string& block) const {

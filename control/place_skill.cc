@@ -62,11 +62,23 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       return SkillStatus::kRunning;
     case Phase::kRelease: {
       if (t < phase_end_s_) return SkillStatus::kRunning;
-      Eigen::Isometry3d X_up = GripperTarget();
-      X_up.translation().z() += options_.retreat_height_m;
-      if (!arm.MoveLine(t, X_up, options_.retreat_duration_s)) return Fail("no straight retreat");
-      phase_ = Phase::kRetreat;
-      return SkillStatus::kRunning;
+      // Straight up; near the edge of the workspace (gripper down over the
+      // first layer) less high, or up and towards the base.
+      const Eigen::Isometry3d X = GripperTarget();
+      const Eigen::Vector3d towards_base =
+          -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0.0).normalized();
+      for (const double up : {1.0, 0.75, 0.5}) {
+        for (const double pull : {0.0, 0.02}) {
+          Eigen::Isometry3d X_up = X;
+          X_up.translation() += up * options_.retreat_height_m * Eigen::Vector3d::UnitZ() +
+                                pull * towards_base;
+          if (arm.MoveLine(t, X_up, options_.retreat_duration_s)) {
+            phase_ = Phase::kRetreat;
+            return SkillStatus::kRunning;
+          }
+        }
+      }
+      return Fail("no straight retreat");
     }
     case Phase::kRetreat:
       if (!arm.Done(t)) return SkillStatus::kRunning;

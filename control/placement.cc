@@ -29,15 +29,16 @@ Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
 std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
                                                const Eigen::Isometry3d& X_EC,
                                                const Eigen::Vector3d& p_B_target,
-                                               double approach_height_m,
+                                               double release_gap_m, double approach_height_m,
                                                const JointVector& q_reference,
                                                const Eigen::Vector3d& plate_center_B) {
+  const Eigen::Vector3d p_release = p_B_target + release_gap_m * Eigen::Vector3d::UnitZ();
   std::optional<PlacementChoice> best;
   double best_cost = std::numeric_limits<double>::infinity();
   const auto consider = [&](const Eigen::Matrix3d& R, bool stacking) {
     IkOptions ik;
     ik.q_reference = q_reference;
-    Eigen::Isometry3d X = GripperPoseForBlock(X_EC, p_B_target, R, stacking);
+    Eigen::Isometry3d X = GripperPoseForBlock(X_EC, p_release, R, stacking);
     const Eigen::Matrix3d R_BE = X.linear();
     const IkResult at = SolveIk(model, X, ik);
     if (!at.exact()) return;
@@ -63,7 +64,7 @@ std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
   };
   // Gripper down at eight yaws (the block turns about the vertical only).
   for (int k = 0; k < 8; ++k) consider(TopGraspRotation(k * M_PI / 4), false);
-  consider(StackingGripRotation(p_B_target), true);
+  consider(StackingGripRotation(p_release), true);
   return best;
 }
 

@@ -37,8 +37,9 @@ struct InterceptOptions {
 
 class InterceptSkill : public Skill {
  public:
-  // `planner` is the policy's (one per process: MUMPS). face_mask as
-  // InterceptionPlanner::Plan.
+  // `planner` is the policy's (one per process: MUMPS). face_mask: the
+  // faces preferred (InterceptionPlanner::Plan); any face if none of them
+  // has a plan.
   InterceptSkill(std::string block, ocp::InterceptionPlanner& planner, unsigned face_mask,
                  const InterceptOptions& options = {});
   const char* name() const override { return "intercept"; }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "lynxstack/control/place_skill.h"
 #include "lynxstack/control/skill_policy.h"
 #include "lynxstack/ocp/interception.h"
 
@@ -42,6 +43,7 @@ class OptimalPolicy final : public SkillPolicy {
   unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
 
   OptimalPolicyOptions options_;
+  PlaceOptions place_options_;
   std::unique_ptr<ocp::InterceptionPlanner> planner_;
   std::optional<HeldBlock> holding_;
   int place_failures_ = 0;  // of the block held

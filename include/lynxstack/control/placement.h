@@ -30,15 +30,16 @@ Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
                                       const Eigen::Matrix3d& R_BE, bool stacking_grip);
 
 // X_EC: the block's pose in the gripper frame (it keeps it while held).
-// p_B_target: the block's centre on the tower; approach_height_m: the
-// approach point above it must be reachable too. q_reference ranks IK
+// p_B_target: the block's centre on the tower, where it is let go
+// release_gap_m above; approach_height_m: the approach point that far above
+// must be reachable too (PlaceSkill's poses). q_reference ranks IK
 // solutions. A grip whose palm or fingers would come within 2 mm of the
 // plate under the target (plate_top_z_m, its footprint around the target's
 // vertical) is not taken. nullopt if no grip reaches.
 std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
                                                const Eigen::Isometry3d& X_EC,
                                                const Eigen::Vector3d& p_B_target,
-                                               double approach_height_m,
+                                               double release_gap_m, double approach_height_m,
                                                const JointVector& q_reference,
                                                const Eigen::Vector3d& plate_center_B);
 
