@@ -51,16 +51,19 @@ void BlockMemory::Update(const sim::Observation& o, const LynxModel& model,
     b->X_BC = X_BW_ * s.X_WB;
     b->X_EC = EndEffectorPose(model, history.At(s.capture_time_s)).inverse() * b->X_BC;
     // Running means; a block on the turning table moves between samples.
-    const auto average = [&](const Eigen::Vector3d& p, bool still, Eigen::Vector3d* mean, int* n) {
-      if (!still || *n == 0 || (p - *mean).norm() > options_.still_tolerance_m) *n = 0;
-      *n = std::min(*n + 1, options_.max_samples_in_mean);
+    const auto average = [&](const Eigen::Vector3d& p, bool still, double tolerance, int max_n,
+                             Eigen::Vector3d* mean, int* n) {
+      if (!still || *n == 0 || (p - *mean).norm() > tolerance) *n = 0;
+      *n = std::min(*n + 1, max_n);
       *mean += (p - *mean) / double(*n);
       if (*n == 1) *mean = p;
     };
     const bool resting = b->place == BlockPlace::kOwnStaticA || b->place == BlockPlace::kOwnStaticB ||
                          b->place == BlockPlace::kOwnGoal;
-    average(b->X_BC.translation(), resting, &b->p_B_mean, &b->samples_in_mean_B);
-    average(b->X_EC.translation(), b->place == BlockPlace::kHeld, &b->p_E_mean, &b->samples_in_mean_E);
+    average(b->X_BC.translation(), resting, options_.still_tolerance_m,
+            options_.max_samples_in_mean, &b->p_B_mean, &b->samples_in_mean_B);
+    average(b->X_EC.translation(), b->place == BlockPlace::kHeld, options_.held_still_tolerance_m,
+            options_.max_samples_in_held_mean, &b->p_E_mean, &b->samples_in_mean_E);
   }
   for (RememberedBlock& b : blocks_) b.place = Classify(b, o.t_s, gripper_closed);
 }

@@ -47,12 +47,24 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       // The grip's offset, averaged over the samples while carried.
       if (b->samples_in_mean_E > 0) held_.X_EC.translation() = b->p_E_mean;
       if (!arm.Done(t)) return SkillStatus::kRunning;
-      if (!arm.MoveLine(t, GripperTarget(), options_.descend_duration_s)) {
+      descent_target_ = GripperTarget();
+      if (!arm.MoveLine(t, descent_target_, options_.descend_duration_s)) {
         return Fail("no straight descent onto the target");
       }
       phase_ = Phase::kDescend;
       return SkillStatus::kRunning;
     case Phase::kDescend:
+      // The block still settles between the pads after the grasp (they
+      // centre it as their squeezes equalise): follow it down to the end.
+      if (b->place == BlockPlace::kHeld && b->samples_in_mean_E > 0) {
+        held_.X_EC.translation() = b->p_E_mean;
+        const Eigen::Isometry3d target = GripperTarget();
+        const double remaining = arm.t_end_s() - t;
+        if ((target.translation() - descent_target_.translation()).norm() > options_.retarget_m &&
+            remaining > 0.06 && arm.MoveLine(t, target, remaining)) {
+          descent_target_ = target;
+        }
+      }
       if (!arm.Done(t)) return SkillStatus::kRunning;
       arm.set_gripper_mm(options_.open_mm);
       released_ = true;
@@ -63,12 +75,15 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
     case Phase::kRelease: {
       if (t < phase_end_s_) return SkillStatus::kRunning;
       // Straight up; near the edge of the workspace (gripper down over the
-      // first layer) less high, or up and towards the base.
+      // first layer) less high, or up and towards the base. The stacking
+      // grip also backs off along -z_E, so that the fingers are clear of the
+      // tower's column before the wrist turns them down.
       const Eigen::Isometry3d X = GripperTarget();
       const Eigen::Vector3d towards_base =
           -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0.0).normalized();
+      const double back = stacking_grip_ ? options_.stacking_back_off_m : 0.0;
       for (const double up : {1.0, 0.75, 0.5}) {
-        for (const double pull : {0.0, 0.02}) {
+        for (const double pull : {back, back + 0.02}) {
           Eigen::Isometry3d X_up = X;
           X_up.translation() += up * options_.retreat_height_m * Eigen::Vector3d::UnitZ() +
                                 pull * towards_base;
@@ -90,6 +105,8 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       const double off = (b->X_BC.translation() - p_B_target_).norm();
       if (fresh && b->place == BlockPlace::kOwnGoal && off < options_.placed_tolerance_m) {
         ++ctx.stats.places_succeeded;
+        ctx.stats.placement_error_mm.push_back(
+            1e3 * (b->X_BC.translation() - p_B_target_).head<2>().norm());
         return SkillStatus::kSucceeded;
       }
       if (t >= phase_end_s_) {

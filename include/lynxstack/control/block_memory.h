@@ -58,8 +58,15 @@ struct BlockMemoryOptions {
   double gone_after_s = 1.0;        // unseen this long: gone
   double held_distance_m = 0.015;   // centre this close to the gripper centre: held
   double platform_margin_m = 0.005; // beyond a plate's edge and still on it
+  // Resting blocks: samples within 3 mm of the mean join it, the last 25
+  // (1.3 mm a sample on the camera preset, 0.25 mm averaged). Held blocks
+  // settle between the fingers after a grasp (they centre themselves as the
+  // pads equalise their squeeze, millimetres over a fraction of a second):
+  // a short mean of the last 6 within 1.5 mm follows that.
   double still_tolerance_m = 0.003;
   int max_samples_in_mean = 25;
+  double held_still_tolerance_m = 0.0015;
+  int max_samples_in_held_mean = 6;
 };
 
 class BlockMemory {

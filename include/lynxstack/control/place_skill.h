@@ -24,9 +24,11 @@ struct PlaceOptions {
   double open_mm = 30.0;
   double release_duration_s = 0.15;
   double retreat_height_m = 0.04;
+  double stacking_back_off_m = 0.04;  // the stacking grip's retreat, towards the base
   double retreat_duration_s = 0.2;
   double verify_timeout_s = 0.3;
   double placed_tolerance_m = 0.006;  // seen within this of the target
+  double retarget_m = 0.0005;  // the descent follows the held block's offset past this
   double clearance_margin_m = 0.01;
   MotionLimits limits;
 };
@@ -58,6 +60,7 @@ class PlaceSkill : public Skill {
   Phase phase_ = Phase::kStart;
   double phase_end_s_ = 0.0;
   double release_time_s_ = 0.0;
+  Eigen::Isometry3d descent_target_ = Eigen::Isometry3d::Identity();
   bool released_ = false;
 };
 

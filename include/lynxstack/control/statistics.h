@@ -36,6 +36,9 @@ struct PolicyStatistics {
   int safe_holds = 0;       // commands replaced by a hold (non-finite)
   std::vector<double> planner_solve_ms;  // every planner solve
   std::vector<double> estimator_update_ms;
+  // Each successful place: how far from its target the block was seen
+  // after the release, horizontally (mm).
+  std::vector<double> placement_error_mm;
   std::vector<SkillRecord> skills;  // in order
 };
 
