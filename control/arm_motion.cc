@@ -70,32 +70,50 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
     double& top = (c.center_B - p_start).norm() < (c.center_B - p_end).norm() ? top_start : top_end;
     top = std::max(top, c.top_z_m);
   }
-  const auto raised = [&](const JointVector& q, double z_safe, JointVector* out) {
+  // q's gripper position with rotation R, raised until its lowest point is
+  // at z_safe.
+  const auto raised = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
+                          JointVector* out) {
     Eigen::Isometry3d X = EndEffectorPose(model_, q);
-    double lowest = X.translation().z();
-    for (const Eigen::Vector3d& p : GripperPoints(model_, q, X_EC_held)) lowest = std::min(lowest, p.z());
-    X.translation().z() += std::max(0.0, z_safe - lowest);
+    X.linear() = R;
     IkOptions ik;
     ik.q_reference = q;
+    for (int pass = 0; pass < 2; ++pass) {
+      const IkResult r = SolveIk(model_, X, ik);
+      if (!r.exact()) return false;
+      *out = r.solutions.front();
+      double lowest = X.translation().z();
+      for (const Eigen::Vector3d& p : GripperPoints(model_, *out, X_EC_held)) lowest = std::min(lowest, p.z());
+      if (lowest >= z_safe - 1e-4) return true;
+      X.translation().z() += z_safe - lowest;
+    }
     const IkResult r = SolveIk(model_, X, ik);
     if (!r.exact()) return false;
     *out = r.solutions.front();
     return true;
   };
+  const Eigen::Matrix3d R0 = EndEffectorPose(model_, q0).linear();
+  const Eigen::Matrix3d R1 = EndEffectorPose(model_, q1).linear();
   const auto leg = [&](const JointVector& from, const JointVector& to) {
     return std::max(limits.min_duration_s,
                     RestToRestDuration(model_, from, to, limits.acceleration_rad_per_s2,
                                        limits.velocity_fraction));
   };
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    const double extra = margin_m + 0.01 * (attempt + 1);
+  // Attempts: each end above its own columns, then both above everything
+  // in the way; each first with the start's orientation at the raised
+  // start, then turned to the target's up there (so the wrist does not
+  // swing the fingers down beside the start's obstacle, a tower).
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const bool both = attempt % 2 == 1;
+    const double extra = margin_m + 0.01 * (1 + int(both));
+    const Eigen::Matrix3d& Ra = attempt < 2 ? R0 : R1;
     JointVector a = q0, b = q1;
-    if (top_start >= 0.0 && !raised(q0, top_start + extra, &a)) break;
-    if (top_end >= 0.0 && !raised(q1, top_end + extra, &b)) break;
-    if (attempt > 0) {
-      // Still dipping between them: both above everything in the way.
+    if (!both) {
+      if (top_start >= 0.0 && !raised(q0, Ra, top_start + extra, &a)) continue;
+      if (top_end >= 0.0 && !raised(q1, R1, top_end + extra, &b)) continue;
+    } else {
       const double top = std::max(top_start, top_end) + extra;
-      if (!raised(q0, top, &a) || !raised(q1, top, &b)) break;
+      if (!raised(q0, Ra, top, &a) || !raised(q1, R1, top, &b)) continue;
     }
     path_ = before;
     MoveTo(t_s, a, limits);
