@@ -71,14 +71,17 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
     top = std::max(top, c.top_z_m);
   }
   // q's gripper position with rotation R, raised until its lowest point is
-  // at z_safe.
-  const auto raised = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
-                          JointVector* out) {
+  // at z_safe; pulled towards the base when that is out of reach (the far
+  // edge of the workspace).
+  const auto raised_at = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
+                             double pull, JointVector* out) {
     Eigen::Isometry3d X = EndEffectorPose(model_, q);
     X.linear() = R;
+    const Eigen::Vector3d radial(X.translation().x(), X.translation().y(), 0.0);
+    X.translation() -= pull * radial.normalized();
     IkOptions ik;
     ik.q_reference = q;
-    for (int pass = 0; pass < 2; ++pass) {
+    for (int pass = 0; pass < 3; ++pass) {
       const IkResult r = SolveIk(model_, X, ik);
       if (!r.exact()) return false;
       *out = r.solutions.front();
@@ -87,10 +90,14 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
       if (lowest >= z_safe - 1e-4) return true;
       X.translation().z() += z_safe - lowest;
     }
-    const IkResult r = SolveIk(model_, X, ik);
-    if (!r.exact()) return false;
-    *out = r.solutions.front();
-    return true;
+    return false;
+  };
+  const auto raised = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
+                          JointVector* out) {
+    for (const double pull : {0.0, 0.03, 0.06}) {
+      if (raised_at(q, R, z_safe, pull, out)) return true;
+    }
+    return false;
   };
   const Eigen::Matrix3d R0 = EndEffectorPose(model_, q0).linear();
   const Eigen::Matrix3d R1 = EndEffectorPose(model_, q1).linear();
