@@ -18,6 +18,8 @@ lynxstack_add_module(NAME control
     tower.cc
     skill_policy.cc
     optimal_policy.cc
+    seed_skills.cc
+    seed_policy.cc
     policy.cc
     match.cc
   PUBLIC lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp)

@@ -1,6 +1,7 @@
 #include "lynxstack/control/policy.h"
 
 #include "lynxstack/control/optimal_policy.h"
+#include "lynxstack/control/seed_policy.h"
 
 namespace lynxstack::control {
 namespace {
@@ -41,7 +42,7 @@ bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
 std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team) {
   switch (kind) {
     case PolicyKind::kNone: return std::make_unique<NonePolicy>();
-    case PolicyKind::kSeed: return std::make_unique<NonePolicy>();  // TODO seed
+    case PolicyKind::kSeed: return std::make_unique<SeedPolicy>(team);
     case PolicyKind::kOptimal: return std::make_unique<OptimalPolicy>(team);
   }
   return std::make_unique<NonePolicy>();

@@ -24,6 +24,7 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
     ++stats_.estimator_updates;
   }
   SkillContext ctx{o, memory_, history_, tracker_, arm_, stats_};
+  Observed(ctx);
   // A skill that ends hands over to the next within the same tick (at most
   // a few, so a policy that keeps failing cannot loop).
   for (int k = 0; k < 3; ++k) {

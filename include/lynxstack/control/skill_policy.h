@@ -27,6 +27,9 @@ class SkillPolicy : public Policy {
  protected:
   SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker);
 
+  // Called every tick before the skill steps (the seed policy reads the
+  // blocks' turning from it).
+  virtual void Observed(const SkillContext&) {}
   // The next skill, or nullptr to hold still this tick.
   virtual std::unique_ptr<Skill> Decide(SkillContext& ctx) = 0;
   // Called when the current skill ends (succeeded or failed).
