@@ -28,8 +28,8 @@ MatchResult PlayMatch(const MatchOptions& options) {
   std::optional<sim::ReplayWriter> replay;
   if (!options.replay_path.empty()) replay.emplace(options.replay_path, world);
 
-  std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed);
-  std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue);
+  std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed, options.red_options);
+  std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue, options.blue_options);
   if (replay) replay->WriteFrame(world);
   while (!world.match_over()) {
     // Both observe the same instant; both commands apply over the next period.

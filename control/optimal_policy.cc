@@ -58,6 +58,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
   } best;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
     if (b.kind != BlockKind::kStatic || b.owner != team()) continue;
+    if (options_.blocks == BlockSet::kDynamicOnly) continue;
     if (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB) continue;
     const auto failed = failed_at_s_.find(b.name);
     if (failed != failed_at_s_.end() && t - failed->second < kRetryAfterS) continue;
@@ -115,7 +116,7 @@ unsigned OptimalPolicy::WhiteFaceMask(const SkillContext& ctx, const std::string
 }
 
 std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
-  if (!ctx.tracker.has_estimate()) return nullptr;
+  if (!ctx.tracker.has_estimate() || options_.blocks == BlockSet::kStaticOnly) return nullptr;
   // The first tracked block on the table (a choice by time and value comes next).
   for (const estimators::BlockTrack& track : ctx.tracker.estimate().tracks) {
     const RememberedBlock* b = ctx.memory.Find(track.name);

@@ -39,11 +39,38 @@ bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
   return false;
 }
 
-std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team) {
+const char* ToString(BlockSet set) {
+  switch (set) {
+    case BlockSet::kAll: return "all";
+    case BlockSet::kStaticOnly: return "static";
+    case BlockSet::kDynamicOnly: return "dynamic";
+  }
+  return "unknown";
+}
+
+bool ParseBlockSet(const std::string& text, BlockSet* set) {
+  for (BlockSet s : {BlockSet::kAll, BlockSet::kStaticOnly, BlockSet::kDynamicOnly}) {
+    if (text == ToString(s)) {
+      *set = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptions& options) {
   switch (kind) {
     case PolicyKind::kNone: return std::make_unique<NonePolicy>();
-    case PolicyKind::kSeed: return std::make_unique<SeedPolicy>(team);
-    case PolicyKind::kOptimal: return std::make_unique<OptimalPolicy>(team);
+    case PolicyKind::kSeed: {
+      SeedPolicyOptions o;
+      o.blocks = options.blocks;
+      return std::make_unique<SeedPolicy>(team, o);
+    }
+    case PolicyKind::kOptimal: {
+      OptimalPolicyOptions o;
+      o.blocks = options.blocks;
+      return std::make_unique<OptimalPolicy>(team, o);
+    }
   }
   return std::make_unique<NonePolicy>();
 }

@@ -86,6 +86,7 @@ std::unique_ptr<Skill> SeedPolicy::Decide(SkillContext& ctx) {
   double dynamic_r = std::numeric_limits<double>::infinity();
   for (const RememberedBlock& b : ctx.memory.blocks()) {
     if (b.kind != BlockKind::kDynamic || b.place != BlockPlace::kTurntable) continue;
+    if (options_.blocks == BlockSet::kStaticOnly) continue;
     if (recently_failed(b.name)) continue;
     double theta, r;
     TablePolar(ctx.memory, b, &theta, &r);
@@ -120,6 +121,7 @@ std::unique_ptr<Skill> SeedPolicy::Decide(SkillContext& ctx) {
   } best;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
     if (b.kind != BlockKind::kStatic || b.owner != team()) continue;
+    if (options_.blocks == BlockSet::kDynamicOnly) continue;
     if (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB) continue;
     if (recently_failed(b.name)) continue;
     Eigen::Isometry3d X_BC = b.X_BC;

@@ -22,6 +22,7 @@ struct MatchOptions {
   sim::SensingConfig sensing = sim::SensingConfig::Camera();
   PolicyKind red = PolicyKind::kOptimal;
   PolicyKind blue = PolicyKind::kSeed;
+  PolicyOptions red_options, blue_options;
   std::string replay_path;  // empty: no replay
 
   bool IsValid(std::string* why) const;

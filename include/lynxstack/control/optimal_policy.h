@@ -18,6 +18,7 @@
 namespace lynxstack::control {
 
 struct OptimalPolicyOptions {
+  BlockSet blocks = BlockSet::kAll;
   double squeeze_mm = -15.0;
   // The gripper comes down on a turning block this open: 5 mm each side of
   // the block, so the pads' outsides are 8 mm closer in than fully open and

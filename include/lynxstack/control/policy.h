@@ -33,6 +33,17 @@ class Policy {
   virtual const PolicyStatistics& statistics() const = 0;
 };
 
-std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team);
+// Which blocks a policy may go for: the seed report's tests 1 and 2 (its
+// Table 1) are static-only and dynamic-only runs.
+enum class BlockSet { kAll, kStaticOnly, kDynamicOnly };
+
+const char* ToString(BlockSet set);
+bool ParseBlockSet(const std::string& text, BlockSet* set);
+
+struct PolicyOptions {
+  BlockSet blocks = BlockSet::kAll;
+};
+
+std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptions& options = {});
 
 }  // namespace lynxstack::control

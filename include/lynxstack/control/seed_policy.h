@@ -39,6 +39,7 @@
 namespace lynxstack::control {
 
 struct SeedPolicyOptions {
+  BlockSet blocks = BlockSet::kAll;
   // Turntable domains (1.3.1), as angles about the table's centre in the
   // robot's base frame (0 along its x axis; the base is at 225 degrees) and
   // radii from the centre. D1: theta in [lb1, ub1] or r <= r_max;
@@ -47,10 +48,10 @@ struct SeedPolicyOptions {
   double theta_ub1_rad = 4.4;
   double theta_lb2_rad = 2.6;
   double r_max_m = 0.025;
-  double t_future_s = 0.35;            // 1.3.2's look-ahead
+  double t_future_s = 0.2;             // 1.3.2's look-ahead
   double rate_baseline_s = 0.3;        // the rate from the yaw turned over this long
   JointVector q_ready = (JointVector() << 1.0, 0.0, 0.0, 0.0, 0.0).finished();
-  double ready_gripper_mm = 15.0;
+  double ready_gripper_mm = 30.0;      // the report's 15 leaves 3 mm a side: fingers land on the block here
   double dynamic_hover_m = 0.03;       // the first way-point above the predicted grasp
   double reached_rad = 0.05;           // ||q - q_target|| for "there" (1.3.2's L2 norm)
   double grasp_reached_rad = 0.03;
@@ -72,7 +73,7 @@ struct SeedPolicyOptions {
   double stack_above_m = 0.005;        // 1.4: first above the stack, then
   double stack_release_m = 0.0005;     // ... this far above it
   double stack_travel_m = 0.02;        // arriving this far above the release
-  double stack_depart_m = 0.04;        // leaving this far up (and back, in the stacking grip)
+  double stack_depart_m = 0.07;        // leaving this far up (and back, in the stacking grip)
   // 1.1.2's moves, each case at its own speed (rad/s on the farthest
   // joint): free moves and carries as set_pos() way-points at a tuned speed
   // (the course's command() steps whip the arm at its effort limits and fling
