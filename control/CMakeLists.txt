@@ -13,10 +13,14 @@ lynxstack_add_module(NAME control
     pick_skill.cc
     place_skill.cc
     intercept_skill.cc
+    retreat_skill.cc
+    move_skill.cc
     turntable_prediction.cc
     placement.cc
     tower.cc
     skill_policy.cc
+    opponent.cc
+    match_plan.cc
     optimal_policy.cc
     seed_skills.cc
     seed_policy.cc

@@ -72,6 +72,10 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       arm.set_gripper_mm(options_.open_mm);
       planner_.Reset();
       if (!Solve(ctx, /*warm=*/false, &why)) return Fail(why);
+      if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
+          options_.opponent_clearance_m) {
+        return Fail("the opponent's hand is coming down at the grasp");
+      }
       ++ctx.stats.interceptions_attempted;
       phase_ = Phase::kApproach;
       return SkillStatus::kRunning;
@@ -79,6 +83,20 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
     case Phase::kApproach: {
       Eigen::Vector3d predicted;
       if (!PredictGrasp(ctx, &predicted)) return Fail("the tracker lost the block");
+      // is_collided() says only that the arm touched something: taken as
+      // the opponent when its arm is near, before the fingers come down.
+      const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
+      if (ctx.obs.collided && t < plan_.t_approach_s() &&
+          ctx.opponent.DistanceTo(p_E) < options_.opponent_contact_m) {
+        ++ctx.stats.collisions;
+        backed_off_ = true;
+        return Fail("collided with the opponent on the approach");
+      }
+      if (std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
+          options_.opponent_abort_m) {
+        backed_off_ = true;
+        return Fail("the opponent's arm came close");
+      }
       const double deviation = (predicted - planned_grasp_B_).norm();
       const bool may_replan = t < plan_.t_approach_s() - options_.replan_cutoff_s &&
                               replans_ < options_.max_replans &&

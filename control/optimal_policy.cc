@@ -6,12 +6,17 @@
 
 #include "lynxstack/control/grasp_geometry.h"
 #include "lynxstack/control/intercept_skill.h"
+#include "lynxstack/control/match_plan.h"
+#include "lynxstack/control/move_skill.h"
+#include "lynxstack/control/retreat_skill.h"
 #include "lynxstack/control/turntable_prediction.h"
 #include "lynxstack/control/pick_skill.h"
 #include "lynxstack/control/place_skill.h"
 #include "lynxstack/control/placement.h"
 #include "lynxstack/control/tower.h"
 #include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
 namespace {
@@ -43,8 +48,54 @@ OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
 OptimalPolicy::~OptimalPolicy() = default;
 
 std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
+  if (retreat_) {
+    retreat_ = false;
+    return std::make_unique<RetreatSkill>();
+  }
   if (holding_) return DecidePlace(ctx);
-  return DecidePick(ctx);
+  // Statics first or dynamics first, by the points expected at the end.
+  std::unique_ptr<Skill> pick = DecidePick(ctx);
+  int dynamics = 0;
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.kind == BlockKind::kDynamic && b.place == BlockPlace::kTurntable) ++dynamics;
+  }
+  if (pick && dynamics > 0 && options_.blocks == BlockSet::kAll) {
+    MatchPlanInputs in;
+    in.tower_blocks = int(ViewTower(ctx.memory, GoalCenterB(team()).head<2>()).blocks.size());
+    in.statics_left = statics_reachable_;
+    in.dynamics_left = dynamics;
+    in.time_left_s = options_.match_duration_s - ctx.obs.t_s;
+    in.static_cycle_s = options_.static_cycle_s;
+    in.dynamic_cycle_s = options_.dynamic_cycle_s;
+    in.opponent_take_rate_per_s = ctx.opponent.take_rate_per_s(ctx.obs.t_s);
+    in.opponent_value_per_dynamic = ctx.opponent.active() ? options_.opponent_value_per_dynamic : 0.0;
+    if (ChooseOrder(in).statics_first == 0) {
+      if (std::unique_ptr<Skill> intercept = DecideIntercept(ctx)) return intercept;
+      // The tracker still warming up (the first second): wait for it over
+      // the table rather than start a static cycle.
+      if (!ctx.tracker.has_estimate() && ctx.obs.t_s < options_.tracker_wait_s) {
+        return MoveToReady(ctx);  // nullptr once there: hold
+      }
+    }
+    return pick;
+  }
+  if (pick) return pick;
+  return DecideIntercept(ctx);
+}
+
+std::unique_ptr<Skill> OptimalPolicy::MoveToReady(SkillContext& ctx) {
+  if (at_ready_) return nullptr;  // there: hold
+  at_ready_ = true;
+  // Gripper down just outside the table on the own side, above its blocks
+  // (out of the way of an opponent going for the centre).
+  const Eigen::Vector3d c = ctx.memory.X_BW() * Eigen::Vector3d::Zero();
+  const Eigen::Vector3d p = c - 0.11 * Eigen::Vector3d(c.x(), c.y(), 0).normalized() +
+                            Eigen::Vector3d(0, 0, options_.ready_height_m);
+  IkOptions ik;
+  ik.q_reference = ctx.arm.ReferenceQ(ctx.obs.t_s);
+  const IkResult r = SolveIk(model(), MakePose(TopGraspRotation(std::atan2(p.y(), p.x())), p), ik);
+  if (!r.exact()) return nullptr;
+  return std::make_unique<MoveSkill>(r.solutions.front(), Obstacles(ctx.memory, ""));
 }
 
 std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
@@ -56,6 +107,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     CubeGrasp grasp;
     double cost = std::numeric_limits<double>::infinity();
   } best;
+  statics_reachable_ = 0;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
     if (b.kind != BlockKind::kStatic || b.owner != team()) continue;
     if (options_.blocks == BlockSet::kDynamicOnly) continue;
@@ -67,7 +119,9 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     go.q_reference = q_ref;
     Eigen::Isometry3d X_BC = b.X_BC;
     X_BC.translation() = b.p_B_mean;
-    for (const CubeGrasp& g : FeasibleCubeGrasps(model(), X_BC, go)) {
+    const std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model(), X_BC, go);
+    if (!grasps.empty()) ++statics_reachable_;
+    for (const CubeGrasp& g : grasps) {
       const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
       const std::optional<PlacementChoice> place =
           ChoosePlacement(model(), X_EC, tower.next_B, place_options_.release_gap_m,
@@ -77,7 +131,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
       if (cost < best.cost) best = {&b, g, cost};
     }
   }
-  if (best.block == nullptr) return DecideIntercept(ctx);
+  if (best.block == nullptr) return nullptr;
   PickOptions po;
   po.squeeze_mm = options_.squeeze_mm;
   holding_.reset();
@@ -117,12 +171,25 @@ unsigned OptimalPolicy::WhiteFaceMask(const SkillContext& ctx, const std::string
 
 std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
   if (!ctx.tracker.has_estimate() || options_.blocks == BlockSet::kStaticOnly) return nullptr;
-  // The first tracked block on the table (a choice by time and value comes next).
+  // The tracked blocks on the table, the opponent's arm clear of them, the
+  // nearest to the own base first (a failed plan hands over to the next
+  // within the tick).
+  std::vector<const RememberedBlock*> candidates;
   for (const estimators::BlockTrack& track : ctx.tracker.estimate().tracks) {
     const RememberedBlock* b = ctx.memory.Find(track.name);
     if (b == nullptr || b->place != BlockPlace::kTurntable) continue;
     const auto failed = failed_at_s_.find(b->name);
     if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) continue;
+    if (ctx.opponent.ReachDistanceTo(b->X_BC.translation(), options_.opponent_reach_z_m) <
+        options_.opponent_clearance_m) {
+      continue;
+    }
+    candidates.push_back(b);
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const RememberedBlock* a, const RememberedBlock* b) {
+    return a->X_BC.translation().head<2>().norm() < b->X_BC.translation().head<2>().norm();
+  });
+  for (const RememberedBlock* b : candidates) {
     InterceptOptions io;
     io.squeeze_mm = options_.squeeze_mm;
     io.open_mm = options_.intercept_open_mm;
@@ -148,6 +215,7 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
     } else {
       failed_at_s_[intercept->target()] = t;
       ctx.arm.set_gripper_mm(30.0);
+      retreat_ = intercept->backed_off();
     }
     return;
   }

@@ -6,7 +6,7 @@ namespace lynxstack::control {
 
 SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker)
     : team_(team), model_(LynxModel::Al5d()), arm_(model_, servo), memory_(team),
-      use_tracker_(use_tracker) {}
+      opponent_(model_, team), use_tracker_(use_tracker) {}
 
 sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
   if (!started_) {
@@ -16,6 +16,7 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
   }
   history_.Add(o.t_s, o.own.q);
   memory_.Update(o, model_, history_, arm_.gripper_mm() < 10.0);
+  opponent_.Update(o, memory_);
   if (use_tracker_ && !o.blocks.empty()) {
     const auto start = std::chrono::steady_clock::now();
     tracker_.Update(o.blocks);
@@ -23,7 +24,7 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     ++stats_.estimator_updates;
   }
-  SkillContext ctx{o, memory_, history_, tracker_, arm_, stats_};
+  SkillContext ctx{o, memory_, history_, tracker_, opponent_, arm_, stats_};
   Observed(ctx);
   // A skill that ends hands over to the next within the same tick (at most
   // a few, so a policy that keeps failing cannot loop).

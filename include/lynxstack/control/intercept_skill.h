@@ -33,6 +33,14 @@ struct InterceptOptions {
   double lift_duration_s = 0.3;
   double verify_timeout_s = 0.3;
   double min_lifted_height_m = 0.02;   // above the table's blocks' centres
+  // The opponent's arm (OpponentView, now or where its joints are heading):
+  // no plan whose grasp is this close to it, and an approach it comes this
+  // close to (the gripper or the grasp) is abandoned, as is one that touched
+  // anything (is_collided): the report's 3.1.5.
+  double opponent_clearance_m = 0.10;  // OpponentView::ReachDistanceTo, below
+  double opponent_reach_z_m = 0.16;
+  double opponent_abort_m = 0.06;
+  double opponent_contact_m = 0.15;  // is_collided() with the opponent this near
 };
 
 class InterceptSkill : public Skill {
@@ -47,6 +55,8 @@ class InterceptSkill : public Skill {
   std::string target() const override { return block_; }
   const HeldBlock& held() const { return held_; }
   int replans() const { return replans_; }
+  // Whether it gave up for the opponent or a collision (then retreat).
+  bool backed_off() const { return backed_off_; }
   // The planned grasp time and the gripper's position then (base frame), for
   // overlays; zero before a plan.
   double t_grasp_s() const { return plan_.t_grasp_s(); }
@@ -67,6 +77,7 @@ class InterceptSkill : public Skill {
   Eigen::Vector3d planned_grasp_B_ = Eigen::Vector3d::Zero();
   double last_plan_s_ = -1e9;
   int replans_ = 0;
+  bool backed_off_ = false;
   double phase_end_s_ = 0.0;
   HeldBlock held_;
 };

@@ -24,6 +24,21 @@ struct OptimalPolicyOptions {
   // the block, so the pads' outsides are 8 mm closer in than fully open and
   // clear more neighbours.
   double intercept_open_mm = 18.0;
+  // The decision's model of the match (match_plan.h): its length, the
+  // measured times of a static and a dynamic cycle (pick and place), and how
+  // far from the opponent's arm a turntable block must be to be chosen.
+  double match_duration_s = 60.0;
+  double static_cycle_s = 2.8;
+  double dynamic_cycle_s = 3.8;
+  // A turntable block is left alone while the opponent's hand is coming
+  // down (below opponent_reach_z_m) within this of it, horizontally.
+  double opponent_clearance_m = 0.10;
+  double opponent_reach_z_m = 0.16;
+  double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
+  // Turntable blocks first while the tracker has no estimate yet: wait over
+  // the table this high, at most this long into the match.
+  double ready_height_m = 0.12;
+  double tracker_wait_s = 3.0;
 };
 
 class OptimalPolicy final : public SkillPolicy {
@@ -39,6 +54,7 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> DecidePick(SkillContext& ctx);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
+  std::unique_ptr<Skill> MoveToReady(SkillContext& ctx);
   // The faces whose grasp turns the block's white face up under the
   // stacking grip (kAllFaces if none can).
   unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
@@ -48,6 +64,9 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<ocp::InterceptionPlanner> planner_;
   std::optional<HeldBlock> holding_;
   int place_failures_ = 0;  // of the block held
+  int statics_reachable_ = 0;  // own statics with a top grasp, at the last decision
+  bool retreat_ = false;       // back off before the next decision
+  bool at_ready_ = false;      // moved to wait over the table
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
 };

@@ -11,6 +11,7 @@
 #include "lynxstack/control/arm_history.h"
 #include "lynxstack/control/arm_motion.h"
 #include "lynxstack/control/block_memory.h"
+#include "lynxstack/control/opponent.h"
 #include "lynxstack/control/statistics.h"
 #include "lynxstack/estimators/turntable_tracker.h"
 #include "lynxstack/sim/arm_io.h"
@@ -27,6 +28,7 @@ struct SkillContext {
   const BlockMemory& memory;
   const ArmHistory& history;
   const estimators::TurntableTracker& tracker;
+  const OpponentView& opponent;
   ArmMotion& arm;
   PolicyStatistics& stats;
 };

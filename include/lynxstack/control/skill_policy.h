@@ -38,6 +38,7 @@ class SkillPolicy : public Policy {
   Team team() const { return team_; }
   const LynxModel& model() const { return model_; }
   const BlockMemory& memory() const { return memory_; }
+  const OpponentView& opponent() const { return opponent_; }
   const estimators::TurntableTracker& tracker() const { return tracker_; }
   PolicyStatistics& stats() { return stats_; }
 
@@ -47,6 +48,7 @@ class SkillPolicy : public Policy {
   ArmMotion arm_;
   ArmHistory history_;
   BlockMemory memory_;
+  OpponentView opponent_;
   bool use_tracker_;
   estimators::TurntableTracker tracker_;
   PolicyStatistics stats_;
