@@ -71,14 +71,20 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
     top = std::max(top, c.top_z_m);
   }
   // q's gripper position with rotation R, raised until its lowest point is
-  // at z_safe; pulled towards the base when that is out of reach (the far
-  // edge of the workspace).
+  // at z_safe, and by at least `rise` (an end already above the column it
+  // is near is then left, or reached, from above, not from the side);
+  // pulled towards the base when that is out of reach (the far edge of the
+  // workspace).
+  double rise = 0.0;
   const auto raised_at = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
                              double pull, JointVector* out) {
     Eigen::Isometry3d X = EndEffectorPose(model_, q);
     X.linear() = R;
     const Eigen::Vector3d radial(X.translation().x(), X.translation().y(), 0.0);
     X.translation() -= pull * radial.normalized();
+    double lowest0 = X.translation().z();
+    for (const Eigen::Vector3d& p : GripperPoints(model_, q, X_EC_held)) lowest0 = std::min(lowest0, p.z());
+    z_safe = std::max(z_safe, lowest0 + rise);
     IkOptions ik;
     ik.q_reference = q;
     for (int pass = 0; pass < 3; ++pass) {
@@ -109,11 +115,14 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
   // Attempts: each end above its own columns, then both above everything
   // in the way; each first with the start's orientation at the raised
   // start, then turned to the target's up there (so the wrist does not
-  // swing the fingers down beside the start's obstacle, a tower).
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  // swing the fingers down beside the start's obstacle, a tower); all of it
+  // first rising 3 cm at least, then 7 (a low start reaches the height of a
+  // tower's top only near the end of the move).
+  for (int attempt = 0; attempt < 8; ++attempt) {
     const bool both = attempt % 2 == 1;
     const double extra = margin_m + 0.01 * (1 + int(both));
-    const Eigen::Matrix3d& Ra = attempt < 2 ? R0 : R1;
+    const Eigen::Matrix3d& Ra = attempt % 4 < 2 ? R0 : R1;
+    rise = attempt < 4 ? 0.03 : 0.07;
     JointVector a = q0, b = q1;
     if (!both) {
       if (top_start >= 0.0 && !raised(q0, Ra, top_start + extra, &a)) continue;

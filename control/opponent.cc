@@ -15,7 +15,6 @@ OpponentView::OpponentView(const LynxModel& model, Team own_team, const Opponent
 
 void OpponentView::Update(const sim::Observation& o, const BlockMemory& memory) {
   const JointVector& q = o.opponent.q;
-  t_s_ = o.t_s;
   if (!q.allFinite()) return;
   if (!started_) {
     q_start_ = q;

@@ -227,7 +227,11 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
         b->place == BlockPlace::kHeld && ++place_failures_ < kMaxPlaceFailures) {
       return;
     }
-    if (status == SkillStatus::kFailed && !place->released()) ++stats().drops;
+    if (status == SkillStatus::kFailed && !place->released()) {
+      ++stats().drops;
+      // A block that could not be placed twice over is left alone.
+      if (++drops_of_[place->target()] >= 2) failed_at_s_[place->target()] = 1e9;
+    }
     place_failures_ = 0;
     holding_.reset();
     ctx.arm.set_gripper_mm(30.0);

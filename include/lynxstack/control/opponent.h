@@ -18,10 +18,7 @@ namespace lynxstack::control {
 
 struct OpponentOptions {
   double lookahead_s = 0.3;        // joints extrapolated this far at their velocities
-  double active_after_rad = 0.1;   // moved this far from its start: it plays
-  // Until it has moved or this long has passed, it is taken to play (an
-  // opponent may start late; one that never moves does not take blocks).
-  double start_grace_s = 1.5;
+  double active_after_rad = 0.05;  // moved this far from its start: it plays
   // Before it has taken any, a playing opponent is expected to take a
   // turntable block every this many seconds (the seed policy takes one
   // every 4.5 s alone, docs/RESULTS.md).
@@ -34,8 +31,9 @@ class OpponentView {
 
   void Update(const sim::Observation& o, const BlockMemory& memory);
 
-  // Whether it plays: it has moved, or it is still early.
-  bool active() const { return active_ || t_s_ < options_.start_grace_s; }
+  // Whether it plays: it has moved (a playing opponent moves within the
+  // first ticks; one that never moves takes no blocks).
+  bool active() const { return active_; }
   // Points along the opponent's links (shoulder to gripper), own base frame,
   // now and extrapolated by lookahead_s.
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
@@ -61,7 +59,6 @@ class OpponentView {
   bool started_ = false;
   JointVector q_start_ = JointVector::Zero();
   bool active_ = false;
-  double t_s_ = 0.0;
   std::vector<Eigen::Vector3d> points_;
   std::vector<Eigen::Vector3d> hand_points_;  // wrist centre to gripper, now and ahead
   Eigen::Vector3d gripper_B_ = Eigen::Vector3d::Zero();

@@ -69,6 +69,7 @@ class OptimalPolicy final : public SkillPolicy {
   bool at_ready_ = false;      // moved to wait over the table
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
+  std::map<std::string, int> drops_of_;  // blocks let go unplaced
 };
 
 }  // namespace lynxstack::control
