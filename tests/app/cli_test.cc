@@ -337,6 +337,47 @@ TEST(Cli, BenchOcpPrintsBothSolvers) {
   EXPECT_EQ(RunCli("bench ocp --problems 2 --hessian newton").exit_code, 2);
 }
 
+TEST(Cli, MatchPlaysAndPrintsTheScoreboardAndStatistics) {
+  const std::string replay = TempPath("match.jsonl");
+  const CliResult r = RunCli("match --seed 4 --duration 12 --sensing exact --json --replay " + replay);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seed"], 4);
+  EXPECT_EQ(j["duration_s"], 12.0);
+  EXPECT_EQ(j["sensing"], "exact");
+  for (const char* team : {"red", "blue"}) {
+    for (const char* key : {"policy", "score", "picks_attempted", "picks_succeeded",
+                            "interceptions_attempted", "interceptions_succeeded", "drops", "blocks"}) {
+      EXPECT_TRUE(j[team].contains(key)) << team << "." << key;
+    }
+  }
+  EXPECT_EQ(j["red"]["policy"], "optimal");
+  EXPECT_EQ(j["blue"]["policy"], "seed");
+  // Twelve seconds is enough for both to score.
+  EXPECT_GT(j["red"]["score"].get<int>(), 0);
+  EXPECT_GT(j["blue"]["score"].get<int>(), 0);
+  int sum = 0;
+  for (const auto& b : j["red"]["blocks"]) sum += b["points"].get<int>();
+  EXPECT_EQ(sum, j["red"]["score"].get<int>());
+  EXPECT_TRUE(j["winner"] == "red" || j["winner"] == "blue" || j["winner"] == "tie");
+  EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);
+  EXPECT_NE(ReadAll(replay).find("lynxstack-replay"), std::string::npos);
+  // The text scoreboard names the winner and each team's statistics.
+  const CliResult text = RunCli("match --seed 4 --duration 2 --red none --blue none");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("[[ FINAL SCORES ]]"), std::string::npos);
+  EXPECT_NE(text.out.find("red  (none): picks 0/0"), std::string::npos) << text.out;
+}
+
+TEST(Cli, MatchBadFlags) {
+  for (const char* args : {"match --red fast", "match --duration 0", "match --sensing fuzzy",
+                           "match --seed -3x"}) {
+    const CliResult r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  }
+}
+
 TEST(Cli, CannotWriteOutputIsARuntimeFailure) {
   const CliResult r = RunCli("world --out /nonexistent/dir/w.json");
   EXPECT_EQ(r.exit_code, 1);

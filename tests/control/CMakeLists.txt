@@ -1,0 +1,10 @@
+add_executable(control_tests
+  arm_dynamics_test.cc
+  servo_test.cc
+  joint_path_test.cc
+  match_plan_test.cc
+  skills_test.cc
+)
+target_include_directories(control_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(control_tests PRIVATE lynxstack::control GTest::gtest_main lynxstack_warnings)
+gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,230 @@
+// Each skill in isolation in the simulated course, judged by the
+// simulator's truth: the block really is in the gripper, on the tower,
+// where it should be.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "lynxstack/control/placement.h"
+#include "lynxstack/control/place_skill.h"
+#include "lynxstack/control/tower.h"
+#include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
+#include "skill_harness.h"
+
+namespace lynxstack::control {
+namespace {
+
+using test::FindBlock;
+using test::HarnessPolicy;
+using test::RunSkills;
+
+Eigen::Isometry3d Pose(double x, double y, double z, double roll, double pitch, double yaw) {
+  return MakePose(RotationFromRollPitchYaw(roll, pitch, yaw), Eigen::Vector3d(x, y, z));
+}
+
+// The truth: block `name` between red's fingers (centre within 15 mm of the
+// gripper centre) and at least `min_z` up.
+bool HeldAbove(const sim::CourseSim& world, const std::string& name, double min_z) {
+  const BlockState* b = FindBlock(world.TrueBlockStates(), name);
+  const Eigen::Vector3d p_E =
+      X_WBase(Team::kRed) *
+      EndEffectorPose(LynxModel::Al5d(), world.TrueArmState(Team::kRed).q).translation();
+  return b != nullptr && (b->X_WB.translation() - p_E).norm() < 0.015 &&
+         b->X_WB.translation().z() > min_z;
+}
+
+// A top pick of `name` as the optimal policy makes it: the grasp nearest the
+// arm's configuration, at the block's averaged pose.
+std::unique_ptr<Skill> TopPickOf(SkillContext& ctx, const std::string& name) {
+  const RememberedBlock* b = ctx.memory.Find(name);
+  if (b == nullptr) return nullptr;
+  Eigen::Isometry3d X_BC = b->X_BC;
+  X_BC.translation() = b->p_B_mean;
+  CubeGraspOptions go;
+  go.include_side_grasps = false;
+  go.q_reference = ctx.arm.ReferenceQ(ctx.obs.t_s);
+  for (const CubeGrasp& g : FeasibleCubeGrasps(ctx.arm.model(), X_BC, go)) {
+    Eigen::Isometry3d hover = g.X_BE;
+    hover.translation().z() += PickOptions{}.hover_height_m;
+    if (!SolveIk(ctx.arm.model(), hover).exact()) continue;
+    return std::make_unique<TopPickSkill>(name, g.X_BE, g.q, std::vector<Column>{});
+  }
+  return nullptr;
+}
+
+TEST(TopPickSkill, PicksFromEveryStaticSlotInEveryOrientationClass) {
+  // Red's slots (the course's, mirrored for red), centres at rest.
+  std::vector<Eigen::Vector3d> slots;
+  for (const double x : {0.125, 0.075}) {
+    for (const double y : {-0.275, -0.225}) slots.emplace_back(x, y, 0.010);
+  }
+  for (const double x : {0.025, -0.025}) {
+    for (const double y : {-0.400, -0.350}) slots.emplace_back(x, y, 0.030);
+  }
+  // White face up, on a side, down.
+  const double rolls[] = {0.0, M_PI / 2, M_PI};
+  int picked = 0, reachable = 0;
+  for (const Eigen::Vector3d& s : slots) {
+    for (const double roll : rolls) {
+      sim::SimConfig config;
+      config.sensing = sim::SensingConfig::Exact();
+      config.initial_blocks = {{"cube_static2", Pose(s.x(), s.y(), s.z(), roll, 0.0, 0.4)}};
+      sim::CourseSim world(config);
+      bool tried = false;
+      HarnessPolicy policy(
+          [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+            std::unique_ptr<Skill> pick = TopPickOf(ctx, "cube_static2");
+            tried = pick != nullptr;
+            return pick;
+          },
+          1, /*use_tracker=*/false);
+      RunSkills(world, policy, 0.1);  // the block seen, the pick decided
+      if (!tried) continue;  // no top grasp from above here
+      ++reachable;
+      RunSkills(world, policy, 5.0);
+      ASSERT_EQ(policy.statuses().size(), 1u);
+      EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded)
+          << "slot " << s.transpose() << " roll " << roll << ": " << policy.failures()[0];
+      EXPECT_TRUE(HeldAbove(world, "cube_static2", s.z() + 0.03)) << "slot " << s.transpose();
+      picked += HeldAbove(world, "cube_static2", s.z() + 0.03);
+    }
+  }
+  std::printf("top picks: %d of %d reachable cases (of 24)\n", picked, reachable);
+  // Two of red's eight slots are beyond a top grasp with a hover above it
+  // at most (the far corner of static A): docs/ARCHITECTURE.md.
+  EXPECT_GE(reachable, 18);
+  EXPECT_EQ(picked, reachable);
+}
+
+TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
+  int lifted = 0, cases = 0;
+  for (const double rate : {0.5, -0.5}) {
+    for (const double r : {0.03, 0.06, 0.09}) {
+      ++cases;
+      sim::SimConfig config;
+      config.sensing = sim::SensingConfig::Exact();
+      config.turntable.rate_rad_per_s = rate;
+      // On red's side of the table, upstream of it.
+      const double phase = -M_PI / 2 - 0.6 * (rate > 0 ? 1.0 : -1.0);
+      config.initial_blocks = {{"cube_dynamic1", Pose(r * std::cos(phase), r * std::sin(phase), 0.06, 0, 0, 0.2)}};
+      sim::CourseSim world(config);
+      ocp::InterceptionOptions io;
+      io.approach_gripper_mm = 18.0;
+      ocp::InterceptionPlanner planner(LynxModel::Al5d(), io);
+      HarnessPolicy policy(
+          [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+            // The tracker's rate within 1 % after a second of sensing.
+            if (ctx.obs.t_s < 1.0 || !ctx.tracker.has_estimate()) return nullptr;
+            InterceptOptions o;
+            o.open_mm = 18.0;
+            return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
+          },
+          1, /*use_tracker=*/true);
+      RunSkills(world, policy, 8.0);
+      ASSERT_EQ(policy.statuses().size(), 1u) << "r " << r << " rate " << rate;
+      EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded)
+          << "r " << r << " rate " << rate << ": " << policy.failures()[0];
+      const bool held = HeldAbove(world, "cube_dynamic1", 0.085);
+      EXPECT_TRUE(held) << "r " << r << " rate " << rate;
+      lifted += held;
+    }
+  }
+  EXPECT_EQ(lifted, cases);
+}
+
+// A tower of k blocks at red's goal (ideal poses, settled), red's block on
+// static A: pick it and place it on top, k = 0..8.
+TEST(PlaceSkill, PlacesOnEveryLayerOfTheTower) {
+  const char* tower_names[] = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3", "cube_dynamic4",
+                               "cube_dynamic5", "cube_static1",  "cube_static3",  "cube_static5"};
+  const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
+  for (int k = 0; k <= 8; ++k) {
+    sim::SimConfig config;
+    config.sensing = sim::SensingConfig::Exact();
+    config.initial_blocks = {{"cube_static2", Pose(0.075, -0.225, 0.010, 0, 0, 0.3)}};
+    for (int i = 0; i < k; ++i) {
+      config.initial_blocks.push_back(
+          {tower_names[i], Pose(goal.x(), goal.y(), goal.z() + 0.010 + 0.020 * i, 0, 0, 0)});
+    }
+    sim::CourseSim world(config);
+    const std::vector<BlockState> before = world.TrueBlockStates();
+    HarnessPolicy policy(
+        [&](SkillContext& ctx, int n, const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
+          if (n == 0) return TopPickOf(ctx, "cube_static2");
+          if (!held) return nullptr;
+          const TowerView tower = ViewTower(ctx.memory, GoalCenterB(Team::kRed).head<2>());
+          const PlaceOptions po;
+          const std::optional<PlacementChoice> c =
+              ChoosePlacement(ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m,
+                              po.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s),
+                              GoalCenterB(Team::kRed));
+          if (!c) return nullptr;
+          std::vector<Column> columns;
+          for (const RememberedBlock& b : ctx.memory.blocks()) {
+            if (b.place == BlockPlace::kOwnGoal) columns.push_back(BlockColumn(b.X_BC.translation(), 0.01));
+          }
+          return std::make_unique<PlaceSkill>(*held, tower.next_B, c->R_BE, c->stacking_grip, columns);
+        },
+        2, /*use_tracker=*/false);
+    RunSkills(world, policy, 10.0);
+    ASSERT_EQ(policy.statuses().size(), 2u) << "layer " << k + 1;
+    EXPECT_EQ(policy.statuses()[1], SkillStatus::kSucceeded) << "layer " << k + 1 << ": " << policy.failures()[1];
+    for (int settle = 0; settle < 25; ++settle) world.Step();
+    const std::vector<BlockState> after = world.TrueBlockStates();
+    const Eigen::Vector3d p = FindBlock(after, "cube_static2")->X_WB.translation();
+    // On the tower: one layer up, within 4 mm of its axis.
+    EXPECT_NEAR(p.z(), goal.z() + 0.010 + 0.020 * k, 0.002) << "layer " << k + 1;
+    EXPECT_LT((p - goal).head<2>().norm(), 0.004) << "layer " << k + 1;
+    for (int i = 0; i < k; ++i) {
+      const double moved = (FindBlock(after, tower_names[i])->X_WB.translation() -
+                            FindBlock(before, tower_names[i])->X_WB.translation()).norm();
+      EXPECT_LT(moved, 0.002) << tower_names[i] << " of a " << k << "-block tower";
+    }
+  }
+}
+
+TEST(TopPickSkill, DetectsABlockThatSlipsFromAGripTooWeakToLiftIt) {
+  sim::SimConfig config;
+  config.sensing = sim::SensingConfig::Exact();
+  config.physics.finger_friction = 0.05;  // cannot carry 7.3 g at this squeeze (tests/sim)
+  config.initial_blocks = {{"cube_static2", Pose(0.075, -0.225, 0.010, 0, 0, 0.3)}};
+  sim::CourseSim world(config);
+  HarnessPolicy policy(
+      [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) { return TopPickOf(ctx, "cube_static2"); },
+      1, /*use_tracker=*/false);
+  RunSkills(world, policy, 5.0);
+  ASSERT_EQ(policy.statuses().size(), 1u);
+  EXPECT_EQ(policy.statuses()[0], SkillStatus::kFailed);
+  EXPECT_EQ(policy.failures()[0], "the block is not in the gripper after the lift");
+  EXPECT_FALSE(HeldAbove(world, "cube_static2", 0.03));
+}
+
+TEST(PlaceSkill, DetectsThatTheBlockIsNoLongerHeld) {
+  // Picked, then let go above its platform before the place starts: the
+  // place sees it is not in the gripper and says so.
+  sim::SimConfig config;
+  config.sensing = sim::SensingConfig::Exact();
+  config.initial_blocks = {{"cube_static2", Pose(0.075, -0.225, 0.010, 0, 0, 0.3)}};
+  sim::CourseSim world(config);
+  HarnessPolicy policy(
+      [&](SkillContext& ctx, int n, const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
+        if (n == 0) return TopPickOf(ctx, "cube_static2");
+        ctx.arm.set_gripper_mm(30.0);
+        if (ctx.obs.t_s < 4.0 || !held) return nullptr;  // it falls back to its plate
+        return std::make_unique<PlaceSkill>(*held, GoalCenterB(Team::kRed) + Eigen::Vector3d(0, 0, 0.01),
+                                            TopGraspRotation(0.0), false, std::vector<Column>{});
+      },
+      2, /*use_tracker=*/false);
+  RunSkills(world, policy, 8.0);
+  ASSERT_EQ(policy.statuses().size(), 2u);
+  EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded);
+  EXPECT_EQ(policy.statuses()[1], SkillStatus::kFailed);
+  EXPECT_EQ(policy.failures()[1], "dropped on the way to the tower");
+}
+
+}  // namespace
+}  // namespace lynxstack::control

@@ -1,0 +1,79 @@
+// Full seeded matches in closed loop: what a working controller must
+// achieve, not exact scores (those are in docs/RESULTS.md, over many seeds).
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "lynxstack/control/match.h"
+
+namespace lynxstack::control {
+namespace {
+
+// The longest time the policy spent between skills (deciding, waiting).
+double LongestIdle(const PolicyStatistics& s) {
+  double idle = 0.0;
+  for (std::size_t k = 1; k < s.skills.size(); ++k) {
+    idle = std::max(idle, s.skills[k].t_start_s - s.skills[k - 1].t_end_s);
+  }
+  return idle;
+}
+
+MatchResult Play(std::uint64_t seed, PolicyKind red, PolicyKind blue, sim::SensingConfig sensing) {
+  MatchOptions o;
+  o.seed = seed;
+  o.red = red;
+  o.blue = blue;
+  o.sensing = sensing;
+  return PlayMatch(o);
+}
+
+TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
+  const MatchResult r = Play(101, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  const PolicyStatistics& s = r.red.stats;
+  // All reachable statics and the five turntable blocks: 8 or 9 blocks.
+  EXPECT_GE(r.score.red.num_blocks, 8);
+  EXPECT_EQ(r.score.red.num_dynamic, 5);
+  EXPECT_GE(r.score.red.side_bonus_sum, 2);
+  EXPECT_GE(r.score.red.score, 180);
+  EXPECT_EQ(s.interceptions_succeeded, s.interceptions_attempted);
+  EXPECT_EQ(s.drops, 0);
+  EXPECT_EQ(s.safe_holds, 0);
+  // No stall: between its skills it never waited a second.
+  EXPECT_LT(LongestIdle(s), 1.0);
+  EXPECT_EQ(r.score.blue.score, 0);
+}
+
+TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
+  const MatchResult r = Play(102, PolicyKind::kSeed, PolicyKind::kNone, sim::SensingConfig::Exact());
+  const PolicyStatistics& s = r.red.stats;
+  EXPECT_GE(s.picks_succeeded, 3);
+  EXPECT_GE(s.interceptions_succeeded, 3);
+  EXPECT_GE(r.score.red.num_blocks, 3);
+  EXPECT_EQ(s.safe_holds, 0);
+}
+
+TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
+  const MatchResult a = Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+  const MatchResult b = Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+  for (const MatchResult* r : {&a, &b}) {
+    EXPECT_GE(r->score.red.num_blocks, 4);
+    EXPECT_GE(r->score.blue.num_blocks, 2);
+    EXPECT_EQ(r->red.stats.safe_holds + r->blue.stats.safe_holds, 0);
+  }
+  // Bit for bit: every block's final pose, every event.
+  ASSERT_EQ(a.final_blocks.size(), b.final_blocks.size());
+  for (std::size_t i = 0; i < a.final_blocks.size(); ++i) {
+    EXPECT_EQ(a.final_blocks[i].X_WB.matrix(), b.final_blocks[i].X_WB.matrix()) << a.final_blocks[i].name;
+  }
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].t_s, b.events[i].t_s);
+    EXPECT_EQ(a.events[i].block, b.events[i].block);
+  }
+  EXPECT_EQ(a.score.red.score, b.score.red.score);
+  EXPECT_EQ(a.score.blue.score, b.score.blue.score);
+}
+
+}  // namespace
+}  // namespace lynxstack::control
