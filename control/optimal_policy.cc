@@ -106,6 +106,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     const RememberedBlock* block = nullptr;
     CubeGrasp grasp;
     double cost = std::numeric_limits<double>::infinity();
+    bool side = false;
   } best;
   statics_reachable_ = 0;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
@@ -120,7 +121,25 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     Eigen::Isometry3d X_BC = b.X_BC;
     X_BC.translation() = b.p_B_mean;
     const std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model(), X_BC, go);
-    if (!grasps.empty()) ++statics_reachable_;
+    if (grasps.empty()) {
+      // Beyond a top grasp: from the side, if that and its way-points reach.
+      SidePickSkill side(b.name, b.p_B_mean, {});
+      IkOptions ik;
+      ik.q_reference = q_ref;
+      const IkResult at = SolveIk(model(), side.grasp(), ik);
+      if (!at.exact()) continue;
+      ++statics_reachable_;
+      const Eigen::Isometry3d X_EC(side.grasp().inverse() * X_BC);
+      const std::optional<PlacementChoice> place =
+          ChoosePlacement(model(), X_EC, tower.next_B, place_options_.release_gap_m,
+                          place_options_.approach_height_m, at.solutions.front(), GoalCenterB(team()));
+      if (!place) continue;
+      // After every top grasp: it takes longer.
+      const double cost = 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
+      if (cost < best.cost) best = {&b, CubeGrasp{}, cost, true};
+      continue;
+    }
+    ++statics_reachable_;
     for (const CubeGrasp& g : grasps) {
       const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
       const std::optional<PlacementChoice> place =
@@ -128,13 +147,19 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
                           place_options_.approach_height_m, g.q, GoalCenterB(team()));
       if (!place) continue;
       const double cost = (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
-      if (cost < best.cost) best = {&b, g, cost};
+      if (cost < best.cost) best = {&b, g, cost, false};
     }
   }
   if (best.block == nullptr) return nullptr;
   PickOptions po;
   po.squeeze_mm = options_.squeeze_mm;
   holding_.reset();
+  if (best.side) {
+    SidePickOptions so;
+    so.pick = po;
+    return std::make_unique<SidePickSkill>(best.block->name, best.block->p_B_mean,
+                                           Obstacles(ctx.memory, best.block->name), so);
+  }
   return std::make_unique<TopPickSkill>(best.block->name, best.grasp.X_BE, best.grasp.q,
                                         Obstacles(ctx.memory, best.block->name), po);
 }
@@ -200,11 +225,13 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
 
 void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx) {
   const double t = ctx.obs.t_s;
-  if (auto* pick = dynamic_cast<TopPickSkill*>(&skill)) {
+  auto* top = dynamic_cast<TopPickSkill*>(&skill);
+  auto* side = dynamic_cast<SidePickSkill*>(&skill);
+  if (top != nullptr || side != nullptr) {
     if (status == SkillStatus::kSucceeded) {
-      holding_ = pick->held();
+      holding_ = top != nullptr ? top->held() : side->held();
     } else {
-      failed_at_s_[pick->block()] = t;
+      failed_at_s_[skill.target()] = t;
       ctx.arm.set_gripper_mm(30.0);
     }
     return;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "lynxstack/control/grasp_geometry.h"
+#include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
@@ -81,6 +83,85 @@ SkillStatus TopPickSkill::Step(SkillContext& ctx) {
       if (b->latest.capture_time_s >= phase_end_s_ - options_.verify_timeout_s &&
           b->place == BlockPlace::kHeld &&
           b->X_BC.translation().z() > block_z_before_ + 0.5 * options_.lift_height_m) {
+        held_.X_EC = b->X_EC;
+        held_.X_EC.translation() = b->p_E_mean;
+        ++ctx.stats.picks_succeeded;
+        return SkillStatus::kSucceeded;
+      }
+      if (t >= phase_end_s_) return Fail("the block is not in the gripper after the lift");
+      return SkillStatus::kRunning;
+  }
+  return Fail("unknown phase");
+}
+
+SidePickSkill::SidePickSkill(std::string block, const Eigen::Vector3d& p_B_block,
+                             std::vector<Column> obstacles, const SidePickOptions& options)
+    : block_(std::move(block)), obstacles_(std::move(obstacles)), options_(options) {
+  held_.name = block_;
+  const Eigen::Vector3d p = p_B_block + options.grasp_raise_m * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d in = Eigen::Vector3d(p.x(), p.y(), 0.0).normalized();
+  X_BE_grasp_ = MakePose(StackingGripRotation(p), p);
+  const Eigen::Vector3d s = p - options.standoff_m * in;
+  X_BE_standoff_ = MakePose(StackingGripRotation(s), s);
+}
+
+SkillStatus SidePickSkill::Step(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  const RememberedBlock* b = ctx.memory.Find(block_);
+  if (b == nullptr) return Fail("the block was never seen");
+  const PickOptions& po = options_.pick;
+  switch (phase_) {
+    case Phase::kStart: {
+      ++ctx.stats.picks_attempted;
+      block_z_before_ = b->X_BC.translation().z();
+      Eigen::Isometry3d X_above = X_BE_standoff_;
+      X_above.translation().z() += options_.above_m;
+      IkOptions ik;
+      ik.q_reference = arm.ReferenceQ(t);
+      const IkResult above = SolveIk(arm.model(), X_above, ik);
+      if (!above.exact() || !SolveIk(arm.model(), X_BE_grasp_, ik).exact()) {
+        return Fail("the side grasp or its way-points are out of reach");
+      }
+      arm.set_gripper_mm(po.open_mm);
+      phase_end_s_ = arm.MoveClear(t, above.solutions.front(), obstacles_, po.clearance_margin_m, po.limits);
+      if (phase_end_s_ < 0) return Fail("no clear move to the side approach");
+      phase_ = Phase::kAbove;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kAbove:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      if (!arm.MoveLine(t, X_BE_standoff_, po.descend_duration_s)) return Fail("no way down to the side approach");
+      phase_ = Phase::kDown;
+      return SkillStatus::kRunning;
+    case Phase::kDown:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      if (!arm.MoveLine(t, X_BE_grasp_, options_.move_in_duration_s)) return Fail("no straight way in");
+      phase_ = Phase::kIn;
+      return SkillStatus::kRunning;
+    case Phase::kIn:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      arm.set_gripper_mm(po.squeeze_mm);
+      phase_end_s_ = t + po.close_duration_s;
+      phase_ = Phase::kClose;
+      return SkillStatus::kRunning;
+    case Phase::kClose: {
+      if (t < phase_end_s_) return SkillStatus::kRunning;
+      Eigen::Isometry3d X_lift = X_BE_grasp_;
+      X_lift.translation().z() += po.lift_height_m;
+      if (!arm.MoveLine(t, X_lift, po.lift_duration_s)) return Fail("no straight lift");
+      phase_ = Phase::kLift;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kLift:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      phase_end_s_ = t + po.verify_timeout_s;
+      phase_ = Phase::kVerify;
+      [[fallthrough]];
+    case Phase::kVerify:
+      if (b->latest.capture_time_s >= phase_end_s_ - po.verify_timeout_s &&
+          b->place == BlockPlace::kHeld &&
+          b->X_BC.translation().z() > block_z_before_ + 0.5 * po.lift_height_m) {
         held_.X_EC = b->X_EC;
         held_.X_EC.translation() = b->p_E_mean;
         ++ctx.stats.picks_succeeded;

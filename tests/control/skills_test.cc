@@ -100,6 +100,48 @@ TEST(TopPickSkill, PicksFromEveryStaticSlotInEveryOrientationClass) {
   EXPECT_EQ(picked, reachable);
 }
 
+TEST(SidePickSkill, PicksBlocksBeyondTheWristsReachFromTheSide) {
+  // The far corner of red's static A, where no top grasp reaches (the
+  // slot (0.125, -0.275) moved outwards by the randomiser's 13 mm), at yaws
+  // every 5 degrees over a quarter turn, white face up.
+  int picked = 0, cases = 0, square = 0;
+  for (int yaw_deg = 0; yaw_deg < 90; yaw_deg += 5) {
+    ++cases;
+    sim::SimConfig config;
+    config.sensing = sim::SensingConfig::Exact();
+    config.initial_blocks = {{"cube_static2", Pose(0.136, -0.286, 0.010, 0, 0, yaw_deg * M_PI / 180)}};
+    sim::CourseSim world(config);
+    HarnessPolicy policy(
+        [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+          const RememberedBlock* b = ctx.memory.Find("cube_static2");
+          if (b == nullptr) return nullptr;
+          return std::make_unique<SidePickSkill>("cube_static2", b->p_B_mean, std::vector<Column>{});
+        },
+        1, /*use_tracker=*/false);
+    RunSkills(world, policy, 6.0);
+    const bool held = HeldAbove(world, "cube_static2", 0.03);
+    picked += held;
+    // Its up face still up (within 10 degrees): squared up or jammed, it
+    // turns only about the vertical.
+    EXPECT_GT(FindBlock(world.TrueBlockStates(), "cube_static2")->X_WB.linear()(2, 2), std::cos(10 * M_PI / 180))
+        << "yaw " << yaw_deg;
+    if (held) {
+      // Squared up in the grip: a face normal along the fingers' axis.
+      const Eigen::Matrix3d R_EC =
+          (X_WBase(Team::kRed) * EndEffectorPose(LynxModel::Al5d(), world.TrueArmState(Team::kRed).q))
+              .linear()
+              .transpose() *
+          FindBlock(world.TrueBlockStates(), "cube_static2")->X_WB.linear();
+      square += R_EC.row(0).cwiseAbs().maxCoeff() > std::cos(5 * M_PI / 180);
+    }
+    EXPECT_TRUE(held) << "yaw " << yaw_deg << ": " << policy.failures()[0];
+  }
+  // Measured: all 18 held; 10 squared up, the rest jammed turned about the
+  // vertical by the squeeze on their edges (carried all the same).
+  std::printf("side picks: %d of %d held, %d squared up\n", picked, cases, square);
+  EXPECT_GE(square, cases / 3);
+}
+
 TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
   int lifted = 0, cases = 0;
   for (const double rate : {0.5, -0.5}) {

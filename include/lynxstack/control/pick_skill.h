@@ -54,4 +54,44 @@ class TopPickSkill : public Skill {
   HeldBlock held_;
 };
 
+// Picking a block the gripper cannot reach from above (beyond the wrist's
+// reach, the far corner of static A) from the side, through way-points, as
+// the seed report's 3.1.4 proposes: the gripper horizontal along the
+// direction from the base axis to the block, y_E up (the stacking grip),
+// first above a point short of the block, down to the block's height there,
+// straight in, squeeze, straight up. The pads close on two vertical faces;
+// a block turned off square is turned square by the squeeze (up to some
+// 35 degrees, where the squeeze on its edges jams it: docs/ARCHITECTURE.md).
+// The block keeps its up face: white up stays up under the stacking grip.
+struct SidePickOptions {
+  double standoff_m = 0.05;         // the point short of the block, along the approach
+  double above_m = 0.04;            // the way-point above that
+  double grasp_raise_m = 0.004;     // above the block's centre: the palm clears the plate
+  double move_in_duration_s = 0.4;
+  PickOptions pick;                 // squeeze, lift, verify
+};
+
+class SidePickSkill : public Skill {
+ public:
+  SidePickSkill(std::string block, const Eigen::Vector3d& p_B_block, std::vector<Column> obstacles,
+                const SidePickOptions& options = {});
+  const char* name() const override { return "side_pick"; }
+  SkillStatus Step(SkillContext& ctx) override;
+  const HeldBlock& held() const { return held_; }
+  std::string target() const override { return block_; }
+  // The gripper's pose at the grasp (base frame).
+  const Eigen::Isometry3d& grasp() const { return X_BE_grasp_; }
+
+ private:
+  enum class Phase { kStart, kAbove, kDown, kIn, kClose, kLift, kVerify };
+  std::string block_;
+  Eigen::Isometry3d X_BE_grasp_, X_BE_standoff_;
+  std::vector<Column> obstacles_;
+  SidePickOptions options_;
+  Phase phase_ = Phase::kStart;
+  double phase_end_s_ = 0.0;
+  double block_z_before_ = 0.0;
+  HeldBlock held_;
+};
+
 }  // namespace lynxstack::control
