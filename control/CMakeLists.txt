@@ -26,4 +26,5 @@ lynxstack_add_module(NAME control
     seed_policy.cc
     policy.cc
     match.cc
+    match_series.cc
   PUBLIC lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp)

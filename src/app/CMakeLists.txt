@@ -8,6 +8,7 @@ add_executable(lynxstack
   world_command.cc
   sim_command.cc
   match_command.cc
+  bench_match.cc
   calibrate_command.cc
   synthlog_command.cc
   bench_command.cc

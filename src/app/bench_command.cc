@@ -37,6 +37,7 @@ nlohmann::ordered_json ToJson(const ocp::SolverStats& s, bool warm) {
 void RegisterBenchCommand(CLI::App& app, Action& action) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks run from the command line");
   bench->require_subcommand(1);
+  RegisterBenchMatchCommand(*bench, action);
   CLI::App* cmd = bench->add_subcommand(
       "ocp", "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "
              "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start; "

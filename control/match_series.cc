@@ -1,0 +1,62 @@
+#include "lynxstack/control/match_series.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lynxstack::control {
+namespace {
+
+TeamSummary SummariseTeam(Team team, const MatchResult& r) {
+  const TeamScore& s = r.score.team(team);
+  TeamSummary t;
+  t.score = s.score;
+  t.blocks = s.num_blocks;
+  t.dynamic_blocks = s.num_dynamic;
+  t.static_blocks = s.num_blocks - s.num_dynamic;
+  t.white_up = s.side_bonus_sum;
+  t.max_altitude_mm = s.max_altitude_mm;
+  t.stats = r.team(team).stats;
+  std::vector<double> z;
+  for (std::size_t i = 0; i < r.score.blocks.size(); ++i) {
+    if (r.score.blocks[i].scored_for == team) z.push_back(r.final_blocks[i].X_WB.translation().z());
+  }
+  std::sort(z.begin(), z.end());
+  const double plate = FindPlatform(PlatformKind::kGoal, team).top_center_W.z();
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    const double expected = plate + course::kBlockEdgeM * (0.5 + double(k));
+    if (std::abs(z[k] - expected) > 0.005) t.tower_standing = false;
+  }
+  for (std::size_t k = 0; k < t.stats.skills.size(); ++k) {
+    const SkillRecord& rec = t.stats.skills[k];
+    if (rec.succeeded && (rec.skill == "place" || rec.skill == "seed_stack")) t.last_place_s = rec.t_end_s;
+    if (k > 0) t.longest_idle_s = std::max(t.longest_idle_s, rec.t_start_s - t.stats.skills[k - 1].t_end_s);
+  }
+  return t;
+}
+
+}  // namespace
+
+MatchSummary Summarise(std::uint64_t seed, const MatchResult& r) {
+  MatchSummary m;
+  m.seed = seed;
+  m.red = SummariseTeam(Team::kRed, r);
+  m.blue = SummariseTeam(Team::kBlue, r);
+  m.winner = r.score.winner;
+  for (const sim::SimEvent& e : r.events) {
+    m.arm_contacts += e.kind == sim::SimEventKind::kArmContact;
+    m.out_of_play += e.kind == sim::SimEventKind::kOutOfPlay;
+  }
+  m.wall_time_s = r.wall_time_s;
+  return m;
+}
+
+std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first, std::uint64_t last) {
+  std::vector<MatchSummary> out;
+  for (std::uint64_t seed = first; seed <= last; ++seed) {
+    options.seed = seed;
+    out.push_back(Summarise(seed, PlayMatch(options)));
+  }
+  return out;
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,45 @@
+#pragma once
+
+// Many seeded matches with the same settings and what they add up to: the
+// figures docs/RESULTS.md reports (lynxstack bench match). Each match is
+// summarised from the simulator's truth (the referee's score, the final
+// tower) and the policies' statistics.
+
+#include <cstdint>
+#include <vector>
+
+#include "lynxstack/control/match.h"
+
+namespace lynxstack::control {
+
+struct TeamSummary {
+  int score = 0;
+  int blocks = 0;         // in the goal box
+  int static_blocks = 0;
+  int dynamic_blocks = 0;
+  int white_up = 0;       // side bonuses
+  int max_altitude_mm = 0;
+  // The goal's blocks form one straight stack (sorted by height, the k-th
+  // centre within 5 mm of layer k's height): no block fell off it. A tower
+  // of 0 or 1 blocks stands.
+  bool tower_standing = true;
+  double last_place_s = 0.0;   // when the last successful place ended
+  double longest_idle_s = 0.0; // between two skills
+  PolicyStatistics stats;
+};
+
+struct MatchSummary {
+  std::uint64_t seed = 0;
+  TeamSummary red, blue;
+  Winner winner = Winner::kTie;
+  int arm_contacts = 0;
+  int out_of_play = 0;
+  double wall_time_s = 0.0;
+};
+
+MatchSummary Summarise(std::uint64_t seed, const MatchResult& r);
+
+// Plays options with seeds first..last (inclusive), in order.
+std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first, std::uint64_t last);
+
+}  // namespace lynxstack::control

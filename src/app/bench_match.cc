@@ -1,0 +1,231 @@
+// lynxstack bench match: many seeded matches with one setting, aggregated
+// (docs/RESULTS.md's tables come from it).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "lynxstack/control/match_series.h"
+
+namespace lynxstack::app {
+namespace {
+
+struct Stat {
+  double mean = 0, std = 0, min = 0, median = 0, max = 0;
+};
+
+Stat Describe(std::vector<double> v) {
+  Stat s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  for (double x : v) s.mean += x;
+  s.mean /= double(v.size());
+  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
+  s.std = v.size() > 1 ? std::sqrt(s.std / double(v.size() - 1)) : 0.0;
+  s.min = v.front();
+  s.max = v.back();
+  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  return s;
+}
+
+nlohmann::ordered_json ToJson(const Stat& s) {
+  return {{"mean", s.mean}, {"std", s.std}, {"min", s.min}, {"median", s.median}, {"max", s.max}};
+}
+
+template <typename F>
+Stat Over(const std::vector<control::MatchSummary>& m, F f) {
+  std::vector<double> v;
+  for (const auto& x : m) v.push_back(double(f(x)));
+  return Describe(v);
+}
+
+template <typename F>
+int Count(const std::vector<control::MatchSummary>& m, F f) {
+  int n = 0;
+  for (const auto& x : m) n += f(x) ? 1 : 0;
+  return n;
+}
+
+template <typename F>
+int Sum(const std::vector<control::MatchSummary>& m, F f) {
+  int n = 0;
+  for (const auto& x : m) n += f(x);
+  return n;
+}
+
+nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, bool red) {
+  const auto T = [red](const control::MatchSummary& x) -> const control::TeamSummary& {
+    return red ? x.red : x.blue;
+  };
+  nlohmann::ordered_json j;
+  j["score"] = ToJson(Over(m, [&](auto& x) { return T(x).score; }));
+  j["blocks"] = ToJson(Over(m, [&](auto& x) { return T(x).blocks; }));
+  j["static_blocks"] = ToJson(Over(m, [&](auto& x) { return T(x).static_blocks; }));
+  j["dynamic_blocks"] = ToJson(Over(m, [&](auto& x) { return T(x).dynamic_blocks; }));
+  j["white_up"] = ToJson(Over(m, [&](auto& x) { return T(x).white_up; }));
+  j["stack_height_mm"] = ToJson(Over(m, [&](auto& x) { return T(x).max_altitude_mm + 50; }));
+  j["last_place_s"] = ToJson(Over(m, [&](auto& x) { return T(x).last_place_s; }));
+  j["towers_standing"] = Count(m, [&](auto& x) { return T(x).tower_standing; });
+  j["picks_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.picks_attempted; });
+  j["picks_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.picks_succeeded; });
+  j["failed_picks"] = ToJson(Over(m, [&](auto& x) {
+    return T(x).stats.picks_attempted - T(x).stats.picks_succeeded + T(x).stats.interceptions_attempted -
+           T(x).stats.interceptions_succeeded;
+  }));
+  j["interceptions_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_attempted; });
+  j["interceptions_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_succeeded; });
+  j["places_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.places_attempted; });
+  j["places_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.places_succeeded; });
+  j["drops"] = Sum(m, [&](auto& x) { return T(x).stats.drops; });
+  j["collisions_backed_off"] = Sum(m, [&](auto& x) { return T(x).stats.collisions; });
+  j["skill_failures"] = Sum(m, [&](auto& x) { return T(x).stats.skill_failures; });
+  j["safe_holds"] = Sum(m, [&](auto& x) { return T(x).stats.safe_holds; });
+  j["stalls_over_5s"] = Count(m, [&](auto& x) { return T(x).longest_idle_s > 5.0; });
+  std::vector<double> plans;
+  for (const auto& x : m) {
+    for (double ms : T(x).stats.planner_solve_ms) plans.push_back(ms);
+  }
+  j["planner_solves"] = plans.size();
+  j["planner_ms"] = ToJson(Describe(plans));
+  return j;
+}
+
+void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream& out) {
+  const auto ms = [](const nlohmann::ordered_json& s) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%.1f +/- %.1f (min %.0f, median %.0f, max %.0f)", s["mean"].get<double>(),
+                  s["std"].get<double>(), s["min"].get<double>(), s["median"].get<double>(),
+                  s["max"].get<double>());
+    return std::string(b);
+  };
+  const auto m1 = [](const nlohmann::ordered_json& s) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.2f +/- %.2f", s["mean"].get<double>(), s["std"].get<double>());
+    return std::string(b);
+  };
+  out << label << "\n"
+      << "  score            " << ms(j["score"]) << "\n"
+      << "  blocks stacked   " << m1(j["blocks"]) << " (static " << m1(j["static_blocks"])
+      << ", dynamic " << m1(j["dynamic_blocks"]) << "), white faces up " << m1(j["white_up"]) << "\n"
+      << "  stack height mm  " << m1(j["stack_height_mm"]) << ", towers standing "
+      << j["towers_standing"] << "\n"
+      << "  last place at s  " << m1(j["last_place_s"]) << "\n"
+      << "  picks " << j["picks_succeeded"] << "/" << j["picks_attempted"] << ", interceptions "
+      << j["interceptions_succeeded"] << "/" << j["interceptions_attempted"] << ", places "
+      << j["places_succeeded"] << "/" << j["places_attempted"] << ", failed picks a match "
+      << m1(j["failed_picks"]) << "\n"
+      << "  drops " << j["drops"] << ", collisions backed off " << j["collisions_backed_off"]
+      << ", failed skills " << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"]
+      << ", safe holds " << j["safe_holds"] << "\n"
+      << "  planner: " << j["planner_solves"] << " solves, median "
+      << j["planner_ms"]["median"].get<double>() << " ms, max " << j["planner_ms"]["max"].get<double>()
+      << " ms\n";
+}
+
+}  // namespace
+
+void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
+  CLI::App* cmd = bench.add_subcommand(
+      "match", "Many seeded matches with one setting, aggregated: scores and their spread, "
+               "blocks, white faces, towers standing, every failure mode counted");
+  struct Flags {
+    std::string red = "optimal", blue = "seed", sensing = "camera", blocks = "all";
+    std::uint64_t first = 1, last = 50;
+    double duration_s = 60.0;
+    bool json = false, per_match = false;
+  };
+  auto f = std::make_shared<Flags>();
+  const std::vector<std::string> policies = {"optimal", "seed", "none"};
+  cmd->add_option("--red", f->red, "red's policy")->check(CLI::IsMember(policies))->capture_default_str();
+  cmd->add_option("--blue", f->blue, "blue's policy")->check(CLI::IsMember(policies))->capture_default_str();
+  cmd->add_option("--first", f->first, "first seed")->capture_default_str();
+  cmd->add_option("--last", f->last, "last seed (inclusive)")->capture_default_str();
+  cmd->add_option("--duration", f->duration_s, "match length (s)")
+      ->check(CLI::Range(0.02, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--sensing", f->sensing, "exact or camera")
+      ->check(CLI::IsMember({"exact", "camera"}))
+      ->capture_default_str();
+  cmd->add_option("--blocks", f->blocks, "which blocks red may take: all, static, dynamic")
+      ->check(CLI::IsMember({"all", "static", "dynamic"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", f->json, "print JSON");
+  cmd->add_flag("--per-match", f->per_match, "also list every match");
+  cmd->callback([&action, f] {
+    action = [f] {
+      if (f->last < f->first) throw BadInput("bench match: --last must not be before --first");
+      control::MatchOptions o;
+      control::ParsePolicyKind(f->red, &o.red);
+      control::ParsePolicyKind(f->blue, &o.blue);
+      control::ParseBlockSet(f->blocks, &o.red_options.blocks);
+      o.duration_s = f->duration_s;
+      o.sensing = f->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
+      const std::vector<control::MatchSummary> m = control::PlayMatches(o, f->first, f->last);
+      nlohmann::ordered_json j;
+      j["red"] = f->red;
+      j["blue"] = f->blue;
+      j["seeds"] = {f->first, f->last};
+      j["matches"] = m.size();
+      j["duration_s"] = f->duration_s;
+      j["sensing"] = f->sensing;
+      j["blocks"] = f->blocks;
+      j["red_wins"] = Count(m, [](auto& x) { return x.winner == Winner::kRed; });
+      j["blue_wins"] = Count(m, [](auto& x) { return x.winner == Winner::kBlue; });
+      j["ties"] = Count(m, [](auto& x) { return x.winner == Winner::kTie; });
+      j["arm_contacts"] = Sum(m, [](auto& x) { return x.arm_contacts; });
+      j["blocks_out_of_play"] = Sum(m, [](auto& x) { return x.out_of_play; });
+      j["wall_time_s"] = ToJson(Over(m, [](auto& x) { return x.wall_time_s; }));
+      j["red_team"] = TeamJson(m, true);
+      j["blue_team"] = TeamJson(m, false);
+      if (f->per_match) {
+        nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+        for (const auto& x : m) {
+          rows.push_back({{"seed", x.seed},
+                          {"red_score", x.red.score},
+                          {"blue_score", x.blue.score},
+                          {"red_blocks", x.red.blocks},
+                          {"blue_blocks", x.blue.blocks},
+                          {"red_tower_standing", x.red.tower_standing},
+                          {"blue_tower_standing", x.blue.tower_standing},
+                          {"winner", ToString(x.winner)},
+                          {"wall_time_s", x.wall_time_s}});
+        }
+        j["per_match"] = rows;
+      }
+      if (f->json) {
+        std::cout << j.dump(2) << "\n";
+        return kExitOk;
+      }
+      std::cout << m.size() << " matches, seeds " << f->first << "-" << f->last << ", red " << f->red
+                << " against blue " << f->blue << ", " << f->duration_s << " s, sensing " << f->sensing
+                << ", red's blocks: " << f->blocks << "\n"
+                << "  wins: red " << j["red_wins"] << ", blue " << j["blue_wins"] << ", ties " << j["ties"]
+                << "; arm contacts " << j["arm_contacts"] << ", blocks out of play "
+                << j["blocks_out_of_play"] << "; wall time a match "
+                << j["wall_time_s"]["median"].get<double>() << " s median, "
+                << j["wall_time_s"]["max"].get<double>() << " s max\n";
+      PrintTeam("red", j["red_team"], std::cout);
+      if (f->blue != "none") PrintTeam("blue", j["blue_team"], std::cout);
+      if (f->per_match) {
+        for (const auto& x : m) {
+          std::printf("  seed %3llu: red %3d (%d blocks%s) blue %3d (%d blocks%s) %s, %.2f s\n",
+                      static_cast<unsigned long long>(x.seed), x.red.score, x.red.blocks,
+                      x.red.tower_standing ? "" : ", fell", x.blue.score, x.blue.blocks,
+                      x.blue.tower_standing ? "" : ", fell", ToString(x.winner), x.wall_time_s);
+        }
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace lynxstack::app
