@@ -39,6 +39,7 @@ void OpponentView::Update(const sim::Observation& o, const BlockMemory& memory) 
     }
   }
   gripper_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q).translation();
+  gripper_ahead_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q_ahead).translation();
   // Turntable blocks in its gripper or its goal are its.
   const Eigen::Isometry3d X_W_opponent_base = X_WBase(opponent_);
   const Platform& goal = FindPlatform(PlatformKind::kGoal, opponent_);
@@ -64,6 +65,9 @@ double OpponentView::DistanceTo(const Eigen::Vector3d& p_B) const {
 
 double OpponentView::ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const {
   double d = std::numeric_limits<double>::infinity();
+  const bool rising = gripper_ahead_B_.z() > gripper_B_.z() + 0.01;
+  const bool going_away = (gripper_ahead_B_ - p_B).head<2>().norm() > (gripper_B_ - p_B).head<2>().norm() + 0.005;
+  if (rising || going_away) return d;
   for (const Eigen::Vector3d& p : hand_points_) {
     if (p.z() < max_z_m) d = std::min(d, (p - p_B).head<2>().norm());
   }

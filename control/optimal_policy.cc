@@ -53,6 +53,8 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     return std::make_unique<RetreatSkill>();
   }
   if (holding_) return DecidePlace(ctx);
+  // Whether the opponent plays shows in its first ticks: watch them first.
+  if (ctx.obs.t_s < options_.opponent_watch_s && options_.blocks == BlockSet::kAll) return nullptr;
   // Statics first or dynamics first, by the points expected at the end.
   std::unique_ptr<Skill> pick = DecidePick(ctx);
   int dynamics = 0;

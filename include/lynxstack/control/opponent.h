@@ -40,8 +40,9 @@ class OpponentView {
   // The least distance from p_B to any of those points.
   double DistanceTo(const Eigen::Vector3d& p_B) const;
   // The least horizontal distance from p_B to the opponent's wrist and
-  // gripper (now or where heading) while they are lower than max_z_m: where
-  // it is coming down for a block. +infinity if it is higher.
+  // gripper (now or where heading) while they are lower than max_z_m and not
+  // leaving (rising, or moving away from p_B): where it is coming down for a
+  // block. +infinity otherwise.
   double ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const;
   // The opponent's gripper centre now, own base frame.
   const Eigen::Vector3d& gripper_B() const { return gripper_B_; }
@@ -61,6 +62,7 @@ class OpponentView {
   bool active_ = false;
   std::vector<Eigen::Vector3d> points_;
   std::vector<Eigen::Vector3d> hand_points_;  // wrist centre to gripper, now and ahead
+  Eigen::Vector3d gripper_ahead_B_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gripper_B_ = Eigen::Vector3d::Zero();
   std::vector<std::string> taken_;
 };

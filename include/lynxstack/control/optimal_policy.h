@@ -35,6 +35,7 @@ struct OptimalPolicyOptions {
   double opponent_clearance_m = 0.10;
   double opponent_reach_z_m = 0.16;
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
+  double opponent_watch_s = 0.1;  // the first decision waits this long
   // Turntable blocks first while the tracker has no estimate yet: wait over
   // the table this high, at most this long into the match.
   double ready_height_m = 0.12;
