@@ -116,13 +116,13 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
   // in the way; each first with the start's orientation at the raised
   // start, then turned to the target's up there (so the wrist does not
   // swing the fingers down beside the start's obstacle, a tower); all of it
-  // first rising 3 cm at least, then 7 (a low start reaches the height of a
-  // tower's top only near the end of the move).
-  for (int attempt = 0; attempt < 8; ++attempt) {
+  // first rising 3 cm at least, then 7, then 12 (a low start reaches the
+  // height of a tower's top only near the end of the move).
+  for (int attempt = 0; attempt < 12; ++attempt) {
     const bool both = attempt % 2 == 1;
     const double extra = margin_m + 0.01 * (1 + int(both));
     const Eigen::Matrix3d& Ra = attempt % 4 < 2 ? R0 : R1;
-    rise = attempt < 4 ? 0.03 : 0.07;
+    rise = attempt < 4 ? 0.03 : attempt < 8 ? 0.07 : 0.12;
     JointVector a = q0, b = q1;
     if (!both) {
       if (top_start >= 0.0 && !raised(q0, Ra, top_start + extra, &a)) continue;
