@@ -17,6 +17,7 @@ lynxstack_add_module(NAME control
     move_skill.cc
     turntable_prediction.cc
     placement.cc
+    parking.cc
     tower.cc
     skill_policy.cc
     opponent.cc

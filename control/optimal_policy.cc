@@ -8,6 +8,7 @@
 #include "lynxstack/control/intercept_skill.h"
 #include "lynxstack/control/match_plan.h"
 #include "lynxstack/control/move_skill.h"
+#include "lynxstack/control/parking.h"
 #include "lynxstack/control/retreat_skill.h"
 #include "lynxstack/control/turntable_prediction.h"
 #include "lynxstack/control/pick_skill.h"
@@ -52,7 +53,13 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     retreat_ = false;
     return std::make_unique<RetreatSkill>();
   }
-  if (holding_) return DecidePlace(ctx);
+  if (holding_) {
+    const RememberedBlock* held = ctx.memory.Find(holding_->name);
+    if (held != nullptr && held->kind == BlockKind::kDynamic && RaceOn(ctx)) {
+      if (std::unique_ptr<Skill> park = DecidePark(ctx)) return park;
+    }
+    return DecidePlace(ctx);
+  }
   // Whether the opponent plays shows in its first ticks: watch them first.
   if (ctx.obs.t_s < options_.opponent_watch_s && options_.blocks == BlockSet::kAll) return nullptr;
   // Statics first or dynamics first, by the points expected at the end.
@@ -111,9 +118,13 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     bool side = false;
   } best;
   statics_reachable_ = 0;
+  const bool race = RaceOn(ctx);
   for (const RememberedBlock& b : ctx.memory.blocks()) {
-    if (b.kind != BlockKind::kStatic || b.owner != team()) continue;
-    if (options_.blocks == BlockSet::kDynamicOnly) continue;
+    // Own statics, and turntable blocks parked on the own platforms once
+    // the turntable is no longer contested (above the statics).
+    const bool parked = parked_.count(b.name) > 0;
+    if (parked ? race : (b.kind != BlockKind::kStatic || b.owner != team())) continue;
+    if (!parked && options_.blocks == BlockSet::kDynamicOnly) continue;
     if (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB) continue;
     const auto failed = failed_at_s_.find(b.name);
     if (failed != failed_at_s_.end() && t - failed->second < kRetryAfterS) continue;
@@ -123,6 +134,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     Eigen::Isometry3d X_BC = b.X_BC;
     X_BC.translation() = b.p_B_mean;
     const std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model(), X_BC, go);
+    const double later = parked ? 50.0 : 0.0;  // statics first
     if (grasps.empty()) {
       // Beyond a top grasp: from the side, if that and its way-points reach.
       SidePickSkill side(b.name, b.p_B_mean, {});
@@ -137,18 +149,18 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
                           place_options_.approach_height_m, at.solutions.front(), GoalCenterB(team()));
       if (!place) continue;
       // After every top grasp: it takes longer.
-      const double cost = 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
+      const double cost = later + 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
       if (cost < best.cost) best = {&b, CubeGrasp{}, cost, true};
       continue;
     }
-    ++statics_reachable_;
+    if (!parked) ++statics_reachable_;
     for (const CubeGrasp& g : grasps) {
       const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
       const std::optional<PlacementChoice> place =
           ChoosePlacement(model(), X_EC, tower.next_B, place_options_.release_gap_m,
                           place_options_.approach_height_m, g.q, GoalCenterB(team()));
       if (!place) continue;
-      const double cost = (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
+      const double cost = later + (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
       if (cost < best.cost) best = {&b, g, cost, false};
     }
   }
@@ -164,6 +176,24 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
   }
   return std::make_unique<TopPickSkill>(best.block->name, best.grasp.X_BE, best.grasp.q,
                                         Obstacles(ctx.memory, best.block->name), po);
+}
+
+bool OptimalPolicy::RaceOn(const SkillContext& ctx) const {
+  if (!options_.park_when_contested || !ctx.opponent.active()) return false;
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.kind == BlockKind::kDynamic && b.place == BlockPlace::kTurntable) return true;
+  }
+  return false;
+}
+
+std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx) {
+  const std::optional<ParkingChoice> spot = ChooseParking(
+      model(), holding_->X_EC, ctx.memory, holding_->name, ctx.arm.ReferenceQ(ctx.obs.t_s), place_options_);
+  if (!spot) return nullptr;
+  PlaceOptions po = place_options_;
+  po.expected_place = spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
+  return std::make_unique<PlaceSkill>(*holding_, spot->p_B, spot->R_BE, spot->stacking_grip,
+                                      Obstacles(ctx.memory, holding_->name), po);
 }
 
 std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
@@ -249,6 +279,9 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
     return;
   }
   if (auto* place = dynamic_cast<PlaceSkill*>(&skill)) {
+    if (status == SkillStatus::kSucceeded && place->expected_place() != BlockPlace::kOwnGoal) {
+      parked_.insert(place->target());
+    }
     // A place that failed before letting go keeps the block for another
     // try, a few times; the block is let go only where it was (a drop).
     const RememberedBlock* b = ctx.memory.Find(place->target());

@@ -103,7 +103,7 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
     case Phase::kVerify: {
       const bool fresh = b->latest.capture_time_s > release_time_s_ + options_.release_duration_s;
       const double off = (b->X_BC.translation() - p_B_target_).norm();
-      if (fresh && b->place == BlockPlace::kOwnGoal && off < options_.placed_tolerance_m) {
+      if (fresh && b->place == options_.expected_place && off < options_.placed_tolerance_m) {
         ++ctx.stats.places_succeeded;
         ctx.stats.placement_error_mm.push_back(
             1e3 * (b->X_BC.translation() - p_B_target_).head<2>().norm());

@@ -7,6 +7,7 @@
 // controller", says how it decides.
 
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,9 @@ struct OptimalPolicyOptions {
   double opponent_reach_z_m = 0.16;
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;  // the first decision waits this long
+  // While the opponent races for the turntable's blocks, set the ones taken
+  // down on the own platforms (parking.h) and stack them when it is empty.
+  bool park_when_contested = true;
   // Turntable blocks first while the tracker has no estimate yet: wait over
   // the table this high, at most this long into the match.
   double ready_height_m = 0.12;
@@ -56,6 +60,9 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
   std::unique_ptr<Skill> MoveToReady(SkillContext& ctx);
+  std::unique_ptr<Skill> DecidePark(SkillContext& ctx);
+  // The opponent plays and the turntable still has blocks: a race.
+  bool RaceOn(const SkillContext& ctx) const;
   // The faces whose grasp turns the block's white face up under the
   // stacking grip (kAllFaces if none can).
   unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
@@ -71,6 +78,7 @@ class OptimalPolicy final : public SkillPolicy {
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
   std::map<std::string, int> drops_of_;  // blocks let go unplaced
+  std::set<std::string> parked_;         // turntable blocks set down on the own platforms
 };
 
 }  // namespace lynxstack::control

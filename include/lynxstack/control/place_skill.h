@@ -29,6 +29,9 @@ struct PlaceOptions {
   double verify_timeout_s = 0.3;
   double placed_tolerance_m = 0.006;  // seen within this of the target
   double retarget_m = 0.0005;  // the descent follows the held block's offset past this
+  // Where the block must be seen after the release: the own goal (on the
+  // tower), or a static platform (set down there for later).
+  BlockPlace expected_place = BlockPlace::kOwnGoal;
   double clearance_margin_m = 0.01;
   MotionLimits limits;
 };
@@ -48,6 +51,7 @@ class PlaceSkill : public Skill {
   // Whether the block was released (it is no longer held, whatever the outcome).
   bool released() const { return released_; }
   std::string target() const override { return held_.name; }
+  BlockPlace expected_place() const { return options_.expected_place; }
 
  private:
   enum class Phase { kStart, kTransfer, kDescend, kRelease, kRetreat, kVerify };
