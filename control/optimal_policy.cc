@@ -79,13 +79,24 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     in.opponent_take_rate_per_s = ctx.opponent.take_rate_per_s(ctx.obs.t_s);
     in.opponent_value_per_dynamic = ctx.opponent.active() ? options_.opponent_value_per_dynamic : 0.0;
     if (ChooseOrder(in).statics_first == 0) {
-      if (std::unique_ptr<Skill> intercept = DecideIntercept(ctx)) return intercept;
+      if (std::unique_ptr<Skill> intercept = DecideIntercept(ctx)) {
+        race_wait_since_s_ = -1.0;
+        return intercept;
+      }
       // The tracker still warming up (the first second): wait for it over
       // the table rather than start a static cycle.
       if (!ctx.tracker.has_estimate() && ctx.obs.t_s < options_.tracker_wait_s) {
         return MoveToReady(ctx);  // nullptr once there: hold
       }
+      // In a race, a block that cannot be taken this tick (the opponent's
+      // hand there, no plan yet) may be takeable in a moment: wait a little
+      // before spending a static cycle.
+      if (RaceOn(ctx)) {
+        if (race_wait_since_s_ < 0.0) race_wait_since_s_ = ctx.obs.t_s;
+        if (ctx.obs.t_s - race_wait_since_s_ < options_.race_wait_s) return nullptr;
+      }
     }
+    race_wait_since_s_ = -1.0;
     return pick;
   }
   if (pick) return pick;

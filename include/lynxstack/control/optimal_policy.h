@@ -40,6 +40,7 @@ struct OptimalPolicyOptions {
   // While the opponent races for the turntable's blocks, set the ones taken
   // down on the own platforms (parking.h) and stack them when it is empty.
   bool park_when_contested = true;
+  double race_wait_s = 1.0;  // waiting for a turntable block before a static cycle
   // Turntable blocks first while the tracker has no estimate yet: wait over
   // the table this high, at most this long into the match.
   double ready_height_m = 0.12;
@@ -75,6 +76,7 @@ class OptimalPolicy final : public SkillPolicy {
   int statics_reachable_ = 0;  // own statics with a top grasp, at the last decision
   bool retreat_ = false;       // back off before the next decision
   bool at_ready_ = false;      // moved to wait over the table
+  double race_wait_since_s_ = -1.0;
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
   std::map<std::string, int> drops_of_;  // blocks let go unplaced
