@@ -71,7 +71,18 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       std::string why;
       arm.set_gripper_mm(options_.open_mm);
       planner_.Reset();
-      if (!Solve(ctx, /*warm=*/false, &why)) return Fail(why);
+      if (!Solve(ctx, /*warm=*/false, &why)) {
+        // The approach is one quintic: from low over or beside the table it
+        // cannot climb over it (ocp/interception.h). Up first, then again.
+        const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
+        if (lifted_first_ || X.translation().z() >= options_.lift_first_z_m) return Fail(why);
+        lifted_first_ = true;
+        Eigen::Isometry3d X_up = X;
+        X_up.translation().z() = options_.lift_first_z_m + 0.01;
+        if (!arm.MoveLine(t, X_up, options_.lift_duration_s)) return Fail(why);
+        phase_ = Phase::kLiftFirst;
+        return SkillStatus::kRunning;
+      }
       if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
           options_.opponent_clearance_m) {
         return Fail("the opponent's hand is coming down at the grasp");
@@ -80,6 +91,10 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       phase_ = Phase::kApproach;
       return SkillStatus::kRunning;
     }
+    case Phase::kLiftFirst:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      phase_ = Phase::kPlan;
+      return Step(ctx);
     case Phase::kApproach: {
       Eigen::Vector3d predicted;
       if (!PredictGrasp(ctx, &predicted)) return Fail("the tracker lost the block");

@@ -18,7 +18,9 @@ SkillStatus RetreatSkill::Step(SkillContext& ctx) {
       X_to.translation() += s * (options_.up_m * Eigen::Vector3d::UnitZ() + options_.back_m * back);
       if (arm.MoveLine(t, X_to, options_.duration_s)) return SkillStatus::kRunning;
     }
-    return Fail("no way back");
+    // No straight way: to the start configuration, up beside the table.
+    arm.MoveTo(t, JointVector::Zero());
+    return SkillStatus::kRunning;
   }
   return arm.Done(t) ? SkillStatus::kSucceeded : SkillStatus::kRunning;
 }

@@ -41,6 +41,9 @@ struct InterceptOptions {
   double opponent_reach_z_m = 0.16;
   double opponent_abort_m = 0.06;
   double opponent_contact_m = 0.15;  // is_collided() with the opponent this near
+  // A cold plan that fails from a gripper lower than this goes up to it
+  // first and plans again (once).
+  double lift_first_z_m = 0.11;
 };
 
 class InterceptSkill : public Skill {
@@ -62,7 +65,7 @@ class InterceptSkill : public Skill {
   double t_grasp_s() const { return plan_.t_grasp_s(); }
 
  private:
-  enum class Phase { kPlan, kApproach, kCoMove, kLift, kVerify };
+  enum class Phase { kPlan, kLiftFirst, kApproach, kCoMove, kLift, kVerify };
   // Plans (cold or warm) from the arm's reference at t; records the time.
   bool Solve(SkillContext& ctx, bool warm, std::string* why);
   // The prediction of the block's centre at the plan's grasp time, base frame.
@@ -78,6 +81,7 @@ class InterceptSkill : public Skill {
   double last_plan_s_ = -1e9;
   int replans_ = 0;
   bool backed_off_ = false;
+  bool lifted_first_ = false;
   double phase_end_s_ = 0.0;
   HeldBlock held_;
 };

@@ -1,8 +1,10 @@
 #pragma once
 
 // Backing off: the gripper straight up and towards the own base (out of
-// the shared space over the turntable), then done. After a collision, or
-// when the opponent's arm comes close (the seed report's 3.1.5).
+// the shared space over the turntable), or where that has no inverse
+// kinematics to the start configuration, high beside the table; then done.
+// After a collision, or when the opponent's arm comes close (the seed
+// report's 3.1.5).
 
 #include "lynxstack/control/skill.h"
 
