@@ -254,7 +254,9 @@ SkillStatus SeedStack::Step(SkillContext& ctx) {
       const JointVector q_now = ctx.obs.own.q;
       const auto release = Ik(ctx.arm.model(), X, q_now);
       const auto above = Ik(ctx.arm.model(), Raised(X, options_.stack_above_m - options_.stack_release_m), q_now);
-      const auto travel = Ik(ctx.arm.model(), Raised(X, options_.stack_travel_m), q_now);
+      // Arriving above the stack (the first block gripper down, at the edge
+      // of the reach: lower).
+      const auto travel = Ik(ctx.arm.model(), Raised(X, empty ? options_.first_travel_m : options_.stack_travel_m), q_now);
       if (!release || !above || !travel) return Fail("the stack is out of reach");
       q_release_ = *release;
       q_above_ = *above;

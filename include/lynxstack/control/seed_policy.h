@@ -72,7 +72,8 @@ struct SeedPolicyOptions {
   double dynamic_lift_m = 0.03;        // 1.3.3
   double stack_above_m = 0.005;        // 1.4: first above the stack, then
   double stack_release_m = 0.0005;     // ... this far above it
-  double stack_travel_m = 0.02;        // arriving this far above the release
+  double stack_travel_m = 0.04;        // arriving this far above the release
+  double first_travel_m = 0.02;        // ... for the first block, gripper down
   double stack_depart_m = 0.07;        // leaving this far up (and back, in the stacking grip)
   // 1.1.2's moves, each case at its own speed (rad/s on the farthest
   // joint): free moves and carries as set_pos() way-points at a tuned speed
