@@ -58,6 +58,25 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     if (held != nullptr && held->kind == BlockKind::kDynamic && RaceOn(ctx)) {
       if (std::unique_ptr<Skill> park = DecidePark(ctx)) return park;
     }
+    // A turntable block that would go on the tower with its white face down
+    // or sideways is set down with the face turned (and taken again) when
+    // the clock allows: the report's 3.1.2, Team 8's regrasps. (A static's
+    // face is worth a point, not three: not worth the time.)
+    if (held != nullptr && held->kind == BlockKind::kDynamic && !regrasped_.count(held->name) &&
+        RegraspAffordable(ctx)) {
+      const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
+      const std::optional<PlacementChoice> place =
+          ChoosePlacement(model(), holding_->X_EC, tower.next_B, place_options_.release_gap_m,
+                          place_options_.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s),
+                          GoalCenterB(team()));
+      if (place && !place->white_up) {
+        if (std::unique_ptr<Skill> park = DecidePark(ctx)) {
+          regrasped_.insert(held->name);
+          ++stats().regrasps;
+          return park;
+        }
+      }
+    }
     return DecidePlace(ctx);
   }
   // Whether the opponent plays shows in its first ticks: watch them first.
@@ -189,6 +208,22 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
                                         Obstacles(ctx.memory, best.block->name), po);
 }
 
+bool OptimalPolicy::RegraspAffordable(const SkillContext& ctx) const {
+  if (!options_.regrasp_for_white || RaceOn(ctx)) return false;
+  // The work left (each block not yet on the tower, this one included) and
+  // a regrasp, within the time left less a margin.
+  double work = options_.regrasp_s;
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.place == BlockPlace::kTurntable) work += options_.dynamic_cycle_s;
+    const bool mine = (b.kind == BlockKind::kStatic && b.owner == team()) || parked_.count(b.name);
+    if (mine && (b.place == BlockPlace::kOwnStaticA || b.place == BlockPlace::kOwnStaticB)) {
+      work += options_.static_cycle_s;
+    }
+    if (b.place == BlockPlace::kHeld) work += options_.static_cycle_s;
+  }
+  return work < options_.match_duration_s - ctx.obs.t_s - options_.regrasp_margin_s;
+}
+
 bool OptimalPolicy::RaceOn(const SkillContext& ctx) const {
   if (!options_.park_when_contested || !ctx.opponent.active()) return false;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
@@ -292,6 +327,9 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
   if (auto* place = dynamic_cast<PlaceSkill*>(&skill)) {
     if (status == SkillStatus::kSucceeded && place->expected_place() != BlockPlace::kOwnGoal) {
       parked_.insert(place->target());
+      holding_.reset();
+      ctx.arm.set_gripper_mm(30.0);
+      return;
     }
     // A place that failed before letting go keeps the block for another
     // try, a few times; the block is let go only where it was (a drop).

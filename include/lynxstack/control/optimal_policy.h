@@ -41,6 +41,11 @@ struct OptimalPolicyOptions {
   // down on the own platforms (parking.h) and stack them when it is empty.
   bool park_when_contested = true;
   double race_wait_s = 1.0;  // waiting for a turntable block before a static cycle
+  // Regrasps for white faces when the clock allows: a set-down and a pick
+  // take about this long; the rest of the work must still fit with margin.
+  bool regrasp_for_white = true;
+  double regrasp_s = 3.0;
+  double regrasp_margin_s = 5.0;
   // Turntable blocks first while the tracker has no estimate yet: wait over
   // the table this high, at most this long into the match.
   double ready_height_m = 0.12;
@@ -64,6 +69,7 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> DecidePark(SkillContext& ctx);
   // The opponent plays and the turntable still has blocks: a race.
   bool RaceOn(const SkillContext& ctx) const;
+  bool RegraspAffordable(const SkillContext& ctx) const;
   // The faces whose grasp turns the block's white face up under the
   // stacking grip (kAllFaces if none can).
   unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
@@ -80,7 +86,8 @@ class OptimalPolicy final : public SkillPolicy {
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
   std::map<std::string, int> drops_of_;  // blocks let go unplaced
-  std::set<std::string> parked_;         // turntable blocks set down on the own platforms
+  std::set<std::string> parked_;         // blocks set down on the own platforms to take again
+  std::set<std::string> regrasped_;      // ... for their white faces (once each)
 };
 
 }  // namespace lynxstack::control
