@@ -71,18 +71,25 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       std::string why;
       arm.set_gripper_mm(options_.open_mm);
       planner_.Reset();
-      if (!Solve(ctx, /*warm=*/false, &why)) {
-        // The approach is one quintic: from low over or beside the table it
-        // cannot climb over it (ocp/interception.h). Up first, then again.
-        const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
-        if (lifted_first_ || X.translation().z() >= options_.lift_first_z_m) return Fail(why);
+      // The approach is one quintic: from low over or beside the table it
+      // cannot climb over it (ocp/interception.h), and Ipopt spends its
+      // iterations finding that out. A low start goes up first (straight up,
+      // or up and towards the base), once.
+      const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
+      if (!lifted_first_ && X.translation().z() < options_.lift_first_z_m) {
         lifted_first_ = true;
-        Eigen::Isometry3d X_up = X;
-        X_up.translation().z() = options_.lift_first_z_m + 0.01;
-        if (!arm.MoveLine(t, X_up, options_.lift_duration_s)) return Fail(why);
-        phase_ = Phase::kLiftFirst;
-        return SkillStatus::kRunning;
+        const Eigen::Vector3d back = -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+        for (const double pull : {0.0, 0.03, 0.06}) {
+          Eigen::Isometry3d X_up = X;
+          X_up.translation().z() = options_.lift_first_z_m + 0.01;
+          X_up.translation() += pull * back;
+          if (arm.MoveLine(t, X_up, options_.lift_duration_s)) {
+            phase_ = Phase::kLiftFirst;
+            return SkillStatus::kRunning;
+          }
+        }
       }
+      if (!Solve(ctx, /*warm=*/false, &why)) return Fail(why);
       if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
           options_.opponent_clearance_m) {
         return Fail("the opponent's hand is coming down at the grasp");

@@ -41,8 +41,7 @@ struct InterceptOptions {
   double opponent_reach_z_m = 0.16;
   double opponent_abort_m = 0.06;
   double opponent_contact_m = 0.15;  // is_collided() with the opponent this near
-  // A cold plan that fails from a gripper lower than this goes up to it
-  // first and plans again (once).
+  // A gripper lower than this goes up to it before the cold plan.
   double lift_first_z_m = 0.11;
 };
 
