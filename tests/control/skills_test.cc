@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lynxstack/control/parking.h"
 #include "lynxstack/control/placement.h"
 #include "lynxstack/control/place_skill.h"
 #include "lynxstack/control/tower.h"
@@ -227,6 +228,80 @@ TEST(PlaceSkill, PlacesOnEveryLayerOfTheTower) {
       EXPECT_LT(moved, 0.002) << tower_names[i] << " of a " << k << "-block tower";
     }
   }
+}
+
+// A block white face down, to go on top of a one-block tower: set down with
+// the stacking grip (a quarter turn: the white face goes to a side, facing
+// away from the base), taken again with +y_E at it, placed in the stacking
+// grip: white face up. (White face up, the quarter turn points it at the
+// base, and the grasp that would take it again needs q5 = pi/2, past the
+// wrist's 1.5 rad: such a block keeps its face where it is.)
+TEST(Regrasp, TurnsTheWhiteFaceUpThroughAPlatform) {
+  const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
+  sim::SimConfig config;
+  config.sensing = sim::SensingConfig::Exact();
+  config.initial_blocks = {{"cube_dynamic1", Pose(0.075, -0.225, 0.010, M_PI, 0, 0.3)},
+                           {"cube_static1", Pose(goal.x(), goal.y(), goal.z() + 0.010, 0, 0, 0)}};
+  sim::CourseSim world(config);
+  const PlaceOptions po;
+  bool parked_white_side = false, placed_white_up = false;
+  HarnessPolicy policy(
+      [&](SkillContext& ctx, int n, const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
+        const TowerView tower = ViewTower(ctx.memory, GoalCenterB(Team::kRed).head<2>());
+        if (n == 0) return TopPickOf(ctx, "cube_dynamic1");
+        if (n == 1) {
+          if (!held) return nullptr;
+          // On the tower it could not be white up ...
+          const std::optional<PlacementChoice> direct =
+              ChoosePlacement(ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m,
+                              po.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s), GoalCenterB(Team::kRed));
+          EXPECT_TRUE(direct && !direct->white_up);
+          const std::optional<ParkingChoice> spot = ChooseParking(
+              ctx.arm.model(), held->X_EC, ctx.memory, "cube_dynamic1", ctx.arm.ReferenceQ(ctx.obs.t_s), po);
+          if (!spot) return nullptr;
+          parked_white_side = spot->white_side;
+          PlaceOptions down = po;
+          down.expected_place = spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
+          return std::make_unique<PlaceSkill>(*held, spot->p_B, spot->R_BE, spot->stacking_grip,
+                                              std::vector<Column>{}, down);
+        }
+        if (n == 2) {
+          // ... from the platform, the grasp whose placement is white up.
+          const RememberedBlock* b = ctx.memory.Find("cube_dynamic1");
+          Eigen::Isometry3d X_BC = b->X_BC;
+          X_BC.translation() = b->p_B_mean;
+          CubeGraspOptions go;
+          go.include_side_grasps = false;
+          for (const CubeGrasp& g : FeasibleCubeGrasps(ctx.arm.model(), X_BC, go)) {
+            const std::optional<PlacementChoice> c =
+                ChoosePlacement(ctx.arm.model(), Eigen::Isometry3d(g.X_BE.inverse() * X_BC), tower.next_B,
+                                po.release_gap_m, po.approach_height_m, g.q, GoalCenterB(Team::kRed));
+            if (c && c->white_up) return std::make_unique<TopPickSkill>("cube_dynamic1", g.X_BE, g.q, std::vector<Column>{});
+          }
+          return nullptr;
+        }
+        if (!held) return nullptr;
+        const std::optional<PlacementChoice> c =
+            ChoosePlacement(ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m,
+                            po.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s), GoalCenterB(Team::kRed));
+        if (!c) return nullptr;
+        placed_white_up = c->white_up;
+        std::vector<Column> columns = {BlockColumn(ctx.memory.X_BW() * (goal + Eigen::Vector3d(0, 0, 0.01)), 0.01)};
+        return std::make_unique<PlaceSkill>(*held, tower.next_B, c->R_BE, c->stacking_grip, columns);
+      },
+      4, /*use_tracker=*/false);
+  RunSkills(world, policy, 20.0);
+  ASSERT_EQ(policy.statuses().size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(policy.statuses()[k], SkillStatus::kSucceeded) << "skill " << k << ": " << policy.failures()[k];
+  }
+  EXPECT_TRUE(parked_white_side);
+  EXPECT_TRUE(placed_white_up);
+  for (int settle = 0; settle < 25; ++settle) world.Step();
+  const BlockState* b = FindBlock(world.TrueBlockStates(), "cube_dynamic1");
+  EXPECT_GT(b->X_WB.linear()(2, 2), 0.9);  // the referee's side bonus
+  EXPECT_NEAR(b->X_WB.translation().z(), goal.z() + 0.030, 0.002);
+  EXPECT_EQ(world.Score().red.side_bonus_sum, 2);  // the base block's, white up, and this one
 }
 
 TEST(TopPickSkill, DetectsABlockThatSlipsFromAGripTooWeakToLiftIt) {
