@@ -70,7 +70,7 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
                           place_options_.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s),
                           GoalCenterB(team()));
       if (place && !place->white_up) {
-        if (std::unique_ptr<Skill> park = DecidePark(ctx)) {
+        if (std::unique_ptr<Skill> park = DecidePark(ctx, /*white_side_only=*/true)) {
           regrasped_.insert(held->name);
           ++stats().regrasps;
           return park;
@@ -232,10 +232,10 @@ bool OptimalPolicy::RaceOn(const SkillContext& ctx) const {
   return false;
 }
 
-std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx) {
+std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx, bool white_side_only) {
   const std::optional<ParkingChoice> spot = ChooseParking(
       model(), holding_->X_EC, ctx.memory, holding_->name, ctx.arm.ReferenceQ(ctx.obs.t_s), place_options_);
-  if (!spot) return nullptr;
+  if (!spot || (white_side_only && !spot->white_side)) return nullptr;
   PlaceOptions po = place_options_;
   po.expected_place = spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
   return std::make_unique<PlaceSkill>(*holding_, spot->p_B, spot->R_BE, spot->stacking_grip,

@@ -47,7 +47,7 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       // The grip's offset, averaged over the samples while carried.
       if (b->samples_in_mean_E > 0) held_.X_EC.translation() = b->p_E_mean;
       if (!arm.Done(t)) return SkillStatus::kRunning;
-      descent_target_ = GripperTarget();
+      descent_target_ = first_descent_target_ = GripperTarget();
       if (!arm.MoveLine(t, descent_target_, options_.descend_duration_s)) {
         return Fail("no straight descent onto the target");
       }
@@ -55,13 +55,18 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       return SkillStatus::kRunning;
     case Phase::kDescend:
       // The block still settles between the pads after the grasp (they
-      // centre it as their squeezes equalise): follow it down to the end.
+      // centre it as their squeezes equalise): follow it down to the end,
+      // by a few millimetres at most (more is not settling: the block
+      // touched something and slid in the grip, or the sensing is off).
       if (b->place == BlockPlace::kHeld && b->samples_in_mean_E > 0) {
+        const Eigen::Vector3d p_EC_before = held_.X_EC.translation();
         held_.X_EC.translation() = b->p_E_mean;
         const Eigen::Isometry3d target = GripperTarget();
         const double remaining = arm.t_end_s() - t;
-        if ((target.translation() - descent_target_.translation()).norm() > options_.retarget_m &&
-            remaining > 0.06 && arm.MoveLine(t, target, remaining)) {
+        if ((target.translation() - first_descent_target_.translation()).norm() > options_.max_retarget_m) {
+          held_.X_EC.translation() = p_EC_before;
+        } else if ((target.translation() - descent_target_.translation()).norm() > options_.retarget_m &&
+                   remaining > 0.06 && arm.MoveLine(t, target, remaining)) {
           descent_target_ = target;
         }
       }

@@ -66,7 +66,9 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
   std::unique_ptr<Skill> MoveToReady(SkillContext& ctx);
-  std::unique_ptr<Skill> DecidePark(SkillContext& ctx);
+  // A set-down on the own platforms; white_side_only: only where the block
+  // can be taken again to go on the tower white face up (a regrasp).
+  std::unique_ptr<Skill> DecidePark(SkillContext& ctx, bool white_side_only = false);
   // The opponent plays and the turntable still has blocks: a race.
   bool RaceOn(const SkillContext& ctx) const;
   bool RegraspAffordable(const SkillContext& ctx) const;

@@ -29,6 +29,7 @@ struct PlaceOptions {
   double verify_timeout_s = 0.3;
   double placed_tolerance_m = 0.006;  // seen within this of the target
   double retarget_m = 0.0005;  // the descent follows the held block's offset past this
+  double max_retarget_m = 0.003;  // ... by at most this much
   // Where the block must be seen after the release: the own goal (on the
   // tower), or a static platform (set down there for later).
   BlockPlace expected_place = BlockPlace::kOwnGoal;
@@ -65,6 +66,7 @@ class PlaceSkill : public Skill {
   double phase_end_s_ = 0.0;
   double release_time_s_ = 0.0;
   Eigen::Isometry3d descent_target_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d first_descent_target_ = Eigen::Isometry3d::Identity();
   bool released_ = false;
 };
 
