@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(lynxstack VERSION 0.1.0 LANGUAGES CXX)
 
 # ---------------------------------------------------------------------------
-# Build settings. See ../shared/docs/DESIGN.md, "Known pitfalls on Debian 12":
+# Build settings. See docs/ARCHITECTURE.md, "Known pitfalls on Debian 12":
 # GCC 12 at -O3 miscompiled a gradient loop, so Release is -O2.
 # ---------------------------------------------------------------------------
 set(CMAKE_CXX_STANDARD 17)

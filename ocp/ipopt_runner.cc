@@ -221,7 +221,7 @@ struct IpoptRunner::Impl {
     app->Options()->SetIntegerValue("max_iter", s.max_iterations);
     app->Options()->SetStringValue("linear_solver", "mumps");
     // MUMPS allocates mumps_mem_percent % more workspace than its estimate on
-    // every factorisation (default 1000); DESIGN.md.
+    // every factorisation (default 1000); docs/ARCHITECTURE.md, "Known pitfalls".
     app->Options()->SetIntegerValue("mumps_mem_percent", 1);
     app_ok = app->Initialize() == Ipopt::Solve_Succeeded;
   }

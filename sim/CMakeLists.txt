@@ -1,6 +1,6 @@
 # lynxstack::sim: the course world in Bullet. The only module that includes
 # Bullet, linked privately in double precision (bullet-float64; CMake's
-# FindBullet would silently give the float build, DESIGN.md).
+# FindBullet would silently give the float build, docs/ARCHITECTURE.md, "Known pitfalls").
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET_F64 REQUIRED IMPORTED_TARGET bullet-float64)
 

@@ -162,7 +162,7 @@ struct CourseSim::Impl {
     world->setGravity(btVector3(0, 0, -p.gravity_m_per_s2));
     btContactSolverInfo& solver_info = world->getSolverInfo();
     solver_info.m_numIterations = p.solver_iterations;
-    // DESIGN.md: stacks creep and topple without two friction directions and
+    // docs/ARCHITECTURE.md, "Known pitfalls": stacks creep and topple without two friction directions and
     // friction-direction caching.
     solver_info.m_solverMode |=
         SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;

@@ -3,7 +3,7 @@
 
     /usr/bin/python3 notebooks_data/states/make_examples.py
 
-max_tower_blue.json: the most one robot can score alone (SPEC.md): blue's four
+max_tower_blue.json: the most one robot can score alone (docs/COURSE.md): blue's four
 static blocks at the bottom of a tower on blue's goal, the five dynamic blocks
 above, all white face up: 249 points. two_towers_tie.json: red and blue each
 with the same two-block static tower, a strict tie on every tie-break.

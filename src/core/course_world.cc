@@ -28,7 +28,7 @@ Eigen::Isometry3d X_WBase(Team team) {
 }
 
 const std::array<Platform, 6>& CoursePlatforms() {
-  // SPEC.md, "Platforms": blue side centres; red's are their negatives.
+  // docs/COURSE.md, "The world": blue side centres; red's are their negatives.
   static const std::array<Platform, 6> platforms = {{
       {PlatformKind::kStaticA, Team::kBlue, {-0.100, 0.250, 0.000}},
       {PlatformKind::kStaticB, Team::kBlue, {0.000, 0.375, 0.020}},

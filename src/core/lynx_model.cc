@@ -14,7 +14,7 @@ double GripperModel::HalfOpeningM(double command_mm) const {
 
 LynxModel LynxModel::Al5d() {
   LynxModel m;
-  // SPEC.md DH table, converted from mm.
+  // docs/COURSE.md DH table, converted from mm.
   m.dh = {{{0.0, -M_PI / 2, 0.0762, 0.0},
            {0.14605, 0.0, 0.0, -M_PI / 2},
            {0.187325, 0.0, 0.0, M_PI / 2},

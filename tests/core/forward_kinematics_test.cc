@@ -25,7 +25,7 @@ JointVector Q(double q1, double q2, double q3, double q4, double q5) {
   return q;
 }
 
-// SPEC.md, "Reference forward kinematics" (mm, given to 3 decimals).
+// docs/COURSE.md, "The robot" (mm, given to 3 decimals).
 TEST(ForwardKinematics, MatchesSpecReferencePositions) {
   const LynxModel model = LynxModel::Al5d();
   const FkReference cases[] = {
@@ -70,8 +70,8 @@ Eigen::Isometry3d ClosedFormPose(const LynxModel& m, const JointVector& q) {
 }
 
 // The DH product agrees with the closed form to 1e-9 m (in fact to rounding)
-// at SPEC's reference configurations and at 10,000 seeded random ones; the
-// closed form at SPEC's configurations is checked against SPEC's printed
+// at the course's reference configurations and at 10,000 seeded random ones; the
+// closed form at the course's configurations is checked against the course's printed
 // values above.
 TEST(ForwardKinematics, MatchesIndependentClosedFormTo1e9) {
   const LynxModel model = LynxModel::Al5d();

@@ -58,7 +58,7 @@ TEST(LynxMultibody, LinkFramesMatchForwardKinematics) {
 }
 
 TEST(LynxMultibody, GripperCommandMapsToFingerTravel) {
-  // SPEC: s = (30 - g) / 45 * 30 mm.
+  // The course: s = (30 - g) / 45 * 30 mm.
   EXPECT_DOUBLE_EQ(LynxMultibody::FingerTravelForCommand(30.0), 0.0);
   EXPECT_NEAR(LynxMultibody::FingerTravelForCommand(-15.0), 0.030, 1e-15);
   EXPECT_NEAR(LynxMultibody::FingerTravelForCommand(-5.0), 0.035 / 1.5, 1e-15);

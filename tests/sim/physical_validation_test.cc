@@ -23,7 +23,7 @@ using test::RunFor;
 using test::RunUntilArrived;
 using test::TopGraspPose;
 
-// SPEC: settled centres at z = 10 (static A), 30 (static B), 60 mm
+// The course: settled centres at z = 10 (static A), 30 (static B), 60 mm
 // (turntable), with the face that was down still down.
 TEST(PhysicalValidation, BlocksSettleAtSpecHeightsAndOrientations) {
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
@@ -205,7 +205,7 @@ GraspOutcome GraspAndSwing(double yaw_offset_rad, double height_above_centre_m,
   // Swing the base (joint 1) by 1.2 rad and back, twice, along a
   // trapezoidal set-point profile that cruises at its velocity limit
   // (3.67 rad/s, acceleration 20 rad/s^2, velocity fed forward): the motion
-  // between the turntable and the goal. SPEC's finger gain (P = 50 N/m)
+  // between the turntable and the goal. The course's finger gain (P = 50 N/m)
   // squeezes a 20 mm block with only about 0.5 N per finger and lets each
   // 50 g finger give under m a along its slide; direct step commands on
   // joints 1-3 together (torques saturated, joints whipped past their
@@ -399,7 +399,7 @@ TEST(PhysicalValidation, TheGripHoldsExactlyWhereItsFrictionConeCarriesTheLoad) 
 }
 
 // A grip across the diagonal closes the pads on two vertical edges. The
-// seed report saw such a block dropped; here (SPEC's 0.5 N squeeze, friction
+// seed report saw such a block dropped; here (the course's 0.5 N squeeze, friction
 // 0.7) it jams, turned and tilted between the pads, and is carried through
 // the swings. What the test holds to is the physical signature of the jam:
 // the block ends more than 10 degrees from a face-aligned grip (frictionless
@@ -429,7 +429,7 @@ TEST(PhysicalValidation, FingertipGripWithOneMillimetreOfOverlapIsCarried) {
 
 // Step responses of the course's PID, direct command() steps. The base yaw
 // carries no gravity load, so it must settle on its set-point; the shoulder
-// carries the arm, and its I-term is clamped at 1 N m (SPEC), so it settles
+// carries the arm, and its I-term is clamped at 1 N m (docs/COURSE.md), so it settles
 // short by the part of the gravity torque the clamp leaves to P:
 // e = (tau_g - 1 N m) / 50. Measured values are recorded as test properties
 // and quoted in docs/ARCHITECTURE.md.

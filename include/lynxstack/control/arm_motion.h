@@ -19,7 +19,7 @@
 namespace lynxstack::control {
 
 struct MotionLimits {
-  // Per joint (rad/s^2); the ocp planners' defaults, at which SPEC's gripper
+  // Per joint (rad/s^2); the ocp planners' defaults, at which the course's gripper
   // holds a block (tests/sim).
   JointVector acceleration_rad_per_s2 = (JointVector() << 20, 20, 30, 50, 50).finished();
   double velocity_fraction = 0.9;  // of each joint's velocity limit

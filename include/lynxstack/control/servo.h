@@ -5,7 +5,7 @@
 // feed-forward: JointCommand::qd_ref stays zero, as in the course).
 //
 // The course's law per joint is tau = P (q_ref - q) - D qd + I_term, with
-// I_term = clamp(I * integral of (q_ref - q), +/- clamp) (SPEC's gains).
+// I_term = clamp(I * integral of (q_ref - q), +/- clamp) (the course's gains).
 // The servo chooses
 //   q_ref = q_des + (D / P) qd_des + (tau_ff - I_est) / P + b,
 // so that the law becomes P (q_des - q) + D (qd_des - qd) + tau_ff:

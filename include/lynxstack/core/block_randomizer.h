@@ -1,6 +1,6 @@
 #pragma once
 
-// The course's block randomiser (SPEC.md, "Randomisation"), seeded: the same
+// The course's block randomiser (docs/COURSE.md, "The world"), seeded: the same
 // seed gives the same layout, bit for bit (RandomStream). It draws from the
 // course's distribution in the course's order; it does not reproduce the
 // course's numpy stream.

@@ -1,6 +1,6 @@
 #pragma once
 
-// The MEAM 520 (Fall 2020) competition world of SPEC.md, in SI units and the
+// The MEAM 520 (Fall 2020) competition world of docs/COURSE.md, in SI units and the
 // world frame W (origin at the turntable centre on the floor plane z = 0 of
 // the course's world file, z up). Each robot's base frame is named by team:
 // X_WBase(kBlue) is the pose of blue's base in W.

@@ -2,7 +2,7 @@
 
 // Forward kinematics and the geometric Jacobian of the Lynx AL5D.
 //
-// Frames follow SPEC's standard DH table: frame 0 is the robot's base frame B
+// Frames follow the course's standard DH table: frame 0 is the robot's base frame B
 // (z up, x towards the arm's zero direction); frame i is attached to link i;
 // frame 5 is the end-effector frame E, at the gripper centre, its z axis out
 // of the gripper and its x axis the direction in which the fingers close.

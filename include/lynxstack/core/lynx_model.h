@@ -1,6 +1,6 @@
 #pragma once
 
-// The Lynx AL5D as the course modelled it (SPEC.md, "The robot"), in SI units.
+// The Lynx AL5D as the course modelled it (docs/COURSE.md, "The robot"), in SI units.
 // An immutable description: algorithms take it by const reference.
 
 #include <array>
@@ -51,7 +51,7 @@ struct GripperModel {
   double command_max_mm = 30.0;
   double open_half_width_m = 0.023;
   double finger_length_m = 0.040;
-  // The pads' cross-section (SPEC gives none; the simulator's and the
+  // The pads' cross-section (the course gives none; the simulator's and the
   // planners' choice): thickness along x_E, width along y_E.
   double finger_thickness_m = 0.005;
   double finger_width_m = 0.016;
@@ -72,7 +72,7 @@ struct LynxModel {
   std::array<PidGains, kNumArmJoints> gains;
   double link_mass_kg = 0.3;
   double link_inertia_kg_m2 = 1e-3;  // on each principal axis
-  // Each link's centre of mass in its own DH frame (m): SPEC gives the
+  // Each link's centre of mass in its own DH frame (m): the course gives the
   // masses, not where they sit; these are the centres of the simulator's
   // link boxes (the base servo, the upper arm and forearm at their middles,
   // the wrist, the palm). The fingers' centres sit finger_com_z_E_m along
@@ -81,7 +81,7 @@ struct LynxModel {
   double finger_com_z_E_m = -0.015;
   GripperModel gripper;
 
-  // The course's AL5D: DH table, limits and controller gains of SPEC.md.
+  // The course's AL5D: DH table, limits and controller gains of docs/COURSE.md.
   static LynxModel Al5d();
 
   // Convenience accessors on the DH table (m).
@@ -97,7 +97,7 @@ struct LynxModel {
   // True if every q_i is within [lower_i - tolerance, upper_i + tolerance].
   bool WithinLimits(const JointVector& q, double tolerance_rad = 0.0) const;
 
-  // Checks the invariants the algorithms rely on (the structure of SPEC's DH
+  // Checks the invariants the algorithms rely on (the structure of the course's DH
   // table, limits inside (-pi, pi], positive lengths). Returns false and says
   // why in *why if one fails.
   bool IsValid(std::string* why) const;

@@ -1,6 +1,6 @@
 #pragma once
 
-// The course referee (SPEC.md, "The match and the referee"; the course's
+// The course referee (docs/COURSE.md, "The match and the referee"; the course's
 // referee.py), scoring a final world state.
 //
 // For each block: Value V = 1 (static) or 3 (dynamic); Altitude =

@@ -122,7 +122,7 @@ struct InterceptionResult {
 // Solves interception problems; keeps Ipopt's application between solves and
 // the last solution, so a re-plan (the same block, a later t0, an updated
 // prediction) warm-starts from it. One planner per thread: MUMPS, Ipopt's
-// linear solver, is not thread-safe (DESIGN.md).
+// linear solver, is not thread-safe (docs/ARCHITECTURE.md, "Known pitfalls").
 class InterceptionPlanner {
  public:
   explicit InterceptionPlanner(const LynxModel& model, const InterceptionOptions& options = {});

@@ -41,7 +41,7 @@ struct TrajectorySettings {
   // Acceleration limits (rad/s^2). The course gives effort limits (10 N m),
   // not accelerations: these are what the course's PID can follow with its
   // effort limit on the arm's inertia (docs/ARCHITECTURE.md), capped at 20
-  // rad/s^2 on the big joints, the rate at which SPEC's gripper still holds
+  // rad/s^2 on the big joints, the rate at which the course's gripper still holds
   // a block (tests/sim, the velocity-limit swing).
   JointVector acceleration_limits = (JointVector() << 20, 20, 30, 50, 50).finished();
   double limit_margin = 0.02;        // sampled limits tightened by 2 %
