@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "lynxstack/control/tower.h"
+
 namespace lynxstack::control {
 
 SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker)
@@ -24,6 +26,21 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     ++stats_.estimator_updates;
   }
+  // A tower that loses blocks nobody took fell (a block lifted off it by
+  // the own gripper would be held).
+  const int tower = int(ViewTower(memory_, GoalCenterB(team_).head<2>()).blocks.size());
+  bool holding_from_goal = false;
+  for (const RememberedBlock& b : memory_.blocks()) {
+    holding_from_goal |= b.place == BlockPlace::kHeld && b.p_B_mean.z() > GoalCenterB(team_).z();
+  }
+  // One fall shows as several ticks of shrinking: counted once, until the
+  // tower grows again.
+  if (tower < tower_blocks_ && !holding_from_goal && !tower_fell_) {
+    ++stats_.towers_toppled;
+    tower_fell_ = true;
+  }
+  if (tower > tower_blocks_) tower_fell_ = false;
+  tower_blocks_ = tower;
   SkillContext ctx{o, memory_, history_, tracker_, opponent_, arm_, stats_};
   Observed(ctx);
   // A skill that ends hands over to the next within the same tick (at most

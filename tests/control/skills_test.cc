@@ -304,6 +304,63 @@ TEST(Regrasp, TurnsTheWhiteFaceUpThroughAPlatform) {
   EXPECT_EQ(world.Score().red.side_bonus_sum, 2);  // the base block's, white up, and this one
 }
 
+// A skill that sweeps the gripper through a point (a knock): the arm moves
+// there by a joint quintic, nothing kept clear.
+class SweepThrough final : public Skill {
+ public:
+  explicit SweepThrough(const Eigen::Isometry3d& X_BE) : X_BE_(X_BE) {}
+  const char* name() const override { return "sweep"; }
+  SkillStatus Step(SkillContext& ctx) override {
+    if (!started_) {
+      started_ = true;
+      IkOptions ik;
+      ik.q_reference = ctx.arm.ReferenceQ(ctx.obs.t_s);
+      const IkResult r = SolveIk(ctx.arm.model(), X_BE_, ik);
+      if (!r.has_solution()) return Fail("out of reach");
+      ctx.arm.MoveTo(ctx.obs.t_s, r.solutions.front());
+    }
+    return ctx.arm.Done(ctx.obs.t_s + 1.0) ? SkillStatus::kSucceeded : SkillStatus::kRunning;
+  }
+
+ private:
+  Eigen::Isometry3d X_BE_;
+  bool started_ = false;
+};
+
+TEST(SkillPolicy, CountsATowerThatFalls) {
+  const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
+  const auto run = [&](bool knock) {
+    sim::SimConfig config;
+    config.sensing = sim::SensingConfig::Exact();
+    const char* names[] = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3", "cube_dynamic4", "cube_dynamic5"};
+    for (int i = 0; i < 5; ++i) {
+      config.initial_blocks.push_back({names[i], Pose(goal.x(), goal.y(), goal.z() + 0.010 + 0.020 * i, 0, 0, 0)});
+    }
+    sim::CourseSim world(config);
+    // Gripper down through the tower's third block, from its side.
+    const Eigen::Vector3d p_B = X_WBase(Team::kRed).inverse() * (goal + Eigen::Vector3d(0, 0, 0.055));
+    HarnessPolicy policy(
+        [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+          if (ctx.obs.t_s < 0.5) return nullptr;
+          return std::make_unique<SweepThrough>(MakePose(TopGraspRotation(0.3), knock ? p_B : p_B + Eigen::Vector3d(0.1, 0.15, 0.1)));
+        },
+        1, /*use_tracker=*/false);
+    RunSkills(world, policy, 4.0);
+    for (int k = 0; k < 50; ++k) {
+      const sim::Observation o = world.Observe(Team::kRed);
+      world.SetCommand(Team::kRed, policy.Step(o));
+      world.Step();
+    }
+    return std::make_pair(policy.statistics().towers_toppled, world.Score().red.num_blocks);
+  };
+  const auto [untouched, blocks_untouched] = run(false);
+  EXPECT_EQ(untouched, 0);
+  EXPECT_EQ(blocks_untouched, 5);
+  const auto [knocked, blocks_knocked] = run(true);
+  EXPECT_EQ(knocked, 1);  // one fall, however many ticks it shrinks over
+  EXPECT_LT(blocks_knocked, 5);
+}
+
 TEST(TopPickSkill, DetectsABlockThatSlipsFromAGripTooWeakToLiftIt) {
   sim::SimConfig config;
   config.sensing = sim::SensingConfig::Exact();

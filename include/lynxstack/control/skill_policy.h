@@ -52,6 +52,9 @@ class SkillPolicy : public Policy {
   bool use_tracker_;
   estimators::TurntableTracker tracker_;
   PolicyStatistics stats_;
+  // The own tower as last sensed: its height in blocks, for the topple count.
+  int tower_blocks_ = 0;
+  bool tower_fell_ = false;
   std::unique_ptr<Skill> skill_;
   double skill_start_s_ = 0.0;
   bool started_ = false;

@@ -27,7 +27,7 @@ struct PolicyStatistics {
   int places_attempted = 0;
   int places_succeeded = 0;
   int drops = 0;            // a held block stopped following the gripper
-  int towers_toppled = 0;   // the own tower lost blocks it had
+  int towers_toppled = 0;   // the own tower, as sensed, lost blocks it had (not taken by the policy)
   int regrasps = 0;
   int collisions = 0;       // backed off after is_collided
   int skill_failures = 0;   // every failed skill (each led to a re-decision)
