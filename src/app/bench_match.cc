@@ -72,7 +72,10 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["static_blocks"] = ToJson(Over(m, [&](auto& x) { return T(x).static_blocks; }));
   j["dynamic_blocks"] = ToJson(Over(m, [&](auto& x) { return T(x).dynamic_blocks; }));
   j["white_up"] = ToJson(Over(m, [&](auto& x) { return T(x).white_up; }));
-  j["stack_height_mm"] = ToJson(Over(m, [&](auto& x) { return T(x).max_altitude_mm + 50; }));
+  // The report's stack height: the top face above the goal plate (the top
+  // block's altitude + 10 mm; 0 without a block).
+  j["stack_height_mm"] =
+      ToJson(Over(m, [&](auto& x) { return T(x).blocks > 0 ? T(x).max_altitude_mm + 10 : 0; }));
   j["last_place_s"] = ToJson(Over(m, [&](auto& x) { return T(x).last_place_s; }));
   j["towers_standing"] = Count(m, [&](auto& x) { return T(x).tower_standing; });
   j["picks_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.picks_attempted; });
