@@ -106,4 +106,16 @@ BlockPlace BlockMemory::Classify(const RememberedBlock& b, double t_s, bool grip
   return BlockPlace::kElsewhere;
 }
 
+bool SeenHeldAbove(const RememberedBlock& b, double since_s, double min_z_m, HeldBlock* held) {
+  if (b.latest.capture_time_s < since_s || b.place != BlockPlace::kHeld ||
+      b.X_BC.translation().z() <= min_z_m) {
+    return false;
+  }
+  if (held != nullptr) {
+    held->X_EC = b.X_EC;
+    held->X_EC.translation() = b.p_E_mean;
+  }
+  return true;
+}
+
 }  // namespace lynxstack::control

@@ -164,12 +164,10 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       [[fallthrough]];
     case Phase::kVerify: {
       const RememberedBlock* b = ctx.memory.Find(block_);
-      if (b != nullptr && b->latest.capture_time_s >= phase_end_s_ - options_.verify_timeout_s &&
-          b->place == BlockPlace::kHeld &&
-          b->latest.X_WB.translation().z() >
-              course::kTurntableTopZM + 0.5 * course::kBlockEdgeM + options_.min_lifted_height_m) {
-        held_.X_EC = b->X_EC;
-        held_.X_EC.translation() = b->p_E_mean;
+      if (b != nullptr &&
+          SeenHeldAbove(*b, phase_end_s_ - options_.verify_timeout_s,
+                        course::kTurntableTopZM + 0.5 * course::kBlockEdgeM + options_.min_lifted_height_m,
+                        &held_)) {
         ++ctx.stats.interceptions_succeeded;
         return SkillStatus::kSucceeded;
       }

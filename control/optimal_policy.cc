@@ -180,7 +180,13 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
       if (!place) continue;
       // After every top grasp: it takes longer.
       const double cost = later + 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
-      if (cost < best.cost) best = {&b, CubeGrasp{}, cost, true};
+      if (cost < best.cost) {
+        CubeGrasp g;
+        g.kind = GraspKind::kSide;
+        g.X_BE = side.grasp();
+        g.q = at.solutions.front();
+        best = {&b, g, cost, true};
+      }
       continue;
     }
     if (!parked) ++statics_reachable_;
@@ -303,11 +309,9 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
 
 void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx) {
   const double t = ctx.obs.t_s;
-  auto* top = dynamic_cast<TopPickSkill*>(&skill);
-  auto* side = dynamic_cast<SidePickSkill*>(&skill);
-  if (top != nullptr || side != nullptr) {
+  if (auto* pick = dynamic_cast<PlatformPickSkill*>(&skill)) {
     if (status == SkillStatus::kSucceeded) {
-      holding_ = top != nullptr ? top->held() : side->held();
+      holding_ = pick->held();
     } else {
       failed_at_s_[skill.target()] = t;
       ctx.arm.set_gripper_mm(30.0);

@@ -43,7 +43,7 @@ class HarnessPolicy final : public SkillPolicy {
     failures_.push_back(skill.failure());
     held_.reset();
     if (status != SkillStatus::kSucceeded) return;
-    if (auto* p = dynamic_cast<TopPickSkill*>(&skill)) held_ = p->held();
+    if (auto* p = dynamic_cast<PlatformPickSkill*>(&skill)) held_ = p->held();
     if (auto* i = dynamic_cast<InterceptSkill*>(&skill)) held_ = i->held();
   }
 

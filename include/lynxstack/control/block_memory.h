@@ -69,6 +69,18 @@ struct BlockMemoryOptions {
   int max_samples_in_held_mean = 6;
 };
 
+// A block held in the gripper: its pose in E, measured after the lift.
+struct HeldBlock {
+  std::string name;
+  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
+};
+
+// Whether a frame captured at or after since_s shows the block between the
+// own fingers (BlockPlace::kHeld) with its centre higher than min_z_m (base
+// frame, which shares the world's z); if so and `held` is given, it gets the
+// block's pose in the gripper (the rotation sensed, the offset averaged).
+bool SeenHeldAbove(const RememberedBlock& b, double since_s, double min_z_m, HeldBlock* held);
+
 class BlockMemory {
  public:
   explicit BlockMemory(Team team, const BlockMemoryOptions& options = {});

@@ -29,29 +29,52 @@ struct PickOptions {
   MotionLimits limits;
 };
 
-class TopPickSkill : public Skill {
+// What the two picks share: once the gripper is at the grasp, squeeze,
+// lift straight up, and check that the block came with it (a frame
+// captured after the lift shows it between the fingers, raised).
+class PlatformPickSkill : public Skill {
+ public:
+  SkillStatus Step(SkillContext& ctx) final;
+  const HeldBlock& held() const { return held_; }
+  const std::string& block() const { return held_.name; }
+  std::string target() const override { return held_.name; }
+
+ protected:
+  PlatformPickSkill(std::string block, const PickOptions& pick) : pick_(pick) {
+    held_.name = std::move(block);
+  }
+  // The way to the grasp, stepped each tick until it returns kSucceeded
+  // (the gripper is at grasp_pose()) or fails.
+  virtual SkillStatus Approach(SkillContext& ctx, const RememberedBlock& b) = 0;
+  virtual const Eigen::Isometry3d& grasp_pose() const = 0;
+  const PickOptions& pick() const { return pick_; }
+
+ private:
+  enum class Phase { kApproach, kClose, kLift, kVerify };
+  PickOptions pick_;
+  Phase phase_ = Phase::kApproach;
+  bool started_ = false;
+  double phase_end_s_ = 0.0;
+  double block_z_before_ = 0.0;
+  HeldBlock held_;
+};
+
+class TopPickSkill : public PlatformPickSkill {
  public:
   // X_BE_grasp: the grasp (gripper-down, at the block, base frame), q_grasp
   // its configuration; obstacles: the columns to keep clear of on the way.
   TopPickSkill(std::string block, const Eigen::Isometry3d& X_BE_grasp, const JointVector& q_grasp,
                std::vector<Column> obstacles, const PickOptions& options = {});
   const char* name() const override { return "top_pick"; }
-  SkillStatus Step(SkillContext& ctx) override;
-  const HeldBlock& held() const { return held_; }
-  const std::string& block() const { return block_; }
-  std::string target() const override { return block_; }
 
  private:
-  enum class Phase { kStart, kApproach, kDescend, kClose, kLift, kVerify };
-  std::string block_;
+  SkillStatus Approach(SkillContext& ctx, const RememberedBlock& b) override;
+  const Eigen::Isometry3d& grasp_pose() const override { return X_BE_grasp_; }
+  enum class Phase { kStart, kHover, kDescend };
   Eigen::Isometry3d X_BE_grasp_;
   JointVector q_grasp_;
   std::vector<Column> obstacles_;
-  PickOptions options_;
   Phase phase_ = Phase::kStart;
-  double phase_end_s_ = 0.0;
-  double block_z_before_ = 0.0;
-  HeldBlock held_;
 };
 
 // Picking a block the gripper cannot reach from above (beyond the wrist's
@@ -71,27 +94,22 @@ struct SidePickOptions {
   PickOptions pick;                 // squeeze, lift, verify
 };
 
-class SidePickSkill : public Skill {
+class SidePickSkill : public PlatformPickSkill {
  public:
   SidePickSkill(std::string block, const Eigen::Vector3d& p_B_block, std::vector<Column> obstacles,
                 const SidePickOptions& options = {});
   const char* name() const override { return "side_pick"; }
-  SkillStatus Step(SkillContext& ctx) override;
-  const HeldBlock& held() const { return held_; }
-  std::string target() const override { return block_; }
   // The gripper's pose at the grasp (base frame).
   const Eigen::Isometry3d& grasp() const { return X_BE_grasp_; }
 
  private:
-  enum class Phase { kStart, kAbove, kDown, kIn, kClose, kLift, kVerify };
-  std::string block_;
+  SkillStatus Approach(SkillContext& ctx, const RememberedBlock& b) override;
+  const Eigen::Isometry3d& grasp_pose() const override { return X_BE_grasp_; }
+  enum class Phase { kStart, kAbove, kDown, kIn };
   Eigen::Isometry3d X_BE_grasp_, X_BE_standoff_;
   std::vector<Column> obstacles_;
   SidePickOptions options_;
   Phase phase_ = Phase::kStart;
-  double phase_end_s_ = 0.0;
-  double block_z_before_ = 0.0;
-  HeldBlock held_;
 };
 
 }  // namespace lynxstack::control

@@ -53,10 +53,5 @@ class Skill {
   std::string failure_;
 };
 
-// A block held in the gripper: its pose in E, measured after the lift.
-struct HeldBlock {
-  std::string name;
-  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
-};
 
 }  // namespace lynxstack::control
