@@ -135,6 +135,7 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       }
       if (t < plan_.t_grasp_s()) return SkillStatus::kRunning;
       arm.set_gripper_mm(options_.squeeze_mm);
+      ++ctx.stats.interceptions_closed;
       phase_ = Phase::kCoMove;
       [[fallthrough]];
     }

@@ -180,6 +180,7 @@ SkillStatus SeedDynamicPick::Step(SkillContext& ctx) {
       Command(ctx.arm, t, q_grasp);
       if (Reached(ctx.obs, q_grasp, options_.grasp_reached_rad)) {
         ctx.arm.set_gripper_mm(options_.close_mm);
+        ++ctx.stats.interceptions_closed;
         next(Phase::kClose);
       } else if (in_phase > options_.command_timeout_s) {
         return Fail("never reached the grasp");

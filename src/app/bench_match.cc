@@ -85,6 +85,7 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
            T(x).stats.interceptions_succeeded;
   }));
   j["interceptions_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_attempted; });
+  j["interceptions_closed"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_closed; });
   j["interceptions_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_succeeded; });
   j["places_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.places_attempted; });
   j["places_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.places_succeeded; });
@@ -123,7 +124,8 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << j["towers_standing"] << "\n"
       << "  last place at s  " << m1(j["last_place_s"]) << "\n"
       << "  picks " << j["picks_succeeded"] << "/" << j["picks_attempted"] << ", interceptions "
-      << j["interceptions_succeeded"] << "/" << j["interceptions_attempted"] << ", places "
+      << j["interceptions_succeeded"] << "/" << j["interceptions_attempted"] << " (fingers closed on "
+      << j["interceptions_closed"] << "), places "
       << j["places_succeeded"] << "/" << j["places_attempted"] << ", failed picks a match "
       << m1(j["failed_picks"]) << "\n"
       << "  drops " << j["drops"] << ", collisions backed off " << j["collisions_backed_off"]

@@ -38,6 +38,7 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
   j["picks_attempted"] = s.picks_attempted;
   j["picks_succeeded"] = s.picks_succeeded;
   j["interceptions_attempted"] = s.interceptions_attempted;
+  j["interceptions_closed"] = s.interceptions_closed;
   j["interceptions_succeeded"] = s.interceptions_succeeded;
   j["places_attempted"] = s.places_attempted;
   j["places_succeeded"] = s.places_succeeded;
@@ -72,12 +73,13 @@ void PrintTeam(const char* label, const control::TeamResult& team, std::ostream&
   const control::PolicyStatistics& s = team.stats;
   char line[512];
   std::snprintf(line, sizeof line,
-                "%s (%s): picks %d/%d, interceptions %d/%d, places %d/%d, drops %d, towers "
+                "%s (%s): picks %d/%d, interceptions %d/%d (fingers closed on %d), places %d/%d, drops %d, towers "
                 "toppled %d, regrasps %d, collisions %d, failed skills %d, safe holds %d\n"
                 "    planner: %zu solves (%d failed), median %.1f ms, p90 %.1f ms, max %.1f ms; "
                 "estimator: %d updates, median %.2f ms\n",
                 label, control::ToString(team.policy), s.picks_succeeded, s.picks_attempted,
-                s.interceptions_succeeded, s.interceptions_attempted, s.places_succeeded,
+                s.interceptions_succeeded, s.interceptions_attempted, s.interceptions_closed,
+                s.places_succeeded,
                 s.places_attempted, s.drops, s.towers_toppled, s.regrasps, s.collisions,
                 s.skill_failures, s.safe_holds, s.planner_solve_ms.size(), s.planner_failures,
                 Quantile(s.planner_solve_ms, 0.5), Quantile(s.planner_solve_ms, 0.9),

@@ -347,7 +347,8 @@ TEST(Cli, MatchPlaysAndPrintsTheScoreboardAndStatistics) {
   EXPECT_EQ(j["sensing"], "exact");
   for (const char* team : {"red", "blue"}) {
     for (const char* key : {"policy", "score", "picks_attempted", "picks_succeeded",
-                            "interceptions_attempted", "interceptions_succeeded", "drops", "blocks"}) {
+                            "interceptions_attempted", "interceptions_closed",
+                            "interceptions_succeeded", "drops", "blocks"}) {
       EXPECT_TRUE(j[team].contains(key)) << team << "." << key;
     }
   }

@@ -37,6 +37,7 @@ TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
   EXPECT_GE(r.score.red.side_bonus_sum, 2);
   EXPECT_GE(r.score.red.score, 180);
   EXPECT_EQ(s.interceptions_succeeded, s.interceptions_attempted);
+  EXPECT_EQ(s.interceptions_closed, s.interceptions_attempted);
   EXPECT_EQ(s.drops, 0);
   EXPECT_EQ(s.safe_holds, 0);
   // No stall: between its skills it never waited a second.
@@ -60,6 +61,10 @@ TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
     EXPECT_GE(r->score.red.num_blocks, 4);
     EXPECT_GE(r->score.blue.num_blocks, 2);
     EXPECT_EQ(r->red.stats.safe_holds + r->blue.stats.safe_holds, 0);
+    for (const PolicyStatistics* s : {&r->red.stats, &r->blue.stats}) {
+      EXPECT_LE(s->interceptions_closed, s->interceptions_attempted);
+      EXPECT_LE(s->interceptions_succeeded, s->interceptions_closed);
+    }
   }
   // Bit for bit: every block's final pose, every event.
   ASSERT_EQ(a.final_blocks.size(), b.final_blocks.size());

@@ -22,8 +22,13 @@ struct SkillRecord {
 struct PolicyStatistics {
   int picks_attempted = 0;  // static blocks, from a platform
   int picks_succeeded = 0;
-  int interceptions_attempted = 0;  // turntable blocks: the gripper went down on one
-  int interceptions_succeeded = 0;  // ... and lifted it
+  // Turntable blocks: approaches started (a plan, or the seed's ready pose
+  // reached); of those, the ones on which the fingers closed (the rest were
+  // abandoned on the way: the opponent near, the prediction gone); and the
+  // ones lifted.
+  int interceptions_attempted = 0;
+  int interceptions_closed = 0;
+  int interceptions_succeeded = 0;
   int places_attempted = 0;
   int places_succeeded = 0;
   int drops = 0;            // a held block stopped following the gripper
