@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -62,6 +64,19 @@ int Sum(const std::vector<control::MatchSummary>& m, F f) {
   return n;
 }
 
+// A failure's reason without its numbers ("the prediction moved 12.3 mm"
+// and "... 8.1 mm" are one kind), prefixed by the skill.
+std::string FailureKind(const control::SkillRecord& r) {
+  std::string why;
+  for (std::size_t i = 0; i < r.failure.size(); ++i) {
+    const char c = r.failure[i];
+    const bool digit = (c >= '0' && c <= '9') || (c == '.' && !why.empty() && why.back() == 'N');
+    if (!digit) why += c;
+    else if (why.empty() || why.back() != 'N') why += 'N';
+  }
+  return r.skill + ": " + why;
+}
+
 nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, bool red) {
   const auto T = [red](const control::MatchSummary& x) -> const control::TeamSummary& {
     return red ? x.red : x.blue;
@@ -90,6 +105,7 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["places_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.places_attempted; });
   j["places_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.places_succeeded; });
   j["drops"] = Sum(m, [&](auto& x) { return T(x).stats.drops; });
+  j["towers_toppled"] = Sum(m, [&](auto& x) { return T(x).stats.towers_toppled; });
   j["collisions_backed_off"] = Sum(m, [&](auto& x) { return T(x).stats.collisions; });
   j["skill_failures"] = Sum(m, [&](auto& x) { return T(x).stats.skill_failures; });
   j["safe_holds"] = Sum(m, [&](auto& x) { return T(x).stats.safe_holds; });
@@ -98,6 +114,18 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   for (const auto& x : m) {
     for (double ms : T(x).stats.planner_solve_ms) plans.push_back(ms);
   }
+  // Every failed skill by kind, most frequent first.
+  std::map<std::string, int> kinds;
+  for (const auto& x : m) {
+    for (const control::SkillRecord& r : T(x).stats.skills) {
+      if (!r.succeeded) ++kinds[FailureKind(r)];
+    }
+  }
+  std::vector<std::pair<std::string, int>> sorted(kinds.begin(), kinds.end());
+  std::stable_sort(sorted.begin(), sorted.end(), [](auto& a, auto& b) { return a.second > b.second; });
+  nlohmann::ordered_json failures = nlohmann::ordered_json::object();
+  for (const auto& [kind, n] : sorted) failures[kind] = n;
+  j["failures_by_kind"] = failures;
   j["planner_solves"] = plans.size();
   j["planner_ms"] = ToJson(Describe(plans));
   return j;
@@ -128,12 +156,15 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << j["interceptions_closed"] << "), places "
       << j["places_succeeded"] << "/" << j["places_attempted"] << ", failed picks a match "
       << m1(j["failed_picks"]) << "\n"
-      << "  drops " << j["drops"] << ", collisions backed off " << j["collisions_backed_off"]
+      << "  drops " << j["drops"] << ", towers toppled (as sensed) " << j["towers_toppled"] << ", collisions backed off " << j["collisions_backed_off"]
       << ", failed skills " << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"]
       << ", safe holds " << j["safe_holds"] << "\n"
       << "  planner: " << j["planner_solves"] << " solves, median "
       << j["planner_ms"]["median"].get<double>() << " ms, max " << j["planner_ms"]["max"].get<double>()
       << " ms\n";
+  for (const auto& [kind, n] : j["failures_by_kind"].items()) {
+    out << "  failed " << n.get<int>() << "x  " << kind << "\n";
+  }
 }
 
 }  // namespace
