@@ -16,16 +16,32 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
   t.white_up = s.side_bonus_sum;
   t.max_altitude_mm = s.max_altitude_mm;
   t.stats = r.team(team).stats;
-  std::vector<double> z;
+  // Standing: the goal's blocks form straight stacks (every centre within
+  // 5 mm of a layer's height, on the plate or within half an edge of a
+  // block one layer below), no more of them than the policy began towers.
+  std::vector<Eigen::Vector3d> p;
   for (std::size_t i = 0; i < r.score.blocks.size(); ++i) {
-    if (r.score.blocks[i].scored_for == team) z.push_back(r.final_blocks[i].X_WB.translation().z());
+    if (r.score.blocks[i].scored_for == team) p.push_back(r.final_blocks[i].X_WB.translation());
   }
-  std::sort(z.begin(), z.end());
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.z() < b.z(); });
   const double plate = FindPlatform(PlatformKind::kGoal, team).top_center_W.z();
-  for (std::size_t k = 0; k < z.size(); ++k) {
-    const double expected = plate + course::kBlockEdgeM * (0.5 + double(k));
-    if (std::abs(z[k] - expected) > 0.005) t.tower_standing = false;
+  const double edge = course::kBlockEdgeM;
+  std::vector<long> layer(p.size());
+  int stacks = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    layer[k] = std::lround((p[k].z() - plate - 0.5 * edge) / edge);
+    if (std::abs(p[k].z() - (plate + edge * (0.5 + double(layer[k])))) > 0.005) t.tower_standing = false;
+    if (layer[k] == 0) {
+      ++stacks;
+      continue;
+    }
+    bool supported = false;
+    for (std::size_t j = 0; j < k; ++j) {
+      supported |= layer[j] == layer[k] - 1 && (p[j] - p[k]).head<2>().norm() < 0.5 * edge;
+    }
+    if (!supported) t.tower_standing = false;
   }
+  if (stacks > 1 + t.stats.towers_started) t.tower_standing = false;
   for (std::size_t k = 0; k < t.stats.skills.size(); ++k) {
     const SkillRecord& rec = t.stats.skills[k];
     if (rec.succeeded && (rec.skill == "place" || rec.skill == "seed_stack")) t.last_place_s = rec.t_end_s;

@@ -48,7 +48,64 @@ OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
 
 OptimalPolicy::~OptimalPolicy() = default;
 
+void OptimalPolicy::UpdateTower(const SkillContext& ctx) {
+  const std::vector<Eigen::Vector2d> sites = TowerSitesB(team());
+  // Only a block still to be placed can topple the tower.
+  bool block_left = holding_.has_value();
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    block_left |= b.place == BlockPlace::kTurntable ||
+                  ((b.place == BlockPlace::kOwnStaticA || b.place == BlockPlace::kOwnStaticB) &&
+                   (b.kind == BlockKind::kDynamic || b.owner == team()));
+  }
+  for (;;) {
+    tower_ = ViewTower(ctx.memory, sites[tower_site_], 0.5, 0.003, TowerSiteRadiusM(tower_site_));
+    // Would the stack, with the next block where it would go (turned as
+    // the top one: only the top interface sees its footprint), still
+    // stand? Else the next tower.
+    std::vector<Eigen::Isometry3d> with_next = tower_.X_BC;
+    Eigen::Isometry3d X_next = with_next.empty() ? Eigen::Isometry3d::Identity() : with_next.back();
+    X_next.translation() = tower_.next_B;
+    with_next.push_back(X_next);
+    if (!block_left || tower_site_ + 1 >= sites.size() || !options_.new_tower_when_unstable ||
+        StackMarginM(with_next) >= options_.min_stack_margin_m) {
+      break;
+    }
+    ++tower_site_;
+    ++stats().towers_started;
+  }
+  // The goal's other blocks (the tower before) are the descent's
+  // keep-outs; the descent starts above them, so that the move to its start
+  // has nothing of them in the way.
+  tower_keep_clear_.clear();
+  tower_place_options_ = place_options_;
+  double top_z = -std::numeric_limits<double>::infinity();
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.place != BlockPlace::kOwnGoal ||
+        std::find(tower_.blocks.begin(), tower_.blocks.end(), b.name) != tower_.blocks.end()) {
+      continue;
+    }
+    tower_keep_clear_.push_back(BlockColumn(b.p_B_mean, place_options_.clearance_margin_m));
+    top_z = std::max(top_z, tower_keep_clear_.back().top_z_m);
+  }
+  // The held block's bottom (half an edge below its centre) a margin and
+  // a centimetre above the tops; the descent as fast as the usual one.
+  const double approach = top_z + place_options_.clearance_margin_m + 0.01 + 0.5 * course::kBlockEdgeM -
+                          tower_.next_B.z();
+  if (approach > place_options_.approach_height_m) {
+    tower_place_options_.approach_height_m = approach;
+    tower_place_options_.descend_duration_s *= approach / place_options_.approach_height_m;
+  }
+}
+
+std::optional<PlacementChoice> OptimalPolicy::PlaceOnTower(const Eigen::Isometry3d& X_EC,
+                                                           const JointVector& q_reference) const {
+  return ChoosePlacement(model(), X_EC, tower_.next_B, tower_place_options_.release_gap_m,
+                         tower_place_options_.approach_height_m, q_reference, GoalCenterB(team()),
+                         tower_keep_clear_);
+}
+
 std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
+  UpdateTower(ctx);
   if (retreat_) {
     retreat_ = false;
     return std::make_unique<RetreatSkill>();
@@ -64,11 +121,8 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     // face is worth a point, not three: not worth the time.)
     if (held != nullptr && held->kind == BlockKind::kDynamic && !regrasped_.count(held->name) &&
         RegraspAffordable(ctx)) {
-      const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
       const std::optional<PlacementChoice> place =
-          ChoosePlacement(model(), holding_->X_EC, tower.next_B, place_options_.release_gap_m,
-                          place_options_.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s),
-                          GoalCenterB(team()));
+          PlaceOnTower(holding_->X_EC, ctx.arm.ReferenceQ(ctx.obs.t_s));
       if (place && !place->white_up) {
         if (std::unique_ptr<Skill> park = DecidePark(ctx, /*white_side_only=*/true)) {
           regrasped_.insert(held->name);
@@ -89,7 +143,7 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
   }
   if (pick && dynamics > 0 && options_.blocks == BlockSet::kAll) {
     MatchPlanInputs in;
-    in.tower_blocks = int(ViewTower(ctx.memory, GoalCenterB(team()).head<2>()).blocks.size());
+    in.tower_blocks = int(tower_.blocks.size());
     in.statics_left = statics_reachable_;
     in.dynamics_left = dynamics;
     in.time_left_s = options_.match_duration_s - ctx.obs.t_s;
@@ -140,7 +194,6 @@ std::unique_ptr<Skill> OptimalPolicy::MoveToReady(SkillContext& ctx) {
 std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   const JointVector q_ref = ctx.arm.ReferenceQ(t);
-  const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
   struct Best {
     const RememberedBlock* block = nullptr;
     CubeGrasp grasp;
@@ -174,9 +227,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
       if (!at.exact()) continue;
       ++statics_reachable_;
       const Eigen::Isometry3d X_EC(side.grasp().inverse() * X_BC);
-      const std::optional<PlacementChoice> place =
-          ChoosePlacement(model(), X_EC, tower.next_B, place_options_.release_gap_m,
-                          place_options_.approach_height_m, at.solutions.front(), GoalCenterB(team()));
+      const std::optional<PlacementChoice> place = PlaceOnTower(X_EC, at.solutions.front());
       if (!place) continue;
       // After every top grasp: it takes longer.
       const double cost = later + 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
@@ -192,9 +243,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     if (!parked) ++statics_reachable_;
     for (const CubeGrasp& g : grasps) {
       const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
-      const std::optional<PlacementChoice> place =
-          ChoosePlacement(model(), X_EC, tower.next_B, place_options_.release_gap_m,
-                          place_options_.approach_height_m, g.q, GoalCenterB(team()));
+      const std::optional<PlacementChoice> place = PlaceOnTower(X_EC, g.q);
       if (!place) continue;
       const double cost = later + (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
       if (cost < best.cost) best = {&b, g, cost, false};
@@ -250,18 +299,15 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx, bool white_s
 
 std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
-  const TowerView tower = ViewTower(ctx.memory, GoalCenterB(team()).head<2>());
-  const std::optional<PlacementChoice> place =
-      ChoosePlacement(model(), holding_->X_EC, tower.next_B, place_options_.release_gap_m,
-                      place_options_.approach_height_m, ctx.arm.ReferenceQ(t), GoalCenterB(team()));
+  const std::optional<PlacementChoice> place = PlaceOnTower(holding_->X_EC, ctx.arm.ReferenceQ(t));
   if (!place) {
     holding_.reset();  // nowhere to put it: let go where it is (counted as a drop)
     ++stats().drops;
     ctx.arm.set_gripper_mm(30.0);
     return nullptr;
   }
-  return std::make_unique<PlaceSkill>(*holding_, tower.next_B, place->R_BE, place->stacking_grip,
-                                      Obstacles(ctx.memory, holding_->name), place_options_);
+  return std::make_unique<PlaceSkill>(*holding_, tower_.next_B, place->R_BE, place->stacking_grip,
+                                      Obstacles(ctx.memory, holding_->name), tower_place_options_);
 }
 
 unsigned OptimalPolicy::WhiteFaceMask(const SkillContext& ctx, const std::string& block) const {

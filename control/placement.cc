@@ -1,9 +1,9 @@
 #include "lynxstack/control/placement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "lynxstack/control/clearance.h"
 #include "lynxstack/control/grasp_geometry.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/cube_grasps.h"
@@ -31,7 +31,8 @@ std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
                                                const Eigen::Vector3d& p_B_target,
                                                double release_gap_m, double approach_height_m,
                                                const JointVector& q_reference,
-                                               const Eigen::Vector3d& plate_center_B) {
+                                               const Eigen::Vector3d& plate_center_B,
+                                               const std::vector<Column>& keep_clear) {
   const Eigen::Vector3d p_release = p_B_target + release_gap_m * Eigen::Vector3d::UnitZ();
   std::optional<PlacementChoice> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -47,6 +48,23 @@ std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
     for (const Eigen::Vector3d& p : GripperPoints(model, at.solutions.front())) {
       const Eigen::Vector2d d = (p - plate_center_B).head<2>();
       if (std::abs(d.x()) < half && std::abs(d.y()) < half && p.z() < plate_center_B.z() + 0.002) return;
+    }
+    // Clear of the other towers from the approach point down (every 5 mm).
+    if (!keep_clear.empty()) {
+      const int n = std::max(1, int(std::ceil(approach_height_m / 0.005)));
+      IkOptions near = ik;
+      near.q_reference = at.solutions.front();
+      for (int k = 0; k <= n; ++k) {
+        Eigen::Isometry3d X_k = X;
+        X_k.translation().z() += approach_height_m * k / n;
+        const IkResult r = SolveIk(model, X_k, near);
+        if (!r.exact()) return;
+        for (const Eigen::Vector3d& p : GripperPoints(model, r.solutions.front(), &X_EC)) {
+          for (const Column& c : keep_clear) {
+            if ((p.head<2>() - c.center_B).norm() < c.radius_m && p.z() < c.top_z_m + 0.002) return;
+          }
+        }
+      }
     }
     X.translation().z() += approach_height_m;
     if (!SolveIk(model, X, ik).exact()) return;

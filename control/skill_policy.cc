@@ -26,21 +26,32 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     ++stats_.estimator_updates;
   }
-  // A tower that loses blocks nobody took fell (a block lifted off it by
+  // Towers that lose blocks nobody took fell (a block lifted off one by
   // the own gripper would be held).
-  const int tower = int(ViewTower(memory_, GoalCenterB(team_).head<2>()).blocks.size());
+  const std::vector<Eigen::Vector2d> sites = TowerSitesB(team_);
+  int tower = 0;
+  for (std::size_t k = 0; k < sites.size(); ++k) {
+    tower += int(ViewTower(memory_, sites[k], 0.5, 0.003, TowerSiteRadiusM(k)).blocks.size());
+  }
   bool holding_from_goal = false;
   for (const RememberedBlock& b : memory_.blocks()) {
     holding_from_goal |= b.place == BlockPlace::kHeld && b.p_B_mean.z() > GoalCenterB(team_).z();
   }
-  // One fall shows as several ticks of shrinking: counted once, until the
-  // tower grows again.
-  if (tower < tower_blocks_ && !holding_from_goal && !tower_fell_) {
-    ++stats_.towers_toppled;
+  // A fall lasts: the towers lower than before for half a second (a block
+  // just let go still settles, and its averaged centre with it, for a few
+  // ticks). Counted once, until the towers grow again.
+  if (tower >= tower_blocks_ || holding_from_goal) {
+    if (tower > tower_blocks_) tower_fell_ = false;
+    tower_blocks_ = tower;
+    shrunk_since_s_ = -1.0;
+  } else if (shrunk_since_s_ < 0.0) {
+    shrunk_since_s_ = o.t_s;
+  } else if (o.t_s - shrunk_since_s_ >= kFallLastsS) {
+    if (!tower_fell_) ++stats_.towers_toppled;
     tower_fell_ = true;
+    tower_blocks_ = tower;
+    shrunk_since_s_ = -1.0;
   }
-  if (tower > tower_blocks_) tower_fell_ = false;
-  tower_blocks_ = tower;
   SkillContext ctx{o, memory_, history_, tracker_, opponent_, arm_, stats_};
   Observed(ctx);
   // A skill that ends hands over to the next within the same tick (at most

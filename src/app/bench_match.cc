@@ -106,6 +106,7 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["places_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.places_succeeded; });
   j["drops"] = Sum(m, [&](auto& x) { return T(x).stats.drops; });
   j["towers_toppled"] = Sum(m, [&](auto& x) { return T(x).stats.towers_toppled; });
+  j["towers_started"] = Sum(m, [&](auto& x) { return T(x).stats.towers_started; });
   j["collisions_backed_off"] = Sum(m, [&](auto& x) { return T(x).stats.collisions; });
   j["skill_failures"] = Sum(m, [&](auto& x) { return T(x).stats.skill_failures; });
   j["safe_holds"] = Sum(m, [&](auto& x) { return T(x).stats.safe_holds; });
@@ -156,7 +157,8 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << j["interceptions_closed"] << "), places "
       << j["places_succeeded"] << "/" << j["places_attempted"] << ", failed picks a match "
       << m1(j["failed_picks"]) << "\n"
-      << "  drops " << j["drops"] << ", towers toppled (as sensed) " << j["towers_toppled"] << ", collisions backed off " << j["collisions_backed_off"]
+      << "  drops " << j["drops"] << ", towers toppled (as sensed) " << j["towers_toppled"] << ", towers begun beside the first "
+      << j["towers_started"] << ", collisions backed off " << j["collisions_backed_off"]
       << ", failed skills " << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"]
       << ", safe holds " << j["safe_holds"] << "\n"
       << "  planner: " << j["planner_solves"] << " solves, median "

@@ -44,6 +44,7 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
   j["places_succeeded"] = s.places_succeeded;
   j["drops"] = s.drops;
   j["towers_toppled"] = s.towers_toppled;
+  j["towers_started"] = s.towers_started;
   j["regrasps"] = s.regrasps;
   j["collisions"] = s.collisions;
   j["skill_failures"] = s.skill_failures;
@@ -74,13 +75,13 @@ void PrintTeam(const char* label, const control::TeamResult& team, std::ostream&
   char line[512];
   std::snprintf(line, sizeof line,
                 "%s (%s): picks %d/%d, interceptions %d/%d (fingers closed on %d), places %d/%d, drops %d, towers "
-                "toppled %d, regrasps %d, collisions %d, failed skills %d, safe holds %d\n"
+                "toppled %d, towers begun beside the first %d, regrasps %d, collisions %d, failed skills %d, safe holds %d\n"
                 "    planner: %zu solves (%d failed), median %.1f ms, p90 %.1f ms, max %.1f ms; "
                 "estimator: %d updates, median %.2f ms\n",
                 label, control::ToString(team.policy), s.picks_succeeded, s.picks_attempted,
                 s.interceptions_succeeded, s.interceptions_attempted, s.interceptions_closed,
                 s.places_succeeded,
-                s.places_attempted, s.drops, s.towers_toppled, s.regrasps, s.collisions,
+                s.places_attempted, s.drops, s.towers_toppled, s.towers_started, s.regrasps, s.collisions,
                 s.skill_failures, s.safe_holds, s.planner_solve_ms.size(), s.planner_failures,
                 Quantile(s.planner_solve_ms, 0.5), Quantile(s.planner_solve_ms, 0.9),
                 Quantile(s.planner_solve_ms, 1.0), s.estimator_updates,

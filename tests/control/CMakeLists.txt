@@ -4,6 +4,7 @@ add_executable(control_tests
   joint_path_test.cc
   match_plan_test.cc
   skills_test.cc
+  tower_test.cc
 )
 target_include_directories(control_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(control_tests PRIVATE lynxstack::control GTest::gtest_main lynxstack_warnings)

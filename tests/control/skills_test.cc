@@ -346,7 +346,7 @@ TEST(SkillPolicy, CountsATowerThatFalls) {
         },
         1, /*use_tracker=*/false);
     RunSkills(world, policy, 4.0);
-    for (int k = 0; k < 50; ++k) {
+    for (int k = 0; k < 100; ++k) {  // 2 s: a fall is counted once it has lasted 0.5 s
       const sim::Observation o = world.Observe(Team::kRed);
       world.SetCommand(Team::kRed, policy.Step(o));
       world.Step();

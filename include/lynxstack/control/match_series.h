@@ -19,9 +19,10 @@ struct TeamSummary {
   int dynamic_blocks = 0;
   int white_up = 0;       // side bonuses
   int max_altitude_mm = 0;
-  // The goal's blocks form one straight stack (sorted by height, the k-th
-  // centre within 5 mm of layer k's height): no block fell off it. A tower
-  // of 0 or 1 blocks stands.
+  // No block fell off a tower: the goal's blocks form straight stacks
+  // (every centre within 5 mm of a layer's height, on the plate or within
+  // half an edge of a block one layer below), no more stacks than the
+  // policy began towers. A tower of 0 or 1 blocks stands.
   bool tower_standing = true;
   double last_place_s = 0.0;   // when the last successful place ended
   double longest_idle_s = 0.0; // between two skills

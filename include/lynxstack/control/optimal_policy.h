@@ -11,9 +11,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lynxstack/control/place_skill.h"
+#include "lynxstack/control/placement.h"
 #include "lynxstack/control/skill_policy.h"
+#include "lynxstack/control/tower.h"
 #include "lynxstack/ocp/interception.h"
 
 namespace lynxstack::control {
@@ -50,6 +53,13 @@ struct OptimalPolicyOptions {
   // the table this high, at most this long into the match.
   double ready_height_m = 0.12;
   double tracker_wait_s = 3.0;
+  // The next tower (tower.h's sites) once the stack's margin with the next
+  // block on it (StackMarginM) would fall below this. Measured by placing a
+  // block on staircases of three blocks, alone or on four straight ones
+  // (8 placements each): at 1.8 mm of margin 1 and 8 of 8 toppled, at 2.7
+  // and 3.5 mm 1 and 0 or 1 of 8 (what any place on a staircase risks).
+  bool new_tower_when_unstable = true;
+  double min_stack_margin_m = 0.002;
 };
 
 class OptimalPolicy final : public SkillPolicy {
@@ -62,6 +72,11 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> Decide(SkillContext& ctx) override;
   void Finished(Skill& skill, SkillStatus status, SkillContext& ctx) override;
 
+  // The tower the next block goes on (tower_), moved to the next site when
+  // the present one would no longer carry it; and a placement on it.
+  void UpdateTower(const SkillContext& ctx);
+  std::optional<PlacementChoice> PlaceOnTower(const Eigen::Isometry3d& X_EC,
+                                              const JointVector& q_reference) const;
   std::unique_ptr<Skill> DecidePick(SkillContext& ctx);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
@@ -80,6 +95,10 @@ class OptimalPolicy final : public SkillPolicy {
   PlaceOptions place_options_;
   std::unique_ptr<ocp::InterceptionPlanner> planner_;
   std::optional<HeldBlock> holding_;
+  std::size_t tower_site_ = 0;  // in TowerSitesB
+  TowerView tower_;
+  std::vector<Column> tower_keep_clear_;  // the goal's blocks not on tower_
+  PlaceOptions tower_place_options_;      // placing on it: from above those
   int place_failures_ = 0;  // of the block held
   int statics_reachable_ = 0;  // own statics with a top grasp, at the last decision
   bool retreat_ = false;       // back off before the next decision

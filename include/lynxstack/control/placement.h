@@ -6,9 +6,11 @@
 // leaves the white face up, else whichever is reachable.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 
+#include "lynxstack/control/clearance.h"
 #include "lynxstack/core/lynx_model.h"
 
 namespace lynxstack::control {
@@ -35,12 +37,15 @@ Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
 // must be reachable too (PlaceSkill's poses). q_reference ranks IK
 // solutions. A grip whose palm or fingers would come within 2 mm of the
 // plate under the target (plate_top_z_m, its footprint around the target's
-// vertical) is not taken. nullopt if no grip reaches.
+// vertical) is not taken, nor one that enters a keep_clear column (another
+// tower) anywhere on the straight descent from the approach point to the
+// release, the held block included. nullopt if no grip reaches.
 std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
                                                const Eigen::Isometry3d& X_EC,
                                                const Eigen::Vector3d& p_B_target,
                                                double release_gap_m, double approach_height_m,
                                                const JointVector& q_reference,
-                                               const Eigen::Vector3d& plate_center_B);
+                                               const Eigen::Vector3d& plate_center_B,
+                                               const std::vector<Column>& keep_clear = {});
 
 }  // namespace lynxstack::control

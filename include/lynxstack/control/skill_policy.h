@@ -52,9 +52,11 @@ class SkillPolicy : public Policy {
   bool use_tracker_;
   estimators::TurntableTracker tracker_;
   PolicyStatistics stats_;
-  // The own tower as last sensed: its height in blocks, for the topple count.
+  // The own towers as last sensed standing: their blocks, for the topple count.
   int tower_blocks_ = 0;
   bool tower_fell_ = false;
+  double shrunk_since_s_ = -1.0;  // the towers lower than tower_blocks_ since
+  static constexpr double kFallLastsS = 0.5;
   std::unique_ptr<Skill> skill_;
   double skill_start_s_ = 0.0;
   bool started_ = false;

@@ -32,7 +32,8 @@ struct PolicyStatistics {
   int places_attempted = 0;
   int places_succeeded = 0;
   int drops = 0;            // a held block stopped following the gripper
-  int towers_toppled = 0;   // the own tower, as sensed, lost blocks it had (not taken by the policy)
+  int towers_toppled = 0;   // the own towers, as sensed, lost blocks they had (not taken by the policy)
+  int towers_started = 0;   // towers begun beside the first (the first would not carry more)
   int regrasps = 0;
   int collisions = 0;       // backed off after is_collided
   int skill_failures = 0;   // every failed skill (each led to a re-decision)
