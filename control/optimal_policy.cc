@@ -112,7 +112,9 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
   }
   if (holding_) {
     const RememberedBlock* held = ctx.memory.Find(holding_->name);
-    if (held != nullptr && held->kind == BlockKind::kDynamic && RaceOn(ctx)) {
+    // (Not again once taken from where it was parked: then it goes up.)
+    if (held != nullptr && held->kind == BlockKind::kDynamic && RaceOn(ctx) &&
+        !parked_.count(held->name)) {
       if (std::unique_ptr<Skill> park = DecidePark(ctx)) return park;
     }
     // A turntable block that would go on the tower with its white face down
@@ -173,7 +175,22 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     return pick;
   }
   if (pick) return pick;
-  return DecideIntercept(ctx);
+  if (std::unique_ptr<Skill> intercept = DecideIntercept(ctx)) {
+    race_wait_since_s_ = -1.0;
+    return intercept;
+  }
+  // A turntable that stays contested with nothing on it to take (the
+  // opponent's hand over the last blocks, or none with a plan) must not
+  // leave the parked blocks off the tower to the end: after race_wait_s
+  // they are stacked.
+  if (RaceOn(ctx) && !parked_.empty()) {
+    if (race_wait_since_s_ < 0.0) race_wait_since_s_ = ctx.obs.t_s;
+    if (ctx.obs.t_s - race_wait_since_s_ >= options_.race_wait_s) {
+      race_wait_since_s_ = -1.0;
+      return DecidePick(ctx, /*parked_in_race=*/true);
+    }
+  }
+  return nullptr;
 }
 
 std::unique_ptr<Skill> OptimalPolicy::MoveToReady(SkillContext& ctx) {
@@ -191,7 +208,7 @@ std::unique_ptr<Skill> OptimalPolicy::MoveToReady(SkillContext& ctx) {
   return std::make_unique<MoveSkill>(r.solutions.front(), Obstacles(ctx.memory, ""));
 }
 
-std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
+std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx, bool parked_in_race) {
   const double t = ctx.obs.t_s;
   const JointVector q_ref = ctx.arm.ReferenceQ(t);
   struct Best {
@@ -201,7 +218,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx) {
     bool side = false;
   } best;
   statics_reachable_ = 0;
-  const bool race = RaceOn(ctx);
+  const bool race = RaceOn(ctx) && !parked_in_race;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
     // Own statics, and turntable blocks parked on the own platforms once
     // the turntable is no longer contested (above the statics).

@@ -118,7 +118,13 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
     ComputeCovariance();
     return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
   }
-  if (!Solve()) return TrackerStatus::kSolverFailed;
+  // With no tracked block left in the window (all lifted off or dropped),
+  // there is nothing to solve: the rate and centre stand as last estimated
+  // (the table turns on), and blocks seen riding it are adopted under them.
+  const bool tracked_in_window =
+      std::any_of(window_.begin(), window_.end(),
+                  [this](const BlockSample& w) { return estimate_.Find(w.name) != nullptr; });
+  if (tracked_in_window && !Solve()) return TrackerStatus::kSolverFailed;
   AdoptNewBlocks();
   ComputeCovariance();
   return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;

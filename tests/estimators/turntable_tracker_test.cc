@@ -88,6 +88,46 @@ TEST(TurntableTracker, GatesOutliersAndDropsABlockThatLeaves) {
   EXPECT_TRUE(tracker.Predict("cube_dynamic1", 8.0).has_value());
 }
 
+// The last tracked block lifted off (its track dropped), then a block set
+// onto the table (knocked on, or put back): it is tracked again under the
+// rate and centre the table had. No tracked block in the window must not
+// stop the tracker for good.
+TEST(TurntableTracker, AdoptsABlockAfterTheLastOneLeft) {
+  SyntheticLogSpec before = Table(0.6);
+  before.truth.tracks.resize(1);
+  before.removed_track = 0;
+  before.removal_time_s = 3.0;
+  before.duration_s = 4.5;
+  SyntheticLogSpec after = Table(0.6);
+  after.truth.tracks = {after.truth.tracks[1]};
+  after.t_start_s = 5.0;
+  after.duration_s = 4.0;
+  SyntheticLog log = MakeSyntheticLog(before, 4);
+  for (const BlockSample& s : MakeSyntheticLog(after, 5).samples) log.samples.push_back(s);
+  TurntableTracker tracker;
+  int predicted = 0;
+  double max_error_m = 0.0;
+  Replay(log, tracker, [&](double t, TrackerStatus status) {
+    if (t == 4.0) {
+      ASSERT_EQ(tracker.statistics().dropped_blocks.size(), 1u);
+      EXPECT_TRUE(tracker.estimate().tracks.empty());
+    }
+    if (t < 6.5) return;
+    EXPECT_EQ(status, TrackerStatus::kOk) << t;
+    const std::optional<PredictedPose> p = tracker.Predict("cube_dynamic2", t + 0.5);
+    ASSERT_TRUE(p.has_value()) << t;
+    ++predicted;
+    const Eigen::Vector3d truth = after.truth.Position(after.truth.tracks[0], t + 0.5);
+    max_error_m = std::max(max_error_m, (p->p_W - truth).norm());
+  });
+  EXPECT_GT(predicted, 100);
+  // 1 mm noise at 30 Hz over a 1 s window: the half-second prediction is
+  // good to a few millimetres; a block not adopted, or adopted at a wrong
+  // phase, is centimetres off.
+  EXPECT_LT(max_error_m, 0.005);
+  EXPECT_NEAR(tracker.estimate().omega_rad_per_s, 0.6, 0.02);
+}
+
 TEST(TurntableTracker, FixedCentreAndBadSamples) {
   const SyntheticLogSpec spec = Table(0.4);
   const SyntheticLog log = MakeSyntheticLog(spec, 3);

@@ -54,6 +54,18 @@ TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
   EXPECT_EQ(s.safe_holds, 0);
 }
 
+// Seed 19, exact sensing: blue parks a turntable block early in the race,
+// red then bumps the table's last block off its track (the tracker drops it)
+// and keeps missing it. Blue must track that block again and take it, and
+// stack the one it parked though the table stays contested: before both
+// were handled it idled from 25 s with 4 statics and no dynamic stacked.
+TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
+  const MatchResult r = Play(19, PolicyKind::kSeed, PolicyKind::kOptimal, sim::SensingConfig::Exact());
+  EXPECT_GE(r.score.blue.num_blocks, 6);
+  EXPECT_GE(r.score.blue.num_dynamic, 2);
+  EXPECT_EQ(r.blue.stats.safe_holds, 0);
+}
+
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
   const MatchResult a = Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
   const MatchResult b = Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());

@@ -77,7 +77,8 @@ class OptimalPolicy final : public SkillPolicy {
   void UpdateTower(const SkillContext& ctx);
   std::optional<PlacementChoice> PlaceOnTower(const Eigen::Isometry3d& X_EC,
                                               const JointVector& q_reference) const;
-  std::unique_ptr<Skill> DecidePick(SkillContext& ctx);
+  // parked_in_race: the parked blocks too while the turntable is contested.
+  std::unique_ptr<Skill> DecidePick(SkillContext& ctx, bool parked_in_race = false);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
   std::unique_ptr<Skill> MoveToReady(SkillContext& ctx);
