@@ -153,14 +153,11 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
   return -1.0;
 }
 
-bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double duration_s,
-                         double knot_dt_s, double max_orientation_error_rad) {
-  JointVector q0, qd0;
-  path_.Sample(t_s, &q0, &qd0);
-  const Eigen::Isometry3d X0 = EndEffectorPose(model_, q0);
+bool StraightLineKnots(const LynxModel& model, const JointVector& q0, const Eigen::Isometry3d& X_BE_end,
+                       int n, double max_orientation_error_rad, std::vector<JointVector>* knots) {
+  const Eigen::Isometry3d X0 = EndEffectorPose(model, q0);
   const Eigen::Quaterniond r0(X0.linear()), r1(X_BE_end.linear());
-  const int n = std::max(1, int(std::ceil(duration_s / knot_dt_s)));
-  std::vector<JointVector> knots = {q0};
+  knots->assign(1, q0);
   IkOptions ik;
   for (int k = 1; k <= n; ++k) {
     const double tau = double(k) / n;
@@ -168,11 +165,21 @@ bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double d
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.linear() = r0.slerp(s, r1).toRotationMatrix();
     X.translation() = (1.0 - s) * X0.translation() + s * X_BE_end.translation();
-    ik.q_reference = knots.back();
-    const IkResult r = SolveIk(model_, X, ik);
+    ik.q_reference = knots->back();
+    const IkResult r = SolveIk(model, X, ik);
     if (!r.has_solution() || r.orientation_error_rad > max_orientation_error_rad) return false;
-    knots.push_back(r.solutions.front());
+    knots->push_back(r.solutions.front());
   }
+  return true;
+}
+
+bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double duration_s,
+                         double knot_dt_s, double max_orientation_error_rad) {
+  JointVector q0, qd0;
+  path_.Sample(t_s, &q0, &qd0);
+  const int n = std::max(1, int(std::ceil(duration_s / knot_dt_s)));
+  std::vector<JointVector> knots;
+  if (!StraightLineKnots(model_, q0, X_BE_end, n, max_orientation_error_rad, &knots)) return false;
   const double h = duration_s / n;
   JointPath p = JointPath::StartingAt(t_s, q0, qd0);
   for (int k = 1; k <= n; ++k) {

@@ -1,5 +1,6 @@
 #include "lynxstack/control/intercept_skill.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -14,6 +15,34 @@ InterceptSkill::InterceptSkill(std::string block, ocp::InterceptionPlanner& plan
                                unsigned face_mask, const InterceptOptions& options)
     : block_(std::move(block)), planner_(planner), face_mask_(face_mask), options_(options) {
   held_.name = block_;
+}
+
+namespace {
+
+// Straight up from the co-moving grasp, or up and towards the base when
+// straight up has no IK (the far side of the table).
+constexpr double kLiftPullsM[] = {0.0, 0.02, 0.04};
+
+}  // namespace
+
+Eigen::Isometry3d InterceptSkill::LiftTarget(const LynxModel& model, const JointVector& q_end,
+                                             double pull_m) const {
+  Eigen::Isometry3d X = EndEffectorPose(model, q_end);
+  const Eigen::Vector3d radial = Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+  X.translation() += options_.lift_height_m * Eigen::Vector3d::UnitZ() - pull_m * radial;
+  return X;
+}
+
+bool InterceptSkill::LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const {
+  JointVector q_end, qd_end;
+  plan.Sample(plan.t_end_s(), &q_end, &qd_end);
+  // As ArmMotion::MoveLine will check it (its default knots and tolerance).
+  const int n = std::max(1, int(std::ceil(options_.lift_duration_s / 0.04)));
+  std::vector<JointVector> knots;
+  for (const double pull : kLiftPullsM) {
+    if (StraightLineKnots(model, q_end, LiftTarget(model, q_end, pull), n, 0.02, &knots)) return true;
+  }
+  return false;
 }
 
 bool InterceptSkill::PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const {
@@ -43,18 +72,29 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
   JointVector q0, qd0;
   ctx.arm.Reference(t, &q0, &qd0);
   const auto start = std::chrono::steady_clock::now();
+  // A plan must end where the lift reaches (at the far side of the table
+  // the wrist can end co-moving at a joint limit with no lift from there:
+  // the fingers would let the block go on the table).
+  const auto usable = [&](const ocp::InterceptionResult& r) {
+    return r.ok() && LiftReachable(ctx.arm.model(), r.plan);
+  };
   ocp::InterceptionResult r = warm ? planner_.Replan(q0, qd0, t, motion, others)
                                    : planner_.Plan(q0, qd0, t, motion, others, face_mask_);
   // The preferred faces (the white face's) may all be blocked: any face then.
-  if (!warm && !r.ok() && face_mask_ != ocp::kAllFaces) {
+  if (!warm && !usable(r) && face_mask_ != ocp::kAllFaces) {
     r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces);
   }
+  const bool no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   ctx.stats.planner_solve_ms.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   last_plan_s_ = t;
   if (!r.ok()) {
     ++ctx.stats.planner_failures;
     *why = std::string("interception plan: ") + ocp::ToString(r.status) + " (" + r.message + ")";
+    return false;
+  }
+  if (no_lift) {
+    *why = "interception plan: no lift from where it ends";
     return false;
   }
   plan_ = r.plan;
@@ -141,15 +181,9 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
     }
     case Phase::kCoMove: {
       if (t < plan_.t_end_s()) return SkillStatus::kRunning;
-      // Straight up, or up and towards the base when straight up has no IK
-      // (the far side of the table).
-      const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
-      const Eigen::Vector3d radial = Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
       bool lifted = false;
-      for (const double pull : {0.0, 0.02, 0.04}) {
-        Eigen::Isometry3d X_up = X;
-        X_up.translation() += options_.lift_height_m * Eigen::Vector3d::UnitZ() - pull * radial;
-        if (arm.MoveLine(t, X_up, options_.lift_duration_s)) {
+      for (const double pull : kLiftPullsM) {
+        if (arm.MoveLine(t, LiftTarget(arm.model(), arm.ReferenceQ(t), pull), options_.lift_duration_s)) {
           lifted = true;
           break;
         }

@@ -208,7 +208,26 @@ std::unique_ptr<Skill> OptimalPolicy::MoveToReady(SkillContext& ctx) {
   return std::make_unique<MoveSkill>(r.solutions.front(), Obstacles(ctx.memory, ""));
 }
 
+bool OptimalPolicy::NextTowerSite(const SkillContext& ctx) {
+  if (tower_site_ + 1 >= TowerSitesB(team()).size()) return false;
+  ++tower_site_;
+  ++stats().towers_started;
+  UpdateTower(ctx);
+  return true;
+}
+
 std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx, bool parked_in_race) {
+  // Blocks that could be taken but not put on the tower (fallen blocks
+  // beside it in the way of every descent) go on the next one.
+  for (;;) {
+    bool no_placement = false;
+    std::unique_ptr<Skill> pick = DecidePickForTower(ctx, parked_in_race, &no_placement);
+    if (pick || !no_placement || !NextTowerSite(ctx)) return pick;
+  }
+}
+
+std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool parked_in_race,
+                                                         bool* no_placement) {
   const double t = ctx.obs.t_s;
   const JointVector q_ref = ctx.arm.ReferenceQ(t);
   struct Best {
@@ -245,6 +264,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx, bool parked_
       ++statics_reachable_;
       const Eigen::Isometry3d X_EC(side.grasp().inverse() * X_BC);
       const std::optional<PlacementChoice> place = PlaceOnTower(X_EC, at.solutions.front());
+      *no_placement |= !place;
       if (!place) continue;
       // After every top grasp: it takes longer.
       const double cost = later + 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
@@ -258,13 +278,16 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePick(SkillContext& ctx, bool parked_
       continue;
     }
     if (!parked) ++statics_reachable_;
+    bool placeable = false;
     for (const CubeGrasp& g : grasps) {
       const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
       const std::optional<PlacementChoice> place = PlaceOnTower(X_EC, g.q);
+      placeable |= place.has_value();
       if (!place) continue;
       const double cost = later + (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
       if (cost < best.cost) best = {&b, g, cost, false};
     }
+    *no_placement |= !placeable;
   }
   if (best.block == nullptr) return nullptr;
   PickOptions po;
@@ -305,8 +328,9 @@ bool OptimalPolicy::RaceOn(const SkillContext& ctx) const {
 }
 
 std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx, bool white_side_only) {
-  const std::optional<ParkingChoice> spot = ChooseParking(
-      model(), holding_->X_EC, ctx.memory, holding_->name, ctx.arm.ReferenceQ(ctx.obs.t_s), place_options_);
+  const std::optional<ParkingChoice> spot =
+      ChooseParking(model(), holding_->X_EC, ctx.memory, holding_->name, ctx.arm.ReferenceQ(ctx.obs.t_s),
+                    place_options_, failed_parking_B_);
   if (!spot || (white_side_only && !spot->white_side)) return nullptr;
   PlaceOptions po = place_options_;
   po.expected_place = spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
@@ -316,7 +340,8 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx, bool white_s
 
 std::unique_ptr<Skill> OptimalPolicy::DecidePlace(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
-  const std::optional<PlacementChoice> place = PlaceOnTower(holding_->X_EC, ctx.arm.ReferenceQ(t));
+  std::optional<PlacementChoice> place = PlaceOnTower(holding_->X_EC, ctx.arm.ReferenceQ(t));
+  while (!place && NextTowerSite(ctx)) place = PlaceOnTower(holding_->X_EC, ctx.arm.ReferenceQ(t));
   if (!place) {
     holding_.reset();  // nowhere to put it: let go where it is (counted as a drop)
     ++stats().drops;
@@ -397,6 +422,12 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
       holding_.reset();
       ctx.arm.set_gripper_mm(30.0);
       return;
+    }
+    // A set-down that failed (at the edge of the reach, the grip measured
+    // in the carry can put the descent or the retreat out of it) is not
+    // tried at the same spot again.
+    if (status == SkillStatus::kFailed && place->expected_place() != BlockPlace::kOwnGoal) {
+      failed_parking_B_.push_back(place->p_B_target());
     }
     // A place that failed before letting go keeps the block for another
     // try, a few times; the block is let go only where it was (a drop).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "lynxstack/control/clearance.h"
 #include "lynxstack/control/grasp_geometry.h"
@@ -16,14 +17,33 @@ namespace lynxstack::control {
 std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::Isometry3d& X_EC,
                                            const BlockMemory& memory, const std::string& block,
                                            const JointVector& q_reference,
-                                           const PlaceOptions& place) {
+                                           const PlaceOptions& place,
+                                           const std::vector<Eigen::Vector3d>& avoid_B) {
   constexpr double kFreeRadiusM = 0.035;
   constexpr double kStepM = 0.01;
+  constexpr double kAvoidRadiusM = 0.02;
   const double half = 0.5 * course::kPlatformSizeM - 0.015;  // the block and 5 mm inside the edge
   std::optional<ParkingChoice> best;
   double best_cost = std::numeric_limits<double>::infinity();
   IkOptions ik;
   ik.q_reference = q_reference;
+  // The own statics that may have to be taken from the side (no top grasp
+  // reaches them, as OptimalPolicy judges, or none would 1 cm further out:
+  // the judgement flips on a few millimetres of sensed position at the edge
+  // of the wrist's reach): their side picks' sweeps are kept free.
+  std::vector<Eigen::Vector3d> side_picks_B;
+  CubeGraspOptions top_only;
+  top_only.include_side_grasps = false;
+  top_only.q_reference = q_reference;
+  for (const RememberedBlock& b : memory.blocks()) {
+    if (b.kind != BlockKind::kStatic || b.owner != memory.team() ||
+        (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB)) {
+      continue;
+    }
+    Eigen::Isometry3d X_BC = b.X_BC;
+    X_BC.translation() = b.p_B_mean + 0.01 * Eigen::Vector3d(b.p_B_mean.x(), b.p_B_mean.y(), 0).normalized();
+    if (FeasibleCubeGrasps(model, X_BC, top_only).empty()) side_picks_B.push_back(b.p_B_mean);
+  }
   for (const PlatformKind kind : {PlatformKind::kStaticB, PlatformKind::kStaticA}) {
     const Eigen::Vector3d c = memory.X_BW() * FindPlatform(kind, memory.team()).top_center_W;
     for (double dx = -half; dx <= half + 1e-9; dx += kStepM) {
@@ -36,6 +56,10 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
             free = false;
           }
         }
+        for (const Eigen::Vector3d& a : avoid_B) free = free && (a - p).head<2>().norm() >= kAvoidRadiusM;
+        // Nor where a side pick of an own static would come down on it (the
+        // open fingers land on a block there and push it in).
+        for (const Eigen::Vector3d& target : side_picks_B) free = free && !InSidePickSweep(model, target, p);
         if (!free) continue;
         // White up or down is turned to a side by the stacking grip; on a
         // side it stays there gripper down, at any of eight yaws (which set

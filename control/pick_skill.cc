@@ -1,8 +1,10 @@
 #include "lynxstack/control/pick_skill.h"
 
+#include <cmath>
 #include <utility>
 
 #include "lynxstack/control/grasp_geometry.h"
+#include "lynxstack/core/course_world.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
@@ -100,6 +102,18 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
       return arm.Done(t) ? SkillStatus::kSucceeded : SkillStatus::kRunning;
   }
   return Fail("unknown phase");
+}
+
+bool InSidePickSweep(const LynxModel& model, const Eigen::Vector3d& p_B_target,
+                     const Eigen::Vector3d& p_B, const SidePickOptions& options) {
+  const double half_diagonal = 0.5 * std::sqrt(2.0) * course::kBlockEdgeM;
+  const GripperModel& g = model.gripper;
+  const Eigen::Vector2d u = p_B_target.head<2>().normalized();
+  const Eigen::Vector2d d = (p_B - p_B_target).head<2>();
+  const double along = d.dot(u);
+  const double across = std::abs(d.x() * u.y() - d.y() * u.x());
+  return along > -(options.standoff_m + 0.5 * g.finger_length_m + half_diagonal) && along < 0.0 &&
+         across < g.open_half_width_m + g.finger_thickness_m + half_diagonal;
 }
 
 SidePickSkill::SidePickSkill(std::string block, const Eigen::Vector3d& p_B_block,

@@ -234,11 +234,13 @@ struct SecondTowerRun {
   double tower_moved_m = 0.0;
 };
 
+SecondTowerRun PlaceOneStatic(sim::SimConfig config, OptimalPolicyOptions options,
+                              const std::vector<std::string>& goal_blocks);
+
 // `straight` blocks on the goal's centre, then the staircase.
 SecondTowerRun RunBesideAStaircase(int straight, bool new_tower_when_unstable) {
   const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
   sim::SimConfig config;
-  config.sensing = sim::SensingConfig::Exact();
   const std::vector<std::string> names = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3", "cube_dynamic4",
                                           "cube_dynamic5", "cube_static1",  "cube_static3"};
   const int n = straight + 3;
@@ -247,13 +249,22 @@ SecondTowerRun RunBesideAStaircase(int straight, bool new_tower_when_unstable) {
     config.initial_blocks.push_back(
         {names[k], MakePose(Eigen::Matrix3d::Identity(), goal + Eigen::Vector3d(x, 0.0, 0.5 * kEdge + k * kEdge))});
   }
-  // One static on red's platform A (only the listed blocks are in the world).
+  OptimalPolicyOptions options;
+  options.new_tower_when_unstable = new_tower_when_unstable;
+  return PlaceOneStatic(config, options, std::vector<std::string>(names.begin(), names.begin() + n));
+}
+
+// Red's optimal policy, static blocks only, with the world's blocks and one
+// static on red's platform A (only the listed blocks are in the world),
+// until it has placed that static (and a little after); `goal_blocks` are
+// the blocks already on the goal, watched for moving.
+SecondTowerRun PlaceOneStatic(sim::SimConfig config, OptimalPolicyOptions options,
+                              const std::vector<std::string>& goal_blocks) {
+  config.sensing = sim::SensingConfig::Exact();
   config.initial_blocks.push_back(
       {"cube_static2", MakePose(RotZ(0.3), Eigen::Vector3d(0.075, -0.225, 0.5 * kEdge))});
   sim::CourseSim world(config);
-  OptimalPolicyOptions options;
   options.blocks = BlockSet::kStaticOnly;
-  options.new_tower_when_unstable = new_tower_when_unstable;
   OptimalPolicy policy(Team::kRed, options);
   for (int k = 0; k < 25; ++k) world.Step();  // settled
   const std::vector<BlockState> before = world.TrueBlockStates();
@@ -269,9 +280,9 @@ SecondTowerRun RunBesideAStaircase(int straight, bool new_tower_when_unstable) {
   SecondTowerRun run;
   run.towers_started = policy.statistics().towers_started;
   const std::vector<BlockState> after = world.TrueBlockStates();
-  for (int k = 0; k < n; ++k) {
-    run.tower_moved_m = std::max(run.tower_moved_m, (test::FindBlock(after, names[k])->X_WB.translation() -
-                                                     test::FindBlock(before, names[k])->X_WB.translation()).norm());
+  for (const std::string& name : goal_blocks) {
+    run.tower_moved_m = std::max(run.tower_moved_m, (test::FindBlock(after, name)->X_WB.translation() -
+                                                     test::FindBlock(before, name)->X_WB.translation()).norm());
   }
   for (const SkillRecord& r : policy.statistics().skills) {
     if (r.skill == "place" && r.succeeded) {
@@ -299,6 +310,31 @@ TEST(OptimalPolicy, BeginsASecondTowerBesideOneThatWouldNotCarryTheNextBlock) {
     EXPECT_EQ(off.towers_started, 0) << straight;
     EXPECT_GT((off.first_static_W - corner_W).head<2>().norm(), 0.02) << straight;
   }
+}
+
+// A tower that fell: one block left on the centre, two lying beside it on
+// the plate, 26 and 27 mm off (as in seed 18 of the tuning matches, where
+// blue then idled for 35 s). No descent onto the centre clears them; the
+// next block goes to the corner instead, and nothing on the goal is
+// touched.
+TEST(OptimalPolicy, BeginsANewTowerWhenFallenBlocksBlockThePresentOne) {
+  const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
+  const Eigen::Vector2d corner_B = TowerSitesB(Team::kRed)[1];
+  const Eigen::Vector3d corner_W = X_WBase(Team::kRed) * Eigen::Vector3d(corner_B.x(), corner_B.y(), 0.0);
+  // Away from the corner: the corner's offset from the centre, turned.
+  const Eigen::Vector3d to_corner = (corner_W - goal).normalized();
+  const Eigen::Vector3d away = -to_corner, side(-to_corner.y(), to_corner.x(), 0.0);
+  sim::SimConfig config;
+  const Eigen::Vector3d up(0, 0, 0.5 * kEdge);
+  config.initial_blocks = {{"cube_dynamic1", MakePose(Eigen::Matrix3d::Identity(), goal + up)},
+                           {"cube_dynamic2", MakePose(RotZ(0.4), goal + up + 0.026 * (0.6 * away + 0.8 * side))},
+                           {"cube_dynamic3", MakePose(RotZ(1.1), goal + up + 0.027 * (0.6 * away - 0.8 * side))}};
+  const SecondTowerRun run =
+      PlaceOneStatic(config, OptimalPolicyOptions{}, {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3"});
+  EXPECT_EQ(run.towers_started, 1);
+  EXPECT_NEAR(run.first_static_W.z(), goal.z() + 0.5 * kEdge, 0.002);
+  EXPECT_LT((run.first_static_W - corner_W).head<2>().norm(), 0.004);
+  EXPECT_LT(run.tower_moved_m, 0.001);
 }
 
 }  // namespace

@@ -45,6 +45,18 @@ TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
   EXPECT_EQ(r.score.blue.score, 0);
 }
 
+// Seed 3, camera sensing: an interception at the table's far side used to
+// end co-moving with the wrist where no lift reached (the block was let go
+// on the table and knocked off it: 187 points). Plans are now taken only
+// where the lift reaches: every block the fingers close on is lifted.
+TEST(Match, OptimalAloneLiftsEveryTurntableBlockItGrasps) {
+  const MatchResult r = Play(3, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  const PolicyStatistics& s = r.red.stats;
+  EXPECT_EQ(r.score.red.num_dynamic, 5);
+  EXPECT_EQ(s.interceptions_succeeded, s.interceptions_closed);
+  EXPECT_GE(r.score.red.score, 200);
+}
+
 TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
   const MatchResult r = Play(102, PolicyKind::kSeed, PolicyKind::kNone, sim::SensingConfig::Exact());
   const PolicyStatistics& s = r.red.stats;

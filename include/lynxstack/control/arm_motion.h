@@ -7,6 +7,7 @@
 // stays smooth when a skill changes its mind.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -25,6 +26,12 @@ struct MotionLimits {
   double velocity_fraction = 0.9;  // of each joint's velocity limit
   double min_duration_s = 0.1;
 };
+
+// MoveLine's knots: n + 1 configurations from q0 (the first) along the
+// straight line to X_BE_end, each by IK nearest the one before; false if a
+// knot has no solution within max_orientation_error_rad.
+bool StraightLineKnots(const LynxModel& model, const JointVector& q0, const Eigen::Isometry3d& X_BE_end,
+                       int n, double max_orientation_error_rad, std::vector<JointVector>* knots);
 
 class ArmMotion {
  public:

@@ -65,6 +65,10 @@ class InterceptSkill : public Skill {
 
  private:
   enum class Phase { kPlan, kLiftFirst, kApproach, kCoMove, kLift, kVerify };
+  // The lift's end from the co-moving grasp's end, pulled towards the base.
+  Eigen::Isometry3d LiftTarget(const LynxModel& model, const JointVector& q_end, double pull_m) const;
+  // Whether a straight lift (any pull) has IK from where the plan ends.
+  bool LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const;
   // Plans (cold or warm) from the arm's reference at t; records the time.
   bool Solve(SkillContext& ctx, bool warm, std::string* why);
   // The prediction of the block's centre at the plan's grasp time, base frame.

@@ -77,8 +77,14 @@ class OptimalPolicy final : public SkillPolicy {
   void UpdateTower(const SkillContext& ctx);
   std::optional<PlacementChoice> PlaceOnTower(const Eigen::Isometry3d& X_EC,
                                               const JointVector& q_reference) const;
+  // The next tower site (and UpdateTower there); false if there is none.
+  bool NextTowerSite(const SkillContext& ctx);
   // parked_in_race: the parked blocks too while the turntable is contested.
+  // Moves to the next tower site while blocks can be taken but not placed.
   std::unique_ptr<Skill> DecidePick(SkillContext& ctx, bool parked_in_race = false);
+  // On the present tower; no_placement: some block could be taken but not
+  // placed there.
+  std::unique_ptr<Skill> DecidePickForTower(SkillContext& ctx, bool parked_in_race, bool* no_placement);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
   std::unique_ptr<Skill> MoveToReady(SkillContext& ctx);
@@ -110,6 +116,7 @@ class OptimalPolicy final : public SkillPolicy {
   std::map<std::string, int> drops_of_;  // blocks let go unplaced
   std::set<std::string> parked_;         // blocks set down on the own platforms to take again
   std::set<std::string> regrasped_;      // ... for their white faces (once each)
+  std::vector<Eigen::Vector3d> failed_parking_B_;  // spots where a set-down failed
 };
 
 }  // namespace lynxstack::control

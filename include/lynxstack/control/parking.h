@@ -15,6 +15,7 @@
 // up (grasp_geometry.h).
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -33,13 +34,17 @@ struct ParkingChoice {
 };
 
 // A free spot on the own static platforms (35 mm from every block seen
-// there), reachable with the put-down grip and its approach point, clear of
-// the plate, and from which a top grasp with +y_E at the white face (and its
-// hover) reaches the block again; white-side outcomes first, then the
-// nearest configuration. nullopt if none.
+// there, and out of the side-pick sweep, InSidePickSweep, of every own
+// static that a top grasp does not reach, or would not 1 cm further out),
+// 20 mm from every spot in avoid_B (where set-downs failed), reachable
+// with the put-down grip and its approach point, clear of the plate, and
+// from which a top grasp with +y_E at the white face (and its hover)
+// reaches the block again; white-side outcomes first, then the nearest
+// configuration. nullopt if none.
 std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::Isometry3d& X_EC,
                                            const BlockMemory& memory, const std::string& block,
                                            const JointVector& q_reference,
-                                           const PlaceOptions& place);
+                                           const PlaceOptions& place,
+                                           const std::vector<Eigen::Vector3d>& avoid_B = {});
 
 }  // namespace lynxstack::control

@@ -94,6 +94,17 @@ struct SidePickOptions {
   PickOptions pick;                 // squeeze, lift, verify
 };
 
+// Whether a block centred at p_B lies in the way of a side pick of the
+// block at p_B_target (base frame, judged horizontally): between the
+// stand-off point and the target, where the open fingers come down and
+// move in. Along the approach u (base axis to target): from the pads'
+// far ends at the stand-off to the target's centre, less a block's
+// half-diagonal; across it: within the open fingers' outer faces plus a
+// block's half-diagonal. (Blocks beside the target itself are the 35 mm
+// free radius's.)
+bool InSidePickSweep(const LynxModel& model, const Eigen::Vector3d& p_B_target,
+                     const Eigen::Vector3d& p_B, const SidePickOptions& options = {});
+
 class SidePickSkill : public PlatformPickSkill {
  public:
   SidePickSkill(std::string block, const Eigen::Vector3d& p_B_block, std::vector<Column> obstacles,
