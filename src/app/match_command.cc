@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -53,10 +54,12 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
                   {"failures", s.planner_failures},
                   {"median_ms", Quantile(s.planner_solve_ms, 0.5)},
                   {"p90_ms", Quantile(s.planner_solve_ms, 0.9)},
-                  {"max_ms", Quantile(s.planner_solve_ms, 1.0)}};
+                  {"max_ms", Quantile(s.planner_solve_ms, 1.0)},
+                  {"total_ms", std::accumulate(s.planner_solve_ms.begin(), s.planner_solve_ms.end(), 0.0)}};
   j["estimator"] = {{"updates", s.estimator_updates},
                     {"median_ms", Quantile(s.estimator_update_ms, 0.5)},
-                    {"p90_ms", Quantile(s.estimator_update_ms, 0.9)}};
+                    {"p90_ms", Quantile(s.estimator_update_ms, 0.9)},
+                    {"total_ms", std::accumulate(s.estimator_update_ms.begin(), s.estimator_update_ms.end(), 0.0)}};
   nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
   for (const BlockScore& b : match.blocks) {
     if (b.scored_for != t) continue;

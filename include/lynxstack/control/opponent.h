@@ -20,8 +20,8 @@ struct OpponentOptions {
   double lookahead_s = 0.3;        // joints extrapolated this far at their velocities
   double active_after_rad = 0.05;  // moved this far from its start: it plays
   // Before it has taken any, a playing opponent is expected to take a
-  // turntable block every this many seconds (the seed policy takes one
-  // every 4.5 s alone, docs/RESULTS.md).
+  // turntable block every this many seconds (the seed policy alone takes
+  // one every 4.5 to 7 s, docs/RESULTS.md).
   double prior_take_interval_s = 5.0;
 };
 
