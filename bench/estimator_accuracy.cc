@@ -109,9 +109,11 @@ int main(int argc, char** argv) {
     t.sum_crlb2 += crlb * crlb;
     t.covered += std::abs(err) <= fit.omega_std_rad_per_s ? 1 : 0;
   }
-  if (json) std::printf("{\"logs\": %d, \"seed\": %llu, \"conditions\": {", logs, (unsigned long long)seed);
-  else std::printf("%-20s %6s %7s %13s %10s %14s %14s\n", "condition", "logs", "failed",
-                   "rms(err/crlb)", "coverage", "rms err", "rms crlb");
+  if (json)
+    std::printf("{\"logs\": %d, \"seed\": %llu, \"conditions\": {", logs, (unsigned long long)seed);
+  else
+    std::printf("%-20s %6s %7s %13s %10s %14s %14s\n", "condition", "logs", "failed",
+                "rms(err/crlb)", "coverage", "rms err", "rms crlb");
   for (int c = 0; c < kNumConditions; ++c) {
     const Tally& t = tally[c];
     const int ok = t.logs - t.failed;
@@ -120,12 +122,13 @@ int main(int argc, char** argv) {
     const double rms_err = ok > 0 ? std::sqrt(t.sum_err2 / ok) : NAN;
     const double rms_crlb = ok > 0 ? std::sqrt(t.sum_crlb2 / ok) : NAN;
     if (json) {
-      std::printf("%s\"%s\": {\"logs\": %d, \"failed\": %d, \"rms_error_over_crlb\": %.4f, "
-                  "\"coverage_1sigma\": %.4f, \"rms_error_rad_per_s\": %.3g, \"rms_crlb_rad_per_s\": %.3g}",
-                  c ? ", " : "", kConditionNames[c], t.logs, t.failed, ratio, coverage, rms_err, rms_crlb);
+      std::printf(
+          "%s\"%s\": {\"logs\": %d, \"failed\": %d, \"rms_error_over_crlb\": %.4f, "
+          "\"coverage_1sigma\": %.4f, \"rms_error_rad_per_s\": %.3g, \"rms_crlb_rad_per_s\": %.3g}",
+          c ? ", " : "", kConditionNames[c], t.logs, t.failed, ratio, coverage, rms_err, rms_crlb);
     } else {
-      std::printf("%-20s %6d %7d %13.3f %9.1f%% %14.3g %14.3g\n", kConditionNames[c], t.logs, t.failed,
-                  ratio, 100 * coverage, rms_err, rms_crlb);
+      std::printf("%-20s %6d %7d %13.3f %9.1f%% %14.3g %14.3g\n", kConditionNames[c], t.logs,
+                  t.failed, ratio, 100 * coverage, rms_err, rms_crlb);
     }
   }
   if (json) std::printf("}}\n");

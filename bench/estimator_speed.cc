@@ -2,7 +2,8 @@
 // at 30 Hz (150 samples), one new frame (5 samples) per call, warm-started,
 // against the offline fit of the same window from scratch in the same run.
 //
-//   build/bin/bench_estimator_speed --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bin/bench_estimator_speed --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
@@ -19,7 +20,8 @@ SyntheticLog Log() {
   spec.truth.height_m = 0.06;
   const double radii[] = {0.06, 0.07, 0.05, 0.065, 0.02};
   for (int i = 0; i < 5; ++i) {
-    spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, i + 1), radii[i], 1.2 * i, 0.3 * i});
+    spec.truth.tracks.push_back(
+        {BlockName(BlockKind::kDynamic, i + 1), radii[i], 1.2 * i, 0.3 * i});
   }
   spec.duration_s = 120.0;
   spec.rate_hz = 30.0;
@@ -31,7 +33,8 @@ void BM_TrackerUpdate_1sWindow_5Blocks_30Hz(benchmark::State& state) {
   TurntableTracker tracker;
   std::size_t k = 0;
   const auto next_frame = [&] {
-    std::vector<BlockSample> frame(log.samples.begin() + long(k), log.samples.begin() + long(k + 5));
+    std::vector<BlockSample> frame(log.samples.begin() + long(k),
+                                   log.samples.begin() + long(k + 5));
     k += 5;
     if (k + 5 > log.samples.size()) k = 0;  // does not happen within the run
     return frame;

@@ -9,14 +9,14 @@
 // of poses it solved (FK of its answer within 1e-6 m and 1e-6 rad of the
 // target) and, for lynxstack, how many poses KDL solved that it did not.
 
-#include <vector>
-
 #include <benchmark/benchmark.h>
+
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <vector>
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
@@ -33,9 +33,9 @@ KDL::Chain ChainFromDh(const LynxModel& model) {
   KDL::Chain chain;
   for (const DhRow& row : model.dh) {
     // KDL's segment pose is joint(q) * f_tip = Rz(q) * Rz(offset) Tz(d) Tx(a) Rx(alpha).
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                                  KDL::Frame::DH(row.a_m, row.alpha_rad, row.d_m,
-                                                 row.theta_offset_rad)));
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
+                     KDL::Frame::DH(row.a_m, row.alpha_rad, row.d_m, row.theta_offset_rad)));
   }
   return chain;
 }
@@ -54,8 +54,8 @@ JointVector FromKdl(const KDL::JntArray& q) {
 
 KDL::Frame ToKdl(const Eigen::Isometry3d& X) {
   const Eigen::Matrix3d& R = X.linear();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2),
-                                  R(2, 0), R(2, 1), R(2, 2)),
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                  R(2, 1), R(2, 2)),
                     KDL::Vector(X.translation().x(), X.translation().y(), X.translation().z()));
 }
 
@@ -169,7 +169,8 @@ void BM_Ik_LynxstackAnalytic(benchmark::State& state) {
     i = (i + 1) % kNumPoses;
   }
   int solved = 0, kdl_only = 0;
-  const std::vector<bool> kdl_cold = KdlSolved(std::vector<JointVector>(kNumPoses, JointVector::Zero()));
+  const std::vector<bool> kdl_cold =
+      KdlSolved(std::vector<JointVector>(kNumPoses, JointVector::Zero()));
   const std::vector<bool> kdl_warm = KdlSolved(f.q_nearby);
   for (int k = 0; k < kNumPoses; ++k) {
     const IkResult ik = SolveIk(f.model, f.targets[k]);

@@ -9,10 +9,10 @@
 // settling included); the counter real_time_factor is the simulated time
 // (61 s) over the wall time.
 
+#include <benchmark/benchmark.h>
+
 #include <chrono>
 #include <cmath>
-
-#include <benchmark/benchmark.h>
 
 #include "lynxstack/sim/course_sim.h"
 

@@ -12,7 +12,8 @@ namespace lynxstack::control {
 ArmMotion::ArmMotion(const LynxModel& model, const ServoOptions& servo)
     : model_(model), servo_(model, servo) {}
 
-void ArmMotion::Reset(double t_s, const JointVector& q_measured, const JointVector& q_ref_in_effect) {
+void ArmMotion::Reset(double t_s, const JointVector& q_measured,
+                      const JointVector& q_ref_in_effect) {
   path_ = JointPath::Hold(t_s, q_measured);
   servo_.Reset(q_ref_in_effect, q_measured);
   last_t_s_ = t_s;
@@ -32,8 +33,8 @@ JointVector ArmMotion::ReferenceQ(double t_s) const {
 double ArmMotion::MoveTo(double t_s, const JointVector& q1, const MotionLimits& limits) {
   JointVector q0, qd0;
   path_.Sample(t_s, &q0, &qd0);
-  double T = RestToRestDuration(model_, q0, q1, limits.acceleration_rad_per_s2,
-                                limits.velocity_fraction);
+  double T =
+      RestToRestDuration(model_, q0, q1, limits.acceleration_rad_per_s2, limits.velocity_fraction);
   // A start in motion: enough time to turn the start velocity around at the
   // acceleration limit.
   for (int i = 0; i < kNumArmJoints; ++i) {
@@ -47,8 +48,8 @@ double ArmMotion::MoveTo(double t_s, const JointVector& q1, const MotionLimits& 
 }
 
 double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector<Column>& columns,
-                           double margin_m, const MotionLimits& limits,
-                           const Eigen::Isometry3d* X_EC_held) {
+                            double margin_m, const MotionLimits& limits,
+                            const Eigen::Isometry3d* X_EC_held) {
   const JointPath before = path_;
   JointVector q0, qd0;
   before.Sample(t_s, &q0, &qd0);
@@ -83,7 +84,8 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
     const Eigen::Vector3d radial(X.translation().x(), X.translation().y(), 0.0);
     X.translation() -= pull * radial.normalized();
     double lowest0 = X.translation().z();
-    for (const Eigen::Vector3d& p : GripperPoints(model_, q, X_EC_held)) lowest0 = std::min(lowest0, p.z());
+    for (const Eigen::Vector3d& p : GripperPoints(model_, q, X_EC_held))
+      lowest0 = std::min(lowest0, p.z());
     z_safe = std::max(z_safe, lowest0 + rise);
     IkOptions ik;
     ik.q_reference = q;
@@ -92,7 +94,8 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
       if (!r.exact()) return false;
       *out = r.solutions.front();
       double lowest = X.translation().z();
-      for (const Eigen::Vector3d& p : GripperPoints(model_, *out, X_EC_held)) lowest = std::min(lowest, p.z());
+      for (const Eigen::Vector3d& p : GripperPoints(model_, *out, X_EC_held))
+        lowest = std::min(lowest, p.z());
       if (lowest >= z_safe - 1e-4) return true;
       X.translation().z() += z_safe - lowest;
     }
@@ -153,8 +156,9 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
   return -1.0;
 }
 
-bool StraightLineKnots(const LynxModel& model, const JointVector& q0, const Eigen::Isometry3d& X_BE_end,
-                       int n, double max_orientation_error_rad, std::vector<JointVector>* knots) {
+bool StraightLineKnots(const LynxModel& model, const JointVector& q0,
+                       const Eigen::Isometry3d& X_BE_end, int n, double max_orientation_error_rad,
+                       std::vector<JointVector>* knots) {
   const Eigen::Isometry3d X0 = EndEffectorPose(model, q0);
   const Eigen::Quaterniond r0(X0.linear()), r1(X_BE_end.linear());
   knots->assign(1, q0);
@@ -183,7 +187,8 @@ bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double d
   const double h = duration_s / n;
   JointPath p = JointPath::StartingAt(t_s, q0, qd0);
   for (int k = 1; k <= n; ++k) {
-    const JointVector v = k == n ? JointVector::Zero() : JointVector((knots[k + 1] - knots[k - 1]) / (2 * h));
+    const JointVector v =
+        k == n ? JointVector::Zero() : JointVector((knots[k + 1] - knots[k - 1]) / (2 * h));
     p.Append(knots[k], v, h);
   }
   path_ = p;

@@ -8,13 +8,20 @@ namespace lynxstack::control {
 
 const char* ToString(BlockPlace place) {
   switch (place) {
-    case BlockPlace::kOwnStaticA: return "own_static_a";
-    case BlockPlace::kOwnStaticB: return "own_static_b";
-    case BlockPlace::kTurntable: return "turntable";
-    case BlockPlace::kOwnGoal: return "own_goal";
-    case BlockPlace::kHeld: return "held";
-    case BlockPlace::kElsewhere: return "elsewhere";
-    case BlockPlace::kGone: return "gone";
+    case BlockPlace::kOwnStaticA:
+      return "own_static_a";
+    case BlockPlace::kOwnStaticB:
+      return "own_static_b";
+    case BlockPlace::kTurntable:
+      return "turntable";
+    case BlockPlace::kOwnGoal:
+      return "own_goal";
+    case BlockPlace::kHeld:
+      return "held";
+    case BlockPlace::kElsewhere:
+      return "elsewhere";
+    case BlockPlace::kGone:
+      return "gone";
   }
   return "unknown";
 }
@@ -58,8 +65,8 @@ void BlockMemory::Update(const sim::Observation& o, const LynxModel& model,
       *mean += (p - *mean) / double(*n);
       if (*n == 1) *mean = p;
     };
-    const bool resting = b->place == BlockPlace::kOwnStaticA || b->place == BlockPlace::kOwnStaticB ||
-                         b->place == BlockPlace::kOwnGoal;
+    const bool resting = b->place == BlockPlace::kOwnStaticA ||
+                         b->place == BlockPlace::kOwnStaticB || b->place == BlockPlace::kOwnGoal;
     average(b->X_BC.translation(), resting, options_.still_tolerance_m,
             options_.max_samples_in_mean, &b->p_B_mean, &b->samples_in_mean_B);
     average(b->X_EC.translation(), b->place == BlockPlace::kHeld, options_.held_still_tolerance_m,

@@ -24,7 +24,8 @@ std::vector<Eigen::Vector3d> GripperPoints(const LynxModel& model, const JointVe
   box(model.link_com_m[4], Eigen::Vector3d(0.030, 0.012, 0.005));
   const GripperModel& g = model.gripper;
   const double pad_half_length = 0.5 * g.finger_length_m;
-  const Eigen::Vector3d pad_half(0.5 * g.finger_thickness_m, 0.5 * g.finger_width_m, pad_half_length);
+  const Eigen::Vector3d pad_half(0.5 * g.finger_thickness_m, 0.5 * g.finger_width_m,
+                                 pad_half_length);
   const double x = g.open_half_width_m + 0.5 * g.finger_thickness_m;
   box(Eigen::Vector3d(x, 0.0, model.finger_com_z_E_m), pad_half);
   box(Eigen::Vector3d(-x, 0.0, model.finger_com_z_E_m), pad_half);
@@ -50,7 +51,8 @@ double PathClearance(const LynxModel& model, const JointPath& path, double t0_s,
     path.Sample(t0_s + (t1_s - t0_s) * k / n, &q, &qd);
     for (const Eigen::Vector3d& p : GripperPoints(model, q, X_EC_held)) {
       for (const Column& c : columns) {
-        if ((p.head<2>() - c.center_B).norm() < c.radius_m) least = std::min(least, p.z() - c.top_z_m);
+        if ((p.head<2>() - c.center_B).norm() < c.radius_m)
+          least = std::min(least, p.z() - c.top_z_m);
       }
     }
   }

@@ -28,19 +28,22 @@ constexpr double kLiftPullsM[] = {0.0, 0.02, 0.04};
 Eigen::Isometry3d InterceptSkill::LiftTarget(const LynxModel& model, const JointVector& q_end,
                                              double pull_m) const {
   Eigen::Isometry3d X = EndEffectorPose(model, q_end);
-  const Eigen::Vector3d radial = Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+  const Eigen::Vector3d radial =
+      Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
   X.translation() += options_.lift_height_m * Eigen::Vector3d::UnitZ() - pull_m * radial;
   return X;
 }
 
-bool InterceptSkill::LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const {
+bool InterceptSkill::LiftReachable(const LynxModel& model,
+                                   const ocp::InterceptionPlan& plan) const {
   JointVector q_end, qd_end;
   plan.Sample(plan.t_end_s(), &q_end, &qd_end);
   // As ArmMotion::MoveLine will check it (its default knots and tolerance).
   const int n = std::max(1, int(std::ceil(options_.lift_duration_s / 0.04)));
   std::vector<JointVector> knots;
   for (const double pull : kLiftPullsM) {
-    if (StraightLineKnots(model, q_end, LiftTarget(model, q_end, pull), n, 0.02, &knots)) return true;
+    if (StraightLineKnots(model, q_end, LiftTarget(model, q_end, pull), n, 0.02, &knots))
+      return true;
   }
   return false;
 }
@@ -118,7 +121,8 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
       if (!lifted_first_ && X.translation().z() < options_.lift_first_z_m) {
         lifted_first_ = true;
-        const Eigen::Vector3d back = -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+        const Eigen::Vector3d back =
+            -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
         for (const double pull : {0.0, 0.03, 0.06}) {
           Eigen::Isometry3d X_up = X;
           X_up.translation().z() = options_.lift_first_z_m + 0.01;
@@ -183,7 +187,8 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       if (t < plan_.t_end_s()) return SkillStatus::kRunning;
       bool lifted = false;
       for (const double pull : kLiftPullsM) {
-        if (arm.MoveLine(t, LiftTarget(arm.model(), arm.ReferenceQ(t), pull), options_.lift_duration_s)) {
+        if (arm.MoveLine(t, LiftTarget(arm.model(), arm.ReferenceQ(t), pull),
+                         options_.lift_duration_s)) {
           lifted = true;
           break;
         }
@@ -199,10 +204,10 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       [[fallthrough]];
     case Phase::kVerify: {
       const RememberedBlock* b = ctx.memory.Find(block_);
-      if (b != nullptr &&
-          SeenHeldAbove(*b, phase_end_s_ - options_.verify_timeout_s,
-                        course::kTurntableTopZM + 0.5 * course::kBlockEdgeM + options_.min_lifted_height_m,
-                        &held_)) {
+      if (b != nullptr && SeenHeldAbove(*b, phase_end_s_ - options_.verify_timeout_s,
+                                        course::kTurntableTopZM + 0.5 * course::kBlockEdgeM +
+                                            options_.min_lifted_height_m,
+                                        &held_)) {
         ++ctx.stats.interceptions_succeeded;
         return SkillStatus::kSucceeded;
       }

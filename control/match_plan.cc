@@ -25,8 +25,8 @@ double ExpectedPoints(const MatchPlanInputs& in, int statics_first) {
   // and a grasp gets one with that probability (at most 1); it is not
   // worth trying below a chance of 0.2.
   while (true) {
-    const double on_table = in.dynamics_left - dynamics_taken -
-                            in.opponent_take_rate_per_s * (t + in.dynamic_cycle_s);
+    const double on_table =
+        in.dynamics_left - dynamics_taken - in.opponent_take_rate_per_s * (t + in.dynamic_cycle_s);
     const double p = std::min(1.0, on_table);
     if (p < 0.2) break;
     if (!place(p, 3.0, in.expected_dynamic_bonus, in.dynamic_cycle_s)) return points;

@@ -23,14 +23,16 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
   for (std::size_t i = 0; i < r.score.blocks.size(); ++i) {
     if (r.score.blocks[i].scored_for == team) p.push_back(r.final_blocks[i].X_WB.translation());
   }
-  std::sort(p.begin(), p.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.z() < b.z(); });
+  std::sort(p.begin(), p.end(),
+            [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.z() < b.z(); });
   const double plate = FindPlatform(PlatformKind::kGoal, team).top_center_W.z();
   const double edge = course::kBlockEdgeM;
   std::vector<long> layer(p.size());
   int stacks = 0;
   for (std::size_t k = 0; k < p.size(); ++k) {
     layer[k] = std::lround((p[k].z() - plate - 0.5 * edge) / edge);
-    if (std::abs(p[k].z() - (plate + edge * (0.5 + double(layer[k])))) > 0.005) t.tower_standing = false;
+    if (std::abs(p[k].z() - (plate + edge * (0.5 + double(layer[k])))) > 0.005)
+      t.tower_standing = false;
     if (layer[k] == 0) {
       ++stacks;
       continue;
@@ -44,8 +46,10 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
   if (stacks > 1 + t.stats.towers_started) t.tower_standing = false;
   for (std::size_t k = 0; k < t.stats.skills.size(); ++k) {
     const SkillRecord& rec = t.stats.skills[k];
-    if (rec.succeeded && (rec.skill == "place" || rec.skill == "seed_stack")) t.last_place_s = rec.t_end_s;
-    if (k > 0) t.longest_idle_s = std::max(t.longest_idle_s, rec.t_start_s - t.stats.skills[k - 1].t_end_s);
+    if (rec.succeeded && (rec.skill == "place" || rec.skill == "seed_stack"))
+      t.last_place_s = rec.t_end_s;
+    if (k > 0)
+      t.longest_idle_s = std::max(t.longest_idle_s, rec.t_start_s - t.stats.skills[k - 1].t_end_s);
   }
   return t;
 }
@@ -66,7 +70,8 @@ MatchSummary Summarise(std::uint64_t seed, const MatchResult& r) {
   return m;
 }
 
-std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first, std::uint64_t last) {
+std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first,
+                                      std::uint64_t last) {
   std::vector<MatchSummary> out;
   for (std::uint64_t seed = first; seed <= last; ++seed) {
     options.seed = seed;

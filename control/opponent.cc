@@ -8,7 +8,8 @@
 namespace lynxstack::control {
 
 OpponentView::OpponentView(const LynxModel& model, Team own_team, const OpponentOptions& options)
-    : model_(model), options_(options),
+    : model_(model),
+      options_(options),
       opponent_(own_team == Team::kRed ? Team::kBlue : Team::kRed) {
   X_B_opponent_base_ = X_WBase(own_team).inverse() * X_WBase(opponent_);
 }
@@ -23,8 +24,9 @@ void OpponentView::Update(const sim::Observation& o, const BlockMemory& memory) 
   if ((q - q_start_).cwiseAbs().maxCoeff() > options_.active_after_rad) active_ = true;
   points_.clear();
   hand_points_.clear();
-  const JointVector q_ahead =
-      (q + options_.lookahead_s * o.opponent.qd).cwiseMax(model_.lower_limits()).cwiseMin(model_.upper_limits());
+  const JointVector q_ahead = (q + options_.lookahead_s * o.opponent.qd)
+                                  .cwiseMax(model_.lower_limits())
+                                  .cwiseMin(model_.upper_limits());
   for (const JointVector& qq : {q, q_ahead}) {
     const LynxFramePoses f = ForwardKinematicsAllFrames(model_, qq);
     // Shoulder (frame 1), elbow (2), wrist centre (4), gripper (5).
@@ -49,7 +51,8 @@ void OpponentView::Update(const sim::Observation& o, const BlockMemory& memory) 
     const Eigen::Vector3d p_W = b.latest.X_WB.translation();
     const Eigen::Vector2d d = (p_W - goal.top_center_W).head<2>();
     const bool in_goal = std::abs(d.x()) < 0.5 * course::kPlatformSizeM &&
-                         std::abs(d.y()) < 0.5 * course::kPlatformSizeM && p_W.z() > goal.top_center_W.z();
+                         std::abs(d.y()) < 0.5 * course::kPlatformSizeM &&
+                         p_W.z() > goal.top_center_W.z();
     const bool in_gripper =
         (p_W - X_W_opponent_base * EndEffectorPose(model_, q).translation()).norm() < 0.015 &&
         p_W.z() > course::kTurntableTopZM + course::kBlockEdgeM;
@@ -66,7 +69,8 @@ double OpponentView::DistanceTo(const Eigen::Vector3d& p_B) const {
 double OpponentView::ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const {
   double d = std::numeric_limits<double>::infinity();
   const bool rising = gripper_ahead_B_.z() > gripper_B_.z() + 0.01;
-  const bool going_away = (gripper_ahead_B_ - p_B).head<2>().norm() > (gripper_B_ - p_B).head<2>().norm() + 0.005;
+  const bool going_away =
+      (gripper_ahead_B_ - p_B).head<2>().norm() > (gripper_B_ - p_B).head<2>().norm() + 0.005;
   if (rising || going_away) return d;
   for (const Eigen::Vector3d& p : hand_points_) {
     if (p.z() < max_z_m) d = std::min(d, (p - p_B).head<2>().norm());

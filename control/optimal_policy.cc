@@ -9,12 +9,12 @@
 #include "lynxstack/control/match_plan.h"
 #include "lynxstack/control/move_skill.h"
 #include "lynxstack/control/parking.h"
-#include "lynxstack/control/retreat_skill.h"
-#include "lynxstack/control/turntable_prediction.h"
 #include "lynxstack/control/pick_skill.h"
 #include "lynxstack/control/place_skill.h"
 #include "lynxstack/control/placement.h"
+#include "lynxstack/control/retreat_skill.h"
 #include "lynxstack/control/tower.h"
+#include "lynxstack/control/turntable_prediction.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
@@ -39,7 +39,8 @@ std::vector<Column> Obstacles(const BlockMemory& memory, const std::string& exce
 }  // namespace
 
 OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
-    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true), options_(options),
+    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true),
+      options_(options),
       planner_(std::make_unique<ocp::InterceptionPlanner>(model(), [&] {
         ocp::InterceptionOptions o;
         o.approach_gripper_mm = options.intercept_open_mm;
@@ -89,8 +90,8 @@ void OptimalPolicy::UpdateTower(const SkillContext& ctx) {
   }
   // The held block's bottom (half an edge below its centre) a margin and
   // a centimetre above the tops; the descent as fast as the usual one.
-  const double approach = top_z + place_options_.clearance_margin_m + 0.01 + 0.5 * course::kBlockEdgeM -
-                          tower_.next_B.z();
+  const double approach = top_z + place_options_.clearance_margin_m + 0.01 +
+                          0.5 * course::kBlockEdgeM - tower_.next_B.z();
   if (approach > place_options_.approach_height_m) {
     tower_place_options_.approach_height_m = approach;
     tower_place_options_.descend_duration_s *= approach / place_options_.approach_height_m;
@@ -152,7 +153,8 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     in.static_cycle_s = options_.static_cycle_s;
     in.dynamic_cycle_s = options_.dynamic_cycle_s;
     in.opponent_take_rate_per_s = ctx.opponent.take_rate_per_s(ctx.obs.t_s);
-    in.opponent_value_per_dynamic = ctx.opponent.active() ? options_.opponent_value_per_dynamic : 0.0;
+    in.opponent_value_per_dynamic =
+        ctx.opponent.active() ? options_.opponent_value_per_dynamic : 0.0;
     if (ChooseOrder(in).statics_first == 0) {
       if (std::unique_ptr<Skill> intercept = DecideIntercept(ctx)) {
         race_wait_since_s_ = -1.0;
@@ -267,7 +269,8 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
       *no_placement |= !place;
       if (!place) continue;
       // After every top grasp: it takes longer.
-      const double cost = later + 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
+      const double cost =
+          later + 20.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm();
       if (cost < best.cost) {
         CubeGrasp g;
         g.kind = GraspKind::kSide;
@@ -329,11 +332,12 @@ bool OptimalPolicy::RaceOn(const SkillContext& ctx) const {
 
 std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx, bool white_side_only) {
   const std::optional<ParkingChoice> spot =
-      ChooseParking(model(), holding_->X_EC, ctx.memory, holding_->name, ctx.arm.ReferenceQ(ctx.obs.t_s),
-                    place_options_, failed_parking_B_);
+      ChooseParking(model(), holding_->X_EC, ctx.memory, holding_->name,
+                    ctx.arm.ReferenceQ(ctx.obs.t_s), place_options_, failed_parking_B_);
   if (!spot || (white_side_only && !spot->white_side)) return nullptr;
   PlaceOptions po = place_options_;
-  po.expected_place = spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
+  po.expected_place =
+      spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
   return std::make_unique<PlaceSkill>(*holding_, spot->p_B, spot->R_BE, spot->stacking_grip,
                                       Obstacles(ctx.memory, holding_->name), po);
 }
@@ -383,9 +387,10 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     }
     candidates.push_back(b);
   }
-  std::sort(candidates.begin(), candidates.end(), [](const RememberedBlock* a, const RememberedBlock* b) {
-    return a->X_BC.translation().head<2>().norm() < b->X_BC.translation().head<2>().norm();
-  });
+  std::sort(
+      candidates.begin(), candidates.end(), [](const RememberedBlock* a, const RememberedBlock* b) {
+        return a->X_BC.translation().head<2>().norm() < b->X_BC.translation().head<2>().norm();
+      });
   for (const RememberedBlock* b : candidates) {
     InterceptOptions io;
     io.squeeze_mm = options_.squeeze_mm;

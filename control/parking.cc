@@ -41,7 +41,8 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
       continue;
     }
     Eigen::Isometry3d X_BC = b.X_BC;
-    X_BC.translation() = b.p_B_mean + 0.01 * Eigen::Vector3d(b.p_B_mean.x(), b.p_B_mean.y(), 0).normalized();
+    X_BC.translation() =
+        b.p_B_mean + 0.01 * Eigen::Vector3d(b.p_B_mean.x(), b.p_B_mean.y(), 0).normalized();
     if (FeasibleCubeGrasps(model, X_BC, top_only).empty()) side_picks_B.push_back(b.p_B_mean);
   }
   for (const PlatformKind kind : {PlatformKind::kStaticB, PlatformKind::kStaticA}) {
@@ -51,15 +52,19 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
         const Eigen::Vector3d p = c + Eigen::Vector3d(dx, dy, 0.5 * course::kBlockEdgeM);
         bool free = true;
         for (const RememberedBlock& b : memory.blocks()) {
-          if (b.name == block || b.place == BlockPlace::kGone || b.place == BlockPlace::kHeld) continue;
-          if ((b.p_B_mean - p).head<2>().norm() < kFreeRadiusM && std::abs(b.p_B_mean.z() - p.z()) < 0.03) {
+          if (b.name == block || b.place == BlockPlace::kGone || b.place == BlockPlace::kHeld)
+            continue;
+          if ((b.p_B_mean - p).head<2>().norm() < kFreeRadiusM &&
+              std::abs(b.p_B_mean.z() - p.z()) < 0.03) {
             free = false;
           }
         }
-        for (const Eigen::Vector3d& a : avoid_B) free = free && (a - p).head<2>().norm() >= kAvoidRadiusM;
+        for (const Eigen::Vector3d& a : avoid_B)
+          free = free && (a - p).head<2>().norm() >= kAvoidRadiusM;
         // Nor where a side pick of an own static would come down on it (the
         // open fingers land on a block there and push it in).
-        for (const Eigen::Vector3d& target : side_picks_B) free = free && !InSidePickSweep(model, target, p);
+        for (const Eigen::Vector3d& target : side_picks_B)
+          free = free && !InSidePickSweep(model, target, p);
         if (!free) continue;
         // White up or down is turned to a side by the stacking grip; on a
         // side it stays there gripper down, at any of eight yaws (which set
@@ -67,9 +72,10 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
         // again reaches).
         for (int g = 0; g <= 8; ++g) {
           const bool stacking = g == 8;
-          const Eigen::Matrix3d R = stacking ? StackingGripRotation(p) : TopGraspRotation(g * M_PI / 4);
-          const Eigen::Isometry3d X_put =
-              GripperPoseForBlock(X_EC, p + place.release_gap_m * Eigen::Vector3d::UnitZ(), R, stacking);
+          const Eigen::Matrix3d R =
+              stacking ? StackingGripRotation(p) : TopGraspRotation(g * M_PI / 4);
+          const Eigen::Isometry3d X_put = GripperPoseForBlock(
+              X_EC, p + place.release_gap_m * Eigen::Vector3d::UnitZ(), R, stacking);
           const IkResult at = SolveIk(model, X_put, ik);
           if (!at.exact()) continue;
           Eigen::Isometry3d X_above = X_put;
@@ -89,7 +95,8 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
           const double white = WhiteFaceHeading(R_BC);
           bool repick = false;
           if (std::isfinite(white)) {
-            const Eigen::Isometry3d X_grasp = MakePose(TopGraspRotation(TopGraspYawForWhiteOnTop(white)), p);
+            const Eigen::Isometry3d X_grasp =
+                MakePose(TopGraspRotation(TopGraspYawForWhiteOnTop(white)), p);
             Eigen::Isometry3d X_hover = X_grasp;
             X_hover.translation().z() += PickOptions{}.hover_height_m;
             repick = SolveIk(model, X_grasp, ik).exact() && SolveIk(model, X_hover, ik).exact();

@@ -12,9 +12,12 @@ namespace lynxstack::control {
 
 const char* ToString(SkillStatus status) {
   switch (status) {
-    case SkillStatus::kRunning: return "running";
-    case SkillStatus::kSucceeded: return "succeeded";
-    case SkillStatus::kFailed: return "failed";
+    case SkillStatus::kRunning:
+      return "running";
+    case SkillStatus::kSucceeded:
+      return "succeeded";
+    case SkillStatus::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -67,7 +70,9 @@ SkillStatus PlatformPickSkill::Step(SkillContext& ctx) {
 TopPickSkill::TopPickSkill(std::string block, const Eigen::Isometry3d& X_BE_grasp,
                            const JointVector& q_grasp, std::vector<Column> obstacles,
                            const PickOptions& options)
-    : PlatformPickSkill(std::move(block), options), X_BE_grasp_(X_BE_grasp), q_grasp_(q_grasp),
+    : PlatformPickSkill(std::move(block), options),
+      X_BE_grasp_(X_BE_grasp),
+      q_grasp_(q_grasp),
       obstacles_(std::move(obstacles)) {}
 
 SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) {
@@ -118,7 +123,8 @@ bool InSidePickSweep(const LynxModel& model, const Eigen::Vector3d& p_B_target,
 
 SidePickSkill::SidePickSkill(std::string block, const Eigen::Vector3d& p_B_block,
                              std::vector<Column> obstacles, const SidePickOptions& options)
-    : PlatformPickSkill(std::move(block), options.pick), obstacles_(std::move(obstacles)),
+    : PlatformPickSkill(std::move(block), options.pick),
+      obstacles_(std::move(obstacles)),
       options_(options) {
   const Eigen::Vector3d p = p_B_block + options.grasp_raise_m * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d in = Eigen::Vector3d(p.x(), p.y(), 0.0).normalized();
@@ -156,7 +162,8 @@ SkillStatus SidePickSkill::Approach(SkillContext& ctx, const RememberedBlock&) {
       return SkillStatus::kRunning;
     case Phase::kDown:
       if (!arm.Done(t)) return SkillStatus::kRunning;
-      if (!arm.MoveLine(t, X_BE_grasp_, options_.move_in_duration_s)) return Fail("no straight way in");
+      if (!arm.MoveLine(t, X_BE_grasp_, options_.move_in_duration_s))
+        return Fail("no straight way in");
       phase_ = Phase::kIn;
       return SkillStatus::kRunning;
     case Phase::kIn:

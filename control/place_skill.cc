@@ -10,8 +10,12 @@ namespace lynxstack::control {
 PlaceSkill::PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
                        const Eigen::Matrix3d& R_BE_place, bool stacking_grip,
                        std::vector<Column> obstacles, const PlaceOptions& options)
-    : held_(held), p_B_target_(p_B_target), R_BE_place_(R_BE_place),
-      stacking_grip_(stacking_grip), obstacles_(std::move(obstacles)), options_(options) {}
+    : held_(held),
+      p_B_target_(p_B_target),
+      R_BE_place_(R_BE_place),
+      stacking_grip_(stacking_grip),
+      obstacles_(std::move(obstacles)),
+      options_(options) {}
 
 Eigen::Isometry3d PlaceSkill::GripperTarget() const {
   return GripperPoseForBlock(held_.X_EC,
@@ -63,9 +67,11 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
         held_.X_EC.translation() = b->p_E_mean;
         const Eigen::Isometry3d target = GripperTarget();
         const double remaining = arm.t_end_s() - t;
-        if ((target.translation() - first_descent_target_.translation()).norm() > options_.max_retarget_m) {
+        if ((target.translation() - first_descent_target_.translation()).norm() >
+            options_.max_retarget_m) {
           held_.X_EC.translation() = p_EC_before;
-        } else if ((target.translation() - descent_target_.translation()).norm() > options_.retarget_m &&
+        } else if ((target.translation() - descent_target_.translation()).norm() >
+                       options_.retarget_m &&
                    remaining > 0.06 && arm.MoveLine(t, target, remaining)) {
           descent_target_ = target;
         }
@@ -90,8 +96,8 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       for (const double up : {1.0, 0.75, 0.5}) {
         for (const double pull : {back, back + 0.02}) {
           Eigen::Isometry3d X_up = X;
-          X_up.translation() += up * options_.retreat_height_m * Eigen::Vector3d::UnitZ() +
-                                pull * towards_base;
+          X_up.translation() +=
+              up * options_.retreat_height_m * Eigen::Vector3d::UnitZ() + pull * towards_base;
           if (arm.MoveLine(t, X_up, options_.retreat_duration_s)) {
             phase_ = Phase::kRetreat;
             return SkillStatus::kRunning;
@@ -115,8 +121,8 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
         return SkillStatus::kSucceeded;
       }
       if (t >= phase_end_s_) {
-        return Fail("the block is not where it was put (" + std::to_string(1e3 * off) + " mm off, " +
-                    ToString(b->place) + ")");
+        return Fail("the block is not where it was put (" + std::to_string(1e3 * off) +
+                    " mm off, " + ToString(b->place) + ")");
       }
       return SkillStatus::kRunning;
     }

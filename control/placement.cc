@@ -26,13 +26,10 @@ Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
   return X;
 }
 
-std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
-                                               const Eigen::Isometry3d& X_EC,
-                                               const Eigen::Vector3d& p_B_target,
-                                               double release_gap_m, double approach_height_m,
-                                               const JointVector& q_reference,
-                                               const Eigen::Vector3d& plate_center_B,
-                                               const std::vector<Column>& keep_clear) {
+std::optional<PlacementChoice> ChoosePlacement(
+    const LynxModel& model, const Eigen::Isometry3d& X_EC, const Eigen::Vector3d& p_B_target,
+    double release_gap_m, double approach_height_m, const JointVector& q_reference,
+    const Eigen::Vector3d& plate_center_B, const std::vector<Column>& keep_clear) {
   const Eigen::Vector3d p_release = p_B_target + release_gap_m * Eigen::Vector3d::UnitZ();
   std::optional<PlacementChoice> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -47,7 +44,8 @@ std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
     const double half = 0.5 * course::kPlatformSizeM + 0.002;
     for (const Eigen::Vector3d& p : GripperPoints(model, at.solutions.front())) {
       const Eigen::Vector2d d = (p - plate_center_B).head<2>();
-      if (std::abs(d.x()) < half && std::abs(d.y()) < half && p.z() < plate_center_B.z() + 0.002) return;
+      if (std::abs(d.x()) < half && std::abs(d.y()) < half && p.z() < plate_center_B.z() + 0.002)
+        return;
     }
     // Clear of the other towers from the approach point down (every 5 mm).
     if (!keep_clear.empty()) {

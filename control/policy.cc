@@ -22,9 +22,12 @@ class NonePolicy final : public Policy {
 
 const char* ToString(PolicyKind kind) {
   switch (kind) {
-    case PolicyKind::kNone: return "none";
-    case PolicyKind::kSeed: return "seed";
-    case PolicyKind::kOptimal: return "optimal";
+    case PolicyKind::kNone:
+      return "none";
+    case PolicyKind::kSeed:
+      return "seed";
+    case PolicyKind::kOptimal:
+      return "optimal";
   }
   return "unknown";
 }
@@ -41,9 +44,12 @@ bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
 
 const char* ToString(BlockSet set) {
   switch (set) {
-    case BlockSet::kAll: return "all";
-    case BlockSet::kStaticOnly: return "static";
-    case BlockSet::kDynamicOnly: return "dynamic";
+    case BlockSet::kAll:
+      return "all";
+    case BlockSet::kStaticOnly:
+      return "static";
+    case BlockSet::kDynamicOnly:
+      return "dynamic";
   }
   return "unknown";
 }
@@ -60,7 +66,8 @@ bool ParseBlockSet(const std::string& text, BlockSet* set) {
 
 std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptions& options) {
   switch (kind) {
-    case PolicyKind::kNone: return std::make_unique<NonePolicy>();
+    case PolicyKind::kNone:
+      return std::make_unique<NonePolicy>();
     case PolicyKind::kSeed: {
       SeedPolicyOptions o;
       o.blocks = options.blocks;

@@ -11,7 +11,8 @@ SkillStatus RetreatSkill::Step(SkillContext& ctx) {
   if (!started_) {
     started_ = true;
     const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
-    const Eigen::Vector3d back = -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+    const Eigen::Vector3d back =
+        -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
     // Less far when the full retreat is out of reach.
     for (const double s : {1.0, 0.6, 0.3}) {
       Eigen::Isometry3d X_to = X;

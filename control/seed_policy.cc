@@ -90,11 +90,11 @@ std::unique_ptr<Skill> SeedPolicy::Decide(SkillContext& ctx) {
     if (recently_failed(b.name)) continue;
     double theta, r;
     TablePolar(ctx.memory, b, &theta, &r);
-    const int rank = (InAngles(theta, options_.theta_lb1_rad, options_.theta_ub1_rad) ||
-                      r <= options_.r_max_m)
-                         ? 1
-                     : InAngles(theta, options_.theta_lb2_rad, options_.theta_ub1_rad) ? 2
-                                                                                         : 3;
+    const int rank =
+        (InAngles(theta, options_.theta_lb1_rad, options_.theta_ub1_rad) || r <= options_.r_max_m)
+            ? 1
+        : InAngles(theta, options_.theta_lb2_rad, options_.theta_ub1_rad) ? 2
+                                                                          : 3;
     if (rank < dynamic_rank || (rank == dynamic_rank && r < dynamic_r)) {
       dynamic = &b;
       dynamic_rank = rank;

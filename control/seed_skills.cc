@@ -26,7 +26,8 @@ void Command(ArmMotion& arm, double t, const JointVector& q) { arm.Follow(JointP
 void Interpolate(ArmMotion& arm, double t, const JointVector& q_measured, const JointVector& q,
                  double speed) {
   const double way_points_per_rad = 1.0 / (speed * kTickS);
-  const int n = std::max(int(std::ceil(way_points_per_rad * (q - q_measured).cwiseAbs().maxCoeff())), 2);
+  const int n =
+      std::max(int(std::ceil(way_points_per_rad * (q - q_measured).cwiseAbs().maxCoeff())), 2);
   const double T = (n - 1) * kTickS;
   const JointVector v = (q - q_measured) / T;
   JointPath p = JointPath::StartingAt(t, q_measured, v);
@@ -71,7 +72,8 @@ SkillStatus SeedStaticPick::Step(SkillContext& ctx) {
     case Phase::kStart: {
       ++ctx.stats.picks_attempted;
       block_z_before_ = b->X_BC.translation().z();
-      const auto hover = Ik(ctx.arm.model(), Raised(X_BE_grasp_, options_.static_hover_m), q_grasp_);
+      const auto hover =
+          Ik(ctx.arm.model(), Raised(X_BE_grasp_, options_.static_hover_m), q_grasp_);
       if (!hover) return Fail("the hover point above the block is out of reach");
       q_hover_ = *hover;
       ctx.arm.set_gripper_mm(options_.open_mm);
@@ -167,16 +169,20 @@ SkillStatus SeedDynamicPick::Step(SkillContext& ctx) {
       next(Phase::kHover);
       [[fallthrough]];
     case Phase::kHover: {
-      if (!PredictedGrasp(ctx, &X_grasp, &q_grasp)) return Fail("no reachable top grasp of the block");
+      if (!PredictedGrasp(ctx, &X_grasp, &q_grasp))
+        return Fail("no reachable top grasp of the block");
       const auto hover = Ik(ctx.arm.model(), Raised(X_grasp, options_.dynamic_hover_m), q_grasp);
       if (!hover) return Fail("the hover point above the block is out of reach");
       Command(ctx.arm, t, *hover);
-      if (Reached(ctx.obs, *hover, options_.reached_rad)) next(Phase::kDescend);
-      else if (in_phase > options_.command_timeout_s) return Fail("never reached the hover point");
+      if (Reached(ctx.obs, *hover, options_.reached_rad))
+        next(Phase::kDescend);
+      else if (in_phase > options_.command_timeout_s)
+        return Fail("never reached the hover point");
       return SkillStatus::kRunning;
     }
     case Phase::kDescend:
-      if (!PredictedGrasp(ctx, &X_grasp, &q_grasp)) return Fail("no reachable top grasp of the block");
+      if (!PredictedGrasp(ctx, &X_grasp, &q_grasp))
+        return Fail("no reachable top grasp of the block");
       Command(ctx.arm, t, q_grasp);
       if (Reached(ctx.obs, q_grasp, options_.grasp_reached_rad)) {
         ctx.arm.set_gripper_mm(options_.close_mm);
@@ -254,10 +260,13 @@ SkillStatus SeedStack::Step(SkillContext& ctx) {
                          : StackingGripRotation(p);
       const JointVector q_now = ctx.obs.own.q;
       const auto release = Ik(ctx.arm.model(), X, q_now);
-      const auto above = Ik(ctx.arm.model(), Raised(X, options_.stack_above_m - options_.stack_release_m), q_now);
+      const auto above =
+          Ik(ctx.arm.model(), Raised(X, options_.stack_above_m - options_.stack_release_m), q_now);
       // Arriving above the stack (the first block gripper down, at the edge
       // of the reach: lower).
-      const auto travel = Ik(ctx.arm.model(), Raised(X, empty ? options_.first_travel_m : options_.stack_travel_m), q_now);
+      const auto travel =
+          Ik(ctx.arm.model(), Raised(X, empty ? options_.first_travel_m : options_.stack_travel_m),
+             q_now);
       if (!release || !above || !travel) return Fail("the stack is out of reach");
       q_release_ = *release;
       q_above_ = *above;

@@ -34,10 +34,9 @@ JointVector JointServo::SetPoint(const JointVector& q_des, const JointVector& qd
   JointVector q_ref = q_des;
   if (options_.bias) q_ref += bias_;
   if (options_.lead || options_.feed_forward) {
-    const JointVector tau = options_.feed_forward
-                                ? InverseDynamics(model_, q_des, qd_des, qdd_des,
-                                                  options_.gravity_m_per_s2)
-                                : JointVector::Zero();
+    const JointVector tau = options_.feed_forward ? InverseDynamics(model_, q_des, qd_des, qdd_des,
+                                                                    options_.gravity_m_per_s2)
+                                                  : JointVector::Zero();
     for (int i = 0; i < kNumArmJoints; ++i) {
       const PidGains& g = model_.gains[i];
       if (options_.lead) q_ref[i] += g.d / g.p * qd_des[i];

@@ -7,8 +7,12 @@
 namespace lynxstack::control {
 
 SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker)
-    : team_(team), model_(LynxModel::Al5d()), arm_(model_, servo), memory_(team),
-      opponent_(model_, team), use_tracker_(use_tracker) {}
+    : team_(team),
+      model_(LynxModel::Al5d()),
+      arm_(model_, servo),
+      memory_(team),
+      opponent_(model_, team),
+      use_tracker_(use_tracker) {}
 
 sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
   if (!started_) {
@@ -23,7 +27,8 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
     const auto start = std::chrono::steady_clock::now();
     tracker_.Update(o.blocks);
     stats_.estimator_update_ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
     ++stats_.estimator_updates;
   }
   // Towers that lose blocks nobody took fell (a block lifted off one by

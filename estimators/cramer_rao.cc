@@ -1,9 +1,8 @@
 #include "lynxstack/estimators/cramer_rao.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Cholesky>
 
 namespace lynxstack::estimators {
 
@@ -78,7 +77,8 @@ Eigen::Matrix4d PropagateCovariance(const TurntableEstimate& e, std::size_t trac
     for (int j = 0; j < J.rows; ++j) {
       double c = 0.0;
       for (int a = 0; a < J.n[i]; ++a) {
-        for (int b = 0; b < J.n[j]; ++b) c += J.val[i][a] * J.val[j][b] * covariance(J.col[i][a], J.col[j][b]);
+        for (int b = 0; b < J.n[j]; ++b)
+          c += J.val[i][a] * J.val[j][b] * covariance(J.col[i][a], J.col[j][b]);
       }
       C(i, j) = c;
     }
@@ -96,12 +96,14 @@ Eigen::MatrixXd FisherInformation(const TurntableEstimate& truth,
   for (const BlockSample& s : samples) {
     const BlockTrack* track = truth.Find(s.name);
     if (track == nullptr) continue;
-    const SparseRows J = ModelRows(truth, std::size_t(track - truth.tracks.data()), s.capture_time_s, options);
+    const SparseRows J =
+        ModelRows(truth, std::size_t(track - truth.tracks.data()), s.capture_time_s, options);
     // F = sum over rows of the outer product of the row's non-zeros.
     for (int r = 0; r < J.rows; ++r) {
       const double w = inv_sigma[r] * inv_sigma[r];
       for (int a = 0; a < J.n[r]; ++a) {
-        for (int b = 0; b < J.n[r]; ++b) F(J.col[r][a], J.col[r][b]) += w * J.val[r][a] * J.val[r][b];
+        for (int b = 0; b < J.n[r]; ++b)
+          F(J.col[r][a], J.col[r][b]) += w * J.val[r][a] * J.val[r][b];
       }
     }
   }

@@ -1,13 +1,12 @@
 #include "lynxstack/estimators/sensing_log.h"
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-
-#include <Eigen/Geometry>
 
 namespace lynxstack::estimators {
 namespace {
@@ -97,10 +96,12 @@ SensingLog ParseSensingLog(const std::string& text, const std::string& source,
       errno = 0;
       const double x = std::strtod(f.c_str(), &end);
       if (f.empty() || end != f.c_str() + f.size()) {
-        throw fail(line_number, std::string("field '") + kColumns[k] + "': not a number: '" + f + "'");
+        throw fail(line_number,
+                   std::string("field '") + kColumns[k] + "': not a number: '" + f + "'");
       }
       if (!std::isfinite(x) || errno == ERANGE) {
-        throw fail(line_number, std::string("field '") + kColumns[k] + "': not finite: '" + f + "'");
+        throw fail(line_number,
+                   std::string("field '") + kColumns[k] + "': not finite: '" + f + "'");
       }
       v[k] = x;
     }

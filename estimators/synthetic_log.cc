@@ -32,7 +32,8 @@ SyntheticLog MakeSyntheticLog(const SyntheticLogSpec& spec, std::uint64_t seed) 
       const double yaw_noise = rng.Gaussian();
       const bool outlier = u < spec.outlier_fraction;
       if (outlier) {
-        p += spec.outlier_magnitude_m * Eigen::Vector3d(std::cos(direction), std::sin(direction), 0);
+        p +=
+            spec.outlier_magnitude_m * Eigen::Vector3d(std::cos(direction), std::sin(direction), 0);
       }
       p += spec.position_sigma_m * noise;
       yaw += spec.yaw_sigma_rad * yaw_noise;

@@ -18,10 +18,10 @@
 // (Ceres would instead scale a per-sample block by sqrt(rho'), an IRLS
 // approximation of the same objective; both have the same minimiser.)
 
-#include <vector>
+#include <ceres/cost_function.h>
 
 #include <Eigen/Core>
-#include <ceres/cost_function.h>
+#include <vector>
 
 namespace lynxstack::estimators::internal {
 

@@ -4,10 +4,10 @@
 // turntable model (turntable_model.h), autodifferentiated. Parameter blocks:
 // global = (omega, c_x, c_y, h), block = (r, phi, psi).
 
-#include <cmath>
+#include <ceres/jet.h>
 
 #include <Eigen/Core>
-#include <ceres/jet.h>
+#include <cmath>
 
 namespace lynxstack::estimators::internal {
 

@@ -1,14 +1,14 @@
 #include "lynxstack/estimators/turntable_fit.h"
 
+#include <ceres/ceres.h>
+
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <numeric>
-
-#include <ceres/ceres.h>
 
 #include "turntable_costs.h"
 
@@ -92,12 +92,18 @@ std::vector<Chord> Chords(const BlockData& b) {
 
 const char* ToString(FitStatus status) {
   switch (status) {
-    case FitStatus::kOk: return "ok";
-    case FitStatus::kTooFewSamples: return "too_few_samples";
-    case FitStatus::kNoMovingBlocks: return "no_moving_blocks";
-    case FitStatus::kNotIdentifiable: return "not_identifiable";
-    case FitStatus::kSolverFailed: return "solver_failed";
-    case FitStatus::kInvalidInput: return "invalid_input";
+    case FitStatus::kOk:
+      return "ok";
+    case FitStatus::kTooFewSamples:
+      return "too_few_samples";
+    case FitStatus::kNoMovingBlocks:
+      return "no_moving_blocks";
+    case FitStatus::kNotIdentifiable:
+      return "not_identifiable";
+    case FitStatus::kSolverFailed:
+      return "solver_failed";
+    case FitStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -107,11 +113,14 @@ bool TurntableFitOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(position_sigma_m > 0 && std::isfinite(position_sigma_m))) return fail("position sigma must be > 0");
+  if (!(position_sigma_m > 0 && std::isfinite(position_sigma_m)))
+    return fail("position sigma must be > 0");
   if (!(yaw_sigma_rad > 0 && std::isfinite(yaw_sigma_rad))) return fail("yaw sigma must be > 0");
   if (fixed_center_m && !fixed_center_m->allFinite()) return fail("fixed centre must be finite");
-  if (!(robust_scale_sigma > 0) || !(outlier_threshold_sigma > 0)) return fail("robust scale and outlier threshold must be > 0");
-  if (min_samples_per_block < 3 || max_iterations < 1) return fail("min_samples_per_block >= 3, max_iterations >= 1");
+  if (!(robust_scale_sigma > 0) || !(outlier_threshold_sigma > 0))
+    return fail("robust scale and outlier threshold must be > 0");
+  if (min_samples_per_block < 3 || max_iterations < 1)
+    return fail("min_samples_per_block >= 3, max_iterations >= 1");
   if (why) why->clear();
   return true;
 }
@@ -145,7 +154,8 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
   for (BlockData& b : blocks) {
     std::vector<std::size_t> order(b.t.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&b](std::size_t i, std::size_t j) { return b.t[i] < b.t[j]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&b](std::size_t i, std::size_t j) { return b.t[i] < b.t[j]; });
     BlockData sorted;
     for (const std::size_t i : order) {
       sorted.t.push_back(b.t[i]);
@@ -183,8 +193,8 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
   }
   if (moving.empty()) {
     result.status = blocks.empty() ? FitStatus::kTooFewSamples : FitStatus::kNoMovingBlocks;
-    result.message = blocks.empty() ? "no samples"
-                                    : "no block moves: nothing in the log is on a turning table";
+    result.message =
+        blocks.empty() ? "no samples" : "no block moves: nothing in the log is on a turning table";
     for (BlockData& b : blocks) result.blocks.push_back(b.report);
     return result;
   }
@@ -290,12 +300,14 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
         if (!b.use[k]) continue;
         const double dt = b.t[k] - t_ref;
         problem.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<PositionCost, 3, 4, 3>(new PositionCost(dt, b.p[k], inv_sigma_p)),
+            new ceres::AutoDiffCostFunction<PositionCost, 3, 4, 3>(
+                new PositionCost(dt, b.p[k], inv_sigma_p)),
             robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, global,
             block_params[i].data());
         if (options.use_yaw) {
           problem.AddResidualBlock(
-              new ceres::AutoDiffCostFunction<YawCost, 1, 4, 3>(new YawCost(dt, b.yaw[k], inv_sigma_yaw)),
+              new ceres::AutoDiffCostFunction<YawCost, 1, 4, 3>(
+                  new YawCost(dt, b.yaw[k], inv_sigma_yaw)),
               robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, global,
               block_params[i].data());
         }
@@ -304,7 +316,8 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
     if (options.fixed_center_m) problem.SetManifold(global, new ceres::SubsetManifold(4, {1, 2}));
     if (!options.use_yaw) {
       for (auto& bp : block_params) {
-        if (problem.HasParameterBlock(bp.data())) problem.SetManifold(bp.data(), new ceres::SubsetManifold(3, {2}));
+        if (problem.HasParameterBlock(bp.data()))
+          problem.SetManifold(bp.data(), new ceres::SubsetManifold(3, {2}));
       }
     }
     ceres::Solver::Options so;
@@ -340,9 +353,10 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
     std::vector<bool> outlier(b.t.size());
     for (std::size_t k = 0; k < b.t.size(); ++k) {
       const double ep = (est.Position(track, b.t[k]) - b.p[k]).norm() * inv_sigma_p;
-      const double ey = options.use_yaw
-                            ? std::abs(WrapQuarterTurn(est.Yaw(track, b.t[k]) - b.yaw[k])) * inv_sigma_yaw
-                            : 0.0;
+      const double ey =
+          options.use_yaw
+              ? std::abs(WrapQuarterTurn(est.Yaw(track, b.t[k]) - b.yaw[k])) * inv_sigma_yaw
+              : 0.0;
       outlier[k] = ep > options.outlier_threshold_sigma || ey > options.outlier_threshold_sigma;
     }
     // Left the table: the samples are outliers for good from some k on (a
@@ -428,7 +442,8 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
   result.estimate = est;
   if (used < 2 * options.min_samples_per_block) {
     result.status = FitStatus::kTooFewSamples;
-    result.message = "only " + std::to_string(used) + " samples on the table after rejecting outliers";
+    result.message =
+        "only " + std::to_string(used) + " samples on the table after rejecting outliers";
   }
 
   ceres::Covariance::Options co;

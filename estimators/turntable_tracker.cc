@@ -1,14 +1,14 @@
 #include "lynxstack/estimators/turntable_tracker.h"
 
+#include <ceres/ceres.h>
+
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <utility>
-
-#include <Eigen/Cholesky>
-#include <ceres/ceres.h>
 
 #include "lynxstack/estimators/cramer_rao.h"
 #include "track_cost.h"
@@ -20,10 +20,12 @@ namespace {
 // position error's norm and the wrapped yaw error (0 without yaw).
 std::pair<double, double> ErrorInSigmas(const TurntableEstimate& e, const BlockTrack& track,
                                         const BlockSample& s, const TurntableFitOptions& o) {
-  const double ep = (e.Position(track, s.capture_time_s) - s.X_WB.translation()).norm() / o.position_sigma_m;
+  const double ep =
+      (e.Position(track, s.capture_time_s) - s.X_WB.translation()).norm() / o.position_sigma_m;
   const double ey =
       o.use_yaw
-          ? std::abs(WrapQuarterTurn(e.Yaw(track, s.capture_time_s) - CubeYaw(s.X_WB.linear()))) / o.yaw_sigma_rad
+          ? std::abs(WrapQuarterTurn(e.Yaw(track, s.capture_time_s) - CubeYaw(s.X_WB.linear()))) /
+                o.yaw_sigma_rad
           : 0.0;
   return {ep, ey};
 }
@@ -32,10 +34,14 @@ std::pair<double, double> ErrorInSigmas(const TurntableEstimate& e, const BlockT
 
 const char* ToString(TrackerStatus status) {
   switch (status) {
-    case TrackerStatus::kOk: return "ok";
-    case TrackerStatus::kWaiting: return "waiting";
-    case TrackerStatus::kSolverFailed: return "solver_failed";
-    case TrackerStatus::kInvalidInput: return "invalid_input";
+    case TrackerStatus::kOk:
+      return "ok";
+    case TrackerStatus::kWaiting:
+      return "waiting";
+    case TrackerStatus::kSolverFailed:
+      return "solver_failed";
+    case TrackerStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -146,10 +152,12 @@ void TurntableTracker::AdoptNewBlocks() {
       const double y = CubeYaw(s->X_WB.linear());
       yaw_turn += WrapQuarterTurn(y - prev);
       prev = y;
-      max_dist = std::max(max_dist, (s->X_WB.translation() - samples.front()->X_WB.translation()).head<2>().norm());
+      max_dist = std::max(
+          max_dist, (s->X_WB.translation() - samples.front()->X_WB.translation()).head<2>().norm());
     }
-    const bool moving = max_dist > options_.fit.min_motion_m ||
-                        (options_.fit.use_yaw && std::abs(yaw_turn) > options_.fit.min_motion_yaw_rad);
+    const bool moving =
+        max_dist > options_.fit.min_motion_m ||
+        (options_.fit.use_yaw && std::abs(yaw_turn) > options_.fit.min_motion_yaw_rad);
     if (!moving) continue;
     // Its track under the current rate and centre: radius and phase and yaw
     // at t_ref by medians and circular means.
@@ -228,7 +236,8 @@ bool TurntableTracker::Solve() {
   }
   if (!options_.fit.use_yaw) {
     for (auto& b : blocks) {
-      if (problem.HasParameterBlock(b.data())) problem.SetManifold(b.data(), new ceres::SubsetManifold(3, {2}));
+      if (problem.HasParameterBlock(b.data()))
+        problem.SetManifold(b.data(), new ceres::SubsetManifold(3, {2}));
     }
   }
   ceres::Solver::Options so;

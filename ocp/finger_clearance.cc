@@ -35,7 +35,8 @@ double ClearanceToOthers(const GripperModel& gripper, double half_opening_m,
   for (const BlockMotion* other : others) {
     const Eigen::Vector3d c = other->Position(t_s);
     if (p_E.z() - kTipBelowCentreM > c.z() + course::kBlockEdgeM / 2 + 0.002) continue;
-    best = std::min(best, OpenFingerClearance(gripper, half_opening_m, p_E.head<2>(), psi, c.head<2>()));
+    best = std::min(best,
+                    OpenFingerClearance(gripper, half_opening_m, p_E.head<2>(), psi, c.head<2>()));
   }
   return best;
 }

@@ -11,9 +11,8 @@
 // the smaller of the two rectangle-to-disc distances; negative when they
 // overlap.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/block_motion.h"

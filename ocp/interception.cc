@@ -1,13 +1,13 @@
 #include "lynxstack/ocp/interception.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 
-#include "interception_nlp.h"
 #include "finger_clearance.h"
+#include "interception_nlp.h"
 #include "ipopt_runner.h"
 #include "lynxstack/core/forward_kinematics.h"
 
@@ -16,7 +16,6 @@ namespace lynxstack::ocp {
 using internal::InterceptionNlp;
 using internal::kNumVariables;
 using internal::kT;
-
 
 bool InterceptionOptions::IsValid(std::string* why) const {
   const auto fail = [why](const char* m) {
@@ -64,11 +63,16 @@ namespace {
 
 InterceptionStatus FromRun(internal::RunStatus s) {
   switch (s) {
-    case internal::RunStatus::kSolved: return InterceptionStatus::kSolved;
-    case internal::RunStatus::kAcceptable: return InterceptionStatus::kAcceptable;
-    case internal::RunStatus::kInfeasible: return InterceptionStatus::kInfeasible;
-    case internal::RunStatus::kIterationLimit: return InterceptionStatus::kIterationLimit;
-    case internal::RunStatus::kSolverError: return InterceptionStatus::kSolverError;
+    case internal::RunStatus::kSolved:
+      return InterceptionStatus::kSolved;
+    case internal::RunStatus::kAcceptable:
+      return InterceptionStatus::kAcceptable;
+    case internal::RunStatus::kInfeasible:
+      return InterceptionStatus::kInfeasible;
+    case internal::RunStatus::kIterationLimit:
+      return InterceptionStatus::kIterationLimit;
+    case internal::RunStatus::kSolverError:
+      return InterceptionStatus::kSolverError;
   }
   return InterceptionStatus::kSolverError;
 }
@@ -86,7 +90,8 @@ struct InterceptionPlanner::Impl {
   internal::SampleGrid last_grid;
   internal::PrimalDual last;
 
-  Impl(const LynxModel& m, const InterceptionOptions& o) : model(m), options(o), runner(o.trajectory) {}
+  Impl(const LynxModel& m, const InterceptionOptions& o)
+      : model(m), options(o), runner(o.trajectory) {}
 
   InterceptionResult Solve(const JointVector& q0, const JointVector& qd0, double t0,
                            const BlockMotion& block, const std::vector<const BlockMotion*>& others,
@@ -122,22 +127,24 @@ struct InterceptionPlanner::Impl {
         face = last_face;
       } else {
         start.x.resize(kNumVariables);
-        if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &start.x, &face, attempt,
-                                      face_mask)) {
+        if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &start.x, &face,
+                                      attempt, face_mask)) {
           if (attempt > 0) break;  // keep the failed run's status
           result.status = InterceptionStatus::kNoStart;
-          result.message = others.empty()
-                               ? "no top grasp of the block is reachable within the horizon"
-                               : "no top grasp of the block is reachable within the horizon with the "
-                                 "open fingers clear of the other blocks";
+          result.message =
+              others.empty() ? "no top grasp of the block is reachable within the horizon"
+                             : "no top grasp of the block is reachable within the horizon with the "
+                               "open fingers clear of the other blocks";
           return result;
         }
       }
       // The grid: the last solve's for a re-plan (its multipliers fit it),
       // the coarse one otherwise.
       const internal::SampleGrid grid =
-          use_warm ? last_grid : internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
-      const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+          use_warm ? last_grid
+                   : internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
+      const auto make =
+          [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
         return std::make_unique<InterceptionNlp>(model, options, q0, qd0, t0, block, face, g);
       };
       const int iterations_so_far = run.iterations;
@@ -165,10 +172,9 @@ struct InterceptionPlanner::Impl {
         result.plan.Sample(t, &q, &qd);
         const Eigen::Isometry3d X = EndEffectorPose(model, q);
         const double psi = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
-        if (internal::ClearanceToOthers(model.gripper,
-                                        model.gripper.HalfOpeningM(options.approach_gripper_mm),
-                                        X.translation(), psi, others, t) <
-            internal::kFingerClearanceMarginM) {
+        if (internal::ClearanceToOthers(
+                model.gripper, model.gripper.HalfOpeningM(options.approach_gripper_mm),
+                X.translation(), psi, others, t) < internal::kFingerClearanceMarginM) {
           result.status = InterceptionStatus::kInfeasible;
           result.message = "the open fingers would touch another block at t = " + std::to_string(t);
           return result;

@@ -1,9 +1,9 @@
 #include "lynxstack/ocp/interception_benchmark.h"
 
-#include <cstdlib>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -44,9 +44,9 @@ JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
   // (200, -175), goal (100, -300), turntable (200, 200), mm).
   const Eigen::Vector3d centers[] = {{0.30, -0.05, 0.08}, {0.10, -0.30, 0.12}, {0.20, 0.10, 0.12}};
   for (int attempt = 0; attempt < 20; ++attempt) {
-    const Eigen::Vector3d p = centers[kind - 1] + Eigen::Vector3d(rng.Uniform(-0.04, 0.04),
-                                                                  rng.Uniform(-0.04, 0.04),
-                                                                  rng.Uniform(0.0, 0.05));
+    const Eigen::Vector3d p =
+        centers[kind - 1] +
+        Eigen::Vector3d(rng.Uniform(-0.04, 0.04), rng.Uniform(-0.04, 0.04), rng.Uniform(0.0, 0.05));
     const IkResult ik = SolveIk(model, MakePose(TopGraspRotation(rng.Uniform(-M_PI, M_PI)), p));
     if (ik.exact()) return ik.solutions.front();
   }
@@ -58,10 +58,11 @@ JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
 // turntable at 9 to 12 cm), any yaw, reachable exactly; false after 20
 // tries.
 bool RandomPlace(const LynxModel& model, int place, RandomStream& rng, Eigen::Isometry3d* X) {
-  const Eigen::Vector3d centres[] = {{0.30, -0.05, 0.01}, {0.20, -0.175, 0.03}, {0.10, -0.30, 0.05},
-                                     {0.20, 0.10, 0.09}};
+  const Eigen::Vector3d centres[] = {
+      {0.30, -0.05, 0.01}, {0.20, -0.175, 0.03}, {0.10, -0.30, 0.05}, {0.20, 0.10, 0.09}};
   for (int attempt = 0; attempt < 20; ++attempt) {
-    Eigen::Vector3d p = centres[place] + Eigen::Vector3d(rng.Uniform(-0.03, 0.03), rng.Uniform(-0.03, 0.03), 0.0);
+    Eigen::Vector3d p =
+        centres[place] + Eigen::Vector3d(rng.Uniform(-0.03, 0.03), rng.Uniform(-0.03, 0.03), 0.0);
     if (place == 3) p.z() += rng.Uniform(0.0, 0.03);
     *X = MakePose(TopGraspRotation(rng.Uniform(-M_PI, M_PI)), p);
     if (SolveIk(model, *X).exact()) return true;
@@ -110,7 +111,8 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
     t_start = std::chrono::steady_clock::now();
     internal::PointToPointEnds ends;
     std::string message;
-    internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, X_to, &ends, &message);
+    internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, X_to, &ends,
+                                   &message);
     Eigen::VectorXd x;
     internal::SlsqpRefinedOutcome s;
     if (message.empty() && internal::PointToPointStartGuess(model, options, ends, &x)) {
@@ -135,10 +137,12 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
   out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
   out.ipopt.cold_ms = Of(ipopt_ms);
   out.ipopt.iterations = Of(ipopt_iters);
-  out.ipopt.refined_fraction = out.ipopt.succeeded ? double(ipopt_refined) / out.ipopt.succeeded : 0.0;
+  out.ipopt.refined_fraction =
+      out.ipopt.succeeded ? double(ipopt_refined) / out.ipopt.succeeded : 0.0;
   out.slsqp.cold_ms = Of(slsqp_ms);
   out.slsqp.iterations = Of(slsqp_evals);
-  out.slsqp.refined_fraction = out.slsqp.succeeded ? double(slsqp_refined) / out.slsqp.succeeded : 0.0;
+  out.slsqp.refined_fraction =
+      out.slsqp.succeeded ? double(slsqp_refined) / out.slsqp.succeeded : 0.0;
   return out;
 }
 
@@ -148,7 +152,8 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
   InterceptionPlanner planner(model, options);
   RandomStream rng(seed);
   InterceptionBenchmarkResult out;
-  std::vector<double> ipopt_cold, ipopt_warm, ipopt_iters, ipopt_warm_iters, slsqp_cold, slsqp_evals;
+  std::vector<double> ipopt_cold, ipopt_warm, ipopt_iters, ipopt_warm_iters, slsqp_cold,
+      slsqp_evals;
   int refined = 0, slsqp_refined = 0;
   for (int k = 0; k < problems; ++k) {
     ++out.problems;
@@ -156,7 +161,8 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
     const double radius = rng.Uniform(0.01, 0.085);
     const double phase = rng.Uniform(-M_PI, M_PI);
     const double yaw = rng.Uniform(0.0, M_PI / 2);
-    const TurntableBlockMotion block(Eigen::Vector2d(0.2, 0.2), omega, radius, phase, yaw, 0.06, 0.0);
+    const TurntableBlockMotion block(Eigen::Vector2d(0.2, 0.2), omega, radius, phase, yaw, 0.06,
+                                     0.0);
     const JointVector q0 = StartConfiguration(model, rng);
     const JointVector qd0 = JointVector::Zero();
     // The perturbation a re-estimate brings 20 ms later.
@@ -182,8 +188,8 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
       refined += cold.refinements > 0 ? 1 : 0;
       JointVector q, qd;
       cold.plan.Sample(0.02, &q, &qd);
-      const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), omega + d_omega, radius + d_radius,
-                                         phase + d_phase, yaw, 0.06, 0.0);
+      const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), omega + d_omega,
+                                         radius + d_radius, phase + d_phase, yaw, 0.06, 0.0);
       t_start = std::chrono::steady_clock::now();
       const InterceptionResult warm = planner.Replan(q, qd, 0.02, updated);
       t_end = std::chrono::steady_clock::now();
@@ -197,7 +203,8 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
     t_start = std::chrono::steady_clock::now();
     const internal::SlsqpRefinedOutcome s = internal::SolveWithSlsqpRefined(
         [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
-          return std::make_unique<internal::InterceptionNlp>(model, options, q0, qd0, 0.0, block, face, g);
+          return std::make_unique<internal::InterceptionNlp>(model, options, q0, qd0, 0.0, block,
+                                                             face, g);
         },
         internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment), x0,
         options.trajectory.tolerance, options.trajectory.max_refinements);
@@ -218,7 +225,8 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
   out.ipopt.iterations = Of(ipopt_iters);
   out.ipopt.warm_iterations = Of(ipopt_warm_iters);
   out.ipopt.refined_fraction = out.ipopt.succeeded ? double(refined) / out.ipopt.succeeded : 0.0;
-  out.slsqp.refined_fraction = out.slsqp.attempted ? double(slsqp_refined) / out.slsqp.attempted : 0.0;
+  out.slsqp.refined_fraction =
+      out.slsqp.attempted ? double(slsqp_refined) / out.slsqp.attempted : 0.0;
   out.slsqp.cold_ms = Of(slsqp_cold);
   out.slsqp.iterations = Of(slsqp_evals);
   return out;

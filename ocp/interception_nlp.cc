@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
+#include "finger_clearance.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
-#include "finger_clearance.h"
-
-#include <limits>
 
 namespace lynxstack::ocp::internal {
 namespace {
@@ -24,15 +23,22 @@ constexpr SegmentColumns kColumns[2] = {{-1, -1, 0, 5, kT}, {0, 5, 10, 15, -1}};
 InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptions& options,
                                  const JointVector& q0, const JointVector& qd0, double t0_s,
                                  const BlockMotion& block, int face_index, const SampleGrid& grid)
-    : model_(model), options_(options), q0_(q0), qd0_(qd0), t0_(t0_s), block_(block),
-      face_(face_index), grid_(grid) {
+    : model_(model),
+      options_(options),
+      q0_(q0),
+      qd0_(qd0),
+      t0_(t0_s),
+      block_(block),
+      face_(face_index),
+      grid_(grid) {
   m_ = 20 + 1 + 5;
   m_ += (15 + kKeepOutPoints) * int(grid_.segments[0].size());
   m_ += 17 * int(grid_.segments[1].size());
 }
 
 void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
-  StateVariableBounds(model_, options_.min_approach_duration_s, options_.max_approach_duration_s, lower, upper);
+  StateVariableBounds(model_, options_.min_approach_duration_s, options_.max_approach_duration_s,
+                      lower, upper);
 }
 
 void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -113,7 +119,8 @@ void InterceptionNlp::PoseEqualities(const JointVector& q, const Mat5x& Q, const
 }
 
 void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
-                                  Eigen::MatrixXd* jacobian, const std::vector<bool>* needed_rows) const {
+                                  Eigen::MatrixXd* jacobian,
+                                  const std::vector<bool>* needed_rows) const {
   g->setZero(m_);
   RowBlock Jfull;
   if (jacobian) Jfull.setZero(m_, kNumVariables);
@@ -154,14 +161,16 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
       const SegmentPoint p = s.At(sk);
       JointSampleRows(p, kColumns[seg], r, g, jacobian ? &joint_rows : nullptr);
       if (jacobian) {
-        for (int kind = 0; kind < 3; ++kind) Jfull.middleRows<5>(r + 5 * kind) = joint_rows[std::size_t(kind)];
+        for (int kind = 0; kind < 3; ++kind)
+          Jfull.middleRows<5>(r + 5 * kind) = joint_rows[std::size_t(kind)];
         Q = joint_rows[0];
       }
       r += 15;
       if (seg == 0) {
         // The gripper, the wrist centre and the elbow over the table.
         const Kinematics kin(model_, p.q.value);
-        const std::array<Eigen::Vector3d, kKeepOutPoints> points = {kin.p_E, kin.o4, kin.frames.X_BF[2].translation()};
+        const std::array<Eigen::Vector3d, kKeepOutPoints> points = {
+            kin.p_E, kin.o4, kin.frames.X_BF[2].translation()};
         const std::array<Eigen::Matrix<double, 3, 5>, kKeepOutPoints> jacobians = {
             kin.J.topRows<3>(), kin.PointJacobian(4), kin.PointJacobian(2)};
         for (int j = 0; j < kKeepOutPoints; ++j, ++r) {
@@ -179,7 +188,8 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         const double t = t_a + sk * tau_d;
         const Kinematics kin(model_, p.q.value);
         const Eigen::Vector3d e = kin.p_E - block_.Position(t);
-        Eigen::Matrix<double, 3, kNumVariables> de = Eigen::Matrix<double, 3, kNumVariables>::Zero();
+        Eigen::Matrix<double, 3, kNumVariables> de =
+            Eigen::Matrix<double, 3, kNumVariables>::Zero();
         if (jacobian) de = kin.J.topRows<3>() * Q - block_.Velocity(t) * dt;
         Eigen::Matrix<double, 2, kNumVariables> rows2;
         CorridorRows(e, de, options_.corridor_radius_m, g->data() + r, jacobian ? &rows2 : nullptr);
@@ -203,7 +213,8 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     const double inv_tol2 = 1.0 / (options_.co_move_tolerance_m * options_.co_move_tolerance_m);
     (*g)[r] = e.squaredNorm() * inv_tol2;  // normalised, as the corridor's
     if (jacobian) {
-      Jfull.row(r) = 2.0 * inv_tol2 * e.transpose() * (kin.J.topRows<3>() * Qc - block_.Velocity(t) * dt);
+      Jfull.row(r) =
+          2.0 * inv_tol2 * e.transpose() * (kin.J.topRows<3>() * Qc - block_.Velocity(t) * dt);
     }
     r += 1;
     g->segment<5>(r) = qc;
@@ -371,13 +382,15 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
       if ((face_mask & (1u << k)) == 0) continue;
       // The open fingers must come down clear of the neighbours.
       if (ClearanceToOthers(model.gripper, model.gripper.HalfOpeningM(options.approach_gripper_mm),
-                            block.Position(tg), block.Yaw(tg) + k * M_PI / 2, others, tg) <
-          kFingerClearanceMarginM) {
+                            block.Position(tg), block.Yaw(tg) + k * M_PI / 2, others,
+                            tg) < kFingerClearanceMarginM) {
         continue;
       }
-      const Eigen::Vector3d pa = block.Position(ta) + options.approach_height_m * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d pa =
+          block.Position(ta) + options.approach_height_m * Eigen::Vector3d::UnitZ();
       const IkResult a = SolveIk(model, TopPose(pa, block.Yaw(ta) + k * M_PI / 2), ik);
-      const IkResult g = SolveIk(model, TopPose(block.Position(tg), block.Yaw(tg) + k * M_PI / 2), ik);
+      const IkResult g =
+          SolveIk(model, TopPose(block.Position(tg), block.Yaw(tg) + k * M_PI / 2), ik);
       if (!a.exact() || !g.exact()) continue;
       const JointVector qa = a.solutions.front(), qg = g.solutions.front();
       // Plausible within T at 70 % of the velocity limits.

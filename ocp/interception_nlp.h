@@ -4,10 +4,9 @@
 // evaluated with Eigen (no Ipopt types): values, bounds, exact gradient and
 // dense constraint Jacobian.
 
+#include <Eigen/Core>
 #include <tuple>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/block_motion.h"

@@ -1,13 +1,12 @@
 #include "ipopt_runner.h"
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
-
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 
 namespace lynxstack::ocp::internal {
 namespace {
@@ -22,8 +21,12 @@ constexpr double kNegligibleMultiplier = 1e-6;
 class IpoptTrajectory final : public Ipopt::TNLP {
  public:
   IpoptTrajectory(const TrajectoryNlp& nlp, HessianMode hessian, const PrimalDual& start)
-      : nlp_(nlp), hessian_(hessian), exact_hessian_(hessian != HessianMode::kLimitedMemory), start_(start),
-        warm_(start.lambda.size() == nlp.num_constraints()), structure_(nlp.JacobianStructure()) {}
+      : nlp_(nlp),
+        hessian_(hessian),
+        exact_hessian_(hessian != HessianMode::kLimitedMemory),
+        start_(start),
+        warm_(start.lambda.size() == nlp.num_constraints()),
+        structure_(nlp.JacobianStructure()) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -72,7 +75,8 @@ class IpoptTrajectory final : public Ipopt::TNLP {
     return g.allFinite();
   }
 
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m,
+              Ipopt::Number* g) override {
     Eigen::VectorXd gv;
     nlp_.Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), &gv, nullptr);
     Eigen::Map<Eigen::VectorXd>(g, m) = gv;
@@ -97,8 +101,8 @@ class IpoptTrajectory final : public Ipopt::TNLP {
     return J.allFinite();
   }
 
-  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index m,
-              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* i_row,
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+              Ipopt::Index m, const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* i_row,
               Ipopt::Index* j_col, Ipopt::Number* values) override {
     if (values == nullptr) {
       int k = 0;
@@ -180,22 +184,32 @@ class IpoptTrajectory final : public Ipopt::TNLP {
 
 RunStatus FromIpopt(Ipopt::SolverReturn s) {
   switch (s) {
-    case Ipopt::SUCCESS: return RunStatus::kSolved;
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return RunStatus::kAcceptable;
-    case Ipopt::LOCAL_INFEASIBILITY: return RunStatus::kInfeasible;
+    case Ipopt::SUCCESS:
+      return RunStatus::kSolved;
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      return RunStatus::kAcceptable;
+    case Ipopt::LOCAL_INFEASIBILITY:
+      return RunStatus::kInfeasible;
     case Ipopt::MAXITER_EXCEEDED:
-    case Ipopt::CPUTIME_EXCEEDED: return RunStatus::kIterationLimit;
-    default: return RunStatus::kSolverError;
+    case Ipopt::CPUTIME_EXCEEDED:
+      return RunStatus::kIterationLimit;
+    default:
+      return RunStatus::kSolverError;
   }
 }
 
 const char* Name(RunStatus s) {
   switch (s) {
-    case RunStatus::kSolved: return "solved";
-    case RunStatus::kAcceptable: return "acceptable";
-    case RunStatus::kInfeasible: return "infeasible";
-    case RunStatus::kIterationLimit: return "iteration_limit";
-    case RunStatus::kSolverError: return "solver_error";
+    case RunStatus::kSolved:
+      return "solved";
+    case RunStatus::kAcceptable:
+      return "acceptable";
+    case RunStatus::kInfeasible:
+      return "infeasible";
+    case RunStatus::kIterationLimit:
+      return "iteration_limit";
+    case RunStatus::kSolverError:
+      return "solver_error";
   }
   return "unknown";
 }
@@ -213,7 +227,8 @@ struct IpoptRunner::Impl {
     app = IpoptApplicationFactory();
     app->Options()->SetStringValue("sb", "yes");
     app->Options()->SetIntegerValue("print_level", std::getenv("LYNX_IPOPT_PRINT") ? 5 : 0);
-    if (std::getenv("LYNX_IPOPT_PRINT")) app->Options()->SetStringValue("print_timing_statistics", "yes");
+    if (std::getenv("LYNX_IPOPT_PRINT"))
+      app->Options()->SetStringValue("print_timing_statistics", "yes");
     app->Options()->SetStringValue("hessian_approximation",
                                    exact_hessian ? "exact" : "limited-memory");
     app->Options()->SetNumericValue("tol", s.tolerance);
@@ -264,7 +279,8 @@ struct IpoptRunner::Impl {
   }
 };
 
-IpoptRunner::IpoptRunner(const TrajectorySettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
+IpoptRunner::IpoptRunner(const TrajectorySettings& settings)
+    : impl_(std::make_unique<Impl>(settings)) {}
 IpoptRunner::~IpoptRunner() = default;
 bool IpoptRunner::initialised() const { return impl_->app_ok; }
 

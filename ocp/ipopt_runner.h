@@ -4,11 +4,10 @@
 // and the check-and-refine loop both planners use. Ipopt's types stay in
 // ipopt_runner.cc.
 
+#include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "lynxstack/ocp/planning.h"
 #include "trajectory_nlp.h"
@@ -49,8 +48,9 @@ class IpoptRunner {
   // times) adds the failing points to the grid and re-solves warm from the
   // solution, multipliers carried over by RowKey. ok() only if the last
   // solution passed the check.
-  RunOutcome SolveRefined(const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make,
-                          SampleGrid grid, const PrimalDual& start);
+  RunOutcome SolveRefined(
+      const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make, SampleGrid grid,
+      const PrimalDual& start);
 
  private:
   struct Impl;

@@ -42,11 +42,16 @@ namespace {
 
 PlanStatus FromRun(internal::RunStatus s) {
   switch (s) {
-    case internal::RunStatus::kSolved: return PlanStatus::kSolved;
-    case internal::RunStatus::kAcceptable: return PlanStatus::kAcceptable;
-    case internal::RunStatus::kInfeasible: return PlanStatus::kInfeasible;
-    case internal::RunStatus::kIterationLimit: return PlanStatus::kIterationLimit;
-    case internal::RunStatus::kSolverError: return PlanStatus::kSolverError;
+    case internal::RunStatus::kSolved:
+      return PlanStatus::kSolved;
+    case internal::RunStatus::kAcceptable:
+      return PlanStatus::kAcceptable;
+    case internal::RunStatus::kInfeasible:
+      return PlanStatus::kInfeasible;
+    case internal::RunStatus::kIterationLimit:
+      return PlanStatus::kIterationLimit;
+    case internal::RunStatus::kSolverError:
+      return PlanStatus::kSolverError;
   }
   return PlanStatus::kSolverError;
 }
@@ -58,7 +63,8 @@ struct PointToPointPlanner::Impl {
   PointToPointOptions options;
   internal::IpoptRunner runner;
 
-  Impl(const LynxModel& m, const PointToPointOptions& o) : model(m), options(o), runner(o.trajectory) {}
+  Impl(const LynxModel& m, const PointToPointOptions& o)
+      : model(m), options(o), runner(o.trajectory) {}
 
   PointToPointResult Plan(const JointVector& q0, const JointVector& qd0, double t0,
                           const Eigen::Isometry3d& X_BE_target) {
@@ -83,10 +89,12 @@ struct PointToPointPlanner::Impl {
       result.message = "the lift or the hover point has no exact inverse kinematics";
       return result;
     }
-    const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+    const auto make =
+        [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
       return std::make_unique<internal::PointToPointNlp>(model, options, ends, g);
     };
-    const internal::SampleGrid grid = internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment);
+    const internal::SampleGrid grid =
+        internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment);
     const internal::RunOutcome run = runner.SolveRefined(make, grid, start);
     result.status = FromRun(run.status);
     result.message = run.message;
@@ -95,7 +103,8 @@ struct PointToPointPlanner::Impl {
     result.objective = run.objective;
     result.constraint_violation = run.constraint_violation;
     if (run.solution.x.size() == kNumVariables) {
-      result.plan = internal::PointToPointNlp(model, options, ends, run.grid).ToPlan(run.solution.x);
+      result.plan =
+          internal::PointToPointNlp(model, options, ends, run.grid).ToPlan(run.solution.x);
     }
     return result;
   }
@@ -105,8 +114,8 @@ PointToPointPlanner::PointToPointPlanner(const LynxModel& model, const PointToPo
     : impl_(std::make_unique<Impl>(model, options)) {}
 PointToPointPlanner::~PointToPointPlanner() = default;
 
-PointToPointResult PointToPointPlanner::Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
-                                             const Eigen::Isometry3d& X_BE_target) {
+PointToPointResult PointToPointPlanner::Plan(const JointVector& q0, const JointVector& qd0,
+                                             double t0_s, const Eigen::Isometry3d& X_BE_target) {
   return impl_->Plan(q0, qd0, t0_s, X_BE_target);
 }
 

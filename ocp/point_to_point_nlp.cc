@@ -24,14 +24,18 @@ PointToPointNlp::PointToPointNlp(const LynxModel& model, const PointToPointOptio
 
 SegmentColumns PointToPointNlp::Columns(int segment) {
   switch (segment) {
-    case 0: return {-1, -1, 0, 5, -1};       // lift: from the given start state
-    case 1: return {0, 5, 10, 15, kT};       // transfer: free duration T
-    default: return {10, 15, -1, -1, -1};    // descent: to the target at rest
+    case 0:
+      return {-1, -1, 0, 5, -1};  // lift: from the given start state
+    case 1:
+      return {0, 5, 10, 15, kT};  // transfer: free duration T
+    default:
+      return {10, 15, -1, -1, -1};  // descent: to the target at rest
   }
 }
 
 void PointToPointNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
-  StateVariableBounds(model_, options_.min_transfer_duration_s, options_.max_transfer_duration_s, lower, upper);
+  StateVariableBounds(model_, options_.min_transfer_duration_s, options_.max_transfer_duration_s,
+                      lower, upper);
 }
 
 void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -79,7 +83,8 @@ double PointToPointNlp::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* gra
 }
 
 void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
-                                  Eigen::MatrixXd* jacobian, const std::vector<bool>* needed_rows) const {
+                                  Eigen::MatrixXd* jacobian,
+                                  const std::vector<bool>* needed_rows) const {
   g->setZero(m_);
   if (jacobian) jacobian->setZero(m_, kNumVariables);
   // The lift point and the hover point: position and gripper down.
@@ -90,7 +95,8 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     const Eigen::Vector3d target(p.x(), p.y(), point == 0 ? ends_.z_lift : ends_.z_hover);
     g->segment<3>(row) = k.p_E - target;
     Eigen::Matrix<double, 2, 5> D;
-    GripperDownEqualities(k, point == 0 ? ends_.yaw_start : ends_.yaw_target, g->data() + row + 3, &D);
+    GripperDownEqualities(k, point == 0 ? ends_.yaw_start : ends_.yaw_target, g->data() + row + 3,
+                          &D);
     if (jacobian) {
       jacobian->block<3, 5>(row, col) = k.J.topRows<3>();
       jacobian->block<2, 5>(row + 3, col) = D;
@@ -110,7 +116,8 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
       const SegmentPoint p = s.At(sk);
       JointSampleRows(p, c, r, g, jacobian ? &joint_rows : nullptr);
       if (jacobian) {
-        for (int kind = 0; kind < 3; ++kind) jacobian->middleRows<5>(r + 5 * kind) = joint_rows[std::size_t(kind)];
+        for (int kind = 0; kind < 3; ++kind)
+          jacobian->middleRows<5>(r + 5 * kind) = joint_rows[std::size_t(kind)];
       }
       const Mat5x& Q = joint_rows[0];
       const Kinematics k(model_, p.q.value);
@@ -123,10 +130,12 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         }
       } else {
         const Eigen::Vector3d e = k.p_E - (seg == 0 ? ends_.p_start : ends_.p_target);
-        Eigen::Matrix<double, 3, kNumVariables> de = Eigen::Matrix<double, 3, kNumVariables>::Zero();
+        Eigen::Matrix<double, 3, kNumVariables> de =
+            Eigen::Matrix<double, 3, kNumVariables>::Zero();
         if (jacobian) de = k.J.topRows<3>() * Q;
         Eigen::Matrix<double, 2, kNumVariables> rows2;
-        CorridorRows(e, de, options_.corridor_radius_m, g->data() + r + 15, jacobian ? &rows2 : nullptr);
+        CorridorRows(e, de, options_.corridor_radius_m, g->data() + r + 15,
+                     jacobian ? &rows2 : nullptr);
         if (jacobian) jacobian->middleRows<2>(r + 15) = rows2;
       }
       r += kRowsPerSample;
@@ -217,7 +226,9 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
 namespace {
 
 // The gripper points down within 5 degrees: z_E . (-e_z) >= cos 5 deg.
-bool GripperDown(const Eigen::Matrix3d& R_BE) { return -R_BE(2, 2) >= std::cos(5.0 * M_PI / 180.0); }
+bool GripperDown(const Eigen::Matrix3d& R_BE) {
+  return -R_BE(2, 2) >= std::cos(5.0 * M_PI / 180.0);
+}
 
 // The heading of the gripper's x axis (the fingers' closing direction).
 double Heading(const Eigen::Matrix3d& R_BE) { return std::atan2(R_BE(1, 0), R_BE(0, 0)); }
@@ -256,9 +267,10 @@ PlanStatus MakePointToPointEnds(const LynxModel& model, const PointToPointOption
   ends->z_lift = std::max(ends->p_start.z() + options.lift_height_m, options.clearance_z_m);
   ends->z_hover = std::max(ends->p_target.z() + options.approach_height_m, options.clearance_z_m);
   ends->tau_lift_s = std::max(options.min_vertical_duration_s,
-                             (ends->z_lift - ends->p_start.z()) / options.vertical_speed_m_per_s);
-  ends->tau_descent_s = std::max(options.min_vertical_duration_s,
-                                (ends->z_hover - ends->p_target.z()) / options.vertical_speed_m_per_s);
+                              (ends->z_lift - ends->p_start.z()) / options.vertical_speed_m_per_s);
+  ends->tau_descent_s =
+      std::max(options.min_vertical_duration_s,
+               (ends->z_hover - ends->p_target.z()) / options.vertical_speed_m_per_s);
   return PlanStatus::kSolved;
 }
 
@@ -266,13 +278,17 @@ bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& o
                             const PointToPointEnds& ends, Eigen::VectorXd* x0) {
   IkOptions ik;
   ik.q_reference = ends.q0;
-  const IkResult lift = SolveIk(
-      model, MakePose(TopGraspRotation(ends.yaw_start),
-                      Eigen::Vector3d(ends.p_start.x(), ends.p_start.y(), ends.z_lift)), ik);
+  const IkResult lift =
+      SolveIk(model,
+              MakePose(TopGraspRotation(ends.yaw_start),
+                       Eigen::Vector3d(ends.p_start.x(), ends.p_start.y(), ends.z_lift)),
+              ik);
   ik.q_reference = ends.q_g;
-  const IkResult hover = SolveIk(
-      model, MakePose(TopGraspRotation(ends.yaw_target),
-                      Eigen::Vector3d(ends.p_target.x(), ends.p_target.y(), ends.z_hover)), ik);
+  const IkResult hover =
+      SolveIk(model,
+              MakePose(TopGraspRotation(ends.yaw_target),
+                       Eigen::Vector3d(ends.p_target.x(), ends.p_target.y(), ends.z_hover)),
+              ik);
   if (!lift.exact() || !hover.exact()) return false;
   const JointVector q_l = lift.solutions.front(), q_h = hover.solutions.front();
   // A rest-to-rest quintic over distance d in time T peaks at 1.875 d / T

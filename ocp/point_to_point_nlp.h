@@ -3,10 +3,9 @@
 // Internal to lynxstack::ocp: the point-to-point NLP of point_to_point.h.
 // Segments: 0 the lift, 1 the transfer, 2 the descent.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/point_to_point.h"

@@ -1,9 +1,8 @@
 #include "slsqp_interception.h"
 
 #include <algorithm>
-#include <vector>
-
 #include <nlopt.hpp>
+#include <vector>
 
 namespace lynxstack::ocp::internal {
 namespace {
@@ -49,7 +48,8 @@ void Equalities(unsigned m, double* result, unsigned n, const double* x, double*
   }
 }
 
-void Inequalities(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+void Inequalities(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                  void* data) {
   auto* c = static_cast<Context*>(data);
   c->Evaluate(n, x, grad != nullptr);
   for (unsigned k = 0; k < m; ++k) {
@@ -94,7 +94,8 @@ SlsqpOutcome SolveWithSlsqp(const TrajectoryNlp& nlp, const Eigen::VectorXd& x0,
   opt.set_xtol_rel(1e-10);
   opt.set_maxeval(max_evaluations);
   std::vector<double> x(x0.data(), x0.data() + x0.size());
-  for (int i = 0; i < kNumVariables; ++i) x[std::size_t(i)] = std::clamp(x[std::size_t(i)], xl[i], xu[i]);
+  for (int i = 0; i < kNumVariables; ++i)
+    x[std::size_t(i)] = std::clamp(x[std::size_t(i)], xl[i], xu[i]);
   double f = 0.0;
   nlopt::result result = nlopt::FAILURE;
   try {

@@ -4,20 +4,19 @@
 // NLopt's SLSQP, the benchmark's peer. Same NLP, same starting point, same
 // derivatives.
 
+#include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "trajectory_nlp.h"
 
 namespace lynxstack::ocp::internal {
 
 struct SlsqpOutcome {
-  bool success = false;     // NLopt converged and the constraints hold to `tolerance`
-  int evaluations = 0;      // objective evaluations
-  double violation = 0.0;   // max constraint violation at the result
+  bool success = false;    // NLopt converged and the constraints hold to `tolerance`
+  int evaluations = 0;     // objective evaluations
+  double violation = 0.0;  // max constraint violation at the result
   Eigen::VectorXd x;
   std::string message;
 };
@@ -26,8 +25,8 @@ struct SlsqpOutcome {
 // make(grid) from x0, and while the solution fails Violations (at most
 // max_refinements times) re-solves on the refined grid from it.
 struct SlsqpRefinedOutcome {
-  bool success = false;  // the last solve succeeded and passed the check
-  int evaluations = 0;   // objective evaluations, over all solves
+  bool success = false;   // the last solve succeeded and passed the check
+  int evaluations = 0;    // objective evaluations, over all solves
   int failed_checks = 0;  // solutions the check pass refused
 };
 SlsqpRefinedOutcome SolveWithSlsqpRefined(

@@ -9,7 +9,8 @@ SampleGrid SampleGrid::Uniform(int count, int samples_per_segment) {
   SampleGrid g;
   g.segments.resize(std::size_t(count));
   for (auto& segment : g.segments) {
-    for (int k = 1; k < samples_per_segment; ++k) segment.push_back(double(k) / samples_per_segment);
+    for (int k = 1; k < samples_per_segment; ++k)
+      segment.push_back(double(k) / samples_per_segment);
   }
   return g;
 }
@@ -23,7 +24,8 @@ SampleGrid SampleGrid::Merged(const SampleGrid& more) const {
     std::sort(a.begin(), a.end());
     out.segments[i].clear();
     for (const double v : a) {
-      if (out.segments[i].empty() || v - out.segments[i].back() > 1e-12) out.segments[i].push_back(v);
+      if (out.segments[i].empty() || v - out.segments[i].back() > 1e-12)
+        out.segments[i].push_back(v);
     }
   }
   return out;
@@ -54,7 +56,8 @@ Eigen::Matrix<double, 3, 5> Kinematics::PointJacobian(int k) const {
   const Eigen::Vector3d o_k = frames.X_BF[std::size_t(k)].translation();
   Eigen::Matrix<double, 3, 5> W = Eigen::Matrix<double, 3, 5>::Zero();
   for (int i = 0; i < k; ++i) {
-    W.col(i) = frames.X_BF[std::size_t(i)].linear().col(2).cross(o_k - frames.X_BF[std::size_t(i)].translation());
+    W.col(i) = frames.X_BF[std::size_t(i)].linear().col(2).cross(
+        o_k - frames.X_BF[std::size_t(i)].translation());
   }
   return W;
 }
@@ -94,14 +97,16 @@ SampledLimits::SampledLimits(const LynxModel& model, const TrajectorySettings& s
 
 bool SampledLimits::Hold(const SegmentPoint& p) const {
   return (p.q.value - q_hi).maxCoeff() <= 0 && (q_lo - p.q.value).maxCoeff() <= 0 &&
-         (p.qd.value.cwiseAbs() - v).maxCoeff() <= 0 && (p.qdd.value.cwiseAbs() - a).maxCoeff() <= 0;
+         (p.qd.value.cwiseAbs() - v).maxCoeff() <= 0 &&
+         (p.qdd.value.cwiseAbs() - a).maxCoeff() <= 0;
 }
 
 void StateVariableBounds(const LynxModel& model, double t_min, double t_max, Eigen::VectorXd* lower,
                          Eigen::VectorXd* upper) {
   lower->resize(kNumVariables);
   upper->resize(kNumVariables);
-  const JointVector lo = model.lower_limits(), hi = model.upper_limits(), v = model.velocity_limits();
+  const JointVector lo = model.lower_limits(), hi = model.upper_limits(),
+                    v = model.velocity_limits();
   for (const int base : {0, 10}) {
     lower->segment<5>(base) = lo;
     upper->segment<5>(base) = hi;

@@ -7,12 +7,11 @@
 // refines (docs/ARCHITECTURE.md). The Ipopt adapter and the refine loop
 // (ipopt_runner.h) and the SLSQP peer see only this interface.
 
+#include <Eigen/Core>
 #include <array>
 #include <tuple>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/lynx_model.h"

@@ -20,6 +20,7 @@ packages=(
   liborocos-kdl-dev           # kinematics benchmark's peer
   libcli11-dev                # command-line parsing
   nlohmann-json3-dev          # JSON files
+  clang-format                # the formatting test (scripts/check_format.sh)
 )
 
 missing=()

@@ -16,7 +16,9 @@ JointCommand ToCommand(const CourseVector& q6) {
 
 }  // namespace
 
-bool ArmController::command(const CourseVector& q6) { return sim_.SetCommand(team_, ToCommand(q6)); }
+bool ArmController::command(const CourseVector& q6) {
+  return sim_.SetCommand(team_, ToCommand(q6));
+}
 
 bool ArmController::set_pos(const CourseVector& q6) {
   const JointCommand c = ToCommand(q6);
@@ -58,8 +60,7 @@ CourseObjectState ArmController::get_object_state() {
     Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
     const double dt = seen.latest.capture_time_s - seen.previous.capture_time_s;
     if (seen.has_previous && dt > 0.0) {
-      twist.head<3>() =
-          (seen.latest.X_WB.translation() - seen.previous.X_WB.translation()) / dt;
+      twist.head<3>() = (seen.latest.X_WB.translation() - seen.previous.X_WB.translation()) / dt;
       const Eigen::AngleAxisd dR(seen.latest.X_WB.linear() *
                                  seen.previous.X_WB.linear().transpose());
       twist.tail<3>() = dR.axis() * dR.angle() / dt;

@@ -21,11 +21,13 @@ class BoxCylinderAlgorithm : public btActivatingCollisionAlgorithm {
                        const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                        bool swapped, btConvexPenetrationDepthSolver* penetration_solver)
       : btActivatingCollisionAlgorithm(info, body0, body1), swapped_(swapped) {
-    manifold_ = m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
+    manifold_ =
+        m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
     void* memory = m_dispatcher->allocateCollisionAlgorithm(sizeof(btConvexConvexAlgorithm));
-    fallback_ = new (memory) btConvexConvexAlgorithm(manifold_, info, body0, body1, penetration_solver,
-                                                     /*numPerturbationIterations=*/0,
-                                                     /*minimumPointsPerturbationThreshold=*/3);
+    fallback_ =
+        new (memory) btConvexConvexAlgorithm(manifold_, info, body0, body1, penetration_solver,
+                                             /*numPerturbationIterations=*/0,
+                                             /*minimumPointsPerturbationThreshold=*/3);
   }
 
   ~BoxCylinderAlgorithm() override {
@@ -34,7 +36,8 @@ class BoxCylinderAlgorithm : public btActivatingCollisionAlgorithm {
     m_dispatcher->releaseManifold(manifold_);
   }
 
-  void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+  void processCollision(const btCollisionObjectWrapper* body0,
+                        const btCollisionObjectWrapper* body1,
                         const btDispatcherInfo& dispatch_info, btManifoldResult* result) override {
     result->setPersistentManifold(manifold_);
     if (!AddTopFaceContacts(swapped_ ? body1 : body0, swapped_ ? body0 : body1, result)) {
@@ -48,13 +51,16 @@ class BoxCylinderAlgorithm : public btActivatingCollisionAlgorithm {
     return 1.0;  // no continuous collision in the course
   }
 
-  void getAllContactManifolds(btManifoldArray& manifolds) override { manifolds.push_back(manifold_); }
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    manifolds.push_back(manifold_);
+  }
 
  private:
   // The corner contacts, if the box is over the flat top face; false (and
   // nothing added) if not.
   bool AddTopFaceContacts(const btCollisionObjectWrapper* box_wrap,
-                          const btCollisionObjectWrapper* cylinder_wrap, btManifoldResult* result) const {
+                          const btCollisionObjectWrapper* cylinder_wrap,
+                          btManifoldResult* result) const {
     const auto* cylinder = static_cast<const btCylinderShape*>(cylinder_wrap->getCollisionShape());
     if (cylinder->getUpAxis() != 2) return false;
     const auto* box = static_cast<const btBoxShape*>(box_wrap->getCollisionShape());

@@ -3,6 +3,7 @@
 // Internal to lynxstack::sim: Eigen <-> Bullet (double precision).
 
 #include <LinearMath/btTransform.h>
+
 #include <Eigen/Geometry>
 
 namespace lynxstack::sim::internal {

@@ -24,7 +24,8 @@ void CourseDynamicsWorld::updateAabbs() {
     shape->getAabb(object->getWorldTransform(), lo, hi);
     // As Bullet's updateSingleAabb: a dynamic rigid body's box also covers
     // its predicted pose (Bullet's continuous collision uses it).
-    if (getDispatchInfo().m_useContinuous && object->getInternalType() == btCollisionObject::CO_RIGID_BODY &&
+    if (getDispatchInfo().m_useContinuous &&
+        object->getInternalType() == btCollisionObject::CO_RIGID_BODY &&
         !object->isStaticOrKinematicObject()) {
       btVector3 lo2, hi2;
       shape->getAabb(object->getInterpolationWorldTransform(), lo2, hi2);

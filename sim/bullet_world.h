@@ -11,11 +11,11 @@
 // paired every block with its neighbours and with the arms, and the whole
 // course was one island, solved at the iterations a 9-block tower needs.
 
-#include <memory>
-
 #include <BulletCollision/BroadphaseCollision/btBroadphaseInterface.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <memory>
 
 namespace lynxstack::sim::internal {
 
@@ -64,7 +64,8 @@ class IslandSolver : public btMultiBodyConstraintSolver {
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
                                 btPersistentManifold** manifolds, int num_manifolds,
                                 btTypedConstraint** constraints, int num_constraints,
-                                const btContactSolverInfo& info, btIDebugDraw* debug_drawer) override;
+                                const btContactSolverInfo& info,
+                                btIDebugDraw* debug_drawer) override;
 
   // Islands solved so far, and the Gauss-Seidel sweeps they took; of them,
   // the uncoupled ones.

@@ -1,10 +1,10 @@
 #include "lynxstack/sim/course_sim.h"
 
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
-
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
 
 #include "box_cylinder_collision.h"
 #include "bullet_convert.h"
@@ -22,10 +22,14 @@ using internal::ToEigen;
 
 const char* ToString(SimEventKind kind) {
   switch (kind) {
-    case SimEventKind::kGrasp: return "grasp";
-    case SimEventKind::kRelease: return "release";
-    case SimEventKind::kArmContact: return "arm_contact";
-    case SimEventKind::kOutOfPlay: return "out_of_play";
+    case SimEventKind::kGrasp:
+      return "grasp";
+    case SimEventKind::kRelease:
+      return "release";
+    case SimEventKind::kArmContact:
+      return "arm_contact";
+    case SimEventKind::kOutOfPlay:
+      return "out_of_play";
   }
   return "unknown";
 }
@@ -47,10 +51,10 @@ constexpr int kTagBlockBase = 100;  // + block index
 constexpr int kTagRedBase = 200;    // + Bullet link index + 1 (the base is +0)
 constexpr int kTagBlueBase = 300;
 
-constexpr double kCollidedWindowS = 0.3;     // the course's is_collided window
+constexpr double kCollidedWindowS = 0.3;  // the course's is_collided window
 constexpr double kOutOfPlayZ = -0.5;
-constexpr double kContactDistanceM = 1e-4;   // a manifold point this close touches
-constexpr double kTurntableHeightM = 0.05;   // a pedestal from the floor plane
+constexpr double kContactDistanceM = 1e-4;  // a manifold point this close touches
+constexpr double kTurntableHeightM = 0.05;  // a pedestal from the floor plane
 constexpr double kGroundHalfThicknessM = 0.05;
 
 int TeamIndex(Team t) { return t == Team::kRed ? 0 : 1; }
@@ -131,7 +135,9 @@ struct CourseSim::Impl {
   }
 
   double world_time() const { return double(step_count) * config.physics.time_step_s; }
-  double match_time() const { return double(step_count - settle_steps) * config.physics.time_step_s; }
+  double match_time() const {
+    return double(step_count - settle_steps) * config.physics.time_step_s;
+  }
 
   btRigidBody* AddStatic(std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& X,
                          double friction, int group, int tag) {
@@ -153,8 +159,10 @@ struct CourseSim::Impl {
     collision_config = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
     // Blocks and links on the turntable: corner contacts on its top face.
-    dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &box_cylinder);
-    dispatcher->registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &cylinder_box);
+    dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE,
+                                            &box_cylinder);
+    dispatcher->registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE,
+                                            &cylinder_box);
     broadphase = internal::MakeCourseBroadphase();
     solver = std::make_unique<internal::IslandSolver>(p.uncoupled_residual_m2_per_s2);
     world = std::make_unique<internal::CourseDynamicsWorld>(dispatcher.get(), broadphase.get(),
@@ -162,8 +170,8 @@ struct CourseSim::Impl {
     world->setGravity(btVector3(0, 0, -p.gravity_m_per_s2));
     btContactSolverInfo& solver_info = world->getSolverInfo();
     solver_info.m_numIterations = p.solver_iterations;
-    // docs/ARCHITECTURE.md, "Known pitfalls": stacks creep and topple without two friction directions and
-    // friction-direction caching.
+    // docs/ARCHITECTURE.md, "Known pitfalls": stacks creep and topple without two friction
+    // directions and friction-direction caching.
     solver_info.m_solverMode |=
         SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
     // Each island on its own; uncoupled ones stop when converged
@@ -186,7 +194,8 @@ struct CourseSim::Impl {
                                                         0.5 * course::kPlatformThicknessM));
       box->setMargin(p.collision_margin_m);
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.translation() = platform.top_center_W - Eigen::Vector3d(0, 0, 0.5 * course::kPlatformThicknessM);
+      X.translation() =
+          platform.top_center_W - Eigen::Vector3d(0, 0, 0.5 * course::kPlatformThicknessM);
       AddStatic(std::move(box), X, p.surface_friction, kGroupStatic, kTagStatic);
     }
     // Turntable: a cylinder, 100 mm in radius, its top at 50 mm. A box over
@@ -234,7 +243,8 @@ struct CourseSim::Impl {
       // Every contact of a block (with the table, a platform, a block, a
       // finger) is then anchored, and soft: PhysicsConfig.
       if (p.friction_anchors) {
-        body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+        body->setCollisionFlags(body->getCollisionFlags() |
+                                btCollisionObject::CF_HAS_FRICTION_ANCHOR);
       }
       if (p.block_contact_stiffness_N_per_m > 0.0) {
         body->setContactStiffnessAndDamping(p.block_contact_stiffness_N_per_m,
@@ -253,14 +263,12 @@ struct CourseSim::Impl {
     }
     out_of_play.assign(n, false);
 
-    arms[0] = std::make_unique<LynxMultibody>(world.get(), model, Team::kRed, kGroupRed,
-                                              kGroupAll & ~kGroupRed, kTagRedBase,
-                                              p.link_friction, p.finger_friction,
-                                              p.finger_torsional_friction_m, p.collision_margin_m);
-    arms[1] = std::make_unique<LynxMultibody>(world.get(), model, Team::kBlue, kGroupBlue,
-                                              kGroupAll & ~kGroupBlue, kTagBlueBase,
-                                              p.link_friction, p.finger_friction,
-                                              p.finger_torsional_friction_m, p.collision_margin_m);
+    arms[0] = std::make_unique<LynxMultibody>(
+        world.get(), model, Team::kRed, kGroupRed, kGroupAll & ~kGroupRed, kTagRedBase,
+        p.link_friction, p.finger_friction, p.finger_torsional_friction_m, p.collision_margin_m);
+    arms[1] = std::make_unique<LynxMultibody>(
+        world.get(), model, Team::kBlue, kGroupBlue, kGroupAll & ~kGroupBlue, kTagBlueBase,
+        p.link_friction, p.finger_friction, p.finger_torsional_friction_m, p.collision_margin_m);
     for (auto& arm : arms) arm->set_implicit_control(p.implicit_joint_control);
     steps_per_control = std::llround(config.control_period_s / p.time_step_s);
     settle_steps = std::llround(config.settle_time_s / p.time_step_s);
@@ -377,8 +385,7 @@ bool CourseSim::SetCommand(Team team, const JointCommand& command) {
   return true;
 }
 
-bool CourseSim::SetPositionInterpolated(Team team, const JointVector& q_target,
-                                        double gripper_mm) {
+bool CourseSim::SetPositionInterpolated(Team team, const JointVector& q_target, double gripper_mm) {
   if (!q_target.allFinite() || !std::isfinite(gripper_mm)) return false;
   const int a = TeamIndex(team);
   const LynxModel& model = impl_->model;
@@ -428,9 +435,7 @@ Observation CourseSim::Observe(Team team) {
   return o;
 }
 
-ArmState CourseSim::TrueArmState(Team team) const {
-  return impl_->arms[TeamIndex(team)]->State();
-}
+ArmState CourseSim::TrueArmState(Team team) const { return impl_->arms[TeamIndex(team)]->State(); }
 
 std::vector<BlockState> CourseSim::TrueBlockStates() const { return impl_->TrueBlocks(); }
 

@@ -1,14 +1,12 @@
 #include "lynxstack/sim/joint_controller.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/LU>
-
 namespace lynxstack::sim {
 
-JointLaw JointController::Linearize(double q_ref, double qd_ref, double q, double qd,
-                                    double dt_s) {
+JointLaw JointController::Linearize(double q_ref, double qd_ref, double q, double qd, double dt_s) {
   const double error = q_ref - q;
   integral_ += error * dt_s;
   // As control_toolbox::Pid without its antiwindup option (the default):
@@ -39,8 +37,7 @@ double JointController::Update(double q_ref, double qd_ref, double q, double qd,
 }
 
 CoupledVector SolveImplicitEfforts(const JointLaw* laws, const CoupledMatrix& A,
-                                   const CoupledVector& a0, const CoupledVector& qd,
-                                   double dt_s) {
+                                   const CoupledVector& a0, const CoupledVector& qd, double dt_s) {
   const int n = int(A.rows());
   // Warm start: the implicit laws with no limit binding, solved directly,
   //   (1 + dt K A) tau = u - K (qd + dt a0),

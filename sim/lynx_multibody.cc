@@ -44,9 +44,10 @@ ArmGeometry ArmGeometry::Al5d(const LynxModel& model) {
   // Gripper palm, in E: from 42 to 32 mm behind the gripper centre.
   g.links[4] = {c[4], {0.030, 0.012, 0.005}};
   const double pad_half_length = 0.020;
-  g.finger = {{model.gripper.open_half_width_m + model.gripper.finger_thickness_m / 2, 0.0,
-               model.finger_com_z_E_m},
-              {model.gripper.finger_thickness_m / 2, model.gripper.finger_width_m / 2, pad_half_length}};
+  g.finger = {
+      {model.gripper.open_half_width_m + model.gripper.finger_thickness_m / 2, 0.0,
+       model.finger_com_z_E_m},
+      {model.gripper.finger_thickness_m / 2, model.gripper.finger_width_m / 2, pad_half_length}};
   return g;
 }
 
@@ -58,9 +59,9 @@ double LynxMultibody::CommandForFingerTravel(double travel_m) {
   return 30.0 - travel_m / 0.030 * 45.0;
 }
 
-LynxMultibody::LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& model,
-                             Team team, int collision_group, int collision_mask,
-                             int user_index_base, double link_friction, double finger_friction,
+LynxMultibody::LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& model, Team team,
+                             int collision_group, int collision_mask, int user_index_base,
+                             double link_friction, double finger_friction,
                              double finger_torsional_friction_m, double margin_m)
     : world_(world), model_(model), geometry_(ArmGeometry::Al5d(model)) {
   const double base_mass = kBaseMassKg;
@@ -84,9 +85,9 @@ LynxMultibody::LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& m
     // is a along its own x from there.
     const Eigen::Vector3d parent_com_to_pivot = Eigen::Vector3d(0.0, 0.0, row.d_m) - com_parent;
     const Eigen::Vector3d pivot_to_com = Eigen::Vector3d(row.a_m, 0.0, 0.0) + com;
-    body_->setupRevolute(j, model.link_mass_kg, ToBt(inertia), j - 1,
-                         QuaternionOf(R.transpose()), ToBt(axis), ToBt(parent_com_to_pivot),
-                         ToBt(pivot_to_com), /*disableParentCollision=*/true);
+    body_->setupRevolute(j, model.link_mass_kg, ToBt(inertia), j - 1, QuaternionOf(R.transpose()),
+                         ToBt(axis), ToBt(parent_com_to_pivot), ToBt(pivot_to_com),
+                         /*disableParentCollision=*/true);
     com_parent = com;
   }
   // Fingers on link 5 (frame E), sliding along -/+ x_E towards the centre.
@@ -97,8 +98,8 @@ LynxMultibody::LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& m
     Eigen::Vector3d center = geometry_.finger.center;
     center.x() *= sign;
     com_in_dh_[kNumArmJoints + side] = center;
-    body_->setupPrismatic(kNumArmJoints + side, model.gripper.finger_mass_kg,
-                          ToBt(finger_inertia), kNumArmJoints - 1, btQuaternion::getIdentity(),
+    body_->setupPrismatic(kNumArmJoints + side, model.gripper.finger_mass_kg, ToBt(finger_inertia),
+                          kNumArmJoints - 1, btQuaternion::getIdentity(),
                           btVector3(-sign, 0.0, 0.0), ToBt(Eigen::Vector3d(-com_parent)),
                           ToBt(center), /*disableParentCollision=*/true);
   }
@@ -151,21 +152,21 @@ LynxMultibody::LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& m
   }
   for (const int finger : {kLeftFinger, kRightFinger}) {
     limits_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(body_.get(), finger, 0.0,
-                                                                       kFingerTravelMaxM));
+                                                                        kFingerTravelMaxM));
   }
   for (auto& limit : limits_) world_->addMultiBodyConstraint(limit.get());
 
   for (int j = 0; j < kNumArmJoints; ++j) {
     const JointLimit& l = model.limits[j];
-    controllers_.emplace_back(model.gains[j], JointControllerLimits{l.lower_rad, l.upper_rad,
-                                                                     l.velocity_rad_per_s,
-                                                                     l.effort_N_m});
+    controllers_.emplace_back(
+        model.gains[j],
+        JointControllerLimits{l.lower_rad, l.upper_rad, l.velocity_rad_per_s, l.effort_N_m});
   }
   for (int side = 0; side < 2; ++side) {
-    controllers_.emplace_back(model.gripper.gains,
-                              JointControllerLimits{0.0, kFingerTravelMaxM,
-                                                    std::numeric_limits<double>::infinity(),
-                                                    model.gripper.finger_force_limit_N});
+    controllers_.emplace_back(
+        model.gripper.gains,
+        JointControllerLimits{0.0, kFingerTravelMaxM, std::numeric_limits<double>::infinity(),
+                              model.gripper.finger_force_limit_N});
   }
   SetConfiguration(JointVector::Zero(), 0.0);
 }
@@ -179,8 +180,8 @@ LynxMultibody::~LynxMultibody() {
 void LynxMultibody::SetCommand(const JointCommand& command) {
   command_ = command;
   command_.q_ref = command.q_ref.cwiseMax(model_.lower_limits()).cwiseMin(model_.upper_limits());
-  command_.gripper_mm = std::clamp(command.gripper_mm, model_.gripper.command_min_mm,
-                                   model_.gripper.command_max_mm);
+  command_.gripper_mm =
+      std::clamp(command.gripper_mm, model_.gripper.command_min_mm, model_.gripper.command_max_mm);
 }
 
 void LynxMultibody::ApplyControl(double dt_s) {
@@ -201,7 +202,8 @@ void LynxMultibody::ApplyControl(double dt_s) {
     if (have_previous_step_) a0 = (qd - qd_previous_) / dt_s - inverse_mass_ * tau_previous_;
     tau = SolveImplicitEfforts(laws.data(), inverse_mass_, a0, qd, dt_s);
   } else {
-    for (int j = 0; j < kNumMultibodyLinks; ++j) tau[j] = laws[std::size_t(j)].ExplicitEffort(qd[j]);
+    for (int j = 0; j < kNumMultibodyLinks; ++j)
+      tau[j] = laws[std::size_t(j)].ExplicitEffort(qd[j]);
   }
   for (int j = 0; j < kNumMultibodyLinks; ++j) body_->addJointTorque(j, tau[j]);
   qd_previous_ = qd;

@@ -13,16 +13,16 @@
 // open (inner faces at +/- open_half_width); the course's gripper command g
 // (mm) asks for s = (30 - g) / 45 * 30 mm.
 
-#include <array>
-#include <memory>
-#include <string>
-#include <vector>
-
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/lynx_model.h"
@@ -56,9 +56,8 @@ class LynxMultibody {
   // and mask as given; user_index_base + link index (+1; the base is +0)
   // tags each collider. Friction for the links and the fingers.
   LynxMultibody(btMultiBodyDynamicsWorld* world, const LynxModel& model, Team team,
-                int collision_group, int collision_mask, int user_index_base,
-                double link_friction, double finger_friction,
-                double finger_torsional_friction_m, double margin_m);
+                int collision_group, int collision_mask, int user_index_base, double link_friction,
+                double finger_friction, double finger_torsional_friction_m, double margin_m);
   ~LynxMultibody();
   LynxMultibody(const LynxMultibody&) = delete;
   LynxMultibody& operator=(const LynxMultibody&) = delete;

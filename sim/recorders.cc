@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "lynxstack/core/course_world.h"
 
@@ -54,11 +53,11 @@ ReplayWriter::ReplayWriter(const std::string& path, const CourseSim& sim)
   header["bodies"] = bodies;
   json platforms = json::array();
   for (const Platform& p : CoursePlatforms()) {
-    platforms.push_back({{"kind", ToString(p.kind)},
-                         {"team", ToString(p.team)},
-                         {"top_center", Vector(p.top_center_W)},
-                         {"size", {course::kPlatformSizeM, course::kPlatformSizeM,
-                                   course::kPlatformThicknessM}}});
+    platforms.push_back(
+        {{"kind", ToString(p.kind)},
+         {"team", ToString(p.team)},
+         {"top_center", Vector(p.top_center_W)},
+         {"size", {course::kPlatformSizeM, course::kPlatformSizeM, course::kPlatformThicknessM}}});
   }
   header["platforms"] = platforms;
   header["turntable"] = {{"center", {0.0, 0.0}},
@@ -112,17 +111,20 @@ namespace {
 
 std::vector<std::string> ConfigComments(const SimConfig& c) {
   char line[512];
-  std::vector<std::string> out = {"lynxstack sensing log v1 (written by lynxstack::sim::SensingLogWriter)",
-                                  "seed=" + std::to_string(c.seed)};
+  std::vector<std::string> out = {
+      "lynxstack sensing log v1 (written by lynxstack::sim::SensingLogWriter)",
+      "seed=" + std::to_string(c.seed)};
   std::snprintf(line, sizeof line,
                 "sensing=%s rate_hz=%.9g latency_s=%.9g position_noise_m=%.9g "
                 "yaw_noise_rad=%.9g dropout_probability=%.9g",
                 c.sensing.name.c_str(), c.sensing.rate_hz, c.sensing.latency_s,
                 c.sensing.position_noise_m, c.sensing.yaw_noise_rad, c.sensing.dropout_probability);
   out.push_back(line);
-  std::snprintf(line, sizeof line, "true_turntable_rate_rad_per_s=%.17g", c.turntable.rate_rad_per_s);
+  std::snprintf(line, sizeof line, "true_turntable_rate_rad_per_s=%.17g",
+                c.turntable.rate_rad_per_s);
   out.push_back(line);
-  std::snprintf(line, sizeof line, "true_turntable_drift_rad_per_s2=%.17g", c.turntable.drift_rad_per_s2);
+  std::snprintf(line, sizeof line, "true_turntable_drift_rad_per_s2=%.17g",
+                c.turntable.drift_rad_per_s2);
   out.push_back(line);
   out.push_back("true_turntable_center_m=0,0");
   std::snprintf(line, sizeof line, "true_turntable_top_z_m=%.9g", course::kTurntableTopZM);
@@ -159,7 +161,8 @@ void SensingLogWriter::Write(const std::vector<BlockSample>& samples) {
     if (q.w() < 0) q.coeffs() *= -1.0;
     const Eigen::Vector3d p = s.X_WB.translation();
     std::snprintf(line, sizeof line, "%.6f,%s,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f\n",
-                  s.capture_time_s, s.name.c_str(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z());
+                  s.capture_time_s, s.name.c_str(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(),
+                  q.z());
     out_ << line;
   }
   Check(out_, path_);

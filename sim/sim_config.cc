@@ -118,9 +118,11 @@ bool SimConfig::IsValid(std::string* why) const {
   }
   std::set<std::string> names;
   for (const BlockState& b : initial_blocks) {
-    if (!ParseBlockName(b.name)) return Fail(why, "initial block '" + b.name + "' is not a course block");
+    if (!ParseBlockName(b.name))
+      return Fail(why, "initial block '" + b.name + "' is not a course block");
     if (!names.insert(b.name).second) return Fail(why, "initial block '" + b.name + "' repeated");
-    if (!b.X_WB.matrix().allFinite()) return Fail(why, "initial block '" + b.name + "' pose not finite");
+    if (!b.X_WB.matrix().allFinite())
+      return Fail(why, "initial block '" + b.name + "' pose not finite");
   }
   return Ok(why);
 }

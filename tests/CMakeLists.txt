@@ -22,3 +22,8 @@ add_subdirectory(control)
 add_subdirectory(integration)
 add_subdirectory(app)
 add_subdirectory(install_consumer)
+
+# The sources as clang-format makes them (.clang-format: Google, 100
+# columns); scripts/check_format.sh --fix formats them.
+add_test(NAME Format.SourcesAreClangFormatted
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)

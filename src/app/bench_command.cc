@@ -1,14 +1,13 @@
 // lynxstack bench ocp: the interception benchmark (Ipopt cold and warm,
 // NLopt SLSQP from the same starting points), printed as a table or JSON.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <string>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "command.h"
 #include "lynxstack/ocp/interception_benchmark.h"
@@ -22,9 +21,8 @@ nlohmann::ordered_json ToJson(const ocp::Quantiles& q) {
 }
 
 nlohmann::ordered_json ToJson(const ocp::SolverStats& s, bool warm) {
-  nlohmann::ordered_json j = {{"success_rate", s.success_rate},
-                              {"succeeded", s.succeeded},
-                              {"cold_ms", ToJson(s.cold_ms)}};
+  nlohmann::ordered_json j = {
+      {"success_rate", s.success_rate}, {"succeeded", s.succeeded}, {"cold_ms", ToJson(s.cold_ms)}};
   if (warm) j["warm_ms"] = ToJson(s.warm_ms);
   j["iterations"] = ToJson(s.iterations);
   if (warm) j["warm_iterations"] = ToJson(s.warm_iterations);
@@ -39,9 +37,10 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
   bench->require_subcommand(1);
   RegisterBenchMatchCommand(*bench, action);
   CLI::App* cmd = bench->add_subcommand(
-      "ocp", "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "
-             "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start; "
-             "then as many point-to-point moves between the course's places, both solvers");
+      "ocp",
+      "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "
+      "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start; "
+      "then as many point-to-point moves between the course's places, both solvers");
   struct Flags {
     int problems = 200;
     std::uint64_t seed = 1;
@@ -61,9 +60,10 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
   cmd->callback([&action, f] {
     action = [f] {
       ocp::InterceptionOptions options;
-      options.trajectory.hessian = f->hessian == "lbfgs"     ? ocp::HessianMode::kLimitedMemory
-                                   : f->hessian == "forward" ? ocp::HessianMode::kForwardDifferenceOfGradient
-                                                             : ocp::HessianMode::kCentralDifferenceOfGradient;
+      options.trajectory.hessian = f->hessian == "lbfgs" ? ocp::HessianMode::kLimitedMemory
+                                   : f->hessian == "forward"
+                                       ? ocp::HessianMode::kForwardDifferenceOfGradient
+                                       : ocp::HessianMode::kCentralDifferenceOfGradient;
       const ocp::InterceptionBenchmarkResult r =
           ocp::RunInterceptionBenchmark(f->problems, f->seed, options);
       ocp::TrajectorySettings p2p_settings = ocp::PointToPointOptions{}.trajectory;
@@ -91,8 +91,8 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
         std::printf("%-7s %8s %28s %28s %22s\n", "solver", "success", "cold ms (median/p90/p99)",
                     "warm ms (median/p90/p99)", "iterations (med/p90)");
         for (const auto& [name, s] : {std::pair{"ipopt", r.ipopt}, std::pair{"slsqp", r.slsqp}}) {
-          std::printf("%-7s %7.1f%% %10.2f %8.2f %8.2f", name, 100 * s.success_rate, s.cold_ms.median,
-                      s.cold_ms.p90, s.cold_ms.p99);
+          std::printf("%-7s %7.1f%% %10.2f %8.2f %8.2f", name, 100 * s.success_rate,
+                      s.cold_ms.median, s.cold_ms.p90, s.cold_ms.p99);
           if (std::string(name) == "ipopt") {
             std::printf(" %10.2f %8.2f %8.2f", s.warm_ms.median, s.warm_ms.p90, s.warm_ms.p99);
           } else {
@@ -100,16 +100,19 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
           }
           std::printf(" %10.0f %10.0f\n", s.iterations.median, s.iterations.p90);
         }
-        std::printf("ipopt warm iterations median %.0f, p90 %.0f; refined by the check pass: "
-                    "ipopt %.1f%%, slsqp %.1f%% (Hessian: %s)\n",
-                    r.ipopt.warm_iterations.median, r.ipopt.warm_iterations.p90,
-                    100 * r.ipopt.refined_fraction, 100 * r.slsqp.refined_fraction,
-                    f->hessian.c_str());
-        std::printf("\npoint-to-point: %d problems, %d with reachable ends, %d feasible (solved by either)\n",
-                    p2p.problems, p2p.problems - p2p.no_start, p2p.feasible);
+        std::printf(
+            "ipopt warm iterations median %.0f, p90 %.0f; refined by the check pass: "
+            "ipopt %.1f%%, slsqp %.1f%% (Hessian: %s)\n",
+            r.ipopt.warm_iterations.median, r.ipopt.warm_iterations.p90,
+            100 * r.ipopt.refined_fraction, 100 * r.slsqp.refined_fraction, f->hessian.c_str());
+        std::printf(
+            "\npoint-to-point: %d problems, %d with reachable ends, %d feasible (solved by "
+            "either)\n",
+            p2p.problems, p2p.problems - p2p.no_start, p2p.feasible);
         std::printf("%-7s %8s %28s %22s %10s\n", "solver", "success", "ms (median/p90/p99)",
                     "iterations (med/p90)", "refined");
-        for (const auto& [name, s] : {std::pair{"ipopt", p2p.ipopt}, std::pair{"slsqp", p2p.slsqp}}) {
+        for (const auto& [name, s] :
+             {std::pair{"ipopt", p2p.ipopt}, std::pair{"slsqp", p2p.slsqp}}) {
           std::printf("%-7s %7.1f%% %10.2f %8.2f %8.2f %10.0f %10.0f %9.1f%%\n", name,
                       100 * s.success_rate, s.cold_ms.median, s.cold_ms.p90, s.cold_ms.p99,
                       s.iterations.median, s.iterations.p90, 100 * s.refined_fraction);

@@ -1,6 +1,7 @@
 // lynxstack bench match: many seeded matches with one setting, aggregated
 // (docs/RESULTS.md's tables come from it).
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -8,12 +9,10 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "lynxstack/control/match_series.h"
@@ -71,8 +70,10 @@ std::string FailureKind(const control::SkillRecord& r) {
   for (std::size_t i = 0; i < r.failure.size(); ++i) {
     const char c = r.failure[i];
     const bool digit = (c >= '0' && c <= '9') || (c == '.' && !why.empty() && why.back() == 'N');
-    if (!digit) why += c;
-    else if (why.empty() || why.back() != 'N') why += 'N';
+    if (!digit)
+      why += c;
+    else if (why.empty() || why.back() != 'N')
+      why += 'N';
   }
   return r.skill + ": " + why;
 }
@@ -96,12 +97,14 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["picks_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.picks_attempted; });
   j["picks_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.picks_succeeded; });
   j["failed_picks"] = ToJson(Over(m, [&](auto& x) {
-    return T(x).stats.picks_attempted - T(x).stats.picks_succeeded + T(x).stats.interceptions_attempted -
-           T(x).stats.interceptions_succeeded;
+    return T(x).stats.picks_attempted - T(x).stats.picks_succeeded +
+           T(x).stats.interceptions_attempted - T(x).stats.interceptions_succeeded;
   }));
-  j["interceptions_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_attempted; });
+  j["interceptions_attempted"] =
+      Sum(m, [&](auto& x) { return T(x).stats.interceptions_attempted; });
   j["interceptions_closed"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_closed; });
-  j["interceptions_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.interceptions_succeeded; });
+  j["interceptions_succeeded"] =
+      Sum(m, [&](auto& x) { return T(x).stats.interceptions_succeeded; });
   j["places_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.places_attempted; });
   j["places_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.places_succeeded; });
   j["drops"] = Sum(m, [&](auto& x) { return T(x).stats.drops; });
@@ -123,7 +126,8 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
     }
   }
   std::vector<std::pair<std::string, int>> sorted(kinds.begin(), kinds.end());
-  std::stable_sort(sorted.begin(), sorted.end(), [](auto& a, auto& b) { return a.second > b.second; });
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](auto& a, auto& b) { return a.second > b.second; });
   nlohmann::ordered_json failures = nlohmann::ordered_json::object();
   for (const auto& [kind, n] : sorted) failures[kind] = n;
   j["failures_by_kind"] = failures;
@@ -135,9 +139,9 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
 void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream& out) {
   const auto ms = [](const nlohmann::ordered_json& s) {
     char b[96];
-    std::snprintf(b, sizeof b, "%.1f +/- %.1f (min %.0f, median %.0f, max %.0f)", s["mean"].get<double>(),
-                  s["std"].get<double>(), s["min"].get<double>(), s["median"].get<double>(),
-                  s["max"].get<double>());
+    std::snprintf(b, sizeof b, "%.1f +/- %.1f (min %.0f, median %.0f, max %.0f)",
+                  s["mean"].get<double>(), s["std"].get<double>(), s["min"].get<double>(),
+                  s["median"].get<double>(), s["max"].get<double>());
     return std::string(b);
   };
   const auto m1 = [](const nlohmann::ordered_json& s) {
@@ -148,22 +152,23 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
   out << label << "\n"
       << "  score            " << ms(j["score"]) << "\n"
       << "  blocks stacked   " << m1(j["blocks"]) << " (static " << m1(j["static_blocks"])
-      << ", dynamic " << m1(j["dynamic_blocks"]) << "), white faces up " << m1(j["white_up"]) << "\n"
+      << ", dynamic " << m1(j["dynamic_blocks"]) << "), white faces up " << m1(j["white_up"])
+      << "\n"
       << "  stack height mm  " << m1(j["stack_height_mm"]) << ", towers standing "
       << j["towers_standing"] << "\n"
       << "  last place at s  " << m1(j["last_place_s"]) << "\n"
       << "  picks " << j["picks_succeeded"] << "/" << j["picks_attempted"] << ", interceptions "
-      << j["interceptions_succeeded"] << "/" << j["interceptions_attempted"] << " (fingers closed on "
-      << j["interceptions_closed"] << "), places "
+      << j["interceptions_succeeded"] << "/" << j["interceptions_attempted"]
+      << " (fingers closed on " << j["interceptions_closed"] << "), places "
       << j["places_succeeded"] << "/" << j["places_attempted"] << ", failed picks a match "
       << m1(j["failed_picks"]) << "\n"
-      << "  drops " << j["drops"] << ", towers toppled (as sensed) " << j["towers_toppled"] << ", towers begun beside the first "
-      << j["towers_started"] << ", collisions backed off " << j["collisions_backed_off"]
-      << ", failed skills " << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"]
-      << ", safe holds " << j["safe_holds"] << "\n"
+      << "  drops " << j["drops"] << ", towers toppled (as sensed) " << j["towers_toppled"]
+      << ", towers begun beside the first " << j["towers_started"] << ", collisions backed off "
+      << j["collisions_backed_off"] << ", failed skills " << j["skill_failures"]
+      << ", stalls over 5 s " << j["stalls_over_5s"] << ", safe holds " << j["safe_holds"] << "\n"
       << "  planner: " << j["planner_solves"] << " solves, median "
-      << j["planner_ms"]["median"].get<double>() << " ms, max " << j["planner_ms"]["max"].get<double>()
-      << " ms\n";
+      << j["planner_ms"]["median"].get<double>() << " ms, max "
+      << j["planner_ms"]["max"].get<double>() << " ms\n";
   for (const auto& [kind, n] : j["failures_by_kind"].items()) {
     out << "  failed " << n.get<int>() << "x  " << kind << "\n";
   }
@@ -173,8 +178,9 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
 
 void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
   CLI::App* cmd = bench.add_subcommand(
-      "match", "Many seeded matches with one setting, aggregated: scores and their spread, "
-               "blocks, white faces, towers standing, every failure mode counted");
+      "match",
+      "Many seeded matches with one setting, aggregated: scores and their spread, "
+      "blocks, white faces, towers standing, every failure mode counted");
   struct Flags {
     std::string red = "optimal", blue = "seed", sensing = "camera", blocks = "all";
     std::uint64_t first = 1, last = 50;
@@ -183,8 +189,12 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
   };
   auto f = std::make_shared<Flags>();
   const std::vector<std::string> policies = {"optimal", "seed", "none"};
-  cmd->add_option("--red", f->red, "red's policy")->check(CLI::IsMember(policies))->capture_default_str();
-  cmd->add_option("--blue", f->blue, "blue's policy")->check(CLI::IsMember(policies))->capture_default_str();
+  cmd->add_option("--red", f->red, "red's policy")
+      ->check(CLI::IsMember(policies))
+      ->capture_default_str();
+  cmd->add_option("--blue", f->blue, "blue's policy")
+      ->check(CLI::IsMember(policies))
+      ->capture_default_str();
   cmd->add_option("--first", f->first, "first seed")->capture_default_str();
   cmd->add_option("--last", f->last, "last seed (inclusive)")->capture_default_str();
   cmd->add_option("--duration", f->duration_s, "match length (s)")
@@ -206,7 +216,8 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       control::ParsePolicyKind(f->blue, &o.blue);
       control::ParseBlockSet(f->blocks, &o.red_options.blocks);
       o.duration_s = f->duration_s;
-      o.sensing = f->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
+      o.sensing =
+          f->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
       const std::vector<control::MatchSummary> m = control::PlayMatches(o, f->first, f->last);
       nlohmann::ordered_json j;
       j["red"] = f->red;
@@ -243,11 +254,11 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
         std::cout << j.dump(2) << "\n";
         return kExitOk;
       }
-      std::cout << m.size() << " matches, seeds " << f->first << "-" << f->last << ", red " << f->red
-                << " against blue " << f->blue << ", " << f->duration_s << " s, sensing " << f->sensing
-                << ", red's blocks: " << f->blocks << "\n"
-                << "  wins: red " << j["red_wins"] << ", blue " << j["blue_wins"] << ", ties " << j["ties"]
-                << "; arm contacts " << j["arm_contacts"] << ", blocks out of play "
+      std::cout << m.size() << " matches, seeds " << f->first << "-" << f->last << ", red "
+                << f->red << " against blue " << f->blue << ", " << f->duration_s << " s, sensing "
+                << f->sensing << ", red's blocks: " << f->blocks << "\n"
+                << "  wins: red " << j["red_wins"] << ", blue " << j["blue_wins"] << ", ties "
+                << j["ties"] << "; arm contacts " << j["arm_contacts"] << ", blocks out of play "
                 << j["blocks_out_of_play"] << "; wall time a match "
                 << j["wall_time_s"]["median"].get<double>() << " s median, "
                 << j["wall_time_s"]["max"].get<double>() << " s max\n";

@@ -1,13 +1,12 @@
 // lynxstack calibrate LOG.csv: fit the turntable's rate and centre from a
 // recorded sensing log.
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "command.h"
 #include "json_output.h"
@@ -25,7 +24,8 @@ Eigen::Vector2d ParsePair(const std::string& text, const char* flag) {
   std::string rest;
   if (!(in >> x >> comma >> y) || comma != ',' || (in >> rest) || !std::isfinite(x) ||
       !std::isfinite(y)) {
-    throw BadInput(std::string("calibrate: ") + flag + ": expected two numbers 'X,Y', got '" + text + "'");
+    throw BadInput(std::string("calibrate: ") + flag + ": expected two numbers 'X,Y', got '" +
+                   text + "'");
   }
   return {x, y};
 }
@@ -34,8 +34,9 @@ Eigen::Vector2d ParsePair(const std::string& text, const char* flag) {
 
 void RegisterCalibrateCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Fit the turntable's rate and centre, with their uncertainty, from a sensing "
-                   "log (CSV t,name,x,y,z,qw,qx,qy,qz; '#' comment lines)");
+      "calibrate",
+      "Fit the turntable's rate and centre, with their uncertainty, from a sensing "
+      "log (CSV t,name,x,y,z,qw,qx,qy,qz; '#' comment lines)");
   struct Flags {
     std::string path;
     bool json = false;
@@ -123,8 +124,8 @@ void RegisterCalibrateCommand(CLI::App& app, Action& action) {
         std::cout << out.dump(2) << "\n";
       } else if (fit.ok()) {
         char line[256];
-        std::snprintf(line, sizeof line, "omega   %.6f +/- %.6f rad/s\n", fit.estimate.omega_rad_per_s,
-                      fit.omega_std_rad_per_s);
+        std::snprintf(line, sizeof line, "omega   %.6f +/- %.6f rad/s\n",
+                      fit.estimate.omega_rad_per_s, fit.omega_std_rad_per_s);
         std::cout << line;
         if (options.fixed_center_m) {
           std::snprintf(line, sizeof line, "centre  (%.3f, %.3f) mm (fixed)\n",
@@ -135,19 +136,22 @@ void RegisterCalibrateCommand(CLI::App& app, Action& action) {
                         fit.estimate.center_m.y() * 1e3, fit.center_std_m.y() * 1e3);
         }
         std::cout << line;
-        std::snprintf(line, sizeof line, "height  %.3f mm (block centres)\n", fit.estimate.height_m * 1e3);
+        std::snprintf(line, sizeof line, "height  %.3f mm (block centres)\n",
+                      fit.estimate.height_m * 1e3);
         std::cout << line;
         std::cout << "block            radius (mm)          phase (rad)  samples  outliers  note\n";
         for (const auto& b : fit.blocks) {
           if (!b.on_table) {
-            std::snprintf(line, sizeof line, "%-16s %-20s %-12s %7d  %8s  did not move: not on the table\n",
+            std::snprintf(line, sizeof line,
+                          "%-16s %-20s %-12s %7d  %8s  did not move: not on the table\n",
                           b.name.c_str(), "-", "-", b.samples, "-");
           } else {
             char note[64] = "";
-            if (b.left_table) std::snprintf(note, sizeof note, "left the table at t = %.2f s", b.left_at_s);
-            std::snprintf(line, sizeof line, "%-16s %8.3f +/- %-7.3f %12.4f %8d  %8d  %s\n", b.name.c_str(),
-                          b.radius_m * 1e3, b.radius_std_m * 1e3, b.phase_rad, b.samples_used, b.outliers,
-                          note);
+            if (b.left_table)
+              std::snprintf(note, sizeof note, "left the table at t = %.2f s", b.left_at_s);
+            std::snprintf(line, sizeof line, "%-16s %8.3f +/- %-7.3f %12.4f %8d  %8d  %s\n",
+                          b.name.c_str(), b.radius_m * 1e3, b.radius_std_m * 1e3, b.phase_rad,
+                          b.samples_used, b.outliers, note);
           }
           std::cout << line;
         }
@@ -163,8 +167,8 @@ void RegisterCalibrateCommand(CLI::App& app, Action& action) {
         }
       }
       if (!fit.ok()) {
-        std::cerr << "lynxstack: calibrate: " << flags->path << ": " << estimators::ToString(fit.status)
-                  << ": " << fit.message << "\n";
+        std::cerr << "lynxstack: calibrate: " << flags->path << ": "
+                  << estimators::ToString(fit.status) << ": " << fit.message << "\n";
         return kExitFailure;
       }
       return kExitOk;

@@ -12,7 +12,8 @@ json ToJson(const Eigen::VectorXd& v) {
 
 json ToJson(const Eigen::MatrixXd& M) {
   json out = json::array();
-  for (Eigen::Index r = 0; r < M.rows(); ++r) out.push_back(ToJson(Eigen::VectorXd(M.row(r).transpose())));
+  for (Eigen::Index r = 0; r < M.rows(); ++r)
+    out.push_back(ToJson(Eigen::VectorXd(M.row(r).transpose())));
   return out;
 }
 
@@ -52,9 +53,8 @@ json MatchScoreToJson(const MatchScore& match) {
   out["blue"] = TeamToJson(match, Team::kBlue);
   out["winner"] = ToString(match.winner);
   // null when the scores differ; else the tie-break that decided, or "tie".
-  out["tiebreak"] = match.decided_by == DecidedBy::kScore
-                        ? json(nullptr)
-                        : json(ToString(match.decided_by));
+  out["tiebreak"] =
+      match.decided_by == DecidedBy::kScore ? json(nullptr) : json(ToString(match.decided_by));
   json unscored = json::array();
   for (const BlockScore& b : match.blocks) {
     if (b.in_goal_box && !b.scored_for) unscored.push_back(b.name);

@@ -1,10 +1,9 @@
 // lynxstack kin fk | ik: the arm's kinematics from the command line.
 
-#include <iostream>
-#include <vector>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "command.h"
 #include "json_output.h"
@@ -17,10 +16,11 @@ void RegisterKinCommand(CLI::App& app, Action& action) {
   CLI::App* kin = app.add_subcommand("kin", "Kinematics of the Lynx AL5D (base frame, SI)");
   kin->require_subcommand(1);
 
-  CLI::App* fk = kin->add_subcommand(
-      "fk", "Forward kinematics: prints the end-effector pose as JSON "
-            "{\"p\": [x, y, z], \"R\": [[r11, r12, r13], ...]} (m; R row-major, "
-            "its columns the gripper frame's axes)");
+  CLI::App* fk =
+      kin->add_subcommand("fk",
+                          "Forward kinematics: prints the end-effector pose as JSON "
+                          "{\"p\": [x, y, z], \"R\": [[r11, r12, r13], ...]} (m; R row-major, "
+                          "its columns the gripper frame's axes)");
   auto q = std::make_shared<std::vector<double>>();
   fk->add_option("Q", *q, "joint positions q1..q5 (rad)")->required()->expected(5);
   fk->callback([&action, q] {
@@ -33,11 +33,12 @@ void RegisterKinCommand(CLI::App& app, Action& action) {
     };
   });
 
-  CLI::App* ik = kin->add_subcommand(
-      "ik", "Inverse kinematics: prints {\"solutions\": [[q1..q5], ...], \"exact\": "
-            "true|false}, every solution within the joint limits, nearest to q = 0 "
-            "first; exact is false when the orientation had to be projected onto the "
-            "arm's reachable set; an empty list when nothing is reachable");
+  CLI::App* ik =
+      kin->add_subcommand("ik",
+                          "Inverse kinematics: prints {\"solutions\": [[q1..q5], ...], \"exact\": "
+                          "true|false}, every solution within the joint limits, nearest to q = 0 "
+                          "first; exact is false when the orientation had to be projected onto the "
+                          "arm's reachable set; an empty list when nothing is reachable");
   auto pose = std::make_shared<std::vector<double>>();
   ik->add_option("X_Y_Z_R11_R12_R13_R21_R22_R23_R31_R32_R33", *pose,
                  "end-effector position (m) and rotation (row-major) in the base frame")
@@ -63,7 +64,8 @@ void RegisterKinCommand(CLI::App& app, Action& action) {
       // "exact" says whether the orientation was matched; with no solution the
       // question is still answered for the (unreachable) position.
       const bool exact = result.orientation_error_rad <= options.exact_tolerance_rad;
-      std::cout << nlohmann::ordered_json{{"solutions", solutions}, {"exact", exact}}.dump() << "\n";
+      std::cout << nlohmann::ordered_json{{"solutions", solutions}, {"exact", exact}}.dump()
+                << "\n";
       return kExitOk;
     };
   });

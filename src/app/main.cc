@@ -1,19 +1,19 @@
 // lynxstack: optimisation-driven control for the MEAM 520 pick-and-stack
 // competition. Exceptions are caught only here.
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "command.h"
 #include "lynxstack/core/version.h"
 
 int main(int argc, char** argv) {
   using namespace lynxstack::app;
-  CLI::App app{"lynxstack: optimisation-driven control of a Lynx AL5D that picks blocks "
-               "off a turning table and stacks them (MEAM 520 competition).",
-               "lynxstack"};
+  CLI::App app{
+      "lynxstack: optimisation-driven control of a Lynx AL5D that picks blocks "
+      "off a turning table and stacks them (MEAM 520 competition).",
+      "lynxstack"};
   app.set_version_flag("--version", std::string("lynxstack ") + lynxstack::VersionString());
   app.require_subcommand(1);
   Action action;

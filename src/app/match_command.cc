@@ -1,17 +1,16 @@
 // lynxstack match: play one simulated match between two policies and print
 // the referee's scoreboard and each team's statistics.
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "json_output.h"
@@ -50,16 +49,18 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
   j["collisions"] = s.collisions;
   j["skill_failures"] = s.skill_failures;
   j["safe_holds"] = s.safe_holds;
-  j["planner"] = {{"solves", s.planner_solve_ms.size()},
-                  {"failures", s.planner_failures},
-                  {"median_ms", Quantile(s.planner_solve_ms, 0.5)},
-                  {"p90_ms", Quantile(s.planner_solve_ms, 0.9)},
-                  {"max_ms", Quantile(s.planner_solve_ms, 1.0)},
-                  {"total_ms", std::accumulate(s.planner_solve_ms.begin(), s.planner_solve_ms.end(), 0.0)}};
+  j["planner"] = {
+      {"solves", s.planner_solve_ms.size()},
+      {"failures", s.planner_failures},
+      {"median_ms", Quantile(s.planner_solve_ms, 0.5)},
+      {"p90_ms", Quantile(s.planner_solve_ms, 0.9)},
+      {"max_ms", Quantile(s.planner_solve_ms, 1.0)},
+      {"total_ms", std::accumulate(s.planner_solve_ms.begin(), s.planner_solve_ms.end(), 0.0)}};
   j["estimator"] = {{"updates", s.estimator_updates},
                     {"median_ms", Quantile(s.estimator_update_ms, 0.5)},
                     {"p90_ms", Quantile(s.estimator_update_ms, 0.9)},
-                    {"total_ms", std::accumulate(s.estimator_update_ms.begin(), s.estimator_update_ms.end(), 0.0)}};
+                    {"total_ms", std::accumulate(s.estimator_update_ms.begin(),
+                                                 s.estimator_update_ms.end(), 0.0)}};
   nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
   for (const BlockScore& b : match.blocks) {
     if (b.scored_for != t) continue;
@@ -77,27 +78,29 @@ void PrintTeam(const char* label, const control::TeamResult& team, std::ostream&
   const control::PolicyStatistics& s = team.stats;
   char line[512];
   std::snprintf(line, sizeof line,
-                "%s (%s): picks %d/%d, interceptions %d/%d (fingers closed on %d), places %d/%d, drops %d, towers "
-                "toppled %d, towers begun beside the first %d, regrasps %d, collisions %d, failed skills %d, safe holds %d\n"
+                "%s (%s): picks %d/%d, interceptions %d/%d (fingers closed on %d), places %d/%d, "
+                "drops %d, towers "
+                "toppled %d, towers begun beside the first %d, regrasps %d, collisions %d, failed "
+                "skills %d, safe holds %d\n"
                 "    planner: %zu solves (%d failed), median %.1f ms, p90 %.1f ms, max %.1f ms; "
                 "estimator: %d updates, median %.2f ms\n",
                 label, control::ToString(team.policy), s.picks_succeeded, s.picks_attempted,
                 s.interceptions_succeeded, s.interceptions_attempted, s.interceptions_closed,
-                s.places_succeeded,
-                s.places_attempted, s.drops, s.towers_toppled, s.towers_started, s.regrasps, s.collisions,
-                s.skill_failures, s.safe_holds, s.planner_solve_ms.size(), s.planner_failures,
-                Quantile(s.planner_solve_ms, 0.5), Quantile(s.planner_solve_ms, 0.9),
-                Quantile(s.planner_solve_ms, 1.0), s.estimator_updates,
-                Quantile(s.estimator_update_ms, 0.5));
+                s.places_succeeded, s.places_attempted, s.drops, s.towers_toppled, s.towers_started,
+                s.regrasps, s.collisions, s.skill_failures, s.safe_holds, s.planner_solve_ms.size(),
+                s.planner_failures, Quantile(s.planner_solve_ms, 0.5),
+                Quantile(s.planner_solve_ms, 0.9), Quantile(s.planner_solve_ms, 1.0),
+                s.estimator_updates, Quantile(s.estimator_update_ms, 0.5));
   out << line;
 }
 
 }  // namespace
 
 void RegisterMatchCommand(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand(
-      "match", "Play one simulated 60 s match between two policies; print the referee's "
-               "scoreboard and each team's statistics");
+  CLI::App* cmd =
+      app.add_subcommand("match",
+                         "Play one simulated 60 s match between two policies; print the referee's "
+                         "scoreboard and each team's statistics");
   struct Flags {
     std::string red = "optimal";
     std::string blue = "seed";
@@ -133,8 +136,8 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
       control::MatchOptions options;
       options.seed = flags->seed;
       options.duration_s = flags->duration_s;
-      options.sensing = flags->sensing == "exact" ? sim::SensingConfig::Exact()
-                                                  : sim::SensingConfig::Camera();
+      options.sensing =
+          flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
       if (!control::ParsePolicyKind(flags->red, &options.red) ||
           !control::ParsePolicyKind(flags->blue, &options.blue)) {
         throw BadInput("match: unknown policy");
@@ -158,11 +161,11 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
         std::cout << out.dump(2) << "\n";
       } else {
         char line[200];
-        std::snprintf(line, sizeof line,
-                      "seed %llu: red %s against blue %s, %.0f s, sensing %s; %.2f s of wall time\n\n",
-                      static_cast<unsigned long long>(flags->seed), flags->red.c_str(),
-                      flags->blue.c_str(), r.sim_time_s, options.sensing.name.c_str(),
-                      r.wall_time_s);
+        std::snprintf(
+            line, sizeof line,
+            "seed %llu: red %s against blue %s, %.0f s, sensing %s; %.2f s of wall time\n\n",
+            static_cast<unsigned long long>(flags->seed), flags->red.c_str(), flags->blue.c_str(),
+            r.sim_time_s, options.sensing.name.c_str(), r.wall_time_s);
         std::cout << line;
         PrintScoreReport(r.score, std::cout);
         std::cout << "\n";

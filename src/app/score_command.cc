@@ -1,23 +1,23 @@
 // lynxstack score STATE.json: the course referee on a final state.
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "command.h"
 #include "json_output.h"
-#include "score_report.h"
 #include "lynxstack/core/referee.h"
 #include "lynxstack/core/state_file.h"
+#include "score_report.h"
 
 namespace lynxstack::app {
 
 void RegisterScoreCommand(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand(
-      "score", "Score a final world state as the course referee did. STATE.json is "
-               "{\"units\": \"mm\"|\"m\", \"blocks\": [{\"name\": \"cube_static1\", "
-               "\"pose\": [[4x4 row-major world-frame transform]]}, ...]}");
+  CLI::App* cmd =
+      app.add_subcommand("score",
+                         "Score a final world state as the course referee did. STATE.json is "
+                         "{\"units\": \"mm\"|\"m\", \"blocks\": [{\"name\": \"cube_static1\", "
+                         "\"pose\": [[4x4 row-major world-frame transform]]}, ...]}");
   struct Flags {
     std::string path;
     bool json = false;

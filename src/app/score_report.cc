@@ -33,8 +33,9 @@ void PrintScoreReport(const MatchScore& match, std::ostream& out) {
   if (match.decided_by != DecidedBy::kScore) {
     out << "scores tied; decided by: " << ToString(match.decided_by) << " (red "
         << "max_altitude=" << match.red.max_altitude_mm << " num_dynamic=" << match.red.num_dynamic
-        << " side_bonus_sum=" << match.red.side_bonus_sum << "; blue max_altitude="
-        << match.blue.max_altitude_mm << " num_dynamic=" << match.blue.num_dynamic
+        << " side_bonus_sum=" << match.red.side_bonus_sum
+        << "; blue max_altitude=" << match.blue.max_altitude_mm
+        << " num_dynamic=" << match.blue.num_dynamic
         << " side_bonus_sum=" << match.blue.side_bonus_sum << ")\n";
   }
 }

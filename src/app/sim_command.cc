@@ -1,6 +1,7 @@
 // lynxstack sim: run the simulated course world with both arms holding their
 // start pose; print the referee's result and the timing.
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -8,8 +9,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "command.h"
 #include "json_output.h"
@@ -22,8 +21,9 @@ namespace lynxstack::app {
 
 void RegisterSimCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
-      "sim", "Simulate the course world (Bullet) with both arms holding their start pose; "
-             "print the referee's result and the timing");
+      "sim",
+      "Simulate the course world (Bullet) with both arms holding their start pose; "
+      "print the referee's result and the timing");
   struct Flags {
     std::uint64_t seed = 1;
     double duration_s = 60.0;
@@ -52,8 +52,8 @@ void RegisterSimCommand(CLI::App& app, Action& action) {
       sim::SimConfig config;
       config.seed = flags->seed;
       config.match_duration_s = flags->duration_s;
-      config.sensing = flags->sensing == "exact" ? sim::SensingConfig::Exact()
-                                                 : sim::SensingConfig::Camera();
+      config.sensing =
+          flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
       std::string why;
       if (!config.IsValid(&why)) throw BadInput("sim: " + why);
 

@@ -2,14 +2,13 @@
 // riding an ideal turntable, Gaussian noise, optional gross outliers and a
 // block lifted off part-way), for trying `lynxstack calibrate`.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "command.h"
 #include "lynxstack/core/random_stream.h"
@@ -37,15 +36,33 @@ void RegisterSynthlogCommand(CLI::App& app, Action& action) {
   auto f = std::make_shared<Flags>();
   cmd->add_option("--out", f->out, "log file to write (CSV)")->required();
   cmd->add_option("--seed", f->seed, "seed of the radii, phases and noise")->capture_default_str();
-  cmd->add_option("--omega", f->omega, "true rate (rad/s)")->check(CLI::Range(-10.0, 10.0))->capture_default_str();
-  cmd->add_option("--cx", f->cx, "true centre x (m)")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
-  cmd->add_option("--cy", f->cy, "true centre y (m)")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
-  cmd->add_option("--blocks", f->blocks, "blocks on the table")->check(CLI::Range(1, 5))->capture_default_str();
-  cmd->add_option("--duration", f->duration, "seconds")->check(CLI::Range(0.01, 3600.0))->capture_default_str();
-  cmd->add_option("--rate", f->rate, "frames per second")->check(CLI::Range(0.1, 1000.0))->capture_default_str();
-  cmd->add_option("--sigma-pos", f->sigma_pos, "position noise per axis (m)")->check(CLI::Range(0.0, 0.1))->capture_default_str();
-  cmd->add_option("--sigma-yaw-deg", f->sigma_yaw_deg, "yaw noise (degrees)")->check(CLI::Range(0.0, 45.0))->capture_default_str();
-  cmd->add_option("--outliers", f->outliers, "share of samples moved 5 cm")->check(CLI::Range(0.0, 0.9))->capture_default_str();
+  cmd->add_option("--omega", f->omega, "true rate (rad/s)")
+      ->check(CLI::Range(-10.0, 10.0))
+      ->capture_default_str();
+  cmd->add_option("--cx", f->cx, "true centre x (m)")
+      ->check(CLI::Range(-1.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--cy", f->cy, "true centre y (m)")
+      ->check(CLI::Range(-1.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--blocks", f->blocks, "blocks on the table")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  cmd->add_option("--duration", f->duration, "seconds")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--rate", f->rate, "frames per second")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--sigma-pos", f->sigma_pos, "position noise per axis (m)")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str();
+  cmd->add_option("--sigma-yaw-deg", f->sigma_yaw_deg, "yaw noise (degrees)")
+      ->check(CLI::Range(0.0, 45.0))
+      ->capture_default_str();
+  cmd->add_option("--outliers", f->outliers, "share of samples moved 5 cm")
+      ->check(CLI::Range(0.0, 0.9))
+      ->capture_default_str();
   cmd->add_option("--remove-block-at", f->remove_at, "lift the first block off at this time (s)");
   cmd->callback([&action, f] {
     action = [f] {
@@ -55,8 +72,9 @@ void RegisterSynthlogCommand(CLI::App& app, Action& action) {
       spec.truth.center_m = {f->cx, f->cy};
       spec.truth.height_m = 0.06;
       for (int i = 0; i < f->blocks; ++i) {
-        spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, i + 1), rng.Uniform(0.01, 0.085),
-                                     rng.Uniform(-M_PI, M_PI), rng.Uniform(0.0, M_PI / 2)});
+        spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, i + 1),
+                                     rng.Uniform(0.01, 0.085), rng.Uniform(-M_PI, M_PI),
+                                     rng.Uniform(0.0, M_PI / 2)});
       }
       spec.duration_s = f->duration;
       spec.rate_hz = f->rate;
@@ -67,7 +85,8 @@ void RegisterSynthlogCommand(CLI::App& app, Action& action) {
         spec.removed_track = 0;
         spec.removal_time_s = f->remove_at;
       }
-      const estimators::SyntheticLog log = estimators::MakeSyntheticLog(spec, rng.UniformIndex(1ull << 62));
+      const estimators::SyntheticLog log =
+          estimators::MakeSyntheticLog(spec, rng.UniformIndex(1ull << 62));
       std::vector<std::string> comments = {"lynxstack synthetic sensing log (lynxstack synthlog)",
                                            "seed=" + std::to_string(f->seed)};
       char line[256];
@@ -84,8 +103,8 @@ void RegisterSynthlogCommand(CLI::App& app, Action& action) {
         comments.push_back(line);
       }
       if (f->remove_at >= 0) {
-        std::snprintf(line, sizeof line, "true_removal %s at_s=%.9g", spec.truth.tracks[0].name.c_str(),
-                      f->remove_at);
+        std::snprintf(line, sizeof line, "true_removal %s at_s=%.9g",
+                      spec.truth.tracks[0].name.c_str(), f->remove_at);
         comments.push_back(line);
       }
       sim::SensingLogWriter writer(f->out, comments);

@@ -1,12 +1,11 @@
 // lynxstack world: randomise the course world as the course's block
 // randomiser did, print it, optionally write it and score it.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "command.h"
 #include "json_output.h"
@@ -19,11 +18,12 @@
 namespace lynxstack::app {
 
 void RegisterWorldCommand(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand(
-      "world", "Randomise the 13 blocks with the course's distribution (seeded) and "
-               "print the layout; --resting places each block at its ideal rest pose on "
-               "the support below it (no physics), --out writes a state file that "
-               "'lynxstack score' reads, --score scores it");
+  CLI::App* cmd =
+      app.add_subcommand("world",
+                         "Randomise the 13 blocks with the course's distribution (seeded) and "
+                         "print the layout; --resting places each block at its ideal rest pose on "
+                         "the support below it (no physics), --out writes a state file that "
+                         "'lynxstack score' reads, --score scores it");
   struct Flags {
     std::uint64_t seed = 1;
     bool resting = false;
@@ -57,7 +57,8 @@ void RegisterWorldCommand(CLI::App& app, Action& action) {
         return kExitOk;
       }
       std::cout << "seed " << flags->seed << ", "
-                << (flags->resting ? "ideal resting poses" : "spawn poses") << " (world frame, mm)\n";
+                << (flags->resting ? "ideal resting poses" : "spawn poses")
+                << " (world frame, mm)\n";
       // Which arm could grasp each block where it is (top and side grasps of
       // lynxstack::FeasibleCubeGrasps, from each base frame).
       const LynxModel model = LynxModel::Al5d();

@@ -31,8 +31,8 @@ std::vector<BlockState> RandomizeBlocks(std::uint64_t seed) {
   const std::array<Eigen::Vector2d, 5> turntable_nominal = {
       {{-0.06, 0.0}, {0.06, 0.0}, {0.0, 0.06}, {0.0, -0.06}, {0.0, 0.0}}};
   for (int i = 0; i < course::kNumDynamicBlocks; ++i) {
-    blocks.push_back({BlockName(BlockKind::kDynamic, i + 1),
-                      RandomPose(rng, turntable_nominal[i], 0.018)});
+    blocks.push_back(
+        {BlockName(BlockKind::kDynamic, i + 1), RandomPose(rng, turntable_nominal[i], 0.018)});
   }
 
   std::vector<Eigen::Vector2d> slots_a = {
@@ -41,8 +41,7 @@ std::vector<BlockState> RandomizeBlocks(std::uint64_t seed) {
       {-0.025, 0.400}, {-0.025, 0.350}, {0.025, 0.400}, {0.025, 0.350}};
   rng.Shuffle(slots_a);
   rng.Shuffle(slots_b);
-  const std::array<Eigen::Vector2d, 4> chosen = {slots_a[0], slots_a[1], slots_b[0],
-                                                 slots_b[1]};
+  const std::array<Eigen::Vector2d, 4> chosen = {slots_a[0], slots_a[1], slots_b[0], slots_b[1]};
   const Eigen::Isometry3d X_mirror = MakePose(RotZ(M_PI), Eigen::Vector3d::Zero());
   for (int i = 0; i < 4; ++i) {
     const Eigen::Isometry3d X_blue = RandomPose(rng, chosen[i], 0.013);

@@ -9,15 +9,16 @@ namespace lynxstack {
 
 const char* ToString(Team team) { return team == Team::kRed ? "red" : "blue"; }
 
-const char* ToString(BlockKind kind) {
-  return kind == BlockKind::kStatic ? "static" : "dynamic";
-}
+const char* ToString(BlockKind kind) { return kind == BlockKind::kStatic ? "static" : "dynamic"; }
 
 const char* ToString(PlatformKind kind) {
   switch (kind) {
-    case PlatformKind::kStaticA: return "static_a";
-    case PlatformKind::kStaticB: return "static_b";
-    case PlatformKind::kGoal: return "goal";
+    case PlatformKind::kStaticA:
+      return "static_a";
+    case PlatformKind::kStaticB:
+      return "static_b";
+    case PlatformKind::kGoal:
+      return "goal";
   }
   return "unknown";
 }

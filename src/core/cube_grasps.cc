@@ -24,12 +24,9 @@ Eigen::Matrix3d TopGraspRotation(double yaw_rad) {
                        -Eigen::Vector3d::UnitZ());
 }
 
-const char* ToString(GraspKind kind) {
-  return kind == GraspKind::kTop ? "top" : "side";
-}
+const char* ToString(GraspKind kind) { return kind == GraspKind::kTop ? "top" : "side"; }
 
-std::vector<CubeGrasp> FeasibleCubeGrasps(const LynxModel& model,
-                                          const Eigen::Isometry3d& X_BC,
+std::vector<CubeGrasp> FeasibleCubeGrasps(const LynxModel& model, const Eigen::Isometry3d& X_BC,
                                           const CubeGraspOptions& options) {
   const Eigen::Matrix3d& R_BC = X_BC.linear();
   const Eigen::Vector3d p_BC = X_BC.translation();
@@ -82,11 +79,10 @@ std::vector<CubeGrasp> FeasibleCubeGrasps(const LynxModel& model,
       grasps.push_back({c.kind, c.index, X_BE, c.misalignment, q});
     }
   }
-  std::stable_sort(grasps.begin(), grasps.end(),
-                   [&q_ref](const CubeGrasp& a, const CubeGrasp& b) {
-                     if (a.kind != b.kind) return a.kind == GraspKind::kTop;
-                     return (a.q - q_ref).squaredNorm() < (b.q - q_ref).squaredNorm();
-                   });
+  std::stable_sort(grasps.begin(), grasps.end(), [&q_ref](const CubeGrasp& a, const CubeGrasp& b) {
+    if (a.kind != b.kind) return a.kind == GraspKind::kTop;
+    return (a.q - q_ref).squaredNorm() < (b.q - q_ref).squaredNorm();
+  });
   return grasps;
 }
 

@@ -17,8 +17,7 @@ Eigen::Isometry3d DhTransform(const DhRow& row, double q_rad) {
   return X;
 }
 
-LynxFramePoses ForwardKinematicsAllFrames(const LynxModel& model,
-                                          const JointVector& q) {
+LynxFramePoses ForwardKinematicsAllFrames(const LynxModel& model, const JointVector& q) {
   LynxFramePoses frames;
   frames.X_BF[0] = Eigen::Isometry3d::Identity();
   for (int i = 0; i < kNumArmJoints; ++i) {

@@ -1,9 +1,8 @@
 #include "lynxstack/core/geometry.h"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/SVD>
 
 namespace lynxstack {
 
@@ -19,8 +18,7 @@ Eigen::Matrix3d RotZ(double angle_rad) {
   return Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-Eigen::Matrix3d RotationFromRollPitchYaw(double roll_rad, double pitch_rad,
-                                         double yaw_rad) {
+Eigen::Matrix3d RotationFromRollPitchYaw(double roll_rad, double pitch_rad, double yaw_rad) {
   return RotZ(yaw_rad) * RotY(pitch_rad) * RotX(roll_rad);
 }
 
@@ -41,23 +39,18 @@ bool IsRotation(const Eigen::Matrix3d& R, double tolerance) {
 }
 
 Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& M) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(
-      M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0
-                ? -1.0
-                : 1.0;
+  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
   return svd.matrixU() * D * svd.matrixV().transpose();
 }
 
-double RotationAngleBetween(const Eigen::Matrix3d& R_a,
-                            const Eigen::Matrix3d& R_b) {
+double RotationAngleBetween(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b) {
   // atan2 of (|axis * sin|, cos) stays accurate where acos((tr - 1)/2) loses
   // half its digits (near 0).
   const Eigen::Matrix3d R = R_a.transpose() * R_b;
   const double cos_angle = 0.5 * (R.trace() - 1.0);
-  const Eigen::Vector3d axis_sin(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0),
-                                 R(1, 0) - R(0, 1));
+  const Eigen::Vector3d axis_sin(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
   return std::atan2(0.5 * axis_sin.norm(), cos_angle);
 }
 

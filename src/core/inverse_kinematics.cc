@@ -20,12 +20,9 @@ struct ArmPlane {
   Eigen::Vector3d n;
 
   explicit ArmPlane(double theta1)
-      : e_r(std::cos(theta1), std::sin(theta1), 0.0),
-        n(-std::sin(theta1), std::cos(theta1), 0.0) {}
+      : e_r(std::cos(theta1), std::sin(theta1), 0.0), n(-std::sin(theta1), std::cos(theta1), 0.0) {}
 
-  double AngleOf(const Eigen::Vector3d& v) const {
-    return std::atan2(-v.z(), v.dot(e_r));
-  }
+  double AngleOf(const Eigen::Vector3d& v) const { return std::atan2(-v.z(), v.dot(e_r)); }
   Eigen::Vector3d Direction(double angle) const {
     return std::cos(angle) * e_r - std::sin(angle) * Eigen::Vector3d::UnitZ();
   }
@@ -33,8 +30,7 @@ struct ArmPlane {
 
 // The reachable orientation closest to R_target in the arm plane (see the
 // header), as the rotation [x', z' x x', z'].
-Eigen::Matrix3d ProjectOrientation(const ArmPlane& plane,
-                                   const Eigen::Matrix3d& R_target) {
+Eigen::Matrix3d ProjectOrientation(const ArmPlane& plane, const Eigen::Matrix3d& R_target) {
   const Eigen::Vector3d x_t = R_target.col(0);
   const Eigen::Vector3d z_t = R_target.col(2);
   Eigen::Vector3d z = z_t - z_t.dot(plane.n) * plane.n;
@@ -58,10 +54,14 @@ Eigen::Matrix3d ProjectOrientation(const ArmPlane& plane,
 
 const char* ToString(IkStatus status) {
   switch (status) {
-    case IkStatus::kExact: return "exact";
-    case IkStatus::kApproximate: return "approximate";
-    case IkStatus::kUnreachable: return "unreachable";
-    case IkStatus::kInvalidInput: return "invalid_input";
+    case IkStatus::kExact:
+      return "exact";
+    case IkStatus::kApproximate:
+      return "approximate";
+    case IkStatus::kUnreachable:
+      return "unreachable";
+    case IkStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -82,8 +82,7 @@ IkResult SolveIk(const LynxModel& model, const Eigen::Isometry3d& X_BE_target,
   }
   // Re-orthonormalise only a visibly rounded rotation: the SVD costs more
   // than the rest of the solve.
-  const Eigen::Matrix3d R_target =
-      orthonormality_error > 1e-12 ? NearestRotation(R_in) : R_in;
+  const Eigen::Matrix3d R_target = orthonormality_error > 1e-12 ? NearestRotation(R_in) : R_in;
 
   const double d1 = model.base_height_m();
   const double a2 = model.upper_arm_length_m();
@@ -98,9 +97,8 @@ IkResult SolveIk(const LynxModel& model, const Eigen::Isometry3d& X_BE_target,
   } else {
     result.on_base_axis = true;
     const Eigen::Vector3d z_t = R_target.col(2);
-    azimuth = std::hypot(z_t.x(), z_t.y()) > 1e-12
-                  ? std::atan2(z_t.y(), z_t.x())
-                  : model.dh[0].theta_offset_rad;
+    azimuth = std::hypot(z_t.x(), z_t.y()) > 1e-12 ? std::atan2(z_t.y(), z_t.x())
+                                                   : model.dh[0].theta_offset_rad;
   }
 
   const ArmPlane plane0(azimuth);
@@ -145,20 +143,18 @@ IkResult SolveIk(const LynxModel& model, const Eigen::Isometry3d& X_BE_target,
     const double theta5 = std::atan2(-x.dot(plane.n), x.dot(x4_base));
     for (const double s3 : {s3_abs, -s3_abs}) {
       const double theta3 = std::atan2(s3, c3);
-      const double theta2 =
-          std::atan2(v, u) - std::atan2(a3 * s3, a2 + a3 * c3);
+      const double theta2 = std::atan2(v, u) - std::atan2(a3 * s3, a2 + a3 * c3);
       const double theta4 = theta234 - theta2 - theta3;
-      const double thetas[kNumArmJoints] = {theta1, theta2, theta3, theta4,
-                                            theta5};
+      const double thetas[kNumArmJoints] = {theta1, theta2, theta3, theta4, theta5};
       JointVector q;
       for (int i = 0; i < kNumArmJoints; ++i) {
         q[i] = WrapToPi(thetas[i] - model.dh[i].theta_offset_rad);
       }
       if (!model.WithinLimits(q, options.limit_tolerance_rad)) continue;
       q = q.cwiseMax(model.lower_limits()).cwiseMin(model.upper_limits());
-      const bool duplicate = std::any_of(
-          result.solutions.begin(), result.solutions.end(),
-          [&q](const JointVector& other) { return (other - q).norm() < 1e-12; });
+      const bool duplicate =
+          std::any_of(result.solutions.begin(), result.solutions.end(),
+                      [&q](const JointVector& other) { return (other - q).norm() < 1e-12; });
       if (!duplicate) result.solutions.push_back(q);
     }
   }
@@ -168,9 +164,8 @@ IkResult SolveIk(const LynxModel& model, const Eigen::Isometry3d& X_BE_target,
   // buffer cost more than the solve).
   std::vector<JointVector>& sols = result.solutions;
   for (std::size_t i = 1; i < sols.size(); ++i) {
-    for (std::size_t j = i; j > 0 && (sols[j] - q_ref).squaredNorm() <
-                                         (sols[j - 1] - q_ref).squaredNorm();
-         --j) {
+    for (std::size_t j = i;
+         j > 0 && (sols[j] - q_ref).squaredNorm() < (sols[j - 1] - q_ref).squaredNorm(); --j) {
       std::swap(sols[j], sols[j - 1]);
     }
   }

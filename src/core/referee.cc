@@ -53,8 +53,7 @@ std::vector<bool> SupportedByGoal(const std::vector<BlockState>& blocks, Team te
       const double bottom_i = CornerHeightRange(blocks[i].X_WB).first;
       const double horizontal =
           (blocks[i].X_WB.translation() - blocks[j].X_WB.translation()).head<2>().norm();
-      if (std::abs(bottom_i - top_j) <= gap_tolerance_m &&
-          horizontal < course::kBlockEdgeM) {
+      if (std::abs(bottom_i - top_j) <= gap_tolerance_m && horizontal < course::kBlockEdgeM) {
         supported[i] = true;
         frontier.push_back(i);
       }
@@ -67,27 +66,33 @@ std::vector<bool> SupportedByGoal(const std::vector<BlockState>& blocks, Team te
 
 const char* ToString(Winner winner) {
   switch (winner) {
-    case Winner::kRed: return "red";
-    case Winner::kBlue: return "blue";
-    case Winner::kTie: return "tie";
+    case Winner::kRed:
+      return "red";
+    case Winner::kBlue:
+      return "blue";
+    case Winner::kTie:
+      return "tie";
   }
   return "unknown";
 }
 
 const char* ToString(DecidedBy decided_by) {
   switch (decided_by) {
-    case DecidedBy::kScore: return "score";
-    case DecidedBy::kMaxAltitude: return "max_altitude";
-    case DecidedBy::kNumDynamic: return "num_dynamic";
-    case DecidedBy::kSideBonusSum: return "side_bonus_sum";
-    case DecidedBy::kTie: return "tie";
+    case DecidedBy::kScore:
+      return "score";
+    case DecidedBy::kMaxAltitude:
+      return "max_altitude";
+    case DecidedBy::kNumDynamic:
+      return "num_dynamic";
+    case DecidedBy::kSideBonusSum:
+      return "side_bonus_sum";
+    case DecidedBy::kTie:
+      return "tie";
   }
   return "unknown";
 }
 
-const char* ToString(ScoringRule rule) {
-  return rule == ScoringRule::kCode ? "code" : "supported";
-}
+const char* ToString(ScoringRule rule) { return rule == ScoringRule::kCode ? "code" : "supported"; }
 
 BlockScore ScoreBlock(const BlockState& block) {
   const std::optional<BlockIdentity> id = ParseBlockName(block.name);
@@ -104,8 +109,7 @@ BlockScore ScoreBlock(const BlockState& block) {
   return s;
 }
 
-MatchScore ScoreMatch(const std::vector<BlockState>& blocks,
-                      const RefereeOptions& options) {
+MatchScore ScoreMatch(const std::vector<BlockState>& blocks, const RefereeOptions& options) {
   std::set<std::string> seen;
   for (const BlockState& b : blocks) {
     if (!seen.insert(b.name).second) {

@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "lynxstack/core/geometry.h"
 
@@ -42,7 +41,8 @@ Eigen::Isometry3d ParsePose(const json& pose, double scale, const std::string& s
   for (int r = 0; r < 4; ++r) {
     const json& row = pose[r];
     const std::string row_where = where + "[" + std::to_string(r) + "]";
-    if (!row.is_array() || row.size() != 4) Fail(source, row_where, "must be an array of 4 numbers");
+    if (!row.is_array() || row.size() != 4)
+      Fail(source, row_where, "must be an array of 4 numbers");
     for (int c = 0; c < 4; ++c) {
       const std::string entry_where = row_where + "[" + std::to_string(c) + "]";
       if (!row[c].is_number()) Fail(source, entry_where, "not a number");
@@ -76,11 +76,10 @@ std::vector<BlockState> ParseStateJson(const std::string& text, const std::strin
     // line L, column C: WHAT"; keep WHAT, and say where in our format.
     const std::string message = e.what();
     const std::size_t colon = message.find(": ", message.find("column"));
-    const std::string what =
-        colon == std::string::npos ? message : message.substr(colon + 2);
+    const std::string what = colon == std::string::npos ? message : message.substr(colon + 2);
     const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-    throw StateFileError(source + ":" + std::to_string(line) + ":" +
-                         std::to_string(column) + ": not valid JSON: " + what);
+    throw StateFileError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": not valid JSON: " + what);
   } catch (const json::out_of_range& e) {
     // A number too large for a double: "... number overflow parsing 'TOKEN'".
     const std::string message = e.what();

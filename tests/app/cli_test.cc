@@ -1,5 +1,6 @@
 // End-to-end tests of the lynxstack command.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,11 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
@@ -57,9 +56,7 @@ int CountLines(const std::string& s) {
   return n;
 }
 
-void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void WriteFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(Cli, VersionAndHelp) {
   CliResult r = RunCli("--version");
@@ -74,8 +71,8 @@ TEST(Cli, VersionAndHelp) {
 }
 
 TEST(Cli, BadUsageExitsTwoWithOneLine) {
-  for (const char* args : {"", "frobnicate", "kin", "kin fk 1 2 3", "kin fk a b c d e",
-                           "score", "score --rule nonsense x.json", "world --seed -x"}) {
+  for (const char* args : {"", "frobnicate", "kin", "kin fk 1 2 3", "kin fk a b c d e", "score",
+                           "score --rule nonsense x.json", "world --seed -x"}) {
     const CliResult r = RunCli(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(CountLines(r.err), 1) << args << ": " << r.err;
@@ -140,10 +137,12 @@ TEST(Cli, KinIkUnreachableAndInexactAndInvalid) {
 
 TEST(Cli, ScoreReadsAFileAndPrintsJson) {
   const std::string path = TempPath("tower.json");
-  WriteFile(path,
-            "{\"units\": \"mm\", \"blocks\": ["
-            "{\"name\": \"cube_static2\", \"pose\": [[1,0,0,-100],[0,1,0,-500],[0,0,1,50],[0,0,0,1]]},"
-            "{\"name\": \"cube_dynamic1\", \"pose\": [[1,0,0,-100],[0,1,0,-500],[0,0,1,70],[0,0,0,1]]}]}");
+  WriteFile(
+      path,
+      "{\"units\": \"mm\", \"blocks\": ["
+      "{\"name\": \"cube_static2\", \"pose\": [[1,0,0,-100],[0,1,0,-500],[0,0,1,50],[0,0,0,1]]},"
+      "{\"name\": \"cube_dynamic1\", \"pose\": "
+      "[[1,0,0,-100],[0,1,0,-500],[0,0,1,70],[0,0,0,1]]}]}");
   CliResult r = RunCli("score " + path + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -198,7 +197,8 @@ TEST(Cli, WorldIsDeterministicAndScoresToZero) {
 // The example states in notebooks_data/states (make_examples.py).
 TEST(Cli, ScoresTheExampleStates) {
   const std::string dir = std::string(LYNXSTACK_SOURCE_DIR) + "/notebooks_data/states/";
-  nlohmann::json j = nlohmann::json::parse(RunCli("score --json " + dir + "max_tower_blue.json").out);
+  nlohmann::json j =
+      nlohmann::json::parse(RunCli("score --json " + dir + "max_tower_blue.json").out);
   EXPECT_EQ(j["blue"]["score"], 249);
   EXPECT_EQ(j["winner"], "blue");
   j = nlohmann::json::parse(RunCli("score --json " + dir + "two_towers_tie.json").out);
@@ -213,8 +213,8 @@ TEST(Cli, ScoresTheExampleStates) {
 
 TEST(Cli, SimRunsTheWorldAndPrintsJson) {
   const std::string replay = TempPath("replay.jsonl"), log = TempPath("log.csv");
-  const CliResult r =
-      RunCli("sim --seed 2 --duration 0.5 --sensing exact --json --replay " + replay + " --log " + log);
+  const CliResult r = RunCli("sim --seed 2 --duration 0.5 --sensing exact --json --replay " +
+                             replay + " --log " + log);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["seed"], 2);
@@ -246,7 +246,9 @@ TEST(Cli, SimBadFlags) {
 
 TEST(Cli, CalibrateRecoversTheTruthOfASyntheticLog) {
   const std::string log = TempPath("synth.csv");
-  ASSERT_EQ(RunCli("synthlog --out " + log + " --omega 0.7 --cx 0.003 --seed 4 --outliers 0.1").exit_code, 0);
+  ASSERT_EQ(
+      RunCli("synthlog --out " + log + " --omega 0.7 --cx 0.003 --seed 4 --outliers 0.1").exit_code,
+      0);
   const CliResult r = RunCli("calibrate --json " + log);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -255,7 +257,8 @@ TEST(Cli, CalibrateRecoversTheTruthOfASyntheticLog) {
   EXPECT_NEAR(j["center"][0].get<double>(), 0.003, 5 * j["center_std"][0].get<double>());
   EXPECT_EQ(j["blocks"].size(), 5u);
   EXPECT_GT(j["outliers"].get<int>(), 0);
-  for (const char* key : {"omega", "omega_std", "center", "center_std", "blocks", "residual_rms", "status"}) {
+  for (const char* key :
+       {"omega", "omega_std", "center", "center_std", "blocks", "residual_rms", "status"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_TRUE(j["blocks"][0].contains("radius") && j["blocks"][0].contains("samples"));
@@ -280,7 +283,8 @@ TEST(Cli, CalibrateBadLogsSayWhatAndWhere) {
       {header + "0.0,cube_dynamic1,abc,0,0.06,1,0,0,0\n", ":2: field 'x': not a number"},
       {header + "0.0,cube_dynamic1,nan,0,0.06,1,0,0,0\n", ":2: field 'x': not finite"},
       {header + "0.0,cube_dynamic1,inf,0,0.06,1,0,0,0\n", ":2: field 'x': not finite"},
-      {header + "0.0,cube_dynamic1,0.06,0,0.06,0.9,0,0,0\n", ":2: quaternion is not a unit quaternion"},
+      {header + "0.0,cube_dynamic1,0.06,0,0.06,0.9,0,0,0\n",
+       ":2: quaternion is not a unit quaternion"},
       {header + row + "-1.0,cube_dynamic1,0.06,0,0.06,1,0,0,0\n", ":3: time goes backwards"},
   };
   for (const auto& [text, expected] : cases) {
@@ -306,8 +310,11 @@ TEST(Cli, CalibrateBadLogsSayWhatAndWhere) {
   r = RunCli("calibrate " + synth);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(CountLines(r.err), 1) << r.err;
-  ASSERT_EQ(RunCli("synthlog --out " + synth + " --duration 0.5 --omega 0.02 --rate 40 "
-                   "--sigma-pos 0.003 --sigma-yaw-deg 5").exit_code, 0);
+  ASSERT_EQ(RunCli("synthlog --out " + synth +
+                   " --duration 0.5 --omega 0.02 --rate 40 "
+                   "--sigma-pos 0.003 --sigma-yaw-deg 5")
+                .exit_code,
+            0);
   r = RunCli("calibrate --sigma-pos 0.003 --sigma-yaw-deg 5 " + synth);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(CountLines(r.err), 1) << r.err;
@@ -339,16 +346,17 @@ TEST(Cli, BenchOcpPrintsBothSolvers) {
 
 TEST(Cli, MatchPlaysAndPrintsTheScoreboardAndStatistics) {
   const std::string replay = TempPath("match.jsonl");
-  const CliResult r = RunCli("match --seed 4 --duration 12 --sensing exact --json --replay " + replay);
+  const CliResult r =
+      RunCli("match --seed 4 --duration 12 --sensing exact --json --replay " + replay);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["seed"], 4);
   EXPECT_EQ(j["duration_s"], 12.0);
   EXPECT_EQ(j["sensing"], "exact");
   for (const char* team : {"red", "blue"}) {
-    for (const char* key : {"policy", "score", "picks_attempted", "picks_succeeded",
-                            "interceptions_attempted", "interceptions_closed",
-                            "interceptions_succeeded", "drops", "blocks"}) {
+    for (const char* key :
+         {"policy", "score", "picks_attempted", "picks_succeeded", "interceptions_attempted",
+          "interceptions_closed", "interceptions_succeeded", "drops", "blocks"}) {
       EXPECT_TRUE(j[team].contains(key)) << team << "." << key;
     }
   }
@@ -371,8 +379,8 @@ TEST(Cli, MatchPlaysAndPrintsTheScoreboardAndStatistics) {
 }
 
 TEST(Cli, MatchBadFlags) {
-  for (const char* args : {"match --red fast", "match --duration 0", "match --sensing fuzzy",
-                           "match --seed -3x"}) {
+  for (const char* args :
+       {"match --red fast", "match --duration 0", "match --sensing fuzzy", "match --seed -3x"}) {
     const CliResult r = RunCli(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(CountLines(r.err), 1) << r.err;

@@ -5,8 +5,9 @@
 
 #include "lynxstack/control/arm_dynamics.h"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/random_stream.h"
@@ -91,10 +92,14 @@ TEST(InverseDynamics, InertiaIsSymmetricPositiveDefiniteAndGivesTheKineticEnergy
     // The second differences inside InverseDynamics carry ~1e-6 m/s^2 of
     // rounding; M's entries are 1e-3 to 1e-1 kg m^2.
     EXPECT_TRUE(test::CompareMatrices(M, M.transpose(), 1e-6));
-    EXPECT_GT(Eigen::SelfAdjointEigenSolver<decltype(M)>(0.5 * (M + M.transpose())).eigenvalues().minCoeff(), 0.0);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<decltype(M)>(0.5 * (M + M.transpose()))
+                  .eigenvalues()
+                  .minCoeff(),
+              0.0);
     JointVector qd;
     for (int i = 0; i < kNumArmJoints; ++i) qd[i] = rng.Uniform(-3.0, 3.0);
-    EXPECT_NEAR(0.5 * qd.dot(M * qd), KineticEnergy(m, q, qd), 1e-6 * (1 + KineticEnergy(m, q, qd)));
+    EXPECT_NEAR(0.5 * qd.dot(M * qd), KineticEnergy(m, q, qd),
+                1e-6 * (1 + KineticEnergy(m, q, qd)));
   }
 }
 
@@ -112,7 +117,8 @@ TEST(InverseDynamics, VelocityTermsBalanceTheKineticEnergy) {
     const JointVector g = InverseDynamics(m, q, JointVector::Zero(), JointVector::Zero(), kG);
     const JointVector tau = InverseDynamics(m, q, qd, JointVector::Zero(), kG);
     const double h = 1e-5;
-    const double dke = (KineticEnergy(m, q + h * qd, qd) - KineticEnergy(m, q - h * qd, qd)) / (2 * h);
+    const double dke =
+        (KineticEnergy(m, q + h * qd, qd) - KineticEnergy(m, q - h * qd, qd)) / (2 * h);
     EXPECT_NEAR(qd.dot(tau - g), dke, 2e-2 * (1 + std::abs(dke)));
   }
 }

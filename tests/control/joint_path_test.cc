@@ -12,7 +12,8 @@ namespace {
 TEST(JointPath, SegmentsJoinWithContinuousPositionAndVelocity) {
   const LynxModel m = LynxModel::Al5d();
   RandomStream rng(3);
-  JointPath p = JointPath::StartingAt(1.0, test::RandomConfiguration(m, rng), JointVector::Constant(0.3));
+  JointPath p =
+      JointPath::StartingAt(1.0, test::RandomConfiguration(m, rng), JointVector::Constant(0.3));
   std::vector<double> joins;
   double t = 1.0;
   for (int k = 0; k < 5; ++k) {
@@ -59,7 +60,8 @@ TEST(RestToRestDuration, KeepsEveryJointWithinItsLimits) {
   const JointVector acc = (JointVector() << 20, 20, 30, 50, 50).finished();
   RandomStream rng(4);
   for (int k = 0; k < 500; ++k) {
-    const JointVector q0 = test::RandomConfiguration(m, rng), q1 = test::RandomConfiguration(m, rng);
+    const JointVector q0 = test::RandomConfiguration(m, rng),
+                      q1 = test::RandomConfiguration(m, rng);
     const double fraction = rng.Uniform(0.3, 1.0);
     const double T = RestToRestDuration(m, q0, q1, acc, fraction);
     JointPath p = JointPath::Hold(0.0, q0);
@@ -68,7 +70,8 @@ TEST(RestToRestDuration, KeepsEveryJointWithinItsLimits) {
     for (int i = 0; i <= 400; ++i) {
       JointVector q, qd, qdd;
       p.Sample(T * i / 400.0, &q, &qd, &qdd);
-      worst_v = std::max(worst_v, qd.cwiseAbs().cwiseQuotient(m.velocity_limits() * fraction).maxCoeff());
+      worst_v =
+          std::max(worst_v, qd.cwiseAbs().cwiseQuotient(m.velocity_limits() * fraction).maxCoeff());
       worst_a = std::max(worst_a, qdd.cwiseAbs().cwiseQuotient(acc).maxCoeff());
     }
     // The binding limit is reached (within the 1/400 sampling), none passed.
@@ -83,8 +86,8 @@ TEST(JointPath, FollowsAnInterceptionPlanThroughItsCoMovingPhase) {
   plan.t0_s = 1.0;
   plan.approach = {JointVector::Zero(), JointVector::Zero(), JointVector::Constant(0.2),
                    JointVector::Constant(0.1), 0.7};
-  plan.descent = {JointVector::Constant(0.2), JointVector::Constant(0.1), JointVector::Constant(0.25),
-                  JointVector::Constant(0.05), 0.25};
+  plan.descent = {JointVector::Constant(0.2), JointVector::Constant(0.1),
+                  JointVector::Constant(0.25), JointVector::Constant(0.05), 0.25};
   plan.co_move_duration_s = 0.3;
   const JointPath p = JointPath::FromPlan(plan);
   EXPECT_NEAR(p.t_end_s(), plan.t_end_s(), 1e-12);

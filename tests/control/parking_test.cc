@@ -3,9 +3,9 @@
 
 #include "lynxstack/control/parking.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/control/arm_history.h"
 #include "lynxstack/control/block_memory.h"
@@ -38,7 +38,8 @@ TEST(InSidePickSweep, ReferenceCases) {
   // Beyond the target: the side pick never goes there.
   EXPECT_FALSE(InSidePickSweep(model, target, Offset(target, 0.02, 0.0)));
   // Heights do not matter: judged horizontally.
-  EXPECT_TRUE(InSidePickSweep(model, target, Offset(target, -0.03, 0.0) + Eigen::Vector3d(0, 0, 0.1)));
+  EXPECT_TRUE(
+      InSidePickSweep(model, target, Offset(target, -0.03, 0.0) + Eigen::Vector3d(0, 0, 0.1)));
 }
 
 // Over 300 of the course's layouts, both teams: the spot chosen for a held
@@ -71,8 +72,9 @@ TEST(ChooseParking, KeepsOutOfTheStaticsSidePickSweepsOver300Layouts) {
         history.Add(o.t_s, o.own.q);
         memory.Update(o, model, history, false);
       }
-      const std::optional<ParkingChoice> spot = ChooseParking(
-          model, Eigen::Isometry3d::Identity(), memory, "cube_dynamic1", JointVector::Zero(), PlaceOptions{});
+      const std::optional<ParkingChoice> spot =
+          ChooseParking(model, Eigen::Isometry3d::Identity(), memory, "cube_dynamic1",
+                        JointVector::Zero(), PlaceOptions{});
       if (!spot) continue;
       ++chosen;
       for (const RememberedBlock& b : memory.blocks()) {
@@ -80,7 +82,8 @@ TEST(ChooseParking, KeepsOutOfTheStaticsSidePickSweepsOver300Layouts) {
         EXPECT_GE((b.p_B_mean - spot->p_B).head<2>().norm(), 0.035) << seed << " " << b.name;
         Eigen::Isometry3d X_BC = b.X_BC;
         X_BC.translation() = b.p_B_mean;
-        if (b.kind != BlockKind::kStatic || !FeasibleCubeGrasps(model, X_BC, top_only).empty()) continue;
+        if (b.kind != BlockKind::kStatic || !FeasibleCubeGrasps(model, X_BC, top_only).empty())
+          continue;
         ++side_picks;
         EXPECT_FALSE(InSidePickSweep(model, b.p_B_mean, spot->p_B)) << seed << " " << b.name;
       }
@@ -100,8 +103,8 @@ TEST(ChooseParking, AvoidsSpotsWhereASetDownFailed) {
   const Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Vector3d> failed;
   for (int k = 0; k < 3; ++k) {
-    const std::optional<ParkingChoice> spot =
-        ChooseParking(model, X_EC, memory, "cube_dynamic1", JointVector::Zero(), PlaceOptions{}, failed);
+    const std::optional<ParkingChoice> spot = ChooseParking(
+        model, X_EC, memory, "cube_dynamic1", JointVector::Zero(), PlaceOptions{}, failed);
     ASSERT_TRUE(spot.has_value()) << k;
     for (const Eigen::Vector3d& f : failed) EXPECT_GE((spot->p_B - f).head<2>().norm(), 0.02) << k;
     failed.push_back(spot->p_B);

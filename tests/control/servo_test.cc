@@ -24,7 +24,8 @@ struct Tracking {
 Tracking Track(const ServoOptions& options) {
   sim::SimConfig config;
   config.sensing = sim::SensingConfig::Exact();
-  config.initial_blocks = {{"cube_static1", Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.5, 0.5))}};
+  config.initial_blocks = {
+      {"cube_static1", Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.5, 0.5))}};
   sim::CourseSim world(config);
   const LynxModel model = LynxModel::Al5d();
   JointServo servo(model, options);
@@ -32,7 +33,8 @@ Tracking Track(const ServoOptions& options) {
   const JointVector q1 = (JointVector() << -0.17, 1.0, -0.7, 1.27, 0.0).finished();
   const JointVector acc = (JointVector() << 20, 20, 30, 50, 50).finished();
   JointPath path = JointPath::Hold(0.0, JointVector::Zero());
-  path.Append(q1, JointVector::Zero(), RestToRestDuration(model, JointVector::Zero(), q1, acc, 0.9));
+  path.Append(q1, JointVector::Zero(),
+              RestToRestDuration(model, JointVector::Zero(), q1, acc, 0.9));
   const double t_move_end = path.t_end_s();
   Tracking out;
   while (world.time_s() < t_move_end + 1.0) {
@@ -67,9 +69,10 @@ TEST(JointServo, FollowsAFastMoveAndSettlesOnTarget) {
   ServoOptions plain;
   plain.lead = plain.feed_forward = plain.bias = false;
   const Tracking bare = Track(plain);
-  std::printf("servo: max %.2f mm, settled %.2f mm; plain set-points: max %.2f mm, settled %.2f mm\n",
-              1e3 * full.max_error_m, 1e3 * full.settled_error_m, 1e3 * bare.max_error_m,
-              1e3 * bare.settled_error_m);
+  std::printf(
+      "servo: max %.2f mm, settled %.2f mm; plain set-points: max %.2f mm, settled %.2f mm\n",
+      1e3 * full.max_error_m, 1e3 * full.settled_error_m, 1e3 * bare.max_error_m,
+      1e3 * bare.settled_error_m);
   // Measured: 2-8 mm during the move (the first move starts from the
   // settling's I-term), under 1 mm settled; the plain set-points lag tens of
   // millimetres and settle 5 mm low (the shoulder's clamped I-term).

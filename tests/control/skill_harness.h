@@ -20,14 +20,16 @@ namespace lynxstack::control::test {
 // Called when the previous skill has ended (k skills so far; the block the
 // last pick or interception holds, if it succeeded); returns the next
 // skill, or nullptr to wait a tick.
-using NextSkill =
-    std::function<std::unique_ptr<Skill>(SkillContext&, int k, const std::optional<HeldBlock>& held)>;
+using NextSkill = std::function<std::unique_ptr<Skill>(SkillContext&, int k,
+                                                       const std::optional<HeldBlock>& held)>;
 
 class HarnessPolicy final : public SkillPolicy {
  public:
   // Runs `count` skills.
   HarnessPolicy(NextSkill next, int count, bool use_tracker)
-      : SkillPolicy(Team::kRed, ServoOptions{}, use_tracker), next_(std::move(next)), count_(count) {}
+      : SkillPolicy(Team::kRed, ServoOptions{}, use_tracker),
+        next_(std::move(next)),
+        count_(count) {}
   PolicyKind kind() const override { return PolicyKind::kOptimal; }
   bool done() const { return int(statuses_.size()) >= count_; }
   const std::vector<SkillStatus>& statuses() const { return statuses_; }

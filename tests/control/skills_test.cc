@@ -2,13 +2,13 @@
 // simulator's truth: the block really is in the gripper, on the tower,
 // where it should be.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lynxstack/control/parking.h"
-#include "lynxstack/control/placement.h"
 #include "lynxstack/control/place_skill.h"
+#include "lynxstack/control/placement.h"
 #include "lynxstack/control/tower.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -84,7 +84,7 @@ TEST(TopPickSkill, PicksFromEveryStaticSlotInEveryOrientationClass) {
           },
           1, /*use_tracker=*/false);
       RunSkills(world, policy, 0.1);  // the block seen, the pick decided
-      if (!tried) continue;  // no top grasp from above here
+      if (!tried) continue;           // no top grasp from above here
       ++reachable;
       RunSkills(world, policy, 5.0);
       ASSERT_EQ(policy.statuses().size(), 1u);
@@ -110,13 +110,15 @@ TEST(SidePickSkill, PicksBlocksBeyondTheWristsReachFromTheSide) {
     ++cases;
     sim::SimConfig config;
     config.sensing = sim::SensingConfig::Exact();
-    config.initial_blocks = {{"cube_static2", Pose(0.136, -0.286, 0.010, 0, 0, yaw_deg * M_PI / 180)}};
+    config.initial_blocks = {
+        {"cube_static2", Pose(0.136, -0.286, 0.010, 0, 0, yaw_deg * M_PI / 180)}};
     sim::CourseSim world(config);
     HarnessPolicy policy(
         [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
           const RememberedBlock* b = ctx.memory.Find("cube_static2");
           if (b == nullptr) return nullptr;
-          return std::make_unique<SidePickSkill>("cube_static2", b->p_B_mean, std::vector<Column>{});
+          return std::make_unique<SidePickSkill>("cube_static2", b->p_B_mean,
+                                                 std::vector<Column>{});
         },
         1, /*use_tracker=*/false);
     RunSkills(world, policy, 6.0);
@@ -124,12 +126,14 @@ TEST(SidePickSkill, PicksBlocksBeyondTheWristsReachFromTheSide) {
     picked += held;
     // Its up face still up (within 10 degrees): squared up or jammed, it
     // turns only about the vertical.
-    EXPECT_GT(FindBlock(world.TrueBlockStates(), "cube_static2")->X_WB.linear()(2, 2), std::cos(10 * M_PI / 180))
+    EXPECT_GT(FindBlock(world.TrueBlockStates(), "cube_static2")->X_WB.linear()(2, 2),
+              std::cos(10 * M_PI / 180))
         << "yaw " << yaw_deg;
     if (held) {
       // Squared up in the grip: a face normal along the fingers' axis.
       const Eigen::Matrix3d R_EC =
-          (X_WBase(Team::kRed) * EndEffectorPose(LynxModel::Al5d(), world.TrueArmState(Team::kRed).q))
+          (X_WBase(Team::kRed) *
+           EndEffectorPose(LynxModel::Al5d(), world.TrueArmState(Team::kRed).q))
               .linear()
               .transpose() *
           FindBlock(world.TrueBlockStates(), "cube_static2")->X_WB.linear();
@@ -153,7 +157,8 @@ TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
       config.turntable.rate_rad_per_s = rate;
       // On red's side of the table, upstream of it.
       const double phase = -M_PI / 2 - 0.6 * (rate > 0 ? 1.0 : -1.0);
-      config.initial_blocks = {{"cube_dynamic1", Pose(r * std::cos(phase), r * std::sin(phase), 0.06, 0, 0, 0.2)}};
+      config.initial_blocks = {
+          {"cube_dynamic1", Pose(r * std::cos(phase), r * std::sin(phase), 0.06, 0, 0, 0.2)}};
       sim::CourseSim world(config);
       ocp::InterceptionOptions io;
       io.approach_gripper_mm = 18.0;
@@ -196,26 +201,29 @@ TEST(PlaceSkill, PlacesOnEveryLayerOfTheTower) {
     sim::CourseSim world(config);
     const std::vector<BlockState> before = world.TrueBlockStates();
     HarnessPolicy policy(
-        [&](SkillContext& ctx, int n, const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
+        [&](SkillContext& ctx, int n,
+            const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
           if (n == 0) return TopPickOf(ctx, "cube_static2");
           if (!held) return nullptr;
           const TowerView tower = ViewTower(ctx.memory, GoalCenterB(Team::kRed).head<2>());
           const PlaceOptions po;
-          const std::optional<PlacementChoice> c =
-              ChoosePlacement(ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m,
-                              po.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s),
-                              GoalCenterB(Team::kRed));
+          const std::optional<PlacementChoice> c = ChoosePlacement(
+              ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m, po.approach_height_m,
+              ctx.arm.ReferenceQ(ctx.obs.t_s), GoalCenterB(Team::kRed));
           if (!c) return nullptr;
           std::vector<Column> columns;
           for (const RememberedBlock& b : ctx.memory.blocks()) {
-            if (b.place == BlockPlace::kOwnGoal) columns.push_back(BlockColumn(b.X_BC.translation(), 0.01));
+            if (b.place == BlockPlace::kOwnGoal)
+              columns.push_back(BlockColumn(b.X_BC.translation(), 0.01));
           }
-          return std::make_unique<PlaceSkill>(*held, tower.next_B, c->R_BE, c->stacking_grip, columns);
+          return std::make_unique<PlaceSkill>(*held, tower.next_B, c->R_BE, c->stacking_grip,
+                                              columns);
         },
         2, /*use_tracker=*/false);
     RunSkills(world, policy, 10.0);
     ASSERT_EQ(policy.statuses().size(), 2u) << "layer " << k + 1;
-    EXPECT_EQ(policy.statuses()[1], SkillStatus::kSucceeded) << "layer " << k + 1 << ": " << policy.failures()[1];
+    EXPECT_EQ(policy.statuses()[1], SkillStatus::kSucceeded)
+        << "layer " << k + 1 << ": " << policy.failures()[1];
     for (int settle = 0; settle < 25; ++settle) world.Step();
     const std::vector<BlockState> after = world.TrueBlockStates();
     const Eigen::Vector3d p = FindBlock(after, "cube_static2")->X_WB.translation();
@@ -224,7 +232,8 @@ TEST(PlaceSkill, PlacesOnEveryLayerOfTheTower) {
     EXPECT_LT((p - goal).head<2>().norm(), 0.004) << "layer " << k + 1;
     for (int i = 0; i < k; ++i) {
       const double moved = (FindBlock(after, tower_names[i])->X_WB.translation() -
-                            FindBlock(before, tower_names[i])->X_WB.translation()).norm();
+                            FindBlock(before, tower_names[i])->X_WB.translation())
+                               .norm();
       EXPECT_LT(moved, 0.002) << tower_names[i] << " of a " << k << "-block tower";
     }
   }
@@ -246,22 +255,25 @@ TEST(Regrasp, TurnsTheWhiteFaceUpThroughAPlatform) {
   const PlaceOptions po;
   bool parked_white_side = false, placed_white_up = false;
   HarnessPolicy policy(
-      [&](SkillContext& ctx, int n, const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
+      [&](SkillContext& ctx, int n,
+          const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
         const TowerView tower = ViewTower(ctx.memory, GoalCenterB(Team::kRed).head<2>());
         if (n == 0) return TopPickOf(ctx, "cube_dynamic1");
         if (n == 1) {
           if (!held) return nullptr;
           // On the tower it could not be white up ...
-          const std::optional<PlacementChoice> direct =
-              ChoosePlacement(ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m,
-                              po.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s), GoalCenterB(Team::kRed));
+          const std::optional<PlacementChoice> direct = ChoosePlacement(
+              ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m, po.approach_height_m,
+              ctx.arm.ReferenceQ(ctx.obs.t_s), GoalCenterB(Team::kRed));
           EXPECT_TRUE(direct && !direct->white_up);
-          const std::optional<ParkingChoice> spot = ChooseParking(
-              ctx.arm.model(), held->X_EC, ctx.memory, "cube_dynamic1", ctx.arm.ReferenceQ(ctx.obs.t_s), po);
+          const std::optional<ParkingChoice> spot =
+              ChooseParking(ctx.arm.model(), held->X_EC, ctx.memory, "cube_dynamic1",
+                            ctx.arm.ReferenceQ(ctx.obs.t_s), po);
           if (!spot) return nullptr;
           parked_white_side = spot->white_side;
           PlaceOptions down = po;
-          down.expected_place = spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
+          down.expected_place = spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA
+                                                                         : BlockPlace::kOwnStaticB;
           return std::make_unique<PlaceSkill>(*held, spot->p_B, spot->R_BE, spot->stacking_grip,
                                               std::vector<Column>{}, down);
         }
@@ -273,27 +285,32 @@ TEST(Regrasp, TurnsTheWhiteFaceUpThroughAPlatform) {
           CubeGraspOptions go;
           go.include_side_grasps = false;
           for (const CubeGrasp& g : FeasibleCubeGrasps(ctx.arm.model(), X_BC, go)) {
-            const std::optional<PlacementChoice> c =
-                ChoosePlacement(ctx.arm.model(), Eigen::Isometry3d(g.X_BE.inverse() * X_BC), tower.next_B,
-                                po.release_gap_m, po.approach_height_m, g.q, GoalCenterB(Team::kRed));
-            if (c && c->white_up) return std::make_unique<TopPickSkill>("cube_dynamic1", g.X_BE, g.q, std::vector<Column>{});
+            const std::optional<PlacementChoice> c = ChoosePlacement(
+                ctx.arm.model(), Eigen::Isometry3d(g.X_BE.inverse() * X_BC), tower.next_B,
+                po.release_gap_m, po.approach_height_m, g.q, GoalCenterB(Team::kRed));
+            if (c && c->white_up)
+              return std::make_unique<TopPickSkill>("cube_dynamic1", g.X_BE, g.q,
+                                                    std::vector<Column>{});
           }
           return nullptr;
         }
         if (!held) return nullptr;
-        const std::optional<PlacementChoice> c =
-            ChoosePlacement(ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m,
-                            po.approach_height_m, ctx.arm.ReferenceQ(ctx.obs.t_s), GoalCenterB(Team::kRed));
+        const std::optional<PlacementChoice> c = ChoosePlacement(
+            ctx.arm.model(), held->X_EC, tower.next_B, po.release_gap_m, po.approach_height_m,
+            ctx.arm.ReferenceQ(ctx.obs.t_s), GoalCenterB(Team::kRed));
         if (!c) return nullptr;
         placed_white_up = c->white_up;
-        std::vector<Column> columns = {BlockColumn(ctx.memory.X_BW() * (goal + Eigen::Vector3d(0, 0, 0.01)), 0.01)};
-        return std::make_unique<PlaceSkill>(*held, tower.next_B, c->R_BE, c->stacking_grip, columns);
+        std::vector<Column> columns = {
+            BlockColumn(ctx.memory.X_BW() * (goal + Eigen::Vector3d(0, 0, 0.01)), 0.01)};
+        return std::make_unique<PlaceSkill>(*held, tower.next_B, c->R_BE, c->stacking_grip,
+                                            columns);
       },
       4, /*use_tracker=*/false);
   RunSkills(world, policy, 20.0);
   ASSERT_EQ(policy.statuses().size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) {
-    EXPECT_EQ(policy.statuses()[k], SkillStatus::kSucceeded) << "skill " << k << ": " << policy.failures()[k];
+    EXPECT_EQ(policy.statuses()[k], SkillStatus::kSucceeded)
+        << "skill " << k << ": " << policy.failures()[k];
   }
   EXPECT_TRUE(parked_white_side);
   EXPECT_TRUE(placed_white_up);
@@ -332,17 +349,21 @@ TEST(SkillPolicy, CountsATowerThatFalls) {
   const auto run = [&](bool knock) {
     sim::SimConfig config;
     config.sensing = sim::SensingConfig::Exact();
-    const char* names[] = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3", "cube_dynamic4", "cube_dynamic5"};
+    const char* names[] = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3", "cube_dynamic4",
+                           "cube_dynamic5"};
     for (int i = 0; i < 5; ++i) {
-      config.initial_blocks.push_back({names[i], Pose(goal.x(), goal.y(), goal.z() + 0.010 + 0.020 * i, 0, 0, 0)});
+      config.initial_blocks.push_back(
+          {names[i], Pose(goal.x(), goal.y(), goal.z() + 0.010 + 0.020 * i, 0, 0, 0)});
     }
     sim::CourseSim world(config);
     // Gripper down through the tower's third block, from its side.
-    const Eigen::Vector3d p_B = X_WBase(Team::kRed).inverse() * (goal + Eigen::Vector3d(0, 0, 0.055));
+    const Eigen::Vector3d p_B =
+        X_WBase(Team::kRed).inverse() * (goal + Eigen::Vector3d(0, 0, 0.055));
     HarnessPolicy policy(
         [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
           if (ctx.obs.t_s < 0.5) return nullptr;
-          return std::make_unique<SweepThrough>(MakePose(TopGraspRotation(0.3), knock ? p_B : p_B + Eigen::Vector3d(0.1, 0.15, 0.1)));
+          return std::make_unique<SweepThrough>(
+              MakePose(TopGraspRotation(0.3), knock ? p_B : p_B + Eigen::Vector3d(0.1, 0.15, 0.1)));
         },
         1, /*use_tracker=*/false);
     RunSkills(world, policy, 4.0);
@@ -368,7 +389,9 @@ TEST(TopPickSkill, DetectsABlockThatSlipsFromAGripTooWeakToLiftIt) {
   config.initial_blocks = {{"cube_static2", Pose(0.075, -0.225, 0.010, 0, 0, 0.3)}};
   sim::CourseSim world(config);
   HarnessPolicy policy(
-      [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) { return TopPickOf(ctx, "cube_static2"); },
+      [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) {
+        return TopPickOf(ctx, "cube_static2");
+      },
       1, /*use_tracker=*/false);
   RunSkills(world, policy, 5.0);
   ASSERT_EQ(policy.statuses().size(), 1u);
@@ -385,11 +408,13 @@ TEST(PlaceSkill, DetectsThatTheBlockIsNoLongerHeld) {
   config.initial_blocks = {{"cube_static2", Pose(0.075, -0.225, 0.010, 0, 0, 0.3)}};
   sim::CourseSim world(config);
   HarnessPolicy policy(
-      [&](SkillContext& ctx, int n, const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
+      [&](SkillContext& ctx, int n,
+          const std::optional<HeldBlock>& held) -> std::unique_ptr<Skill> {
         if (n == 0) return TopPickOf(ctx, "cube_static2");
         ctx.arm.set_gripper_mm(30.0);
         if (ctx.obs.t_s < 4.0 || !held) return nullptr;  // it falls back to its plate
-        return std::make_unique<PlaceSkill>(*held, GoalCenterB(Team::kRed) + Eigen::Vector3d(0, 0, 0.01),
+        return std::make_unique<PlaceSkill>(*held,
+                                            GoalCenterB(Team::kRed) + Eigen::Vector3d(0, 0, 0.01),
                                             TopGraspRotation(0.0), false, std::vector<Column>{});
       },
       2, /*use_tracker=*/false);

@@ -2,17 +2,18 @@
 // values, invariants and Bullet's physics; the tower sites on the goal
 // plate; placements whose descent keeps clear of another tower.
 
+#include "lynxstack/control/tower.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/control/clearance.h"
 #include "lynxstack/control/optimal_policy.h"
 #include "lynxstack/control/placement.h"
 #include "lynxstack/control/skill_policy.h"
-#include "lynxstack/control/tower.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/sim/course_sim.h"
@@ -25,11 +26,13 @@ constexpr double kEdge = course::kBlockEdgeM;
 
 // n blocks on the plate, each offset step_m along `direction` (horizontal,
 // unit) from the one below, all turned `yaw` about the vertical.
-std::vector<Eigen::Isometry3d> Staircase(int n, double step_m, const Eigen::Vector3d& direction = Eigen::Vector3d::UnitX(),
-                                         double yaw = 0.0) {
+std::vector<Eigen::Isometry3d> Staircase(
+    int n, double step_m, const Eigen::Vector3d& direction = Eigen::Vector3d::UnitX(),
+    double yaw = 0.0) {
   std::vector<Eigen::Isometry3d> X;
   for (int k = 0; k < n; ++k) {
-    X.push_back(MakePose(RotZ(yaw), k * step_m * direction + Eigen::Vector3d(0, 0, 0.5 * kEdge + k * kEdge)));
+    X.push_back(MakePose(RotZ(yaw),
+                         k * step_m * direction + Eigen::Vector3d(0, 0, 0.5 * kEdge + k * kEdge)));
   }
   return X;
 }
@@ -50,7 +53,8 @@ TEST(StackMargin, MatchesTheStaticsOfStraightAndSteppedStacks) {
   EXPECT_NEAR(StackMarginM(Staircase(5, 0.002)), 0.5 * kEdge - 2.5 * 0.002, 1e-15);
   // Along the diagonal, towards a corner, each edge's line is only
   // s / sqrt(2) nearer: 10 mm - 1.5 s / sqrt(2) for three.
-  EXPECT_NEAR(StackMarginM(Staircase(3, 0.004, kDiagonal)), 0.5 * kEdge - 1.5 * 0.004 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(StackMarginM(Staircase(3, 0.004, kDiagonal)),
+              0.5 * kEdge - 1.5 * 0.004 / std::sqrt(2.0), 1e-15);
   // The same staircase with the blocks turned 45 degrees: along a face
   // normal again.
   EXPECT_NEAR(StackMarginM(Staircase(3, 0.004, kDiagonal, M_PI / 4)), 0.5 * kEdge - 0.006, 1e-15);
@@ -89,13 +93,15 @@ TEST(StackMargin, LiesBetweenTheDiscModelsAndIsInvariantUnderRigidMotions) {
     if (m > 0.0) {
       EXPECT_LE(m, disc_margin(X, std::sqrt(0.5) * kEdge) + 1e-12) << "trial " << trial;
     }
-    const Eigen::Isometry3d motion = MakePose(RotZ(angle(rng)), Eigen::Vector3d(shift(rng), shift(rng), 0.0));
+    const Eigen::Isometry3d motion =
+        MakePose(RotZ(angle(rng)), Eigen::Vector3d(shift(rng), shift(rng), 0.0));
     std::vector<Eigen::Isometry3d> moved, turned;
     for (std::size_t k = 0; k < X.size(); ++k) {
       moved.push_back(motion * X[k]);
       // A quarter turn about one of the block's own axes.
       const int axis = int(rng() % 3);
-      turned.push_back(X[k] * Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::Unit(axis))));
+      turned.push_back(X[k] *
+                       Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::Unit(axis))));
     }
     EXPECT_NEAR(StackMarginM(moved), m, 1e-12) << "trial " << trial;
     EXPECT_NEAR(StackMarginM(turned), m, 1e-12) << "trial " << trial;
@@ -111,8 +117,9 @@ bool StaircaseStands(double step_m, const Eigen::Vector3d& direction) {
   const char* names[] = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3"};
   for (int k = 0; k < 3; ++k) {
     config.initial_blocks.push_back(
-        {names[k], MakePose(Eigen::Matrix3d::Identity(),
-                            goal + k * step_m * direction + Eigen::Vector3d(0, 0, 0.5 * kEdge + k * kEdge))});
+        {names[k],
+         MakePose(Eigen::Matrix3d::Identity(),
+                  goal + k * step_m * direction + Eigen::Vector3d(0, 0, 0.5 * kEdge + k * kEdge))});
   }
   sim::CourseSim world(config);
   for (int k = 0; k < 100; ++k) world.Step();
@@ -127,7 +134,8 @@ bool StaircaseStands(double step_m, const Eigen::Vector3d& direction) {
 TEST(StackMargin, ItsSignSaysWhichStaircaseBulletKeepsStanding) {
   for (const Eigen::Vector3d& direction : {Eigen::Vector3d(Eigen::Vector3d::UnitX()), kDiagonal}) {
     const double per_step = direction.x() == 1.0 ? 1.5 : 1.5 / std::sqrt(2.0);
-    const double stands = (0.5 * kEdge - 0.00175) / per_step, falls = (0.5 * kEdge + 0.002) / per_step;
+    const double stands = (0.5 * kEdge - 0.00175) / per_step,
+                 falls = (0.5 * kEdge + 0.002) / per_step;
     ASSERT_NEAR(StackMarginM(Staircase(3, stands, direction)), 0.00175, 1e-12);
     ASSERT_NEAR(StackMarginM(Staircase(3, falls, direction)), -0.002, 1e-12);
     EXPECT_TRUE(StaircaseStands(stands, direction)) << direction.transpose();
@@ -148,9 +156,9 @@ TEST(TowerSites, AreTheGoalsCentreThenTheCornerNearestTheBase) {
     // Beyond the centre tower's bottom search.
     EXPECT_GT(d.norm(), TowerSiteRadiusM(0));
     // Nearer the base than the other three corners.
-    for (const Eigen::Vector2d& other : {Eigen::Vector2d(c + Eigen::Vector2d(-d.x(), d.y())),
-                                         Eigen::Vector2d(c + Eigen::Vector2d(d.x(), -d.y())),
-                                         Eigen::Vector2d(c - d)}) {
+    for (const Eigen::Vector2d& other :
+         {Eigen::Vector2d(c + Eigen::Vector2d(-d.x(), d.y())),
+          Eigen::Vector2d(c + Eigen::Vector2d(d.x(), -d.y())), Eigen::Vector2d(c - d)}) {
       EXPECT_LT(sites[1].norm(), other.norm());
     }
   }
@@ -165,7 +173,8 @@ TEST(TowerSites, ACornersTowerIsNotTheCentresTower) {
   const char* names[] = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3"};
   for (int k = 0; k < 3; ++k) {
     config.initial_blocks.push_back(
-        {names[k], MakePose(Eigen::Matrix3d::Identity(), goal + Eigen::Vector3d(0, 0, 0.5 * kEdge + k * kEdge))});
+        {names[k], MakePose(Eigen::Matrix3d::Identity(),
+                            goal + Eigen::Vector3d(0, 0, 0.5 * kEdge + k * kEdge))});
   }
   sim::CourseSim world(config);
   BlockMemory memory(Team::kRed);
@@ -197,13 +206,14 @@ TEST(ChoosePlacement, KeepsTheDescentClearOfAnotherTower) {
   const Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
   const double gap = 0.001, approach = 0.03;
   for (int layer = 1; layer <= 3; ++layer) {
-    const Eigen::Vector3d target(corner.x(), corner.y(), goal.z() + 0.5 * kEdge + (layer - 1) * kEdge);
+    const Eigen::Vector3d target(corner.x(), corner.y(),
+                                 goal.z() + 0.5 * kEdge + (layer - 1) * kEdge);
     const std::optional<PlacementChoice> c =
         ChoosePlacement(model, X_EC, target, gap, approach, JointVector::Zero(), goal, {tower});
     ASSERT_TRUE(c.has_value()) << "layer " << layer;
     for (int k = 0; k <= 30; ++k) {
-      Eigen::Isometry3d X = GripperPoseForBlock(X_EC, target + Eigen::Vector3d(0, 0, gap), c->R_BE,
-                                                c->stacking_grip);
+      Eigen::Isometry3d X =
+          GripperPoseForBlock(X_EC, target + Eigen::Vector3d(0, 0, gap), c->R_BE, c->stacking_grip);
       X.translation().z() += approach * k / 30.0;
       IkOptions ik;
       ik.q_reference = c->q;
@@ -216,7 +226,8 @@ TEST(ChoosePlacement, KeepsTheDescentClearOfAnotherTower) {
       }
     }
     const Column over(Column{corner, 0.02, target.z() + kEdge});
-    EXPECT_FALSE(ChoosePlacement(model, X_EC, target, gap, approach, JointVector::Zero(), goal, {over}))
+    EXPECT_FALSE(
+        ChoosePlacement(model, X_EC, target, gap, approach, JointVector::Zero(), goal, {over}))
         << "layer " << layer;
   }
 }
@@ -241,17 +252,20 @@ SecondTowerRun PlaceOneStatic(sim::SimConfig config, OptimalPolicyOptions option
 SecondTowerRun RunBesideAStaircase(int straight, bool new_tower_when_unstable) {
   const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
   sim::SimConfig config;
-  const std::vector<std::string> names = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3", "cube_dynamic4",
-                                          "cube_dynamic5", "cube_static1",  "cube_static3"};
+  const std::vector<std::string> names = {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3",
+                                          "cube_dynamic4", "cube_dynamic5", "cube_static1",
+                                          "cube_static3"};
   const int n = straight + 3;
   for (int k = 0; k < n; ++k) {
     const double x = 0.0055 * std::max(0, k - straight);
     config.initial_blocks.push_back(
-        {names[k], MakePose(Eigen::Matrix3d::Identity(), goal + Eigen::Vector3d(x, 0.0, 0.5 * kEdge + k * kEdge))});
+        {names[k], MakePose(Eigen::Matrix3d::Identity(),
+                            goal + Eigen::Vector3d(x, 0.0, 0.5 * kEdge + k * kEdge))});
   }
   OptimalPolicyOptions options;
   options.new_tower_when_unstable = new_tower_when_unstable;
-  return PlaceOneStatic(config, options, std::vector<std::string>(names.begin(), names.begin() + n));
+  return PlaceOneStatic(config, options,
+                        std::vector<std::string>(names.begin(), names.begin() + n));
 }
 
 // Red's optimal policy, static blocks only, with the world's blocks and one
@@ -281,8 +295,10 @@ SecondTowerRun PlaceOneStatic(sim::SimConfig config, OptimalPolicyOptions option
   run.towers_started = policy.statistics().towers_started;
   const std::vector<BlockState> after = world.TrueBlockStates();
   for (const std::string& name : goal_blocks) {
-    run.tower_moved_m = std::max(run.tower_moved_m, (test::FindBlock(after, name)->X_WB.translation() -
-                                                     test::FindBlock(before, name)->X_WB.translation()).norm());
+    run.tower_moved_m =
+        std::max(run.tower_moved_m, (test::FindBlock(after, name)->X_WB.translation() -
+                                     test::FindBlock(before, name)->X_WB.translation())
+                                        .norm());
   }
   for (const SkillRecord& r : policy.statistics().skills) {
     if (r.skill == "place" && r.succeeded) {
@@ -298,7 +314,8 @@ SecondTowerRun PlaceOneStatic(sim::SimConfig config, OptimalPolicyOptions option
 TEST(OptimalPolicy, BeginsASecondTowerBesideOneThatWouldNotCarryTheNextBlock) {
   const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
   const Eigen::Vector2d corner_B = TowerSitesB(Team::kRed)[1];
-  const Eigen::Vector3d corner_W = X_WBase(Team::kRed) * Eigen::Vector3d(corner_B.x(), corner_B.y(), 0.0);
+  const Eigen::Vector3d corner_W =
+      X_WBase(Team::kRed) * Eigen::Vector3d(corner_B.x(), corner_B.y(), 0.0);
   for (const int straight : {0, 4}) {
     const SecondTowerRun on = RunBesideAStaircase(straight, true);
     EXPECT_EQ(on.towers_started, 1) << straight;
@@ -320,17 +337,19 @@ TEST(OptimalPolicy, BeginsASecondTowerBesideOneThatWouldNotCarryTheNextBlock) {
 TEST(OptimalPolicy, BeginsANewTowerWhenFallenBlocksBlockThePresentOne) {
   const Eigen::Vector3d goal = FindPlatform(PlatformKind::kGoal, Team::kRed).top_center_W;
   const Eigen::Vector2d corner_B = TowerSitesB(Team::kRed)[1];
-  const Eigen::Vector3d corner_W = X_WBase(Team::kRed) * Eigen::Vector3d(corner_B.x(), corner_B.y(), 0.0);
+  const Eigen::Vector3d corner_W =
+      X_WBase(Team::kRed) * Eigen::Vector3d(corner_B.x(), corner_B.y(), 0.0);
   // Away from the corner: the corner's offset from the centre, turned.
   const Eigen::Vector3d to_corner = (corner_W - goal).normalized();
   const Eigen::Vector3d away = -to_corner, side(-to_corner.y(), to_corner.x(), 0.0);
   sim::SimConfig config;
   const Eigen::Vector3d up(0, 0, 0.5 * kEdge);
-  config.initial_blocks = {{"cube_dynamic1", MakePose(Eigen::Matrix3d::Identity(), goal + up)},
-                           {"cube_dynamic2", MakePose(RotZ(0.4), goal + up + 0.026 * (0.6 * away + 0.8 * side))},
-                           {"cube_dynamic3", MakePose(RotZ(1.1), goal + up + 0.027 * (0.6 * away - 0.8 * side))}};
-  const SecondTowerRun run =
-      PlaceOneStatic(config, OptimalPolicyOptions{}, {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3"});
+  config.initial_blocks = {
+      {"cube_dynamic1", MakePose(Eigen::Matrix3d::Identity(), goal + up)},
+      {"cube_dynamic2", MakePose(RotZ(0.4), goal + up + 0.026 * (0.6 * away + 0.8 * side))},
+      {"cube_dynamic3", MakePose(RotZ(1.1), goal + up + 0.027 * (0.6 * away - 0.8 * side))}};
+  const SecondTowerRun run = PlaceOneStatic(config, OptimalPolicyOptions{},
+                                            {"cube_dynamic1", "cube_dynamic2", "cube_dynamic3"});
   EXPECT_EQ(run.towers_started, 1);
   EXPECT_NEAR(run.first_static_W.z(), goal.z() + 0.5 * kEdge, 0.002);
   EXPECT_LT((run.first_static_W - corner_W).head<2>().norm(), 0.004);

@@ -1,9 +1,9 @@
 #include "lynxstack/core/block_randomizer.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/core/geometry.h"
 #include "test_utils/compare_matrices.h"
@@ -50,9 +50,9 @@ TEST(BlockRandomizer, LayoutFollowsTheCourseDistribution) {
       EXPECT_EQ(ParseBlockName(blue.name)->owner, Team::kBlue);
       EXPECT_EQ(ParseBlockName(red.name)->owner, Team::kRed);
       // Red's block is blue's turned by pi about world z.
-      EXPECT_TRUE(CompareMatrices(red.X_WB.matrix(),
-                                  (MakePose(RotZ(M_PI), Eigen::Vector3d::Zero()) * blue.X_WB).matrix(),
-                                  1e-15));
+      EXPECT_TRUE(CompareMatrices(
+          red.X_WB.matrix(), (MakePose(RotZ(M_PI), Eigen::Vector3d::Zero()) * blue.X_WB).matrix(),
+          1e-15));
       // Blue's block is within 13 mm of a slot of the right platform.
       const auto& slots = k < 2 ? slots_a : slots_b;
       auto& seen = k < 2 ? seen_a : seen_b;
@@ -102,7 +102,7 @@ TEST(BlockRandomizer, IdealRestingPosesAtSpecHeights) {
     }
   }
   EXPECT_FALSE(SupportTopZ({0.3, 0.0}).has_value());  // over the floor
-  EXPECT_EQ(*SupportTopZ({0.1, 0.5}), 0.04);           // blue goal
+  EXPECT_EQ(*SupportTopZ({0.1, 0.5}), 0.04);          // blue goal
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #include "lynxstack/core/cube_grasps.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -29,9 +29,8 @@ TEST(CubeGrasps, EveryGraspReachesItsPoseWithFingersAcrossFaces) {
   RandomStream rng(5);
   int with_top = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const Eigen::Isometry3d X_BC = BlockOnTurntable(rng.Uniform(-M_PI, M_PI),
-                                                    rng.Uniform(0, M_PI),
-                                                    rng.Uniform(0.0, 0.09));
+    const Eigen::Isometry3d X_BC =
+        BlockOnTurntable(rng.Uniform(-M_PI, M_PI), rng.Uniform(0, M_PI), rng.Uniform(0.0, 0.09));
     const std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model, X_BC);
     bool top = false;
     for (const CubeGrasp& g : grasps) {
@@ -40,7 +39,8 @@ TEST(CubeGrasps, EveryGraspReachesItsPoseWithFingersAcrossFaces) {
       ASSERT_TRUE(CompareMatrices(g.X_BE.translation(), X_BC.translation(), 0.0));
       // The finger axis is along a cube axis within the misalignment bound.
       double best = 0;
-      for (int i = 0; i < 3; ++i) best = std::max(best, std::abs(X.linear().col(0).dot(X_BC.linear().col(i))));
+      for (int i = 0; i < 3; ++i)
+        best = std::max(best, std::abs(X.linear().col(0).dot(X_BC.linear().col(i))));
       EXPECT_GE(best, std::cos(g.misalignment_rad) - 1e-12);
       EXPECT_LE(g.misalignment_rad, 10 * M_PI / 180 + 1e-12);
       if (g.kind == GraspKind::kTop) {
@@ -115,7 +115,8 @@ TEST(CubeGrasps, TopGraspRotationPointsDownWithFingersAtTheYaw) {
 
 TEST(CubeGrasps, UnreachableBlockHasNoGrasp) {
   const LynxModel model = LynxModel::Al5d();
-  EXPECT_TRUE(FeasibleCubeGrasps(model, MakePose(Eigen::Matrix3d::Identity(), {0.6, 0, 0})).empty());
+  EXPECT_TRUE(
+      FeasibleCubeGrasps(model, MakePose(Eigen::Matrix3d::Identity(), {0.6, 0, 0})).empty());
 }
 
 }  // namespace

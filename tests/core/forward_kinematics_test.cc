@@ -1,10 +1,9 @@
 #include "lynxstack/core/forward_kinematics.h"
 
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "test_utils/compare_matrices.h"
 #include "test_utils/random_configurations.h"
@@ -75,9 +74,9 @@ Eigen::Isometry3d ClosedFormPose(const LynxModel& m, const JointVector& q) {
 // values above.
 TEST(ForwardKinematics, MatchesIndependentClosedFormTo1e9) {
   const LynxModel model = LynxModel::Al5d();
-  std::vector<JointVector> qs = {Q(0, 0, 0, 0, 0),       Q(M_PI / 4, 0, 0, 0, 0),
-                                 Q(0, M_PI / 4, 0, 0, 0), Q(0, 0, M_PI / 4, 0, 0),
-                                 Q(0, 0, 0, M_PI / 2, 0), Q(0.5, 0.3, -0.4, 0.8, 0.2),
+  std::vector<JointVector> qs = {Q(0, 0, 0, 0, 0),          Q(M_PI / 4, 0, 0, 0, 0),
+                                 Q(0, M_PI / 4, 0, 0, 0),   Q(0, 0, M_PI / 4, 0, 0),
+                                 Q(0, 0, 0, M_PI / 2, 0),   Q(0.5, 0.3, -0.4, 0.8, 0.2),
                                  Q(-1, 0.6, 0.3, -0.9, 1.0)};
   RandomStream rng(1);
   for (int i = 0; i < 10000; ++i) qs.push_back(test::RandomConfiguration(model, rng));
@@ -93,9 +92,9 @@ TEST(ForwardKinematics, MatchesIndependentClosedFormTo1e9) {
 TEST(ForwardKinematics, ZeroConfigurationFramesExact) {
   const LynxModel model = LynxModel::Al5d();
   const LynxFramePoses frames = ForwardKinematicsAllFrames(model, JointVector::Zero());
-  const Eigen::Vector3d expected_mm[] = {{0, 0, 0},           {0, 0, 76.2},
-                                         {0, 0, 222.25},      {187.325, 0, 222.25},
-                                         {187.325, 0, 222.25}, {255.325, 0, 222.25}};
+  const Eigen::Vector3d expected_mm[] = {
+      {0, 0, 0},           {0, 0, 76.2}, {0, 0, 222.25}, {187.325, 0, 222.25}, {187.325, 0, 222.25},
+      {255.325, 0, 222.25}};
   for (int i = 0; i <= kNumArmJoints; ++i) {
     EXPECT_TRUE(CompareMatrices(frames.X_BF[i].translation(), expected_mm[i] * 1e-3, 1e-9))
         << "frame " << i;
@@ -156,7 +155,8 @@ TEST(GeometricJacobian, TwistDerivativeMatchesFiniteDifferences) {
       JointVector qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;
-      D_fd.col(i) = (GeometricJacobian(model, qp) * qd - GeometricJacobian(model, qm) * qd) / (2 * h);
+      D_fd.col(i) =
+          (GeometricJacobian(model, qp) * qd - GeometricJacobian(model, qm) * qd) / (2 * h);
     }
     ASSERT_TRUE(CompareMatrices(D, D_fd, 1e-8)) << "q = " << q.transpose();
   }

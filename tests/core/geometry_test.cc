@@ -1,8 +1,8 @@
 #include "lynxstack/core/geometry.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/core/random_stream.h"
 #include "test_utils/compare_matrices.h"
@@ -16,8 +16,8 @@ TEST(Geometry, RollPitchYawMatchesComposition) {
   const Eigen::Matrix3d R = RotationFromRollPitchYaw(0.1, -0.2, 0.3);
   EXPECT_TRUE(CompareMatrices(R, RotZ(0.3) * RotY(-0.2) * RotX(0.1), 1e-15));
   // Rz(pi/2) takes x to y.
-  EXPECT_TRUE(CompareMatrices(RotZ(M_PI / 2) * Eigen::Vector3d::UnitX(),
-                              Eigen::Vector3d::UnitY(), 1e-15));
+  EXPECT_TRUE(
+      CompareMatrices(RotZ(M_PI / 2) * Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1e-15));
 }
 
 TEST(Geometry, NearestRotationIsAProperRotationAndFixesRotations) {
@@ -36,8 +36,8 @@ TEST(Geometry, NearestRotationIsAProperRotationAndFixesRotations) {
 
 TEST(Geometry, RotationAngleBetweenIsAccurateNearZeroAndPi) {
   for (const double angle : {1e-10, 1e-5, 0.3, M_PI / 2, M_PI - 1e-6, M_PI}) {
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 3).normalized())
-                                  .toRotationMatrix();
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
     EXPECT_NEAR(RotationAngleBetween(Eigen::Matrix3d::Identity(), R), angle, 1e-12 + 1e-9 * angle);
   }
 }

@@ -1,8 +1,8 @@
 #include "lynxstack/core/inverse_kinematics.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
@@ -17,8 +17,7 @@ using test::CompareMatrices;
 
 // The invariant every IK answer must satisfy: each solution is finite, within
 // the limits, and its FK is the reported reached pose.
-::testing::AssertionResult SolutionsReachReportedPose(const LynxModel& model,
-                                                      const IkResult& ik,
+::testing::AssertionResult SolutionsReachReportedPose(const LynxModel& model, const IkResult& ik,
                                                       double tol_m, double tol_rad) {
   for (const JointVector& q : ik.solutions) {
     if (!q.allFinite()) return ::testing::AssertionFailure() << "non-finite q";
@@ -29,9 +28,8 @@ using test::CompareMatrices;
     const double dp = (X.translation() - ik.X_BE_reached.translation()).norm();
     const double dR = RotationAngleBetween(X.linear(), ik.X_BE_reached.linear());
     if (dp > tol_m || dR > tol_rad) {
-      return ::testing::AssertionFailure()
-             << "FK(q) misses the reached pose by " << dp << " m, " << dR
-             << " rad at q = " << q.transpose();
+      return ::testing::AssertionFailure() << "FK(q) misses the reached pose by " << dp << " m, "
+                                           << dR << " rad at q = " << q.transpose();
     }
   }
   return ::testing::AssertionSuccess();
@@ -94,8 +92,7 @@ TEST(InverseKinematics, ProjectsUnreachableOrientationsToClosest) {
   for (int trial = 0; trial < 2000; ++trial) {
     const Eigen::Vector3d p =
         EndEffectorPose(model, test::RandomConfiguration(model, rng)).translation();
-    const Eigen::Quaterniond quat(rng.Gaussian(), rng.Gaussian(), rng.Gaussian(),
-                                  rng.Gaussian());
+    const Eigen::Quaterniond quat(rng.Gaussian(), rng.Gaussian(), rng.Gaussian(), rng.Gaussian());
     const Eigen::Isometry3d X = MakePose(quat.normalized().toRotationMatrix(), p);
     const IkResult ik = SolveIk(model, X);
     if (ik.status == IkStatus::kInvalidInput) FAIL() << ik.message;
@@ -127,8 +124,8 @@ TEST(InverseKinematics, ProjectsUnreachableOrientationsToClosest) {
 
 TEST(InverseKinematics, UnreachablePositionsGiveNoSolutionAndNoNaN) {
   const LynxModel model = LynxModel::Al5d();
-  const double reach = model.upper_arm_length_m() + model.forearm_length_m() +
-                       model.wrist_to_tool_m();
+  const double reach =
+      model.upper_arm_length_m() + model.forearm_length_m() + model.wrist_to_tool_m();
   RandomStream rng(3);
   for (int trial = 0; trial < 1000; ++trial) {
     // Beyond full extension from the shoulder, in any direction.
@@ -136,8 +133,7 @@ TEST(InverseKinematics, UnreachablePositionsGiveNoSolutionAndNoNaN) {
     dir.normalize();
     const Eigen::Vector3d p =
         Eigen::Vector3d(0, 0, model.base_height_m()) + dir * (reach + 0.01 + rng.Uniform01());
-    const Eigen::Quaterniond quat(rng.Gaussian(), rng.Gaussian(), rng.Gaussian(),
-                                  rng.Gaussian());
+    const Eigen::Quaterniond quat(rng.Gaussian(), rng.Gaussian(), rng.Gaussian(), rng.Gaussian());
     const IkResult ik = SolveIk(model, MakePose(quat.normalized().toRotationMatrix(), p));
     EXPECT_EQ(ik.status, IkStatus::kUnreachable);
     EXPECT_TRUE(ik.solutions.empty());

@@ -1,8 +1,8 @@
 #include "lynxstack/core/referee.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/core/geometry.h"
 
@@ -31,8 +31,8 @@ TEST(Referee, HandoutWorkedValues) {
   EXPECT_EQ(m.decided_by, DecidedBy::kScore);
 
   // A dynamic block on a static block, both white up: 3 + 15 = 18.
-  m = ScoreMatch({Layer("cube_static2", Team::kRed, 1, true),
-                  Layer("cube_dynamic1", Team::kRed, 2, true)});
+  m = ScoreMatch(
+      {Layer("cube_static2", Team::kRed, 1, true), Layer("cube_dynamic1", Team::kRed, 2, true)});
   EXPECT_EQ(m.red.score, 18);
   EXPECT_EQ(m.blocks[0].points, 3);
   EXPECT_EQ(m.blocks[1].points, 15);
@@ -107,11 +107,11 @@ TEST(Referee, SideBonusNeedsWhiteFaceWithinAcosPointNine) {
 TEST(Referee, TieBreaksInOrder) {
   // Equal scores, different max altitude: a 2-block static tower (2 + 4 = 6)
   // against three single statics (2 + 2 + 2 = 6) side by side.
-  MatchScore m = ScoreMatch({
-      Layer("cube_static1", Team::kBlue, 1, false), Layer("cube_static3", Team::kBlue, 2, false),
-      Layer("cube_static2", Team::kRed, 1, false, {-0.03, 0}),
-      Layer("cube_static4", Team::kRed, 1, false, {0.0, 0}),
-      Layer("cube_static6", Team::kRed, 1, false, {0.03, 0})});
+  MatchScore m = ScoreMatch({Layer("cube_static1", Team::kBlue, 1, false),
+                             Layer("cube_static3", Team::kBlue, 2, false),
+                             Layer("cube_static2", Team::kRed, 1, false, {-0.03, 0}),
+                             Layer("cube_static4", Team::kRed, 1, false, {0.0, 0}),
+                             Layer("cube_static6", Team::kRed, 1, false, {0.03, 0})});
   EXPECT_EQ(m.red.score, 6);
   EXPECT_EQ(m.blue.score, 6);
   EXPECT_EQ(m.winner, Winner::kBlue);
@@ -143,8 +143,8 @@ TEST(Referee, TieBreaksInOrder) {
   EXPECT_EQ(m.decided_by, DecidedBy::kSideBonusSum);
 
   // Everything equal: a strict tie (also the empty state, as in the course).
-  m = ScoreMatch({Layer("cube_static1", Team::kBlue, 1, true),
-                  Layer("cube_static2", Team::kRed, 1, true)});
+  m = ScoreMatch(
+      {Layer("cube_static1", Team::kBlue, 1, true), Layer("cube_static2", Team::kRed, 1, true)});
   EXPECT_EQ(m.winner, Winner::kTie);
   EXPECT_EQ(m.decided_by, DecidedBy::kTie);
   EXPECT_EQ(ScoreMatch({}).winner, Winner::kTie);

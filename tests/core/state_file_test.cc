@@ -1,9 +1,9 @@
 #include "lynxstack/core/state_file.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/core/block_randomizer.h"
 #include "test_utils/compare_matrices.h"
@@ -26,8 +26,8 @@ const char* kIdentityPose = "[[1,0,0,100],[0,1,0,500],[0,0,1,50],[0,0,0,1]]";
 
 std::string OneBlock(const std::string& name, const std::string& pose,
                      const std::string& units = "\"mm\"") {
-  return "{\"units\": " + units + ", \"blocks\": [{\"name\": \"" + name +
-         "\", \"pose\": " + pose + "}]}";
+  return "{\"units\": " + units + ", \"blocks\": [{\"name\": \"" + name + "\", \"pose\": " + pose +
+         "}]}";
 }
 
 TEST(StateFile, RoundTripsInBothUnits) {
@@ -77,9 +77,10 @@ TEST(StateFile, EveryBadInputNamesTheProblemAndWhere) {
             "s.json: blocks[0].pose: rotation is not orthonormal (max |R^T R - I| = 0.1)");
   EXPECT_EQ(Message(OneBlock("cube_static1", "[[-1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]")),
             "s.json: blocks[0].pose: rotation is a reflection (det < 0)");
-  const std::string two = "{\"units\": \"mm\", \"blocks\": [{\"name\": \"cube_dynamic1\", \"pose\": " +
-                          std::string(kIdentityPose) + "}, {\"name\": \"cube_dynamic1\", \"pose\": " +
-                          kIdentityPose + "}]}";
+  const std::string two =
+      "{\"units\": \"mm\", \"blocks\": [{\"name\": \"cube_dynamic1\", \"pose\": " +
+      std::string(kIdentityPose) + "}, {\"name\": \"cube_dynamic1\", \"pose\": " + kIdentityPose +
+      "}]}";
   EXPECT_EQ(Message(two), "s.json: blocks[1].name: block 'cube_dynamic1' repeated");
   // NaN is not JSON: a syntax error with its line and column.
   EXPECT_NE(Message(OneBlock("cube_static1", "[[NaN,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"))

@@ -1,8 +1,8 @@
 #include "lynxstack/estimators/cramer_rao.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/estimators/synthetic_log.h"
 
@@ -15,7 +15,8 @@ TurntableEstimate Truth() {
   t.center_m = {0.001, 0.002};
   t.height_m = 0.06;
   t.t_ref_s = 2.0;
-  t.tracks = {{"cube_dynamic1", 0.07, 0.3, 0.1}, {"cube_dynamic2", 0.05, 2.0, 0.4},
+  t.tracks = {{"cube_dynamic1", 0.07, 0.3, 0.1},
+              {"cube_dynamic2", 0.05, 2.0, 0.4},
               {"cube_dynamic3", 0.02, -1.0, 1.2}};
   return t;
 }
@@ -78,10 +79,12 @@ TEST(CramerRao, FisherInformationMatchesNumericJacobian) {
     Eigen::VectorXd r(4 * samples.size());
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const BlockTrack& t = *e.Find(samples[k].name);
-      r.segment<3>(4 * long(k)) = e.Position(t, samples[k].capture_time_s) / options.position_sigma_m;
+      r.segment<3>(4 * long(k)) =
+          e.Position(t, samples[k].capture_time_s) / options.position_sigma_m;
       // Unwrapped yaw: psi + omega dt.
-      r[4 * long(k) + 3] = (t.yaw_rad + e.omega_rad_per_s * (samples[k].capture_time_s - e.t_ref_s)) /
-                           options.yaw_sigma_rad;
+      r[4 * long(k) + 3] =
+          (t.yaw_rad + e.omega_rad_per_s * (samples[k].capture_time_s - e.t_ref_s)) /
+          options.yaw_sigma_rad;
     }
     return r;
   };

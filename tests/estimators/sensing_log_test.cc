@@ -17,11 +17,11 @@ std::string Error(const std::string& text) {
 }
 
 TEST(SensingLog, ParsesRowsCommentsAndUnits) {
-  const std::string text = std::string("# seed=3\n# true_turntable_rate_rad_per_s=0.5\n") +
-                           "qw,qx,qy,qz,name,t,x,y,z\n" +  // any column order
-                           "1,0,0,0,cube_dynamic1,0.0,60,0,60\n" +
-                           "# a comment between rows\n" +
-                           "0.7071067811865476,0,0,0.7071067811865476,cube_dynamic1,0.1,59.7,6.0,60\n";
+  const std::string text =
+      std::string("# seed=3\n# true_turntable_rate_rad_per_s=0.5\n") +
+      "qw,qx,qy,qz,name,t,x,y,z\n" +  // any column order
+      "1,0,0,0,cube_dynamic1,0.0,60,0,60\n" + "# a comment between rows\n" +
+      "0.7071067811865476,0,0,0.7071067811865476,cube_dynamic1,0.1,59.7,6.0,60\n";
   const SensingLog log = ParseSensingLog(text, "log.csv", 1e-3);
   ASSERT_EQ(log.samples.size(), 2u);
   EXPECT_EQ(log.samples[1].name, "cube_dynamic1");
@@ -56,7 +56,8 @@ TEST(SensingLog, EveryBadInputSaysWhatAndWhichLine) {
             "log.csv:4: time goes backwards for cube_dynamic1: t = -0.1 after t = 0 on line 2");
   EXPECT_EQ(Error(kHeader + std::string("0.0,cube_dynamic1,0.06,0,0.06,1,0,0\n")),
             "log.csv:2: expected 9 fields, found 8");
-  EXPECT_EQ(Error(kHeader + std::string("0.0,,0.06,0,0.06,1,0,0,0\n")), "log.csv:2: field 'name': empty");
+  EXPECT_EQ(Error(kHeader + std::string("0.0,,0.06,0,0.06,1,0,0,0\n")),
+            "log.csv:2: field 'name': empty");
   EXPECT_EQ(Error(kHeader + std::string("1e999,cube_dynamic1,0.06,0,0.06,1,0,0,0\n")),
             "log.csv:2: field 't': not finite: '1e999'");
 }

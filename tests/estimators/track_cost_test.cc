@@ -3,12 +3,12 @@
 // CauchyLoss applied sample by sample.
 #include "track_cost.h"
 
+#include <ceres/loss_function.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <ceres/loss_function.h>
-#include <gtest/gtest.h>
 
 #include "lynxstack/estimators/turntable_model.h"
 
@@ -34,8 +34,10 @@ Case RandomCase(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::normal_distribution<double> n(0.0, 1.0);
   Case c;
-  const double omega = 0.3 + 0.7 * (u(rng) + 1) / 2, cx = 0.01 * u(rng), cy = 0.01 * u(rng), h = 0.06;
-  const double r = 0.02 + 0.06 * (u(rng) + 1) / 2, phi = M_PI * u(rng), psi = 0.7 * (u(rng) + 1) / 2;
+  const double omega = 0.3 + 0.7 * (u(rng) + 1) / 2, cx = 0.01 * u(rng), cy = 0.01 * u(rng),
+               h = 0.06;
+  const double r = 0.02 + 0.06 * (u(rng) + 1) / 2, phi = M_PI * u(rng),
+               psi = 0.7 * (u(rng) + 1) / 2;
   for (int k = 0; k < 30; ++k) {
     const double dt = -0.5 + k / 30.0;
     const double a = phi + omega * dt;
@@ -45,8 +47,9 @@ Case RandomCase(std::mt19937& rng) {
                           h + 0.001 * n(rng)},
                          YawModQuarter(psi + omega * dt + 0.3 * u(rng))});
   }
-  const double p[7] = {omega + 0.01 * u(rng), cx + 0.002 * u(rng), cy + 0.002 * u(rng), h + 0.002 * u(rng),
-                       r + 0.002 * u(rng), phi + 0.02 * u(rng), psi + 0.02 * u(rng)};
+  const double p[7] = {omega + 0.01 * u(rng), cx + 0.002 * u(rng), cy + 0.002 * u(rng),
+                       h + 0.002 * u(rng),    r + 0.002 * u(rng),  phi + 0.02 * u(rng),
+                       psi + 0.02 * u(rng)};
   for (int i = 0; i < 4; ++i) c.global[i] = p[i];
   for (int i = 0; i < 3; ++i) c.block[i] = p[4 + i];
   return c;

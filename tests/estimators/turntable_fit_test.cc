@@ -1,10 +1,10 @@
 #include "lynxstack/estimators/turntable_fit.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/estimators/synthetic_log.h"
@@ -20,8 +20,8 @@ SyntheticLogSpec FiveBlocks(double omega = 0.5) {
   spec.truth.t_ref_s = 0.0;
   const double radii[] = {0.06, 0.065, 0.07, 0.055, 0.01};
   for (int i = 0; i < 5; ++i) {
-    spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, i + 1), radii[i],
-                                 i * 2 * M_PI / 5, 0.1 * i});
+    spec.truth.tracks.push_back(
+        {BlockName(BlockKind::kDynamic, i + 1), radii[i], i * 2 * M_PI / 5, 0.1 * i});
   }
   return spec;
 }
@@ -80,8 +80,8 @@ TEST(TurntableFit, CountsOutliersAndDetectsABlockLeavingTheTable) {
   EXPECT_NEAR(fit.estimate.omega_rad_per_s, 0.5, 5 * fit.omega_std_rad_per_s);
   int true_outliers = 0;
   for (std::size_t i = 0; i < log.samples.size(); ++i) {
-    const bool after_removal = log.samples[i].name == spec.truth.tracks[2].name &&
-                               log.samples[i].capture_time_s >= 6.0;
+    const bool after_removal =
+        log.samples[i].name == spec.truth.tracks[2].name && log.samples[i].capture_time_s >= 6.0;
     true_outliers += log.is_outlier[i] && !after_removal ? 1 : 0;
   }
   // A 5 cm outlier is 50 sigma: every one is caught, and no inlier is
@@ -113,7 +113,8 @@ TEST(TurntableFit, LeavesOutBlocksThatDoNotMove) {
   log.samples.insert(log.samples.end(), static_log.samples.begin(), static_log.samples.end());
   const TurntableFitResult fit = FitTurntable(log.samples);
   ASSERT_TRUE(fit.ok()) << fit.message;
-  for (const BlockFitReport& b : fit.blocks) EXPECT_EQ(b.on_table, b.name != "cube_static2") << b.name;
+  for (const BlockFitReport& b : fit.blocks)
+    EXPECT_EQ(b.on_table, b.name != "cube_static2") << b.name;
   EXPECT_NEAR(fit.estimate.omega_rad_per_s, 0.5, 5 * fit.omega_std_rad_per_s);
   // Only static blocks: nothing to fit.
   EXPECT_EQ(FitTurntable(static_log.samples).status, FitStatus::kNoMovingBlocks);

@@ -1,8 +1,8 @@
 #include "lynxstack/estimators/turntable_model.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/random_stream.h"

@@ -1,10 +1,10 @@
 #include "lynxstack/estimators/turntable_tracker.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <map>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/estimators/synthetic_log.h"
 
@@ -18,7 +18,8 @@ SyntheticLogSpec Table(double omega) {
   spec.truth.height_m = 0.06;
   const double radii[] = {0.06, 0.07, 0.05, 0.065, 0.02};
   for (int i = 0; i < 5; ++i) {
-    spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, i + 1), radii[i], 1.2 * i, 0.3 * i});
+    spec.truth.tracks.push_back(
+        {BlockName(BlockKind::kDynamic, i + 1), radii[i], 1.2 * i, 0.3 * i});
   }
   spec.duration_s = 8.0;
   return spec;

@@ -1,11 +1,11 @@
 // Full seeded matches in closed loop: what a working controller must
 // achieve, not exact scores (those are in docs/RESULTS.md, over many seeds).
 
-#include <algorithm>
+#include "lynxstack/control/match.h"
 
 #include <gtest/gtest.h>
 
-#include "lynxstack/control/match.h"
+#include <algorithm>
 
 namespace lynxstack::control {
 namespace {
@@ -29,7 +29,8 @@ MatchResult Play(std::uint64_t seed, PolicyKind red, PolicyKind blue, sim::Sensi
 }
 
 TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
-  const MatchResult r = Play(101, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  const MatchResult r =
+      Play(101, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
   const PolicyStatistics& s = r.red.stats;
   // All reachable statics and the five turntable blocks: 8 or 9 blocks.
   EXPECT_GE(r.score.red.num_blocks, 8);
@@ -50,7 +51,8 @@ TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
 // on the table and knocked off it: 187 points). Plans are now taken only
 // where the lift reaches: every block the fingers close on is lifted.
 TEST(Match, OptimalAloneLiftsEveryTurntableBlockItGrasps) {
-  const MatchResult r = Play(3, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  const MatchResult r =
+      Play(3, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
   const PolicyStatistics& s = r.red.stats;
   EXPECT_EQ(r.score.red.num_dynamic, 5);
   EXPECT_EQ(s.interceptions_succeeded, s.interceptions_closed);
@@ -58,7 +60,8 @@ TEST(Match, OptimalAloneLiftsEveryTurntableBlockItGrasps) {
 }
 
 TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
-  const MatchResult r = Play(102, PolicyKind::kSeed, PolicyKind::kNone, sim::SensingConfig::Exact());
+  const MatchResult r =
+      Play(102, PolicyKind::kSeed, PolicyKind::kNone, sim::SensingConfig::Exact());
   const PolicyStatistics& s = r.red.stats;
   EXPECT_GE(s.picks_succeeded, 3);
   EXPECT_GE(s.interceptions_succeeded, 3);
@@ -72,15 +75,18 @@ TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
 // stack the one it parked though the table stays contested: before both
 // were handled it idled from 25 s with 4 statics and no dynamic stacked.
 TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
-  const MatchResult r = Play(19, PolicyKind::kSeed, PolicyKind::kOptimal, sim::SensingConfig::Exact());
+  const MatchResult r =
+      Play(19, PolicyKind::kSeed, PolicyKind::kOptimal, sim::SensingConfig::Exact());
   EXPECT_GE(r.score.blue.num_blocks, 6);
   EXPECT_GE(r.score.blue.num_dynamic, 2);
   EXPECT_EQ(r.blue.stats.safe_holds, 0);
 }
 
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
-  const MatchResult a = Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
-  const MatchResult b = Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+  const MatchResult a =
+      Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+  const MatchResult b =
+      Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
   for (const MatchResult* r : {&a, &b}) {
     EXPECT_GE(r->score.red.num_blocks, 4);
     EXPECT_GE(r->score.blue.num_blocks, 2);
@@ -93,7 +99,8 @@ TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
   // Bit for bit: every block's final pose, every event.
   ASSERT_EQ(a.final_blocks.size(), b.final_blocks.size());
   for (std::size_t i = 0; i < a.final_blocks.size(); ++i) {
-    EXPECT_EQ(a.final_blocks[i].X_WB.matrix(), b.final_blocks[i].X_WB.matrix()) << a.final_blocks[i].name;
+    EXPECT_EQ(a.final_blocks[i].X_WB.matrix(), b.final_blocks[i].X_WB.matrix())
+        << a.final_blocks[i].name;
   }
   ASSERT_EQ(a.events.size(), b.events.size());
   for (std::size_t i = 0; i < a.events.size(); ++i) {

@@ -1,9 +1,9 @@
 // The loop closed between two modules: the simulator's camera feeds the
 // online turntable tracker, observation by observation, as a policy will.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/estimators/turntable_tracker.h"
 #include "lynxstack/sim/course_sim.h"

@@ -1,19 +1,19 @@
 #include "lynxstack/ocp/interception.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "finger_clearance.h"
 #include "interception_nlp.h"
-#include "trajectory_checks.h"
 #include "lynxstack/core/course_world.h"
-#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
 #include "test_utils/compare_matrices.h"
+#include "trajectory_checks.h"
 
 namespace lynxstack::ocp {
 namespace {
@@ -49,7 +49,8 @@ TEST(QuinticSegment, BoundaryValuesAndDerivatives) {
     EXPECT_TRUE(test::CompareMatrices(x.qdd.d_T, (xp.qdd.value - xm.qdd.value) / 2e-6, 1e-6));
     // Velocity is the time derivative of position.
     const double ds = 1e-6;
-    const JointVector dq = (s.At(sk + ds).q.value - s.At(sk - ds).q.value) / (2 * ds * s.duration_s);
+    const JointVector dq =
+        (s.At(sk + ds).q.value - s.At(sk - ds).q.value) / (2 * ds * s.duration_s);
     EXPECT_TRUE(test::CompareMatrices(x.qd.value, dq, 1e-7));
   }
 }
@@ -78,8 +79,8 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
   const double dt = 1e-3;
   JointVector q, qd;
   const test::JointLimitExcess worst = test::WorstJointLimitExcess(
-      [&plan](double t, JointVector* q_t, JointVector* qd_t) { plan.Sample(t, q_t, qd_t); }, plan.t0_s,
-      plan.t_grasp_s(), options.trajectory.acceleration_limits);
+      [&plan](double t, JointVector* q_t, JointVector* qd_t) { plan.Sample(t, q_t, qd_t); },
+      plan.t0_s, plan.t_grasp_s(), options.trajectory.acceleration_limits);
   EXPECT_LE(worst.position, 0.0);
   EXPECT_LE(worst.velocity, 0.0);
   // Keep-out over the turntable during the approach (gripper, wrist centre
@@ -97,7 +98,8 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
     plan.Sample(t, &q, &qd);
     const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
     lowest = std::min({lowest, keep_out_margin(f.X_BF[kNumArmJoints].translation()),
-                       keep_out_margin(f.X_BF[4].translation()), keep_out_margin(f.X_BF[2].translation())});
+                       keep_out_margin(f.X_BF[4].translation()),
+                       keep_out_margin(f.X_BF[2].translation())});
   }
   for (double t = plan.t_approach_s(); t <= plan.t_grasp_s(); t += dt) {
     plan.Sample(t, &q, &qd);
@@ -174,13 +176,15 @@ TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {
   const LynxModel model = LynxModel::Al5d();
   InterceptionPlanner planner(model);
   const TurntableBlockMotion block = Block(-2.4);
-  const InterceptionResult cold = planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
+  const InterceptionResult cold =
+      planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
   ASSERT_TRUE(cold.ok()) << cold.message;
   // 20 ms later, the arm where the plan put it, the rate re-estimated 1 %
   // higher and the phase 2 mrad off.
   JointVector q, qd;
   cold.plan.Sample(0.02, &q, &qd);
-  const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), 0.505, 0.06, -2.4 + 0.002, 0.3, 0.06, 0.0);
+  const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), 0.505, 0.06, -2.4 + 0.002, 0.3,
+                                     0.06, 0.0);
   const InterceptionResult warm = planner.Replan(q, qd, 0.02, updated);
   ASSERT_TRUE(warm.ok()) << warm.message;
   EXPECT_LT(warm.iterations, cold.iterations);
@@ -196,7 +200,8 @@ TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {
 // Hessians.
 TEST(InterceptionPlanner, CheckPassRefinesUntilTheTrajectoryHoldsBetweenSamples) {
   const LynxModel model = LynxModel::Al5d();
-  for (const HessianMode hessian : {HessianMode::kCentralDifferenceOfGradient, HessianMode::kLimitedMemory}) {
+  for (const HessianMode hessian :
+       {HessianMode::kCentralDifferenceOfGradient, HessianMode::kLimitedMemory}) {
     InterceptionOptions options;
     options.trajectory.samples_per_segment = 2;
     options.trajectory.hessian = hessian;
@@ -205,7 +210,8 @@ TEST(InterceptionPlanner, CheckPassRefinesUntilTheTrajectoryHoldsBetweenSamples)
     int solved = 0, refined = 0;
     for (int k = 0; k < 15; ++k) {
       const TurntableBlockMotion block({0.2, 0.2}, rng.Uniform(0.3, 1.0), rng.Uniform(0.02, 0.08),
-                                       rng.Uniform(-M_PI, M_PI), rng.Uniform(0, M_PI / 2), 0.06, 0.0);
+                                       rng.Uniform(-M_PI, M_PI), rng.Uniform(0, M_PI / 2), 0.06,
+                                       0.0);
       // At rest at q = 0, hovering over the table's near edge, or low over
       // static A beside it (the approach may have to climb over the table).
       JointVector q0 = JointVector::Zero();
@@ -238,7 +244,9 @@ TEST(InterceptionNlp, ColdStartGuessSkipsToLaterApproachDurations) {
   for (int skip = 0; skip < 10; ++skip) {
     Eigen::VectorXd x(internal::kNumVariables);
     int face = -1;
-    if (!internal::ColdStartGuess(model, options, JointVector::Zero(), 0.0, block, {}, &x, &face, skip)) break;
+    if (!internal::ColdStartGuess(model, options, JointVector::Zero(), 0.0, block, {}, &x, &face,
+                                  skip))
+      break;
     ++found;
     EXPECT_GT(x[internal::kT], previous_T) << "skip " << skip;
     EXPECT_GE(face, 0);
@@ -258,15 +266,24 @@ TEST(FingerClearance, RectangleToDiscDistances) {
   // The target itself, at the centre: 23 mm to the inner faces.
   EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o), 0.023 - r, 1e-12);
   // Beyond a finger along x_E, on both sides.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o - Eigen::Vector2d(0.05, 0)), 0.05 - 0.028 - r, 1e-12);
+  EXPECT_NEAR(
+      internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0.05, 0)),
+      0.05 - 0.028 - r, 1e-12);
+  EXPECT_NEAR(
+      internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o - Eigen::Vector2d(0.05, 0)),
+      0.05 - 0.028 - r, 1e-12);
   // In a finger's footprint: overlap by the radius.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0.025, 0.003)), -r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0,
+                                            o + Eigen::Vector2d(0.025, 0.003)),
+              -r, 1e-12);
   // Along y_E: to the finger's corner.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0, 0.03)),
-              std::hypot(0.023, 0.022) - r, 1e-12);
+  EXPECT_NEAR(
+      internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0, 0.03)),
+      std::hypot(0.023, 0.022) - r, 1e-12);
   // Turning the gripper a quarter turn swaps the two.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, M_PI / 2, o + Eigen::Vector2d(0, 0.05)), 0.05 - 0.028 - r, 1e-12);
+  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, M_PI / 2,
+                                            o + Eigen::Vector2d(0, 0.05)),
+              0.05 - 0.028 - r, 1e-12);
 }
 
 // A neighbour 26 mm outwards on the table blocks the face whose fingers
@@ -278,7 +295,8 @@ TEST(InterceptionPlanner, OpenFingersClearTheNeighbours) {
   const double phase = -2.4, radius = 0.05;
   const TurntableBlockMotion target({0.2, 0.2}, 0.5, radius, phase, phase, 0.06, 0.0);
   const TurntableBlockMotion outside({0.2, 0.2}, 0.5, radius + 0.026, phase, phase, 0.06, 0.0);
-  const InterceptionResult r = planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target, {&outside});
+  const InterceptionResult r =
+      planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target, {&outside});
   ASSERT_TRUE(r.ok()) << r.message;
   JointVector q, qd;
   double worst = 1e9;
@@ -286,21 +304,26 @@ TEST(InterceptionPlanner, OpenFingersClearTheNeighbours) {
     r.plan.Sample(t, &q, &qd);
     const Eigen::Isometry3d X = EndEffectorPose(model, q);
     const double psi = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
-    worst = std::min(worst, internal::ClearanceToOthers(model.gripper, model.gripper.open_half_width_m, X.translation(), psi, {&outside}, t));
+    worst =
+        std::min(worst, internal::ClearanceToOthers(model.gripper, model.gripper.open_half_width_m,
+                                                    X.translation(), psi, {&outside}, t));
   }
   EXPECT_GE(worst, internal::kFingerClearanceMarginM - 1e-4);
   // The fingers close tangentially: x_E across the radial direction.
   r.plan.Sample(r.plan.t_grasp_s(), &q, &qd);
   const Eigen::Isometry3d X = EndEffectorPose(model, q);
-  const Eigen::Vector2d radial = (target.Position(r.plan.t_grasp_s()).head<2>() - Eigen::Vector2d(0.2, 0.2)).normalized();
+  const Eigen::Vector2d radial =
+      (target.Position(r.plan.t_grasp_s()).head<2>() - Eigen::Vector2d(0.2, 0.2)).normalized();
   EXPECT_LT(std::abs(X.linear().col(0).head<2>().dot(radial)), 0.05);
   // Neighbours on all four sides, 26 mm off: no face clears them.
   const double dphi = 0.026 / radius;
   const TurntableBlockMotion inside({0.2, 0.2}, 0.5, radius - 0.026, phase, phase, 0.06, 0.0);
   const TurntableBlockMotion ahead({0.2, 0.2}, 0.5, radius, phase + dphi, phase + dphi, 0.06, 0.0);
   const TurntableBlockMotion behind({0.2, 0.2}, 0.5, radius, phase - dphi, phase - dphi, 0.06, 0.0);
-  EXPECT_EQ(planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target,
-                         {&outside, &inside, &ahead, &behind}).status,
+  EXPECT_EQ(planner
+                .Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target,
+                      {&outside, &inside, &ahead, &behind})
+                .status,
             InterceptionStatus::kNoStart);
 }
 

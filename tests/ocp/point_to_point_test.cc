@@ -1,8 +1,8 @@
 #include "lynxstack/ocp/point_to_point.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/cube_grasps.h"
@@ -10,8 +10,8 @@
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
-#include "trajectory_checks.h"
 #include "point_to_point_nlp.h"
+#include "trajectory_checks.h"
 
 namespace lynxstack::ocp {
 namespace {
@@ -19,11 +19,14 @@ namespace {
 // A block centre on one of red's plates, in red's base frame, `layer`
 // blocks up (0: on the plate).
 Eigen::Vector3d OnPlate(PlatformKind kind, int layer = 0) {
-  const Eigen::Vector3d top = X_WBase(Team::kRed).inverse() * FindPlatform(kind, Team::kRed).top_center_W;
+  const Eigen::Vector3d top =
+      X_WBase(Team::kRed).inverse() * FindPlatform(kind, Team::kRed).top_center_W;
   return top + Eigen::Vector3d(0, 0, course::kBlockEdgeM * (0.5 + layer));
 }
 
-Eigen::Isometry3d Down(const Eigen::Vector3d& p, double yaw) { return MakePose(TopGraspRotation(yaw), p); }
+Eigen::Isometry3d Down(const Eigen::Vector3d& p, double yaw) {
+  return MakePose(TopGraspRotation(yaw), p);
+}
 
 JointVector At(const Eigen::Isometry3d& X) {
   const IkResult ik = SolveIk(LynxModel::Al5d(), X);
@@ -66,8 +69,8 @@ void ExpectMoveHonoursItsConstraints(const PointToPointPlan& plan, const JointVe
   const double dt = 1e-3;
   JointVector q, qd;
   const test::JointLimitExcess worst = test::WorstJointLimitExcess(
-      [&plan](double t, JointVector* q_t, JointVector* qd_t) { plan.Sample(t, q_t, qd_t); }, plan.t0_s,
-      plan.t_end_s(), options.trajectory.acceleration_limits);
+      [&plan](double t, JointVector* q_t, JointVector* qd_t) { plan.Sample(t, q_t, qd_t); },
+      plan.t0_s, plan.t_end_s(), options.trajectory.acceleration_limits);
   const Eigen::Vector3d p_start = EndEffectorPose(model, q0).translation();
   double widest = 0, deepest = 1e9, lowest = 1e9;
   for (double t = plan.t0_s + dt; t <= plan.t_end_s() + 1e-12; t += dt) {
@@ -114,7 +117,8 @@ TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
       // the tower's top (its bottom 1 cm). The hover is 2 cm above the
       // target (a top grasp over the goal reaches centres up to ~0.095 m).
       {"static B onto the tower", Down(OnPlate(PlatformKind::kStaticB), -0.3),
-       Down(OnPlate(PlatformKind::kGoal, 1), 0.2), goal.z() + 0.5 * course::kBlockEdgeM + 0.02, 0.02, 1},
+       Down(OnPlate(PlatformKind::kGoal, 1), 0.2), goal.z() + 0.5 * course::kBlockEdgeM + 0.02,
+       0.02, 1},
       // Low to low, side by side: the case one quintic could not do.
       {"static A to static B", Down(OnPlate(PlatformKind::kStaticA), 0.0),
        Down(OnPlate(PlatformKind::kStaticB), 0.7), 0.085},
@@ -143,8 +147,9 @@ TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
       for (double t = r.plan.t0_s; t <= r.plan.t_end_s(); t += 1e-3) {
         r.plan.Sample(t, &q, &qd);
         // The tower's blocks, any yaw: their circumscribed radius.
-        clearance = std::min(clearance, test::ClearanceToColumn(model, q, goal_top.head<2>(),
-                                                                 0.5 * std::sqrt(2.0) * course::kBlockEdgeM, top_z));
+        clearance = std::min(
+            clearance, test::ClearanceToColumn(model, q, goal_top.head<2>(),
+                                               0.5 * std::sqrt(2.0) * course::kBlockEdgeM, top_z));
         EXPECT_GE(test::ClearanceAboveTurntable(model, q), 0.0);
       }
       EXPECT_GE(clearance, 0.0);
@@ -158,24 +163,33 @@ TEST(PointToPointPlanner, StatusesInsteadOfThrowing) {
   PointToPointPlanner planner(model);
   const JointVector q0 = At(Down(OnPlate(PlatformKind::kStaticA), 0.0));
   // Out of reach.
-  EXPECT_EQ(planner.Plan(q0, JointVector::Zero(), 0.0, Down(Eigen::Vector3d(0.8, 0.0, 0.05), 0.0)).status,
-            PlanStatus::kNoStart);
+  EXPECT_EQ(
+      planner.Plan(q0, JointVector::Zero(), 0.0, Down(Eigen::Vector3d(0.8, 0.0, 0.05), 0.0)).status,
+      PlanStatus::kNoStart);
   // A start that is not gripper-down (the zero configuration points up).
-  EXPECT_EQ(planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0,
-                         Down(OnPlate(PlatformKind::kStaticB), 0.0)).status,
+  EXPECT_EQ(planner
+                .Plan(JointVector::Zero(), JointVector::Zero(), 0.0,
+                      Down(OnPlate(PlatformKind::kStaticB), 0.0))
+                .status,
             PlanStatus::kInvalidInput);
   // A target that is not gripper-down.
-  EXPECT_EQ(planner.Plan(q0, JointVector::Zero(), 0.0, Eigen::Isometry3d(Eigen::Translation3d(0.2, 0.0, 0.1))).status,
+  EXPECT_EQ(planner
+                .Plan(q0, JointVector::Zero(), 0.0,
+                      Eigen::Isometry3d(Eigen::Translation3d(0.2, 0.0, 0.1)))
+                .status,
             PlanStatus::kInvalidInput);
   JointVector bad = q0;
   bad[2] = std::nan("");
-  EXPECT_EQ(planner.Plan(bad, JointVector::Zero(), 0.0, Down(OnPlate(PlatformKind::kStaticB), 0.0)).status,
+  EXPECT_EQ(planner.Plan(bad, JointVector::Zero(), 0.0, Down(OnPlate(PlatformKind::kStaticB), 0.0))
+                .status,
             PlanStatus::kInvalidInput);
   PointToPointOptions options;
   options.vertical_speed_m_per_s = 0.0;
   PointToPointPlanner bad_options(model, options);
-  EXPECT_EQ(bad_options.Plan(q0, JointVector::Zero(), 0.0, Down(OnPlate(PlatformKind::kStaticB), 0.0)).status,
-            PlanStatus::kInvalidInput);
+  EXPECT_EQ(
+      bad_options.Plan(q0, JointVector::Zero(), 0.0, Down(OnPlate(PlatformKind::kStaticB), 0.0))
+          .status,
+      PlanStatus::kInvalidInput);
 }
 
 }  // namespace

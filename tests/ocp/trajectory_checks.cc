@@ -1,9 +1,9 @@
 #include "trajectory_checks.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/random_stream.h"
@@ -71,8 +71,9 @@ void ExpectMaskedRowsMatch(const ocp::internal::TrajectoryNlp& nlp, std::uint64_
   EXPECT_GT(zeroed, 0);  // some block was skipped
 }
 
-JointLimitExcess WorstJointLimitExcess(const std::function<void(double, JointVector*, JointVector*)>& sample,
-                                       double t0, double t1, const JointVector& acceleration_limits) {
+JointLimitExcess WorstJointLimitExcess(
+    const std::function<void(double, JointVector*, JointVector*)>& sample, double t0, double t1,
+    const JointVector& acceleration_limits) {
   const LynxModel model = LynxModel::Al5d();
   const double dt = 1e-3;
   JointVector q, qd, qd_prev;
@@ -81,9 +82,12 @@ JointLimitExcess WorstJointLimitExcess(const std::function<void(double, JointVec
   for (double t = t0 + dt; t <= t1 + 1e-12; t += dt) {
     sample(t, &q, &qd);
     for (int i = 0; i < kNumArmJoints; ++i) {
-      worst.position = std::max({worst.position, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
-      worst.velocity = std::max(worst.velocity, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
-      worst.acceleration = std::max(worst.acceleration, std::abs(qd[i] - qd_prev[i]) / dt - acceleration_limits[i]);
+      worst.position = std::max(
+          {worst.position, q[i] - model.limits[i].upper_rad, model.limits[i].lower_rad - q[i]});
+      worst.velocity =
+          std::max(worst.velocity, std::abs(qd[i]) - model.limits[i].velocity_rad_per_s);
+      worst.acceleration =
+          std::max(worst.acceleration, std::abs(qd[i] - qd_prev[i]) / dt - acceleration_limits[i]);
     }
     qd_prev = qd;
   }
@@ -103,7 +107,8 @@ std::vector<ArmPoint> ArmVolumePoints(const LynxModel& model, const JointVector&
   capsule(f.X_BF[4].translation(), X_BE * Eigen::Vector3d(0.0, 0.0, -0.032), 0.0170);
   for (const double x : {-0.030, 0.030})
     for (const double y : {-0.012, 0.012})
-      for (const double z : {-0.042, 0.005}) points.push_back({X_BE * Eigen::Vector3d(x, y, z), 0.0});
+      for (const double z : {-0.042, 0.005})
+        points.push_back({X_BE * Eigen::Vector3d(x, y, z), 0.0});
   return points;
 }
 
@@ -118,8 +123,8 @@ double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q, dou
   return lowest;
 }
 
-double ClearanceToColumn(const LynxModel& model, const JointVector& q, const Eigen::Vector2d& center_xy,
-                         double radius_m, double top_z) {
+double ClearanceToColumn(const LynxModel& model, const JointVector& q,
+                         const Eigen::Vector2d& center_xy, double radius_m, double top_z) {
   double lowest = 1e9;
   for (const ArmPoint& a : ArmVolumePoints(model, q)) {
     const double horizontal = (a.p.head<2>() - center_xy).norm() - radius_m;

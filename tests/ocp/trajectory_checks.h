@@ -4,11 +4,10 @@
 // derivatives against central differences, and a trajectory's joint limits
 // at a fine time step.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "trajectory_nlp.h"
 
@@ -36,8 +35,9 @@ void ExpectMaskedRowsMatch(const ocp::internal::TrajectoryNlp& nlp, std::uint64_
 struct JointLimitExcess {
   double position = 0.0, velocity = 0.0, acceleration = 0.0;
 };
-JointLimitExcess WorstJointLimitExcess(const std::function<void(double, JointVector*, JointVector*)>& sample,
-                                       double t0, double t1, const JointVector& acceleration_limits);
+JointLimitExcess WorstJointLimitExcess(
+    const std::function<void(double, JointVector*, JointVector*)>& sample, double t0, double t1,
+    const JointVector& acceleration_limits);
 
 // The arm as volumes, for checks of the keep-outs the planners state for
 // points: each link from joint to joint (shoulder to elbow, elbow to wrist
@@ -64,7 +64,7 @@ double ClearanceAboveTurntable(const LynxModel& model, const JointVector& q, dou
 // The lowest clearance of the arm's volume to a vertical column (a tower:
 // xy within `radius_m` of `center_xy`, z up to `top_z`): per point the
 // larger of its horizontal and its vertical gap, less its radius.
-double ClearanceToColumn(const LynxModel& model, const JointVector& q, const Eigen::Vector2d& center_xy,
-                         double radius_m, double top_z);
+double ClearanceToColumn(const LynxModel& model, const JointVector& q,
+                         const Eigen::Vector2d& center_xy, double radius_m, double top_z);
 
 }  // namespace lynxstack::test

@@ -1,10 +1,10 @@
 #include "box_cylinder_collision.h"
 
-#include <memory>
-#include <vector>
-
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
 
 namespace lynxstack::sim::internal {
 namespace {
@@ -26,8 +26,10 @@ struct TableWorld {
   std::unique_ptr<btRigidBody> table, block;
 
   TableWorld(const btTransform& X_WB, bool cylinder_first) {
-    dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &box_cylinder);
-    dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &cylinder_box);
+    dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE,
+                                           &box_cylinder);
+    dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE,
+                                           &cylinder_box);
     world.setGravity(btVector3(0, 0, -9.81));
     cylinder_shape.setMargin(kMarginM);
     box_shape.setMargin(kMarginM);

@@ -1,17 +1,17 @@
 #include "bullet_world.h"
 
-#include <memory>
-#include <vector>
-
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <vector>
+
 namespace lynxstack::sim::internal {
 namespace {
 
-constexpr double kHalfEdgeM = 0.010;   // a course block
+constexpr double kHalfEdgeM = 0.010;  // a course block
 constexpr double kMarginM = 0.0005;
 
 // A static plate (top at z = 0) and 20 mm boxes placed on it, in the

@@ -1,16 +1,15 @@
 #include "lynxstack/sim/course_sim.h"
 
-#include <cmath>
-#include <map>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 
 #include "lynxstack/sim/arm_controller.h"
 #include "lynxstack/sim/recorders.h"
 #include "sim_test_util.h"
-
-#include <fstream>
-#include <nlohmann/json.hpp>
 
 namespace lynxstack::sim {
 namespace {
@@ -154,7 +153,8 @@ TEST(CourseSim, RejectsInvalidConfigAndNonFiniteCommands) {
   EXPECT_THROW(CourseSim{config}, std::invalid_argument);
 
   config = SimConfig{};
-  config.initial_blocks = {{"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
+  config.initial_blocks = {
+      {"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
   CourseSim sim(config);
   JointCommand bad;
   bad.q_ref[2] = std::nan("");
@@ -167,7 +167,8 @@ TEST(CourseSim, RejectsInvalidConfigAndNonFiniteCommands) {
 
 TEST(CourseSim, SetPosInterpolatesLikeTheCourse) {
   SimConfig config;
-  config.initial_blocks = {{"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
+  config.initial_blocks = {
+      {"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
   CourseSim sim(config);
   JointVector q = JointVector::Zero();
   q[0] = 1.0;  // from about 0: ceil(80 * 1.0) = 80 way-points, one per tick
@@ -215,7 +216,7 @@ TEST(ArmController, TheCourseInterface) {
   const auto [q, qd] = red.get_state();
   EXPECT_NEAR(q[0], 0.5, 0.02);
   EXPECT_EQ(q[0], std::round(q[0] * 1000) / 1000);  // rounded to 3 decimals
-  EXPECT_NEAR(q[5], 0.0, 1.0);                         // the gripper closed to g = 0
+  EXPECT_NEAR(q[5], 0.0, 1.0);                      // the gripper closed to g = 0
   EXPECT_NEAR(red.get_opponent_state().first[0], -0.2, 0.02);
   // Exact sensing: the latest poses are the truth, in mm.
   const CourseObjectState objects = red.get_object_state();

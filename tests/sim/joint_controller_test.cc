@@ -1,11 +1,11 @@
 #include "lynxstack/sim/joint_controller.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace lynxstack::sim {
 namespace {
@@ -18,7 +18,7 @@ TEST(JointController, PidTermsAndSaturation) {
   // The integral term saturates at the clamp (1 N m) but its state winds up.
   c.Reset();
   for (int k = 0; k < 1000; ++k) c.Update(0.01, 0.0, 0.0, 0.0, 0.001);  // i = 0.01 rad s
-  EXPECT_NEAR(c.Update(0.0, 0.0, 0.0, 0.0, 0.001), 1.0, 1e-12);  // 100 * 0.01 clamped to 1
+  EXPECT_NEAR(c.Update(0.0, 0.0, 0.0, 0.0, 0.001), 1.0, 1e-12);         // 100 * 0.01 clamped to 1
   // Effort limit.
   c.Reset();
   EXPECT_DOUBLE_EQ(c.Update(1.0, 0.0, 0.0, 0.0, 0.001), 10.0);
@@ -41,9 +41,9 @@ TEST(SolveImplicitEfforts, OneJointClosedForm) {
   const double dt = 0.004, qd = 0.5, a = 400.0, a0 = -3.0;
   const JointLaw law = c.Linearize(0.1, 0.0, 0.0, qd, dt);
   EXPECT_NEAR(law.u, 50 * 0.1, 1e-12);
-  const CoupledVector tau = SolveImplicitEfforts(&law, CoupledMatrix::Constant(1, 1, a),
-                                                 CoupledVector::Constant(1, a0),
-                                                 CoupledVector::Constant(1, qd), dt);
+  const CoupledVector tau =
+      SolveImplicitEfforts(&law, CoupledMatrix::Constant(1, 1, a), CoupledVector::Constant(1, a0),
+                           CoupledVector::Constant(1, qd), dt);
   const double k = 2.0 + 50.0 * dt;
   EXPECT_NEAR(tau[0], (5.0 - k * (qd + dt * a0)) / (1.0 + dt * k * a), 1e-12);
 }

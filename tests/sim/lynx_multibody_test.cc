@@ -63,8 +63,8 @@ TEST(LynxMultibody, GripperCommandMapsToFingerTravel) {
   EXPECT_NEAR(LynxMultibody::FingerTravelForCommand(-15.0), 0.030, 1e-15);
   EXPECT_NEAR(LynxMultibody::FingerTravelForCommand(-5.0), 0.035 / 1.5, 1e-15);
   for (double g = -15; g <= 30; g += 0.5) {
-    EXPECT_NEAR(LynxMultibody::CommandForFingerTravel(LynxMultibody::FingerTravelForCommand(g)),
-                g, 1e-12);
+    EXPECT_NEAR(LynxMultibody::CommandForFingerTravel(LynxMultibody::FingerTravelForCommand(g)), g,
+                1e-12);
   }
 }
 

@@ -2,13 +2,13 @@
 // if the physics were wrong. Each runs the default PhysicsConfig, the one
 // the benchmarks and matches use.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "lynxstack/core/block_randomizer.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -83,8 +83,8 @@ TEST(PhysicalValidation, DynamicBlocksRideTheTurntableFor60s) {
     if (ParseBlockName(end[i].name)->kind != BlockKind::kDynamic) continue;
     const Eigen::Vector2d p0 = start[i].X_WB.translation().head<2>();
     const Eigen::Vector2d p1 = end[i].X_WB.translation().head<2>();
-    const double lag = std::remainder(std::atan2(p0.y(), p0.x()) + turned -
-                                          std::atan2(p1.y(), p1.x()), 2 * M_PI);
+    const double lag =
+        std::remainder(std::atan2(p0.y(), p0.x()) + turned - std::atan2(p1.y(), p1.x()), 2 * M_PI);
     std::printf("%s: radial drift %.3f mm, phase lag %.4f rad\n", end[i].name.c_str(),
                 1e3 * std::abs(p1.norm() - p0.norm()), lag);
     EXPECT_LT(std::abs(p1.norm() - p0.norm()), 0.002) << end[i].name;
@@ -105,30 +105,31 @@ TEST(PhysicalValidation, DynamicBlocksRideTheTurntableFor60s) {
 // drifts under 2 mm.
 TEST(PhysicalValidation, NineBlockTowerStands60sWithAndWithoutSleeping) {
   for (const bool sleeping : {false, true})
-  for (const int seed : {9, 7, 2}) {
-    SCOPED_TRACE("tower seed " + std::to_string(seed) + (sleeping ? ", sleeping" : ""));
-    SimConfig config;
-    config.physics.allow_sleeping = sleeping;
-    RandomStream rng{std::uint64_t(seed)};
-    const Eigen::Vector3d top = FindPlatform(PlatformKind::kGoal, Team::kBlue).top_center_W;
-    std::vector<std::string> names;
-    for (int n : {1, 3, 5, 7}) names.push_back(BlockName(BlockKind::kStatic, n));
-    for (int n = 1; n <= 5; ++n) names.push_back(BlockName(BlockKind::kDynamic, n));
-    for (int k = 0; k < 9; ++k) {
-      const Eigen::Vector3d p(top.x() + rng.Uniform(-0.001, 0.001), top.y() + rng.Uniform(-0.001, 0.001),
-                              top.z() + 0.010 + 0.020 * k);
-      config.initial_blocks.push_back({names[k], MakePose(RotZ(rng.Uniform(-0.05, 0.05)), p)});
+    for (const int seed : {9, 7, 2}) {
+      SCOPED_TRACE("tower seed " + std::to_string(seed) + (sleeping ? ", sleeping" : ""));
+      SimConfig config;
+      config.physics.allow_sleeping = sleeping;
+      RandomStream rng{std::uint64_t(seed)};
+      const Eigen::Vector3d top = FindPlatform(PlatformKind::kGoal, Team::kBlue).top_center_W;
+      std::vector<std::string> names;
+      for (int n : {1, 3, 5, 7}) names.push_back(BlockName(BlockKind::kStatic, n));
+      for (int n = 1; n <= 5; ++n) names.push_back(BlockName(BlockKind::kDynamic, n));
+      for (int k = 0; k < 9; ++k) {
+        const Eigen::Vector3d p(top.x() + rng.Uniform(-0.001, 0.001),
+                                top.y() + rng.Uniform(-0.001, 0.001), top.z() + 0.010 + 0.020 * k);
+        config.initial_blocks.push_back({names[k], MakePose(RotZ(rng.Uniform(-0.05, 0.05)), p)});
+      }
+      CourseSim sim(config);
+      const Eigen::Vector3d top_start = sim.TrueBlockStates().back().X_WB.translation();
+      RunFor(sim, 60.0);
+      const std::vector<BlockState> end = sim.TrueBlockStates();
+      std::printf("tower (seed %d%s) top drift after 60 s: %.3f mm\n", seed,
+                  sleeping ? ", sleeping" : "",
+                  1e3 * (end.back().X_WB.translation() - top_start).norm());
+      EXPECT_LT((end.back().X_WB.translation() - top_start).norm(), 0.002);
+      // Every layer still counts, white faces up: the 249 maximum.
+      EXPECT_EQ(sim.Score().blue.score, 249);
     }
-    CourseSim sim(config);
-    const Eigen::Vector3d top_start = sim.TrueBlockStates().back().X_WB.translation();
-    RunFor(sim, 60.0);
-    const std::vector<BlockState> end = sim.TrueBlockStates();
-    std::printf("tower (seed %d%s) top drift after 60 s: %.3f mm\n", seed,
-                sleeping ? ", sleeping" : "", 1e3 * (end.back().X_WB.translation() - top_start).norm());
-    EXPECT_LT((end.back().X_WB.translation() - top_start).norm(), 0.002);
-    // Every layer still counts, white faces up: the 249 maximum.
-    EXPECT_EQ(sim.Score().blue.score, 249);
-  }
 }
 
 // Grasp scenario on red's static platform A: one block, the arm picks it
@@ -139,9 +140,9 @@ TEST(PhysicalValidation, NineBlockTowerStands60sWithAndWithoutSleeping) {
 // z_E friction must hold it (slip); along x_E, the squeeze axis, the block
 // rides with the two spring-driven fingers (compliance, not slip).
 struct GraspOutcome {
-  bool lifted = false;            // the block rose with the gripper (> 30 mm)
-  bool held_at_end = false;       // still between the pads at the end
-  double slip_max_m = 0.0;        // largest move along y_E, z_E
+  bool lifted = false;                // the block rose with the gripper (> 30 mm)
+  bool held_at_end = false;           // still between the pads at the end
+  double slip_max_m = 0.0;            // largest move along y_E, z_E
   double squeeze_axis_shift_m = 0.0;  // largest move along x_E
   double peak_speed_rad_per_s = 0.0;
   // At the end: the angle from the block's orientation to the nearest
@@ -165,13 +166,15 @@ GraspOutcome GraspAndSwing(double yaw_offset_rad, double height_above_centre_m,
   CourseSim sim(config);
   const double yaw = block_yaw_rad + yaw_offset_rad;
   const Eigen::Vector3d grasp_W = block_W + Eigen::Vector3d(0, 0, height_above_centre_m);
-  const JointVector q_above = IkWorld(Team::kRed, TopGraspPose(grasp_W + Eigen::Vector3d(0, 0, 0.04), yaw));
+  const JointVector q_above =
+      IkWorld(Team::kRed, TopGraspPose(grasp_W + Eigen::Vector3d(0, 0, 0.04), yaw));
   const JointVector q_grasp = IkWorld(Team::kRed, TopGraspPose(grasp_W, yaw));
   // Lift 100 mm and draw in 80 mm towards the base: the swing below then
   // passes over the turntable and its blocks.
   Eigen::Vector3d towards_base = X_WBase(Team::kRed).translation() - block_W;
   towards_base.z() = 0.0;
-  const Eigen::Vector3d lift_W = grasp_W + 0.08 * towards_base.normalized() + Eigen::Vector3d(0, 0, 0.10);
+  const Eigen::Vector3d lift_W =
+      grasp_W + 0.08 * towards_base.normalized() + Eigen::Vector3d(0, 0, 0.10);
   const JointVector q_lift = IkWorld(Team::kRed, TopGraspPose(lift_W, yaw));
   EXPECT_TRUE(q_above.allFinite() && q_grasp.allFinite() && q_lift.allFinite());
   RunFor(sim, rest_s);
@@ -246,8 +249,9 @@ GraspOutcome GraspAndSwing(double yaw_offset_rad, double height_above_centre_m,
       }
       sim.SetCommand(Team::kRed, c);
       sim.Step();
-      out.peak_speed_rad_per_s = std::max(out.peak_speed_rad_per_s,
-                                          sim.TrueArmState(Team::kRed).qd.head<3>().cwiseAbs().maxCoeff());
+      out.peak_speed_rad_per_s =
+          std::max(out.peak_speed_rad_per_s,
+                   sim.TrueArmState(Team::kRed).qd.head<3>().cwiseAbs().maxCoeff());
       const Eigen::Vector3d d = block_in_gripper() - held_E;
       out.slip_max_m = std::max(out.slip_max_m, d.tail<2>().norm());
       out.squeeze_axis_shift_m = std::max(out.squeeze_axis_shift_m, std::abs(d.x()));
@@ -270,13 +274,14 @@ GraspOutcome GraspAndSwing(double yaw_offset_rad, double height_above_centre_m,
       }
     }
   }
-  std::printf("grasp yaw offset %.2f, block yaw %.2f: slip %.2f mm, squeeze-axis shift %.2f mm, "
-              "turned %.1f deg in the grip, %.1f deg from face-aligned, peak %.2f rad/s\n",
-              yaw_offset_rad, block_yaw_rad, 1e3 * out.slip_max_m, 1e3 * out.squeeze_axis_shift_m,
-              out.rotation_slip_rad * 180 / M_PI, out.misalignment_rad * 180 / M_PI,
-              out.peak_speed_rad_per_s);
-  out.held_at_end = std::abs(p_E.x()) < 0.015 && std::abs(p_E.y()) < 0.010 &&
-                    p_E.z() > -0.035 && p_E.z() < 0.015;
+  std::printf(
+      "grasp yaw offset %.2f, block yaw %.2f: slip %.2f mm, squeeze-axis shift %.2f mm, "
+      "turned %.1f deg in the grip, %.1f deg from face-aligned, peak %.2f rad/s\n",
+      yaw_offset_rad, block_yaw_rad, 1e3 * out.slip_max_m, 1e3 * out.squeeze_axis_shift_m,
+      out.rotation_slip_rad * 180 / M_PI, out.misalignment_rad * 180 / M_PI,
+      out.peak_speed_rad_per_s);
+  out.held_at_end =
+      std::abs(p_E.x()) < 0.015 && std::abs(p_E.y()) < 0.010 && p_E.z() > -0.035 && p_E.z() < 0.015;
   return out;
 }
 
@@ -285,29 +290,29 @@ TEST(PhysicalValidation, SqueezedBlockStaysInTheGripperAtVelocityLimits) {
   // the arm changes which pad the solver meets first and how the swing
   // loads the grip, and the slip and twist vary with it.
   for (int k = 0; k < 12; ++k) {
-  const double block_yaw = 0.125 * k;
-  SCOPED_TRACE("block yaw " + std::to_string(block_yaw));
-  const GraspOutcome g = GraspAndSwing(0.0, 0.0, block_yaw);
-  // A joint reached its velocity limit (joint 1: 3.67 rad/s; 2 %% short
-  // allowed for tracking).
-  EXPECT_GT(g.peak_speed_rad_per_s, 0.98 * 3.67);
-  EXPECT_TRUE(g.lifted);
-  EXPECT_TRUE(g.held_at_end);
-  // Held: it slides less than 2 mm along the pads through the swings. Along
-  // the squeeze axis the fingers give: 2 P delta = (2 m_finger + m_block) a,
-  // about 6 mm at 6 m/s^2; it is recorded, not bounded.
-  EXPECT_LT(g.slip_max_m, 0.002);
-  // ...and turns less than 3 degrees in it, about the squeeze axis: the
-  // pads' friction holds the block (DISABLED_GripOver48Yaws: median 0.66,
-  // p90 1.35, at most 1.89 degrees; at most 2.05 at the previous session's
-  // defaults, 2.7 in an intermediate build: the twist is sensitive to the
-  // solver's row order, so the bound is not set at the lucky end; up to 5.6
-  // degrees at 1 ms before the friction anchors). A 3 degree turn moves a
-  // corner 0.5 mm. How well the block was aligned at the lift, a matter of
-  // the grasp, is recorded.
-  EXPECT_LT(g.rotation_slip_rad, 3.0 * M_PI / 180.0);
-  ::testing::Test::RecordProperty("misalignment_rad", std::to_string(g.misalignment_rad));
-  ::testing::Test::RecordProperty("squeeze_axis_shift_m", std::to_string(g.squeeze_axis_shift_m));
+    const double block_yaw = 0.125 * k;
+    SCOPED_TRACE("block yaw " + std::to_string(block_yaw));
+    const GraspOutcome g = GraspAndSwing(0.0, 0.0, block_yaw);
+    // A joint reached its velocity limit (joint 1: 3.67 rad/s; 2 %% short
+    // allowed for tracking).
+    EXPECT_GT(g.peak_speed_rad_per_s, 0.98 * 3.67);
+    EXPECT_TRUE(g.lifted);
+    EXPECT_TRUE(g.held_at_end);
+    // Held: it slides less than 2 mm along the pads through the swings. Along
+    // the squeeze axis the fingers give: 2 P delta = (2 m_finger + m_block) a,
+    // about 6 mm at 6 m/s^2; it is recorded, not bounded.
+    EXPECT_LT(g.slip_max_m, 0.002);
+    // ...and turns less than 3 degrees in it, about the squeeze axis: the
+    // pads' friction holds the block (DISABLED_GripOver48Yaws: median 0.66,
+    // p90 1.35, at most 1.89 degrees; at most 2.05 at the previous session's
+    // defaults, 2.7 in an intermediate build: the twist is sensitive to the
+    // solver's row order, so the bound is not set at the lucky end; up to 5.6
+    // degrees at 1 ms before the friction anchors). A 3 degree turn moves a
+    // corner 0.5 mm. How well the block was aligned at the lift, a matter of
+    // the grasp, is recorded.
+    EXPECT_LT(g.rotation_slip_rad, 3.0 * M_PI / 180.0);
+    ::testing::Test::RecordProperty("misalignment_rad", std::to_string(g.misalignment_rad));
+    ::testing::Test::RecordProperty("squeeze_axis_shift_m", std::to_string(g.squeeze_axis_shift_m));
   }
 }
 
@@ -368,10 +373,11 @@ TEST(PhysicalValidation, DISABLED_GripOver48Yaws) {
     }
     std::sort(slip_mm.begin(), slip_mm.end());
     std::sort(turn_deg.begin(), turn_deg.end());
-    std::printf("%s, 48 yaws: slip median %.2f, p90 %.2f, max %.2f mm; turned median %.2f, p90 %.2f, "
-                "max %.2f deg\n",
-                anchors ? "anchored" : "no anchors", slip_mm[n / 2], slip_mm[n * 9 / 10],
-                slip_mm[n - 1], turn_deg[n / 2], turn_deg[n * 9 / 10], turn_deg[n - 1]);
+    std::printf(
+        "%s, 48 yaws: slip median %.2f, p90 %.2f, max %.2f mm; turned median %.2f, p90 %.2f, "
+        "max %.2f deg\n",
+        anchors ? "anchored" : "no anchors", slip_mm[n / 2], slip_mm[n * 9 / 10], slip_mm[n - 1],
+        turn_deg[n / 2], turn_deg[n * 9 / 10], turn_deg[n - 1]);
   }
 }
 
@@ -445,7 +451,8 @@ struct StepResponse {
 std::vector<double> StepTrajectory(int joint, double target, const PhysicsConfig& physics) {
   SimConfig config;
   config.physics = physics;
-  config.initial_blocks = {{"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
+  config.initial_blocks = {
+      {"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
   CourseSim sim(config);
   RunFor(sim, 1.0);
   std::vector<double> q{sim.TrueArmState(Team::kRed).q[joint]};
@@ -480,8 +487,9 @@ StepResponse StepJoint(int joint, double target) {
   ::testing::Test::RecordProperty(name + "_rise_10_90_s", std::to_string(r.rise_10_90_s));
   ::testing::Test::RecordProperty(name + "_overshoot", std::to_string(r.overshoot));
   ::testing::Test::RecordProperty(name + "_final_error_rad", std::to_string(r.final_error));
-  std::printf("%s step to %.2f rad: rise 10-90 %.3f s, overshoot %.1f %%, error after 10 s %.4f rad\n",
-              name.c_str(), target, r.rise_10_90_s, 100 * r.overshoot, r.final_error);
+  std::printf(
+      "%s step to %.2f rad: rise 10-90 %.3f s, overshoot %.1f %%, error after 10 s %.4f rad\n",
+      name.c_str(), target, r.rise_10_90_s, 100 * r.overshoot, r.final_error);
   return r;
 }
 
@@ -531,8 +539,10 @@ TEST(PhysicalValidation, StepResponsesMatchAHalfMillisecondReference) {
       err_fast = std::max(err_fast, std::abs(fast[k] - ref[k]) / std::abs(target));
       err_explicit = std::max(err_explicit, std::abs(expl[k] - ref[k]) / std::abs(target));
     }
-    std::printf("joint%d step: largest deviation from the 0.5 ms reference %.2f %% "
-                "(explicit laws at 1 ms: %.2f %%)\n", joint + 1, 100 * err_fast, 100 * err_explicit);
+    std::printf(
+        "joint%d step: largest deviation from the 0.5 ms reference %.2f %% "
+        "(explicit laws at 1 ms: %.2f %%)\n",
+        joint + 1, 100 * err_fast, 100 * err_explicit);
     EXPECT_LT(err_fast, 0.03) << "joint " << joint + 1;
   }
 }
@@ -540,7 +550,8 @@ TEST(PhysicalValidation, StepResponsesMatchAHalfMillisecondReference) {
 // Both grippers driven to the turntable's centre meet there.
 TEST(PhysicalValidation, ArmsDrivenIntoEachOtherCollide) {
   SimConfig config;
-  config.initial_blocks = {{"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
+  config.initial_blocks = {
+      {"cube_static1", MakePose(Eigen::Matrix3d::Identity(), {-0.1, 0.25, 0.01})}};
   CourseSim sim(config);
   RunFor(sim, 0.5);
   EXPECT_FALSE(sim.IsCollided(Team::kRed));

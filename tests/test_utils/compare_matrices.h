@@ -3,21 +3,19 @@
 // CompareMatrices(a, b, tol): an AssertionResult that, on failure, prints both
 // matrices and the worst entry (after Drake's CompareMatrices).
 
-#include <sstream>
+#include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <gtest/gtest.h>
+#include <sstream>
 
 namespace lynxstack::test {
 
 template <typename DerivedA, typename DerivedB>
 ::testing::AssertionResult CompareMatrices(const Eigen::MatrixBase<DerivedA>& a,
-                                           const Eigen::MatrixBase<DerivedB>& b,
-                                           double tolerance) {
+                                           const Eigen::MatrixBase<DerivedB>& b, double tolerance) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) {
-    return ::testing::AssertionFailure()
-           << "size mismatch: " << a.rows() << "x" << a.cols() << " vs "
-           << b.rows() << "x" << b.cols();
+    return ::testing::AssertionFailure() << "size mismatch: " << a.rows() << "x" << a.cols()
+                                         << " vs " << b.rows() << "x" << b.cols();
   }
   double worst = 0.0;
   Eigen::Index wr = 0, wc = 0;
@@ -34,9 +32,11 @@ template <typename DerivedA, typename DerivedB>
   if (worst <= tolerance) return ::testing::AssertionSuccess();
   std::ostringstream out;
   out.precision(17);
-  out << "worst entry (" << wr << ", " << wc << "): " << a(wr, wc) << " vs "
-      << b(wr, wc) << ", |diff| = " << worst << " > " << tolerance << "\n"
-      << "a =\n" << a << "\nb =\n" << b;
+  out << "worst entry (" << wr << ", " << wc << "): " << a(wr, wc) << " vs " << b(wr, wc)
+      << ", |diff| = " << worst << " > " << tolerance << "\n"
+      << "a =\n"
+      << a << "\nb =\n"
+      << b;
   return ::testing::AssertionFailure() << out.str();
 }
 

@@ -5,10 +5,9 @@
 // than now by the sensing latency, and are compared with where the gripper
 // was then.
 
+#include <Eigen/Geometry>
 #include <deque>
 #include <utility>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/core/lynx_model.h"
 

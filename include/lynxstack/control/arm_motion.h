@@ -6,10 +6,9 @@
 // path's desired state now), not from the measurement, so the reference
 // stays smooth when a skill changes its mind.
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/control/clearance.h"
 #include "lynxstack/control/joint_path.h"
@@ -30,8 +29,9 @@ struct MotionLimits {
 // MoveLine's knots: n + 1 configurations from q0 (the first) along the
 // straight line to X_BE_end, each by IK nearest the one before; false if a
 // knot has no solution within max_orientation_error_rad.
-bool StraightLineKnots(const LynxModel& model, const JointVector& q0, const Eigen::Isometry3d& X_BE_end,
-                       int n, double max_orientation_error_rad, std::vector<JointVector>* knots);
+bool StraightLineKnots(const LynxModel& model, const JointVector& q0,
+                       const Eigen::Isometry3d& X_BE_end, int n, double max_orientation_error_rad,
+                       std::vector<JointVector>* knots);
 
 class ArmMotion {
  public:

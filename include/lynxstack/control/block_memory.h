@@ -5,11 +5,10 @@
 // course (its own platforms, the turntable, its goal, its gripper). Built
 // from Observations only; the simulator's truth is not reachable from here.
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/control/arm_history.h"
 #include "lynxstack/core/course_world.h"
@@ -22,10 +21,10 @@ enum class BlockPlace {
   kOwnStaticA,
   kOwnStaticB,
   kTurntable,
-  kOwnGoal,      // inside the own goal's scoring box (z > 40 mm)
-  kHeld,         // between the own fingers
-  kElsewhere,    // anywhere else in play (the opponent's side, in the air, ...)
-  kGone,         // fell out of play, or not seen for longer than gone_after_s
+  kOwnGoal,    // inside the own goal's scoring box (z > 40 mm)
+  kHeld,       // between the own fingers
+  kElsewhere,  // anywhere else in play (the opponent's side, in the air, ...)
+  kGone,       // fell out of play, or not seen for longer than gone_after_s
 };
 
 const char* ToString(BlockPlace place);
@@ -55,9 +54,9 @@ struct RememberedBlock {
 };
 
 struct BlockMemoryOptions {
-  double gone_after_s = 1.0;        // unseen this long: gone
-  double held_distance_m = 0.015;   // centre this close to the gripper centre: held
-  double platform_margin_m = 0.005; // beyond a plate's edge and still on it
+  double gone_after_s = 1.0;         // unseen this long: gone
+  double held_distance_m = 0.015;    // centre this close to the gripper centre: held
+  double platform_margin_m = 0.005;  // beyond a plate's edge and still on it
   // Resting blocks: samples within 3 mm of the mean join it, the last 25
   // (1.3 mm a sample on the camera preset, 0.25 mm averaged). Held blocks
   // settle between the fingers after a grasp (they centre themselves as the

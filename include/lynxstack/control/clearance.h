@@ -8,9 +8,8 @@
 // a margin. Blocks, the tower and the turntable's blocks are columns; the
 // plates are too low to matter above them.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "lynxstack/control/joint_path.h"
 #include "lynxstack/core/lynx_model.h"

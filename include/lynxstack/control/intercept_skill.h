@@ -22,17 +22,17 @@
 namespace lynxstack::control {
 
 struct InterceptOptions {
-  double replan_tolerance_m = 0.002;   // the predicted grasp moved this far
+  double replan_tolerance_m = 0.002;  // the predicted grasp moved this far
   double replan_min_interval_s = 0.1;
   int max_replans = 8;
-  double replan_cutoff_s = 0.05;       // no re-plan later than this before the descent
-  double abort_deviation_m = 0.008;    // a prediction this far off with no new plan: give up
+  double replan_cutoff_s = 0.05;     // no re-plan later than this before the descent
+  double abort_deviation_m = 0.008;  // a prediction this far off with no new plan: give up
   double squeeze_mm = -15.0;
   double open_mm = 30.0;
   double lift_height_m = 0.05;
   double lift_duration_s = 0.3;
   double verify_timeout_s = 0.3;
-  double min_lifted_height_m = 0.02;   // above the table's blocks' centres
+  double min_lifted_height_m = 0.02;  // above the table's blocks' centres
   // The opponent's arm (OpponentView, now or where its joints are heading):
   // no plan whose grasp is this close to it, and an approach it comes this
   // close to (the gripper or the grasp) is abandoned, as is one that touched
@@ -66,7 +66,8 @@ class InterceptSkill : public Skill {
  private:
   enum class Phase { kPlan, kLiftFirst, kApproach, kCoMove, kLift, kVerify };
   // The lift's end from the co-moving grasp's end, pulled towards the base.
-  Eigen::Isometry3d LiftTarget(const LynxModel& model, const JointVector& q_end, double pull_m) const;
+  Eigen::Isometry3d LiftTarget(const LynxModel& model, const JointVector& q_end,
+                               double pull_m) const;
   // Whether a straight lift (any pull) has IK from where the plan ends.
   bool LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const;
   // Plans (cold or warm) from the arm's reference at t; records the time.

@@ -20,14 +20,14 @@
 namespace lynxstack::control {
 
 struct MatchPlanInputs {
-  int tower_blocks = 0;       // already stacked
-  int statics_left = 0;       // reachable statics not stacked
-  int dynamics_left = 0;      // on the table
+  int tower_blocks = 0;   // already stacked
+  int statics_left = 0;   // reachable statics not stacked
+  int dynamics_left = 0;  // on the table
   double time_left_s = 60.0;
-  double static_cycle_s = 2.8;   // pick and place, measured (docs/RESULTS.md)
+  double static_cycle_s = 2.8;  // pick and place, measured (docs/RESULTS.md)
   double dynamic_cycle_s = 3.8;
   double opponent_take_rate_per_s = 0.0;
-  double expected_static_bonus = 0.5;   // the chance of a white face up
+  double expected_static_bonus = 0.5;  // the chance of a white face up
   double expected_dynamic_bonus = 0.6;
   // What a turntable block is worth to the opponent if it takes it instead
   // (zero when it does not play): about V (2 k + S) at its tower's layers 3
@@ -36,8 +36,8 @@ struct MatchPlanInputs {
 };
 
 struct MatchPlanChoice {
-  int statics_first = 0;          // statics to place before the dynamic blocks
-  double expected_points = 0.0;   // added by the rest of the match, denial included
+  int statics_first = 0;         // statics to place before the dynamic blocks
+  double expected_points = 0.0;  // added by the rest of the match, denial included
 };
 
 MatchPlanChoice ChooseOrder(const MatchPlanInputs& in);

@@ -14,18 +14,18 @@ namespace lynxstack::control {
 
 struct TeamSummary {
   int score = 0;
-  int blocks = 0;         // in the goal box
+  int blocks = 0;  // in the goal box
   int static_blocks = 0;
   int dynamic_blocks = 0;
-  int white_up = 0;       // side bonuses
+  int white_up = 0;  // side bonuses
   int max_altitude_mm = 0;
   // No block fell off a tower: the goal's blocks form straight stacks
   // (every centre within 5 mm of a layer's height, on the plate or within
   // half an edge of a block one layer below), no more stacks than the
   // policy began towers. A tower of 0 or 1 blocks stands.
   bool tower_standing = true;
-  double last_place_s = 0.0;   // when the last successful place ended
-  double longest_idle_s = 0.0; // between two skills
+  double last_place_s = 0.0;    // when the last successful place ended
+  double longest_idle_s = 0.0;  // between two skills
   PolicyStatistics stats;
 };
 
@@ -41,6 +41,7 @@ struct MatchSummary {
 MatchSummary Summarise(std::uint64_t seed, const MatchResult& r);
 
 // Plays options with seeds first..last (inclusive), in order.
-std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first, std::uint64_t last);
+std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first,
+                                      std::uint64_t last);
 
 }  // namespace lynxstack::control

@@ -6,9 +6,8 @@
 // (its joints run on at their observed velocities for a moment), whether it
 // plays at all, and how fast it takes turntable blocks.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "lynxstack/control/block_memory.h"
 #include "lynxstack/core/lynx_model.h"

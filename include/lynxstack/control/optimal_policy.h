@@ -7,9 +7,9 @@
 // controller", says how it decides.
 
 #include <map>
-#include <set>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,7 +39,7 @@ struct OptimalPolicyOptions {
   double opponent_clearance_m = 0.10;
   double opponent_reach_z_m = 0.16;
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
-  double opponent_watch_s = 0.1;  // the first decision waits this long
+  double opponent_watch_s = 0.1;             // the first decision waits this long
   // While the opponent races for the turntable's blocks, set the ones taken
   // down on the own platforms (parking.h) and stack them when it is empty.
   bool park_when_contested = true;
@@ -84,7 +84,8 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> DecidePick(SkillContext& ctx, bool parked_in_race = false);
   // On the present tower; no_placement: some block could be taken but not
   // placed there.
-  std::unique_ptr<Skill> DecidePickForTower(SkillContext& ctx, bool parked_in_race, bool* no_placement);
+  std::unique_ptr<Skill> DecidePickForTower(SkillContext& ctx, bool parked_in_race,
+                                            bool* no_placement);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
   std::unique_ptr<Skill> MoveToReady(SkillContext& ctx);
@@ -106,10 +107,10 @@ class OptimalPolicy final : public SkillPolicy {
   TowerView tower_;
   std::vector<Column> tower_keep_clear_;  // the goal's blocks not on tower_
   PlaceOptions tower_place_options_;      // placing on it: from above those
-  int place_failures_ = 0;  // of the block held
-  int statics_reachable_ = 0;  // own statics with a top grasp, at the last decision
-  bool retreat_ = false;       // back off before the next decision
-  bool at_ready_ = false;      // moved to wait over the table
+  int place_failures_ = 0;                // of the block held
+  int statics_reachable_ = 0;             // own statics with a top grasp, at the last decision
+  bool retreat_ = false;                  // back off before the next decision
+  bool at_ready_ = false;                 // moved to wait over the table
   double race_wait_since_s_ = -1.0;
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;

@@ -14,10 +14,9 @@
 // with +y_E at its white face and placed with the stacking grip, white face
 // up (grasp_geometry.h).
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/control/block_memory.h"
 #include "lynxstack/control/place_skill.h"

@@ -6,10 +6,9 @@
 // is seen between the fingers (where the gripper was when the frame was
 // captured) and above where it was.
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/control/clearance.h"
 #include "lynxstack/control/skill.h"
@@ -17,14 +16,14 @@
 namespace lynxstack::control {
 
 struct PickOptions {
-  double hover_height_m = 0.04;     // above the grasp
+  double hover_height_m = 0.04;  // above the grasp
   double descend_duration_s = 0.25;
-  double squeeze_mm = -15.0;        // gripper command while holding
+  double squeeze_mm = -15.0;  // gripper command while holding
   double open_mm = 30.0;
   double close_duration_s = 0.2;
   double lift_height_m = 0.05;
   double lift_duration_s = 0.25;
-  double verify_timeout_s = 0.3;    // after the lift, for the sensing latency
+  double verify_timeout_s = 0.3;  // after the lift, for the sensing latency
   double clearance_margin_m = 0.01;
   MotionLimits limits;
 };
@@ -87,11 +86,11 @@ class TopPickSkill : public PlatformPickSkill {
 // 35 degrees, where the squeeze on its edges jams it: docs/ARCHITECTURE.md).
 // The block keeps its up face: white up stays up under the stacking grip.
 struct SidePickOptions {
-  double standoff_m = 0.05;         // the point short of the block, along the approach
-  double above_m = 0.04;            // the way-point above that
-  double grasp_raise_m = 0.004;     // above the block's centre: the palm clears the plate
+  double standoff_m = 0.05;      // the point short of the block, along the approach
+  double above_m = 0.04;         // the way-point above that
+  double grasp_raise_m = 0.004;  // above the block's centre: the palm clears the plate
   double move_in_duration_s = 0.4;
-  PickOptions pick;                 // squeeze, lift, verify
+  PickOptions pick;  // squeeze, lift, verify
 };
 
 // Whether a block centred at p_B lies in the way of a side pick of the

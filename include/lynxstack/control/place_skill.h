@@ -8,9 +8,8 @@
 // target. Success is judged from the sensing: after the release the block
 // is seen in the goal, where it was put.
 
-#include <vector>
-
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "lynxstack/control/clearance.h"
 #include "lynxstack/control/skill.h"
@@ -20,7 +19,7 @@ namespace lynxstack::control {
 struct PlaceOptions {
   double approach_height_m = 0.03;  // the block's centre above the target
   double descend_duration_s = 0.25;
-  double release_gap_m = 0.001;     // the block's bottom above the top it lands on
+  double release_gap_m = 0.001;  // the block's bottom above the top it lands on
   double open_mm = 30.0;
   double release_duration_s = 0.15;
   double retreat_height_m = 0.04;
@@ -28,8 +27,8 @@ struct PlaceOptions {
   double retreat_duration_s = 0.2;
   double verify_timeout_s = 0.3;
   double placed_tolerance_m = 0.006;  // seen within this of the target
-  double retarget_m = 0.0005;  // the descent follows the held block's offset past this
-  double max_retarget_m = 0.003;  // ... by at most this much
+  double retarget_m = 0.0005;         // the descent follows the held block's offset past this
+  double max_retarget_m = 0.003;      // ... by at most this much
   // Where the block must be seen after the release: the own goal (on the
   // tower), or a static platform (set down there for later).
   BlockPlace expected_place = BlockPlace::kOwnGoal;
@@ -43,8 +42,8 @@ class PlaceSkill : public Skill {
   // gripper's rotation there, or the stacking grip (placement.h:
   // GripperPoseForBlock); obstacles to keep clear of on the way.
   PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
-             const Eigen::Matrix3d& R_BE_place, bool stacking_grip,
-             std::vector<Column> obstacles, const PlaceOptions& options = {});
+             const Eigen::Matrix3d& R_BE_place, bool stacking_grip, std::vector<Column> obstacles,
+             const PlaceOptions& options = {});
   const char* name() const override { return "place"; }
   SkillStatus Step(SkillContext& ctx) override;
   // The gripper pose that puts the block at the target.

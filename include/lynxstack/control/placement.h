@@ -5,10 +5,9 @@
 // (grasp_geometry.h), whichever is reachable with its approach point and
 // leaves the white face up, else whichever is reachable.
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/control/clearance.h"
 #include "lynxstack/core/lynx_model.h"
@@ -40,12 +39,9 @@ Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
 // vertical) is not taken, nor one that enters a keep_clear column (another
 // tower) anywhere on the straight descent from the approach point to the
 // release, the held block included. nullopt if no grip reaches.
-std::optional<PlacementChoice> ChoosePlacement(const LynxModel& model,
-                                               const Eigen::Isometry3d& X_EC,
-                                               const Eigen::Vector3d& p_B_target,
-                                               double release_gap_m, double approach_height_m,
-                                               const JointVector& q_reference,
-                                               const Eigen::Vector3d& plate_center_B,
-                                               const std::vector<Column>& keep_clear = {});
+std::optional<PlacementChoice> ChoosePlacement(
+    const LynxModel& model, const Eigen::Isometry3d& X_EC, const Eigen::Vector3d& p_B_target,
+    double release_gap_m, double approach_height_m, const JointVector& q_reference,
+    const Eigen::Vector3d& plate_center_B, const std::vector<Column>& keep_clear = {});
 
 }  // namespace lynxstack::control

@@ -48,15 +48,16 @@ struct SeedPolicyOptions {
   double theta_ub1_rad = 4.4;
   double theta_lb2_rad = 2.6;
   double r_max_m = 0.025;
-  double t_future_s = 0.2;             // 1.3.2's look-ahead
-  double rate_baseline_s = 0.3;        // the rate from the yaw turned over this long
+  double t_future_s = 0.2;       // 1.3.2's look-ahead
+  double rate_baseline_s = 0.3;  // the rate from the yaw turned over this long
   JointVector q_ready = (JointVector() << 1.0, 0.0, 0.0, 0.0, 0.0).finished();
-  double ready_gripper_mm = 30.0;      // the report's 15 leaves 3 mm a side: fingers land on the block here
-  double dynamic_hover_m = 0.03;       // the first way-point above the predicted grasp
-  double reached_rad = 0.05;           // ||q - q_target|| for "there" (1.3.2's L2 norm)
+  double ready_gripper_mm =
+      30.0;  // the report's 15 leaves 3 mm a side: fingers land on the block here
+  double dynamic_hover_m = 0.03;  // the first way-point above the predicted grasp
+  double reached_rad = 0.05;      // ||q - q_target|| for "there" (1.3.2's L2 norm)
   double grasp_reached_rad = 0.03;
   double command_timeout_s = 2.0;
-  double static_hover_m = 0.04;        // 1.2.2
+  double static_hover_m = 0.04;  // 1.2.2
   // The course's PID leaves the arm sagging under gravity (its integral term
   // is clamped); the report tuned its targets by hand in Gazebo, these are
   // the sags measured here at each kind of target (docs/RESULTS.md): the
@@ -69,12 +70,12 @@ struct SeedPolicyOptions {
   double close_mm = -5.0;
   double open_mm = 30.0;
   double close_wait_s = 0.4;
-  double dynamic_lift_m = 0.03;        // 1.3.3
-  double stack_above_m = 0.005;        // 1.4: first above the stack, then
-  double stack_release_m = 0.0005;     // ... this far above it
-  double stack_travel_m = 0.04;        // arriving this far above the release
-  double first_travel_m = 0.02;        // ... for the first block, gripper down
-  double stack_depart_m = 0.07;        // leaving this far up (and back, in the stacking grip)
+  double dynamic_lift_m = 0.03;     // 1.3.3
+  double stack_above_m = 0.005;     // 1.4: first above the stack, then
+  double stack_release_m = 0.0005;  // ... this far above it
+  double stack_travel_m = 0.04;     // arriving this far above the release
+  double first_travel_m = 0.02;     // ... for the first block, gripper down
+  double stack_depart_m = 0.07;     // leaving this far up (and back, in the stacking grip)
   // 1.1.2's moves, each case at its own speed (rad/s on the farthest
   // joint): free moves and carries as set_pos() way-points at a tuned speed
   // (the course's command() steps whip the arm at its effort limits and fling
@@ -82,7 +83,7 @@ struct SeedPolicyOptions {
   double free_speed_rad_per_s = 2.5;
   double carry_speed_rad_per_s = 1.5;
   double careful_speed_rad_per_s = 0.625;
-  double lifted_m = 0.015;             // the pick's height check
+  double lifted_m = 0.015;  // the pick's height check
 };
 
 class SeedPolicy final : public SkillPolicy {

@@ -5,10 +5,9 @@
 // arm is there (the report's command() with its sleep timers), Interpolate
 // is the course's set_pos() from the measured configuration.
 
+#include <Eigen/Geometry>
 #include <functional>
 #include <string>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/control/seed_policy.h"
 #include "lynxstack/control/skill.h"

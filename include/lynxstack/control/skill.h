@@ -53,5 +53,4 @@ class Skill {
   std::string failure_;
 };
 
-
 }  // namespace lynxstack::control

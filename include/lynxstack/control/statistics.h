@@ -31,15 +31,16 @@ struct PolicyStatistics {
   int interceptions_succeeded = 0;
   int places_attempted = 0;
   int places_succeeded = 0;
-  int drops = 0;            // a held block stopped following the gripper
-  int towers_toppled = 0;   // the own towers, as sensed, lost blocks they had (not taken by the policy)
-  int towers_started = 0;   // towers begun beside the first (the first would not carry more)
+  int drops = 0;  // a held block stopped following the gripper
+  int towers_toppled =
+      0;  // the own towers, as sensed, lost blocks they had (not taken by the policy)
+  int towers_started = 0;  // towers begun beside the first (the first would not carry more)
   int regrasps = 0;
-  int collisions = 0;       // backed off after is_collided
-  int skill_failures = 0;   // every failed skill (each led to a re-decision)
+  int collisions = 0;      // backed off after is_collided
+  int skill_failures = 0;  // every failed skill (each led to a re-decision)
   int estimator_updates = 0;
   int planner_failures = 0;
-  int safe_holds = 0;       // commands replaced by a hold (non-finite)
+  int safe_holds = 0;                    // commands replaced by a hold (non-finite)
   std::vector<double> planner_solve_ms;  // every planner solve
   std::vector<double> estimator_update_ms;
   // Each successful place: how far from its target the block was seen

@@ -4,22 +4,21 @@
 // bottom to top, the top block's centre (where the next block goes: the
 // seed report's 3.1.1), and how far the stack leans.
 
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 #include "lynxstack/control/block_memory.h"
 
 namespace lynxstack::control {
 
 struct TowerView {
-  std::vector<std::string> blocks;  // bottom to top
+  std::vector<std::string> blocks;                     // bottom to top
   Eigen::Vector3d top_B = Eigen::Vector3d::Zero();     // the top block's centre
   Eigen::Vector3d bottom_B = Eigen::Vector3d::Zero();  // the bottom block's centre
   Eigen::Vector3d next_B = Eigen::Vector3d::Zero();    // where the next block's centre goes
-  int next_layer = 1;  // 1 on the plate
+  int next_layer = 1;                                  // 1 on the plate
   // The top block's centre from the bottom one's, horizontally (m).
   double lean_m = 0.0;
   // The blocks bottom to top: averaged centres, latest rotations.

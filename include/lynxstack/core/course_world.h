@@ -5,12 +5,11 @@
 // the course's world file, z up). Each robot's base frame is named by team:
 // X_WBase(kBlue) is the pose of blue's base in W.
 
+#include <Eigen/Geometry>
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 namespace lynxstack {
 

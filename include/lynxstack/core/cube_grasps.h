@@ -18,10 +18,9 @@
 // turned 45 degrees to the approach would close on its edges (the diagonal
 // grip of the seed report) and is misaligned by pi/4.
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/core/lynx_model.h"
 
@@ -57,8 +56,7 @@ Eigen::Matrix3d TopGraspRotation(double yaw_rad);
 // Every reachable, aligned grasp of the cube whose pose in the base frame is
 // X_BC, one entry per (grasp, IK solution): top grasps first, then side
 // grasps, each kind sorted by distance to q_reference. Empty if none.
-std::vector<CubeGrasp> FeasibleCubeGrasps(const LynxModel& model,
-                                          const Eigen::Isometry3d& X_BC,
+std::vector<CubeGrasp> FeasibleCubeGrasps(const LynxModel& model, const Eigen::Isometry3d& X_BC,
                                           const CubeGraspOptions& options = {});
 
 }  // namespace lynxstack

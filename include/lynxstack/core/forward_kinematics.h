@@ -8,9 +8,8 @@
 // of the gripper and its x axis the direction in which the fingers close.
 // Frame 4's origin is the wrist centre.
 
-#include <array>
-
 #include <Eigen/Geometry>
+#include <array>
 
 #include "lynxstack/core/lynx_model.h"
 
@@ -25,8 +24,7 @@ struct LynxFramePoses {
 // The DH transform X_{i-1,i} of one joint for its joint position q_i (rad).
 Eigen::Isometry3d DhTransform(const DhRow& row, double q_rad);
 
-LynxFramePoses ForwardKinematicsAllFrames(const LynxModel& model,
-                                          const JointVector& q);
+LynxFramePoses ForwardKinematicsAllFrames(const LynxModel& model, const JointVector& q);
 
 // X_BE, the end-effector pose in the base frame.
 Eigen::Isometry3d EndEffectorPose(const LynxModel& model, const JointVector& q);

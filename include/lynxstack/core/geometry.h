@@ -15,8 +15,7 @@ Eigen::Matrix3d RotZ(double angle_rad);
 
 // R = Rz(yaw) * Ry(pitch) * Rx(roll): the URDF/SDF "rpy" convention the course
 // simulator used for spawning blocks.
-Eigen::Matrix3d RotationFromRollPitchYaw(double roll_rad, double pitch_rad,
-                                         double yaw_rad);
+Eigen::Matrix3d RotationFromRollPitchYaw(double roll_rad, double pitch_rad, double yaw_rad);
 
 // The pose with rotation R and translation p.
 Eigen::Isometry3d MakePose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p);
@@ -31,8 +30,7 @@ bool IsRotation(const Eigen::Matrix3d& R, double tolerance);
 Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& M);
 
 // The angle of the relative rotation R_a^T R_b, in [0, pi]; robust near 0 and pi.
-double RotationAngleBetween(const Eigen::Matrix3d& R_a,
-                            const Eigen::Matrix3d& R_b);
+double RotationAngleBetween(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b);
 
 // Wraps an angle to (-pi, pi].
 double WrapToPi(double angle_rad);

@@ -22,11 +22,10 @@
 // on the base axis (p_x = p_y = 0), where q1 is chosen from the orientation
 // and one representative of each branch is returned (`on_base_axis`).
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/core/lynx_model.h"
 

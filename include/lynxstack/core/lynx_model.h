@@ -3,10 +3,9 @@
 // The Lynx AL5D as the course modelled it (docs/COURSE.md, "The robot"), in SI units.
 // An immutable description: algorithms take it by const reference.
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace lynxstack {
 

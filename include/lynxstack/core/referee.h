@@ -38,10 +38,10 @@ struct RefereeOptions {
 struct BlockScore {
   std::string name;
   BlockKind kind = BlockKind::kStatic;
-  int value = 0;         // V
-  int altitude_mm = 0;   // 10 * round((z - 40) / 10)
-  int side_bonus = 0;    // S
-  int points = 0;        // V (1 + Altitude / 10 + S)
+  int value = 0;                   // V
+  int altitude_mm = 0;             // 10 * round((z - 40) / 10)
+  int side_bonus = 0;              // S
+  int points = 0;                  // V (1 + Altitude / 10 + S)
   std::optional<Team> scored_for;  // the goal box the centre is in (and, under
                                    // kSupported, only if supported)
   bool in_goal_box = false;
@@ -82,7 +82,6 @@ BlockScore ScoreBlock(const BlockState& block);
 
 // Scores a final state. Block names must be course names (ParseBlockName);
 // throws std::invalid_argument otherwise, or on a repeated name.
-MatchScore ScoreMatch(const std::vector<BlockState>& blocks,
-                      const RefereeOptions& options = {});
+MatchScore ScoreMatch(const std::vector<BlockState>& blocks, const RefereeOptions& options = {});
 
 }  // namespace lynxstack

@@ -28,8 +28,7 @@ class StateFileError : public std::runtime_error {
 };
 
 // Parses the text of a state file; `source` names it in error messages.
-std::vector<BlockState> ParseStateJson(const std::string& text,
-                                       const std::string& source);
+std::vector<BlockState> ParseStateJson(const std::string& text, const std::string& source);
 
 // Reads and parses the file at `path`.
 std::vector<BlockState> ReadStateFile(const std::string& path);

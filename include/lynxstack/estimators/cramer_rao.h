@@ -8,9 +8,8 @@
 //   var(omega) >= sigma^2 / (sum_i r_i^2 * sum_k (t_k - tbar)^2)
 // for equal sample times across blocks (tests check this).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/estimators/turntable_fit.h"
@@ -28,8 +27,8 @@ Eigen::MatrixXd ModelJacobian(const TurntableEstimate& estimate, std::size_t tra
 // covariance of the parameters: the covariance of (x, y, z, yaw) (without
 // yaw the last row and column are zero). Uses J's sparsity (at most 4
 // non-zeros a row).
-Eigen::Matrix4d PropagateCovariance(const TurntableEstimate& estimate, std::size_t track, double t_s,
-                                    const TurntableFitOptions& options,
+Eigen::Matrix4d PropagateCovariance(const TurntableEstimate& estimate, std::size_t track,
+                                    double t_s, const TurntableFitOptions& options,
                                     const Eigen::MatrixXd& covariance);
 
 // Parameter order: omega, c_x, c_y (omitted with a fixed centre), h, then

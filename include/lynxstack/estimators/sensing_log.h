@@ -25,7 +25,7 @@ class SensingLogError : public std::runtime_error {
 };
 
 struct SensingLog {
-  std::vector<BlockSample> samples;            // in file order, positions in m
+  std::vector<BlockSample> samples;             // in file order, positions in m
   std::map<std::string, std::string> comments;  // "# key=value" lines
   std::vector<std::string> warnings;            // "FILE:LINE: ..."
 };

@@ -17,11 +17,10 @@
 // least-squares solve on what is left, and its covariance, scaled by the
 // reduced chi-square when the sigmas are not trusted.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/estimators/turntable_model.h"
@@ -34,8 +33,8 @@ struct TurntableFitOptions {
   bool use_yaw = true;
   // Holds the centre at this value (from an earlier calibration).
   std::optional<Eigen::Vector2d> fixed_center_m;
-  double robust_scale_sigma = 3.0;      // Cauchy scale, in sigmas
-  double outlier_threshold_sigma = 5.0; // |residual| (3-D position: norm)
+  double robust_scale_sigma = 3.0;       // Cauchy scale, in sigmas
+  double outlier_threshold_sigma = 5.0;  // |residual| (3-D position: norm)
   // A block is on the table if its positions span more than this, or its
   // yaw turns by more than min_motion_yaw_rad.
   double min_motion_m = 0.010;
@@ -57,11 +56,11 @@ struct TurntableFitOptions {
 
 enum class FitStatus {
   kOk,
-  kTooFewSamples,     // not enough samples on moving blocks
-  kNoMovingBlocks,    // nothing in the log is on a turning table
-  kNotIdentifiable,   // the arc is too short to pin the rate down
+  kTooFewSamples,    // not enough samples on moving blocks
+  kNoMovingBlocks,   // nothing in the log is on a turning table
+  kNotIdentifiable,  // the arc is too short to pin the rate down
   kSolverFailed,
-  kInvalidInput,      // options not valid, or samples not finite
+  kInvalidInput,  // options not valid, or samples not finite
 };
 
 const char* ToString(FitStatus status);
@@ -71,7 +70,7 @@ struct BlockFitReport {
   bool on_table = false;  // false: it did not move, so it was left out
   int samples = 0;        // samples of this block in the input
   int samples_used = 0;
-  int outliers = 0;       // rejected as outliers (not counting after leaving)
+  int outliers = 0;  // rejected as outliers (not counting after leaving)
   bool left_table = false;
   double left_at_s = 0.0;
   double radius_m = 0.0;

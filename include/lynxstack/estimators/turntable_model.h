@@ -13,10 +13,9 @@
 // A cube's yaw is only defined modulo pi/2, whichever face is up: CubeYaw
 // measures it from the block's most horizontal axis.
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 namespace lynxstack::estimators {
 

@@ -17,11 +17,10 @@
 // Never throws: statuses say what happened; on a failed solve the previous
 // estimate is kept.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/estimators/turntable_fit.h"
@@ -32,7 +31,7 @@ namespace lynxstack::estimators {
 struct TrackerOptions {
   double window_s = 1.0;
   TurntableFitOptions fit;  // sigmas, fixed centre, yaw on/off
-  int max_iterations = 1;  // per Update: one warm Gauss-Newton step
+  int max_iterations = 1;   // per Update: one warm Gauss-Newton step
   double gate_sigma = 5.0;
   int gate_reject_count = 5;
 
@@ -40,10 +39,10 @@ struct TrackerOptions {
 };
 
 enum class TrackerStatus {
-  kOk,             // solved; the estimate is current
-  kWaiting,        // not enough data for a first estimate yet
-  kSolverFailed,   // the solve failed; the previous estimate is kept
-  kInvalidInput,   // options invalid, or a sample not finite (ignored)
+  kOk,            // solved; the estimate is current
+  kWaiting,       // not enough data for a first estimate yet
+  kSolverFailed,  // the solve failed; the previous estimate is kept
+  kInvalidInput,  // options invalid, or a sample not finite (ignored)
 };
 
 const char* ToString(TrackerStatus status);

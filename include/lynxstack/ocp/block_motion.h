@@ -28,9 +28,15 @@ class BlockMotion {
 class TurntableBlockMotion final : public BlockMotion {
  public:
   TurntableBlockMotion(const Eigen::Vector2d& center_B, double omega_rad_per_s, double radius_m,
-                       double phase_at_ref_rad, double yaw_at_ref_rad, double height_m, double t_ref_s)
-      : c_(center_B), omega_(omega_rad_per_s), r_(radius_m), phi0_(phase_at_ref_rad),
-        psi0_(yaw_at_ref_rad), h_(height_m), t_ref_(t_ref_s) {}
+                       double phase_at_ref_rad, double yaw_at_ref_rad, double height_m,
+                       double t_ref_s)
+      : c_(center_B),
+        omega_(omega_rad_per_s),
+        r_(radius_m),
+        phi0_(phase_at_ref_rad),
+        psi0_(yaw_at_ref_rad),
+        h_(height_m),
+        t_ref_(t_ref_s) {}
 
   Eigen::Vector3d Position(double t_s) const override;
   Eigen::Vector3d Velocity(double t_s) const override;

@@ -36,11 +36,10 @@
 // Hessian of the Lagrangian is forward differences of that exact gradient
 // by default (TrajectorySettings::hessian, planning.h).
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/block_motion.h"
@@ -79,7 +78,7 @@ struct InterceptionOptions {
   // default; less open, the pads clear more neighbours (they are checked at
   // this opening), and must still clear the block by 2 mm a side (>= 13.5).
   double approach_gripper_mm = 30.0;
-  int cold_start_retries = 2;        // a failed cold Plan restarts from the next approach duration
+  int cold_start_retries = 2;  // a failed cold Plan restarts from the next approach duration
 
   bool IsValid(std::string* why) const;
 };

@@ -22,9 +22,9 @@ struct SolverStats {
   int succeeded = 0;
   double success_rate = 0.0;  // over feasible problems
   Quantiles cold_ms;
-  Quantiles warm_ms;          // Ipopt only (SLSQP has no warm start here)
-  Quantiles iterations;       // Ipopt iterations or SLSQP objective evaluations
-  Quantiles warm_iterations;  // Ipopt only
+  Quantiles warm_ms;              // Ipopt only (SLSQP has no warm start here)
+  Quantiles iterations;           // Ipopt iterations or SLSQP objective evaluations
+  Quantiles warm_iterations;      // Ipopt only
   double refined_fraction = 0.0;  // of successful cold solves, those the check pass refined
 };
 
@@ -43,7 +43,8 @@ struct InterceptionBenchmarkResult {
 struct PointToPointBenchmarkResult {
   int problems = 0;
   int feasible = 0;  // solved by at least one solver
-  int no_start = 0;  // a place with no exact inverse kinematics in 20 tries, or no lift or hover point
+  int no_start =
+      0;  // a place with no exact inverse kinematics in 20 tries, or no lift or hover point
   SolverStats ipopt;  // cold only
   SolverStats slsqp;
 };

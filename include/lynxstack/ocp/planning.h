@@ -12,10 +12,11 @@ namespace lynxstack::ocp {
 
 enum class PlanStatus {
   kSolved,
-  kAcceptable,       // Ipopt's "solved to acceptable level"
-  kNoStart,          // no reachable starting guess (the target out of reach)
+  kAcceptable,  // Ipopt's "solved to acceptable level"
+  kNoStart,     // no reachable starting guess (the target out of reach)
   kInfeasible,
-  kIterationLimit,   // Ipopt's iteration limit, or the check pass still failing after max_refinements
+  kIterationLimit,  // Ipopt's iteration limit, or the check pass still failing after
+                    // max_refinements
   kSolverError,
   kInvalidInput,
 };
@@ -44,7 +45,7 @@ struct TrajectorySettings {
   // rad/s^2 on the big joints, the rate at which the course's gripper still holds
   // a block (tests/sim, the velocity-limit swing).
   JointVector acceleration_limits = (JointVector() << 20, 20, 30, 50, 50).finished();
-  double limit_margin = 0.02;        // sampled limits tightened by 2 %
+  double limit_margin = 0.02;  // sampled limits tightened by 2 %
   // The sampled inequalities start on a coarse grid (samples_per_segment
   // intervals per segment); each solution is checked on a fine one
   // (check_samples_per_segment, also the effort's quadrature), the fine
@@ -53,8 +54,8 @@ struct TrajectorySettings {
   int samples_per_segment = 4;
   int check_samples_per_segment = 32;
   int max_refinements = 4;
-  double effort_weight = 1e-3;     // objective: duration + weight * integral of |qdd|^2
-  int max_iterations = 100;         // per Ipopt solve
+  double effort_weight = 1e-3;  // objective: duration + weight * integral of |qdd|^2
+  int max_iterations = 100;     // per Ipopt solve
   double tolerance = 1e-6;
   HessianMode hessian = HessianMode::kForwardDifferenceOfGradient;
 

@@ -28,10 +28,9 @@
 // Exact first derivatives (as interception.h); the Hessian per
 // TrajectorySettings::hessian.
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/planning.h"

@@ -11,12 +11,11 @@
 // SensingConfig::Exact() that is what the course gave: the exact poses at
 // every tick), never the simulator's ground truth.
 
+#include <Eigen/Core>
 #include <array>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lynxstack/sim/course_sim.h"
 
@@ -26,7 +25,7 @@ using CourseVector = std::array<double, 6>;  // q1..q5 (rad), gripper (mm)
 
 struct CourseObjectState {
   std::vector<std::string> names;
-  std::vector<Eigen::Matrix4d> poses_mm;     // world frame, translation in mm
+  std::vector<Eigen::Matrix4d> poses_mm;  // world frame, translation in mm
   // Finite differences of successive sensed poses (linear m/s, angular
   // rad/s about world axes); zero until a block has been seen twice.
   std::vector<Eigen::Matrix<double, 6, 1>> twists;

@@ -3,10 +3,9 @@
 // What flows between a simulated arm and whoever drives it: its state, the
 // command (PID set-points), and what a policy observes of the world.
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/lynx_model.h"

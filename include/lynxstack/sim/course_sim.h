@@ -29,10 +29,10 @@
 namespace lynxstack::sim {
 
 enum class SimEventKind {
-  kGrasp,         // a block came into contact with both fingers of an arm
-  kRelease,       // it left contact with them
-  kArmContact,    // the two arms touched (start of a contact)
-  kOutOfPlay,     // a block fell below the platforms (centre z < -0.5 m)
+  kGrasp,       // a block came into contact with both fingers of an arm
+  kRelease,     // it left contact with them
+  kArmContact,  // the two arms touched (start of a contact)
+  kOutOfPlay,   // a block fell below the platforms (centre z < -0.5 m)
 };
 
 const char* ToString(SimEventKind kind);

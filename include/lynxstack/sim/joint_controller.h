@@ -16,9 +16,8 @@
 // policies may feed a velocity forward. Units: rad, rad/s, N m for the arm
 // joints; m, m/s, N for the fingers.
 
-#include <limits>
-
 #include <Eigen/Core>
+#include <limits>
 
 #include "lynxstack/core/lynx_model.h"
 
@@ -39,10 +38,10 @@ struct JointControllerLimits {
 // [lower, upper] is the saturation interval (effort, velocity and position
 // limits), taken at the step's start.
 struct JointLaw {
-  double u = 0.0;        // P e + I-term + D qd_ref
-  double p = 0.0;        // P
-  double d = 0.0;        // D
-  double lower = 0.0;    // saturation interval of tau
+  double u = 0.0;      // P e + I-term + D qd_ref
+  double p = 0.0;      // P
+  double d = 0.0;      // D
+  double lower = 0.0;  // saturation interval of tau
   double upper = 0.0;
   // |v| the effort may not drive the joint past (implicit form only).
   double velocity_limit = std::numeric_limits<double>::infinity();
@@ -72,8 +71,8 @@ class JointController {
 // Sizes up to kMaxCoupledJoints, kept off the heap (this runs every step).
 inline constexpr int kMaxCoupledJoints = 8;
 inline constexpr int kMaxImplicitSweeps = 200;
-using CoupledMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoupledJoints,
-                                    kMaxCoupledJoints>;
+using CoupledMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoupledJoints, kMaxCoupledJoints>;
 using CoupledVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxCoupledJoints, 1>;
 
 // The efforts of n coupled joints whose PID laws are taken at the end of the

@@ -75,9 +75,9 @@ struct PhysicsConfig {
   double gravity_m_per_s2 = 9.81;
   // Friction coefficients; Bullet multiplies those of the two bodies.
   double block_friction = 1.0;
-  double finger_friction = 0.7;     // The course: 0.7 to 1.0
-  double surface_friction = 0.6;    // platforms, turntable, ground
-  double link_friction = 0.5;       // other arm links
+  double finger_friction = 0.7;   // The course: 0.7 to 1.0
+  double surface_friction = 0.6;  // platforms, turntable, ground
+  double link_friction = 0.5;     // other arm links
   // Torsional friction of a finger pad's contact patch, as a length: the
   // resisting torque about the contact normal is at most this times the
   // normal force. A uniformly pressed disc of radius a gives (2/3) mu a;

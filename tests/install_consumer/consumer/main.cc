@@ -1,12 +1,12 @@
 // Uses the installed lynxstack: forward kinematics at q = 0, the referee, a
 // tenth of a second of the simulated world, the estimator and the planner.
-#include <cstdio>
-
 #include <lynxstack/core/forward_kinematics.h>
 #include <lynxstack/core/referee.h>
 #include <lynxstack/estimators/turntable_fit.h>
 #include <lynxstack/ocp/interception.h>
 #include <lynxstack/sim/course_sim.h>
+
+#include <cstdio>
 
 int main() {
   const lynxstack::LynxModel model = lynxstack::LynxModel::Al5d();
@@ -22,7 +22,8 @@ int main() {
   const auto fit = lynxstack::estimators::FitTurntable({});
   lynxstack::ocp::InterceptionPlanner planner(model);
   const lynxstack::ocp::TurntableBlockMotion far({1.0, 1.0}, 0.5, 0.06, 0.0, 0.0, 0.06, 0.0);
-  const auto plan = planner.Plan(lynxstack::JointVector::Zero(), lynxstack::JointVector::Zero(), 0.0, far);
+  const auto plan =
+      planner.Plan(lynxstack::JointVector::Zero(), lynxstack::JointVector::Zero(), 0.0, far);
   std::printf("x_mm=%.3f blocks=%zu winner=%s fit=%s plan=%s\n", p.x() * 1e3,
               sim.TrueBlockStates().size(), lynxstack::ToString(score.winner),
               lynxstack::estimators::ToString(fit.status), lynxstack::ocp::ToString(plan.status));
