@@ -16,8 +16,8 @@ namespace {
 constexpr double kNegligibleMultiplier = 1e-6;
 
 // Ipopt's view of a TrajectoryNlp: sparse Jacobian from the NLP's structure;
-// the Hessian of the Lagrangian by central differences of its exact
-// gradient, or none (L-BFGS).
+// the Hessian of the Lagrangian by forward or central differences of its
+// exact gradient (HessianMode), or none (L-BFGS).
 class IpoptTrajectory final : public Ipopt::TNLP {
  public:
   IpoptTrajectory(const TrajectoryNlp& nlp, HessianMode hessian, const PrimalDual& start)
@@ -114,9 +114,10 @@ class IpoptTrajectory final : public Ipopt::TNLP {
       }
       return true;
     }
-    // H = d/dx (obj_factor grad f + J^T lambda), by central differences of
-    // the exact gradient (step 1e-5 on O(1) variables: truncation ~1e-10,
-    // rounding ~1e-11), symmetrised; Ipopt takes the lower triangle.
+    // H = d/dx (obj_factor grad f + J^T lambda), by differences of the
+    // exact gradient, symmetrised; Ipopt takes the lower triangle. Forward
+    // (step 1e-7: truncation ~1e-7, rounding ~1e-9 on O(1) variables) or
+    // central (step 1e-5: truncation ~1e-10, rounding ~1e-11).
     const Eigen::Map<const Eigen::VectorXd> lam(lambda, m);
     // Rows whose multiplier is below 1e-6 of the largest (inactive
     // inequalities near the optimum: mu / slack) add nothing the

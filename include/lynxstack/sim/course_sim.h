@@ -9,7 +9,8 @@
 // randomised poses (block_randomizer.h); they settle for settle_time_s with
 // the arms at rest; then the match clock t starts at 0 and runs for
 // match_duration_s. Step() advances one control period (20 ms): the current
-// set-points of both arms are held over its physics steps (1 ms each).
+// set-points of both arms are held over its physics steps
+// (SimConfig::time_step_s, 4 ms by default).
 //
 // Ground truth (TrueBlockStates, TrueArmState) is for the referee, replays
 // and tests; policies get Observations (Observe), which carry only sensing.
