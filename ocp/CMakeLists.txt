@@ -21,4 +21,4 @@ lynxstack_add_module(NAME ocp
     interception_benchmark.cc
   PUBLIC lynxstack::core
   PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT
-  INSTALL_LINK ipopt nlopt)
+  INSTALL_LINK PkgConfig::IPOPT PkgConfig::NLOPT)

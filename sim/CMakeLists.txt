@@ -17,4 +17,4 @@ lynxstack_add_module(NAME sim
     arm_controller.cc
   PUBLIC lynxstack::core
   PRIVATE PkgConfig::BULLET_F64 nlohmann_json::nlohmann_json
-  INSTALL_LINK BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
+  INSTALL_LINK PkgConfig::BULLET_F64)
