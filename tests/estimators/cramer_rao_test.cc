@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
+#include "lynxstack/core/random_stream.h"
 #include "lynxstack/estimators/synthetic_log.h"
 
 namespace lynxstack::estimators {
@@ -117,7 +119,10 @@ TEST(CramerRao, PropagateCovarianceEqualsDenseProduct) {
     if (variant & 1) options.fixed_center_m = Eigen::Vector2d(0.001, 0.002);
     options.use_yaw = (variant & 2) == 0;
     const int n = int(ModelJacobian(truth, 0, 0.0, options).cols());
-    const Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n);
+    // A seeded random positive-definite covariance.
+    RandomStream random(17 + std::uint64_t(variant));
+    const Eigen::MatrixXd A =
+        Eigen::MatrixXd::NullaryExpr(n, n, [&random]() { return random.Uniform(-1.0, 1.0); });
     const Eigen::MatrixXd C = A * A.transpose() + Eigen::MatrixXd::Identity(n, n);
     for (std::size_t track = 0; track < truth.tracks.size(); ++track) {
       for (const double t : {0.0, 1.3, 2.7}) {
