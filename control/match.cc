@@ -4,16 +4,19 @@
 #include <optional>
 #include <stdexcept>
 
+#include "lynxstack/core/field_check.h"
 #include "lynxstack/sim/recorders.h"
 
 namespace lynxstack::control {
 
 bool MatchOptions::IsValid(std::string* why) const {
-  if (!(duration_s > 0.0 && duration_s <= 3600.0)) {
-    if (why) *why = "duration must be in (0, 3600] s";
-    return false;
-  }
-  return sensing.IsValid(why);
+  std::string sensing_why;
+  const bool sensing_ok = sensing.IsValid(&sensing_why);
+  FieldCheck check(why);
+  check.Greater("duration_s", duration_s, 0.0)
+      .AtMost("duration_s", duration_s, 3600.0)
+      .Nested("sensing", sensing_ok, sensing_why);
+  return check.ok();
 }
 
 MatchResult PlayMatch(const MatchOptions& options) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <numeric>
 
+#include "lynxstack/core/field_check.h"
 #include "turntable_costs.h"
 
 namespace lynxstack::estimators {
@@ -109,20 +110,23 @@ const char* ToString(FitStatus status) {
 }
 
 bool TurntableFitOptions::IsValid(std::string* why) const {
-  const auto fail = [why](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(position_sigma_m > 0 && std::isfinite(position_sigma_m)))
-    return fail("position sigma must be > 0");
-  if (!(yaw_sigma_rad > 0 && std::isfinite(yaw_sigma_rad))) return fail("yaw sigma must be > 0");
-  if (fixed_center_m && !fixed_center_m->allFinite()) return fail("fixed centre must be finite");
-  if (!(robust_scale_sigma > 0) || !(outlier_threshold_sigma > 0))
-    return fail("robust scale and outlier threshold must be > 0");
-  if (min_samples_per_block < 3 || max_iterations < 1)
-    return fail("min_samples_per_block >= 3, max_iterations >= 1");
-  if (why) why->clear();
-  return true;
+  FieldCheck check(why);
+  check.Greater("position_sigma_m", position_sigma_m, 0.0)
+      .Finite("position_sigma_m", position_sigma_m)
+      .Greater("yaw_sigma_rad", yaw_sigma_rad, 0.0)
+      .Finite("yaw_sigma_rad", yaw_sigma_rad)
+      .That(!fixed_center_m || fixed_center_m->allFinite(), "fixed_center_m: must be finite")
+      .Greater("robust_scale_sigma", robust_scale_sigma, 0.0)
+      .Greater("outlier_threshold_sigma", outlier_threshold_sigma, 0.0)
+      .AtLeast("min_motion_m", min_motion_m, 0.0)
+      .Finite("min_motion_m", min_motion_m)
+      .AtLeast("min_motion_yaw_rad", min_motion_yaw_rad, 0.0)
+      .Finite("min_motion_yaw_rad", min_motion_yaw_rad)
+      .AtLeast("min_samples_per_block", min_samples_per_block, 3)
+      .AtLeast("left_min_samples", left_min_samples, 1)
+      .Greater("max_relative_omega_std", max_relative_omega_std, 0.0)
+      .AtLeast("max_iterations", max_iterations, 1);
+  return check.ok();
 }
 
 TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,

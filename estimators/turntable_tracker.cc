@@ -10,6 +10,7 @@
 #include <map>
 #include <utility>
 
+#include "lynxstack/core/field_check.h"
 #include "lynxstack/estimators/cramer_rao.h"
 #include "track_cost.h"
 
@@ -47,15 +48,16 @@ const char* ToString(TrackerStatus status) {
 }
 
 bool TrackerOptions::IsValid(std::string* why) const {
-  if (!(window_s > 0 && std::isfinite(window_s))) {
-    if (why) *why = "window must be > 0";
-    return false;
-  }
-  if (max_iterations < 1 || !(gate_sigma > 0) || gate_reject_count < 1) {
-    if (why) *why = "max_iterations, gate_sigma, gate_reject_count must be positive";
-    return false;
-  }
-  return fit.IsValid(why);
+  std::string fit_why;
+  const bool fit_ok = fit.IsValid(&fit_why);
+  FieldCheck check(why);
+  check.Greater("window_s", window_s, 0.0)
+      .Finite("window_s", window_s)
+      .AtLeast("max_iterations", max_iterations, 1)
+      .Greater("gate_sigma", gate_sigma, 0.0)
+      .AtLeast("gate_reject_count", gate_reject_count, 1)
+      .Nested("fit", fit_ok, fit_why);
+  return check.ok();
 }
 
 TurntableTracker::TurntableTracker(const TrackerOptions& options) : options_(options) {}

@@ -9,6 +9,7 @@
 #include "finger_clearance.h"
 #include "interception_nlp.h"
 #include "ipopt_runner.h"
+#include "lynxstack/core/field_check.h"
 #include "lynxstack/core/forward_kinematics.h"
 
 namespace lynxstack::ocp {
@@ -18,29 +19,26 @@ using internal::kNumVariables;
 using internal::kT;
 
 bool InterceptionOptions::IsValid(std::string* why) const {
-  const auto fail = [why](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(approach_height_m > 0 && descent_duration_s > 0 && co_move_duration_s >= 0)) {
-    return fail("approach height and descent duration must be > 0");
-  }
-  if (!(corridor_radius_m > 0 && co_move_tolerance_m > 0 && std::isfinite(keep_out_z_m))) {
-    return fail("corridor radius and co-moving tolerance must be > 0, the keep-out height finite");
-  }
-  if (!(keep_out_radius_m > 0 && keep_out_falloff_m > 0 && keep_out_center_m.allFinite())) {
-    return fail("keep-out radius and falloff must be > 0, its centre finite");
-  }
-  if (cold_start_retries < 0) return fail("cold_start_retries must be >= 0");
-  if (!(approach_gripper_mm >= 13.5 && approach_gripper_mm <= 30.0)) {
-    return fail("approach_gripper_mm must be in [13.5, 30] (the fingers 2 mm clear of the block)");
-  }
-  if (!(min_approach_duration_s > 0 && max_approach_duration_s > min_approach_duration_s)) {
-    return fail("need 0 < min_approach_duration < max_approach_duration");
-  }
-  if (!trajectory.IsValid(why)) return false;
-  if (why) why->clear();
-  return true;
+  std::string trajectory_why;
+  const bool trajectory_ok = trajectory.IsValid(&trajectory_why);
+  FieldCheck check(why);
+  check.Greater("approach_height_m", approach_height_m, 0.0)
+      .Greater("descent_duration_s", descent_duration_s, 0.0)
+      .AtLeast("co_move_duration_s", co_move_duration_s, 0.0)
+      .Greater("corridor_radius_m", corridor_radius_m, 0.0)
+      .Greater("co_move_tolerance_m", co_move_tolerance_m, 0.0)
+      .Finite("keep_out_z_m", keep_out_z_m)
+      .Greater("keep_out_radius_m", keep_out_radius_m, 0.0)
+      .Greater("keep_out_falloff_m", keep_out_falloff_m, 0.0)
+      .That(keep_out_center_m.allFinite(), "keep_out_center_m: must be finite")
+      .AtLeast("cold_start_retries", cold_start_retries, 0)
+      // The open fingers 2 mm clear of the block at least.
+      .AtLeast("approach_gripper_mm", approach_gripper_mm, 13.5)
+      .AtMost("approach_gripper_mm", approach_gripper_mm, 30.0)
+      .Greater("min_approach_duration_s", min_approach_duration_s, 0.0)
+      .Greater("max_approach_duration_s", max_approach_duration_s, min_approach_duration_s)
+      .Nested("trajectory", trajectory_ok, trajectory_why);
+  return check.ok();
 }
 
 void InterceptionPlan::Sample(double t_s, JointVector* q, JointVector* qd) const {

@@ -1,5 +1,7 @@
 #include "lynxstack/ocp/planning.h"
 
+#include "lynxstack/core/field_check.h"
+
 namespace lynxstack::ocp {
 
 const char* ToString(PlanStatus status) {
@@ -23,22 +25,17 @@ const char* ToString(PlanStatus status) {
 }
 
 bool TrajectorySettings::IsValid(std::string* why) const {
-  const auto fail = [why](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (samples_per_segment < 2 || check_samples_per_segment < samples_per_segment ||
-      max_refinements < 0) {
-    return fail("need 2 <= samples_per_segment <= check_samples_per_segment, max_refinements >= 0");
-  }
-  if (!(acceleration_limits.minCoeff() > 0) || max_iterations < 1 || !(tolerance > 0) ||
-      !(limit_margin >= 0 && limit_margin < 0.5) || !(effort_weight >= 0)) {
-    return fail(
-        "acceleration limits > 0, iterations >= 1, tolerance > 0, margin in [0, 0.5), effort "
-        "weight >= 0");
-  }
-  if (why) why->clear();
-  return true;
+  FieldCheck check(why);
+  check.AtLeast("samples_per_segment", samples_per_segment, 2)
+      .AtLeast("check_samples_per_segment", check_samples_per_segment, samples_per_segment)
+      .AtLeast("max_refinements", max_refinements, 0)
+      .Greater("acceleration_limits (least)", acceleration_limits.minCoeff(), 0.0)
+      .AtLeast("max_iterations", max_iterations, 1)
+      .Greater("tolerance", tolerance, 0.0)
+      .AtLeast("limit_margin", limit_margin, 0.0)
+      .Below("limit_margin", limit_margin, 0.5)
+      .AtLeast("effort_weight", effort_weight, 0.0);
+  return check.ok();
 }
 
 }  // namespace lynxstack::ocp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ipopt_runner.h"
+#include "lynxstack/core/field_check.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "point_to_point_nlp.h"
@@ -13,20 +14,19 @@ namespace lynxstack::ocp {
 using internal::kNumVariables;
 
 bool PointToPointOptions::IsValid(std::string* why) const {
-  const auto fail = [why](const char* m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(lift_height_m >= 0 && approach_height_m >= 0 && std::isfinite(clearance_z_m))) {
-    return fail("lift and approach heights must be >= 0, the clearance finite");
-  }
-  if (!(vertical_speed_m_per_s > 0 && min_vertical_duration_s > 0 && corridor_radius_m > 0)) {
-    return fail("vertical speed, minimum vertical duration and corridor radius must be > 0");
-  }
-  if (!(min_transfer_duration_s > 0 && max_transfer_duration_s > min_transfer_duration_s)) {
-    return fail("need 0 < min_transfer_duration < max_transfer_duration");
-  }
-  return trajectory.IsValid(why);
+  std::string trajectory_why;
+  const bool trajectory_ok = trajectory.IsValid(&trajectory_why);
+  FieldCheck check(why);
+  check.AtLeast("lift_height_m", lift_height_m, 0.0)
+      .AtLeast("approach_height_m", approach_height_m, 0.0)
+      .Finite("clearance_z_m", clearance_z_m)
+      .Greater("vertical_speed_m_per_s", vertical_speed_m_per_s, 0.0)
+      .Greater("min_vertical_duration_s", min_vertical_duration_s, 0.0)
+      .Greater("corridor_radius_m", corridor_radius_m, 0.0)
+      .Greater("min_transfer_duration_s", min_transfer_duration_s, 0.0)
+      .Greater("max_transfer_duration_s", max_transfer_duration_s, min_transfer_duration_s)
+      .Nested("trajectory", trajectory_ok, trajectory_why);
+  return check.ok();
 }
 
 void PointToPointPlan::Sample(double t_s, JointVector* q, JointVector* qd) const {

@@ -3,22 +3,9 @@
 #include <cmath>
 #include <set>
 
+#include "lynxstack/core/field_check.h"
+
 namespace lynxstack::sim {
-namespace {
-
-bool Fail(std::string* why, const std::string& message) {
-  if (why != nullptr) *why = message;
-  return false;
-}
-
-bool Ok(std::string* why) {
-  if (why != nullptr) why->clear();
-  return true;
-}
-
-bool FiniteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
-
-}  // namespace
 
 SensingConfig SensingConfig::Exact() {
   SensingConfig s;
@@ -34,19 +21,18 @@ SensingConfig SensingConfig::Exact() {
 SensingConfig SensingConfig::Camera() { return SensingConfig{}; }
 
 bool SensingConfig::IsValid(std::string* why) const {
-  if (!(std::isfinite(rate_hz) && rate_hz > 0.0 && rate_hz <= 1000.0)) {
-    return Fail(why, "sensing rate_hz must be in (0, 1000]");
-  }
-  if (!FiniteNonNegative(latency_s) || latency_s > 1.0) {
-    return Fail(why, "sensing latency_s must be in [0, 1]");
-  }
-  if (!FiniteNonNegative(position_noise_m) || !FiniteNonNegative(yaw_noise_rad)) {
-    return Fail(why, "sensing noise must be finite and non-negative");
-  }
-  if (!(dropout_probability >= 0.0 && dropout_probability < 1.0)) {
-    return Fail(why, "sensing dropout_probability must be in [0, 1)");
-  }
-  return Ok(why);
+  FieldCheck check(why);
+  check.Greater("rate_hz", rate_hz, 0.0)
+      .AtMost("rate_hz", rate_hz, 1000.0)
+      .AtLeast("latency_s", latency_s, 0.0)
+      .AtMost("latency_s", latency_s, 1.0)
+      .AtLeast("position_noise_m", position_noise_m, 0.0)
+      .Finite("position_noise_m", position_noise_m)
+      .AtLeast("yaw_noise_rad", yaw_noise_rad, 0.0)
+      .Finite("yaw_noise_rad", yaw_noise_rad)
+      .AtLeast("dropout_probability", dropout_probability, 0.0)
+      .Below("dropout_probability", dropout_probability, 1.0);
+  return check.ok();
 }
 
 double TurntableConfig::RateAt(double t_s) const {
@@ -61,70 +47,76 @@ double TurntableConfig::AngleAt(double t_s) const {
 }
 
 bool TurntableConfig::IsValid(std::string* why) const {
-  if (!std::isfinite(rate_rad_per_s) || std::abs(rate_rad_per_s) > 10.0) {
-    return Fail(why, "turntable rate must be finite, |rate| <= 10 rad/s");
-  }
-  if (!std::isfinite(drift_rad_per_s2) || !std::isfinite(step_rate_rad_per_s) ||
-      std::isnan(step_time_s)) {
-    return Fail(why, "turntable drift and step must be finite");
-  }
-  return Ok(why);
+  FieldCheck check(why);
+  check.AtLeast("rate_rad_per_s", rate_rad_per_s, -10.0)
+      .AtMost("rate_rad_per_s", rate_rad_per_s, 10.0)
+      .Finite("drift_rad_per_s2", drift_rad_per_s2)
+      .Finite("step_rate_rad_per_s", step_rate_rad_per_s)
+      // Infinite: no step.
+      .That(!std::isnan(step_time_s), "step_time_s = nan: must be a time or infinite");
+  return check.ok();
 }
 
 bool PhysicsConfig::IsValid(std::string* why) const {
-  if (!(std::isfinite(time_step_s) && time_step_s > 0.0 && time_step_s <= 0.01)) {
-    return Fail(why, "physics time_step_s must be in (0, 0.01]");
-  }
-  if (solver_iterations < 1 || solver_iterations > 1000) {
-    return Fail(why, "physics solver_iterations must be in [1, 1000]");
-  }
-  if (!(uncoupled_residual_m2_per_s2 >= 0.0 && uncoupled_residual_m2_per_s2 < 1e-2)) {
-    return Fail(why, "physics uncoupled_residual_m2_per_s2 must be in [0, 0.01)");
-  }
-  if (!(sleep_linear_speed_m_per_s >= 0.0 && sleep_linear_speed_m_per_s < 0.1) ||
-      !(sleep_angular_speed_rad_per_s >= 0.0 && sleep_angular_speed_rad_per_s < 1.0)) {
-    return Fail(why, "physics sleep thresholds must be in [0, 0.1 m/s) and [0, 1 rad/s)");
-  }
-  for (const double f : {block_friction, finger_friction, surface_friction, link_friction,
-                         finger_torsional_friction_m}) {
-    if (!FiniteNonNegative(f)) return Fail(why, "friction coefficients must be >= 0");
-  }
-  if (!FiniteNonNegative(block_contact_stiffness_N_per_m) ||
-      !FiniteNonNegative(block_contact_damping_N_s_per_m)) {
-    return Fail(why, "block contact stiffness and damping must be >= 0");
-  }
-  if (!(collision_margin_m > 0.0 && collision_margin_m < 0.005)) {
-    return Fail(why, "collision margin must be in (0, 5 mm)");
-  }
-  if (!FiniteNonNegative(gravity_m_per_s2)) return Fail(why, "gravity must be >= 0");
-  return Ok(why);
+  FieldCheck check(why);
+  check.Greater("time_step_s", time_step_s, 0.0)
+      .AtMost("time_step_s", time_step_s, 0.01)
+      .AtLeast("solver_iterations", solver_iterations, 1)
+      .AtMost("solver_iterations", solver_iterations, 1000)
+      .AtLeast("uncoupled_residual_m2_per_s2", uncoupled_residual_m2_per_s2, 0.0)
+      .Below("uncoupled_residual_m2_per_s2", uncoupled_residual_m2_per_s2, 1e-2)
+      .AtLeast("sleep_linear_speed_m_per_s", sleep_linear_speed_m_per_s, 0.0)
+      .Below("sleep_linear_speed_m_per_s", sleep_linear_speed_m_per_s, 0.1)
+      .AtLeast("sleep_angular_speed_rad_per_s", sleep_angular_speed_rad_per_s, 0.0)
+      .Below("sleep_angular_speed_rad_per_s", sleep_angular_speed_rad_per_s, 1.0);
+  const std::pair<const char*, double> non_negative[] = {
+      {"block_friction", block_friction},
+      {"finger_friction", finger_friction},
+      {"surface_friction", surface_friction},
+      {"link_friction", link_friction},
+      {"finger_torsional_friction_m", finger_torsional_friction_m},
+      {"block_contact_stiffness_N_per_m", block_contact_stiffness_N_per_m},
+      {"block_contact_damping_N_s_per_m", block_contact_damping_N_s_per_m},
+      {"gravity_m_per_s2", gravity_m_per_s2}};
+  for (const auto& [field, value] : non_negative)
+    check.AtLeast(field, value, 0.0).Finite(field, value);
+  check.Greater("collision_margin_m", collision_margin_m, 0.0)
+      .Below("collision_margin_m", collision_margin_m, 0.005);
+  return check.ok();
 }
 
 bool SimConfig::IsValid(std::string* why) const {
-  if (!sensing.IsValid(why) || !turntable.IsValid(why) || !physics.IsValid(why)) return false;
-  if (!FiniteNonNegative(settle_time_s) || settle_time_s > 10.0) {
-    return Fail(why, "settle_time_s must be in [0, 10]");
-  }
-  if (!(std::isfinite(control_period_s) && control_period_s >= physics.time_step_s &&
-        control_period_s <= 1.0)) {
-    return Fail(why, "control_period_s must be in [physics time step, 1]");
-  }
+  std::string sensing_why, turntable_why, physics_why;
+  const bool sensing_ok = sensing.IsValid(&sensing_why);
+  const bool turntable_ok = turntable.IsValid(&turntable_why);
+  const bool physics_ok = physics.IsValid(&physics_why);
+  FieldCheck check(why);
+  check.Nested("sensing", sensing_ok, sensing_why)
+      .Nested("turntable", turntable_ok, turntable_why)
+      .Nested("physics", physics_ok, physics_why)
+      .AtLeast("settle_time_s", settle_time_s, 0.0)
+      .AtMost("settle_time_s", settle_time_s, 10.0)
+      .AtLeast("control_period_s", control_period_s, physics.time_step_s)
+      .AtMost("control_period_s", control_period_s, 1.0);
+  if (!check.ok()) return false;
   const double steps = control_period_s / physics.time_step_s;
-  if (std::abs(steps - std::round(steps)) > 1e-9) {
-    return Fail(why, "control_period_s must be a whole number of physics steps");
-  }
-  if (!(std::isfinite(match_duration_s) && match_duration_s > 0.0 && match_duration_s <= 3600.0)) {
-    return Fail(why, "match_duration_s must be in (0, 3600]");
-  }
+  check
+      .That(std::abs(steps - std::round(steps)) <= 1e-9,
+            "control_period_s = " + std::to_string(control_period_s) +
+                ": must be a whole number of physics.time_step_s")
+      .Greater("match_duration_s", match_duration_s, 0.0)
+      .AtMost("match_duration_s", match_duration_s, 3600.0);
   std::set<std::string> names;
-  for (const BlockState& b : initial_blocks) {
-    if (!ParseBlockName(b.name))
-      return Fail(why, "initial block '" + b.name + "' is not a course block");
-    if (!names.insert(b.name).second) return Fail(why, "initial block '" + b.name + "' repeated");
-    if (!b.X_WB.matrix().allFinite())
-      return Fail(why, "initial block '" + b.name + "' pose not finite");
+  for (std::size_t i = 0; i < initial_blocks.size(); ++i) {
+    const BlockState& b = initial_blocks[i];
+    const std::string field = "initial_blocks[" + std::to_string(i) + "]";
+    check
+        .That(ParseBlockName(b.name).has_value(),
+              field + ".name = '" + b.name + "': must be a course block")
+        .That(names.insert(b.name).second, field + ".name = '" + b.name + "': repeated")
+        .That(b.X_WB.matrix().allFinite(), field + ".X_WB: must be finite");
   }
-  return Ok(why);
+  return check.ok();
 }
 
 }  // namespace lynxstack::sim

@@ -1,6 +1,9 @@
 #include "lynxstack/core/lynx_model.h"
 
 #include <cmath>
+#include <string>
+
+#include "lynxstack/core/field_check.h"
 
 namespace lynxstack {
 
@@ -83,19 +86,21 @@ bool LynxModel::IsValid(std::string* why) const {
       std::abs(dh[4].alpha_rad) > kTol) {
     return fail("DH table does not have the AL5D structure the analytic IK needs");
   }
-  if (!(dh[0].d_m > 0 && dh[1].a_m > 0 && dh[2].a_m > 0 && dh[4].d_m >= 0)) {
-    return fail("link lengths must be positive");
+  FieldCheck check(why);
+  check.Greater("dh[0].d_m", dh[0].d_m, 0.0)
+      .Greater("dh[1].a_m", dh[1].a_m, 0.0)
+      .Greater("dh[2].a_m", dh[2].a_m, 0.0)
+      .AtLeast("dh[4].d_m", dh[4].d_m, 0.0);
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    const JointLimit& l = limits[i];
+    const std::string j = "limits[" + std::to_string(i) + "].";
+    check.Greater((j + "lower_rad").c_str(), l.lower_rad, -M_PI)
+        .AtMost((j + "upper_rad").c_str(), l.upper_rad, M_PI)
+        .Greater((j + "upper_rad").c_str(), l.upper_rad, l.lower_rad)
+        .Greater((j + "velocity_rad_per_s").c_str(), l.velocity_rad_per_s, 0.0)
+        .Greater((j + "effort_N_m").c_str(), l.effort_N_m, 0.0);
   }
-  for (const JointLimit& l : limits) {
-    if (!(l.lower_rad < l.upper_rad && l.lower_rad > -M_PI && l.upper_rad <= M_PI)) {
-      return fail("joint limits must satisfy -pi < lower < upper <= pi");
-    }
-    if (!(l.velocity_rad_per_s > 0 && l.effort_N_m > 0)) {
-      return fail("velocity and effort limits must be positive");
-    }
-  }
-  if (why != nullptr) why->clear();
-  return true;
+  return check.ok();
 }
 
 }  // namespace lynxstack

@@ -3,6 +3,7 @@ add_executable(control_tests
   servo_test.cc
   joint_path_test.cc
   match_plan_test.cc
+  options_test.cc
   parking_test.cc
   skills_test.cc
   tower_test.cc

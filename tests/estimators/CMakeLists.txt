@@ -6,6 +6,7 @@ add_executable(estimators_tests
   turntable_tracker_test.cc
   turntable_model_test.cc
   track_cost_test.cc
+  options_test.cc
 )
 # track_cost_test.cc checks an internal header of estimators/ (and so needs
 # Ceres' headers itself).

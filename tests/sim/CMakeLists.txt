@@ -11,6 +11,7 @@ add_executable(sim_tests
   box_cylinder_collision_test.cc
   course_sim_test.cc
   physical_validation_test.cc
+  options_test.cc
 )
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(sim_tests PRIVATE lynxstack::sim PkgConfig::BULLET_F64_TESTS

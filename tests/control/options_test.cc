@@ -1,0 +1,22 @@
+// The match's options: defaults valid, each bad field named.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lynxstack/control/match.h"
+#include "test_utils/options_checks.h"
+
+namespace lynxstack::control {
+namespace {
+
+TEST(MatchOptions, DefaultsValidAndEachBadFieldNamed) {
+  test::ExpectDefaultsValidAndEachBadFieldNamed<MatchOptions>({
+      {"duration_s", [](auto& o) { o.duration_s = 0.0; }},
+      {"duration_s", [](auto& o) { o.duration_s = std::nan(""); }},
+      {"sensing.rate_hz", [](auto& o) { o.sensing.rate_hz = -30.0; }},
+  });
+}
+
+}  // namespace
+}  // namespace lynxstack::control
