@@ -1,6 +1,7 @@
 #include "lynxstack/ocp/interception.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -56,26 +57,6 @@ void InterceptionPlan::Sample(double t_s, JointVector* q, JointVector* qd) const
     *qd = descent.v1;
   }
 }
-
-namespace {
-
-InterceptionStatus FromRun(internal::RunStatus s) {
-  switch (s) {
-    case internal::RunStatus::kSolved:
-      return InterceptionStatus::kSolved;
-    case internal::RunStatus::kAcceptable:
-      return InterceptionStatus::kAcceptable;
-    case internal::RunStatus::kInfeasible:
-      return InterceptionStatus::kInfeasible;
-    case internal::RunStatus::kIterationLimit:
-      return InterceptionStatus::kIterationLimit;
-    case internal::RunStatus::kSolverError:
-      return InterceptionStatus::kSolverError;
-  }
-  return InterceptionStatus::kSolverError;
-}
-
-}  // namespace
 
 struct InterceptionPlanner::Impl {
   LynxModel model;
@@ -151,13 +132,8 @@ struct InterceptionPlanner::Impl {
       if (!use_warm) result.cold_starts = attempt + 1;
       if (run.ok()) break;
     }
-    result.status = FromRun(run.status);
-    result.message = run.message;
-    result.iterations = run.iterations;
-    result.refinements = run.refinements;
+    internal::Summarise(run, &result);
     result.grid_points = run.grid.points();
-    result.objective = run.objective;
-    result.constraint_violation = run.constraint_violation;
     if (run.solution.x.size() == kNumVariables) {
       result.plan = InterceptionNlp(model, options, q0, qd0, t0, block, face, run.grid)
                         .ToPlan(run.solution.x);
@@ -198,13 +174,19 @@ InterceptionResult InterceptionPlanner::Plan(const JointVector& q0, const JointV
                                              double t0_s, const BlockMotion& block,
                                              const std::vector<const BlockMotion*>& others,
                                              unsigned face_mask) {
-  return impl_->Solve(q0, qd0, t0_s, block, others, false, face_mask);
+  const auto start = std::chrono::steady_clock::now();
+  InterceptionResult r = impl_->Solve(q0, qd0, t0_s, block, others, false, face_mask);
+  r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
 }
 
 InterceptionResult InterceptionPlanner::Replan(const JointVector& q0, const JointVector& qd0,
                                                double t0_s, const BlockMotion& block,
                                                const std::vector<const BlockMotion*>& others) {
-  return impl_->Solve(q0, qd0, t0_s, block, others, true);
+  const auto start = std::chrono::steady_clock::now();
+  InterceptionResult r = impl_->Solve(q0, qd0, t0_s, block, others, true);
+  r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
 }
 
 void InterceptionPlanner::Reset() { impl_->has_last = false; }

@@ -199,6 +199,46 @@ RunStatus FromIpopt(Ipopt::SolverReturn s) {
   }
 }
 
+const char* Name(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS:
+      return "SUCCESS";
+    case Ipopt::MAXITER_EXCEEDED:
+      return "MAXITER_EXCEEDED";
+    case Ipopt::CPUTIME_EXCEEDED:
+      return "CPUTIME_EXCEEDED";
+    case Ipopt::STOP_AT_TINY_STEP:
+      return "STOP_AT_TINY_STEP";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      return "STOP_AT_ACCEPTABLE_POINT";
+    case Ipopt::LOCAL_INFEASIBILITY:
+      return "LOCAL_INFEASIBILITY";
+    case Ipopt::USER_REQUESTED_STOP:
+      return "USER_REQUESTED_STOP";
+    case Ipopt::FEASIBLE_POINT_FOUND:
+      return "FEASIBLE_POINT_FOUND";
+    case Ipopt::DIVERGING_ITERATES:
+      return "DIVERGING_ITERATES";
+    case Ipopt::RESTORATION_FAILURE:
+      return "RESTORATION_FAILURE";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION:
+      return "ERROR_IN_STEP_COMPUTATION";
+    case Ipopt::INVALID_NUMBER_DETECTED:
+      return "INVALID_NUMBER_DETECTED";
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM:
+      return "TOO_FEW_DEGREES_OF_FREEDOM";
+    case Ipopt::INVALID_OPTION:
+      return "INVALID_OPTION";
+    case Ipopt::OUT_OF_MEMORY:
+      return "OUT_OF_MEMORY";
+    case Ipopt::INTERNAL_ERROR:
+      return "INTERNAL_ERROR";
+    case Ipopt::UNASSIGNED:
+      return "UNASSIGNED";
+  }
+  return "UNKNOWN";
+}
+
 const char* Name(RunStatus s) {
   switch (s) {
     case RunStatus::kSolved:
@@ -227,9 +267,8 @@ struct IpoptRunner::Impl {
       : settings(s), exact_hessian(s.hessian != HessianMode::kLimitedMemory) {
     app = IpoptApplicationFactory();
     app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetIntegerValue("print_level", std::getenv("LYNX_IPOPT_PRINT") ? 5 : 0);
-    if (std::getenv("LYNX_IPOPT_PRINT"))
-      app->Options()->SetStringValue("print_timing_statistics", "yes");
+    app->Options()->SetIntegerValue("print_level", s.print_level);
+    if (s.print_level >= 5) app->Options()->SetStringValue("print_timing_statistics", "yes");
     app->Options()->SetStringValue("hessian_approximation",
                                    exact_hessian ? "exact" : "limited-memory");
     app->Options()->SetNumericValue("tol", s.tolerance);
@@ -264,6 +303,8 @@ struct IpoptRunner::Impl {
     Ipopt::SmartPtr<IpoptTrajectory> tnlp = new IpoptTrajectory(nlp, settings.hessian, start);
     app->OptimizeTNLP(tnlp);  // the status is read from finalize_solution
     out->status = FromIpopt(tnlp->status_);
+    out->ipopt_status = int(tnlp->status_);
+    out->ipopt_status_name = Name(tnlp->status_);
     out->iterations += IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
     if (tnlp->solution_.x.size() != kNumVariables) {
       out->status = RunStatus::kSolverError;
@@ -276,9 +317,39 @@ struct IpoptRunner::Impl {
     nlp.Constraints(out->solution.x, &g, nullptr);
     nlp.ConstraintBounds(&lo, &hi);
     out->constraint_violation = std::max({(lo - g).maxCoeff(), (g - hi).maxCoeff(), 0.0});
-    if (!out->ok()) out->message = std::string("Ipopt: ") + Name(out->status);
+    if (!out->ok()) {
+      out->message =
+          std::string("Ipopt: ") + Name(out->status) + " (" + out->ipopt_status_name + ")";
+    }
   }
 };
+
+void Summarise(const RunOutcome& run, SolverSummary* summary) {
+  switch (run.status) {
+    case RunStatus::kSolved:
+      summary->status = PlanStatus::kSolved;
+      break;
+    case RunStatus::kAcceptable:
+      summary->status = PlanStatus::kAcceptable;
+      break;
+    case RunStatus::kInfeasible:
+      summary->status = PlanStatus::kInfeasible;
+      break;
+    case RunStatus::kIterationLimit:
+      summary->status = PlanStatus::kIterationLimit;
+      break;
+    case RunStatus::kSolverError:
+      summary->status = PlanStatus::kSolverError;
+      break;
+  }
+  summary->message = run.message;
+  summary->ipopt_status = run.ipopt_status;
+  summary->ipopt_status_name = run.ipopt_status_name;
+  summary->iterations = run.iterations;
+  summary->refinements = run.refinements;
+  summary->objective = run.objective;
+  summary->constraint_violation = run.constraint_violation;
+}
 
 IpoptRunner::IpoptRunner(const TrajectorySettings& settings)
     : impl_(std::make_unique<Impl>(settings)) {}

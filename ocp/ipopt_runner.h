@@ -30,8 +30,13 @@ struct RunOutcome {
   int refinements = 0;
   double objective = 0.0;
   double constraint_violation = 0.0;
+  int ipopt_status = -1;          // Ipopt's SolverReturn of the last solve (-1: none ran)
+  std::string ipopt_status_name;  // and its name
   bool ok() const { return status == RunStatus::kSolved || status == RunStatus::kAcceptable; }
 };
+
+// The run in a planner's summary (everything but solve_time_s).
+void Summarise(const RunOutcome& run, SolverSummary* summary);
 
 // One IpoptApplication, reused across solves. Not thread-safe (MUMPS).
 class IpoptRunner {

@@ -1,5 +1,8 @@
 #include "lynxstack/ocp/planning.h"
 
+#include <cstdio>
+#include <string>
+
 #include "lynxstack/core/field_check.h"
 
 namespace lynxstack::ocp {
@@ -34,8 +37,22 @@ bool TrajectorySettings::IsValid(std::string* why) const {
       .Greater("tolerance", tolerance, 0.0)
       .AtLeast("limit_margin", limit_margin, 0.0)
       .Below("limit_margin", limit_margin, 0.5)
-      .AtLeast("effort_weight", effort_weight, 0.0);
+      .AtLeast("effort_weight", effort_weight, 0.0)
+      .AtLeast("print_level", print_level, 0)
+      .AtMost("print_level", print_level, 12);
   return check.ok();
+}
+
+std::string SolverSummary::BriefReport() const {
+  char effort[160];
+  std::snprintf(effort, sizeof effort,
+                ": %d iterations, %d refinements, objective %.6g, violation %.3g, %.1f ms",
+                iterations, refinements, objective, constraint_violation, 1e3 * solve_time_s);
+  std::string out = ToString(status);
+  if (!ipopt_status_name.empty()) out += " (Ipopt " + ipopt_status_name + ")";
+  out += effort;
+  if (!ok() && !message.empty()) out += ": " + message;
+  return out;
 }
 
 }  // namespace lynxstack::ocp

@@ -1,6 +1,7 @@
 #include "lynxstack/ocp/point_to_point.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "ipopt_runner.h"
@@ -37,26 +38,6 @@ void PointToPointPlan::Sample(double t_s, JointVector* q, JointVector* qd) const
   *q = p.q.value;
   *qd = p.qd.value;
 }
-
-namespace {
-
-PlanStatus FromRun(internal::RunStatus s) {
-  switch (s) {
-    case internal::RunStatus::kSolved:
-      return PlanStatus::kSolved;
-    case internal::RunStatus::kAcceptable:
-      return PlanStatus::kAcceptable;
-    case internal::RunStatus::kInfeasible:
-      return PlanStatus::kInfeasible;
-    case internal::RunStatus::kIterationLimit:
-      return PlanStatus::kIterationLimit;
-    case internal::RunStatus::kSolverError:
-      return PlanStatus::kSolverError;
-  }
-  return PlanStatus::kSolverError;
-}
-
-}  // namespace
 
 struct PointToPointPlanner::Impl {
   LynxModel model;
@@ -96,12 +77,7 @@ struct PointToPointPlanner::Impl {
     const internal::SampleGrid grid =
         internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment);
     const internal::RunOutcome run = runner.SolveRefined(make, grid, start);
-    result.status = FromRun(run.status);
-    result.message = run.message;
-    result.iterations = run.iterations;
-    result.refinements = run.refinements;
-    result.objective = run.objective;
-    result.constraint_violation = run.constraint_violation;
+    internal::Summarise(run, &result);
     if (run.solution.x.size() == kNumVariables) {
       result.plan =
           internal::PointToPointNlp(model, options, ends, run.grid).ToPlan(run.solution.x);
@@ -116,7 +92,10 @@ PointToPointPlanner::~PointToPointPlanner() = default;
 
 PointToPointResult PointToPointPlanner::Plan(const JointVector& q0, const JointVector& qd0,
                                              double t0_s, const Eigen::Isometry3d& X_BE_target) {
-  return impl_->Plan(q0, qd0, t0_s, X_BE_target);
+  const auto start = std::chrono::steady_clock::now();
+  PointToPointResult r = impl_->Plan(q0, qd0, t0_s, X_BE_target);
+  r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
 }
 
 }  // namespace lynxstack::ocp

@@ -167,9 +167,28 @@ TEST(InterceptionPlanner, InterceptsABlockOnTheTurntable) {
     ++solved;
     SCOPED_TRACE("phase " + std::to_string(phase));
     EXPECT_LT(r.constraint_violation, 1e-5);
+    // The summary: Ipopt's own code, the effort, one line for the log.
+    EXPECT_TRUE(r.ipopt_status_name == "SUCCESS" ||
+                r.ipopt_status_name == "STOP_AT_ACCEPTABLE_POINT")
+        << r.ipopt_status_name;
+    EXPECT_GE(r.ipopt_status, 0);
+    EXPECT_GT(r.iterations, 0);
+    EXPECT_GT(r.solve_time_s, 0.0);
+    EXPECT_EQ(r.BriefReport().rfind(
+                  std::string(ToString(r.status)) + " (Ipopt " + r.ipopt_status_name + "): ", 0),
+              0u)
+        << r.BriefReport();
     ExpectPlanHonoursItsConstraints(r.plan, block, options);
   }
   EXPECT_EQ(solved, 4);
+  // Out of reach: no start, so Ipopt never ran, and the report says why.
+  const InterceptionResult far =
+      planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0,
+                   TurntableBlockMotion({1.0, 1.0}, 0.5, 0.06, 0.0, 0.0, 0.06, 0.0));
+  EXPECT_EQ(far.status, PlanStatus::kNoStart);
+  EXPECT_EQ(far.ipopt_status, -1);
+  EXPECT_EQ(far.ipopt_status_name, "");
+  EXPECT_NE(far.BriefReport().find(far.message), std::string::npos) << far.BriefReport();
 }
 
 TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {

@@ -28,7 +28,32 @@ TEST(TrajectorySettings, DefaultsValidAndEachBadFieldNamed) {
       {"limit_margin", [](auto& o) { o.limit_margin = -0.01; }},
       {"limit_margin", [](auto& o) { o.limit_margin = 0.5; }},
       {"effort_weight", [](auto& o) { o.effort_weight = -1e-3; }},
+      {"print_level", [](auto& o) { o.print_level = -1; }},
+      {"print_level", [](auto& o) { o.print_level = 13; }},
   });
+}
+
+TEST(SolverSummary, BriefReportIsOneLineWithTheOutcomeAndTheEffort) {
+  SolverSummary s;
+  s.status = PlanStatus::kInfeasible;
+  s.message = "Ipopt: infeasible (LOCAL_INFEASIBILITY)";
+  s.ipopt_status = 5;
+  s.ipopt_status_name = "LOCAL_INFEASIBILITY";
+  s.iterations = 31;
+  s.refinements = 1;
+  s.objective = 1.25;
+  s.constraint_violation = 0.002;
+  s.solve_time_s = 0.0042;
+  EXPECT_EQ(s.BriefReport(),
+            "infeasible (Ipopt LOCAL_INFEASIBILITY): 31 iterations, 1 refinements, objective 1.25, "
+            "violation 0.002, 4.2 ms: Ipopt: infeasible (LOCAL_INFEASIBILITY)");
+  s.status = PlanStatus::kSolved;
+  s.ipopt_status_name = "SUCCESS";
+  EXPECT_EQ(
+      s.BriefReport(),
+      "solved (Ipopt SUCCESS): 31 iterations, 1 refinements, objective 1.25, violation 0.002, "
+      "4.2 ms");
+  EXPECT_TRUE(s.ok());
 }
 
 TEST(InterceptionOptions, DefaultsValidAndEachBadFieldNamed) {

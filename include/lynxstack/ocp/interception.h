@@ -103,19 +103,11 @@ struct InterceptionPlan {
   void Sample(double t_s, JointVector* q, JointVector* qd) const;
 };
 
-struct InterceptionResult {
-  InterceptionStatus status = InterceptionStatus::kInvalidInput;
-  std::string message;
+// The summary (status, Ipopt's code, iterations, ..., planning.h) and the plan.
+struct InterceptionResult : SolverSummary {
   InterceptionPlan plan;
-  int iterations = 0;   // Ipopt iterations, summed over the refinements
-  int refinements = 0;  // re-solves after a failed check (of the last start)
   int cold_starts = 0;  // starting points tried (cold Plan; 0 for a warm re-plan)
   int grid_points = 0;  // samples per solve at the end (both segments)
-  double objective = 0.0;
-  double constraint_violation = 0.0;
-  bool ok() const {
-    return status == InterceptionStatus::kSolved || status == InterceptionStatus::kAcceptable;
-  }
 };
 
 // Solves interception problems; keeps Ipopt's application between solves and

@@ -58,8 +58,34 @@ struct TrajectorySettings {
   int max_iterations = 100;     // per Ipopt solve
   double tolerance = 1e-6;
   HessianMode hessian = HessianMode::kForwardDifferenceOfGradient;
+  // Ipopt's print_level (0 to 12): 0 prints nothing; 5 prints each
+  // iteration and, with it, Ipopt's timing statistics on stdout.
+  int print_level = 0;
 
   bool IsValid(std::string* why) const;
+};
+
+// What one planning call did, whichever planner (as Ceres'
+// Solver::Summary and Drake's IpoptSolverDetails tell it): the outcome,
+// Ipopt's own return code of the last solve and its name, and the effort.
+struct SolverSummary {
+  PlanStatus status = PlanStatus::kInvalidInput;
+  std::string message;  // why, when not ok()
+  // Ipopt's SolverReturn of the last solve (its enum value) and its name
+  // ("SUCCESS", "LOCAL_INFEASIBILITY", "RESTORATION_FAILURE", ...); -1 and
+  // "" when Ipopt did not run (bad input, no start).
+  int ipopt_status = -1;
+  std::string ipopt_status_name;
+  int iterations = 0;   // Ipopt iterations, summed over the refinements
+  int refinements = 0;  // re-solves after a failed check (of the last start)
+  double objective = 0.0;
+  double constraint_violation = 0.0;  // of the last solution, on its own grid
+  double solve_time_s = 0.0;          // wall time of the call
+
+  bool ok() const { return status == PlanStatus::kSolved || status == PlanStatus::kAcceptable; }
+  // One line: "solved (Ipopt SUCCESS): 7 iterations, 1 refinement, objective
+  // 1.23, violation 0, 4.1 ms", and the message when not ok().
+  std::string BriefReport() const;
 };
 
 }  // namespace lynxstack::ocp

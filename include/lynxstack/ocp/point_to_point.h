@@ -64,15 +64,9 @@ struct PointToPointPlan {
   void Sample(double t_s, JointVector* q, JointVector* qd) const;
 };
 
-struct PointToPointResult {
-  PlanStatus status = PlanStatus::kInvalidInput;
-  std::string message;
+// The summary (status, Ipopt's code, iterations, ..., planning.h) and the plan.
+struct PointToPointResult : SolverSummary {
   PointToPointPlan plan;
-  int iterations = 0;   // Ipopt iterations, summed over the refinements
-  int refinements = 0;  // re-solves after a failed check
-  double objective = 0.0;
-  double constraint_violation = 0.0;
-  bool ok() const { return status == PlanStatus::kSolved || status == PlanStatus::kAcceptable; }
 };
 
 // One planner per thread (MUMPS is not thread-safe).
