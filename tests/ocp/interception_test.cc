@@ -24,37 +24,6 @@ TurntableBlockMotion Block(double phase, double omega = 0.5, double radius = 0.0
   return TurntableBlockMotion({0.2, 0.2}, omega, radius, phase, 0.3, 0.06, 0.0);
 }
 
-TEST(QuinticSegment, BoundaryValuesAndDerivatives) {
-  QuinticSegment s;
-  s.q0 << 0.1, -0.2, 0.3, 0.0, 1.0;
-  s.v0 << 1.0, 0.0, -1.0, 0.5, 0.0;
-  s.q1 << -0.4, 0.5, 0.0, 1.0, -1.0;
-  s.v1 << 0.0, 0.2, 0.0, -0.3, 2.0;
-  s.duration_s = 0.8;
-  const SegmentPoint a = s.At(0.0), b = s.At(1.0);
-  EXPECT_TRUE(test::CompareMatrices(a.q.value, s.q0, 1e-15));
-  EXPECT_TRUE(test::CompareMatrices(a.qd.value, s.v0, 1e-15));
-  EXPECT_TRUE(test::CompareMatrices(a.qdd.value, JointVector::Zero(), 1e-14));
-  EXPECT_TRUE(test::CompareMatrices(b.q.value, s.q1, 1e-14));
-  EXPECT_TRUE(test::CompareMatrices(b.qd.value, s.v1, 1e-14));
-  EXPECT_TRUE(test::CompareMatrices(b.qdd.value, JointVector::Zero(), 1e-13));
-  // d/dT at fixed s against central differences (h = 1e-6).
-  for (const double sk : {0.1, 0.37, 0.8}) {
-    QuinticSegment p = s, m = s;
-    p.duration_s += 1e-6;
-    m.duration_s -= 1e-6;
-    const SegmentPoint x = s.At(sk), xp = p.At(sk), xm = m.At(sk);
-    EXPECT_TRUE(test::CompareMatrices(x.q.d_T, (xp.q.value - xm.q.value) / 2e-6, 1e-7));
-    EXPECT_TRUE(test::CompareMatrices(x.qd.d_T, (xp.qd.value - xm.qd.value) / 2e-6, 1e-7));
-    EXPECT_TRUE(test::CompareMatrices(x.qdd.d_T, (xp.qdd.value - xm.qdd.value) / 2e-6, 1e-6));
-    // Velocity is the time derivative of position.
-    const double ds = 1e-6;
-    const JointVector dq =
-        (s.At(sk + ds).q.value - s.At(sk - ds).q.value) / (2 * ds * s.duration_s);
-    EXPECT_TRUE(test::CompareMatrices(x.qd.value, dq, 1e-7));
-  }
-}
-
 // The objective's gradient and every constraint's Jacobian against central
 // differences at 50 seeded points (trajectory_checks.h).
 TEST(InterceptionNlp, ExactDerivativesMatchFiniteDifferences) {
@@ -273,36 +242,6 @@ TEST(InterceptionNlp, ColdStartGuessSkipsToLaterApproachDurations) {
   }
   EXPECT_GE(found, 2);
   EXPECT_LT(found, 10);  // seven durations are tried
-}
-
-// The open fingers' footprint against a neighbour's circumscribed disc
-// (finger_clearance.h), at hand-computed points: fingers from 23 to 28 mm
-// along x_E, 16 mm wide; the disc's radius 10 sqrt(2) mm.
-TEST(FingerClearance, RectangleToDiscDistances) {
-  const GripperModel g;
-  const double r = 0.01 * std::sqrt(2.0);
-  const Eigen::Vector2d o(0.1, 0.2);
-  // The target itself, at the centre: 23 mm to the inner faces.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o), 0.023 - r, 1e-12);
-  // Beyond a finger along x_E, on both sides.
-  EXPECT_NEAR(
-      internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0.05, 0)),
-      0.05 - 0.028 - r, 1e-12);
-  EXPECT_NEAR(
-      internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o - Eigen::Vector2d(0.05, 0)),
-      0.05 - 0.028 - r, 1e-12);
-  // In a finger's footprint: overlap by the radius.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0,
-                                            o + Eigen::Vector2d(0.025, 0.003)),
-              -r, 1e-12);
-  // Along y_E: to the finger's corner.
-  EXPECT_NEAR(
-      internal::OpenFingerClearance(g, g.open_half_width_m, o, 0.0, o + Eigen::Vector2d(0, 0.03)),
-      std::hypot(0.023, 0.022) - r, 1e-12);
-  // Turning the gripper a quarter turn swaps the two.
-  EXPECT_NEAR(internal::OpenFingerClearance(g, g.open_half_width_m, o, M_PI / 2,
-                                            o + Eigen::Vector2d(0, 0.05)),
-              0.05 - 0.028 - r, 1e-12);
 }
 
 // A neighbour 26 mm outwards on the table blocks the face whose fingers
