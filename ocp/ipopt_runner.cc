@@ -289,8 +289,9 @@ struct IpoptRunner::Impl {
     if (warm) {
       app->Options()->SetNumericValue("warm_start_bound_push", 1e-9);
       app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-9);
-      // A small initial barrier: the warm point is near the solution (1e-8
-      // measured: 3 iterations instead of 4, docs/BENCHMARKS.md).
+      // A small initial barrier: the warm point is near the solution, and a
+      // large one would first push it away from its active bounds (the
+      // values tried are in docs/BENCHMARKS.md).
       app->Options()->SetNumericValue("mu_init", 1e-8);
       // Near the solution with a small barrier: the monotone update skips
       // the adaptive oracle's extra work (docs/BENCHMARKS.md).

@@ -55,8 +55,9 @@ struct InterceptionOptions {
   double min_approach_duration_s = 0.15;
   double max_approach_duration_s = 3.0;
   // Limits, sample grid, solver (planning.h); here the coarse grid is one
-  // sample per segment (s = 1/2), the check pass adding the rest: cold
-  // median 16.5 -> 10.8 ms against the default 4 (docs/BENCHMARKS.md).
+  // sample per segment (s = 1/2) and the check pass adds the points where
+  // the trajectory breaks a limit between samples: a smaller NLP for most
+  // solves (what it saves is in docs/BENCHMARKS.md, "Interception").
   TrajectorySettings trajectory = [] {
     TrajectorySettings t;
     t.samples_per_segment = 2;
