@@ -11,14 +11,24 @@ const BlockTrack* TurntableEstimate::Find(const std::string& name) const {
   return nullptr;
 }
 
+TurntableMotion TurntableEstimate::Motion(const BlockTrack& track) const {
+  TurntableMotion m;
+  m.center_m = center_m;
+  m.omega_rad_per_s = omega_rad_per_s;
+  m.radius_m = track.radius_m;
+  m.phase_at_ref_rad = track.phase_rad;
+  m.yaw_at_ref_rad = track.yaw_rad;
+  m.height_m = height_m;
+  m.t_ref_s = t_ref_s;
+  return m;
+}
+
 Eigen::Vector3d TurntableEstimate::Position(const BlockTrack& track, double t_s) const {
-  const double a = track.phase_rad + omega_rad_per_s * (t_s - t_ref_s);
-  return {center_m.x() + track.radius_m * std::cos(a), center_m.y() + track.radius_m * std::sin(a),
-          height_m};
+  return Motion(track).Position(t_s);
 }
 
 double TurntableEstimate::Yaw(const BlockTrack& track, double t_s) const {
-  const double y = std::fmod(track.yaw_rad + omega_rad_per_s * (t_s - t_ref_s), M_PI / 2);
+  const double y = std::fmod(Motion(track).Yaw(t_s), M_PI / 2);
   return y < 0 ? y + M_PI / 2 : y;
 }
 

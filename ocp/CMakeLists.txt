@@ -7,7 +7,6 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 lynxstack_add_module(NAME ocp
   SOURCES
-    block_motion.cc
     quintic_segment.cc
     planning.cc
     trajectory_nlp.cc

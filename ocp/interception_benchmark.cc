@@ -161,8 +161,14 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
     const double radius = rng.Uniform(0.01, 0.085);
     const double phase = rng.Uniform(-M_PI, M_PI);
     const double yaw = rng.Uniform(0.0, M_PI / 2);
-    const TurntableBlockMotion block(Eigen::Vector2d(0.2, 0.2), omega, radius, phase, yaw, 0.06,
-                                     0.0);
+    TurntableMotion motion;
+    motion.center_m = Eigen::Vector2d(0.2, 0.2);
+    motion.omega_rad_per_s = omega;
+    motion.radius_m = radius;
+    motion.phase_at_ref_rad = phase;
+    motion.yaw_at_ref_rad = yaw;
+    motion.height_m = 0.06;
+    const TurntableBlockMotion block(motion);
     const JointVector q0 = StartConfiguration(model, rng);
     const JointVector qd0 = JointVector::Zero();
     // The perturbation a re-estimate brings 20 ms later.
@@ -188,8 +194,11 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
       refined += cold.refinements > 0 ? 1 : 0;
       JointVector q, qd;
       cold.plan.Sample(0.02, &q, &qd);
-      const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), omega + d_omega,
-                                         radius + d_radius, phase + d_phase, yaw, 0.06, 0.0);
+      TurntableMotion moved = motion;
+      moved.omega_rad_per_s = omega + d_omega;
+      moved.radius_m = radius + d_radius;
+      moved.phase_at_ref_rad = phase + d_phase;
+      const TurntableBlockMotion updated(moved);
       t_start = std::chrono::steady_clock::now();
       const InterceptionResult warm = planner.Replan(q, qd, 0.02, updated);
       t_end = std::chrono::steady_clock::now();

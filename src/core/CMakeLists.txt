@@ -13,6 +13,7 @@ lynxstack_add_module(NAME core
     block_randomizer.cc
     referee.cc
     state_file.cc
+    turntable_motion.cc
     random_stream.cc
     version.cc
   PUBLIC Eigen3::Eigen

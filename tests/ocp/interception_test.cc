@@ -18,10 +18,24 @@
 namespace lynxstack::ocp {
 namespace {
 
+// The motion of a block on the table, field by field (core/turntable_motion.h).
+TurntableMotion Motion(const Eigen::Vector2d& center, double omega, double radius, double phase,
+                       double yaw, double height, double t_ref) {
+  TurntableMotion m;
+  m.center_m = center;
+  m.omega_rad_per_s = omega;
+  m.radius_m = radius;
+  m.phase_at_ref_rad = phase;
+  m.yaw_at_ref_rad = yaw;
+  m.height_m = height;
+  m.t_ref_s = t_ref;
+  return m;
+}
+
 // A block on the turntable seen from red's base: the table's centre is at
 // (0.2, 0.2) in red's base frame; its top at 0.05, block centres at 0.06.
 TurntableBlockMotion Block(double phase, double omega = 0.5, double radius = 0.06) {
-  return TurntableBlockMotion({0.2, 0.2}, omega, radius, phase, 0.3, 0.06, 0.0);
+  return TurntableBlockMotion(Motion({0.2, 0.2}, omega, radius, phase, 0.3, 0.06, 0.0));
 }
 
 // The objective's gradient and every constraint's Jacobian against central
@@ -153,7 +167,7 @@ TEST(InterceptionPlanner, InterceptsABlockOnTheTurntable) {
   // Out of reach: no start, so Ipopt never ran, and the report says why.
   const InterceptionResult far =
       planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0,
-                   TurntableBlockMotion({1.0, 1.0}, 0.5, 0.06, 0.0, 0.0, 0.06, 0.0));
+                   TurntableBlockMotion(Motion({1.0, 1.0}, 0.5, 0.06, 0.0, 0.0, 0.06, 0.0)));
   EXPECT_EQ(far.status, PlanStatus::kNoStart);
   EXPECT_EQ(far.ipopt_status, -1);
   EXPECT_EQ(far.ipopt_status_name, "");
@@ -171,8 +185,8 @@ TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {
   // higher and the phase 2 mrad off.
   JointVector q, qd;
   cold.plan.Sample(0.02, &q, &qd);
-  const TurntableBlockMotion updated(Eigen::Vector2d(0.2, 0.2), 0.505, 0.06, -2.4 + 0.002, 0.3,
-                                     0.06, 0.0);
+  const TurntableBlockMotion updated(
+      Motion(Eigen::Vector2d(0.2, 0.2), 0.505, 0.06, -2.4 + 0.002, 0.3, 0.06, 0.0));
   const InterceptionResult warm = planner.Replan(q, qd, 0.02, updated);
   ASSERT_TRUE(warm.ok()) << warm.message;
   EXPECT_LT(warm.iterations, cold.iterations);
@@ -197,9 +211,9 @@ TEST(InterceptionPlanner, CheckPassRefinesUntilTheTrajectoryHoldsBetweenSamples)
     RandomStream rng(5);
     int solved = 0, refined = 0;
     for (int k = 0; k < 15; ++k) {
-      const TurntableBlockMotion block({0.2, 0.2}, rng.Uniform(0.3, 1.0), rng.Uniform(0.02, 0.08),
-                                       rng.Uniform(-M_PI, M_PI), rng.Uniform(0, M_PI / 2), 0.06,
-                                       0.0);
+      const TurntableBlockMotion block(Motion({0.2, 0.2}, rng.Uniform(0.3, 1.0),
+                                              rng.Uniform(0.02, 0.08), rng.Uniform(-M_PI, M_PI),
+                                              rng.Uniform(0, M_PI / 2), 0.06, 0.0));
       // At rest at q = 0, hovering over the table's near edge, or low over
       // static A beside it (the approach may have to climb over the table).
       JointVector q0 = JointVector::Zero();
@@ -251,8 +265,9 @@ TEST(InterceptionPlanner, OpenFingersClearTheNeighbours) {
   const LynxModel model = LynxModel::Al5d();
   InterceptionPlanner planner(model);
   const double phase = -2.4, radius = 0.05;
-  const TurntableBlockMotion target({0.2, 0.2}, 0.5, radius, phase, phase, 0.06, 0.0);
-  const TurntableBlockMotion outside({0.2, 0.2}, 0.5, radius + 0.026, phase, phase, 0.06, 0.0);
+  const TurntableBlockMotion target(Motion({0.2, 0.2}, 0.5, radius, phase, phase, 0.06, 0.0));
+  const TurntableBlockMotion outside(
+      Motion({0.2, 0.2}, 0.5, radius + 0.026, phase, phase, 0.06, 0.0));
   const InterceptionResult r =
       planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target, {&outside});
   ASSERT_TRUE(r.ok()) << r.message;
@@ -275,9 +290,12 @@ TEST(InterceptionPlanner, OpenFingersClearTheNeighbours) {
   EXPECT_LT(std::abs(X.linear().col(0).head<2>().dot(radial)), 0.05);
   // Neighbours on all four sides, 26 mm off: no face clears them.
   const double dphi = 0.026 / radius;
-  const TurntableBlockMotion inside({0.2, 0.2}, 0.5, radius - 0.026, phase, phase, 0.06, 0.0);
-  const TurntableBlockMotion ahead({0.2, 0.2}, 0.5, radius, phase + dphi, phase + dphi, 0.06, 0.0);
-  const TurntableBlockMotion behind({0.2, 0.2}, 0.5, radius, phase - dphi, phase - dphi, 0.06, 0.0);
+  const TurntableBlockMotion inside(
+      Motion({0.2, 0.2}, 0.5, radius - 0.026, phase, phase, 0.06, 0.0));
+  const TurntableBlockMotion ahead(
+      Motion({0.2, 0.2}, 0.5, radius, phase + dphi, phase + dphi, 0.06, 0.0));
+  const TurntableBlockMotion behind(
+      Motion({0.2, 0.2}, 0.5, radius, phase - dphi, phase - dphi, 0.06, 0.0));
   EXPECT_EQ(planner
                 .Plan(JointVector::Zero(), JointVector::Zero(), 0.0, target,
                       {&outside, &inside, &ahead, &behind})
@@ -289,7 +307,7 @@ TEST(InterceptionPlanner, StatusesInsteadOfThrowing) {
   const LynxModel model = LynxModel::Al5d();
   InterceptionPlanner planner(model);
   // A block far out of reach.
-  const TurntableBlockMotion far(Eigen::Vector2d(1.0, 1.0), 0.5, 0.06, 0.0, 0.0, 0.06, 0.0);
+  const TurntableBlockMotion far(Motion(Eigen::Vector2d(1.0, 1.0), 0.5, 0.06, 0.0, 0.0, 0.06, 0.0));
   EXPECT_EQ(planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, far).status,
             InterceptionStatus::kNoStart);
   JointVector bad = JointVector::Zero();

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/core/turntable_motion.h"
+
 namespace lynxstack::estimators {
 
 struct BlockTrack {
@@ -35,6 +37,8 @@ struct TurntableEstimate {
 
   // The track of a block, or nullptr.
   const BlockTrack* Find(const std::string& name) const;
+  // A track's motion (core/turntable_motion.h), in the world frame.
+  TurntableMotion Motion(const BlockTrack& track) const;
   Eigen::Vector3d Position(const BlockTrack& track, double t_s) const;
   double Yaw(const BlockTrack& track, double t_s) const;  // in [0, pi/2)
 };

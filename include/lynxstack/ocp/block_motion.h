@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "lynxstack/core/turntable_motion.h"
+
 namespace lynxstack::ocp {
 
 class BlockMotion {
@@ -22,32 +24,22 @@ class BlockMotion {
   virtual double YawAcceleration(double t_s) const = 0;
 };
 
-// A block riding a turntable: centre c (base frame), rate omega (rad/s
-// about +z), the block at radius r and phase phi0, yaw psi0 at t_ref, its
-// centre at height h.
+// A block riding a turntable (core/turntable_motion.h), in the robot's
+// base frame.
 class TurntableBlockMotion final : public BlockMotion {
  public:
-  TurntableBlockMotion(const Eigen::Vector2d& center_B, double omega_rad_per_s, double radius_m,
-                       double phase_at_ref_rad, double yaw_at_ref_rad, double height_m,
-                       double t_ref_s)
-      : c_(center_B),
-        omega_(omega_rad_per_s),
-        r_(radius_m),
-        phi0_(phase_at_ref_rad),
-        psi0_(yaw_at_ref_rad),
-        h_(height_m),
-        t_ref_(t_ref_s) {}
+  explicit TurntableBlockMotion(const TurntableMotion& motion_B) : m_(motion_B) {}
 
-  Eigen::Vector3d Position(double t_s) const override;
-  Eigen::Vector3d Velocity(double t_s) const override;
-  Eigen::Vector3d Acceleration(double t_s) const override;
-  double Yaw(double t_s) const override { return psi0_ + omega_ * (t_s - t_ref_); }
-  double YawRate(double) const override { return omega_; }
+  Eigen::Vector3d Position(double t_s) const override { return m_.Position(t_s); }
+  Eigen::Vector3d Velocity(double t_s) const override { return m_.Velocity(t_s); }
+  Eigen::Vector3d Acceleration(double t_s) const override { return m_.Acceleration(t_s); }
+  double Yaw(double t_s) const override { return m_.Yaw(t_s); }
+  double YawRate(double) const override { return m_.omega_rad_per_s; }
   double YawAcceleration(double) const override { return 0.0; }
+  const TurntableMotion& motion() const { return m_; }
 
  private:
-  Eigen::Vector2d c_;
-  double omega_, r_, phi0_, psi0_, h_, t_ref_;
+  TurntableMotion m_;
 };
 
 }  // namespace lynxstack::ocp

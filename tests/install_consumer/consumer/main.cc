@@ -21,7 +21,12 @@ int main() {
   // The estimators and the planner link and answer.
   const auto fit = lynxstack::estimators::FitTurntable({});
   lynxstack::ocp::InterceptionPlanner planner(model);
-  const lynxstack::ocp::TurntableBlockMotion far({1.0, 1.0}, 0.5, 0.06, 0.0, 0.0, 0.06, 0.0);
+  lynxstack::TurntableMotion out_of_reach;
+  out_of_reach.center_m = {1.0, 1.0};
+  out_of_reach.omega_rad_per_s = 0.5;
+  out_of_reach.radius_m = 0.06;
+  out_of_reach.height_m = 0.06;
+  const lynxstack::ocp::TurntableBlockMotion far(out_of_reach);
   const auto plan =
       planner.Plan(lynxstack::JointVector::Zero(), lynxstack::JointVector::Zero(), 0.0, far);
   std::printf("x_mm=%.3f blocks=%zu winner=%s fit=%s plan=%s\n", p.x() * 1e3,
