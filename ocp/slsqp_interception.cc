@@ -121,6 +121,9 @@ SlsqpRefinedOutcome SolveWithSlsqpRefined(
     const std::unique_ptr<TrajectoryNlp> nlp = make(grid);
     const SlsqpOutcome s = SolveWithSlsqp(*nlp, x0, tolerance, 2000);
     out.evaluations += s.evaluations;
+    out.x = s.x;
+    out.grid = grid;
+    out.violation = s.violation;
     if (!s.success) return out;
     const SampleGrid more = nlp->Violations(s.x);
     if (more.empty()) {

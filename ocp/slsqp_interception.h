@@ -25,9 +25,12 @@ struct SlsqpOutcome {
 // make(grid) from x0, and while the solution fails Violations (at most
 // max_refinements times) re-solves on the refined grid from it.
 struct SlsqpRefinedOutcome {
-  bool success = false;   // the last solve succeeded and passed the check
-  int evaluations = 0;    // objective evaluations, over all solves
-  int failed_checks = 0;  // solutions the check pass refused
+  bool success = false;    // the last solve succeeded and passed the check
+  int evaluations = 0;     // objective evaluations, over all solves
+  int failed_checks = 0;   // solutions the check pass refused
+  Eigen::VectorXd x;       // the last solve's result, on
+  SampleGrid grid;         // its grid,
+  double violation = 0.0;  // with its max constraint violation there
 };
 SlsqpRefinedOutcome SolveWithSlsqpRefined(
     const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make, SampleGrid grid,

@@ -10,29 +10,18 @@
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
+#include "planning_examples.h"
 #include "point_to_point_nlp.h"
+#include "slsqp_interception.h"
 #include "trajectory_checks.h"
 
 namespace lynxstack::ocp {
 namespace {
 
-// A block centre on one of red's plates, in red's base frame, `layer`
-// blocks up (0: on the plate).
-Eigen::Vector3d OnPlate(PlatformKind kind, int layer = 0) {
-  const Eigen::Vector3d top =
-      X_WBase(Team::kRed).inverse() * FindPlatform(kind, Team::kRed).top_center_W;
-  return top + Eigen::Vector3d(0, 0, course::kBlockEdgeM * (0.5 + layer));
-}
-
-Eigen::Isometry3d Down(const Eigen::Vector3d& p, double yaw) {
-  return MakePose(TopGraspRotation(yaw), p);
-}
-
-JointVector At(const Eigen::Isometry3d& X) {
-  const IkResult ik = SolveIk(LynxModel::Al5d(), X);
-  EXPECT_TRUE(ik.exact());
-  return ik.exact() ? ik.solutions.front() : JointVector::Zero();
-}
+using examples::At;
+using examples::Down;
+using examples::Move;
+using examples::OnPlate;
 
 // The NLP's gradient and Jacobian against central differences at 50
 // seeded points (as interception_test.cc), its structure exact.
@@ -98,39 +87,57 @@ void ExpectMoveHonoursItsConstraints(const PointToPointPlan& plan, const JointVe
   EXPECT_LT(qd.norm(), 1e-9);
 }
 
-struct Move {
-  const char* what;
-  Eigen::Isometry3d from, to;
-  double clearance_z_m;
-  double approach_height_m = 0.04;
-  int tower_layers = 0;  // blocks already on the goal below the target
+// The course's moves (planning_examples.h) with each Hessian Ipopt can be
+// given and with the SLSQP peer, on the same NLP from the same start with the
+// same check pass: every solver's plan holds everything a move must.
+struct SolverCase {
+  const char* name;
+  bool slsqp;
+  HessianMode hessian;
 };
 
-TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
-  const LynxModel model = LynxModel::Al5d();
-  const Eigen::Vector3d goal = OnPlate(PlatformKind::kGoal);
-  const Move moves[] = {
-      {"hover to a static pick", Down(Eigen::Vector3d(0.2, 0.1, 0.12), 0.0),
-       Down(OnPlate(PlatformKind::kStaticA), 0.4), 0.085},
-      {"static A to the goal", Down(OnPlate(PlatformKind::kStaticA), 0.4), Down(goal, 0.2), 0.085},
-      // Onto a one-block tower: the carried block's centre stays 2 cm above
-      // the tower's top (its bottom 1 cm). The hover is 2 cm above the
-      // target (a top grasp over the goal reaches centres up to ~0.095 m).
-      {"static B onto the tower", Down(OnPlate(PlatformKind::kStaticB), -0.3),
-       Down(OnPlate(PlatformKind::kGoal, 1), 0.2), goal.z() + 0.5 * course::kBlockEdgeM + 0.02,
-       0.02, 1},
-      // Low to low, side by side: the case one quintic could not do.
-      {"static A to static B", Down(OnPlate(PlatformKind::kStaticA), 0.0),
-       Down(OnPlate(PlatformKind::kStaticB), 0.7), 0.085},
+class PointToPointSolvers : public ::testing::TestWithParam<SolverCase> {};
+
+// Ipopt through the planner, or SLSQP on the planner's NLP.
+PointToPointResult Solve(const SolverCase& solver, const LynxModel& model,
+                         const PointToPointOptions& options, const JointVector& q0, double t0_s,
+                         const Eigen::Isometry3d& X_to) {
+  if (!solver.slsqp)
+    return PointToPointPlanner(model, options).Plan(q0, JointVector::Zero(), t0_s, X_to);
+  PointToPointResult r;
+  internal::PointToPointEnds ends;
+  Eigen::VectorXd x;
+  if (internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), t0_s, X_to, &ends,
+                                     &r.message) != PlanStatus::kSolved ||
+      !internal::PointToPointStartGuess(model, options, ends, &x)) {
+    r.status = PlanStatus::kNoStart;
+    return r;
+  }
+  const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+    return std::make_unique<internal::PointToPointNlp>(model, options, ends, g);
   };
-  for (const Move& m : moves) {
+  const internal::SlsqpRefinedOutcome s = internal::SolveWithSlsqpRefined(
+      make, internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment), x,
+      options.trajectory.tolerance, options.trajectory.max_refinements);
+  r.status = s.success ? PlanStatus::kSolved : PlanStatus::kSolverError;
+  r.refinements = s.failed_checks;
+  r.constraint_violation = s.violation;
+  if (s.success) r.plan = internal::PointToPointNlp(model, options, ends, s.grid).ToPlan(s.x);
+  return r;
+}
+
+TEST_P(PointToPointSolvers, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
+  const SolverCase solver = GetParam();
+  const LynxModel model = LynxModel::Al5d();
+  for (const Move& m : examples::CourseMoves()) {
     SCOPED_TRACE(m.what);
     PointToPointOptions options;
     options.clearance_z_m = m.clearance_z_m;
     options.approach_height_m = m.approach_height_m;
-    PointToPointPlanner planner(model, options);
+    options.trajectory.hessian = solver.hessian;
+    ASSERT_TRUE(SolveIk(model, m.from).exact());
     const JointVector q0 = At(m.from);
-    const PointToPointResult r = planner.Plan(q0, JointVector::Zero(), 1.5, m.to);
+    const PointToPointResult r = Solve(solver, model, options, q0, 1.5, m.to);
     ASSERT_TRUE(r.ok()) << ToString(r.status) << " " << r.message;
     EXPECT_LT(r.constraint_violation, 1e-5);
     EXPECT_DOUBLE_EQ(r.plan.t0_s, 1.5);
@@ -153,10 +160,19 @@ TEST(PointToPointPlanner, PicksCarriesAndStacksWithoutSweepingThroughTheTower) {
         EXPECT_GE(test::ClearanceAboveTurntable(model, q), 0.0);
       }
       EXPECT_GE(clearance, 0.0);
-      std::printf("%s: the arm's volume clears the tower by %.1f mm\n", m.what, 1e3 * clearance);
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryHessianAndSlsqp, PointToPointSolvers,
+    ::testing::Values(SolverCase{"IpoptForward", false, HessianMode::kForwardDifferenceOfGradient},
+                      SolverCase{"IpoptCentral", false, HessianMode::kCentralDifferenceOfGradient},
+                      SolverCase{"IpoptLbfgs", false, HessianMode::kLimitedMemory},
+                      SolverCase{"Slsqp", true, HessianMode::kForwardDifferenceOfGradient}),
+    [](const ::testing::TestParamInfo<SolverCase>& solver) {
+      return std::string(solver.param.name);
+    });
 
 TEST(PointToPointPlanner, StatusesInsteadOfThrowing) {
   const LynxModel model = LynxModel::Al5d();

@@ -1,0 +1,63 @@
+#pragma once
+
+// The course's planning scenarios, shared by the planner tests (as Drake's
+// solvers/test/*_examples.h are): point-to-point moves a match makes, in
+// red's base frame, and the helpers that pose them.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
+#include "lynxstack/core/lynx_model.h"
+
+namespace lynxstack::ocp::examples {
+
+// A block centre on one of red's plates, in red's base frame, `layer`
+// blocks up (0: on the plate).
+inline Eigen::Vector3d OnPlate(PlatformKind kind, int layer = 0) {
+  const Eigen::Vector3d top =
+      X_WBase(Team::kRed).inverse() * FindPlatform(kind, Team::kRed).top_center_W;
+  return top + Eigen::Vector3d(0, 0, course::kBlockEdgeM * (0.5 + layer));
+}
+
+inline Eigen::Isometry3d Down(const Eigen::Vector3d& p, double yaw) {
+  return MakePose(TopGraspRotation(yaw), p);
+}
+
+inline JointVector At(const Eigen::Isometry3d& X) {
+  const IkResult ik = SolveIk(LynxModel::Al5d(), X);
+  return ik.exact() ? ik.solutions.front() : JointVector::Zero();
+}
+
+struct Move {
+  const char* what;
+  Eigen::Isometry3d from, to;
+  double clearance_z_m;
+  double approach_height_m = 0.04;
+  int tower_layers = 0;  // blocks already on the goal below the target
+};
+
+// The moves of a match: to a static pick, a carry to the goal, onto a
+// one-block tower, low to low between the static platforms.
+inline std::vector<Move> CourseMoves() {
+  const Eigen::Vector3d goal = OnPlate(PlatformKind::kGoal);
+  return {
+      {"hover to a static pick", Down(Eigen::Vector3d(0.2, 0.1, 0.12), 0.0),
+       Down(OnPlate(PlatformKind::kStaticA), 0.4), 0.085},
+      {"static A to the goal", Down(OnPlate(PlatformKind::kStaticA), 0.4), Down(goal, 0.2), 0.085},
+      // Onto a one-block tower: the carried block's centre stays 2 cm above
+      // the tower's top (its bottom 1 cm). The hover is 2 cm above the
+      // target (a top grasp over the goal reaches centres up to ~0.095 m).
+      {"static B onto the tower", Down(OnPlate(PlatformKind::kStaticB), -0.3),
+       Down(OnPlate(PlatformKind::kGoal, 1), 0.2), goal.z() + 0.5 * course::kBlockEdgeM + 0.02,
+       0.02, 1},
+      // Low to low, side by side: the case one quintic could not do.
+      {"static A to static B", Down(OnPlate(PlatformKind::kStaticA), 0.0),
+       Down(OnPlate(PlatformKind::kStaticB), 0.7), 0.085},
+  };
+}
+
+}  // namespace lynxstack::ocp::examples
