@@ -371,6 +371,7 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
                     const JointVector& q0, double t0, const BlockMotion& block,
                     const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
                     int skip, unsigned face_mask) {
+  x0->resize(kNumVariables);  // (a no-op when the caller sized it)
   IkOptions ik;
   ik.q_reference = q0;
   const JointVector vmax = model.velocity_limits();

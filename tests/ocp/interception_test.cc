@@ -12,6 +12,8 @@
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
+#include "planning_examples.h"
+#include "slsqp_interception.h"
 #include "test_utils/compare_matrices.h"
 #include "trajectory_checks.h"
 
@@ -134,36 +136,84 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
             options.co_move_tolerance_m + 1e-6);
 }
 
-TEST(InterceptionPlanner, InterceptsABlockOnTheTurntable) {
+// The course's interceptions (planning_examples.h) with each Hessian Ipopt
+// can be given and with the SLSQP peer, on the same NLP from the same start
+// with the same check pass: every solver's plan holds everything an
+// interception must.
+struct SolverCase {
+  const char* name;
+  bool slsqp;
+  HessianMode hessian;
+};
+
+class InterceptionSolvers : public ::testing::TestWithParam<SolverCase> {};
+
+TEST_P(InterceptionSolvers, InterceptsBlocksOnTheTurntable) {
+  const SolverCase solver = GetParam();
+  const LynxModel model = LynxModel::Al5d();
+  InterceptionOptions options;
+  options.trajectory.hessian = solver.hessian;
+  InterceptionPlanner planner(model, options);
+  for (const TurntableMotion& m : examples::InterceptionBlocks()) {
+    SCOPED_TRACE("phase " + std::to_string(m.phase_at_ref_rad));
+    const TurntableBlockMotion block(m);
+    InterceptionPlan plan;
+    if (!solver.slsqp) {
+      const InterceptionResult r =
+          planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
+      ASSERT_TRUE(r.ok()) << r.BriefReport();
+      EXPECT_LT(r.constraint_violation, 1e-5);
+      plan = r.plan;
+    } else {
+      // The NLP keeps references to its inputs: they outlive it here.
+      const JointVector q0 = JointVector::Zero(), qd0 = JointVector::Zero();
+      Eigen::VectorXd x0;
+      int face = 0;
+      ASSERT_TRUE(internal::ColdStartGuess(model, options, q0, 0.0, block, {}, &x0, &face));
+      const auto make =
+          [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+        return std::make_unique<internal::InterceptionNlp>(model, options, q0, qd0, 0.0, block,
+                                                           face, g);
+      };
+      const internal::SlsqpRefinedOutcome s = internal::SolveWithSlsqpRefined(
+          make, internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment), x0,
+          options.trajectory.tolerance, options.trajectory.max_refinements);
+      ASSERT_TRUE(s.success);
+      EXPECT_LT(s.violation, 1e-5);
+      plan =
+          internal::InterceptionNlp(model, options, q0, qd0, 0.0, block, face, s.grid).ToPlan(s.x);
+    }
+    ExpectPlanHonoursItsConstraints(plan, block, options);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryHessianAndSlsqp, InterceptionSolvers,
+    ::testing::Values(SolverCase{"IpoptForward", false, HessianMode::kForwardDifferenceOfGradient},
+                      SolverCase{"IpoptCentral", false, HessianMode::kCentralDifferenceOfGradient},
+                      SolverCase{"IpoptLbfgs", false, HessianMode::kLimitedMemory},
+                      SolverCase{"Slsqp", true, HessianMode::kForwardDifferenceOfGradient}),
+    [](const ::testing::TestParamInfo<SolverCase>& solver) {
+      return std::string(solver.param.name);
+    });
+
+// The summary of a plan: Ipopt's own code, the effort, one line for the log.
+TEST(InterceptionPlanner, SummarisesEachPlan) {
   const LynxModel model = LynxModel::Al5d();
   InterceptionPlanner planner(model);
-  const InterceptionOptions options;
-  // Blocks at phases where they pass in front of red's arm.
-  int solved = 0;
-  for (const double phase : {-2.6, -2.2, -1.8, -3.0}) {
-    const TurntableBlockMotion block = Block(phase);
-    const InterceptionResult r = planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
-    if (!r.ok()) {
-      ADD_FAILURE() << "phase " << phase << ": " << ToString(r.status) << " " << r.message;
-      continue;
-    }
-    ++solved;
-    SCOPED_TRACE("phase " + std::to_string(phase));
-    EXPECT_LT(r.constraint_violation, 1e-5);
-    // The summary: Ipopt's own code, the effort, one line for the log.
-    EXPECT_TRUE(r.ipopt_status_name == "SUCCESS" ||
-                r.ipopt_status_name == "STOP_AT_ACCEPTABLE_POINT")
-        << r.ipopt_status_name;
-    EXPECT_GE(r.ipopt_status, 0);
-    EXPECT_GT(r.iterations, 0);
-    EXPECT_GT(r.solve_time_s, 0.0);
-    EXPECT_EQ(r.BriefReport().rfind(
-                  std::string(ToString(r.status)) + " (Ipopt " + r.ipopt_status_name + "): ", 0),
-              0u)
-        << r.BriefReport();
-    ExpectPlanHonoursItsConstraints(r.plan, block, options);
-  }
-  EXPECT_EQ(solved, 4);
+  const InterceptionResult r =
+      planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0,
+                   TurntableBlockMotion(examples::InterceptionBlocks()[0]));
+  ASSERT_TRUE(r.ok()) << r.BriefReport();
+  EXPECT_TRUE(r.ipopt_status_name == "SUCCESS" || r.ipopt_status_name == "STOP_AT_ACCEPTABLE_POINT")
+      << r.ipopt_status_name;
+  EXPECT_GE(r.ipopt_status, 0);
+  EXPECT_GT(r.iterations, 0);
+  EXPECT_GT(r.solve_time_s, 0.0);
+  EXPECT_EQ(r.BriefReport().rfind(
+                std::string(ToString(r.status)) + " (Ipopt " + r.ipopt_status_name + "): ", 0),
+            0u)
+      << r.BriefReport();
   // Out of reach: no start, so Ipopt never ran, and the report says why.
   const InterceptionResult far =
       planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0,

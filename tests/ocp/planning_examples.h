@@ -12,6 +12,7 @@
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/lynx_model.h"
+#include "lynxstack/core/turntable_motion.h"
 
 namespace lynxstack::ocp::examples {
 
@@ -58,6 +59,24 @@ inline std::vector<Move> CourseMoves() {
       {"static A to static B", Down(OnPlate(PlatformKind::kStaticA), 0.0),
        Down(OnPlate(PlatformKind::kStaticB), 0.7), 0.085},
   };
+}
+
+// Blocks on the turntable, seen from red's base (the table's centre at
+// (0.2, 0.2), block centres at 0.06 m), at phases where they pass in front
+// of red's arm, turning at 0.5 rad/s at 60 mm.
+inline std::vector<TurntableMotion> InterceptionBlocks() {
+  std::vector<TurntableMotion> blocks;
+  for (const double phase : {-2.6, -2.2, -1.8, -3.0}) {
+    TurntableMotion m;
+    m.center_m = Eigen::Vector2d(0.2, 0.2);
+    m.omega_rad_per_s = 0.5;
+    m.radius_m = 0.06;
+    m.phase_at_ref_rad = phase;
+    m.yaw_at_ref_rad = 0.3;
+    m.height_m = 0.06;
+    blocks.push_back(m);
+  }
+  return blocks;
 }
 
 }  // namespace lynxstack::ocp::examples
