@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -129,8 +130,24 @@ bool TurntableFitOptions::IsValid(std::string* why) const {
   return check.ok();
 }
 
-TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
-                                const TurntableFitOptions& options) {
+std::string TurntableFitResult::BriefReport() const {
+  int on_table = 0;
+  for (const BlockFitReport& b : blocks) on_table += b.on_table ? 1 : 0;
+  char line[200];
+  std::snprintf(line, sizeof line,
+                ": omega %.6g +/- %.2g rad/s, %d blocks, %d samples (%d outliers), chi2/dof %.3g, "
+                "%d iterations, %.1f ms",
+                estimate.omega_rad_per_s, omega_std_rad_per_s, on_table, samples_used, outliers,
+                reduced_chi_square, iterations, 1e3 * solve_time_s);
+  std::string out = std::string(ToString(status)) + line;
+  if (!ok() && !message.empty()) out += ": " + message;
+  return out;
+}
+
+namespace {
+
+TurntableFitResult Fit(const std::vector<BlockSample>& samples,
+                       const TurntableFitOptions& options) {
   TurntableFitResult result;
   std::string why;
   if (!options.IsValid(&why)) {
@@ -495,6 +512,17 @@ TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
     return result;
   }
   result.status = FitStatus::kOk;
+  return result;
+}
+
+}  // namespace
+
+TurntableFitResult FitTurntable(const std::vector<BlockSample>& samples,
+                                const TurntableFitOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  TurntableFitResult result = Fit(samples, options);
+  result.solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

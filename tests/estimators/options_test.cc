@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lynxstack/estimators/synthetic_log.h"
 #include "lynxstack/estimators/turntable_fit.h"
 #include "lynxstack/estimators/turntable_tracker.h"
 #include "test_utils/options_checks.h"
@@ -49,6 +50,29 @@ TEST(TurntableFitOptions, FitRefusesBadOptionsByName) {
   const TurntableFitResult r = FitTurntable({}, options);
   EXPECT_EQ(r.status, FitStatus::kInvalidInput);
   EXPECT_NE(r.message.find("min_motion_m = nan"), std::string::npos) << r.message;
+}
+
+// The fit's one-line report: the rate with its uncertainty and the effort;
+// a failure's status and message.
+TEST(TurntableFitResult, BriefReportSaysTheRateAndTheEffort) {
+  SyntheticLogSpec spec;
+  spec.truth.omega_rad_per_s = 0.5;
+  spec.truth.height_m = 0.06;
+  for (int i = 0; i < 3; ++i) {
+    spec.truth.tracks.push_back(
+        {BlockName(BlockKind::kDynamic, i + 1), 0.03 + 0.02 * i, 2.0 * i, 0.1});
+  }
+  spec.duration_s = 4.0;
+  const TurntableFitResult r = FitTurntable(MakeSyntheticLog(spec, 7).samples);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const std::string report = r.BriefReport();
+  EXPECT_EQ(report.rfind("ok: omega 0.5", 0), 0u) << report;
+  EXPECT_NE(report.find(", 3 blocks, "), std::string::npos) << report;
+  EXPECT_GT(r.solve_time_s, 0.0);
+  const TurntableFitResult empty = FitTurntable({});
+  EXPECT_FALSE(empty.ok());
+  EXPECT_EQ(empty.BriefReport().rfind(ToString(empty.status), 0), 0u) << empty.BriefReport();
+  EXPECT_NE(empty.BriefReport().find(empty.message), std::string::npos) << empty.BriefReport();
 }
 
 }  // namespace

@@ -96,8 +96,13 @@ struct TurntableFitResult {
   double yaw_residual_rms_rad = 0.0;
   double reduced_chi_square = 0.0;
   int iterations = 0;
+  double solve_time_s = 0.0;  // wall time of the call
 
   bool ok() const { return status == FitStatus::kOk; }
+  // One line, as the planners' SolverSummary::BriefReport: "ok: omega
+  // 0.5003 +/- 0.0012 rad/s, 5 blocks, 1200 samples (3 outliers), chi2/dof
+  // 1.02, 6 iterations, 12.3 ms", and the message when not ok().
+  std::string BriefReport() const;
 };
 
 // Never throws; bad input gives a status and a message.
