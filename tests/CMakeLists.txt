@@ -11,6 +11,7 @@ add_executable(core_tests
   core/referee_test.cc
   core/state_file_test.cc
   core/field_check_test.cc
+  core/demand_test.cc
 )
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(core_tests PRIVATE lynxstack::core GTest::gtest_main lynxstack_warnings)

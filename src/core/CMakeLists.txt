@@ -3,6 +3,7 @@
 # reader) private and header-only.
 lynxstack_add_module(NAME core
   SOURCES
+    demand.cc
     field_check.cc
     geometry.cc
     lynx_model.cc

@@ -1,8 +1,8 @@
 #include "lynxstack/core/course_world.h"
 
 #include <cmath>
-#include <stdexcept>
 
+#include "lynxstack/core/demand.h"
 #include "lynxstack/core/geometry.h"
 
 namespace lynxstack {
@@ -45,7 +45,8 @@ const Platform& FindPlatform(PlatformKind kind, Team team) {
   for (const Platform& p : CoursePlatforms()) {
     if (p.kind == kind && p.team == team) return p;
   }
-  throw std::logic_error("FindPlatform: every (kind, team) pair exists");
+  LYNX_DEMAND(false && "every (kind, team) pair has a platform");
+  return CoursePlatforms().front();  // not reached
 }
 
 std::optional<BlockIdentity> ParseBlockName(const std::string& name) {
