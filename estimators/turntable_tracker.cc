@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <utility>
@@ -278,6 +279,21 @@ void TurntableTracker::ComputeCovariance() {
     covariance_ = Eigen::MatrixXd::Constant(F.rows(), F.cols(), 0.0);
     covariance_.diagonal().setConstant(std::numeric_limits<double>::infinity());
   }
+}
+
+std::string TurntableTracker::BriefReport() const {
+  if (!has_estimate_) return "no estimate yet";
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "%zu blocks tracked: omega %.6g +/- %.2g rad/s, %d samples in the window (%d "
+                "rejected), %d iterations",
+                estimate_.tracks.size(), estimate_.omega_rad_per_s, omega_std_rad_per_s(),
+                stats_.samples_in_window, stats_.rejected_last_update, stats_.iterations);
+  std::string out = line;
+  for (std::size_t k = 0; k < stats_.dropped_blocks.size(); ++k) {
+    out += (k == 0 ? "; dropped " : ", ") + stats_.dropped_blocks[k];
+  }
+  return out;
 }
 
 std::optional<PredictedPose> TurntableTracker::Predict(const std::string& block, double t_s) const {

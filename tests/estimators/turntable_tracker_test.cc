@@ -86,6 +86,11 @@ TEST(TurntableTracker, GatesOutliersAndDropsABlockThatLeaves) {
   ASSERT_EQ(tracker.statistics().dropped_blocks.size(), 1u);
   EXPECT_EQ(tracker.statistics().dropped_blocks[0], "cube_dynamic2");
   EXPECT_FALSE(tracker.Predict("cube_dynamic2", 8.0).has_value());
+  // Its one-line report: what it tracks and the rate, and what it dropped.
+  const std::string report = tracker.BriefReport();
+  EXPECT_EQ(report.rfind("4 blocks tracked: omega 0.5", 0), 0u) << report;
+  EXPECT_NE(report.find("; dropped cube_dynamic2"), std::string::npos) << report;
+  EXPECT_EQ(TurntableTracker().BriefReport(), "no estimate yet");
   EXPECT_TRUE(tracker.Predict("cube_dynamic1", 8.0).has_value());
 }
 

@@ -74,6 +74,10 @@ class TurntableTracker {
   // Covariance of the parameters in the order of cramer_rao.h.
   const Eigen::MatrixXd& covariance() const { return covariance_; }
   const TrackerStatistics& statistics() const { return stats_; }
+  // One line, as the fit's and the planners' BriefReport: "4 blocks
+  // tracked: omega 0.5003 +/- 0.0012 rad/s, 30 samples in the window (0
+  // rejected), 1 iteration; dropped cube_dynamic2", or "no estimate yet".
+  std::string BriefReport() const;
 
   // nullopt if there is no estimate or the block is not tracked.
   std::optional<PredictedPose> Predict(const std::string& block, double t_s) const;
@@ -81,8 +85,11 @@ class TurntableTracker {
  private:
   bool Solve();
   // Blocks in the window but not in the model that turn or travel enough
-  // (the offline fit's motion test) join it, their tracks started from the
-  // current rate and centre; the next solve refines them.
+  // (the largest travel from their first sample, or their summed yaw
+  // turn, against the fit's min_motion_m and min_motion_yaw_rad: not the
+  // offline fit's own test, which takes the 90th percentile of the spread)
+  // join it, their tracks started from the current rate and centre; the
+  // next solve refines them.
   void AdoptNewBlocks();
   void ComputeCovariance();
 
