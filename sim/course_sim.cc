@@ -180,7 +180,7 @@ struct CourseSim::Impl {
 
     // Floor far below: blocks that fall are out of play. A 10 x 10 m slab,
     // not an infinite plane, whose bounding box would pair it with every
-    // body in the broadphase (3 % of the step).
+    // body in the broadphase (its cost: docs/BENCHMARKS.md).
     {
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
       X.translation() = Eigen::Vector3d(0, 0, course::kGroundZM - kGroundHalfThicknessM);

@@ -56,10 +56,10 @@ struct TurntableConfig {
 // (tests/sim) pass with.
 struct PhysicsConfig {
   // 4 ms steps, 25 solver iterations: every physical validation check passes
-  // here with margin (docs/BENCHMARKS.md has the search). The course's
-  // Gazebo ran at 1 kHz; at 4 ms the step responses follow a 0.5 ms
-  // reference to 2.4 % (a test), with implicit joint control, friction
-  // anchors and soft block contacts.
+  // here with margin, with implicit joint control, friction anchors and soft
+  // block contacts (the course's Gazebo ran at 1 kHz; what 4 ms costs
+  // against a 0.5 ms reference, and the search, are in docs/BENCHMARKS.md,
+  // "Simulation").
   double time_step_s = 0.004;
   // Gauss-Seidel iterations for an island of coupled bodies (a stack, an arm
   // and what it touches). An island of uncoupled bodies, each touching only
@@ -67,9 +67,8 @@ struct PhysicsConfig {
   // turntable or landing alone), stops early, once a sweep's velocity
   // corrections summed in squares fall below the residual (m^2/s^2; 1e-8:
   // 0.1 mm/s in all, 0.4 um of motion a step). Dropped blocks then settle
-  // where a 100-iteration solve puts them as closely as at 25 iterations
-  // (2.2 mm, the landings' own sensitivity); a fixed 10 iterations put them
-  // up to 6.3 mm off (internal::IslandSolver; a test).
+  // where a full solve puts them, to the landings' own sensitivity
+  // (internal::IslandSolver; a test; the figures in docs/BENCHMARKS.md).
   int solver_iterations = 25;
   double uncoupled_residual_m2_per_s2 = 1e-8;
   double gravity_m_per_s2 = 9.81;
@@ -99,16 +98,16 @@ struct PhysicsConfig {
   double sleep_angular_speed_rad_per_s = 0.05;
   // The joint controllers' PID laws taken at the end of each step, coupled
   // through the arm's inverse mass matrix (SolveImplicitEfforts). The
-  // explicit laws need D dt (M^-1)_jj < 2 (the wrist's is 1.9 at 2 ms), and
-  // their velocity rule lets light joints overshoot their limits by
-  // (tau_max / I) dt a step.
+  // explicit laws need D dt (M^-1)_jj < 2, which the light wrist nearly
+  // breaks already at 2 ms, and their velocity rule lets light joints
+  // overshoot their limits by (tau_max / I) dt a step.
   bool implicit_joint_control = true;
   // Static friction that holds position, not only velocity: every contact of
   // a block (table, platform, block, finger pad) keeps its points while its
   // force is inside the friction cone, and the solver corrects their
   // tangential drift (Bullet's CF_HAS_FRICTION_ANCHOR, friction ERP 0.2).
   // Without them a block carried on a curve creeps by about a dt^2 / 2 a
-  // step (2.3 mm along the pads over the validation's swings at 2 ms).
+  // step along the pads (measured: docs/BENCHMARKS.md).
   bool friction_anchors = true;
   // Each contact point of a block is a spring-damper (Bullet's contact
   // stiffness and damping, integrated implicitly as ERP and CFM) instead of
@@ -116,11 +115,10 @@ struct PhysicsConfig {
   // 7.6 N s/m, critically damped for the block's 7.3 g (Bullet puts two
   // blocks' stiffnesses in series, 1000 N/m, and adds their dampings). A
   // block resting on its 4 corner points has a 1 ms time constant
-  // (sqrt(4 k / m) = 1050 rad/s; MuJoCo's default is 20 ms) and sinks 9 um;
-  // the top of a 9-block tower sits 0.81 mm low (0.28 mm with rigid
-  // contacts, from the collision margins). Rigid contacts let a 9-block
-  // tower rock and fall at 4 ms steps, at some solver iteration counts and
-  // not others.
+  // (sqrt(4 k / m) = 1050 rad/s; MuJoCo's default is 20 ms) and sinks 9 um.
+  // Rigid contacts let a 9-block tower rock and fall at 4 ms steps, at some
+  // solver iteration counts and not others (how low a tower sits either
+  // way: docs/BENCHMARKS.md).
   double block_contact_stiffness_N_per_m = 2000.0;
   double block_contact_damping_N_s_per_m = 7.6;
 
