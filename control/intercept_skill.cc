@@ -78,16 +78,14 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
   // A plan must end where the lift reaches (at the far side of the table
   // the wrist can end co-moving at a joint limit with no lift from there:
   // the fingers would let the block go on the table).
-  const auto usable = [&](const ocp::InterceptionResult& r) {
-    return r.ok() && LiftReachable(ctx.arm.model(), r.plan);
-  };
   ocp::InterceptionResult r = warm ? planner_.Replan(q0, qd0, t, motion, others)
                                    : planner_.Plan(q0, qd0, t, motion, others, face_mask_);
+  bool no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   // The preferred faces (the white face's) may all be blocked: any face then.
-  if (!warm && !usable(r) && face_mask_ != ocp::kAllFaces) {
+  if (!warm && (!r.ok() || no_lift) && face_mask_ != ocp::kAllFaces) {
     r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces);
+    no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   }
-  const bool no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   ctx.stats.planner_solve_ms.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   last_plan_s_ = t;

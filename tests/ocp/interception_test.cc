@@ -140,11 +140,7 @@ void ExpectPlanHonoursItsConstraints(const InterceptionPlan& plan, const BlockMo
 // can be given and with the SLSQP peer, on the same NLP from the same start
 // with the same check pass: every solver's plan holds everything an
 // interception must.
-struct SolverCase {
-  const char* name;
-  bool slsqp;
-  HessianMode hessian;
-};
+using examples::SolverCase;
 
 class InterceptionSolvers : public ::testing::TestWithParam<SolverCase> {};
 
@@ -187,15 +183,8 @@ TEST_P(InterceptionSolvers, InterceptsBlocksOnTheTurntable) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryHessianAndSlsqp, InterceptionSolvers,
-    ::testing::Values(SolverCase{"IpoptForward", false, HessianMode::kForwardDifferenceOfGradient},
-                      SolverCase{"IpoptCentral", false, HessianMode::kCentralDifferenceOfGradient},
-                      SolverCase{"IpoptLbfgs", false, HessianMode::kLimitedMemory},
-                      SolverCase{"Slsqp", true, HessianMode::kForwardDifferenceOfGradient}),
-    [](const ::testing::TestParamInfo<SolverCase>& solver) {
-      return std::string(solver.param.name);
-    });
+INSTANTIATE_TEST_SUITE_P(EveryHessianAndSlsqp, InterceptionSolvers,
+                         ::testing::ValuesIn(examples::EverySolver()), examples::SolverName);
 
 // The summary of a plan: Ipopt's own code, the effort, one line for the log.
 TEST(InterceptionPlanner, SummarisesEachPlan) {

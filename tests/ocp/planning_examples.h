@@ -4,7 +4,10 @@
 // solvers/test/*_examples.h are): point-to-point moves a match makes, in
 // red's base frame, and the helpers that pose them.
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "lynxstack/core/course_world.h"
@@ -13,6 +16,7 @@
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/core/turntable_motion.h"
+#include "lynxstack/ocp/planning.h"
 
 namespace lynxstack::ocp::examples {
 
@@ -77,6 +81,26 @@ inline std::vector<TurntableMotion> InterceptionBlocks() {
     blocks.push_back(m);
   }
   return blocks;
+}
+
+// The solvers each scenario runs with: Ipopt with each Hessian it can be
+// given, and the SLSQP peer (on the same NLP, start and check pass).
+struct SolverCase {
+  const char* name;
+  bool slsqp;
+  HessianMode hessian;
+};
+
+inline std::vector<SolverCase> EverySolver() {
+  return {{"IpoptForward", false, HessianMode::kForwardDifferenceOfGradient},
+          {"IpoptCentral", false, HessianMode::kCentralDifferenceOfGradient},
+          {"IpoptLbfgs", false, HessianMode::kLimitedMemory},
+          {"Slsqp", true, HessianMode::kForwardDifferenceOfGradient}};
+}
+
+// For INSTANTIATE_TEST_SUITE_P: the case's name.
+inline std::string SolverName(const ::testing::TestParamInfo<SolverCase>& info) {
+  return info.param.name;
 }
 
 }  // namespace lynxstack::ocp::examples

@@ -90,11 +90,7 @@ void ExpectMoveHonoursItsConstraints(const PointToPointPlan& plan, const JointVe
 // The course's moves (planning_examples.h) with each Hessian Ipopt can be
 // given and with the SLSQP peer, on the same NLP from the same start with the
 // same check pass: every solver's plan holds everything a move must.
-struct SolverCase {
-  const char* name;
-  bool slsqp;
-  HessianMode hessian;
-};
+using examples::SolverCase;
 
 class PointToPointSolvers : public ::testing::TestWithParam<SolverCase> {};
 
@@ -164,15 +160,8 @@ TEST_P(PointToPointSolvers, PicksCarriesAndStacksWithoutSweepingThroughTheTower)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryHessianAndSlsqp, PointToPointSolvers,
-    ::testing::Values(SolverCase{"IpoptForward", false, HessianMode::kForwardDifferenceOfGradient},
-                      SolverCase{"IpoptCentral", false, HessianMode::kCentralDifferenceOfGradient},
-                      SolverCase{"IpoptLbfgs", false, HessianMode::kLimitedMemory},
-                      SolverCase{"Slsqp", true, HessianMode::kForwardDifferenceOfGradient}),
-    [](const ::testing::TestParamInfo<SolverCase>& solver) {
-      return std::string(solver.param.name);
-    });
+INSTANTIATE_TEST_SUITE_P(EveryHessianAndSlsqp, PointToPointSolvers,
+                         ::testing::ValuesIn(examples::EverySolver()), examples::SolverName);
 
 TEST(PointToPointPlanner, StatusesInsteadOfThrowing) {
   const LynxModel model = LynxModel::Al5d();
