@@ -6,6 +6,8 @@ find_package(Ceres REQUIRED)
 lynxstack_add_module(NAME estimators
   SOURCES
     turntable_model.cc
+    sample_stats.cc
+    on_table.cc
     turntable_fit.cc
     synthetic_log.cc
     cramer_rao.cc

@@ -12,31 +12,20 @@
 #include <numeric>
 
 #include "lynxstack/core/field_check.h"
+#include "on_table.h"
+#include "sample_stats.h"
 #include "turntable_costs.h"
 
 namespace lynxstack::estimators {
 namespace {
 
+using internal::CircularMean;
+using internal::IsOnTable;
+using internal::Median;
 using internal::PositionCost;
+using internal::Slope;
+using internal::UnwrapQuarterTurns;
 using internal::YawCost;
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const std::size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + long(mid), v.end());
-  return v[mid];
-}
-
-// Circular mean of angles taken with period 2 pi / k (k = 1 for phases,
-// k = 4 for cube yaws).
-double CircularMean(const std::vector<double>& angles, double k) {
-  double s = 0.0, c = 0.0;
-  for (const double a : angles) {
-    s += std::sin(k * a);
-    c += std::cos(k * a);
-  }
-  return std::atan2(s, c) / k;
-}
 
 struct BlockData {
   std::string name;
@@ -46,27 +35,6 @@ struct BlockData {
   std::vector<bool> use;  // not an outlier, not after leaving
   BlockFitReport report;
 };
-
-// Unwrapped yaw sequence of a block (steps wrapped to a quarter turn).
-std::vector<double> UnwrappedYaw(const BlockData& b) {
-  std::vector<double> u(b.yaw.size());
-  for (std::size_t k = 0; k < b.yaw.size(); ++k) {
-    u[k] = k == 0 ? b.yaw[0] : u[k - 1] + WrapQuarterTurn(b.yaw[k] - b.yaw[k - 1]);
-  }
-  return u;
-}
-
-// Least-squares slope of y against t.
-double Slope(const std::vector<double>& t, const std::vector<double>& y) {
-  const double tm = std::accumulate(t.begin(), t.end(), 0.0) / double(t.size());
-  const double ym = std::accumulate(y.begin(), y.end(), 0.0) / double(y.size());
-  double num = 0.0, den = 0.0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    num += (t[k] - tm) * (y[k] - ym);
-    den += (t[k] - tm) * (t[k] - tm);
-  }
-  return den > 0 ? num / den : 0.0;
-}
 
 // Chords of a block's path, about half a second (or a third of its span)
 // long: midpoint and mean velocity.
@@ -195,21 +163,7 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
   std::vector<BlockData*> moving;
   for (BlockData& b : blocks) {
     if (int(b.t.size()) < options.min_samples_per_block) continue;
-    std::vector<double> xs, ys;
-    for (const auto& p : b.p) {
-      xs.push_back(p.x());
-      ys.push_back(p.y());
-    }
-    const Eigen::Vector2d med(Median(xs), Median(ys));
-    std::vector<double> dist;
-    for (const auto& p : b.p) dist.push_back((p.head<2>() - med).norm());
-    // The 90th percentile of the distance from the median: robust to outliers.
-    std::sort(dist.begin(), dist.end());
-    const double spread = dist[std::size_t(0.9 * double(dist.size() - 1))];
-    const std::vector<double> u = UnwrappedYaw(b);
-    const double yaw_turn = std::abs(Slope(b.t, u)) * (b.t.back() - b.t.front());
-    b.report.on_table = 2.0 * spread > options.min_motion_m ||
-                        (options.use_yaw && yaw_turn > options.min_motion_yaw_rad);
+    b.report.on_table = IsOnTable(b.t, b.p, b.yaw, options);
     if (b.report.on_table) moving.push_back(&b);
   }
   if (moving.empty()) {
@@ -241,7 +195,7 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
     // to a block that stops turning (picked up) part-way.
     std::vector<double> rates;
     for (const BlockData* b : moving) {
-      const std::vector<double> u = UnwrappedYaw(*b);
+      const std::vector<double> u = UnwrapQuarterTurns(b->yaw);
       const double baseline = std::min(0.3, 0.5 * (b->t.back() - b->t.front()));
       std::size_t j = 0;
       for (std::size_t k = 0; k < b->t.size(); ++k) {

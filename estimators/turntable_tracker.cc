@@ -13,6 +13,7 @@
 
 #include "lynxstack/core/field_check.h"
 #include "lynxstack/estimators/cramer_rao.h"
+#include "on_table.h"
 #include "track_cost.h"
 
 namespace lynxstack::estimators {
@@ -147,21 +148,14 @@ void TurntableTracker::AdoptNewBlocks() {
   }
   for (const auto& [name, samples] : untracked) {
     if (int(samples.size()) < options_.fit.min_samples_per_block) continue;
-    // On the table: it turns (yaw) or travels (position) as the fit's start
-    // requires (turntable_fit.h), over the window.
-    double yaw_turn = 0.0, prev = CubeYaw(samples.front()->X_WB.linear());
-    double max_dist = 0.0;
+    std::vector<double> t_s, yaw_rad;
+    std::vector<Eigen::Vector3d> p_W;
     for (const BlockSample* s : samples) {
-      const double y = CubeYaw(s->X_WB.linear());
-      yaw_turn += WrapQuarterTurn(y - prev);
-      prev = y;
-      max_dist = std::max(
-          max_dist, (s->X_WB.translation() - samples.front()->X_WB.translation()).head<2>().norm());
+      t_s.push_back(s->capture_time_s);
+      p_W.push_back(s->X_WB.translation());
+      yaw_rad.push_back(CubeYaw(s->X_WB.linear()));
     }
-    const bool moving =
-        max_dist > options_.fit.min_motion_m ||
-        (options_.fit.use_yaw && std::abs(yaw_turn) > options_.fit.min_motion_yaw_rad);
-    if (!moving) continue;
+    if (!internal::IsOnTable(t_s, p_W, yaw_rad, options_.fit)) continue;
     // Its track under the current rate and centre: radius and phase and yaw
     // at t_ref by medians and circular means.
     std::vector<double> radii;

@@ -6,9 +6,10 @@ add_executable(estimators_tests
   turntable_tracker_test.cc
   turntable_model_test.cc
   track_cost_test.cc
+  on_table_test.cc
   options_test.cc
 )
-# track_cost_test.cc checks an internal header of estimators/ (and so needs
+# track_cost_test.cc and on_table_test.cc check internal headers of estimators/ (and so needs
 # Ceres' headers itself).
 target_include_directories(estimators_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests
   ${PROJECT_SOURCE_DIR}/estimators)

@@ -69,17 +69,47 @@ TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
   EXPECT_EQ(s.safe_holds, 0);
 }
 
-// Seed 19, exact sensing: blue parks a turntable block early in the race,
-// red then bumps the table's last block off its track (the tracker drops it)
-// and keeps missing it. Blue must track that block again and take it, and
-// stack the one it parked though the table stays contested: before both
-// were handled it idled from 25 s with 4 statics and no dynamic stacked.
+// Seed 5, exact sensing: red parks a turntable block it took while the
+// seed's arm works the table (10.4 s), stacks its statics, then finds the
+// one block left on the table out of reach (16.7 s). It must not wait for
+// the race to end with its parked block off the tower: after race_wait_s
+// it stacks the parked block while the seed is still taking that last one.
+// (Until commit 18db10f it waited; the case was then seed 19, blue, which
+// the one on-the-table test for fit and tracker no longer plays so.)
 TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
   const MatchResult r =
-      Play(19, PolicyKind::kSeed, PolicyKind::kOptimal, sim::SensingConfig::Exact());
-  EXPECT_GE(r.score.blue.num_blocks, 6);
-  EXPECT_GE(r.score.blue.num_dynamic, 2);
-  EXPECT_EQ(r.blue.stats.safe_holds, 0);
+      Play(5, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+  // The seed's fingers closing on a turntable block, for the last time:
+  // that block was on the table until then, so the race was on.
+  double race_on_until_s = 0.0;
+  for (const sim::SimEvent& e : r.events) {
+    if (e.kind == sim::SimEventKind::kGrasp && e.arm == "blue" &&
+        e.block.rfind("cube_dynamic", 0) == 0) {
+      race_on_until_s = e.t_s;
+    }
+  }
+  ASSERT_GT(race_on_until_s, 0.0);
+  // A turntable block red placed (parked), took up again before the race
+  // was over, and placed on the tower.
+  const std::vector<SkillRecord>& skills = r.red.stats.skills;
+  bool stacked_in_race = false;
+  for (std::size_t i = 0; i < skills.size(); ++i) {
+    const SkillRecord& pick = skills[i];
+    if (pick.skill != "top_pick" || !pick.succeeded || pick.t_start_s >= race_on_until_s ||
+        pick.target.rfind("cube_dynamic", 0) != 0) {
+      continue;
+    }
+    const bool parked_before =
+        std::any_of(skills.begin(), skills.begin() + long(i), [&](const SkillRecord& k) {
+          return k.skill == "place" && k.succeeded && k.target == pick.target;
+        });
+    const bool stacked_after = i + 1 < skills.size() && skills[i + 1].skill == "place" &&
+                               skills[i + 1].succeeded && skills[i + 1].target == pick.target;
+    stacked_in_race = stacked_in_race || (parked_before && stacked_after);
+  }
+  EXPECT_TRUE(stacked_in_race);
+  EXPECT_GE(r.score.red.num_dynamic, 1);
+  EXPECT_EQ(r.red.stats.safe_holds, 0);
 }
 
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {

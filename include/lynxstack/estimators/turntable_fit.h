@@ -35,8 +35,10 @@ struct TurntableFitOptions {
   std::optional<Eigen::Vector2d> fixed_center_m;
   double robust_scale_sigma = 3.0;       // Cauchy scale, in sigmas
   double outlier_threshold_sigma = 5.0;  // |residual| (3-D position: norm)
-  // A block is on the table if its positions span more than this, or its
-  // yaw turns by more than min_motion_yaw_rad.
+  // A block is on the table if its positions spread by more than this
+  // (twice the 90th percentile of their distances from the median), or its
+  // yaw turns by more than min_motion_yaw_rad (least-squares rate times
+  // span). The tracker adopts new blocks by the same test.
   double min_motion_m = 0.010;
   double min_motion_yaw_rad = 0.3;
   int min_samples_per_block = 10;

@@ -84,12 +84,11 @@ class TurntableTracker {
 
  private:
   bool Solve();
-  // Blocks in the window but not in the model that turn or travel enough
-  // (the largest travel from their first sample, or their summed yaw
-  // turn, against the fit's min_motion_m and min_motion_yaw_rad: not the
-  // offline fit's own test, which takes the 90th percentile of the spread)
-  // join it, their tracks started from the current rate and centre; the
-  // next solve refines them.
+  // Blocks in the window but not in the model that ride the table by the
+  // offline fit's own test (estimators/on_table.h, with the fit options'
+  // min_motion_m and min_motion_yaw_rad) and whose samples follow the
+  // model at the current rate and centre join it; the next solve refines
+  // their tracks.
   void AdoptNewBlocks();
   void ComputeCovariance();
 
