@@ -44,6 +44,7 @@ add_subdirectory(sim)
 add_subdirectory(estimators)
 add_subdirectory(ocp)
 add_subdirectory(control)
+add_subdirectory(src/trials)
 add_subdirectory(src/app)
 
 if(LYNXSTACK_BUILD_TESTS)

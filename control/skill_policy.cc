@@ -14,6 +14,11 @@ SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker)
       opponent_(model_, team),
       use_tracker_(use_tracker) {}
 
+std::optional<RateBelief> SkillPolicy::turntable_rate() const {
+  if (!use_tracker_ || !tracker_.has_estimate()) return std::nullopt;
+  return RateBelief{tracker_.estimate().omega_rad_per_s, tracker_.omega_std_rad_per_s()};
+}
+
 sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
   if (!started_) {
     // The course starts every arm at rest under the set-point q = 0.

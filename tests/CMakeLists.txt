@@ -22,6 +22,7 @@ add_subdirectory(estimators)
 add_subdirectory(ocp)
 add_subdirectory(control)
 add_subdirectory(integration)
+add_subdirectory(trials)
 add_subdirectory(app)
 add_subdirectory(install_consumer)
 

@@ -9,6 +9,7 @@ add_executable(lynxstack
   sim_command.cc
   match_command.cc
   bench_match.cc
+  trials_command.cc
   calibrate_command.cc
   synthlog_command.cc
   bench_command.cc
@@ -16,5 +17,5 @@ add_executable(lynxstack
   score_report.cc
 )
 target_link_libraries(lynxstack PRIVATE
-  lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp lynxstack::control CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
+  lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp lynxstack::control lynxstack::trials CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
 install(TARGETS lynxstack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

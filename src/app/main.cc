@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   RegisterScoreCommand(app, action);
   RegisterWorldCommand(app, action);
   RegisterMatchCommand(app, action);
+  RegisterTrialsCommand(app, action);
   RegisterSimCommand(app, action);
   RegisterCalibrateCommand(app, action);
   RegisterSynthlogCommand(app, action);

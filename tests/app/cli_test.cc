@@ -12,51 +12,13 @@
 #include <sstream>
 #include <string>
 
+#include "cli_run.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/version.h"
 
 namespace lynxstack {
 namespace {
-
-struct CliResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// ctest runs tests in parallel processes: the pid keeps their files apart.
-std::string TempPath(const std::string& leaf) {
-  return ::testing::TempDir() + "lynxstack_cli_" + std::to_string(getpid()) + "_" + leaf;
-}
-
-// Runs `lynxstack ARGS` through the shell (ARGS is pasted as is).
-CliResult RunCli(const std::string& args) {
-  const std::string out = TempPath("stdout"), err = TempPath("stderr");
-  const std::string command =
-      std::string(LYNXSTACK_CLI) + " " + args + " >" + out + " 2>" + err + " </dev/null";
-  const int status = std::system(command.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = ReadAll(out);
-  r.err = ReadAll(err);
-  return r;
-}
-
-int CountLines(const std::string& s) {
-  int n = 0;
-  for (const char c : s) n += c == '\n' ? 1 : 0;
-  return n;
-}
-
-void WriteFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(Cli, VersionAndHelp) {
   CliResult r = RunCli("--version");

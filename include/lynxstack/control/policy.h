@@ -7,6 +7,7 @@
 // Observation.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "lynxstack/control/statistics.h"
@@ -25,12 +26,21 @@ const char* ToString(PolicyKind kind);
 // "none", "seed", "optimal"; false for anything else.
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind);
 
+// A policy's present belief about the turntable's rate, for trials and
+// replays to compare with the truth (nothing in a match reads it).
+struct RateBelief {
+  double omega_rad_per_s = 0.0;
+  double omega_std_rad_per_s = 0.0;
+};
+
 class Policy {
  public:
   virtual ~Policy() = default;
   virtual PolicyKind kind() const = 0;
   virtual sim::JointCommand Step(const sim::Observation& o) = 0;
   virtual const PolicyStatistics& statistics() const = 0;
+  // nullopt if the policy estimates no rate (or has no estimate yet).
+  virtual std::optional<RateBelief> turntable_rate() const { return std::nullopt; }
 };
 
 // Which blocks a policy may go for: the seed report's tests 1 and 2 (its

@@ -23,6 +23,8 @@ class SkillPolicy : public Policy {
  public:
   sim::JointCommand Step(const sim::Observation& o) final;
   const PolicyStatistics& statistics() const final { return stats_; }
+  // The tracker's rate and its standard deviation, once it has an estimate.
+  std::optional<RateBelief> turntable_rate() const final;
 
  protected:
   SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker);

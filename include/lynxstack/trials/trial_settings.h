@@ -1,0 +1,71 @@
+#pragma once
+
+// What one batch of trials plays: a test preset and the trials' seeds.
+//
+// The first four presets are the seed report's four tests (its Table 1),
+// red playing `policy`:
+//   static   static blocks only, 150 s, alone
+//   dynamic  turntable blocks only, 150 s, alone
+//   untimed  every block, 150 s, alone
+//   match    a 60 s match against `opponent` (seed by default)
+// on exact sensing by default (as the course ran). `intercept` isolates the
+// interception: red alone with one block on the turntable, the rate drawn
+// from 0.3 to 1.0 rad/s in either direction, the block's radius from 10 to
+// 80 mm and its phase from the whole circle, the sensing preset (unless
+// fixed) camera or exact with even odds; the trial ends when the block is
+// lifted or after intercept_time_s.
+//
+// Trial i (0-based) plays seed first_seed + i, and everything it draws
+// comes from that seed alone: a trial's result does not depend on which
+// process runs it, or in which order.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "lynxstack/control/policy.h"
+#include "lynxstack/sim/sim_config.h"
+
+namespace lynxstack::trials {
+
+enum class TrialTest { kStatic, kDynamic, kUntimed, kMatch, kIntercept };
+
+const char* ToString(TrialTest test);
+// "static", "dynamic", "untimed", "match", "intercept"; false otherwise.
+bool ParseTrialTest(const std::string& text, TrialTest* test);
+
+enum class SensingPreset { kCamera, kExact };
+const char* ToString(SensingPreset sensing);
+bool ParseSensingPreset(const std::string& text, SensingPreset* sensing);
+sim::SensingConfig MakeSensing(SensingPreset sensing);
+
+struct TrialSettings {
+  TrialTest test = TrialTest::kMatch;
+  int trials = 50;
+  std::uint64_t first_seed = 1;
+  control::PolicyKind policy = control::PolicyKind::kOptimal;  // red
+  // Blue: by default `seed` in a match and `none` otherwise.
+  std::optional<control::PolicyKind> opponent;
+  // By default exact, and drawn per trial for `intercept`.
+  std::optional<SensingPreset> sensing;
+  // Wall-clock limit of one trial: a trial still running then is killed
+  // and recorded as timed out.
+  double time_limit_s = 300.0;
+  double intercept_time_s = 20.0;  // simulated time an interception trial may take
+
+  bool IsValid(std::string* why) const;
+  control::PolicyKind Opponent() const;
+};
+
+// The interception sweep's draw for one seed.
+struct InterceptCase {
+  double rate_rad_per_s = 0.0;
+  double radius_m = 0.0;
+  double phase_rad = 0.0;  // the block's angle about the table's centre at t = 0
+  double yaw_rad = 0.0;
+  SensingPreset sensing = SensingPreset::kExact;
+};
+
+InterceptCase DrawInterceptCase(std::uint64_t seed, std::optional<SensingPreset> fixed_sensing);
+
+}  // namespace lynxstack::trials
