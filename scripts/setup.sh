@@ -21,6 +21,8 @@ packages=(
   libcli11-dev                # command-line parsing
   nlohmann-json3-dev          # JSON files
   clang-format                # the formatting test (scripts/check_format.sh)
+  parallel                    # trials over hosts: the GNU parallel example and its test
+  slurm-wlm munge             # trials on Slurm: the job-array script and its single-node test
 )
 
 missing=()

@@ -45,6 +45,7 @@ TrialSummary Summarise(const std::string& test, const std::vector<TrialRow>& row
   TrialSummary s;
   s.test = test;
   s.trials = int(rows.size());
+  s.against_opponent = !rows.empty() && rows.front().opponent != "none";
   int lifted = 0;
   std::vector<double> omega_error;
   for (const TrialRow& r : rows) {
@@ -68,7 +69,9 @@ TrialSummary Summarise(const std::string& test, const std::vector<TrialRow>& row
     }
     if (r.longest_idle_s && *r.longest_idle_s > 5.0) ++s.stalled;
     if (r.tower_standing && *r.tower_standing) ++s.towers_standing;
-    if (r.score && r.opponent_score && *r.score > *r.opponent_score) ++s.wins;
+    if (r.opponent != "none" && r.score && r.opponent_score && *r.score > *r.opponent_score) {
+      ++s.wins;
+    }
     if (r.lifted && *r.lifted) ++lifted;
     if (r.omega_estimate_rad_per_s && r.rate_rad_per_s) {
       omega_error.push_back(*r.omega_estimate_rad_per_s - *r.rate_rad_per_s);
@@ -110,8 +113,8 @@ void ToJson(const TrialSummary& s, nlohmann::ordered_json* j) {
                     {"static_blocks", Json(s.static_blocks)},
                     {"dynamic_blocks", Json(s.dynamic_blocks)},
                     {"failed_picks", Json(s.failed_picks)},
-                    {"towers_standing", s.towers_standing},
-                    {"wins", s.wins}};
+                    {"towers_standing", s.towers_standing}};
+    if (s.against_opponent) o["summary"]["wins"] = s.wins;
   }
 }
 
@@ -144,9 +147,12 @@ std::string ToText(const TrialSummary& s) {
     line("static blocks", s.static_blocks, 2);
     line("dynamic blocks", s.dynamic_blocks, 2);
     line("failed picks", s.failed_picks, 2);
-    std::snprintf(b, sizeof b, "  towers standing %d of %d; won %d\n", s.towers_standing, s.ok,
-                  s.wins);
+    std::snprintf(b, sizeof b, "  towers standing %d of %d\n", s.towers_standing, s.ok);
     out += b;
+    if (s.against_opponent) {
+      std::snprintf(b, sizeof b, "  won %d of %d\n", s.wins, s.ok);
+      out += b;
+    }
   }
   if (!s.unfinished.empty()) {
     out += "  unfinished trials:";

@@ -8,3 +8,12 @@ target_compile_definitions(cli_tests PRIVATE
   LYNXSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests lynxstack)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# Beyond one process: the documented GNU parallel and Slurm paths.
+add_test(NAME Trials.GnuParallelShardsMergeToTheUnshardedBatch
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trials_parallel_test.sh $<TARGET_FILE:lynxstack>)
+add_test(NAME Trials.SlurmArrayShardsMergeToTheUnshardedBatch
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trials_slurm_test.sh $<TARGET_FILE:lynxstack>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Trials.SlurmArrayShardsMergeToTheUnshardedBatch PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

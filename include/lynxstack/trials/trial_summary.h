@@ -27,7 +27,8 @@ struct TrialSummary {
   int stalled = 0;  // ended, but idled more than 5 s between two skills
   MeanStd time_s, score, stack_height_mm, static_blocks, dynamic_blocks, failed_picks;
   int towers_standing = 0;
-  int wins = 0;  // score above the opponent's (match)
+  bool against_opponent = false;  // blue played
+  int wins = 0;                   // score above the opponent's
   // intercept: lifted / trials that ended, and the rate error's spread.
   double interception_success_rate = 0.0;
   MeanStd time_to_grasp_s, omega_error_rad_per_s, planner_ms_median;
