@@ -104,6 +104,12 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
   return true;
 }
 
+std::optional<Eigen::Vector3d> InterceptSkill::planned_grasp_B() const {
+  // From the plan until the fingers close on the block.
+  if (phase_ == Phase::kApproach || phase_ == Phase::kCoMove) return planned_grasp_B_;
+  return std::nullopt;
+}
+
 SkillStatus InterceptSkill::Step(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   ArmMotion& arm = ctx.arm;

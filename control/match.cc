@@ -19,6 +19,28 @@ bool MatchOptions::IsValid(std::string* why) const {
   return check.ok();
 }
 
+namespace {
+
+sim::ReplayBelief BeliefOf(const Policy& policy) {
+  sim::ReplayBelief b;
+  if (const std::optional<RateBelief> rate = policy.turntable_rate()) {
+    b.omega_rad_per_s = rate->omega_rad_per_s;
+    b.omega_std_rad_per_s = rate->omega_std_rad_per_s;
+  }
+  b.grasp_W = policy.planned_grasp_W();
+  return b;
+}
+
+std::vector<sim::ReplaySkill> SkillsOf(const Policy& policy) {
+  std::vector<sim::ReplaySkill> skills;
+  for (const SkillRecord& r : policy.statistics().skills) {
+    skills.push_back({r.t_start_s, r.t_end_s, r.skill, r.target, r.succeeded, r.failure});
+  }
+  return skills;
+}
+
+}  // namespace
+
 MatchResult PlayMatch(const MatchOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("invalid match options: " + why);
@@ -33,7 +55,11 @@ MatchResult PlayMatch(const MatchOptions& options) {
 
   std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed, options.red_options);
   std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue, options.blue_options);
-  if (replay) replay->WriteFrame(world);
+  const auto write_frame = [&] {
+    const sim::ReplayBeliefs beliefs{BeliefOf(*red), BeliefOf(*blue)};
+    replay->WriteFrame(world, &beliefs);
+  };
+  if (replay) write_frame();
   while (!world.match_over()) {
     // Both observe the same instant; both commands apply over the next period.
     const sim::Observation o_red = world.Observe(Team::kRed);
@@ -41,9 +67,13 @@ MatchResult PlayMatch(const MatchOptions& options) {
     world.SetCommand(Team::kRed, red->Step(o_red));
     world.SetCommand(Team::kBlue, blue->Step(o_blue));
     world.Step();
-    if (replay) replay->WriteFrame(world);
+    if (replay) write_frame();
   }
-  if (replay) replay->Finish(world);
+  if (replay) {
+    replay->WriteSkills(Team::kRed, ToString(options.red), SkillsOf(*red));
+    replay->WriteSkills(Team::kBlue, ToString(options.blue), SkillsOf(*blue));
+    replay->Finish(world);
+  }
 
   MatchResult result;
   result.score = world.Score();

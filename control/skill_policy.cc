@@ -19,6 +19,13 @@ std::optional<RateBelief> SkillPolicy::turntable_rate() const {
   return RateBelief{tracker_.estimate().omega_rad_per_s, tracker_.omega_std_rad_per_s()};
 }
 
+std::optional<Eigen::Vector3d> SkillPolicy::planned_grasp_W() const {
+  if (!skill_) return std::nullopt;
+  const std::optional<Eigen::Vector3d> p_B = skill_->planned_grasp_B();
+  if (!p_B) return std::nullopt;
+  return X_WBase(team_) * *p_B;
+}
+
 sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
   if (!started_) {
     // The course starts every arm at rest under the set-point q = 0.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets lynxstack up on Debian 12: installs the Debian packages it needs (only
 # those missing), then configures and builds build/ (Release, -O2, -j2).
-# Nothing is downloaded at build time; everything comes from these packages.
+# Nothing is downloaded at build time; everything comes from these packages
+# and, for the replay page, three.js from the npm registry (pinned).
 #
 #   bash scripts/setup.sh            # install what is missing, build everything
 #   LYNXSTACK_JOBS=1 bash scripts/setup.sh
@@ -23,6 +24,7 @@ packages=(
   clang-format                # the formatting test (scripts/check_format.sh)
   parallel                    # trials over hosts: the GNU parallel example and its test
   slurm-wlm munge             # trials on Slurm: the job-array script and its single-node test
+  chromium python3-pil        # the replay page's test in a real browser, and its screenshots
 )
 
 missing=()
@@ -32,6 +34,10 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# npm for the replay page's three.js (any npm will do: Debian's, or the one
+# a NodeSource nodejs brings).
+if ! command -v npm >/dev/null; then missing+=(npm); fi
+
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   sudo=()
@@ -39,6 +45,14 @@ if ((${#missing[@]})); then
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
     "${missing[@]}" >/dev/null
+fi
+
+# three.js from the npm registry, pinned by viewer/package-lock.json (and
+# its integrity hash); compiled into the lynxstack command, never fetched
+# when a page is opened.
+if [ ! -f viewer/node_modules/three/build/three.min.js ]; then
+  echo "setup: npm ci in viewer/ (three.js for the replay page)"
+  (cd viewer && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -80,7 +80,22 @@ void ReplayWriter::WriteEvents(const CourseSim& sim) {
   }
 }
 
-void ReplayWriter::WriteFrame(const CourseSim& sim) {
+namespace {
+
+json BeliefJson(const ReplayBelief& b) {
+  json j = json::object();
+  if (b.omega_rad_per_s) j["omega"] = Round(*b.omega_rad_per_s, 1e-6);
+  if (b.omega_std_rad_per_s) j["omega_std"] = Round(*b.omega_std_rad_per_s, 1e-6);
+  if (b.grasp_W) {
+    j["grasp"] = {Round(b.grasp_W->x(), 1e-6), Round(b.grasp_W->y(), 1e-6),
+                  Round(b.grasp_W->z(), 1e-6)};
+  }
+  return j;
+}
+
+}  // namespace
+
+void ReplayWriter::WriteFrame(const CourseSim& sim, const ReplayBeliefs* beliefs) {
   WriteEvents(sim);
   json poses = json::array();
   for (const BodyPose& b : sim.BodyPoses()) poses.push_back(PoseArray(b.X_W));
@@ -90,7 +105,28 @@ void ReplayWriter::WriteFrame(const CourseSim& sim) {
                  {{"red", sim.TrueArmState(Team::kRed).gripper_mm},
                   {"blue", sim.TrueArmState(Team::kBlue).gripper_mm}}},
                 {"poses", poses}};
+  if (beliefs != nullptr && !(beliefs->red.empty() && beliefs->blue.empty())) {
+    json b = json::object();
+    if (!beliefs->red.empty()) b["red"] = BeliefJson(beliefs->red);
+    if (!beliefs->blue.empty()) b["blue"] = BeliefJson(beliefs->blue);
+    frame["belief"] = b;
+  }
   out_ << frame.dump() << "\n";
+  Check(out_, path_);
+}
+
+void ReplayWriter::WriteSkills(Team team, const std::string& policy,
+                               const std::vector<ReplaySkill>& skills) {
+  json list = json::array();
+  for (const ReplaySkill& k : skills) {
+    json j = {
+        {"t_start", k.t_start_s}, {"t_end", k.t_end_s}, {"skill", k.skill}, {"ok", k.succeeded}};
+    if (!k.target.empty()) j["target"] = k.target;
+    if (!k.failure.empty()) j["failure"] = k.failure;
+    list.push_back(j);
+  }
+  out_ << json{{"skills", {{"team", ToString(team)}, {"policy", policy}, {"list", list}}}}.dump()
+       << "\n";
   Check(out_, path_);
 }
 

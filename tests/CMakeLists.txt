@@ -24,6 +24,7 @@ add_subdirectory(control)
 add_subdirectory(integration)
 add_subdirectory(trials)
 add_subdirectory(app)
+add_subdirectory(viewer)
 add_subdirectory(install_consumer)
 
 # The sources as clang-format makes them (.clang-format: Google, 100

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   RegisterWorldCommand(app, action);
   RegisterMatchCommand(app, action);
   RegisterTrialsCommand(app, action);
+  RegisterReplayCommand(app, action);
   RegisterSimCommand(app, action);
   RegisterCalibrateCommand(app, action);
   RegisterSynthlogCommand(app, action);

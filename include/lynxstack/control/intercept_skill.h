@@ -59,9 +59,10 @@ class InterceptSkill : public Skill {
   int replans() const { return replans_; }
   // Whether it gave up for the opponent or a collision (then retreat).
   bool backed_off() const { return backed_off_; }
-  // The planned grasp time and the gripper's position then (base frame), for
-  // overlays; zero before a plan.
+  // The planned grasp time (zero before a plan) and the block's predicted
+  // centre then (base frame), for overlays.
   double t_grasp_s() const { return plan_.t_grasp_s(); }
+  std::optional<Eigen::Vector3d> planned_grasp_B() const override;
 
  private:
   enum class Phase { kPlan, kLiftFirst, kApproach, kCoMove, kLift, kVerify };

@@ -41,6 +41,9 @@ class Policy {
   virtual const PolicyStatistics& statistics() const = 0;
   // nullopt if the policy estimates no rate (or has no estimate yet).
   virtual std::optional<RateBelief> turntable_rate() const { return std::nullopt; }
+  // The grasp point its interception plans to close on (world frame), while
+  // it has such a plan.
+  virtual std::optional<Eigen::Vector3d> planned_grasp_W() const { return std::nullopt; }
 };
 
 // Which blocks a policy may go for: the seed report's tests 1 and 2 (its

@@ -6,6 +6,8 @@
 // says, from observations only, whether it is still running, succeeded or
 // failed (with a reason). A failed skill leads to a re-decision.
 
+#include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "lynxstack/control/arm_history.h"
@@ -40,6 +42,9 @@ class Skill {
   virtual SkillStatus Step(SkillContext& ctx) = 0;
   // The block the skill is about (empty if none).
   virtual std::string target() const { return {}; }
+  // The grasp point the skill plans to close on (base frame), for replays'
+  // overlays; nullopt for skills that do not plan one, or before a plan.
+  virtual std::optional<Eigen::Vector3d> planned_grasp_B() const { return std::nullopt; }
   // Why the skill failed (empty while running or after success).
   const std::string& failure() const { return failure_; }
 

@@ -25,6 +25,7 @@ class SkillPolicy : public Policy {
   const PolicyStatistics& statistics() const final { return stats_; }
   // The tracker's rate and its standard deviation, once it has an estimate.
   std::optional<RateBelief> turntable_rate() const final;
+  std::optional<Eigen::Vector3d> planned_grasp_W() const final;
 
  protected:
   SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker);

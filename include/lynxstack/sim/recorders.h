@@ -3,8 +3,10 @@
 // Files a simulated run writes: the replay (docs/REPLAY_FORMAT.md) and the
 // sensing log that `lynxstack calibrate` reads.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,17 +14,42 @@
 
 namespace lynxstack::sim {
 
-// Replay, JSON Lines, format "lynxstack-replay" version 1: a header line
+// What a team's controller believed at a tick, for the replay's overlays:
+// the turntable's rate and its standard deviation, and the planned grasp
+// point (world frame) while an interception has a plan.
+struct ReplayBelief {
+  std::optional<double> omega_rad_per_s, omega_std_rad_per_s;
+  std::optional<Eigen::Vector3d> grasp_W;
+  bool empty() const { return !omega_rad_per_s && !grasp_W; }
+};
+
+struct ReplayBeliefs {
+  ReplayBelief red, blue;
+};
+
+// One skill a team ran, for the replay's timeline.
+struct ReplaySkill {
+  double t_start_s = 0.0, t_end_s = 0.0;
+  std::string skill, target;
+  bool succeeded = false;
+  std::string failure;
+};
+
+// Replay, JSON Lines, format "lynxstack-replay" version 2: a header line
 // (world description, bodies and their boxes), then one line per control
-// tick with every body's pose, event lines as they happen, and a final line
-// with the score. Throws std::runtime_error if the file cannot be written.
+// tick with every body's pose (and, from a match, what each controller
+// believed), event lines as they happen, each team's skills, and a final
+// line with the score. Throws std::runtime_error if the file cannot be
+// written.
 class ReplayWriter {
  public:
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
 
   ReplayWriter(const std::string& path, const CourseSim& sim);
   // The poses now, preceded by the events since the previous frame.
-  void WriteFrame(const CourseSim& sim);
+  void WriteFrame(const CourseSim& sim, const ReplayBeliefs* beliefs = nullptr);
+  // A team's policy and its skills, in order (once, before Finish).
+  void WriteSkills(Team team, const std::string& policy, const std::vector<ReplaySkill>& skills);
   // Remaining events and the final line.
   void Finish(const CourseSim& sim);
 
