@@ -1,6 +1,6 @@
 // Accuracy of the offline turntable fit against the physical limit.
 //
-//   build/bin/bench_estimator_accuracy [--logs N] [--seed S] [--json]
+//   build/bin/bench_estimator_accuracy [--logs N] [--seed S] [--json] [--per-log FILE.csv]
 //
 // For each of N seeded synthetic logs (lynxstack::estimators::
 // MakeSyntheticLog) with known truth, drawn over rates, radii, noise levels
@@ -10,7 +10,9 @@
 // inlier samples, for a lifted block, from its samples before the lift).
 // Reported per condition: RMS of (omega_hat - omega) / CRLB std (the
 // efficiency ratio: 1 is the limit), and the coverage of the reported
-// 1-sigma interval |omega_hat - omega| <= omega_std.
+// 1-sigma interval |omega_hat - omega| <= omega_std. --per-log writes a row
+// per log (condition, its draw, omega_hat, omega_std, the bound; the fit's
+// status), what notebooks_data/notebooks/estimator_vs_crlb.ipynb plots.
 
 #include <cmath>
 #include <cstdio>
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
   int logs = 1000;
   std::uint64_t seed = 1;
   bool json = false;
+  std::FILE* per_log = nullptr;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--logs") && i + 1 < argc) {
       logs = std::atoi(argv[++i]);
@@ -51,8 +54,19 @@ int main(int argc, char** argv) {
       seed = std::strtoull(argv[++i], nullptr, 10);
     } else if (!std::strcmp(argv[i], "--json")) {
       json = true;
+    } else if (!std::strcmp(argv[i], "--per-log") && i + 1 < argc) {
+      per_log = std::fopen(argv[++i], "w");
+      if (per_log == nullptr) {
+        std::fprintf(stderr, "bench_estimator_accuracy: %s: cannot be written\n", argv[i]);
+        return 1;
+      }
+      std::fprintf(per_log,
+                   "log,condition,omega_true_rad_per_s,blocks,duration_s,rate_hz,"
+                   "position_sigma_m,status,omega_hat_rad_per_s,omega_std_rad_per_s,"
+                   "crlb_std_rad_per_s\n");
     } else {
-      std::fprintf(stderr, "usage: %s [--logs N] [--seed S] [--json]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--logs N] [--seed S] [--json] [--per-log FILE.csv]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -99,6 +113,12 @@ int main(int argc, char** argv) {
     const double crlb = OmegaCramerRaoStd(spec.truth, kept, options);
     Tally& t = tally[condition];
     ++t.logs;
+    if (per_log != nullptr) {
+      std::fprintf(per_log, "%d,%s,%.17g,%d,%.17g,%g,%.17g,%s,%.17g,%.17g,%.17g\n", k,
+                   kConditionNames[condition], spec.truth.omega_rad_per_s, num_blocks,
+                   spec.duration_s, spec.rate_hz, spec.position_sigma_m, ToString(fit.status),
+                   fit.estimate.omega_rad_per_s, fit.omega_std_rad_per_s, crlb);
+    }
     if (!fit.ok()) {
       ++t.failed;
       continue;
@@ -132,5 +152,9 @@ int main(int argc, char** argv) {
     }
   }
   if (json) std::printf("}}\n");
+  if (per_log != nullptr && std::fclose(per_log) != 0) {
+    std::fprintf(stderr, "bench_estimator_accuracy: --per-log: write failed\n");
+    return 1;
+  }
   return 0;
 }

@@ -136,10 +136,12 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
   out.ipopt.success_rate = out.feasible ? double(out.ipopt.succeeded) / out.feasible : 0.0;
   out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
   out.ipopt.cold_ms = Of(ipopt_ms);
+  out.ipopt.cold_samples_ms = ipopt_ms;
   out.ipopt.iterations = Of(ipopt_iters);
   out.ipopt.refined_fraction =
       out.ipopt.succeeded ? double(ipopt_refined) / out.ipopt.succeeded : 0.0;
   out.slsqp.cold_ms = Of(slsqp_ms);
+  out.slsqp.cold_samples_ms = slsqp_ms;
   out.slsqp.iterations = Of(slsqp_evals);
   out.slsqp.refined_fraction =
       out.slsqp.succeeded ? double(slsqp_refined) / out.slsqp.succeeded : 0.0;
@@ -231,12 +233,15 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
   out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
   out.ipopt.cold_ms = Of(ipopt_cold);
   out.ipopt.warm_ms = Of(ipopt_warm);
+  out.ipopt.cold_samples_ms = ipopt_cold;
+  out.ipopt.warm_samples_ms = ipopt_warm;
   out.ipopt.iterations = Of(ipopt_iters);
   out.ipopt.warm_iterations = Of(ipopt_warm_iters);
   out.ipopt.refined_fraction = out.ipopt.succeeded ? double(refined) / out.ipopt.succeeded : 0.0;
   out.slsqp.refined_fraction =
       out.slsqp.attempted ? double(slsqp_refined) / out.slsqp.attempted : 0.0;
   out.slsqp.cold_ms = Of(slsqp_cold);
+  out.slsqp.cold_samples_ms = slsqp_cold;
   out.slsqp.iterations = Of(slsqp_evals);
   return out;
 }

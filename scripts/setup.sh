@@ -25,6 +25,7 @@ packages=(
   parallel                    # trials over hosts: the GNU parallel example and its test
   slurm-wlm munge             # trials on Slurm: the job-array script and its single-node test
   chromium python3-pil        # the replay page's test in a real browser, and its screenshots
+  python3-matplotlib python3-pandas jupyter-nbconvert python3-ipykernel  # the notebooks
 )
 
 missing=()

@@ -31,3 +31,9 @@ add_subdirectory(install_consumer)
 # columns); scripts/check_format.sh --fix formats them.
 add_test(NAME Format.SourcesAreClangFormatted
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+
+# The notebooks, executed headless on their checked-in data
+# (notebooks_data/run_notebooks.sh).
+add_test(NAME Notebooks.ExecuteOnTheCheckedInData
+         COMMAND bash ${PROJECT_SOURCE_DIR}/notebooks_data/run_notebooks.sh)
+set_tests_properties(Notebooks.ExecuteOnTheCheckedInData PROPERTIES TIMEOUT 600)

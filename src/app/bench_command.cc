@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "command.h"
@@ -45,7 +47,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
     int problems = 200;
     std::uint64_t seed = 1;
     bool json = false;
-    std::string hessian = "forward";
+    std::string hessian = "forward", solves_csv;
   };
   auto f = std::make_shared<Flags>();
   cmd->add_option("--problems", f->problems, "number of seeded problems")
@@ -53,6 +55,8 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--seed", f->seed, "seed")->capture_default_str();
   cmd->add_flag("--json", f->json, "print JSON");
+  cmd->add_option("--solves-csv", f->solves_csv,
+                  "also write every successful solve's time: problem,solver,start,ms");
   cmd->add_option("--hessian", f->hessian,
                   "Ipopt's Hessian: central differences of the exact gradient, or L-BFGS")
       ->check(CLI::IsMember({"difference", "forward", "lbfgs"}))
@@ -70,6 +74,22 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
       p2p_settings.hessian = options.trajectory.hessian;
       const ocp::PointToPointBenchmarkResult p2p =
           ocp::RunPointToPointBenchmark(f->problems, f->seed, p2p_settings);
+      if (!f->solves_csv.empty()) {
+        std::ofstream out(f->solves_csv);
+        if (!out) throw std::runtime_error(f->solves_csv + ": cannot be written");
+        out << "problem,solver,start,ms\n";
+        const auto rows = [&out](const char* problem, const char* solver, const char* start,
+                                 const std::vector<double>& ms) {
+          for (const double v : ms)
+            out << problem << "," << solver << "," << start << "," << v << "\n";
+        };
+        rows("interception", "ipopt", "cold", r.ipopt.cold_samples_ms);
+        rows("interception", "ipopt", "warm", r.ipopt.warm_samples_ms);
+        rows("interception", "slsqp", "cold", r.slsqp.cold_samples_ms);
+        rows("point_to_point", "ipopt", "cold", p2p.ipopt.cold_samples_ms);
+        rows("point_to_point", "slsqp", "cold", p2p.slsqp.cold_samples_ms);
+        if (!out) throw std::runtime_error(f->solves_csv + ": write failed");
+      }
       if (f->json) {
         nlohmann::ordered_json j;
         j["problems"] = r.problems;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "lynxstack/ocp/interception.h"
 #include "lynxstack/ocp/planning.h"
@@ -26,6 +27,8 @@ struct SolverStats {
   Quantiles iterations;           // Ipopt iterations or SLSQP objective evaluations
   Quantiles warm_iterations;      // Ipopt only
   double refined_fraction = 0.0;  // of successful cold solves, those the check pass refined
+  // The successful solves' times the quantiles are of, in problem order.
+  std::vector<double> cold_samples_ms, warm_samples_ms;
 };
 
 struct InterceptionBenchmarkResult {
