@@ -6,6 +6,7 @@
 #
 #   bash scripts/setup.sh            # install what is missing, build everything
 #   LYNXSTACK_JOBS=1 bash scripts/setup.sh
+#   LYNXSTACK_SANITIZE=1 bash scripts/setup.sh   # also build-asan/ (as CI=true does)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -58,3 +59,10 @@ fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"${LYNXSTACK_JOBS:-2}"
+
+# CI (and anyone who asks) also builds the whole project under AddressSanitizer
+# and UndefinedBehaviorSanitizer in build-asan/; the suite in build/ runs its
+# tests as Sanitizers.WholeSuiteUnderAsanAndUbsan.
+if [ "${CI:-}" = true ] || [ "${LYNXSTACK_SANITIZE:-0}" = 1 ]; then
+  bash scripts/sanitize.sh build
+fi

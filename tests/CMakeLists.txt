@@ -37,3 +37,12 @@ add_test(NAME Format.SourcesAreClangFormatted
 add_test(NAME Notebooks.ExecuteOnTheCheckedInData
          COMMAND bash ${PROJECT_SOURCE_DIR}/notebooks_data/run_notebooks.sh)
 set_tests_properties(Notebooks.ExecuteOnTheCheckedInData PROPERTIES TIMEOUT 600)
+
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-asan/, which scripts/setup.sh builds under CI=true or
+# LYNXSTACK_SANITIZE=1; skipped without it). Alone: its own suite runs two
+# tests at a time and starts the Slurm daemons too.
+add_test(NAME Sanitizers.WholeSuiteUnderAsanAndUbsan
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh test)
+set_tests_properties(Sanitizers.WholeSuiteUnderAsanAndUbsan PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 2400 RUN_SERIAL TRUE)

@@ -73,5 +73,8 @@ inline const BlockState* FindBlock(const std::vector<BlockState>& blocks, const 
   }
   return nullptr;
 }
+// Not on a temporary (world.TrueBlockStates()): the pointer would dangle
+// (AddressSanitizer found three such uses). Keep the states in a variable.
+const BlockState* FindBlock(std::vector<BlockState>&& blocks, const std::string& name) = delete;
 
 }  // namespace lynxstack::control::test

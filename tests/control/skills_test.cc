@@ -30,7 +30,8 @@ Eigen::Isometry3d Pose(double x, double y, double z, double roll, double pitch, 
 // The truth: block `name` between red's fingers (centre within 15 mm of the
 // gripper centre) and at least `min_z` up.
 bool HeldAbove(const sim::CourseSim& world, const std::string& name, double min_z) {
-  const BlockState* b = FindBlock(world.TrueBlockStates(), name);
+  const std::vector<BlockState> blocks = world.TrueBlockStates();
+  const BlockState* b = FindBlock(blocks, name);
   const Eigen::Vector3d p_E =
       X_WBase(Team::kRed) *
       EndEffectorPose(LynxModel::Al5d(), world.TrueArmState(Team::kRed).q).translation();
@@ -126,8 +127,8 @@ TEST(SidePickSkill, PicksBlocksBeyondTheWristsReachFromTheSide) {
     picked += held;
     // Its up face still up (within 10 degrees): squared up or jammed, it
     // turns only about the vertical.
-    EXPECT_GT(FindBlock(world.TrueBlockStates(), "cube_static2")->X_WB.linear()(2, 2),
-              std::cos(10 * M_PI / 180))
+    const std::vector<BlockState> blocks = world.TrueBlockStates();
+    EXPECT_GT(FindBlock(blocks, "cube_static2")->X_WB.linear()(2, 2), std::cos(10 * M_PI / 180))
         << "yaw " << yaw_deg;
     if (held) {
       // Squared up in the grip: a face normal along the fingers' axis.
@@ -136,7 +137,7 @@ TEST(SidePickSkill, PicksBlocksBeyondTheWristsReachFromTheSide) {
            EndEffectorPose(LynxModel::Al5d(), world.TrueArmState(Team::kRed).q))
               .linear()
               .transpose() *
-          FindBlock(world.TrueBlockStates(), "cube_static2")->X_WB.linear();
+          FindBlock(blocks, "cube_static2")->X_WB.linear();
       square += R_EC.row(0).cwiseAbs().maxCoeff() > std::cos(5 * M_PI / 180);
     }
     EXPECT_TRUE(held) << "yaw " << yaw_deg << ": " << policy.failures()[0];
@@ -315,7 +316,8 @@ TEST(Regrasp, TurnsTheWhiteFaceUpThroughAPlatform) {
   EXPECT_TRUE(parked_white_side);
   EXPECT_TRUE(placed_white_up);
   for (int settle = 0; settle < 25; ++settle) world.Step();
-  const BlockState* b = FindBlock(world.TrueBlockStates(), "cube_dynamic1");
+  const std::vector<BlockState> blocks = world.TrueBlockStates();
+  const BlockState* b = FindBlock(blocks, "cube_dynamic1");
   EXPECT_GT(b->X_WB.linear()(2, 2), 0.9);  // the referee's side bonus
   EXPECT_NEAR(b->X_WB.translation().z(), goal.z() + 0.030, 0.002);
   EXPECT_EQ(world.Score().red.side_bonus_sum, 2);  // the base block's, white up, and this one

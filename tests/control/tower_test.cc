@@ -123,7 +123,8 @@ bool StaircaseStands(double step_m, const Eigen::Vector3d& direction) {
   }
   sim::CourseSim world(config);
   for (int k = 0; k < 100; ++k) world.Step();
-  const BlockState* top = test::FindBlock(world.TrueBlockStates(), "cube_dynamic3");
+  const std::vector<BlockState> blocks = world.TrueBlockStates();
+  const BlockState* top = test::FindBlock(blocks, "cube_dynamic3");
   return top != nullptr && top->X_WB.translation().z() > goal.z() + 2.4 * kEdge;
 }
 

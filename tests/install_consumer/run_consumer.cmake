@@ -25,7 +25,8 @@ foreach(line IN LISTS links)
 endforeach()
 # A clean environment: only what the package config finds is found.
 run(env -i PATH=/usr/bin:/bin ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build
-    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINKER_FLAGS}")
 run(env -i PATH=/usr/bin:/bin ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
 if(NOT last_output MATCHES "x_mm=255.325 blocks=13 winner=tie fit=too_few_samples plan=no_start")

@@ -66,7 +66,8 @@ TEST(RunInWorkers, RecordsCrashesHangsThrowsAndExitsAndGoesOn) {
   ASSERT_EQ(out.size(), 6u);
   EXPECT_EQ(out.at(0).status, Status::kOk);
   EXPECT_EQ(out.at(1).status, Status::kCrashed);
-  EXPECT_NE(out.at(1).detail.find("signal 11"), std::string::npos) << out.at(1).detail;
+  // SIGSEGV ("signal 11"), or SIGABRT when AddressSanitizer catches it first.
+  EXPECT_EQ(out.at(1).detail.rfind("signal ", 0), 0u) << out.at(1).detail;
   EXPECT_EQ(out.at(2).status, Status::kTimeout);
   EXPECT_GE(out.at(2).wall_time_s, 1.0);
   EXPECT_EQ(out.at(3).status, Status::kFailed);

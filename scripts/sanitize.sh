@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Builds build-asan/ (the whole project under AddressSanitizer and
+# UndefinedBehaviorSanitizer, -O1 -g, benchmarks off) and runs its test
+# suite there. scripts/setup.sh calls it when CI=true or LYNXSTACK_SANITIZE=1;
+# the suite in build/ then runs build-asan's as one test
+# (Sanitizers.WholeSuiteUnderAsanAndUbsan).
+#
+#   bash scripts/sanitize.sh build     # configure and build build-asan/
+#   bash scripts/sanitize.sh test      # run its suite (after build); exits 77
+#                                      # (skipped) when build-asan/ was not built
+set -euo pipefail
+cd "$(dirname "$0")/.."
+flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+case "${1:-}" in
+  build)
+    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DLYNXSTACK_BUILD_BENCHMARKS=OFF \
+      "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
+    cmake --build build-asan -j"${LYNXSTACK_JOBS:-2}"
+    ;;
+  test)
+    if [ ! -f build-asan/CTestTestfile.cmake ]; then
+      echo "sanitize.sh: skipped: build-asan/ is not built (CI=true or LYNXSTACK_SANITIZE=1 bash scripts/setup.sh builds it)" >&2
+      exit 77
+    fi
+    # Every finding fails its test: UBSan stops at the first, ASan reports
+    # leaks at exit.
+    export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
+    export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+    # (Not the formatting and notebook tests: they run no C++ of ours.)
+    ctest --test-dir build-asan --output-on-failure -j2 -E "^(Format|Notebooks)\\."
+    ;;
+  *)
+    echo "sanitize.sh: usage: sanitize.sh build|test" >&2
+    exit 2
+    ;;
+esac
