@@ -18,6 +18,11 @@ case "${1:-}" in
     cmake --build build-asan -j"${LYNXSTACK_JOBS:-2}"
     ;;
   test)
+    # build-asan's own suite holds this test too: it must not run itself.
+    if [ -n "${LYNXSTACK_IN_SANITIZED_SUITE:-}" ]; then
+      echo "sanitize.sh: skipped: already inside the sanitized suite" >&2
+      exit 77
+    fi
     if [ ! -f build-asan/CTestTestfile.cmake ]; then
       echo "sanitize.sh: skipped: build-asan/ is not built (CI=true or LYNXSTACK_SANITIZE=1 bash scripts/setup.sh builds it)" >&2
       exit 77
@@ -26,8 +31,10 @@ case "${1:-}" in
     # leaks at exit.
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-    # (Not the formatting and notebook tests: they run no C++ of ours.)
-    ctest --test-dir build-asan --output-on-failure -j2 -E "^(Format|Notebooks)\\."
+    # (Not the formatting and notebook tests: they run no C++ of ours; and
+    # not this one.)
+    export LYNXSTACK_IN_SANITIZED_SUITE=1
+    ctest --test-dir build-asan --output-on-failure -j2 -E "^(Format|Notebooks|Sanitizers)\\."
     ;;
   *)
     echo "sanitize.sh: usage: sanitize.sh build|test" >&2
