@@ -16,27 +16,14 @@
 
 #include "command.h"
 #include "lynxstack/control/match_series.h"
+#include "lynxstack/trials/trial_summary.h"
 
 namespace lynxstack::app {
 namespace {
 
-struct Stat {
-  double mean = 0, std = 0, min = 0, median = 0, max = 0;
-};
-
-Stat Describe(std::vector<double> v) {
-  Stat s;
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  for (double x : v) s.mean += x;
-  s.mean /= double(v.size());
-  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
-  s.std = v.size() > 1 ? std::sqrt(s.std / double(v.size() - 1)) : 0.0;
-  s.min = v.front();
-  s.max = v.back();
-  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-  return s;
-}
+// The spread of a quantity over matches: the trials' own (trial_summary.h).
+using Stat = trials::MeanStd;
+using trials::Describe;
 
 nlohmann::ordered_json ToJson(const Stat& s) {
   return {{"mean", s.mean}, {"std", s.std}, {"min", s.min}, {"median", s.median}, {"max", s.max}};
