@@ -24,6 +24,8 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(LYNXSTACK_BUILD_TESTS "Build the Google Test suites" ON)
 option(LYNXSTACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The libFuzzer targets (clang only; scripts/fuzz.sh build makes build-fuzz/).
+option(LYNXSTACK_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz" OFF)
 
 include(GNUInstallDirs)
 
@@ -47,7 +49,9 @@ add_subdirectory(control)
 add_subdirectory(src/trials)
 add_subdirectory(src/app)
 
-if(LYNXSTACK_BUILD_TESTS)
+if(LYNXSTACK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+elseif(LYNXSTACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -25,7 +25,9 @@ lynxstack_add_module(NAME control
     optimal_policy.cc
     seed_skills.cc
     seed_policy.cc
+    fault_opponents.cc
     policy.cc
+    command_guard.cc
     match.cc
     match_series.cc
   PUBLIC lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp)

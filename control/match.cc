@@ -10,12 +10,16 @@
 namespace lynxstack::control {
 
 bool MatchOptions::IsValid(std::string* why) const {
-  std::string sensing_why;
+  std::string sensing_why, turntable_why, knock_why;
   const bool sensing_ok = sensing.IsValid(&sensing_why);
+  const bool turntable_ok = turntable.IsValid(&turntable_why);
+  const bool knock_ok = knock.IsValid(&knock_why);
   FieldCheck check(why);
   check.Greater("duration_s", duration_s, 0.0)
       .AtMost("duration_s", duration_s, 3600.0)
-      .Nested("sensing", sensing_ok, sensing_why);
+      .Nested("sensing", sensing_ok, sensing_why)
+      .Nested("turntable", turntable_ok, turntable_why)
+      .Nested("knock", knock_ok, knock_why);
   return check.ok();
 }
 
@@ -48,6 +52,8 @@ MatchResult PlayMatch(const MatchOptions& options) {
   sim::SimConfig config;
   config.seed = options.seed;
   config.sensing = options.sensing;
+  config.turntable = options.turntable;
+  config.knock = options.knock;
   config.match_duration_s = options.duration_s;
   sim::CourseSim world(config);
   std::optional<sim::ReplayWriter> replay;
@@ -55,6 +61,7 @@ MatchResult PlayMatch(const MatchOptions& options) {
 
   std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed, options.red_options);
   std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue, options.blue_options);
+  CommandGuard red_guard(LynxModel::Al5d()), blue_guard(LynxModel::Al5d());
   const auto write_frame = [&] {
     const sim::ReplayBeliefs beliefs{BeliefOf(*red), BeliefOf(*blue)};
     replay->WriteFrame(world, &beliefs);
@@ -64,8 +71,8 @@ MatchResult PlayMatch(const MatchOptions& options) {
     // Both observe the same instant; both commands apply over the next period.
     const sim::Observation o_red = world.Observe(Team::kRed);
     const sim::Observation o_blue = world.Observe(Team::kBlue);
-    world.SetCommand(Team::kRed, red->Step(o_red));
-    world.SetCommand(Team::kBlue, blue->Step(o_blue));
+    world.SetCommand(Team::kRed, red_guard.Apply(red->Step(o_red)));
+    world.SetCommand(Team::kBlue, blue_guard.Apply(blue->Step(o_blue)));
     world.Step();
     if (replay) write_frame();
   }
@@ -77,8 +84,8 @@ MatchResult PlayMatch(const MatchOptions& options) {
 
   MatchResult result;
   result.score = world.Score();
-  result.red = {options.red, red->statistics()};
-  result.blue = {options.blue, blue->statistics()};
+  result.red = {options.red, red->statistics(), red_guard.statistics()};
+  result.blue = {options.blue, blue->statistics(), blue_guard.statistics()};
   result.events = world.events();
   result.final_blocks = world.TrueBlockStates();
   result.sim_time_s = world.time_s();

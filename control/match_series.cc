@@ -16,6 +16,7 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
   t.white_up = s.side_bonus_sum;
   t.max_altitude_mm = s.max_altitude_mm;
   t.stats = r.team(team).stats;
+  t.guard = r.team(team).guard;
   // Standing: the goal's blocks form straight stacks (every centre within
   // 5 mm of a layer's height, on the plate or within half an edge of a
   // block one layer below), no more of them than the policy began towers.

@@ -1,5 +1,6 @@
 #include "lynxstack/control/policy.h"
 
+#include "lynxstack/control/fault_opponents.h"
 #include "lynxstack/control/optimal_policy.h"
 #include "lynxstack/control/seed_policy.h"
 
@@ -28,12 +29,17 @@ const char* ToString(PolicyKind kind) {
       return "seed";
     case PolicyKind::kOptimal:
       return "optimal";
+    case PolicyKind::kSweeper:
+      return "sweeper";
+    case PolicyKind::kRammer:
+      return "rammer";
   }
   return "unknown";
 }
 
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
-  for (PolicyKind k : {PolicyKind::kNone, PolicyKind::kSeed, PolicyKind::kOptimal}) {
+  for (PolicyKind k : {PolicyKind::kNone, PolicyKind::kSeed, PolicyKind::kOptimal,
+                       PolicyKind::kSweeper, PolicyKind::kRammer}) {
     if (text == ToString(k)) {
       *kind = k;
       return true;
@@ -78,6 +84,10 @@ std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptio
       o.blocks = options.blocks;
       return std::make_unique<OptimalPolicy>(team, o);
     }
+    case PolicyKind::kSweeper:
+      return std::make_unique<SweeperPolicy>(team);
+    case PolicyKind::kRammer:
+      return std::make_unique<RammerPolicy>(team);
   }
   return std::make_unique<NonePolicy>();
 }

@@ -85,6 +85,30 @@ struct InterceptionPlanner::Impl {
       result.message = "arm state or time not finite";
       return result;
     }
+    // A prediction with a NaN in it (a broken estimate) is no target: say so
+    // rather than find no start for it.
+    const double t_last = t0 + options.max_approach_duration_s + options.descent_duration_s +
+                          options.co_move_duration_s;
+    const auto finite = [&](const BlockMotion& b) {
+      for (const double t : {t0, t_last}) {
+        if (!b.Position(t).allFinite() || !b.Velocity(t).allFinite() ||
+            !b.Acceleration(t).allFinite() || !std::isfinite(b.Yaw(t)) ||
+            !std::isfinite(b.YawRate(t)) || !std::isfinite(b.YawAcceleration(t))) {
+          return false;
+        }
+      }
+      return true;
+    };
+    if (!finite(block)) {
+      result.message = "the block's motion is not finite";
+      return result;
+    }
+    for (const BlockMotion* other : others) {
+      if (other == nullptr || !finite(*other)) {
+        result.message = "a neighbour's motion is missing or not finite";
+        return result;
+      }
+    }
     if (!runner.initialised()) {
       result.status = InterceptionStatus::kSolverError;
       result.message = "Ipopt failed to initialise";

@@ -30,6 +30,8 @@ const char* ToString(SimEventKind kind) {
       return "arm_contact";
     case SimEventKind::kOutOfPlay:
       return "out_of_play";
+    case SimEventKind::kKnock:
+      return "knock";
   }
   return "unknown";
 }
@@ -116,6 +118,7 @@ struct CourseSim::Impl {
   std::array<std::vector<bool>, 2> grasped;
   std::vector<bool> out_of_play;
   bool arms_touching = false;
+  bool knocked = false;
   std::vector<SimEvent> events;
   // The course's set_pos: way-points applied one per control tick.
   std::array<std::vector<JointCommand>, 2> waypoints;
@@ -311,6 +314,32 @@ struct CourseSim::Impl {
     }
   }
 
+  // SimConfig::knock, once its time has come.
+  void Knock() {
+    knocked = true;
+    const double top_z = course::kTurntableTopZM + 0.5 * course::kBlockEdgeM;
+    int best = -1;
+    double best_r = -1.0;
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const btVector3 p = blocks[i]->getWorldTransform().getOrigin();
+      const double r = std::hypot(p.x(), p.y());
+      const bool held = grasped[0][i] || grasped[1][i];
+      if (held || r > course::kTurntableRadiusM || std::abs(p.z() - top_z) > 0.005) continue;
+      if (r > best_r) best = int(i), best_r = r;
+    }
+    if (best < 0) return;
+    btRigidBody& b = *blocks[std::size_t(best)];
+    const btVector3 p = b.getWorldTransform().getOrigin();
+    // Away from the axis; at the axis itself, along +x.
+    const btVector3 out =
+        best_r > 1e-9 ? btVector3(p.x(), p.y(), 0) / btScalar(best_r) : btVector3(1, 0, 0);
+    const KnockConfig& k = config.knock;
+    b.setLinearVelocity(b.getLinearVelocity() + out * btScalar(k.speed_m_per_s) +
+                        btVector3(0, 0, btScalar(k.upward_m_per_s)));
+    b.activate(true);
+    events.push_back({match_time(), SimEventKind::kKnock, "", block_names[std::size_t(best)]});
+  }
+
   void ScanContacts() {
     const double t = match_time();
     for (int a = 0; a < 2; ++a) std::fill(finger_contacts[a].begin(), finger_contacts[a].end(), 0);
@@ -416,6 +445,7 @@ const JointCommand& CourseSim::command(Team team) const {
 }
 
 void CourseSim::Step() {
+  if (!impl_->knocked && impl_->match_time() >= impl_->config.knock.t_s - 1e-9) impl_->Knock();
   for (int a = 0; a < 2; ++a) {
     if (impl_->next_waypoint[a] < impl_->waypoints[a].size()) {
       impl_->arms[a]->SetCommand(impl_->waypoints[a][impl_->next_waypoint[a]++]);

@@ -57,6 +57,16 @@ bool TurntableConfig::IsValid(std::string* why) const {
   return check.ok();
 }
 
+bool KnockConfig::IsValid(std::string* why) const {
+  FieldCheck check(why);
+  check.That(!std::isnan(t_s), "t_s = nan: must be a time or infinite (never)")
+      .AtLeast("speed_m_per_s", speed_m_per_s, 0.0)
+      .AtMost("speed_m_per_s", speed_m_per_s, 10.0)
+      .AtLeast("upward_m_per_s", upward_m_per_s, 0.0)
+      .AtMost("upward_m_per_s", upward_m_per_s, 10.0);
+  return check.ok();
+}
+
 bool PhysicsConfig::IsValid(std::string* why) const {
   FieldCheck check(why);
   check.Greater("time_step_s", time_step_s, 0.0)
@@ -86,14 +96,16 @@ bool PhysicsConfig::IsValid(std::string* why) const {
 }
 
 bool SimConfig::IsValid(std::string* why) const {
-  std::string sensing_why, turntable_why, physics_why;
+  std::string sensing_why, turntable_why, physics_why, knock_why;
   const bool sensing_ok = sensing.IsValid(&sensing_why);
+  const bool knock_ok = knock.IsValid(&knock_why);
   const bool turntable_ok = turntable.IsValid(&turntable_why);
   const bool physics_ok = physics.IsValid(&physics_why);
   FieldCheck check(why);
   check.Nested("sensing", sensing_ok, sensing_why)
       .Nested("turntable", turntable_ok, turntable_why)
       .Nested("physics", physics_ok, physics_why)
+      .Nested("knock", knock_ok, knock_why)
       .AtLeast("settle_time_s", settle_time_s, 0.0)
       .AtMost("settle_time_s", settle_time_s, 10.0)
       .AtLeast("control_period_s", control_period_s, physics.time_step_s)

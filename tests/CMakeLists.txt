@@ -26,6 +26,8 @@ add_subdirectory(trials)
 add_subdirectory(app)
 add_subdirectory(viewer)
 add_subdirectory(install_consumer)
+add_subdirectory(fuzz)
+add_subdirectory(hardening)
 
 # The sources as clang-format makes them (.clang-format: Google, 100
 # columns); scripts/check_format.sh --fix formats them.

@@ -18,8 +18,10 @@ add_custom_command(
           ${LYNXSTACK_THREE_JS} ${PROJECT_SOURCE_DIR}/cmake/EmbedViewer.cmake
   COMMENT "Embedding the replay page's assets")
 
-add_executable(lynxstack
-  main.cc
+# The subcommands as a library: the command and the command-line fuzz target
+# (tests/fuzz) parse the same command line.
+add_library(lynxstack_commands STATIC
+  commands.cc
   kin_command.cc
   score_command.cc
   world_command.cc
@@ -36,6 +38,12 @@ add_executable(lynxstack
   json_output.cc
   score_report.cc
 )
-target_link_libraries(lynxstack PRIVATE
-  lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp lynxstack::control lynxstack::trials CLI11::CLI11 nlohmann_json::nlohmann_json lynxstack_warnings)
+target_include_directories(lynxstack_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lynxstack_commands
+  PUBLIC lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp lynxstack::control
+         lynxstack::trials CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE lynxstack_warnings)
+
+add_executable(lynxstack main.cc)
+target_link_libraries(lynxstack PRIVATE lynxstack_commands lynxstack_warnings)
 install(TARGETS lynxstack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

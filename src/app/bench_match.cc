@@ -100,6 +100,8 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["collisions_backed_off"] = Sum(m, [&](auto& x) { return T(x).stats.collisions; });
   j["skill_failures"] = Sum(m, [&](auto& x) { return T(x).stats.skill_failures; });
   j["safe_holds"] = Sum(m, [&](auto& x) { return T(x).stats.safe_holds; });
+  j["commands_held_non_finite"] = Sum(m, [&](auto& x) { return T(x).guard.non_finite; });
+  j["commands_held_out_of_limit"] = Sum(m, [&](auto& x) { return T(x).guard.out_of_limit; });
   j["stalls_over_5s"] = Count(m, [&](auto& x) { return T(x).longest_idle_s > 5.0; });
   std::vector<double> plans;
   for (const auto& x : m) {
@@ -152,7 +154,9 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << "  drops " << j["drops"] << ", towers toppled (as sensed) " << j["towers_toppled"]
       << ", towers begun beside the first " << j["towers_started"] << ", collisions backed off "
       << j["collisions_backed_off"] << ", failed skills " << j["skill_failures"]
-      << ", stalls over 5 s " << j["stalls_over_5s"] << ", safe holds " << j["safe_holds"] << "\n"
+      << ", stalls over 5 s " << j["stalls_over_5s"] << ", safe holds " << j["safe_holds"]
+      << ", commands held by the guard " << j["commands_held_non_finite"] << " non-finite, "
+      << j["commands_held_out_of_limit"] << " out of limit\n"
       << "  planner: " << j["planner_solves"] << " solves, median "
       << j["planner_ms"]["median"].get<double>() << " ms, max "
       << j["planner_ms"]["max"].get<double>() << " ms\n";
@@ -175,7 +179,7 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
     bool json = false, per_match = false;
   };
   auto f = std::make_shared<Flags>();
-  const std::vector<std::string> policies = {"optimal", "seed", "none"};
+  const std::vector<std::string> policies = {"optimal", "seed", "none", "sweeper", "rammer"};
   cmd->add_option("--red", f->red, "red's policy")
       ->check(CLI::IsMember(policies))
       ->capture_default_str();
@@ -196,8 +200,8 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
   cmd->add_flag("--json", f->json, "print JSON");
   cmd->add_flag("--per-match", f->per_match, "also list every match");
   cmd->callback([&action, f] {
+    if (f->last < f->first) throw BadInput("bench match: --last must not be before --first");
     action = [f] {
-      if (f->last < f->first) throw BadInput("bench match: --last must not be before --first");
       control::MatchOptions o;
       control::ParsePolicyKind(f->red, &o.red);
       control::ParsePolicyKind(f->blue, &o.blue);

@@ -65,16 +65,18 @@ void RegisterCalibrateCommand(CLI::App& app, Action& action) {
                 "take the sigmas as the true noise; by default the covariance is scaled by the "
                 "reduced chi-square, so a wrong sigma does not give a wrong uncertainty");
   cmd->callback([&action, flags] {
-    action = [flags] {
-      const double scale = flags->units == "mm" ? 1e-3 : 1.0;
-      estimators::TurntableFitOptions options;
-      options.position_sigma_m = flags->sigma_pos;
-      options.yaw_sigma_rad = flags->sigma_yaw_deg * M_PI / 180.0;
-      options.use_yaw = !flags->no_yaw;
-      options.scale_covariance_by_residuals = !flags->trust_sigmas;
-      if (!flags->fix_center.empty()) {
-        options.fixed_center_m = ParsePair(flags->fix_center, "--fix-center") * scale;
-      }
+    const double scale = flags->units == "mm" ? 1e-3 : 1.0;
+    estimators::TurntableFitOptions options;
+    options.position_sigma_m = flags->sigma_pos;
+    options.yaw_sigma_rad = flags->sigma_yaw_deg * M_PI / 180.0;
+    options.use_yaw = !flags->no_yaw;
+    options.scale_covariance_by_residuals = !flags->trust_sigmas;
+    if (!flags->fix_center.empty()) {
+      options.fixed_center_m = ParsePair(flags->fix_center, "--fix-center") * scale;
+    }
+    std::string why;
+    if (!options.IsValid(&why)) throw BadInput("calibrate: " + why);
+    action = [flags, scale, options] {
       estimators::SensingLog log;
       try {
         log = estimators::ReadSensingLog(flags->path, scale);

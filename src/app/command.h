@@ -23,9 +23,16 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 
 // A subcommand registers itself on the parent app and stores the action to
-// run once parsing has succeeded. The action returns an exit code and may
-// throw BadInput (2) or any other std::exception (1).
+// run once parsing has succeeded. Every flag's value is checked while
+// parsing (CLI11's checks, then the subcommand's callback, which throws
+// BadInput), before anything runs; the action itself reads files and does
+// the work. It returns an exit code and may throw BadInput (2, a file's
+// content) or any other std::exception (1).
 using Action = std::function<int()>;
+
+// Every subcommand on `app` (which then requires one): what main() parses,
+// and what the command-line fuzz target parses.
+void RegisterCommands(CLI::App& app, Action& action);
 
 void RegisterKinCommand(CLI::App& app, Action& action);
 void RegisterScoreCommand(CLI::App& app, Action& action);

@@ -24,10 +24,10 @@ void RegisterKinCommand(CLI::App& app, Action& action) {
   auto q = std::make_shared<std::vector<double>>();
   fk->add_option("Q", *q, "joint positions q1..q5 (rad)")->required()->expected(5);
   fk->callback([&action, q] {
-    action = [q] {
-      JointVector qv;
-      for (int i = 0; i < kNumArmJoints; ++i) qv[i] = (*q)[i];
-      if (!qv.allFinite()) throw BadInput("kin fk: joint positions must be finite");
+    JointVector qv;
+    for (int i = 0; i < kNumArmJoints; ++i) qv[i] = (*q)[i];
+    if (!qv.allFinite()) throw BadInput("kin fk: joint positions must be finite");
+    action = [qv] {
       std::cout << PoseToJson(EndEffectorPose(LynxModel::Al5d(), qv)).dump() << "\n";
       return kExitOk;
     };

@@ -15,18 +15,8 @@ int main(int argc, char** argv) {
       "off a turning table and stacks them (MEAM 520 competition).",
       "lynxstack"};
   app.set_version_flag("--version", std::string("lynxstack ") + lynxstack::VersionString());
-  app.require_subcommand(1);
   Action action;
-  RegisterKinCommand(app, action);
-  RegisterScoreCommand(app, action);
-  RegisterWorldCommand(app, action);
-  RegisterMatchCommand(app, action);
-  RegisterTrialsCommand(app, action);
-  RegisterReplayCommand(app, action);
-  RegisterSimCommand(app, action);
-  RegisterCalibrateCommand(app, action);
-  RegisterSynthlogCommand(app, action);
-  RegisterBenchCommand(app, action);
+  RegisterCommands(app, action);
 
   try {
     app.parse(argc, argv);
@@ -38,6 +28,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "lynxstack: " << e.what() << " (see 'lynxstack --help')\n";
+    return kExitBadInput;
+  } catch (const BadInput& e) {  // a flag's value, checked while parsing
+    std::cerr << "lynxstack: " << e.what() << "\n";
     return kExitBadInput;
   }
 

@@ -15,6 +15,7 @@
 #include "command.h"
 #include "json_output.h"
 #include "lynxstack/control/match.h"
+#include "lynxstack/trials/trial_settings.h"
 #include "score_report.h"
 
 namespace lynxstack::app {
@@ -49,6 +50,8 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
   j["collisions"] = s.collisions;
   j["skill_failures"] = s.skill_failures;
   j["safe_holds"] = s.safe_holds;
+  j["commands_held"] = {{"non_finite", team.guard.non_finite},
+                        {"out_of_limit", team.guard.out_of_limit}};
   j["planner"] = {
       {"solves", s.planner_solve_ms.size()},
       {"failures", s.planner_failures},
@@ -81,14 +84,14 @@ void PrintTeam(const char* label, const control::TeamResult& team, std::ostream&
                 "%s (%s): picks %d/%d, interceptions %d/%d (fingers closed on %d), places %d/%d, "
                 "drops %d, towers "
                 "toppled %d, towers begun beside the first %d, regrasps %d, collisions %d, failed "
-                "skills %d, safe holds %d\n"
+                "skills %d, safe holds %d, commands held by the guard %d\n"
                 "    planner: %zu solves (%d failed), median %.1f ms, p90 %.1f ms, max %.1f ms; "
                 "estimator: %d updates, median %.2f ms\n",
                 label, control::ToString(team.policy), s.picks_succeeded, s.picks_attempted,
                 s.interceptions_succeeded, s.interceptions_attempted, s.interceptions_closed,
                 s.places_succeeded, s.places_attempted, s.drops, s.towers_toppled, s.towers_started,
-                s.regrasps, s.collisions, s.skill_failures, s.safe_holds, s.planner_solve_ms.size(),
-                s.planner_failures, Quantile(s.planner_solve_ms, 0.5),
+                s.regrasps, s.collisions, s.skill_failures, s.safe_holds, team.guard.held(),
+                s.planner_solve_ms.size(), s.planner_failures, Quantile(s.planner_solve_ms, 0.5),
                 Quantile(s.planner_solve_ms, 0.9), Quantile(s.planner_solve_ms, 1.0),
                 s.estimator_updates, Quantile(s.estimator_update_ms, 0.5));
   out << line;
@@ -108,11 +111,12 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
     double duration_s = 60.0;
     std::string sensing = "camera";
     std::string replay;
+    std::string fault = "none";
     bool json = false;
     bool verbose = false;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> policies = {"optimal", "seed", "none"};
+  const std::vector<std::string> policies = {"optimal", "seed", "none", "sweeper", "rammer"};
   cmd->add_option("--red", flags->red, "red's policy")
       ->check(CLI::IsMember(policies))
       ->capture_default_str();
@@ -129,28 +133,50 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"exact", "camera"}))
       ->capture_default_str();
   cmd->add_option("--replay", flags->replay, "write a replay (JSON Lines, docs/REPLAY_FORMAT.md)");
+  cmd->add_option("--fault", flags->fault,
+                  "a fault to play through, as lynxstack trials --fault (docs/HARDENING.md): none, "
+                  "dropouts, latency, noise, rate-step, knock; sweeper and rammer are blue")
+      ->capture_default_str();
   cmd->add_flag("--json", flags->json, "print the result as JSON");
   cmd->add_flag("--verbose", flags->verbose, "also list every skill each policy ran");
-  cmd->callback([&action, flags] {
-    action = [flags] {
-      control::MatchOptions options;
-      options.seed = flags->seed;
-      options.duration_s = flags->duration_s;
-      options.sensing =
-          flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
-      if (!control::ParsePolicyKind(flags->red, &options.red) ||
-          !control::ParsePolicyKind(flags->blue, &options.blue)) {
-        throw BadInput("match: unknown policy");
+  cmd->callback([&action, flags, cmd] {
+    control::MatchOptions options;
+    options.seed = flags->seed;
+    options.duration_s = flags->duration_s;
+    options.sensing =
+        flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
+    if (!control::ParsePolicyKind(flags->red, &options.red) ||
+        !control::ParsePolicyKind(flags->blue, &options.blue)) {
+      throw BadInput("match: unknown policy");
+    }
+    options.replay_path = flags->replay;
+    trials::Fault fault;
+    if (!trials::ParseFault(flags->fault, &fault)) {
+      throw BadInput(
+          "match: --fault: not none, dropouts, latency, noise, rate-step, knock, "
+          "sweeper or rammer: '" +
+          flags->fault + "'");
+    }
+    if (fault == trials::Fault::kSweeper || fault == trials::Fault::kRammer) {
+      if (cmd->count("--blue") > 0) {
+        throw BadInput("match: --fault " + flags->fault + " is blue's policy; drop --blue");
       }
-      options.replay_path = flags->replay;
-      std::string why;
-      if (!options.IsValid(&why)) throw BadInput("match: " + why);
+      options.blue = fault == trials::Fault::kSweeper ? control::PolicyKind::kSweeper
+                                                      : control::PolicyKind::kRammer;
+      flags->blue = control::ToString(options.blue);
+    }
+    trials::ApplyFault(fault, options.duration_s, &options.sensing, &options.turntable,
+                       &options.knock);
+    std::string why;
+    if (!options.IsValid(&why)) throw BadInput("match: " + why);
+    action = [flags, options] {
       const control::MatchResult r = control::PlayMatch(options);
       if (flags->json) {
         nlohmann::ordered_json out;
         out["seed"] = flags->seed;
         out["duration_s"] = flags->duration_s;
         out["sensing"] = options.sensing.name;
+        out["fault"] = flags->fault;
         out["red"] = TeamToJson(r.red, r.score.red, r.score, Team::kRed);
         out["blue"] = TeamToJson(r.blue, r.score.blue, r.score, Team::kBlue);
         out["winner"] = ToString(r.score.winner);

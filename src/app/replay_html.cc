@@ -70,8 +70,12 @@ struct Reader {
 
 json PackReplay(const std::string& path, double fps) {
   std::ifstream in(path);
-  Reader r{path, 0};
   if (!in) throw BadInput("replay: " + path + ": cannot be read");
+  return PackReplay(in, path, fps);
+}
+
+json PackReplay(std::istream& in, const std::string& path, double fps) {
+  Reader r{path, 0};
   std::string text;
   json header;
   std::size_t n_bodies = 0;
@@ -91,104 +95,110 @@ json PackReplay(const std::string& path, double fps) {
     } catch (const json::exception& e) {
       r.Fail(std::string("not JSON: ") + e.what());
     }
-    if (r.line == 1) {
-      if (!j.is_object() || j.value("format", "") != "lynxstack-replay") {
-        r.Fail("not a lynxstack replay (no \"format\": \"lynxstack-replay\")");
-      }
-      const int version = j.value("version", 0);
-      if (version != 1 && version != 2) {
-        r.Fail("version " + std::to_string(version) + ": this reads versions 1 and 2");
-      }
-      if (!j.contains("bodies") || !j["bodies"].is_array() || j["bodies"].empty()) {
-        r.Fail("no bodies");
-      }
-      for (const json& b : j["bodies"]) {
-        if (!b.contains("name") || !b["name"].is_string() || !b.contains("box_half_extents") ||
-            !b["box_half_extents"].is_array() || b["box_half_extents"].size() != 3) {
-          r.Fail("a body without a name and three box_half_extents");
+    // A field of the wrong type ("version": "2", a grasp of strings) is a
+    // bad line like any other, not an escaping nlohmann::json exception.
+    try {
+      if (r.line == 1) {
+        if (!j.is_object() || j.value("format", "") != "lynxstack-replay") {
+          r.Fail("not a lynxstack replay (no \"format\": \"lynxstack-replay\")");
         }
-      }
-      for (const char* key : {"platforms", "turntable"}) {
-        if (!j.contains(key)) r.Fail(std::string("no '") + key + "'");
-      }
-      period = r.Number(j, "control_period_s");
-      if (period <= 0) r.Fail("control_period_s must be > 0");
-      every = std::max(1, int(std::lround(1.0 / (fps * period))));
-      header = j;
-      n_bodies = j["bodies"].size();
-      continue;
-    }
-    if (j.contains("poses")) {
-      const double t = r.Number(j, "t");
-      if (t < last_t) r.Fail("t = " + std::to_string(t) + " goes back in time");
-      last_t = t;
-      const json& p = j["poses"];
-      if (!p.is_array() || p.size() != n_bodies) {
-        r.Fail("poses: " + std::to_string(p.is_array() ? p.size() : 0) + " poses for " +
-               std::to_string(n_bodies) + " bodies");
-      }
-      const bool keep = frames_seen++ % every == 0;
-      if (!keep) continue;
-      for (const json& pose : p) {
-        if (!pose.is_array() || pose.size() != 7) r.Fail("a pose is not 7 numbers");
-        for (int k = 0; k < 7; ++k) {
-          if (!pose[std::size_t(k)].is_number() ||
-              !std::isfinite(pose[std::size_t(k)].get<double>())) {
-            r.Fail("a pose has a value that is not a finite number");
-          }
-          const double v = pose[std::size_t(k)].get<double>();
-          poses.push_back(k < 3 ? Quantise(v, 1e4) : Quantise(v, 32767.0));
+        const int version = j.value("version", 0);
+        if (version != 1 && version != 2) {
+          r.Fail("version " + std::to_string(version) + ": this reads versions 1 and 2");
         }
-      }
-      angle.push_back(float(r.Number(j, "turntable_angle")));
-      for (const char* team : {"red", "blue"}) {
-        const float nan = std::numeric_limits<float>::quiet_NaN();
-        float v[5] = {nan, nan, nan, nan, nan};
-        if (j.contains("belief") && j["belief"].contains(team)) {
-          const json& b = j["belief"][team];
-          if (b.contains("omega") && b["omega"].is_number()) v[0] = b["omega"].get<float>();
-          // A null standard deviation is an infinite one (no tracked block).
-          if (b.contains("omega_std")) {
-            v[1] = b["omega_std"].is_number() ? b["omega_std"].get<float>()
-                                              : std::numeric_limits<float>::infinity();
-          }
-          if (b.contains("grasp") && b["grasp"].is_array() && b["grasp"].size() == 3) {
-            for (int k = 0; k < 3; ++k) v[2 + k] = b["grasp"][std::size_t(k)].get<float>();
+        if (!j.contains("bodies") || !j["bodies"].is_array() || j["bodies"].empty()) {
+          r.Fail("no bodies");
+        }
+        for (const json& b : j["bodies"]) {
+          if (!b.contains("name") || !b["name"].is_string() || !b.contains("box_half_extents") ||
+              !b["box_half_extents"].is_array() || b["box_half_extents"].size() != 3) {
+            r.Fail("a body without a name and three box_half_extents");
           }
         }
-        belief.insert(belief.end(), v, v + 5);
-      }
-    } else if (j.contains("event")) {
-      json e = {{"t", r.Number(j, "t")}, {"kind", j["event"]}};
-      if (j.contains("arm")) e["arm"] = j["arm"];
-      if (j.contains("block")) e["block"] = j["block"];
-      events.push_back(e);
-    } else if (j.contains("skills")) {
-      const json& s = j["skills"];
-      const std::string team = s.value("team", "");
-      if (team != "red" && team != "blue") r.Fail("skills: team is not red or blue");
-      policies[team] = s.value("policy", "?");
-      for (const json& k : s.value("list", json::array())) {
-        const std::string skill = k.value("skill", "");
-        const bool ok = k.value("ok", false);
-        const std::string failure = k.value("failure", "");
-        if (ok && (skill == "place" || skill == "seed_stack")) {
-          events.push_back({{"t", r.Number(k, "t_end")},
-                            {"kind", "placement"},
-                            {"arm", team},
-                            {"block", k.value("target", "")}});
-        } else if (!ok && failure.find("dropped") != std::string::npos) {
-          events.push_back({{"t", r.Number(k, "t_end")},
-                            {"kind", "drop"},
-                            {"arm", team},
-                            {"block", k.value("target", "")}});
+        for (const char* key : {"platforms", "turntable"}) {
+          if (!j.contains(key)) r.Fail(std::string("no '") + key + "'");
         }
+        period = r.Number(j, "control_period_s");
+        if (period <= 0) r.Fail("control_period_s must be > 0");
+        every = std::max(1, int(std::lround(1.0 / (fps * period))));
+        header = j;
+        n_bodies = j["bodies"].size();
+        continue;
       }
-    } else if (j.contains("final")) {
-      final_score = j["final"];
-      events.push_back({{"t", r.Number(final_score, "t")}, {"kind", "final"}});
-    } else {
-      r.Fail("neither a frame, an event, skills nor the final line");
+      if (j.contains("poses")) {
+        const double t = r.Number(j, "t");
+        if (t < last_t) r.Fail("t = " + std::to_string(t) + " goes back in time");
+        last_t = t;
+        const json& p = j["poses"];
+        if (!p.is_array() || p.size() != n_bodies) {
+          r.Fail("poses: " + std::to_string(p.is_array() ? p.size() : 0) + " poses for " +
+                 std::to_string(n_bodies) + " bodies");
+        }
+        const bool keep = frames_seen++ % every == 0;
+        if (!keep) continue;
+        for (const json& pose : p) {
+          if (!pose.is_array() || pose.size() != 7) r.Fail("a pose is not 7 numbers");
+          for (int k = 0; k < 7; ++k) {
+            if (!pose[std::size_t(k)].is_number() ||
+                !std::isfinite(pose[std::size_t(k)].get<double>())) {
+              r.Fail("a pose has a value that is not a finite number");
+            }
+            const double v = pose[std::size_t(k)].get<double>();
+            poses.push_back(k < 3 ? Quantise(v, 1e4) : Quantise(v, 32767.0));
+          }
+        }
+        angle.push_back(float(r.Number(j, "turntable_angle")));
+        for (const char* team : {"red", "blue"}) {
+          const float nan = std::numeric_limits<float>::quiet_NaN();
+          float v[5] = {nan, nan, nan, nan, nan};
+          if (j.contains("belief") && j["belief"].contains(team)) {
+            const json& b = j["belief"][team];
+            if (b.contains("omega") && b["omega"].is_number()) v[0] = b["omega"].get<float>();
+            // A null standard deviation is an infinite one (no tracked block).
+            if (b.contains("omega_std")) {
+              v[1] = b["omega_std"].is_number() ? b["omega_std"].get<float>()
+                                                : std::numeric_limits<float>::infinity();
+            }
+            if (b.contains("grasp") && b["grasp"].is_array() && b["grasp"].size() == 3) {
+              for (int k = 0; k < 3; ++k) v[2 + k] = b["grasp"][std::size_t(k)].get<float>();
+            }
+          }
+          belief.insert(belief.end(), v, v + 5);
+        }
+      } else if (j.contains("event")) {
+        json e = {{"t", r.Number(j, "t")}, {"kind", j["event"]}};
+        if (j.contains("arm")) e["arm"] = j["arm"];
+        if (j.contains("block")) e["block"] = j["block"];
+        events.push_back(e);
+      } else if (j.contains("skills")) {
+        const json& s = j["skills"];
+        const std::string team = s.value("team", "");
+        if (team != "red" && team != "blue") r.Fail("skills: team is not red or blue");
+        policies[team] = s.value("policy", "?");
+        for (const json& k : s.value("list", json::array())) {
+          const std::string skill = k.value("skill", "");
+          const bool ok = k.value("ok", false);
+          const std::string failure = k.value("failure", "");
+          if (ok && (skill == "place" || skill == "seed_stack")) {
+            events.push_back({{"t", r.Number(k, "t_end")},
+                              {"kind", "placement"},
+                              {"arm", team},
+                              {"block", k.value("target", "")}});
+          } else if (!ok && failure.find("dropped") != std::string::npos) {
+            events.push_back({{"t", r.Number(k, "t_end")},
+                              {"kind", "drop"},
+                              {"arm", team},
+                              {"block", k.value("target", "")}});
+          }
+        }
+      } else if (j.contains("final")) {
+        final_score = j["final"];
+        events.push_back({{"t", r.Number(final_score, "t")}, {"kind", "final"}});
+      } else {
+        r.Fail("neither a frame, an event, skills nor the final line");
+      }
+    } catch (const json::exception& e) {
+      r.Fail(std::string("a field of the wrong type: ") + e.what());
     }
   }
   if (r.line == 0) throw BadInput("replay: " + path + ": empty");

@@ -5,6 +5,7 @@
 // player inlined (viewer/), that opens from a file:// URL and fetches
 // nothing.
 
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -17,6 +18,8 @@ namespace lynxstack::app {
 // placements and drops of the skills lines, and the final score. Throws
 // BadInput naming FILE:LINE and what is wrong.
 nlohmann::ordered_json PackReplay(const std::string& path, double fps);
+// The same for a replay's text read from `in`; `path` names it in messages.
+nlohmann::ordered_json PackReplay(std::istream& in, const std::string& path, double fps);
 
 // The page for packed data.
 std::string ReplayPage(const nlohmann::ordered_json& packed);

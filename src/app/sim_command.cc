@@ -48,15 +48,14 @@ void RegisterSimCommand(CLI::App& app, Action& action) {
                   "reads it)");
   cmd->add_flag("--json", flags->json, "print the result as JSON");
   cmd->callback([&action, flags] {
-    action = [flags] {
-      sim::SimConfig config;
-      config.seed = flags->seed;
-      config.match_duration_s = flags->duration_s;
-      config.sensing =
-          flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
-      std::string why;
-      if (!config.IsValid(&why)) throw BadInput("sim: " + why);
-
+    sim::SimConfig config;
+    config.seed = flags->seed;
+    config.match_duration_s = flags->duration_s;
+    config.sensing =
+        flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
+    std::string why;
+    if (!config.IsValid(&why)) throw BadInput("sim: " + why);
+    action = [flags, config] {
       const auto wall_start = std::chrono::steady_clock::now();
       sim::CourseSim world(config);
       std::optional<sim::ReplayWriter> replay;

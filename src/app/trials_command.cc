@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "lynxstack/core/version.h"
 #include "lynxstack/trials/progress.h"
 #include "lynxstack/trials/run_trial.h"
+#include "lynxstack/trials/shard_settings.h"
 #include "lynxstack/trials/trial_summary.h"
 #include "lynxstack/trials/worker_pool.h"
 
@@ -32,7 +34,7 @@ using trials::TrialSettings;
 using trials::TrialStatus;
 
 struct Flags {
-  std::string test = "match", policy = "optimal", opponent, sensing, shard, out;
+  std::string test = "match", policy = "optimal", opponent, sensing, shard, out, fault = "none";
   int trials = 50, jobs = 0;
   std::uint64_t seed = 1;
   double time_limit_s = 300.0;
@@ -50,6 +52,7 @@ nlohmann::ordered_json SettingsJson(const Flags& f, const TrialSettings& s, int 
           {"policy", control::ToString(s.policy)},
           {"opponent", control::ToString(s.Opponent())},
           {"sensing", f.sensing.empty() ? "default" : f.sensing},
+          {"fault", trials::ToString(s.fault)},
           {"intercept_time_s", s.intercept_time_s},
           {"time_limit_s", s.time_limit_s},
           {"shard", {k, n}},
@@ -94,7 +97,8 @@ TrialSettings ParseSettings(const Flags& f) {
   if (!f.opponent.empty()) {
     control::PolicyKind k;
     if (!control::ParsePolicyKind(f.opponent, &k)) {
-      throw BadInput("trials: --opponent: not optimal, seed or none: '" + f.opponent + "'");
+      throw BadInput("trials: --opponent: not optimal, seed, none, sweeper or rammer: '" +
+                     f.opponent + "'");
     }
     s.opponent = k;
   }
@@ -104,6 +108,12 @@ TrialSettings ParseSettings(const Flags& f) {
       throw BadInput("trials: --sensing: not camera or exact: '" + f.sensing + "'");
     }
     s.sensing = p;
+  }
+  if (!trials::ParseFault(f.fault, &s.fault)) {
+    throw BadInput(
+        "trials: --fault: not none, dropouts, latency, noise, rate-step, knock, sweeper or rammer: "
+        "'" +
+        f.fault + "'");
   }
   std::string why;
   if (!s.IsValid(&why)) throw BadInput("trials: " + why);
@@ -125,14 +135,28 @@ void ParseShard(const std::string& text, int* k, int* n) {
   *n = b;
 }
 
-int RunBatch(const Flags& f) {
-  const TrialSettings s = ParseSettings(f);
-  int k = 1, n = 1;
-  ParseShard(f.shard, &k, &n);
-  if (n > s.trials) {
-    throw BadInput("trials: --shard: " + std::to_string(n) + " shards of " +
-                   std::to_string(s.trials) + " trials leave some empty");
+// What a batch runs, every flag checked.
+struct Batch {
+  TrialSettings settings;
+  int k = 1, n = 1;  // shard K of N
+};
+
+Batch CheckFlags(const Flags& f) {
+  if (f.out.empty()) throw BadInput("trials: --out DIR is required");
+  Batch b;
+  b.settings = ParseSettings(f);
+  ParseShard(f.shard, &b.k, &b.n);
+  if (b.n > b.settings.trials) {
+    throw BadInput("trials: --shard: " + std::to_string(b.n) + " shards of " +
+                   std::to_string(b.settings.trials) + " trials leave some empty");
   }
+  if (f.jobs < 0) throw BadInput("trials: --jobs: not >= 0: " + std::to_string(f.jobs));
+  return b;
+}
+
+int RunBatch(const Flags& f, const Batch& b) {
+  const TrialSettings& s = b.settings;
+  const int k = b.k, n = b.n;
   const trials::ShardRange range = trials::Shard(s.trials, k - 1, n);
   const int jobs = f.jobs > 0 ? f.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
   const fs::path out(f.out);
@@ -179,34 +203,26 @@ int Merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool
     const fs::path settings_path = fs::path(d) / "settings.json";
     std::ifstream in(settings_path);
     if (!in) throw BadInput("trials merge: " + settings_path.string() + ": cannot be read");
-    nlohmann::ordered_json s;
-    try {
-      in >> s;
-    } catch (const nlohmann::json::exception& e) {
-      throw BadInput("trials merge: " + settings_path.string() + ": not JSON: " + e.what());
+    std::ostringstream text;
+    text << in.rdbuf();
+    trials::ShardSettings s;
+    std::string why;
+    if (!trials::ParseShardSettings(text.str(), settings_path.string(), &s, &why)) {
+      throw BadInput("trials merge: " + why);
     }
-    for (const char* key : {"test", "trials", "first_seed", "policy", "opponent", "sensing",
-                            "intercept_time_s", "time_limit_s", "shard", "range"}) {
-      if (!s.contains(key)) {
-        throw BadInput("trials merge: " + settings_path.string() + ": no field '" + key + "'");
-      }
-    }
-    nlohmann::ordered_json same = s;
-    same.erase("shard");
-    same.erase("range");
     if (first.is_null()) {
-      first = same;
-      seen.assign(std::size_t(s["trials"].get<int>()), 0);
+      first = s.batch;
+      seen.assign(std::size_t(s.trials), 0);
     } else {
-      for (const auto& [key, value] : same.items()) {
-        if (first[key] != value) {
+      for (const auto& [key, value] : s.batch.items()) {
+        if (!first.contains(key) || first[key] != value) {
           throw BadInput("trials merge: " + settings_path.string() + ": " + key + " = " +
-                         value.dump() + ", but the first shard has " + first[key].dump());
+                         value.dump() + ", but the first shard has " +
+                         (first.contains(key) ? first[key].dump() : "none"));
         }
       }
     }
     std::vector<TrialRow> shard_rows;
-    std::string why;
     if (!trials::ReadTrialsCsv((fs::path(d) / "trials.csv").string(), &shard_rows, &why)) {
       throw BadInput("trials merge: " + why);
     }
@@ -257,9 +273,15 @@ void RegisterTrialsCommand(CLI::App& app, Action& action) {
   cmd->add_option("--seed", f->seed, "the first trial's seed S")->capture_default_str();
   cmd->add_option("--policy", f->policy, "red's policy: optimal or seed")->capture_default_str();
   cmd->add_option("--opponent", f->opponent,
-                  "blue's policy: optimal, seed or none (default: seed in a match, else none)");
+                  "blue's policy: optimal, seed, none, sweeper or rammer (default: seed in a "
+                  "match, else none)");
   cmd->add_option("--sensing", f->sensing,
                   "camera or exact (default: exact; intercept draws one per trial)");
+  cmd->add_option("--fault", f->fault,
+                  "a fault to play through: none, dropouts (30 %), latency (150 ms), noise (5 mm), "
+                  "rate-step (0.5 -> 0.8 rad/s half-way), knock (a turntable block struck off at "
+                  "15 s), sweeper or rammer (the opponent)")
+      ->capture_default_str();
   cmd->add_option("--jobs", f->jobs, "worker processes at once (default: one per core)");
   cmd->add_option("--shard", f->shard, "run only the K-th of N contiguous slices: K/N");
   cmd->add_option("--time-limit", f->time_limit_s,
@@ -282,10 +304,8 @@ void RegisterTrialsCommand(CLI::App& app, Action& action) {
   });
   cmd->callback([&action, f, cmd] {
     if (cmd->got_subcommand("merge")) return;
-    action = [f] {
-      if (f->out.empty()) throw BadInput("trials: --out DIR is required");
-      return RunBatch(*f);
-    };
+    const Batch batch = CheckFlags(*f);
+    action = [f, batch] { return RunBatch(*f, batch); };
   });
 }
 

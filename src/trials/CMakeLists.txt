@@ -5,6 +5,7 @@ lynxstack_add_module(NAME trials
   SOURCES
     trial_settings.cc
     trial_row.cc
+    shard_settings.cc
     run_trial.cc
     worker_pool.cc
     trial_summary.cc

@@ -47,7 +47,9 @@ TrialRow Header(const TrialSettings& s, int index, SensingPreset sensing) {
   return r;
 }
 
-void FillStatistics(const control::PolicyStatistics& st, TrialRow* r) {
+// safe_holds counts the policy's own holds and the command guard's.
+void FillStatistics(const control::PolicyStatistics& st, const control::GuardStatistics& guard,
+                    TrialRow* r) {
   r->picks_attempted = st.picks_attempted;
   r->picks_succeeded = st.picks_succeeded;
   r->failed_picks = st.picks_attempted - st.picks_succeeded + st.interceptions_attempted -
@@ -57,7 +59,7 @@ void FillStatistics(const control::PolicyStatistics& st, TrialRow* r) {
   r->interceptions_closed = st.interceptions_closed;
   r->interceptions_succeeded = st.interceptions_succeeded;
   r->collisions = st.collisions;
-  r->safe_holds = st.safe_holds;
+  r->safe_holds = st.safe_holds + guard.held();
   r->planner_solves = int(st.planner_solve_ms.size());
   if (!st.planner_solve_ms.empty()) {
     std::vector<double> ms = st.planner_solve_ms;
@@ -78,6 +80,7 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
   o.red = s.policy;
   o.blue = s.Opponent();
   o.red_options.blocks = preset.blocks;
+  ApplyFault(s.fault, o.duration_s, &o.sensing, &o.turntable, &o.knock);
   const control::MatchResult result = control::PlayMatch(o);
   const control::MatchSummary m = control::Summarise(r.seed, result);
   r.score = m.red.score;
@@ -91,7 +94,7 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
   r.tower_standing = m.red.tower_standing;
   r.last_place_s = m.red.last_place_s;
   r.longest_idle_s = m.red.longest_idle_s;
-  FillStatistics(m.red.stats, &r);
+  FillStatistics(m.red.stats, m.red.guard, &r);
   r.wall_time_s = result.wall_time_s;
   return r;
 }
@@ -109,7 +112,12 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
   config.seed = seed;
   config.sensing = MakeSensing(c.sensing);
   config.match_duration_s = s.intercept_time_s;
+  ApplyFault(s.fault, config.match_duration_s, &config.sensing, &config.turntable, &config.knock);
   config.turntable.rate_rad_per_s = c.rate_rad_per_s;
+  if (s.fault == Fault::kRateStep) {
+    // From the case's rate to 1.6 times it (0.5 -> 0.8), half-way.
+    config.turntable.step_rate_rad_per_s = 1.6 * c.rate_rad_per_s;
+  }
   const std::string block = "cube_dynamic1";
   config.initial_blocks = {
       {block, MakePose(RotZ(c.yaw_rad),
@@ -121,12 +129,13 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
   options.blocks = control::BlockSet::kDynamicOnly;
   const std::unique_ptr<control::Policy> red = control::MakePolicy(s.policy, Team::kRed, options);
   const std::unique_ptr<control::Policy> blue = control::MakePolicy(s.Opponent(), Team::kBlue);
+  control::CommandGuard red_guard(LynxModel::Al5d()), blue_guard(LynxModel::Al5d());
   std::optional<control::RateBelief> belief;
   while (!world.match_over() && red->statistics().interceptions_succeeded == 0) {
     const sim::Observation o_red = world.Observe(Team::kRed);
     const sim::Observation o_blue = world.Observe(Team::kBlue);
-    world.SetCommand(Team::kRed, red->Step(o_red));
-    world.SetCommand(Team::kBlue, blue->Step(o_blue));
+    world.SetCommand(Team::kRed, red_guard.Apply(red->Step(o_red)));
+    world.SetCommand(Team::kBlue, blue_guard.Apply(blue->Step(o_blue)));
     world.Step();
     if (!r.time_to_grasp_s) {
       belief = red->turntable_rate();
@@ -139,7 +148,7 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
     }
   }
   const control::PolicyStatistics& st = red->statistics();
-  FillStatistics(st, &r);
+  FillStatistics(st, red_guard.statistics(), &r);
   r.lifted = st.interceptions_succeeded > 0;
   r.replans = std::max(0, int(st.planner_solve_ms.size()) - 1);
   if (belief) {

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <variant>
 
+#include "lynxstack/trials/trial_settings.h"
+
 namespace lynxstack::trials {
 namespace {
 
@@ -206,6 +208,25 @@ bool FromCsv(const std::string& line, TrialRow* row, std::string* why) {
     *why = "seed: not an unsigned integer: '" + f[1] + "'";
     return false;
   }
+  // The names come from closed sets, written unquoted: anything else (a
+  // comma or a quote in them, found by fuzzing) is not a row lynxstack wrote.
+  TrialTest test;
+  control::PolicyKind policy;
+  SensingPreset sensing;
+  if (!ParseTrialTest(f[2], &test)) {
+    *why = "test: not static, dynamic, untimed, match or intercept: '" + f[2] + "'";
+    return false;
+  }
+  for (const std::size_t k : {std::size_t(3), std::size_t(4)}) {
+    if (!control::ParsePolicyKind(f[k], &policy)) {
+      *why = std::string(k == 3 ? "policy" : "opponent") + ": not a policy: '" + f[k] + "'";
+      return false;
+    }
+  }
+  if (!ParseSensingPreset(f[5], &sensing)) {
+    *why = "sensing: not camera or exact: '" + f[5] + "'";
+    return false;
+  }
   r.test = f[2];
   r.policy = f[3];
   r.opponent = f[4];
@@ -255,6 +276,11 @@ bool ReadTrialsCsv(const std::string& path, std::vector<TrialRow>* rows, std::st
     *why = path + ": cannot be read";
     return false;
   }
+  return ReadTrialsCsv(in, path, rows, why);
+}
+
+bool ReadTrialsCsv(std::istream& in, const std::string& path, std::vector<TrialRow>* rows,
+                   std::string* why) {
   std::string line;
   int n = 0;
   rows->clear();

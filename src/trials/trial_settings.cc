@@ -49,6 +49,67 @@ sim::SensingConfig MakeSensing(SensingPreset sensing) {
                                            : sim::SensingConfig::Exact();
 }
 
+const char* ToString(Fault fault) {
+  switch (fault) {
+    case Fault::kNone:
+      return "none";
+    case Fault::kDropouts:
+      return "dropouts";
+    case Fault::kLatency:
+      return "latency";
+    case Fault::kNoise:
+      return "noise";
+    case Fault::kRateStep:
+      return "rate-step";
+    case Fault::kKnock:
+      return "knock";
+    case Fault::kSweeper:
+      return "sweeper";
+    case Fault::kRammer:
+      return "rammer";
+  }
+  return "?";
+}
+
+bool ParseFault(const std::string& text, Fault* fault) {
+  for (const Fault f : {Fault::kNone, Fault::kDropouts, Fault::kLatency, Fault::kNoise,
+                        Fault::kRateStep, Fault::kKnock, Fault::kSweeper, Fault::kRammer}) {
+    if (text == ToString(f)) {
+      *fault = f;
+      return true;
+    }
+  }
+  return false;
+}
+
+void ApplyFault(Fault fault, double duration_s, sim::SensingConfig* sensing,
+                sim::TurntableConfig* turntable, sim::KnockConfig* knock) {
+  switch (fault) {
+    case Fault::kDropouts:
+      sensing->dropout_probability = 0.30;
+      break;
+    case Fault::kLatency:
+      sensing->latency_s = 0.150;
+      break;
+    case Fault::kNoise:
+      sensing->position_noise_m = 0.005;
+      break;
+    case Fault::kRateStep:
+      // TurntableConfig's clock starts with the settling, before the match.
+      turntable->rate_rad_per_s = 0.5;
+      turntable->step_time_s = sim::SimConfig{}.settle_time_s + 0.5 * duration_s;
+      turntable->step_rate_rad_per_s = 0.8;
+      break;
+    case Fault::kKnock:
+      knock->t_s = 15.0;
+      break;
+    case Fault::kNone:
+    case Fault::kSweeper:
+    case Fault::kRammer:
+      break;
+  }
+}
+
 bool TrialSettings::IsValid(std::string* why) const {
   FieldCheck check(why);
   check.AtLeast("trials", trials, 1)
@@ -57,12 +118,16 @@ bool TrialSettings::IsValid(std::string* why) const {
       .AtMost("time_limit_s", time_limit_s, 86400.0)
       .Greater("intercept_time_s", intercept_time_s, 1.0)
       .AtMost("intercept_time_s", intercept_time_s, 600.0)
-      .That(policy != control::PolicyKind::kNone,
-            "policy = none: a trial needs a policy that plays");
+      .That(policy == control::PolicyKind::kOptimal || policy == control::PolicyKind::kSeed,
+            "policy: a trial needs a policy that plays (optimal or seed)")
+      .That(!(opponent && (fault == Fault::kSweeper || fault == Fault::kRammer)),
+            "opponent: the sweeper and rammer faults are the opponent; give one or the other");
   return check.ok();
 }
 
 control::PolicyKind TrialSettings::Opponent() const {
+  if (fault == Fault::kSweeper) return control::PolicyKind::kSweeper;
+  if (fault == Fault::kRammer) return control::PolicyKind::kRammer;
   if (opponent) return *opponent;
   return test == TrialTest::kMatch ? control::PolicyKind::kSeed : control::PolicyKind::kNone;
 }

@@ -17,3 +17,6 @@ add_test(NAME Trials.SlurmArrayShardsMergeToTheUnshardedBatch
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Trials.SlurmArrayShardsMergeToTheUnshardedBatch PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME Determinism.SameSeedSameReplayByteForByte
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:lynxstack>)
+set_tests_properties(Determinism.SameSeedSameReplayByteForByte PROPERTIES TIMEOUT 600)

@@ -69,6 +69,11 @@ TEST(ReplayCli, BadReplaysAreNamedByFileAndLine) {
       {header + "\n{\"t\": 0.02, \"poses\": 1}\n", ":2: poses"},
       {header + "\n", ": no frames"},
       {header + "\n{\"mystery\": 1}\n", ":2: neither a frame"},
+      // Fields of the wrong type: an escaping nlohmann exception before.
+      {"{\"format\": \"lynxstack-replay\", \"version\": \"2\"}\n", ":1: a field of the wrong type"},
+      {header + "\n{\"skills\": {\"team\": \"red\", \"list\": [1]}}\n",
+       ":2: a field of the wrong type"},
+      {header + "\n{\"skills\": {\"team\": 3}}\n", ":2: a field of the wrong type"},
   };
   for (const auto& [text, message] : cases) {
     WriteFile(bad, text);

@@ -1,6 +1,7 @@
 add_executable(control_tests
   arm_dynamics_test.cc
   servo_test.cc
+  command_guard_test.cc
   joint_path_test.cc
   match_plan_test.cc
   options_test.cc

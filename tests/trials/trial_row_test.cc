@@ -74,8 +74,18 @@ TEST(TrialRow, BadFieldsAreNamed) {
     return good.substr(0, pos) + value + good.substr(end);
   };
   const std::pair<std::string, std::string> cases[] = {
-      {"index", "-1"},           {"seed", "x"},     {"status", "fine"},   {"score", "1.5"},
-      {"rate_rad_per_s", "nan"}, {"lifted", "yes"}, {"wall_time_s", "-2"}};
+      {"index", "-1"},
+      {"seed", "x"},
+      {"status", "fine"},
+      {"score", "1.5"},
+      {"rate_rad_per_s", "nan"},
+      {"lifted", "yes"},
+      {"wall_time_s", "-2"},
+      // Found by fuzz_trials_csv: a quote in a name wrote back as another row.
+      {"test", "\"ma\"\"tch\""},
+      {"policy", "\"opt\"\"imal\""},
+      {"opponent", "nobody"},
+      {"sensing", "eyes"}};
   for (const auto& [column, value] : cases) {
     TrialRow out;
     std::string why;

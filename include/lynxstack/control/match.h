@@ -2,13 +2,15 @@
 
 // One simulated match: the course world in Bullet, a policy per team, the
 // course's 50 Hz loop (observe, decide, command, step), the referee at the
-// end. Deterministic: the same options give the same match, bit for bit
+// end. Every command passes through a CommandGuard on its way to the motors.
+// Deterministic: the same options give the same match, bit for bit
 // (wall times aside, which are measured, never used).
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "lynxstack/control/command_guard.h"
 #include "lynxstack/control/policy.h"
 #include "lynxstack/core/referee.h"
 #include "lynxstack/sim/course_sim.h"
@@ -23,6 +25,10 @@ struct MatchOptions {
   PolicyKind red = PolicyKind::kOptimal;
   PolicyKind blue = PolicyKind::kSeed;
   PolicyOptions red_options, blue_options;
+  // The world's rate (a step mid-match is a fault to play through) and a
+  // knock (sim_config.h); by default the course's 0.5 rad/s and none.
+  sim::TurntableConfig turntable;
+  sim::KnockConfig knock;
   std::string replay_path;  // empty: no replay
 
   bool IsValid(std::string* why) const;
@@ -31,6 +37,7 @@ struct MatchOptions {
 struct TeamResult {
   PolicyKind policy = PolicyKind::kNone;
   PolicyStatistics stats;
+  GuardStatistics guard;  // the team's commands the command guard replaced
 };
 
 struct MatchResult {

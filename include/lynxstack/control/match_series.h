@@ -27,6 +27,7 @@ struct TeamSummary {
   double last_place_s = 0.0;    // when the last successful place ended
   double longest_idle_s = 0.0;  // between two skills
   PolicyStatistics stats;
+  GuardStatistics guard;
 };
 
 struct MatchSummary {

@@ -20,10 +20,13 @@ enum class PolicyKind {
   kNone,     // holds the start pose (still an obstacle)
   kSeed,     // the seed report's strategy (seed_policy.h)
   kOptimal,  // lynxstack's (optimal_policy.h)
+  // Hostile opponents that never score (fault_opponents.h).
+  kSweeper,  // sweeps the turntable
+  kRammer,   // keeps driving into the other arm
 };
 
 const char* ToString(PolicyKind kind);
-// "none", "seed", "optimal"; false for anything else.
+// "none", "seed", "optimal", "sweeper", "rammer"; false for anything else.
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind);
 
 // A policy's present belief about the turntable's rate, for trials and

@@ -40,7 +40,8 @@ struct PolicyStatistics {
   int skill_failures = 0;  // every failed skill (each led to a re-decision)
   int estimator_updates = 0;
   int planner_failures = 0;
-  int safe_holds = 0;                    // commands replaced by a hold (non-finite)
+  int safe_holds = 0;                    // its own commands it replaced by a hold (non-finite); the
+                                         // command guard counts apart (GuardStatistics)
   std::vector<double> planner_solve_ms;  // every planner solve
   std::vector<double> estimator_update_ms;
   // Each successful place: how far from its target the block was seen

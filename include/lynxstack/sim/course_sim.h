@@ -34,6 +34,7 @@ enum class SimEventKind {
   kRelease,     // it left contact with them
   kArmContact,  // the two arms touched (start of a contact)
   kOutOfPlay,   // a block fell below the platforms (centre z < -0.5 m)
+  kKnock,       // a block was struck (SimConfig::knock)
 };
 
 const char* ToString(SimEventKind kind);
@@ -42,7 +43,7 @@ struct SimEvent {
   double t_s = 0.0;  // match clock
   SimEventKind kind = SimEventKind::kGrasp;
   std::string arm;    // "red" or "blue" for grasp/release; empty otherwise
-  std::string block;  // the block, for grasp/release/out-of-play
+  std::string block;  // the block, for grasp/release/out-of-play/knock
 };
 
 // A named rigid part, its pose and its collision box, for replays and

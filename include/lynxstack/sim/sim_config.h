@@ -125,6 +125,20 @@ struct PhysicsConfig {
   bool IsValid(std::string* why) const;
 };
 
+// A disturbance (a fault to play through): at match time t_s, the block
+// riding the turntable farthest from its axis (the first by name on a tie;
+// not one in a gripper) is struck, its velocity changed by speed_m_per_s
+// horizontally away from the axis and upward_m_per_s up. A real impulse in
+// the physics: the block flies off the table, or, near the axis, slides.
+// With no block on the table then, nothing happens.
+struct KnockConfig {
+  double t_s = std::numeric_limits<double>::infinity();  // never
+  double speed_m_per_s = 1.0;
+  double upward_m_per_s = 0.5;
+
+  bool IsValid(std::string* why) const;
+};
+
 struct SimConfig {
   // Seeds the block randomiser and (through derived streams) the sensing.
   std::uint64_t seed = 1;
@@ -136,6 +150,7 @@ struct SimConfig {
   SensingConfig sensing = SensingConfig::Camera();
   TurntableConfig turntable;
   PhysicsConfig physics;
+  KnockConfig knock;
   // The blocks are dropped from their spawn poses and left to settle this
   // long, arms at rest, before the match clock starts.
   double settle_time_s = 1.0;

@@ -8,6 +8,7 @@
 // all that comes before them is the same in every run of the same trial.
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +24,9 @@ bool ParseTrialStatus(const std::string& text, TrialStatus* status);
 struct TrialRow {
   int index = 0;
   std::uint64_t seed = 0;
-  std::string test, policy, opponent, sensing;
+  // Names from closed sets (ToString of TrialTest, PolicyKind,
+  // SensingPreset); FromCsv refuses others.
+  std::string test = "match", policy = "optimal", opponent = "seed", sensing = "exact";
   TrialStatus status = TrialStatus::kOk;
   std::string message;  // why, when not ok
   // Red's match (empty in an interception trial and when not ok).
@@ -55,6 +58,9 @@ bool FromCsv(const std::string& line, TrialRow* row, std::string* why);
 
 // Reads a whole trials.csv: false with "FILE:LINE: what" in *why.
 bool ReadTrialsCsv(const std::string& path, std::vector<TrialRow>* rows, std::string* why);
+// The same for the text read from `in`; `path` names it in *why.
+bool ReadTrialsCsv(std::istream& in, const std::string& path, std::vector<TrialRow>* rows,
+                   std::string* why);
 // Throws std::runtime_error if the file cannot be written.
 void WriteTrialsCsv(const std::string& path, const std::vector<TrialRow>& rows);
 

@@ -39,6 +39,22 @@ const char* ToString(SensingPreset sensing);
 bool ParseSensingPreset(const std::string& text, SensingPreset* sensing);
 sim::SensingConfig MakeSensing(SensingPreset sensing);
 
+// A fault to play through (docs/HARDENING.md), on top of the test preset:
+//   none       the clean run
+//   dropouts   30 % of the blocks missing from each frame
+//   latency    frames delivered 150 ms after capture
+//   noise      5 mm position noise per axis
+//   rate-step  the turntable steps from 0.5 to 0.8 rad/s half-way through
+//   knock      at 15 s the block riding the turntable farthest out is struck
+//              off it (SimConfig::knock)
+//   sweeper    the opponent sweeps the turntable (fault_opponents.h)
+//   rammer     the opponent keeps driving into red's arm
+// The sensing faults change whichever sensing the trial has; the two
+// opponents replace the opponent (--opponent may not be given with them).
+enum class Fault { kNone, kDropouts, kLatency, kNoise, kRateStep, kKnock, kSweeper, kRammer };
+const char* ToString(Fault fault);
+bool ParseFault(const std::string& text, Fault* fault);
+
 struct TrialSettings {
   TrialTest test = TrialTest::kMatch;
   int trials = 50;
@@ -52,6 +68,7 @@ struct TrialSettings {
   // and recorded as timed out.
   double time_limit_s = 300.0;
   double intercept_time_s = 20.0;  // simulated time an interception trial may take
+  Fault fault = Fault::kNone;
 
   bool IsValid(std::string* why) const;
   control::PolicyKind Opponent() const;
@@ -65,6 +82,11 @@ struct InterceptCase {
   double yaw_rad = 0.0;
   SensingPreset sensing = SensingPreset::kExact;
 };
+
+// The fault's changes to a trial's world, sensing and opponent, for a trial
+// of `duration_s` of match time.
+void ApplyFault(Fault fault, double duration_s, sim::SensingConfig* sensing,
+                sim::TurntableConfig* turntable, sim::KnockConfig* knock);
 
 InterceptCase DrawInterceptCase(std::uint64_t seed, std::optional<SensingPreset> fixed_sensing);
 
