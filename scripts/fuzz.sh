@@ -45,12 +45,16 @@ case "${1:-}" in
     mkdir -p "$work/corpus" "$work/artifacts"
     dict=()
     if [ -f "tests/fuzz/$name.dict" ]; then dict=("-dict=tests/fuzz/$name.dict"); fi
+    # A replay's header and a log's header with a few seconds of rows need
+    # more than 8 KiB.
+    max_len=8192
+    case "$name" in replay | sensing_log) max_len=32768 ;; esac
     # New inputs go to the first directory (temporary); the checked-in corpus
     # is read only.
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
     status=0
-    "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+    "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
       -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${dict[@]}" \
       "$work/corpus" "tests/fuzz/corpus/$name" >"$work/log" 2>&1 || status=$?
     grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::new_units_added)" "$work/log" || true

@@ -6,7 +6,7 @@
 #
 #   bash scripts/setup.sh            # install what is missing, build everything
 #   LYNXSTACK_JOBS=1 bash scripts/setup.sh
-#   LYNXSTACK_SANITIZE=1 bash scripts/setup.sh   # also build-asan/ (as CI=true does)
+#   LYNXSTACK_SANITIZE=1 bash scripts/setup.sh   # also build-asan/ and build-fuzz/ (as CI=true does)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,6 +23,7 @@ packages=(
   libcli11-dev                # command-line parsing
   nlohmann-json3-dev          # JSON files
   clang-format                # the formatting test (scripts/check_format.sh)
+  clang libclang-rt-14-dev    # the libFuzzer targets (scripts/fuzz.sh; libFuzzer is in compiler-rt)
   parallel                    # trials over hosts: the GNU parallel example and its test
   slurm-wlm munge             # trials on Slurm: the job-array script and its single-node test
   chromium python3-pil        # the replay page's test in a real browser, and its screenshots
@@ -63,6 +64,9 @@ cmake --build build -j"${LYNXSTACK_JOBS:-2}"
 # CI (and anyone who asks) also builds the whole project under AddressSanitizer
 # and UndefinedBehaviorSanitizer in build-asan/; the suite in build/ runs its
 # tests as Sanitizers.WholeSuiteUnderAsanAndUbsan.
+# And the libFuzzer targets in build-fuzz/ (clang), which the suite runs
+# for a bounded time each as Fuzz.NAME.
 if [ "${CI:-}" = true ] || [ "${LYNXSTACK_SANITIZE:-0}" = 1 ]; then
   bash scripts/sanitize.sh build
+  bash scripts/fuzz.sh build
 fi

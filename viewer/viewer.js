@@ -94,7 +94,8 @@
 
   // Events on the timeline, by kind.
   const kindColour = { grasp: '#56c26a', release: '#9aa0a6', placement: '#ffd23f', drop: '#ff4d4d',
-                       arm_contact: '#ff9f1a', out_of_play: '#c77dff', final: '#ffffff' };
+                       arm_contact: '#ff9f1a', out_of_play: '#c77dff', knock: '#ff66cc',
+                       final: '#ffffff' };
   const legend = document.querySelector('.legend');
   for (const k of Object.keys(kindColour)) {
     legend.insertAdjacentHTML('beforeend', '<span style="background:' + kindColour[k] + '"></span>' + k.replace(/_/g, ' '));

@@ -64,6 +64,14 @@ struct Reader {
     if (!std::isfinite(v)) Fail(std::string("'") + field + "' is not finite");
     return v;
   }
+  // A number the page keeps as a float32: one beyond its range is refused
+  // (converting it would be undefined behaviour).
+  float Float(double v, const char* field) const {
+    if (std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max())) {
+      Fail(std::string("'") + field + "' is out of the range of a float");
+    }
+    return float(v);
+  }
 };
 
 }  // namespace
@@ -147,20 +155,22 @@ json PackReplay(std::istream& in, const std::string& path, double fps) {
             poses.push_back(k < 3 ? Quantise(v, 1e4) : Quantise(v, 32767.0));
           }
         }
-        angle.push_back(float(r.Number(j, "turntable_angle")));
+        angle.push_back(r.Float(r.Number(j, "turntable_angle"), "turntable_angle"));
         for (const char* team : {"red", "blue"}) {
           const float nan = std::numeric_limits<float>::quiet_NaN();
           float v[5] = {nan, nan, nan, nan, nan};
           if (j.contains("belief") && j["belief"].contains(team)) {
             const json& b = j["belief"][team];
-            if (b.contains("omega") && b["omega"].is_number()) v[0] = b["omega"].get<float>();
+            if (b.contains("omega") && b["omega"].is_number())
+              v[0] = r.Float(b["omega"].get<double>(), "omega");
             // A null standard deviation is an infinite one (no tracked block).
             if (b.contains("omega_std")) {
-              v[1] = b["omega_std"].is_number() ? b["omega_std"].get<float>()
+              v[1] = b["omega_std"].is_number() ? r.Float(b["omega_std"].get<double>(), "omega_std")
                                                 : std::numeric_limits<float>::infinity();
             }
             if (b.contains("grasp") && b["grasp"].is_array() && b["grasp"].size() == 3) {
-              for (int k = 0; k < 3; ++k) v[2 + k] = b["grasp"][std::size_t(k)].get<float>();
+              for (int k = 0; k < 3; ++k)
+                v[2 + k] = r.Float(b["grasp"][std::size_t(k)].get<double>(), "grasp");
             }
           }
           belief.insert(belief.end(), v, v + 5);
