@@ -361,6 +361,8 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
     result.status = FitStatus::kSolverFailed;
     result.message = "the samples do not fit a turning table: " + std::to_string(total - kept) +
                      " of " + std::to_string(total) + " are outliers";
+    result.outliers = total - kept;
+    result.samples_used = kept;
     for (BlockData& b : blocks) result.blocks.push_back(b.report);
     return result;
   }

@@ -119,8 +119,27 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
   stats_.samples_in_window = int(window_.size());
 
   if (!has_estimate_) {
-    TurntableFitOptions fit_options = options_.fit;
-    const TurntableFitResult fit = FitTurntable(window_, fit_options);
+    TurntableFitResult fit = FitTurntable(window_, options_.fit);
+    // The data may refute the assumed noise: most samples outliers of the
+    // fit (a camera worse than assumed: at 5 mm per axis against an assumed
+    // 1 mm, every sample is beyond the 5-sigma threshold). Then the position
+    // sigma is doubled, up to 8 times, and the first that fits with under a
+    // tenth of outliers is the tracker's from then on (its gate and
+    // covariance with it). A fit that holds at the assumed sigma is never
+    // retried, so on data that match it nothing changes.
+    if (fit.status == FitStatus::kSolverFailed &&
+        2 * fit.outliers > fit.outliers + fit.samples_used) {
+      for (const double scale : {2.0, 4.0, 8.0}) {
+        TurntableFitOptions wider = options_.fit;
+        wider.position_sigma_m *= scale;
+        const TurntableFitResult retry = FitTurntable(window_, wider);
+        if (retry.ok() && 10 * retry.outliers < retry.samples_used + retry.outliers) {
+          options_.fit = wider;
+          fit = retry;
+          break;
+        }
+      }
+    }
     if (!fit.ok()) return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kWaiting;
     estimate_ = fit.estimate;
     consecutive_rejects_.assign(estimate_.tracks.size(), 0);

@@ -31,10 +31,11 @@ case "${1:-}" in
     # leaks at exit.
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-    # (Not the formatting and notebook tests: they run no C++ of ours; and
-    # not this one.)
+    # (Not the formatting and notebook tests: they run no C++ of ours; not
+    # the fuzz runs, which build/'s suite runs from build-fuzz/, sanitized
+    # already; and not this one.)
     export LYNXSTACK_IN_SANITIZED_SUITE=1
-    ctest --test-dir build-asan --output-on-failure -j2 -E "^(Format|Notebooks|Sanitizers)\\."
+    ctest --test-dir build-asan --output-on-failure -j2 -E "^(Format|Notebooks|Sanitizers|Fuzz)\\."
     ;;
   *)
     echo "sanitize.sh: usage: sanitize.sh build|test" >&2

@@ -151,9 +151,14 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
   FillStatistics(st, red_guard.statistics(), &r);
   r.lifted = st.interceptions_succeeded > 0;
   r.replans = std::max(0, int(st.planner_solve_ms.size()) - 1);
+  // An estimate with no tracked block left has an infinite standard
+  // deviation: left empty (the CSV holds finite numbers; found by the fault
+  // trials, whose rows of such trials were refused as unreadable).
   if (belief) {
     r.omega_estimate_rad_per_s = belief->omega_rad_per_s;
-    r.omega_std_rad_per_s = belief->omega_std_rad_per_s;
+    if (std::isfinite(belief->omega_std_rad_per_s)) {
+      r.omega_std_rad_per_s = belief->omega_std_rad_per_s;
+    }
   }
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -156,3 +156,34 @@ TEST(TurntableTracker, FixedCentreAndBadSamples) {
 
 }  // namespace
 }  // namespace lynxstack::estimators
+
+namespace lynxstack::estimators {
+namespace {
+
+// A camera five times noisier than the tracker assumes (5 mm per axis
+// against 1 mm): every sample lies beyond the fit's 5-sigma threshold, so
+// the first fit fails on outliers; the tracker then widens its sigma until
+// the data fit, and tracks the rate with an uncertainty that covers its
+// error. At the assumed noise its sigma stays as given.
+TEST(TurntableTracker, WidensItsSigmaWhenTheDataRefuteIt) {
+  for (const double sigma : {0.001, 0.005}) {
+    SyntheticLogSpec spec = Table(0.6);
+    spec.position_sigma_m = sigma;
+    const SyntheticLog log = MakeSyntheticLog(spec, 11);
+    TurntableTracker tracker;
+    Replay(log, tracker, [](double, TrackerStatus) {});
+    ASSERT_TRUE(tracker.has_estimate()) << sigma;
+    if (sigma == 0.001) {
+      EXPECT_EQ(tracker.position_sigma_m(), 0.001);
+    } else {
+      EXPECT_GE(tracker.position_sigma_m(), 0.004);
+      EXPECT_LE(tracker.position_sigma_m(), 0.008);
+    }
+    const double error = tracker.estimate().omega_rad_per_s - 0.6;
+    EXPECT_LT(std::abs(error), 4 * tracker.omega_std_rad_per_s() + 1e-4) << sigma;
+    EXPECT_LT(std::abs(error), 0.03) << sigma;
+  }
+}
+
+}  // namespace
+}  // namespace lynxstack::estimators

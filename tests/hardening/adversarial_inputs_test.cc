@@ -124,7 +124,9 @@ TEST(AdversarialEstimator, TenRadiansASecond) {
     estimators::TurntableFitResult fit;
     EXPECT_NO_THROW(fit = estimators::FitTurntable(log.samples, {}));
     ExpectFiniteIfOk(fit);
-    if (fit.ok()) EXPECT_NEAR(fit.estimate.omega_rad_per_s, omega, 0.05);
+    if (fit.ok()) {
+      EXPECT_NEAR(fit.estimate.omega_rad_per_s, omega, 0.05);
+    }
     estimators::TurntableTracker tracker;
     Track(tracker, log.samples);
   }

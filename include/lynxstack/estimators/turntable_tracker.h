@@ -74,6 +74,9 @@ class TurntableTracker {
   // Covariance of the parameters in the order of cramer_rao.h.
   const Eigen::MatrixXd& covariance() const { return covariance_; }
   const TrackerStatistics& statistics() const { return stats_; }
+  // The position noise it assumes: options.fit.position_sigma_m, or a
+  // multiple of it when the first fit's outliers refuted that (Update).
+  double position_sigma_m() const { return options_.fit.position_sigma_m; }
   // One line, as the fit's and the planners' BriefReport: "4 blocks
   // tracked: omega 0.5003 +/- 0.0012 rad/s, 30 samples in the window (0
   // rejected), 1 iteration; dropped cube_dynamic2", or "no estimate yet".
