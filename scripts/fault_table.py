@@ -75,9 +75,9 @@ def intercept_table(dirs):
             est, true = num(r, "omega_estimate_rad_per_s"), num(r, "rate_rad_per_s")
             if est is not None and r["lifted"] == "1":
                 errors.append(est - true)
-        rms = (sum(e * e for e in errors) / len(errors)) ** 0.5 if errors else float("nan")
+        rms = f"{(sum(e * e for e in errors) / len(errors)) ** 0.5:.4f}" if errors else "-"
         print(f"| {fault(d)} | {len(rs)} | {lifted} ({rate:.1f} %) | {rate - clean:+.1f} points | "
-              f"{mean_std([num(r, 'time_to_grasp_s') for r in rs])} | {rms:.4f} | "
+              f"{mean_std([num(r, 'time_to_grasp_s') for r in rs])} | {rms} | "
               f"{sum(int(r['safe_holds'] or 0) for r in rs)} | {unfinished(rs)} |")
 
 

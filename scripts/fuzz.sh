@@ -54,7 +54,9 @@ case "${1:-}" in
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
     status=0
-    "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
+    # A fixed seed: the same sequence of inputs in every run (how far it gets
+    # in the time depends on the machine); LYNXSTACK_FUZZ_SEED=0 draws one.
+    "$binary" -seed="${LYNXSTACK_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
       -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${dict[@]}" \
       "$work/corpus" "tests/fuzz/corpus/$name" >"$work/log" 2>&1 || status=$?
     grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::new_units_added)" "$work/log" || true

@@ -165,7 +165,7 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
                                                       : control::PolicyKind::kRammer;
       flags->blue = control::ToString(options.blue);
     }
-    trials::ApplyFault(fault, options.duration_s, &options.sensing, &options.turntable,
+    trials::ApplyFault(fault, trials::kRateStepInMatchS, &options.sensing, &options.turntable,
                        &options.knock);
     std::string why;
     if (!options.IsValid(&why)) throw BadInput("match: " + why);

@@ -80,7 +80,7 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
   o.red = s.policy;
   o.blue = s.Opponent();
   o.red_options.blocks = preset.blocks;
-  ApplyFault(s.fault, o.duration_s, &o.sensing, &o.turntable, &o.knock);
+  ApplyFault(s.fault, kRateStepInMatchS, &o.sensing, &o.turntable, &o.knock);
   const control::MatchResult result = control::PlayMatch(o);
   const control::MatchSummary m = control::Summarise(r.seed, result);
   r.score = m.red.score;
@@ -112,10 +112,10 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
   config.seed = seed;
   config.sensing = MakeSensing(c.sensing);
   config.match_duration_s = s.intercept_time_s;
-  ApplyFault(s.fault, config.match_duration_s, &config.sensing, &config.turntable, &config.knock);
+  ApplyFault(s.fault, kRateStepInInterceptS, &config.sensing, &config.turntable, &config.knock);
   config.turntable.rate_rad_per_s = c.rate_rad_per_s;
   if (s.fault == Fault::kRateStep) {
-    // From the case's rate to 1.6 times it (0.5 -> 0.8), half-way.
+    // From the case's rate to 1.6 times it (as 0.5 -> 0.8).
     config.turntable.step_rate_rad_per_s = 1.6 * c.rate_rad_per_s;
   }
   const std::string block = "cube_dynamic1";

@@ -82,7 +82,7 @@ bool ParseFault(const std::string& text, Fault* fault) {
   return false;
 }
 
-void ApplyFault(Fault fault, double duration_s, sim::SensingConfig* sensing,
+void ApplyFault(Fault fault, double rate_step_s, sim::SensingConfig* sensing,
                 sim::TurntableConfig* turntable, sim::KnockConfig* knock) {
   switch (fault) {
     case Fault::kDropouts:
@@ -97,7 +97,7 @@ void ApplyFault(Fault fault, double duration_s, sim::SensingConfig* sensing,
     case Fault::kRateStep:
       // TurntableConfig's clock starts with the settling, before the match.
       turntable->rate_rad_per_s = 0.5;
-      turntable->step_time_s = sim::SimConfig{}.settle_time_s + 0.5 * duration_s;
+      turntable->step_time_s = sim::SimConfig{}.settle_time_s + rate_step_s;
       turntable->step_rate_rad_per_s = 0.8;
       break;
     case Fault::kKnock:

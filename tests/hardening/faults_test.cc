@@ -115,16 +115,16 @@ TEST(TrialFaults, EachChangesWhatItNames) {
     sim::SensingConfig sensing = sim::SensingConfig::Camera();
     sim::TurntableConfig turntable;
     sim::KnockConfig knock;
-    trials::ApplyFault(f, 60.0, &sensing, &turntable, &knock);
+    trials::ApplyFault(f, trials::kRateStepInMatchS, &sensing, &turntable, &knock);
     const sim::SensingConfig camera = sim::SensingConfig::Camera();
     EXPECT_EQ(sensing.dropout_probability,
               f == Fault::kDropouts ? 0.30 : camera.dropout_probability);
     EXPECT_EQ(sensing.latency_s, f == Fault::kLatency ? 0.150 : camera.latency_s);
     EXPECT_EQ(sensing.position_noise_m, f == Fault::kNoise ? 0.005 : camera.position_noise_m);
-    EXPECT_EQ(turntable.RateAt(20.0), 0.5);
-    // Half-way through the 60 s match (the turntable's clock includes the
-    // 1 s of settling).
-    EXPECT_EQ(turntable.RateAt(31.5), f == Fault::kRateStep ? 0.8 : 0.5);
+    // At 10 s of the match (the turntable's clock includes the 1 s of
+    // settling).
+    EXPECT_EQ(turntable.RateAt(10.9), 0.5);
+    EXPECT_EQ(turntable.RateAt(11.1), f == Fault::kRateStep ? 0.8 : 0.5);
     EXPECT_EQ(std::isinf(knock.t_s), f != Fault::kKnock);
     trials::TrialSettings s;
     s.fault = f;

@@ -44,7 +44,11 @@ sim::SensingConfig MakeSensing(SensingPreset sensing);
 //   dropouts   30 % of the blocks missing from each frame
 //   latency    frames delivered 150 ms after capture
 //   noise      5 mm position noise per axis
-//   rate-step  the turntable steps from 0.5 to 0.8 rad/s half-way through
+//   rate-step  the turntable steps from 0.5 to 0.8 rad/s while blocks ride
+//              it: at 10 s of a match (half-way, at 30 s, both arms have
+//              cleared the table in every match: measured, a step there
+//              changed nothing), at 1.5 s of an interception trial (mid-
+//              approach: the grasp comes at 2 s typically)
 //   knock      at 15 s the block riding the turntable farthest out is struck
 //              off it (SimConfig::knock)
 //   sweeper    the opponent sweeps the turntable (fault_opponents.h)
@@ -83,9 +87,11 @@ struct InterceptCase {
   SensingPreset sensing = SensingPreset::kExact;
 };
 
-// The fault's changes to a trial's world, sensing and opponent, for a trial
-// of `duration_s` of match time.
-void ApplyFault(Fault fault, double duration_s, sim::SensingConfig* sensing,
+// The fault's changes to a trial's world and sensing; the rate step comes at
+// `rate_step_s` of match time (kRateStepInMatchS, kRateStepInInterceptS).
+inline constexpr double kRateStepInMatchS = 10.0;
+inline constexpr double kRateStepInInterceptS = 1.5;
+void ApplyFault(Fault fault, double rate_step_s, sim::SensingConfig* sensing,
                 sim::TurntableConfig* turntable, sim::KnockConfig* knock);
 
 InterceptCase DrawInterceptCase(std::uint64_t seed, std::optional<SensingPreset> fixed_sensing);
