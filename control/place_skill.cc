@@ -1,5 +1,6 @@
 #include "lynxstack/control/place_skill.h"
 
+#include <optional>
 #include <utility>
 
 #include "lynxstack/control/placement.h"
@@ -108,21 +109,26 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
     }
     case Phase::kRetreat:
       if (!arm.Done(t)) return SkillStatus::kRunning;
-      phase_end_s_ = t + options_.verify_timeout_s;
+      // Noisier sensing needs more samples to see where the block came to
+      // rest (BlockMemory::RestingCentreB): a longer wait, in proportion.
+      phase_end_s_ = t + options_.verify_timeout_s * ctx.memory.noise_ratio();
       phase_ = Phase::kVerify;
       [[fallthrough]];
     case Phase::kVerify: {
       const bool fresh = b->latest.capture_time_s > release_time_s_ + options_.release_duration_s;
-      const double off = (b->X_BC.translation() - p_B_target_).norm();
-      if (fresh && b->place == options_.expected_place && off < options_.placed_tolerance_m) {
+      const std::optional<Eigen::Vector3d> p_B = ctx.memory.RestingCentreB(*b);
+      const double off = p_B ? (*p_B - p_B_target_).norm() : -1.0;
+      if (fresh && p_B && b->place == options_.expected_place &&
+          off < options_.placed_tolerance_m) {
         ++ctx.stats.places_succeeded;
-        ctx.stats.placement_error_mm.push_back(
-            1e3 * (b->X_BC.translation() - p_B_target_).head<2>().norm());
+        ctx.stats.placement_error_mm.push_back(1e3 * (*p_B - p_B_target_).head<2>().norm());
         return SkillStatus::kSucceeded;
       }
       if (t >= phase_end_s_) {
-        return Fail("the block is not where it was put (" + std::to_string(1e3 * off) +
-                    " mm off, " + ToString(b->place) + ")");
+        return Fail(p_B ? "the block is not where it was put (" + std::to_string(1e3 * off) +
+                              " mm off, " + ToString(b->place) + ")"
+                        : std::string("the block did not come to rest where it was put (") +
+                              ToString(b->place) + ")");
       }
       return SkillStatus::kRunning;
     }

@@ -42,6 +42,9 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());
     ++stats_.estimator_updates;
+    // The tracker's fit measures the sensing's noise (it widens its sigma
+    // when the data refute the assumed one); the memory allows for it.
+    memory_.set_position_sigma_m(tracker_.position_sigma_m());
   }
   // Towers that lose blocks nobody took fell (a block lifted off one by
   // the own gripper would be held).

@@ -21,7 +21,8 @@ bool IsOnTable(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d
   const double q90 = distance[std::size_t(0.9 * double(distance.size() - 1))];
   const double turn =
       std::abs(Slope(t_s, UnwrapQuarterTurns(yaw_rad))) * (t_s.back() - t_s.front());
-  return 2.0 * q90 > options.min_motion_m || (options.use_yaw && turn > options.min_motion_yaw_rad);
+  const double min_travel_m = std::max(options.min_motion_m, 6.0 * options.position_sigma_m);
+  return 2.0 * q90 > min_travel_m || (options.use_yaw && turn > options.min_motion_yaw_rad);
 }
 
 }  // namespace lynxstack::estimators::internal

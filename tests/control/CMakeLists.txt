@@ -1,5 +1,6 @@
 add_executable(control_tests
   arm_dynamics_test.cc
+  block_memory_test.cc
   servo_test.cc
   command_guard_test.cc
   joint_path_test.cc

@@ -87,6 +87,29 @@ TEST(IsOnTable, BlocksThatTravelOrTurnAreOnTheTable) {
   EXPECT_FALSE(IsOnTable(centre.t_s, centre.p_W, centre.yaw_rad, no_yaw));
 }
 
+// 5 mm of noise spreads a still block's samples by 21 mm (twice the 90th
+// percentile of Rayleigh(5 mm)): past min_motion_m, but not past the 6
+// sigmas required once the fit is told of the noise. A block on the table
+// is still found by its turn.
+TEST(IsOnTable, NoiseAloneDoesNotMoveAStillBlockOnceTheSigmaIsKnown) {
+  std::mt19937 rng(5);
+  TurntableFitOptions nominal, told;
+  told.position_sigma_m = 0.005;
+  int moved_nominal = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const Samples s = OnCircle(0.0, 0.08, 0.005, kSigmaRad, rng);
+    EXPECT_FALSE(IsOnTable(s.t_s, s.p_W, s.yaw_rad, told)) << i;
+    moved_nominal += IsOnTable(s.t_s, s.p_W, s.yaw_rad, nominal);
+  }
+  EXPECT_GT(moved_nominal, 900);
+  for (const double omega : {-0.3, 0.3, 1.0}) {
+    for (const double r_m : {0.0, 0.05, 0.09}) {
+      const Samples s = OnCircle(omega, r_m, 0.005, kSigmaRad, rng);
+      EXPECT_TRUE(IsOnTable(s.t_s, s.p_W, s.yaw_rad, told)) << omega << " " << r_m;
+    }
+  }
+}
+
 TEST(IsOnTable, TurnsPastTheQuarterTurnWrapCount) {
   // 1 rad/s for 1 s from 1.2 rad crosses the pi/2 wrap of the cube's yaw;
   // unwrapped, it turns 1 rad, not the 1 - pi/2 a naive difference gives.

@@ -49,6 +49,9 @@ struct RememberedBlock {
   Eigen::Vector3d p_E_mean = Eigen::Vector3d::Zero();
   int samples_in_mean_B = 0;
   int samples_in_mean_E = 0;
+  // Consecutive samples that put the block somewhere other than `place`
+  // (BlockMemory::confirm_samples() of them move it).
+  int samples_against_place = 0;
   // Whether the white face (the block's +z) points up (world z > 0.9).
   bool white_up() const { return latest.X_WB.linear()(2, 2) > 0.9; }
 };
@@ -66,6 +69,14 @@ struct BlockMemoryOptions {
   int max_samples_in_mean = 25;
   double held_still_tolerance_m = 0.0015;
   int max_samples_in_held_mean = 6;
+  // The sensing's position noise these numbers are for (standard deviation
+  // per axis; the camera preset's). When the sensing is noisier
+  // (BlockMemory::set_position_sigma_m), the tolerances grow with the
+  // noise, the means lengthen to keep their standard error (up to the
+  // caps), and a block changes place only on several samples in a row.
+  double position_sigma_m = 0.001;
+  int max_noisy_samples_in_mean = 100;
+  int max_noisy_samples_in_held_mean = 30;
 };
 
 // A block held in the gripper: its pose in E, measured after the lift.
@@ -96,11 +107,36 @@ class BlockMemory {
   Team team() const { return team_; }
   const Eigen::Isometry3d& X_BW() const { return X_BW_; }
 
+  // The position noise to allow for (standard deviation per axis, m): the
+  // policy passes on what its turntable tracker measured. Below
+  // options.position_sigma_m it changes nothing, so that at the nominal
+  // noise the memory behaves exactly as it was tuned.
+  void set_position_sigma_m(double sigma_m);
+  // sigma / options.position_sigma_m, at least 1.
+  double noise_ratio() const { return noise_ratio_; }
+  // Samples in a row that must agree before a block changes place:
+  // ceil(noise_ratio()), so 1 at the nominal noise.
+  int confirm_samples() const { return confirm_samples_; }
+  // Where a resting block's centre is, for a check against a target (own
+  // base frame): at the nominal noise its latest sample; noisier, the mean
+  // of its samples since it came to rest once that has noise_ratio()^2 of
+  // them (the nominal sample's standard error), else nullopt.
+  std::optional<Eigen::Vector3d> RestingCentreB(const RememberedBlock& b) const;
+
  private:
   BlockPlace Classify(const RememberedBlock& b, double t_s, bool gripper_closed) const;
+  // A tolerance of the nominal noise, grown with the noise: the larger of
+  // nominal_m and k standard deviations.
+  double AtLeastSigmas(double nominal_m, double k) const;
+  // A tolerance of the nominal noise that grows by k standard deviations of
+  // the noise in excess of the nominal: nominal_m + k (sigma - nominal).
+  double GrownWithNoise(double nominal_m, double k) const;
 
   Team team_;
   BlockMemoryOptions options_;
+  double sigma_m_;
+  double noise_ratio_ = 1.0;
+  int confirm_samples_ = 1;
   Eigen::Isometry3d X_BW_;
   std::vector<RememberedBlock> blocks_;
 };

@@ -36,7 +36,8 @@ struct TurntableFitOptions {
   double robust_scale_sigma = 3.0;       // Cauchy scale, in sigmas
   double outlier_threshold_sigma = 5.0;  // |residual| (3-D position: norm)
   // A block is on the table if its positions spread by more than this
-  // (twice the 90th percentile of their distances from the median), or its
+  // (twice the 90th percentile of their distances from the median; at
+  // least 6 position sigmas, on_table.h), or its
   // yaw turns by more than min_motion_yaw_rad (least-squares rate times
   // span). The tracker adopts new blocks by the same test.
   double min_motion_m = 0.010;
