@@ -124,8 +124,7 @@ void BlockMemory::Update(const sim::Observation& o, const LynxModel& model,
     // sample places it.
     if (confirm_samples_ > 1) {
       const BlockPlace seen = Classify(*b, o.t_s, gripper_closed);
-      if (seen == b->place || first_sample ||
-          ++b->samples_against_place >= confirm_samples_) {
+      if (seen == b->place || first_sample || ++b->samples_against_place >= confirm_samples_) {
         b->place = seen;
         b->samples_against_place = 0;
       }
@@ -154,8 +153,7 @@ BlockPlace BlockMemory::Classify(const RememberedBlock& b, double t_s, bool grip
   // deviations of the noise beyond the surface's (a held block's: an offset
   // in the grip of up to 10 mm and four deviations of the noise's 3-D norm,
   // which exceeds 4 sigma in one sample of 900).
-  const double held_m =
-      std::max(options_.held_distance_m, kHeldOffsetM + 4.0 * sigma_m_);
+  const double held_m = std::max(options_.held_distance_m, kHeldOffsetM + 4.0 * sigma_m_);
   if (gripper_closed && b.X_EC.translation().norm() < held_m) return BlockPlace::kHeld;
   // Resting on a surface: the centre half an edge above it, give or take a
   // tilted block.

@@ -23,7 +23,8 @@ namespace lynxstack::estimators::internal {
 // noise alone spreads a still block's samples: their distances from the
 // median are Rayleigh(sigma_p), whose 99th percentile is 3.03 sigma_p, so
 // the travel must exceed 6 sigma_p too (at the camera's 1 mm, min_motion_m
-// governs; at 5 mm, a still block spreads by 21 mm). The caller checks min_samples_per_block; at least one sample is needed.
+// governs; at 5 mm, a still block spreads by 21 mm). The caller checks min_samples_per_block; at
+// least one sample is needed.
 bool IsOnTable(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& p_W,
                const std::vector<double>& yaw_rad, const TurntableFitOptions& options);
 

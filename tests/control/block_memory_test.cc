@@ -20,8 +20,8 @@
 namespace lynxstack::control {
 namespace {
 
-constexpr double kTrueSigmaM = 0.005;    // the noise fault's camera
-constexpr double kToldSigmaM = 0.004;    // what the tracker settles on for it
+constexpr double kTrueSigmaM = 0.005;  // the noise fault's camera
+constexpr double kToldSigmaM = 0.004;  // what the tracker settles on for it
 constexpr double kFramePeriodS = 1.0 / 30.0;
 
 Eigen::Vector3d Noise(std::mt19937_64& rng, double sigma_m) {
@@ -89,7 +89,7 @@ TEST(BlockMemory, StillBlocksStayOnTheirPlatformsUnderFiveMillimetresOfNoise) {
 }
 
 struct Carry {
-  int frames_held = 0;         // frames the block was seen held, while it was
+  int frames_held = 0;  // frames the block was seen held, while it was
   int frames_carried = 0;
   int frames_to_see_drop = -1;  // after it fell out, until it was not held
 };
