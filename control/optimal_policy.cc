@@ -106,6 +106,7 @@ std::optional<PlacementChoice> OptimalPolicy::PlaceOnTower(const Eigen::Isometry
 }
 
 std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
+  yielding_ = false;
   UpdateTower(ctx);
   if (retreat_) {
     retreat_ = false;
@@ -376,6 +377,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
   // nearest to the own base first (a failed plan hands over to the next
   // within the tick).
   std::vector<const RememberedBlock*> candidates;
+  int near_opponent = 0;
   for (const estimators::BlockTrack& track : ctx.tracker.estimate().tracks) {
     const RememberedBlock* b = ctx.memory.Find(track.name);
     if (b == nullptr || b->place != BlockPlace::kTurntable) continue;
@@ -383,10 +385,12 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) continue;
     if (ctx.opponent.ReachDistanceTo(b->X_BC.translation(), options_.opponent_reach_z_m) <
         options_.opponent_clearance_m) {
+      ++near_opponent;
       continue;
     }
     candidates.push_back(b);
   }
+  yielding_ |= candidates.empty() && near_opponent > 0;
   std::sort(
       candidates.begin(), candidates.end(), [](const RememberedBlock* a, const RememberedBlock* b) {
         return a->X_BC.translation().head<2>().norm() < b->X_BC.translation().head<2>().norm();

@@ -1,5 +1,6 @@
 #include "lynxstack/control/skill_policy.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "lynxstack/control/tower.h"
@@ -32,6 +33,8 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
     arm_.Reset(o.t_s, o.own.q, JointVector::Zero());
     started_ = true;
   }
+  if (last_tick_stalled_) stall_run_s_ += o.t_s - last_t_s_;
+  last_t_s_ = o.t_s;
   history_.Add(o.t_s, o.own.q);
   memory_.Update(o, model_, history_, arm_.gripper_mm() < 10.0);
   opponent_.Update(o, memory_);
@@ -80,6 +83,12 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
     if (!skill_) {
       skill_ = Decide(ctx);
       skill_start_s_ = o.t_s;
+      if (skill_) {
+        if (!stats_.skills.empty()) {
+          stats_.longest_stall_s = std::max(stats_.longest_stall_s, stall_run_s_);
+        }
+        stall_run_s_ = 0.0;
+      }
     }
     if (!skill_) break;
     const SkillStatus status = skill_->Step(ctx);
@@ -90,6 +99,7 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
     Finished(*skill_, status, ctx);
     skill_.reset();
   }
+  last_tick_stalled_ = !skill_ && !YieldingToOpponent();
   sim::JointCommand c = arm_.Command(o);
   if (!c.q_ref.allFinite() || !std::isfinite(c.gripper_mm)) {
     ++stats_.safe_holds;

@@ -41,8 +41,8 @@ def unfinished(rs):
 
 
 def match_table(dirs):
-    print("| fault | trials | score | vs clean | won | blocks | interceptions lifted / attempted | drops | towers standing | stalled > 5 s | collisions backed off | commands held | not ok |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| fault | trials | score | vs clean | won | blocks | interceptions lifted / attempted | drops | towers standing | stalled > 5 s | idle > 5 s | collisions backed off | commands held | not ok |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     clean = None
     for d in dirs:
         rs = rows(d)
@@ -56,6 +56,7 @@ def match_table(dirs):
               f"min {min(scores):.0f}) | {m - clean:+.1f} | {won} | {mean_std([num(r, 'blocks') for r in rs])} | "
               f"{ok} / {att} ({100.0 * ok / max(att, 1):.0f} %) | {sum(int(r['drops'] or 0) for r in rs)} | "
               f"{sum(r['tower_standing'] == '1' for r in rs)} | "
+              f"{sum(num(r, 'longest_stall_s') > 5.0 for r in rs)} | "
               f"{sum(num(r, 'longest_idle_s') > 5.0 for r in rs)} | "
               f"{sum(int(r['collisions'] or 0) for r in rs)} | {sum(int(r['safe_holds'] or 0) for r in rs)} | "
               f"{unfinished(rs)} |")

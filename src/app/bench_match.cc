@@ -102,7 +102,8 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["safe_holds"] = Sum(m, [&](auto& x) { return T(x).stats.safe_holds; });
   j["commands_held_non_finite"] = Sum(m, [&](auto& x) { return T(x).guard.non_finite; });
   j["commands_held_out_of_limit"] = Sum(m, [&](auto& x) { return T(x).guard.out_of_limit; });
-  j["stalls_over_5s"] = Count(m, [&](auto& x) { return T(x).longest_idle_s > 5.0; });
+  j["stalls_over_5s"] = Count(m, [&](auto& x) { return T(x).stats.longest_stall_s > 5.0; });
+  j["idle_over_5s"] = Count(m, [&](auto& x) { return T(x).longest_idle_s > 5.0; });
   std::vector<double> plans;
   for (const auto& x : m) {
     for (double ms : T(x).stats.planner_solve_ms) plans.push_back(ms);

@@ -94,6 +94,7 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
   r.tower_standing = m.red.tower_standing;
   r.last_place_s = m.red.last_place_s;
   r.longest_idle_s = m.red.longest_idle_s;
+  r.longest_stall_s = m.red.stats.longest_stall_s;
   FillStatistics(m.red.stats, m.red.guard, &r);
   r.wall_time_s = result.wall_time_s;
   return r;

@@ -38,6 +38,7 @@ const std::vector<Column>& OptionalColumns() {
       {"tower_standing", &TrialRow::tower_standing},
       {"last_place_s", &TrialRow::last_place_s},
       {"longest_idle_s", &TrialRow::longest_idle_s},
+      {"longest_stall_s", &TrialRow::longest_stall_s},
       {"picks_attempted", &TrialRow::picks_attempted},
       {"picks_succeeded", &TrialRow::picks_succeeded},
       {"failed_picks", &TrialRow::failed_picks},

@@ -67,7 +67,8 @@ TrialSummary Summarise(const std::string& test, const std::vector<TrialRow>& row
       s.unfinished.push_back(r.index);
       continue;
     }
-    if (r.longest_idle_s && *r.longest_idle_s > 5.0) ++s.stalled;
+    if (r.longest_stall_s && *r.longest_stall_s > 5.0) ++s.stalled;
+    if (r.longest_idle_s && *r.longest_idle_s > 5.0) ++s.idled;
     if (r.tower_standing && *r.tower_standing) ++s.towers_standing;
     if (r.opponent != "none" && r.score && r.opponent_score && *r.score > *r.opponent_score) {
       ++s.wins;
@@ -94,11 +95,8 @@ void ToJson(const TrialSummary& s, nlohmann::ordered_json* j) {
   nlohmann::ordered_json& o = *j;
   o["test"] = s.test;
   o["trials"] = s.trials;
-  o["status"] = {{"ok", s.ok},
-                 {"timeout", s.timeouts},
-                 {"crashed", s.crashes},
-                 {"failed", s.failures},
-                 {"stalled", s.stalled}};
+  o["status"] = {{"ok", s.ok},           {"timeout", s.timeouts}, {"crashed", s.crashes},
+                 {"failed", s.failures}, {"stalled", s.stalled},  {"idle_over_5s", s.idled}};
   o["unfinished"] = s.unfinished;
   if (s.test == "intercept") {
     o["interception_success_rate"] = s.interception_success_rate;
@@ -127,8 +125,10 @@ std::string ToText(const TrialSummary& s) {
     out += b;
   };
   std::snprintf(b, sizeof b,
-                "%s: %d trials, %d ended (%d timed out, %d crashed, %d failed), %d stalled\n",
-                s.test.c_str(), s.trials, s.ok, s.timeouts, s.crashes, s.failures, s.stalled);
+                "%s: %d trials, %d ended (%d timed out, %d crashed, %d failed), %d stalled (%d "
+                "idle over 5 s)\n",
+                s.test.c_str(), s.trials, s.ok, s.timeouts, s.crashes, s.failures, s.stalled,
+                s.idled);
   out += b;
   if (s.ok == 0) {
     out += "  no trial ended\n";

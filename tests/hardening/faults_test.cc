@@ -101,6 +101,9 @@ TEST(FaultOpponents, TheRammerKeepsColliding) {
   EXPECT_GE(contacts, 2);
   EXPECT_GT(r.red.stats.collisions, 0);
   EXPECT_GT(r.score.red.score, 0);
+  // Red waits while the rammer's hand is at every turntable block; it never
+  // idles 5 s for any other reason.
+  EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
   EXPECT_EQ(r.red.guard.held(), 0);
   EXPECT_EQ(r.blue.guard.held(), 0);
 }

@@ -71,6 +71,7 @@ class OptimalPolicy final : public SkillPolicy {
  private:
   std::unique_ptr<Skill> Decide(SkillContext& ctx) override;
   void Finished(Skill& skill, SkillStatus status, SkillContext& ctx) override;
+  bool YieldingToOpponent() const override { return yielding_; }
 
   // The tower the next block goes on (tower_), moved to the next site when
   // the present one would no longer carry it; and a placement on it.
@@ -112,6 +113,9 @@ class OptimalPolicy final : public SkillPolicy {
   bool retreat_ = false;                  // back off before the next decision
   bool at_ready_ = false;                 // moved to wait over the table
   double race_wait_since_s_ = -1.0;
+  // This tick's DecideIntercept passed over turntable blocks for the
+  // opponent's reach and found no other.
+  bool yielding_ = false;
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
   std::map<std::string, int> drops_of_;  // blocks let go unplaced

@@ -37,6 +37,10 @@ class SkillPolicy : public Policy {
   virtual std::unique_ptr<Skill> Decide(SkillContext& ctx) = 0;
   // Called when the current skill ends (succeeded or failed).
   virtual void Finished(Skill& skill, SkillStatus status, SkillContext& ctx) = 0;
+  // Whether this tick's Decide held still for the opponent: every block it
+  // would take next is within the other arm's reach. Such ticks are not
+  // counted as stalled (PolicyStatistics::longest_stall_s).
+  virtual bool YieldingToOpponent() const { return false; }
 
   Team team() const { return team_; }
   const LynxModel& model() const { return model_; }
@@ -63,6 +67,11 @@ class SkillPolicy : public Policy {
   std::unique_ptr<Skill> skill_;
   double skill_start_s_ = 0.0;
   bool started_ = false;
+  // Stall accounting: the previous tick's time, whether it ended idle and
+  // not yielding, and the run of such time since the last skill ended.
+  double last_t_s_ = 0.0;
+  bool last_tick_stalled_ = false;
+  double stall_run_s_ = 0.0;
 };
 
 }  // namespace lynxstack::control

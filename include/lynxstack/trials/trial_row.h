@@ -33,7 +33,9 @@ struct TrialRow {
   std::optional<int> score, opponent_score, blocks, static_blocks, dynamic_blocks, white_faces,
       stack_height_mm;
   std::optional<bool> tower_standing;
-  std::optional<double> last_place_s, longest_idle_s;
+  // longest_idle_s: between two skills; longest_stall_s: of that, not
+  // yielding to the opponent (PolicyStatistics::longest_stall_s).
+  std::optional<double> last_place_s, longest_idle_s, longest_stall_s;
   // Red's statistics (when ok).
   std::optional<int> picks_attempted, picks_succeeded, failed_picks, drops, interceptions_attempted,
       interceptions_closed, interceptions_succeeded, collisions, safe_holds, planner_solves;

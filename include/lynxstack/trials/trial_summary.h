@@ -24,7 +24,11 @@ struct TrialSummary {
   std::string test;
   int trials = 0;
   int ok = 0, timeouts = 0, crashes = 0, failures = 0;
-  int stalled = 0;  // ended, but idled more than 5 s between two skills
+  // Ended, but idle more than 5 s between two skills without yielding to
+  // the opponent (stalled), or at all (idled: stalled or waiting for the
+  // other arm to leave every block in reach).
+  int stalled = 0;
+  int idled = 0;
   MeanStd time_s, score, stack_height_mm, static_blocks, dynamic_blocks, failed_picks;
   int towers_standing = 0;
   bool against_opponent = false;  // blue played
