@@ -377,7 +377,6 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
   // nearest to the own base first (a failed plan hands over to the next
   // within the tick).
   std::vector<const RememberedBlock*> candidates;
-  int near_opponent = 0;
   for (const estimators::BlockTrack& track : ctx.tracker.estimate().tracks) {
     const RememberedBlock* b = ctx.memory.Find(track.name);
     if (b == nullptr || b->place != BlockPlace::kTurntable) continue;
@@ -385,12 +384,20 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) continue;
     if (ctx.opponent.ReachDistanceTo(b->X_BC.translation(), options_.opponent_reach_z_m) <
         options_.opponent_clearance_m) {
-      ++near_opponent;
       continue;
     }
     candidates.push_back(b);
   }
-  yielding_ |= candidates.empty() && near_opponent > 0;
+  // Nothing to go for while the other arm is at the table: yielding to it
+  // (a block under its hand may also have been pushed off its track, or
+  // have failed a plan a moment ago, and be skipped for that).
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.place == BlockPlace::kTurntable &&
+        ctx.opponent.ReachDistanceTo(b.X_BC.translation(), options_.opponent_reach_z_m) <
+            options_.opponent_clearance_m) {
+      yielding_ |= candidates.empty();
+    }
+  }
   std::sort(
       candidates.begin(), candidates.end(), [](const RememberedBlock* a, const RememberedBlock* b) {
         return a->X_BC.translation().head<2>().norm() < b->X_BC.translation().head<2>().norm();

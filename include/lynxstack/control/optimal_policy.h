@@ -113,8 +113,8 @@ class OptimalPolicy final : public SkillPolicy {
   bool retreat_ = false;                  // back off before the next decision
   bool at_ready_ = false;                 // moved to wait over the table
   double race_wait_since_s_ = -1.0;
-  // This tick's DecideIntercept passed over turntable blocks for the
-  // opponent's reach and found no other.
+  // This tick's DecideIntercept found no block to go for while a turntable
+  // block was within the opponent's reach.
   bool yielding_ = false;
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
