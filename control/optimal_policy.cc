@@ -392,11 +392,10 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
   // (a block under its hand may also have been pushed off its track, or
   // have failed a plan a moment ago, and be skipped for that).
   for (const RememberedBlock& b : ctx.memory.blocks()) {
-    if (b.place == BlockPlace::kTurntable &&
-        ctx.opponent.ReachDistanceTo(b.X_BC.translation(), options_.opponent_reach_z_m) <
-            options_.opponent_clearance_m) {
-      yielding_ |= candidates.empty();
-    }
+    if (!candidates.empty() || yielding_) break;
+    yielding_ = b.place == BlockPlace::kTurntable &&
+                ctx.opponent.ReachDistanceTo(b.X_BC.translation(), options_.opponent_reach_z_m) <
+                    options_.opponent_clearance_m;
   }
   std::sort(
       candidates.begin(), candidates.end(), [](const RememberedBlock* a, const RememberedBlock* b) {

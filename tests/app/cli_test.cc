@@ -272,28 +272,24 @@ TEST(Cli, CalibrateBadLogsSayWhatAndWhere) {
   r = RunCli("calibrate " + synth);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(CountLines(r.err), 1) << r.err;
-  // 0.27 rad of arc in 0.4 s under 3 mm and 5 degrees of noise: the blocks
-  // move, but the rate's deviation is 0.1 rad/s.
-  ASSERT_EQ(RunCli("synthlog --out " + synth +
-                   " --duration 0.4 --omega 0.6 --rate 40 "
-                   "--sigma-pos 0.003 --sigma-yaw-deg 5")
-                .exit_code,
-            0);
-  r = RunCli("calibrate --sigma-pos 0.003 --sigma-yaw-deg 5 " + synth);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(CountLines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("not_identifiable"), std::string::npos) << r.err;
+  // A log drawn with `synth_args` under 3 mm and 5 degrees of noise, fitted
+  // with those sigmas: refused on one line naming `status`.
+  const auto refused_as = [&](const std::string& synth_args, const std::string& status) {
+    ASSERT_EQ(RunCli("synthlog --out " + synth + " " + synth_args +
+                     " --rate 40 --sigma-pos 0.003 --sigma-yaw-deg 5")
+                  .exit_code,
+              0);
+    const CliResult refused = RunCli("calibrate --sigma-pos 0.003 --sigma-yaw-deg 5 " + synth);
+    EXPECT_EQ(refused.exit_code, 1) << synth_args;
+    EXPECT_EQ(CountLines(refused.err), 1) << refused.err;
+    EXPECT_NE(refused.err.find(status), std::string::npos) << refused.err;
+  };
+  // 0.27 rad of arc in 0.4 s: the blocks move, but the rate's deviation is
+  // 0.1 rad/s.
+  refused_as("--duration 0.4 --omega 0.6", "not_identifiable");
   // At 0.02 rad/s they travel 1 mm, which the noise hides (3 mm spreads a
   // still block by 13 mm; 6 sigmas are needed): no block moves.
-  ASSERT_EQ(RunCli("synthlog --out " + synth +
-                   " --duration 0.5 --omega 0.02 --rate 40 "
-                   "--sigma-pos 0.003 --sigma-yaw-deg 5")
-                .exit_code,
-            0);
-  r = RunCli("calibrate --sigma-pos 0.003 --sigma-yaw-deg 5 " + synth);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(CountLines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("no_moving_blocks"), std::string::npos) << r.err;
+  refused_as("--duration 0.5 --omega 0.02", "no_moving_blocks");
   EXPECT_EQ(RunCli("calibrate --fix-center 1 " + synth).exit_code, 2);
   EXPECT_EQ(RunCli("calibrate /nonexistent/log.csv").exit_code, 2);
 }
