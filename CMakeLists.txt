@@ -27,6 +27,21 @@ option(LYNXSTACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The libFuzzer targets (clang only; scripts/fuzz.sh build makes build-fuzz/).
 option(LYNXSTACK_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz" OFF)
 
+# Unity builds: each target's sources compiled in batches of up to 8 files,
+# one translation unit a batch, so that the heavy headers (CLI11 above all,
+# Eigen, Ceres, gtest) are parsed and their inline code generated once a
+# batch instead of once a file. On this 2-core machine it builds every
+# target of a Release tree in 194 s instead of 358 s (docs/BENCHMARKS.md,
+# "CI"). Sources keep their own includes, and names private to a file stay
+# unique in its directory (a batch is one translation unit).
+# LYNXSTACK_UNITY_BUILD=OFF builds file by file, to the same program: the
+# same replays, byte for byte (matches of seeds 1 and 7, checked).
+option(LYNXSTACK_UNITY_BUILD "Compile each target's sources in batches (CMake's UNITY_BUILD)" ON)
+if(LYNXSTACK_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 include(GNUInstallDirs)
 
 # Warnings for the project's own targets only (never for third-party headers,

@@ -12,7 +12,7 @@
 namespace lynxstack::control {
 namespace {
 
-constexpr double kRetryAfterS = 3.0;
+constexpr double kSeedRetryAfterS = 3.0;
 constexpr double kTwoPi = 2.0 * M_PI;
 
 // Only the course's plain set-points: no lead, no feed-forward, no bias.
@@ -77,7 +77,7 @@ std::unique_ptr<Skill> SeedPolicy::Decide(SkillContext& ctx) {
   if (holding_) return std::make_unique<SeedStack>(held_block_, options_);
   const auto recently_failed = [&](const std::string& name) {
     const auto f = failed_at_s_.find(name);
-    return f != failed_at_s_.end() && t - f->second < kRetryAfterS;
+    return f != failed_at_s_.end() && t - f->second < kSeedRetryAfterS;
   };
 
   // 1.3.1: the ideal dynamic block by domain, nearest the centre within it.

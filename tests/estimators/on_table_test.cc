@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lynxstack/estimators/turntable_model.h"
+#include "yaw_mod_quarter.h"
 
 namespace lynxstack::estimators::internal {
 namespace {
@@ -20,10 +21,7 @@ struct Samples {
   std::vector<double> yaw_rad;
 };
 
-double YawModQuarter(double yaw) {
-  const double y = WrapQuarterTurn(yaw);
-  return y < 0 ? y + M_PI / 2 : y;
-}
+using lynxstack::test::YawModQuarter;
 
 // 30 samples over 1 s of a block at radius r_m on a table turning at
 // omega, with Gaussian noise of sigma_m and sigma_rad (the camera preset's

@@ -12,7 +12,7 @@
 namespace lynxstack::estimators {
 namespace {
 
-using test::ExpectDefaultsValidAndEachBadFieldNamed;
+using lynxstack::test::ExpectDefaultsValidAndEachBadFieldNamed;
 const double kNan = std::nan("");
 
 TEST(TurntableFitOptions, DefaultsValidAndEachBadFieldNamed) {

@@ -11,14 +11,12 @@
 #include <vector>
 
 #include "lynxstack/estimators/turntable_model.h"
+#include "yaw_mod_quarter.h"
 
 namespace lynxstack::estimators::internal {
 namespace {
 
-double YawModQuarter(double yaw) {
-  const double y = WrapQuarterTurn(yaw);
-  return y < 0 ? y + M_PI / 2 : y;
-}
+using lynxstack::test::YawModQuarter;
 
 struct Case {
   std::vector<TrackSample> samples;

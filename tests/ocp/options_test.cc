@@ -13,8 +13,8 @@
 namespace lynxstack::ocp {
 namespace {
 
+using lynxstack::test::ExpectDefaultsValidAndEachBadFieldNamed;
 using test::BadField;
-using test::ExpectDefaultsValidAndEachBadFieldNamed;
 const double kNan = std::nan("");
 
 TEST(TrajectorySettings, DefaultsValidAndEachBadFieldNamed) {

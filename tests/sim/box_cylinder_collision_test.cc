@@ -9,7 +9,8 @@
 namespace lynxstack::sim::internal {
 namespace {
 
-constexpr double kRadiusM = 0.100, kHalfHeightM = 0.025, kHalfEdgeM = 0.010, kMarginM = 0.0005;
+constexpr double kRadiusM = 0.100, kHalfHeightM = 0.025, kBlockHalfEdgeM = 0.010,
+                 kShapeMarginM = 0.0005;
 
 // A static cylinder (the turntable: top at z = 0.05 m) and one 20 mm block,
 // with the box-cylinder contacts registered. cylinder_first decides which
@@ -22,7 +23,7 @@ struct TableWorld {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   btCylinderShapeZ cylinder_shape{btVector3(kRadiusM, kRadiusM, kHalfHeightM)};
-  btBoxShape box_shape{btVector3(kHalfEdgeM, kHalfEdgeM, kHalfEdgeM)};
+  btBoxShape box_shape{btVector3(kBlockHalfEdgeM, kBlockHalfEdgeM, kBlockHalfEdgeM)};
   std::unique_ptr<btRigidBody> table, block;
 
   TableWorld(const btTransform& X_WB, bool cylinder_first) {
@@ -31,8 +32,8 @@ struct TableWorld {
     dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE,
                                            &cylinder_box);
     world.setGravity(btVector3(0, 0, -9.81));
-    cylinder_shape.setMargin(kMarginM);
-    box_shape.setMargin(kMarginM);
+    cylinder_shape.setMargin(kShapeMarginM);
+    box_shape.setMargin(kShapeMarginM);
     btRigidBody::btRigidBodyConstructionInfo table_info(0.0, nullptr, &cylinder_shape);
     table_info.m_startWorldTransform.setIdentity();
     table_info.m_startWorldTransform.setOrigin(btVector3(0, 0, kHalfHeightM));
@@ -83,9 +84,9 @@ TEST(BoxCylinderCollision, RestingBlockHasItsFourBottomCorners) {
       const btVector3 on_block = table_is_0 ? p.getPositionWorldOnB() : p.getPositionWorldOnA();
       const btVector3 on_table = table_is_0 ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
       const btVector3 corner_B = X_WB.inverse() * on_block;
-      EXPECT_NEAR(std::abs(corner_B.x()), kHalfEdgeM, 1e-6);
-      EXPECT_NEAR(std::abs(corner_B.y()), kHalfEdgeM, 1e-6);
-      EXPECT_NEAR(corner_B.z(), -kHalfEdgeM, 1e-6);
+      EXPECT_NEAR(std::abs(corner_B.x()), kBlockHalfEdgeM, 1e-6);
+      EXPECT_NEAR(std::abs(corner_B.y()), kBlockHalfEdgeM, 1e-6);
+      EXPECT_NEAR(corner_B.z(), -kBlockHalfEdgeM, 1e-6);
       EXPECT_NEAR(on_table.z(), 0.050, 1e-9);
       EXPECT_NEAR(std::abs(p.m_normalWorldOnB.z()), 1.0, 1e-12);
       EXPECT_LT(p.getDistance(), 1e-4);

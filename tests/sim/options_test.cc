@@ -11,7 +11,7 @@
 namespace lynxstack::sim {
 namespace {
 
-using test::ExpectDefaultsValidAndEachBadFieldNamed;
+using lynxstack::test::ExpectDefaultsValidAndEachBadFieldNamed;
 const double kNan = std::nan("");
 
 TEST(SensingConfig, DefaultsValidAndEachBadFieldNamed) {
