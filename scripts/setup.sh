@@ -1,14 +1,41 @@
 #!/usr/bin/env bash
 # Sets lynxstack up on Debian 12: installs the Debian packages it needs (only
-# those missing), then configures and builds build/ (Release, -O2, -j2).
+# those missing), then configures build/ (Release, -O2) and builds the
+# lynxstack command, or with --all every target (-j2).
 # Nothing is downloaded at build time; everything comes from these packages
 # and, for the replay page, three.js from the npm registry (pinned).
 #
-#   bash scripts/setup.sh            # install what is missing, build everything
+#   bash scripts/setup.sh            # install what is missing, build the lynxstack command
+#   bash scripts/setup.sh --all      # ... and the tests and benchmarks (what ctest runs)
 #   LYNXSTACK_JOBS=1 bash scripts/setup.sh
-#   LYNXSTACK_SANITIZE=1 bash scripts/setup.sh   # also build-asan/ and build-fuzz/ (as CI=true does)
+#   LYNXSTACK_SANITIZE=1 bash scripts/setup.sh --all   # also build-asan/ and build-fuzz/ (as CI=true does)
+#
+# With LYNXSTACK_PHASE_LOG naming a file, each phase appends a line
+# "NAME<TAB>START<TAB>END" (epoch seconds) to it: .ci/run prints them as a
+# table (scripts/ci_phases.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+all=false
+case "${1:-}" in
+  "") ;;
+  --all) all=true ;;
+  *)
+    echo "setup.sh: unknown argument '$1' (setup.sh [--all])" >&2
+    exit 2
+    ;;
+esac
+
+# phase NAME COMMAND...: runs COMMAND, and logs its wall time as NAME.
+phase() {
+  local name=$1 start
+  shift
+  start=$(date +%s.%N)
+  "$@"
+  if [ -n "${LYNXSTACK_PHASE_LOG:-}" ]; then
+    printf '%s\t%s\t%s\n' "$name" "$start" "$(date +%s.%N)" >>"$LYNXSTACK_PHASE_LOG"
+  fi
+}
 
 packages=(
   g++ cmake make pkg-config git
@@ -41,32 +68,43 @@ done
 # a NodeSource nodejs brings).
 if ! command -v npm >/dev/null; then missing+=(npm); fi
 
-if ((${#missing[@]})); then
+install_missing() {
+  ((${#missing[@]})) || return 0
   echo "setup: installing ${missing[*]}"
-  sudo=()
+  local sudo=()
   if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
     "${missing[@]}" >/dev/null
-fi
+}
+phase "apt-get (${#missing[@]} packages missing)" install_missing
 
 # three.js from the npm registry, pinned by viewer/package-lock.json (and
 # its integrity hash); compiled into the lynxstack command, never fetched
 # when a page is opened.
-if [ ! -f viewer/node_modules/three/build/three.min.js ]; then
+npm_ci() {
+  [ ! -f viewer/node_modules/three/build/three.min.js ] || return 0
   echo "setup: npm ci in viewer/ (three.js for the replay page)"
   (cd viewer && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
-fi
+}
+phase "npm ci (viewer/)" npm_ci
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"${LYNXSTACK_JOBS:-2}"
+# The run command needs only the lynxstack command (and the libraries it
+# links); the tests, benchmarks and fuzz-corpus programs come with --all.
+targets=(--target lynxstack)
+if $all; then targets=(); fi
+build_release() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j"${LYNXSTACK_JOBS:-2}" "${targets[@]}"
+}
+phase "build/ (Release$($all && echo ', all targets' || echo ', lynxstack'))" build_release
 
 # CI (and anyone who asks) also builds the whole project under AddressSanitizer
 # and UndefinedBehaviorSanitizer in build-asan/; the suite in build/ runs its
 # tests as Sanitizers.WholeSuiteUnderAsanAndUbsan.
 # And the libFuzzer targets in build-fuzz/ (clang), which the suite runs
 # for a bounded time each as Fuzz.NAME.
-if [ "${CI:-}" = true ] || [ "${LYNXSTACK_SANITIZE:-0}" = 1 ]; then
-  bash scripts/sanitize.sh build
-  bash scripts/fuzz.sh build
+if $all && { [ "${CI:-}" = true ] || [ "${LYNXSTACK_SANITIZE:-0}" = 1 ]; }; then
+  phase "build-asan/ (ASan + UBSan)" bash scripts/sanitize.sh build
+  phase "build-fuzz/ (libFuzzer)" bash scripts/fuzz.sh build
 fi

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Writes the calibration data sets in this folder and the calibrate tool's
 # output on each (the *.calibrate.json files). Run from the repository root
-# after `bash scripts/setup.sh`:
+# after `bash scripts/setup.sh --all`:
 #   bash notebooks_data/calibration/make_data.sh
 # Each log carries its truth in its '#' comment lines.
 set -euo pipefail
