@@ -3,7 +3,7 @@
 #
 #   bash scripts/fuzz.sh build          # build-fuzz/: clang, libFuzzer, ASan + UBSan
 #   bash scripts/fuzz.sh run NAME [S]   # fuzz NAME for S seconds (default
-#                                       # LYNXSTACK_FUZZ_SECONDS, else 30) from
+#                                       # LYNXSTACK_FUZZ_SECONDS, else 60 or 30) from
 #                                       # tests/fuzz/corpus/NAME; exits 77
 #                                       # (skipped) when build-fuzz/ was not built
 #   bash scripts/fuzz.sh list
@@ -17,7 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=(sensing_log state_json replay trials_csv trials_settings command_line)
-flags="-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
+flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
 case "${1:-}" in
   build)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug \
@@ -30,7 +30,16 @@ case "${1:-}" in
     ;;
   run)
     name=${2:?usage: fuzz.sh run NAME [SECONDS]}
-    seconds=${3:-${LYNXSTACK_FUZZ_SECONDS:-30}}
+    # Each target's default time finds again, from its corpus without the
+    # input that fixed it, the defect that target found (docs/HARDENING.md,
+    # "Fuzzing"): trials_csv's quoting and the replay's type errors were
+    # re-found at 26 s (seed 1, this 2-core machine), so 60 s for them, a
+    # margin for a machine twice as slow; 30 s for the others.
+    case "$name" in
+      trials_csv | replay) default_seconds=60 ;;
+      *) default_seconds=30 ;;
+    esac
+    seconds=${3:-${LYNXSTACK_FUZZ_SECONDS:-$default_seconds}}
     if [[ ! " ${targets[*]} " =~ " $name " ]]; then
       echo "fuzz.sh: no target '$name' (fuzz.sh list)" >&2
       exit 2

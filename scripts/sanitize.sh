@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds build-asan/ (the whole project under AddressSanitizer and
-# UndefinedBehaviorSanitizer, -O1 -g, benchmarks off) and runs its test
+# UndefinedBehaviorSanitizer, -O1 -g1, benchmarks off) and runs its test
 # suite there. scripts/setup.sh calls it when CI=true or LYNXSTACK_SANITIZE=1;
 # the suite in build/ then runs build-asan's as one test
 # (Sanitizers.WholeSuiteUnderAsanAndUbsan).
@@ -10,7 +10,7 @@
 #                                      # (skipped) when build-asan/ was not built
 set -euo pipefail
 cd "$(dirname "$0")/.."
-flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
 case "${1:-}" in
   build)
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DLYNXSTACK_BUILD_BENCHMARKS=OFF \
@@ -31,11 +31,17 @@ case "${1:-}" in
     # leaks at exit.
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-    # (Not the formatting and notebook tests: they run no C++ of ours; not
-    # the fuzz runs, which build/'s suite runs from build-fuzz/, sanitized
-    # already; and not this one.)
+    # Every test that exercises lynxstack's own code, but for those that
+    # drive outside tools, whose lynxstack part other tests here run too
+    # (docs/HARDENING.md lists them): the formatting and notebook tests (no
+    # C++ of ours); the replay page in chromium (its page is written by
+    # ReplayCli.*); the GNU parallel and Slurm shards (the same shards and
+    # merge as TrialsCli.*); the install consumer (CMake's install rules).
+    # Not the fuzz runs either (build/'s suite runs them from build-fuzz/,
+    # sanitized already), nor this one.
     export LYNXSTACK_IN_SANITIZED_SUITE=1
-    ctest --test-dir build-asan --output-on-failure -j2 -E "^(Format|Notebooks|Sanitizers|Fuzz)\\."
+    ctest --test-dir build-asan --output-on-failure -j2 \
+      -E "^(Format\\.|Notebooks\\.|Viewer\\.|Trials\\.(GnuParallel|Slurm)|install_consumer$|Sanitizers\\.|Fuzz\\.)"
     ;;
   *)
     echo "sanitize.sh: usage: sanitize.sh build|test" >&2

@@ -48,3 +48,13 @@ add_test(NAME Sanitizers.WholeSuiteUnderAsanAndUbsan
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh test)
 set_tests_properties(Sanitizers.WholeSuiteUnderAsanAndUbsan PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 2400 RUN_SERIAL TRUE)
+
+# ctest -j2 starts the longest tests first when it knows their costs
+# (Testing/Temporary/CTestCostData.txt, written by each run); a fresh tree,
+# as in CI, does not, and ran them in declaration order, the longest last.
+# It starts from the costs measured in CI (scripts/update_test_costs.sh);
+# only the order depends on them, never a result.
+set(LYNXSTACK_COST_DATA ${PROJECT_BINARY_DIR}/Testing/Temporary/CTestCostData.txt)
+if(NOT EXISTS ${LYNXSTACK_COST_DATA})
+  configure_file(test_costs.txt ${LYNXSTACK_COST_DATA} COPYONLY)
+endif()
