@@ -17,7 +17,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=(sensing_log state_json replay trials_csv trials_settings command_line)
-flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
+# Eigen's allocator must be the one the prebuilt libraries use (Ceres and
+# KDL, Debian's, compiled without sanitizers): under ASan (__SANITIZE_ADDRESS__)
+# Eigen otherwise switches to its own aligned malloc, and a matrix that
+# our instantiation of resize() allocated and Ceres' inlined code freed
+# (or the reverse, as the linker picks one of the two definitions) is a
+# bad free: seen in ceres::Covariance under the unity build. glibc's and
+# ASan's malloc are 16-byte aligned on x86-64, all Eigen asks for without
+# AVX; Eigen's own assertion (on in these Debug builds) checks it.
+flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
 case "${1:-}" in
   build)
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug \
