@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Writes tests/test_costs.txt from the last runs of build-asan/'s and
 # build/'s suites: every test of a second or more, with its time in
-# build-asan/ where it runs there (the sanitized suite is the one whose
+# build-asan/ where its last run ran it (the sanitized suite is the one whose
 # order matters most), else in build/. A fresh tree copies the file into
 # Testing/Temporary/CTestCostData.txt (tests/CMakeLists.txt), so that ctest
 # -j2 starts the longest tests first instead of in declaration order; a
@@ -15,7 +15,11 @@ out=tests/test_costs.txt
 costs() { [ -f "$1/Testing/Temporary/CTestCostData.txt" ] && sed '/^---$/q' "$1/Testing/Temporary/CTestCostData.txt" | grep -v '^---$'; }
 {
   {
-    costs build-asan | awk '{print "asan", $0}'
+    # build-asan/'s costs of the tests its last run ran (the others, left
+    # out of the sanitized suite, keep their copied cost there).
+    ran=$(awk '/^[0-9]+\/[0-9]+ Test: /{print $3}' build-asan/Testing/Temporary/LastTest.log 2>/dev/null || true)
+    costs build-asan | awk -v ran="$ran" 'BEGIN {n = split(ran, r, "\n"); for (i = 1; i <= n; ++i) ok[r[i]] = 1}
+                                          ($1 in ok) {print "asan", $0}'
     costs build | awk '{print "release", $0}'
   } | awk '
       { name = $2; cost = $4 + 0
