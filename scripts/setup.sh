@@ -26,15 +26,20 @@ case "${1:-}" in
     ;;
 esac
 
-# phase NAME COMMAND...: runs COMMAND, and logs its wall time as NAME.
+# phase NAME COMMAND...: runs COMMAND and logs its wall time as NAME (as
+# "NAME (failed)" when it fails, and then setup stops with its status).
+# COMMAND runs where bash ignores set -e (the left of ||): the functions
+# below chain their steps with && instead.
 phase() {
-  local name=$1 start
+  local name=$1 start status=0
   shift
   start=$(date +%s.%N)
-  "$@"
+  "$@" || status=$?
+  if ((status)); then name="$name (failed)"; fi
   if [ -n "${LYNXSTACK_PHASE_LOG:-}" ]; then
     printf '%s\t%s\t%s\n' "$name" "$start" "$(date +%s.%N)" >>"$LYNXSTACK_PHASE_LOG"
   fi
+  return "$status"
 }
 
 packages=(
@@ -73,8 +78,8 @@ install_missing() {
   echo "setup: installing ${missing[*]}"
   local sudo=()
   if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
-  "${sudo[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+  "${sudo[@]}" apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
     "${missing[@]}" >/dev/null
 }
 phase "apt-get (${#missing[@]} packages missing)" install_missing
@@ -94,8 +99,8 @@ phase "npm ci (viewer/)" npm_ci
 targets=(--target lynxstack)
 if $all; then targets=(); fi
 build_release() {
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build build -j"${LYNXSTACK_JOBS:-2}" "${targets[@]}"
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null &&
+    cmake --build build -j"${LYNXSTACK_JOBS:-2}" "${targets[@]}"
 }
 phase "build/ (Release$($all && echo ', all targets' || echo ', lynxstack'))" build_release
 
