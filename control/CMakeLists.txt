@@ -26,8 +26,10 @@ lynxstack_add_module(NAME control
     seed_skills.cc
     seed_policy.cc
     fault_opponents.cc
+    script_policy.cc
     policy.cc
     command_guard.cc
     match.cc
     match_series.cc
-  PUBLIC lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp)
+  PUBLIC lynxstack::core lynxstack::sim lynxstack::team lynxstack::estimators lynxstack::ocp
+  PRIVATE nlohmann_json::nlohmann_json)

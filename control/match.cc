@@ -1,9 +1,12 @@
 #include "lynxstack/control/match.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
+#include "lynxstack/control/script_policy.h"
 #include "lynxstack/core/field_check.h"
 #include "lynxstack/sim/recorders.h"
 
@@ -20,6 +23,13 @@ bool MatchOptions::IsValid(std::string* why) const {
       .Nested("sensing", sensing_ok, sensing_why)
       .Nested("turntable", turntable_ok, turntable_why)
       .Nested("knock", knock_ok, knock_why);
+  for (const auto& [name, kind, policy] : {std::tuple{"red_options.script", red, &red_options},
+                                           {"blue_options.script", blue, &blue_options}}) {
+    if (kind != PolicyKind::kScript) continue;
+    std::string script_why;
+    const bool script_ok = policy->script.IsValid(&script_why);
+    check.Nested(name, script_ok, script_why);
+  }
   return check.ok();
 }
 
@@ -59,8 +69,23 @@ MatchResult PlayMatch(const MatchOptions& options) {
   std::optional<sim::ReplayWriter> replay;
   if (!options.replay_path.empty()) replay.emplace(options.replay_path, world);
 
-  std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed, options.red_options);
-  std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue, options.blue_options);
+  PolicyOptions red_options = options.red_options, blue_options = options.blue_options;
+  red_options.script.clock = blue_options.script.clock = options.clock;
+  // Both scripts (if any) start here, before either is waited for.
+  std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed, red_options);
+  std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue, blue_options);
+  std::vector<ScriptPolicy*> scripts;
+  for (Policy* p : {red.get(), blue.get()}) {
+    if (auto* s = dynamic_cast<ScriptPolicy*>(p)) scripts.push_back(s);
+  }
+  // Only a script can tell the clocks apart: built-in policies run as fast as they go.
+  const bool realtime = options.clock == team::Clock::kRealtime && !scripts.empty();
+  if (realtime) {  // the start signal, when every script is ready for it
+    while (!std::all_of(scripts.begin(), scripts.end(), [](auto* s) { return s->ready(); })) {
+      ServeScriptsUntil(scripts, team::WallClock::now() + std::chrono::milliseconds(5));
+    }
+  }
+  const auto clock_start = team::WallClock::now();
   CommandGuard red_guard(LynxModel::Al5d()), blue_guard(LynxModel::Al5d());
   const auto write_frame = [&] {
     const sim::ReplayBeliefs beliefs{BeliefOf(*red), BeliefOf(*blue)};
@@ -68,6 +93,11 @@ MatchResult PlayMatch(const MatchOptions& options) {
   };
   if (replay) write_frame();
   while (!world.match_over()) {
+    if (realtime) {
+      ServeScriptsUntil(scripts,
+                        clock_start + std::chrono::duration_cast<team::WallClock::duration>(
+                                          std::chrono::duration<double>(world.time_s())));
+    }
     // Both observe the same instant; both commands apply over the next period.
     const sim::Observation o_red = world.Observe(Team::kRed);
     const sim::Observation o_blue = world.Observe(Team::kBlue);
@@ -76,6 +106,7 @@ MatchResult PlayMatch(const MatchOptions& options) {
     world.Step();
     if (replay) write_frame();
   }
+  for (ScriptPolicy* s : scripts) s->EndMatch();
   if (replay) {
     replay->WriteSkills(Team::kRed, ToString(options.red), SkillsOf(*red));
     replay->WriteSkills(Team::kBlue, ToString(options.blue), SkillsOf(*blue));
@@ -84,8 +115,12 @@ MatchResult PlayMatch(const MatchOptions& options) {
 
   MatchResult result;
   result.score = world.Score();
-  result.red = {options.red, red->statistics(), red_guard.statistics()};
-  result.blue = {options.blue, blue->statistics(), blue_guard.statistics()};
+  result.red = {options.red, red->statistics(), red_guard.statistics(), std::nullopt};
+  result.blue = {options.blue, blue->statistics(), blue_guard.statistics(), std::nullopt};
+  for (TeamResult* t : {&result.red, &result.blue}) {
+    auto* s = dynamic_cast<const ScriptPolicy*>(t == &result.red ? red.get() : blue.get());
+    if (s) t->script = s->report();
+  }
   result.events = world.events();
   result.final_blocks = world.TrueBlockStates();
   result.sim_time_s = world.time_s();

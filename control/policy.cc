@@ -1,7 +1,14 @@
 #include "lynxstack/control/policy.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <memory>
+
 #include "lynxstack/control/fault_opponents.h"
 #include "lynxstack/control/optimal_policy.h"
+#include "lynxstack/control/script_policy.h"
 #include "lynxstack/control/seed_policy.h"
 
 namespace lynxstack::control {
@@ -33,6 +40,8 @@ const char* ToString(PolicyKind kind) {
       return "sweeper";
     case PolicyKind::kRammer:
       return "rammer";
+    case PolicyKind::kScript:
+      return "script";
   }
   return "unknown";
 }
@@ -46,6 +55,32 @@ bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
     }
   }
   return false;
+}
+
+bool ParsePolicyName(const std::string& text, PolicyKind* kind, std::string* script_path,
+                     std::string* why) {
+  const std::string prefix = "script:";
+  if (text.rfind(prefix, 0) != 0) {
+    if (ParsePolicyKind(text, kind)) return true;
+    *why = "'" + text + "' is not optimal, seed, none, sweeper, rammer or script:PATH";
+    return false;
+  }
+  const std::string path = text.substr(prefix.size());
+  if (path.empty()) {
+    *why = "script: names no file";
+    return false;
+  }
+  std::unique_ptr<char, decltype(&std::free)> absolute(::realpath(path.c_str(), nullptr),
+                                                       &std::free);
+  struct stat st;
+  if (!absolute || ::stat(absolute.get(), &st) != 0 || !S_ISREG(st.st_mode) ||
+      ::access(absolute.get(), R_OK) != 0) {
+    *why = "script: cannot read '" + path + "'";
+    return false;
+  }
+  *kind = PolicyKind::kScript;
+  *script_path = absolute.get();
+  return true;
 }
 
 const char* ToString(BlockSet set) {
@@ -88,6 +123,8 @@ std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptio
       return std::make_unique<SweeperPolicy>(team);
     case PolicyKind::kRammer:
       return std::make_unique<RammerPolicy>(team);
+    case PolicyKind::kScript:
+      return std::make_unique<ScriptPolicy>(team, options.script);
   }
   return std::make_unique<NonePolicy>();
 }

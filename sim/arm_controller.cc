@@ -25,7 +25,7 @@ bool ArmController::set_pos(const CourseVector& q6) {
   return sim_.SetPositionInterpolated(team_, c.q_ref, c.gripper_mm);
 }
 
-std::pair<CourseVector, CourseVector> ArmController::Rounded(const ArmState& s) {
+std::pair<CourseVector, CourseVector> CourseRounded(const ArmState& s) {
   CourseVector q{}, qd{};
   for (int i = 0; i < kNumArmJoints; ++i) {
     q[std::size_t(i)] = Round3(s.q[i]);
@@ -37,15 +37,20 @@ std::pair<CourseVector, CourseVector> ArmController::Rounded(const ArmState& s) 
 }
 
 std::pair<CourseVector, CourseVector> ArmController::get_state() const {
-  return Rounded(sim_.TrueArmState(team_));
+  return CourseRounded(sim_.TrueArmState(team_));
 }
 
 std::pair<CourseVector, CourseVector> ArmController::get_opponent_state() const {
-  return Rounded(sim_.TrueArmState(team_ == Team::kRed ? Team::kBlue : Team::kRed));
+  return CourseRounded(sim_.TrueArmState(team_ == Team::kRed ? Team::kBlue : Team::kRed));
 }
 
 CourseObjectState ArmController::get_object_state() {
-  for (const BlockSample& s : sim_.Observe(team_).blocks) {
+  objects_.Update(sim_.Observe(team_).blocks);
+  return objects_.State();
+}
+
+void CourseObjects::Update(const std::vector<BlockSample>& samples) {
+  for (const BlockSample& s : samples) {
     auto [it, inserted] = seen_.try_emplace(s.name, Seen{s, s, false});
     if (!inserted) {
       it->second.previous = it->second.latest;
@@ -53,6 +58,9 @@ CourseObjectState ArmController::get_object_state() {
       it->second.has_previous = true;
     }
   }
+}
+
+CourseObjectState CourseObjects::State() const {
   CourseObjectState out;
   for (const auto& [name, seen] : seen_) {
     Eigen::Matrix4d T = seen.latest.X_WB.matrix();

@@ -13,6 +13,7 @@
 #include "lynx_multibody.h"
 #include "lynxstack/core/block_randomizer.h"
 #include "lynxstack/core/geometry.h"
+#include "lynxstack/sim/course_setpoints.h"
 
 namespace lynxstack::sim {
 
@@ -419,18 +420,7 @@ bool CourseSim::SetPositionInterpolated(Team team, const JointVector& q_target, 
   const int a = TeamIndex(team);
   const LynxModel& model = impl_->model;
   const JointVector goal = q_target.cwiseMax(model.lower_limits()).cwiseMin(model.upper_limits());
-  const JointVector start = impl_->arms[a]->State().q;
-  const double distance = (goal - start).cwiseAbs().maxCoeff();
-  // np.linspace(0, 1, max(ceil(80 * dist), 2)): way-points include both ends.
-  const int n = std::max(int(std::ceil(80.0 * distance)), 2);
-  std::vector<JointCommand>& w = impl_->waypoints[a];
-  w.clear();
-  for (int k = 0; k < n; ++k) {
-    JointCommand c;
-    c.q_ref = start + (goal - start) * (double(k) / double(n - 1));
-    c.gripper_mm = gripper_mm;  // the gripper is not interpolated
-    w.push_back(c);
-  }
+  impl_->waypoints[a] = CourseWaypoints(impl_->arms[a]->State().q, goal, gripper_mm);
   impl_->next_waypoint[a] = 0;
   return true;
 }

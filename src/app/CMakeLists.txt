@@ -26,6 +26,7 @@ add_library(lynxstack_commands STATIC
   score_command.cc
   world_command.cc
   sim_command.cc
+  script_flags.cc
   match_command.cc
   bench_match.cc
   trials_command.cc

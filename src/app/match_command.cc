@@ -17,6 +17,7 @@
 #include "lynxstack/control/match.h"
 #include "lynxstack/trials/trial_settings.h"
 #include "score_report.h"
+#include "script_flags.h"
 
 namespace lynxstack::app {
 namespace {
@@ -34,7 +35,7 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
                                   const MatchScore& match, Team t) {
   const control::PolicyStatistics& s = team.stats;
   nlohmann::ordered_json j;
-  j["policy"] = control::ToString(team.policy);
+  j["policy"] = team.script ? "script:" + team.script->path : control::ToString(team.policy);
   j["score"] = score.score;
   j["picks_attempted"] = s.picks_attempted;
   j["picks_succeeded"] = s.picks_succeeded;
@@ -74,6 +75,17 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
                       {"points", b.points}});
   }
   j["blocks"] = blocks;
+  if (team.script) {
+    const team::ScriptReport& r = *team.script;
+    j["script"] = {{"path", r.path},
+                   {"exit", r.exit},
+                   {"error", r.error},
+                   {"failure", r.failure},
+                   {"ended_s", r.ended_s ? nlohmann::ordered_json(*r.ended_s) : nullptr},
+                   {"commands", r.commands},
+                   {"malformed", r.malformed},
+                   {"log", r.log_path}};
+  }
   return j;
 }
 
@@ -95,6 +107,15 @@ void PrintTeam(const char* label, const control::TeamResult& team, std::ostream&
                 Quantile(s.planner_solve_ms, 0.9), Quantile(s.planner_solve_ms, 1.0),
                 s.estimator_updates, Quantile(s.estimator_update_ms, 0.5));
   out << line;
+  if (team.script) {
+    const team::ScriptReport& r = *team.script;
+    out << "    script " << r.path << ": " << r.exit << ", " << r.commands << " commands";
+    if (r.malformed > 0) out << ", " << r.malformed << " malformed requests";
+    if (r.ended_s) out << ", ended by itself at " << *r.ended_s << " s";
+    if (!r.error.empty()) out << "; raised " << r.error;
+    if (!r.failure.empty()) out << "; " << r.failure;
+    out << "; log " << r.log_path << "\n";
+  }
 }
 
 }  // namespace
@@ -114,15 +135,15 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
     std::string fault = "none";
     bool json = false;
     bool verbose = false;
+    ScriptFlags script;
   };
   auto flags = std::make_shared<Flags>();
-  const std::vector<std::string> policies = {"optimal", "seed", "none", "sweeper", "rammer"};
-  cmd->add_option("--red", flags->red, "red's policy")
-      ->check(CLI::IsMember(policies))
+  cmd->add_option("--red", flags->red,
+                  "red's policy: optimal, seed, none, sweeper, rammer, or script:PATH (a team's "
+                  "Python script, docs/TEAM_SCRIPTS.md)")
       ->capture_default_str();
-  cmd->add_option("--blue", flags->blue, "blue's policy")
-      ->check(CLI::IsMember(policies))
-      ->capture_default_str();
+  cmd->add_option("--blue", flags->blue, "blue's policy, as --red")->capture_default_str();
+  AddScriptFlags(cmd, &flags->script, "realtime");
   cmd->add_option("--seed", flags->seed, "world seed (blocks and sensing)")->capture_default_str();
   cmd->add_option("--duration", flags->duration_s, "match length (s of simulated time)")
       ->check(CLI::Range(0.02, 3600.0))
@@ -145,11 +166,14 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
     options.duration_s = flags->duration_s;
     options.sensing =
         flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
-    if (!control::ParsePolicyKind(flags->red, &options.red) ||
-        !control::ParsePolicyKind(flags->blue, &options.blue)) {
-      throw BadInput("match: unknown policy");
-    }
     options.replay_path = flags->replay;
+    options.clock = ClockOf(flags->script);
+    ParseTeamPolicy("match: --red", flags->red, Team::kRed,
+                    ScriptLogBase(flags->replay, flags->red), flags->script, &options.red,
+                    &options.red_options);
+    ParseTeamPolicy("match: --blue", flags->blue, Team::kBlue,
+                    ScriptLogBase(flags->replay, flags->blue), flags->script, &options.blue,
+                    &options.blue_options);
     trials::Fault fault;
     if (!trials::ParseFault(flags->fault, &fault)) {
       throw BadInput(

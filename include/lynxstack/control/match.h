@@ -7,6 +7,7 @@
 // (wall times aside, which are measured, never used).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct MatchOptions {
   sim::TurntableConfig turntable;
   sim::KnockConfig knock;
   std::string replay_path;  // empty: no replay
+  // The clock a script team plays on (script_policy.h); a match of built-in
+  // policies is the same on both, lockstep running it as fast as it goes.
+  team::Clock clock = team::Clock::kLockstep;
 
   bool IsValid(std::string* why) const;
 };
@@ -37,7 +41,8 @@ struct MatchOptions {
 struct TeamResult {
   PolicyKind policy = PolicyKind::kNone;
   PolicyStatistics stats;
-  GuardStatistics guard;  // the team's commands the command guard replaced
+  GuardStatistics guard;                     // the team's commands the command guard replaced
+  std::optional<team::ScriptReport> script;  // a script team's
 };
 
 struct MatchResult {

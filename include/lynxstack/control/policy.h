@@ -13,6 +13,7 @@
 #include "lynxstack/control/statistics.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/sim/arm_io.h"
+#include "lynxstack/team/script_config.h"
 
 namespace lynxstack::control {
 
@@ -23,10 +24,12 @@ enum class PolicyKind {
   // Hostile opponents that never score (fault_opponents.h).
   kSweeper,  // sweeps the turntable
   kRammer,   // keeps driving into the other arm
+  kScript,   // a team's Python script (script_policy.h; named "script:PATH")
 };
 
 const char* ToString(PolicyKind kind);
-// "none", "seed", "optimal", "sweeper", "rammer"; false for anything else.
+// "none", "seed", "optimal", "sweeper", "rammer"; false for anything else
+// ("script" included: a script is named by ParsePolicyName).
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind);
 
 // A policy's present belief about the turntable's rate, for trials and
@@ -58,7 +61,14 @@ bool ParseBlockSet(const std::string& text, BlockSet* set);
 
 struct PolicyOptions {
   BlockSet blocks = BlockSet::kAll;
+  team::ScriptConfig script;  // kScript's
 };
+
+// A policy as the command line and the trials' rows name it: a built-in's
+// name, or "script:PATH" (PATH made absolute, and checked to be a readable
+// file). False with a one-line reason otherwise.
+bool ParsePolicyName(const std::string& text, PolicyKind* kind, std::string* script_path,
+                     std::string* why);
 
 std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptions& options = {});
 

@@ -17,11 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/sim/course_setpoints.h"
 #include "lynxstack/sim/course_sim.h"
 
 namespace lynxstack::sim {
-
-using CourseVector = std::array<double, 6>;  // q1..q5 (rad), gripper (mm)
 
 struct CourseObjectState {
   std::vector<std::string> names;
@@ -30,6 +29,27 @@ struct CourseObjectState {
   // rad/s about world axes); zero until a block has been seen twice.
   std::vector<Eigen::Matrix<double, 6, 1>> twists;
 };
+
+// What get_object_state() returns, kept from a team's sensing: Update() with
+// the samples each observation delivers; State() the latest of every block
+// seen so far.
+class CourseObjects {
+ public:
+  void Update(const std::vector<BlockSample>& samples);
+  CourseObjectState State() const;
+
+ private:
+  struct Seen {
+    BlockSample latest;
+    BlockSample previous;
+    bool has_previous = false;
+  };
+  std::map<std::string, Seen> seen_;
+};
+
+// The course's arm state in its units, rounded to 3 decimals as it was:
+// (positions, velocities), the gripper in mm and mm/s.
+std::pair<CourseVector, CourseVector> CourseRounded(const ArmState& s);
 
 class ArmController {
  public:
@@ -51,15 +71,9 @@ class ArmController {
   Team team() const { return team_; }
 
  private:
-  static std::pair<CourseVector, CourseVector> Rounded(const ArmState& s);
   CourseSim& sim_;
   Team team_;
-  struct Seen {
-    BlockSample latest;
-    BlockSample previous;
-    bool has_previous = false;
-  };
-  std::map<std::string, Seen> seen_;
+  CourseObjects objects_;
 };
 
 }  // namespace lynxstack::sim

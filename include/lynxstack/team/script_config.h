@@ -1,0 +1,43 @@
+#pragma once
+
+// How a team script plays (docs/TEAM_SCRIPTS.md): which script, which
+// interpreter, where its output goes, on which clock, and how long lynxstack
+// waits on it in wall time before it gives up on it.
+
+#include <optional>
+#include <string>
+
+namespace lynxstack::team {
+
+// lockstep: match time advances only while every script waits (repeatable,
+// faster than real time); realtime: at the wall clock's pace, as Gazebo did.
+enum class Clock { kLockstep, kRealtime };
+const char* ToString(Clock clock);
+bool ParseClock(const std::string& text, Clock* clock);
+
+struct ScriptConfig {
+  std::string path;  // the script (absolute)
+  std::string python = "python3";
+  std::string log_path;  // its stdout and stderr, and lynxstack's lines about it
+  Clock clock = Clock::kLockstep;
+  // Wall time from the start to the script's first request, and (lockstep)
+  // from a reply to the next request: beyond either it is stopped as hung.
+  double connect_timeout_s = 10.0;
+  double reply_timeout_s = 5.0;
+
+  bool IsValid(std::string* why) const;
+};
+
+// What became of a script, for the result, the JSON and the scoreboard.
+struct ScriptReport {
+  std::string path;
+  std::string exit = "not started";  // "exit N" or "signal SIGNAME"
+  std::string error;                 // the last line of the exception it raised
+  std::string failure;               // what lynxstack saw go wrong (hung, exited, ...)
+  std::optional<double> ended_s;     // match time at which it ended by itself
+  int commands = 0;                  // set_pos, command and set_vel received
+  int malformed = 0;                 // requests that were not well formed
+  std::string log_path;
+};
+
+}  // namespace lynxstack::team

@@ -1,0 +1,61 @@
+#pragma once
+
+// A team script's process: `PYTHON LAUNCHER SCRIPT COLOUR` started in the
+// script's folder, in a process group of its own, with one end of a private
+// socket pair as its fd 3 (LYNXSTACK_CHANNEL_FD), its stdout and stderr
+// appended to a log file, stdin from /dev/null. Only lynxstack holds the other
+// end: nothing listens on any address.
+
+#include <sys/types.h>
+
+#include <string>
+
+#include "lynxstack/team/channel.h"
+
+namespace lynxstack::team {
+
+struct ScriptLaunch {
+  std::string python;    // an absolute path (ResolveExecutable)
+  std::string launcher;  // the stand-ins' launcher (standins.h)
+  std::string standins_dir;
+  std::string script;  // the script's absolute path
+  std::string colour;  // "red" or "blue"
+  std::string log_path;
+  std::string clock;  // "lockstep" or "realtime", for the stand-ins
+};
+
+// `name` if it holds a '/', else its first executable match on PATH; empty if
+// there is none.
+std::string ResolveExecutable(const std::string& name);
+
+class ScriptProcess {
+ public:
+  ScriptProcess() = default;
+  ~ScriptProcess();  // kills and reaps a process still running
+  ScriptProcess(const ScriptProcess&) = delete;
+  ScriptProcess& operator=(const ScriptProcess&) = delete;
+
+  // Starts the script; *channel is lynxstack's end of its socket. False with
+  // a reason when the log cannot be opened or the process not made (a
+  // python that cannot be executed shows as exit 127 and a line in the log).
+  bool Start(const ScriptLaunch& launch, LineChannel* channel, std::string* why);
+
+  // Ends it: waits up to grace_s for it to exit by itself, then SIGTERM to
+  // its group, up to term_s more, then SIGKILL; reaps it. Idempotent.
+  void Stop(double grace_s, double term_s);
+
+  // "exit N" or "signal SIGNAME" once stopped; "not started" before.
+  const std::string& exit_description() const { return exit_; }
+  // Appends one line to the log (lynxstack's own lines, "lynxstack: ...").
+  void Log(const std::string& line) const;
+  const std::string& log_path() const { return log_path_; }
+
+ private:
+  bool Exited(double wait_s);  // polls without reaping, up to wait_s
+  pid_t pid_ = -1;
+  int log_fd_ = -1;
+  std::string log_path_;
+  std::string exit_ = "not started";
+};
+
+}  // namespace lynxstack::team

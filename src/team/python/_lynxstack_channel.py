@@ -1,0 +1,108 @@
+"""The channel between a team script and lynxstack (docs/TEAM_SCRIPTS.md).
+
+One request at a time: a line of JSON out, {"op": ..., ...}, and its reply
+line back, {"ok": true|false, "t": match time, ...}. The script only runs
+between a reply and its next request, which is what makes lockstep matches
+repeatable. When lynxstack ends the match it closes the channel: the next
+request raises MatchOver, a SystemExit, and the script ends with status 0.
+"""
+
+import json
+import math
+import os
+import socket
+import time as _time
+
+CLOCK = os.environ.get("LYNXSTACK_CLOCK", "lockstep")
+LOCKSTEP = CLOCK == "lockstep"
+# time.time() in lockstep: match time after this epoch (2020-12-01 00:00 UTC),
+# the same in every match.
+EPOCH_S = 1606780800.0
+
+_real_sleep = _time.sleep
+_sock = None
+_reader = None
+shutdown = False  # the match is over, stop() was called or a node shut down
+last_t = 0.0  # the match time of the last reply
+
+
+class MatchOver(SystemExit):
+    """The match ended: lynxstack closed the channel."""
+
+    def __init__(self):
+        super().__init__(0)
+
+
+def connect(color):
+    """The launcher's first request, before the script runs."""
+    global _sock, _reader
+    path = os.environ.get("LYNXSTACK_SOCKET")
+    if path:  # --red external: a script started by hand
+        _sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        _sock.connect(path)
+    else:
+        _sock = socket.socket(fileno=int(os.environ["LYNXSTACK_CHANNEL_FD"]))
+    _reader = _sock.makefile("rb")
+    return request("hello", color=color)
+
+
+def request(op, **fields):
+    global last_t, shutdown
+    if _sock is None:
+        raise RuntimeError("lynxstack: not connected (run the script with lynxstack match)")
+    message = dict(op=op, **fields)
+    line = b""
+    try:
+        _sock.sendall((json.dumps(message, allow_nan=False) + "\n").encode())
+        line = _reader.readline()
+    except OSError:
+        pass
+    if not line:
+        shutdown = True
+        raise MatchOver()
+    reply = json.loads(line)
+    last_t = reply.get("t", last_t)
+    if not reply.get("ok", False):
+        raise RuntimeError("lynxstack: " + reply.get("error", "request refused"))
+    return reply
+
+
+def vector(what, values):
+    """Six floats, None where one is not finite (the command guard holds it)."""
+    try:
+        q = [float(v) for v in values]
+    except (TypeError, ValueError) as e:
+        raise TypeError("%s: expected 6 numbers (%s)" % (what, e)) from None
+    if len(q) != 6:
+        raise ValueError("%s: expected 6 values, got %d" % (what, len(q)))
+    return [v if math.isfinite(v) else None for v in q]
+
+
+def match_time():
+    return request("time")["t"]
+
+
+def sleep(seconds):
+    seconds = float(seconds)
+    if math.isnan(seconds):
+        raise ValueError("Invalid value NaN (not a number)")
+    if seconds < 0:
+        raise ValueError("sleep length must be non-negative")
+    if LOCKSTEP:
+        request("sleep", s=min(seconds, 1e6))
+    else:
+        _real_sleep(seconds)
+
+
+def patch_time():
+    """Lockstep: the script's clock is the match's."""
+    _time.sleep = sleep
+    _time.time = lambda: EPOCH_S + match_time()
+    _time.monotonic = match_time
+
+
+def report_error(text):
+    try:
+        request("error", text=text[:500])
+    except BaseException:  # the match may be over already
+        pass
