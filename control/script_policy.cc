@@ -113,7 +113,7 @@ void ScriptPolicy::BeginTick(const sim::Observation& o) {
   objects_.Update(o.blocks);
   requests_this_tick_ = 0;
   answered_kinds_ = 0;
-  last_was_time_ = false;
+  clock_reads_in_a_row_ = 0;
 }
 
 bool ScriptPolicy::ready() const {
@@ -215,7 +215,7 @@ bool ScriptPolicy::HandleNextLine(WallClock::time_point deadline) {
           (report_.malformed == kMaxMalformedLogged ? " (further ones only counted)" : ""));
     }
     Reply(Json{{"ok", false}, {"t", t}, {"error", "malformed request: " + why}}.dump());
-    last_was_time_ = false;
+    clock_reads_in_a_row_ = 0;
     return true;
   }
   if (!Admit(r)) {
@@ -241,10 +241,11 @@ bool ScriptPolicy::Admit(const team::Request& r) {
   if (config_.clock == team::Clock::kRealtime || !tick_ || r.op == Op::kSleep) return true;
   const unsigned bit = 1u << unsigned(r.op);
   const bool is_time = r.op == Op::kTime;
-  const bool wait = is_time ? last_was_time_ : (answered_kinds_ & bit) != 0;
+  const bool wait =
+      is_time ? clock_reads_in_a_row_ >= kMaxClockReadsInARow : (answered_kinds_ & bit) != 0;
   if (wait) return false;
   answered_kinds_ |= bit;
-  last_was_time_ = is_time;
+  clock_reads_in_a_row_ = is_time ? clock_reads_in_a_row_ + 1 : 0;
   return true;
 }
 

@@ -60,6 +60,7 @@ packages=(
   slurm-wlm munge             # trials on Slurm: the job-array script and its single-node test
   chromium python3-pil        # the replay page's test in a real browser, and its screenshots
   python3-matplotlib python3-pandas jupyter-nbconvert python3-ipykernel  # the notebooks
+  python3-numpy python3-pytest  # team scripts (the stand-ins need numpy) and their tests
 )
 
 missing=()

@@ -10,10 +10,11 @@
 // ends after this tick, or a request deferred to the next tick by the
 // polling rule below); the script computes in no match time. Polling rule,
 // within one tick: a request of a kind already answered this tick waits for
-// the next tick, except the clock, which waits only when it follows another
-// clock read; every sleep waits at least until the next tick; at most
-// kMaxRequestsPerTick are read. So a loop that reads and commands without
-// sleeping runs once a tick, and a busy wait on time.time() advances.
+// the next tick, except the clock, which waits only after
+// kMaxClockReadsInARow clock reads with nothing else between them; every
+// sleep waits at least until the next tick; at most kMaxRequestsPerTick are
+// read. So a loop that reads and commands without sleeping runs once a
+// tick, and a busy wait on time.time() advances a tick every 8 reads.
 // Realtime: requests are answered as they come, from the latest tick
 // (ServeScriptsUntil between ticks); the script's time.sleep is the wall's.
 //
@@ -39,6 +40,7 @@
 namespace lynxstack::control {
 
 inline constexpr int kMaxRequestsPerTick = 64;
+inline constexpr int kMaxClockReadsInARow = 8;
 
 class ScriptPolicy final : public Policy {
  public:
@@ -103,7 +105,7 @@ class ScriptPolicy final : public Policy {
   // The polling rule's state within the present tick.
   int requests_this_tick_ = 0;
   unsigned answered_kinds_ = 0;  // a bit per team::Op
-  bool last_was_time_ = false;
+  int clock_reads_in_a_row_ = 0;
 };
 
 // Realtime: answers the scripts' requests as they arrive until `deadline`.
