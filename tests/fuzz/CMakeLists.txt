@@ -15,7 +15,8 @@ set(LYNXSTACK_FUZZ_TARGETS
   replay=lynxstack_commands
   trials_csv=lynxstack::trials
   trials_settings=lynxstack::trials
-  command_line=lynxstack_commands)
+  command_line=lynxstack_commands
+  team_request=lynxstack::team)
 
 if(LYNXSTACK_BUILD_FUZZERS)
   add_custom_target(fuzzers)

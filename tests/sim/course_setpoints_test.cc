@@ -85,17 +85,21 @@ TEST(CourseSetpoints, CommandReplacesAnInterpolationAtOnce) {
 TEST(CourseSetpoints, SetVelIntegratesAtFiftyHertzAndStopsPointOneInsideTheLimits) {
   const LynxModel model = LynxModel::Al5d();
   CourseSetpoints s(model, kPeriodS);
-  s.SetVel({1.0, -0.5, 0.0, 0.0, 0.0, -10.0});
+  s.SetVel({1.0, -0.5, 0.0, 0.0, 0.0, 10.0});
   const JointCommand c1 = s.Next();
   EXPECT_NEAR(c1.q_ref[0], 0.02, 1e-15);
   EXPECT_NEAR(c1.q_ref[1], -0.01, 1e-15);
-  EXPECT_NEAR(c1.gripper_mm, 30.0 - 0.1, 1e-12) << "the gripper starts 0.1 inside its limit";
+  EXPECT_NEAR(c1.gripper_mm, 30.0 - 0.1, 1e-12) << "30 + 10 * 0.02, kept 0.1 inside 30";
   const JointCommand c2 = s.Next();
   EXPECT_NEAR(c2.q_ref[0], 0.04, 1e-15);
   JointCommand last;
   for (int k = 0; k < 1000; ++k) last = s.Next();
   EXPECT_NEAR(last.q_ref[0], model.upper_limits()[0] - 0.1, 1e-12);
   EXPECT_NEAR(last.q_ref[1], model.lower_limits()[1] + 0.1, 1e-12);
+  EXPECT_NEAR(last.gripper_mm, model.gripper.command_max_mm - 0.1, 1e-12);
+  s.SetVel({0.0, 0.0, 0.0, 0.0, 0.0, -10.0});
+  EXPECT_NEAR(s.Next().gripper_mm, 29.9 - 0.2, 1e-12);
+  for (int k = 0; k < 1000; ++k) last = s.Next();
   EXPECT_NEAR(last.gripper_mm, model.gripper.command_min_mm + 0.1, 1e-12);
 }
 
