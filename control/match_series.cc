@@ -15,6 +15,7 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
   t.static_blocks = s.num_blocks - s.num_dynamic;
   t.white_up = s.side_bonus_sum;
   t.max_altitude_mm = s.max_altitude_mm;
+  t.script = r.team(team).script;
   t.stats = r.team(team).stats;
   t.guard = r.team(team).guard;
   // Standing: the goal's blocks form straight stacks (every centre within

@@ -17,6 +17,7 @@
 #include "command.h"
 #include "lynxstack/control/match_series.h"
 #include "lynxstack/trials/trial_summary.h"
+#include "script_flags.h"
 
 namespace lynxstack::app {
 namespace {
@@ -70,6 +71,16 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
     return red ? x.red : x.blue;
   };
   nlohmann::ordered_json j;
+  if (!m.empty() && T(m.front()).script) {  // a script team: how its runs ended
+    std::map<std::string, int> exits;
+    for (const auto& x : m) ++exits[T(x).script->exit];
+    j["script"] = {{"path", T(m.front()).script->path},
+                   {"exits", exits},
+                   {"raised", Count(m, [&](auto& x) { return !T(x).script->error.empty(); })},
+                   {"failed", Count(m, [&](auto& x) { return !T(x).script->failure.empty(); })},
+                   {"malformed", Sum(m, [&](auto& x) { return T(x).script->malformed; })},
+                   {"commands", ToJson(Over(m, [&](auto& x) { return T(x).script->commands; }))}};
+  }
   j["score"] = ToJson(Over(m, [&](auto& x) { return T(x).score; }));
   j["blocks"] = ToJson(Over(m, [&](auto& x) { return T(x).blocks; }));
   j["static_blocks"] = ToJson(Over(m, [&](auto& x) { return T(x).static_blocks; }));
@@ -161,6 +172,13 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << "  planner: " << j["planner_solves"] << " solves, median "
       << j["planner_ms"]["median"].get<double>() << " ms, max "
       << j["planner_ms"]["max"].get<double>() << " ms\n";
+  if (j.contains("script")) {
+    const nlohmann::ordered_json& s = j["script"];
+    out << "  script " << s["path"].get<std::string>() << ": ends";
+    for (const auto& [exit, n] : s["exits"].items()) out << " " << exit << " x" << n;
+    out << "; raised in " << s["raised"] << ", failed in " << s["failed"] << " matches, "
+        << s["malformed"] << " malformed requests, commands a match " << m1(s["commands"]) << "\n";
+  }
   for (const auto& [kind, n] : j["failures_by_kind"].items()) {
     out << "  failed " << n.get<int>() << "x  " << kind << "\n";
   }
@@ -178,15 +196,16 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
     std::uint64_t first = 1, last = 50;
     double duration_s = 60.0;
     bool json = false, per_match = false;
+    ScriptFlags script;
+    control::MatchOptions options;
   };
   auto f = std::make_shared<Flags>();
-  const std::vector<std::string> policies = {"optimal", "seed", "none", "sweeper", "rammer"};
-  cmd->add_option("--red", f->red, "red's policy")
-      ->check(CLI::IsMember(policies))
+  cmd->add_option("--red", f->red,
+                  "red's policy: optimal, seed, none, sweeper, rammer or script:PATH (its log is "
+                  "the last match's)")
       ->capture_default_str();
-  cmd->add_option("--blue", f->blue, "blue's policy")
-      ->check(CLI::IsMember(policies))
-      ->capture_default_str();
+  cmd->add_option("--blue", f->blue, "blue's policy, as --red")->capture_default_str();
+  AddScriptFlags(cmd, &f->script, "lockstep");
   cmd->add_option("--first", f->first, "first seed")->capture_default_str();
   cmd->add_option("--last", f->last, "last seed (inclusive)")->capture_default_str();
   cmd->add_option("--duration", f->duration_s, "match length (s)")
@@ -202,10 +221,14 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
   cmd->add_flag("--per-match", f->per_match, "also list every match");
   cmd->callback([&action, f] {
     if (f->last < f->first) throw BadInput("bench match: --last must not be before --first");
+    control::MatchOptions& o = f->options;
+    o.clock = ClockOf(f->script);
+    ParseTeamPolicy("bench match: --red", f->red, Team::kRed, ScriptLogBase("", f->red), f->script,
+                    &o.red, &o.red_options);
+    ParseTeamPolicy("bench match: --blue", f->blue, Team::kBlue, ScriptLogBase("", f->blue),
+                    f->script, &o.blue, &o.blue_options);
     action = [f] {
-      control::MatchOptions o;
-      control::ParsePolicyKind(f->red, &o.red);
-      control::ParsePolicyKind(f->blue, &o.blue);
+      control::MatchOptions o = f->options;
       control::ParseBlockSet(f->blocks, &o.red_options.blocks);
       o.duration_s = f->duration_s;
       o.sensing =

@@ -19,11 +19,13 @@
 
 #include "command.h"
 #include "lynxstack/core/version.h"
+#include "lynxstack/team/script_process.h"
 #include "lynxstack/trials/progress.h"
 #include "lynxstack/trials/run_trial.h"
 #include "lynxstack/trials/shard_settings.h"
 #include "lynxstack/trials/trial_summary.h"
 #include "lynxstack/trials/worker_pool.h"
+#include "script_flags.h"
 
 namespace lynxstack::app {
 namespace {
@@ -39,7 +41,12 @@ struct Flags {
   std::uint64_t seed = 1;
   double time_limit_s = 300.0;
   bool json = false;
+  ScriptFlags script;
 };
+
+bool PlaysAScript(const TrialSettings& s) {
+  return !s.policy_script.empty() || !s.opponent_script.empty();
+}
 
 // settings.json: everything a trial's result depends on, the shard, and
 // the trials it holds.
@@ -49,14 +56,21 @@ nlohmann::ordered_json SettingsJson(const Flags& f, const TrialSettings& s, int 
           {"test", trials::ToString(s.test)},
           {"trials", s.trials},
           {"first_seed", s.first_seed},
-          {"policy", control::ToString(s.policy)},
-          {"opponent", control::ToString(s.Opponent())},
+          {"policy", s.PolicyName()},
+          {"opponent", s.OpponentName()},
           {"sensing", f.sensing.empty() ? "default" : f.sensing},
           {"fault", trials::ToString(s.fault)},
           {"intercept_time_s", s.intercept_time_s},
           {"time_limit_s", s.time_limit_s},
           {"shard", {k, n}},
           {"range", {range.begin, range.end}}};
+}
+
+nlohmann::ordered_json SettingsJsonOf(const Flags& f, const TrialSettings& s, int k, int n,
+                                      const trials::ShardRange& range) {
+  nlohmann::ordered_json j = SettingsJson(f, s, k, n, range);
+  if (PlaysAScript(s)) j["clock"] = team::ToString(s.clock);  // it decides a script's rows
+  return j;
 }
 
 void WriteJson(const fs::path& path, const nlohmann::ordered_json& j) {
@@ -91,16 +105,24 @@ TrialSettings ParseSettings(const Flags& f) {
   s.trials = f.trials;
   s.first_seed = f.seed;
   s.time_limit_s = f.time_limit_s;
-  if (!control::ParsePolicyKind(f.policy, &s.policy) || s.policy == control::PolicyKind::kNone) {
-    throw BadInput("trials: --policy: not optimal or seed: '" + f.policy + "'");
+  std::string why;
+  if (!control::ParsePolicyName(f.policy, &s.policy, &s.policy_script, &why) ||
+      s.policy == control::PolicyKind::kNone) {
+    throw BadInput("trials: --policy: not optimal, seed or script:PATH: '" + f.policy + "'" +
+                   (why.empty() ? "" : " (" + why + ")"));
   }
   if (!f.opponent.empty()) {
     control::PolicyKind k;
-    if (!control::ParsePolicyKind(f.opponent, &k)) {
-      throw BadInput("trials: --opponent: not optimal, seed, none, sweeper or rammer: '" +
-                     f.opponent + "'");
+    if (!control::ParsePolicyName(f.opponent, &k, &s.opponent_script, &why)) {
+      throw BadInput("trials: --opponent: " + why);
     }
     s.opponent = k;
+  }
+  s.clock = ClockOf(f.script);
+  s.python = f.script.python;
+  s.script_timeout_s = f.script.timeout_s;
+  if (PlaysAScript(s) && team::ResolveExecutable(s.python).empty()) {
+    throw BadInput("trials: --python: no executable '" + s.python + "'");
   }
   if (!f.sensing.empty()) {
     trials::SensingPreset p;
@@ -115,7 +137,6 @@ TrialSettings ParseSettings(const Flags& f) {
         "'" +
         f.fault + "'");
   }
-  std::string why;
   if (!s.IsValid(&why)) throw BadInput("trials: " + why);
   return s;
 }
@@ -155,7 +176,7 @@ Batch CheckFlags(const Flags& f) {
 }
 
 int RunBatch(const Flags& f, const Batch& b) {
-  const TrialSettings& s = b.settings;
+  TrialSettings s = b.settings;
   const int k = b.k, n = b.n;
   const trials::ShardRange range = trials::Shard(s.trials, k - 1, n);
   const int jobs = f.jobs > 0 ? f.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -164,6 +185,12 @@ int RunBatch(const Flags& f, const Batch& b) {
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out)) {
     throw BadInput("trials: --out: cannot make the directory '" + f.out + "'");
+  }
+  if (PlaysAScript(s)) {  // each trial's script logs: DIR/scripts/seed-S.COLOUR.log
+    const fs::path logs = fs::absolute(out / "scripts");
+    fs::create_directories(logs, ec);
+    if (ec) throw BadInput("trials: --out: cannot make " + logs.string());
+    s.script_log_dir = logs.string();
   }
 
   std::vector<int> tasks;
@@ -192,7 +219,7 @@ int RunBatch(const Flags& f, const Batch& b) {
         progress.Done(++done);
       });
   progress.Finish();
-  return Report(rows, trials::ToString(s.test), SettingsJson(f, s, k, n, range), out, f.json);
+  return Report(rows, trials::ToString(s.test), SettingsJsonOf(f, s, k, n, range), out, f.json);
 }
 
 int Merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool json) {
@@ -271,10 +298,13 @@ void RegisterTrialsCommand(CLI::App& app, Action& action) {
   cmd->add_option("--trials", f->trials, "trials in the batch; trial i plays seed S + i")
       ->capture_default_str();
   cmd->add_option("--seed", f->seed, "the first trial's seed S")->capture_default_str();
-  cmd->add_option("--policy", f->policy, "red's policy: optimal or seed")->capture_default_str();
+  cmd->add_option("--policy", f->policy,
+                  "red's policy: optimal, seed or script:PATH (a team's Python script, "
+                  "docs/TEAM_SCRIPTS.md; its logs in DIR/scripts)")
+      ->capture_default_str();
   cmd->add_option("--opponent", f->opponent,
-                  "blue's policy: optimal, seed, none, sweeper or rammer (default: seed in a "
-                  "match, else none)");
+                  "blue's policy: optimal, seed, none, sweeper, rammer or script:PATH (default: "
+                  "seed in a match, else none)");
   cmd->add_option("--sensing", f->sensing,
                   "camera or exact (default: exact; intercept draws one per trial)");
   cmd->add_option("--fault", f->fault,
@@ -290,6 +320,7 @@ void RegisterTrialsCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--out", f->out, "directory for trials.csv, summary.json, settings.json");
   cmd->add_flag("--json", f->json, "print the summary as JSON");
+  AddScriptFlags(cmd, &f->script, "lockstep");
 
   CLI::App* merge = cmd->add_subcommand(
       "merge", "Join the shards' directories into one batch, identical to an unsharded run");

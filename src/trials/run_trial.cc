@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "lynxstack/control/match.h"
 #include "lynxstack/control/match_series.h"
@@ -41,8 +42,8 @@ TrialRow Header(const TrialSettings& s, int index, SensingPreset sensing) {
   r.index = index;
   r.seed = s.first_seed + std::uint64_t(index);
   r.test = ToString(s.test);
-  r.policy = control::ToString(s.policy);
-  r.opponent = control::ToString(s.Opponent());
+  r.policy = s.PolicyName();
+  r.opponent = s.OpponentName();
   r.sensing = ToString(sensing);
   return r;
 }
@@ -80,6 +81,17 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
   o.red = s.policy;
   o.blue = s.Opponent();
   o.red_options.blocks = preset.blocks;
+  o.clock = s.clock;
+  for (const auto& [options, path, colour] :
+       {std::tuple{&o.red_options, &s.policy_script, "red"},
+        std::tuple{&o.blue_options, &s.opponent_script, "blue"}}) {
+    if (path->empty()) continue;
+    options->script.path = *path;
+    options->script.python = s.python;
+    options->script.reply_timeout_s = options->script.connect_timeout_s = s.script_timeout_s;
+    options->script.log_path =
+        s.script_log_dir + "/seed-" + std::to_string(r.seed) + "." + colour + ".log";
+  }
   ApplyFault(s.fault, kRateStepInMatchS, &o.sensing, &o.turntable, &o.knock);
   const control::MatchResult result = control::PlayMatch(o);
   const control::MatchSummary m = control::Summarise(r.seed, result);

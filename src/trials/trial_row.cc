@@ -219,7 +219,9 @@ bool FromCsv(const std::string& line, TrialRow* row, std::string* why) {
     return false;
   }
   for (const std::size_t k : {std::size_t(3), std::size_t(4)}) {
-    if (!control::ParsePolicyKind(f[k], &policy)) {
+    // A script is named "script:PATH", its path without commas or quotes.
+    const bool script = f[k].rfind("script:", 0) == 0 && f[k].size() > 7;
+    if (!script && !control::ParsePolicyKind(f[k], &policy)) {
       *why = std::string(k == 3 ? "policy" : "opponent") + ": not a policy: '" + f[k] + "'";
       return false;
     }

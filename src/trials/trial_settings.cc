@@ -118,8 +118,20 @@ bool TrialSettings::IsValid(std::string* why) const {
       .AtMost("time_limit_s", time_limit_s, 86400.0)
       .Greater("intercept_time_s", intercept_time_s, 1.0)
       .AtMost("intercept_time_s", intercept_time_s, 600.0)
-      .That(policy == control::PolicyKind::kOptimal || policy == control::PolicyKind::kSeed,
-            "policy: a trial needs a policy that plays (optimal or seed)")
+      .That(policy == control::PolicyKind::kOptimal || policy == control::PolicyKind::kSeed ||
+                policy == control::PolicyKind::kScript,
+            "policy: a trial needs a policy that plays (optimal, seed or a script)")
+      .That((policy != control::PolicyKind::kScript &&
+             opponent.value_or(control::PolicyKind::kNone) != control::PolicyKind::kScript) ||
+                test == TrialTest::kMatch,
+            "test: a script plays only in a match")
+      .That((policy == control::PolicyKind::kScript) == !policy_script.empty(),
+            "policy_script: a script policy's path, and only then")
+      .That((Opponent() == control::PolicyKind::kScript) == !opponent_script.empty(),
+            "opponent_script: a script opponent's path, and only then")
+      .That((policy_script + opponent_script).find_first_of(",\"\n\r") == std::string::npos,
+            "a script's path holds a comma, a quote or a line break (the rows cannot hold it)")
+      .Greater("script_timeout_s", script_timeout_s, 0.0)
       .That(!(opponent && (fault == Fault::kSweeper || fault == Fault::kRammer)),
             "opponent: the sweeper and rammer faults are the opponent; give one or the other");
   return check.ok();
@@ -130,6 +142,16 @@ control::PolicyKind TrialSettings::Opponent() const {
   if (fault == Fault::kRammer) return control::PolicyKind::kRammer;
   if (opponent) return *opponent;
   return test == TrialTest::kMatch ? control::PolicyKind::kSeed : control::PolicyKind::kNone;
+}
+
+std::string TrialSettings::PolicyName() const {
+  return policy == control::PolicyKind::kScript ? "script:" + policy_script
+                                                : control::ToString(policy);
+}
+
+std::string TrialSettings::OpponentName() const {
+  return Opponent() == control::PolicyKind::kScript ? "script:" + opponent_script
+                                                    : control::ToString(Opponent());
 }
 
 InterceptCase DrawInterceptCase(std::uint64_t seed, std::optional<SensingPreset> fixed_sensing) {

@@ -2,6 +2,7 @@
 built-in policy and against itself; lockstep is repeatable byte for byte."""
 
 import filecmp
+import os
 import shutil
 
 import pytest
@@ -60,3 +61,31 @@ def test_lockstep_is_repeatable_byte_for_byte(example, match, tmp_path):
     first.result.pop("wall_time_s")
     second.result.pop("wall_time_s")
     assert first.result == second.result
+
+
+def test_trials_in_parallel_and_in_shards_give_the_same_rows(example, tmp_path):
+    import csv
+    import subprocess
+
+    from conftest import BIN, PYTHON
+
+    def trials(out, *extra):
+        args = [BIN, "trials", "--policy", "script:" + example, "--opponent", "seed",
+                "--trials", "4", "--seed", "21", "--python", PYTHON, "--out", str(out)]
+        subprocess.run(args + list(extra), check=True, capture_output=True, cwd=tmp_path)
+
+    def rows(path):
+        with open(path) as f:
+            return [{k: v for k, v in r.items() if k != "wall_time_s"} for r in csv.DictReader(f)]
+
+    trials(tmp_path / "parallel", "--jobs", "2")
+    trials(tmp_path / "s1", "--jobs", "1", "--shard", "1/2")
+    trials(tmp_path / "s2", "--jobs", "1", "--shard", "2/2")
+    subprocess.run([BIN, "trials", "merge", str(tmp_path / "s1"), str(tmp_path / "s2"),
+                    "--out", str(tmp_path / "merged")], check=True, capture_output=True)
+    parallel = rows(tmp_path / "parallel" / "trials.csv")
+    assert parallel == rows(tmp_path / "merged" / "trials.csv")
+    assert [r["policy"] for r in parallel] == ["script:" + example] * 4
+    assert all(r["status"] == "ok" and int(r["score"]) >= 2 for r in parallel)
+    logs = sorted(os.listdir(tmp_path / "parallel" / "scripts"))
+    assert logs == ["seed-%d.red.log" % s for s in range(21, 25)]

@@ -6,6 +6,7 @@
 // tower) and the policies' statistics.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "lynxstack/control/match.h"
@@ -28,6 +29,7 @@ struct TeamSummary {
   double longest_idle_s = 0.0;  // between two skills
   PolicyStatistics stats;
   GuardStatistics guard;
+  std::optional<team::ScriptReport> script;  // a script team's
 };
 
 struct MatchSummary {

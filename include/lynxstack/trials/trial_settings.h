@@ -73,9 +73,20 @@ struct TrialSettings {
   double time_limit_s = 300.0;
   double intercept_time_s = 20.0;  // simulated time an interception trial may take
   Fault fault = Fault::kNone;
+  // Team scripts (a match test only): the script of a kScript policy and of
+  // a kScript opponent, how they run, and the directory each trial's script
+  // logs go to (seed-S.red.log, seed-S.blue.log).
+  std::string policy_script, opponent_script;
+  team::Clock clock = team::Clock::kLockstep;
+  std::string python = "python3";
+  double script_timeout_s = 5.0;
+  std::string script_log_dir;
 
   bool IsValid(std::string* why) const;
   control::PolicyKind Opponent() const;
+  // As rows and settings.json name them: "optimal", "script:PATH", ...
+  std::string PolicyName() const;
+  std::string OpponentName() const;
 };
 
 // The interception sweep's draw for one seed.
