@@ -64,10 +64,23 @@ ScriptPolicy::ScriptPolicy(Team team, const team::ScriptConfig& config)
   launch.colour = Colour(team);
   launch.log_path = config.log_path;
   launch.clock = team::ToString(config.clock);
-  if (launch.python.empty()) {
+  if (!config.external && launch.python.empty()) {
     report_.failure = "no python interpreter '" + config.python + "' (--python)";
   } else if (!standins_.Create(&why)) {
     report_.failure = why;
+  } else if (config.external) {
+    if (process_.OpenLog(config.log_path, &why) &&
+        listener_.Listen(standins_.path() + "/channel.sock", &why)) {
+      alive_ = true;
+      std::fprintf(stderr,
+                   "lynxstack: %s waits %.0f s for a script started by hand, in its folder:\n"
+                   "  LYNXSTACK_SOCKET=%s LYNXSTACK_CLOCK=%s PYTHONHASHSEED=0 python3 %s "
+                   "final.py %s\n",
+                   Colour(team), config.connect_timeout_s, listener_.path().c_str(),
+                   launch.clock.c_str(), standins_.launcher().c_str(), Colour(team));
+    } else {
+      report_.failure = why;
+    }
   } else {
     launch.standins_dir = standins_.path();
     launch.launcher = standins_.launcher();
@@ -79,6 +92,18 @@ ScriptPolicy::ScriptPolicy(Team team, const team::ScriptConfig& config)
   }
   if (!report_.failure.empty()) process_.Log("lynxstack: " + report_.failure);
   launched_wall_ = WallClock::now();
+}
+
+bool ScriptPolicy::Connected(WallClock::time_point deadline) {
+  if (channel_.open()) return true;
+  if (listener_.listening() && listener_.Accept(deadline, &channel_)) return true;
+  if (WallClock::now() >= After(launched_wall_, config_.connect_timeout_s)) {
+    char text[120];
+    std::snprintf(text, sizeof text, "no script connected within %.1f s of wall time",
+                  config_.connect_timeout_s);
+    Fail(text);
+  }
+  return false;
 }
 
 ScriptPolicy::~ScriptPolicy() { EndMatch(); }
@@ -135,6 +160,7 @@ sim::JointCommand ScriptPolicy::Step(const sim::Observation& o) {
       ServeReadable();
     }
   }
+  if (config_.echo) process_.EchoLog(std::string("[") + Colour(team_) + "] ");
   sim::JointCommand c = setpoints_.Next();
   if (poison_) {  // the command guard holds this one and counts it
     c.q_ref.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -154,11 +180,12 @@ void ScriptPolicy::RunUntilWaiting() {
   while (alive_ && requests_this_tick_ < kMaxRequestsPerTick && !deferred_) {
     const auto deadline = hello_ ? After(WallClock::now(), config_.reply_timeout_s)
                                  : After(launched_wall_, config_.connect_timeout_s);
-    if (!HandleNextLine(deadline)) return;
+    if (!Connected(deadline) || !HandleNextLine(deadline)) return;
   }
 }
 
 void ScriptPolicy::ServeReadable() {
+  if (alive_ && !Connected(WallClock::now())) return;
   while (wants_requests() && channel_.Readable()) {
     if (!HandleNextLine(WallClock::now())) return;
   }
@@ -365,11 +392,14 @@ void ScriptPolicy::Answer(const team::Request& r) {
 }
 
 void ScriptPolicy::EndMatch() {
-  if (process_.exit_description() != "running") return;
   channel_.Close();  // the script's next request ends it (MatchOver, exit 0)
   alive_ = false;
-  process_.Stop(kExitGraceS, kTermGraceS);
-  report_.exit = process_.exit_description();
+  if (config_.external) report_.exit = "external";
+  if (process_.exit_description() == "running") {
+    process_.Stop(kExitGraceS, kTermGraceS);
+    report_.exit = process_.exit_description();
+  }
+  if (config_.echo) process_.EchoLog(std::string("[") + Colour(team_) + "] ");
 }
 
 void ServeScriptsUntil(const std::vector<ScriptPolicy*>& scripts,

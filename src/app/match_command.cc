@@ -35,7 +35,9 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
                                   const MatchScore& match, Team t) {
   const control::PolicyStatistics& s = team.stats;
   nlohmann::ordered_json j;
-  j["policy"] = team.script ? "script:" + team.script->path : control::ToString(team.policy);
+  j["policy"] = !team.script                ? control::ToString(team.policy)
+                : team.script->path.empty() ? "external"
+                                            : "script:" + team.script->path;
   j["score"] = score.score;
   j["picks_attempted"] = s.picks_attempted;
   j["picks_succeeded"] = s.picks_succeeded;
@@ -109,7 +111,8 @@ void PrintTeam(const char* label, const control::TeamResult& team, std::ostream&
   out << line;
   if (team.script) {
     const team::ScriptReport& r = *team.script;
-    out << "    script " << r.path << ": " << r.exit << ", " << r.commands << " commands";
+    out << "    script " << (r.path.empty() ? "(external)" : r.path) << ": " << r.exit << ", "
+        << r.commands << " commands";
     if (r.malformed > 0) out << ", " << r.malformed << " malformed requests";
     if (r.ended_s) out << ", ended by itself at " << *r.ended_s << " s";
     if (!r.error.empty()) out << "; raised " << r.error;
@@ -139,8 +142,8 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
   };
   auto flags = std::make_shared<Flags>();
   cmd->add_option("--red", flags->red,
-                  "red's policy: optimal, seed, none, sweeper, rammer, or script:PATH (a team's "
-                  "Python script, docs/TEAM_SCRIPTS.md)")
+                  "red's policy: optimal, seed, none, sweeper, rammer, script:PATH (a team's "
+                  "Python script, docs/TEAM_SCRIPTS.md) or external (a script you start by hand)")
       ->capture_default_str();
   cmd->add_option("--blue", flags->blue, "blue's policy, as --red")->capture_default_str();
   AddScriptFlags(cmd, &flags->script, "realtime");
@@ -159,7 +162,9 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
                   "dropouts, latency, noise, rate-step, knock; sweeper and rammer are blue")
       ->capture_default_str();
   cmd->add_flag("--json", flags->json, "print the result as JSON");
-  cmd->add_flag("--verbose", flags->verbose, "also list every skill each policy ran");
+  cmd->add_flag("--verbose", flags->verbose,
+                "also list every skill each policy ran, and copy a script's output to stderr "
+                "as it comes");
   cmd->callback([&action, flags, cmd] {
     control::MatchOptions options;
     options.seed = flags->seed;
@@ -174,6 +179,7 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
     ParseTeamPolicy("match: --blue", flags->blue, Team::kBlue,
                     ScriptLogBase(flags->replay, flags->blue), flags->script, &options.blue,
                     &options.blue_options);
+    options.red_options.script.echo = options.blue_options.script.echo = flags->verbose;
     trials::Fault fault;
     if (!trials::ParseFault(flags->fault, &fault)) {
       throw BadInput(

@@ -9,6 +9,10 @@
 namespace lynxstack::app {
 namespace {
 
+// How long an external script (started by hand, perhaps stopped at a
+// breakpoint) is waited for, at least.
+constexpr double kExternalTimeoutS = 600.0;
+
 // The path without the extension of its file name ("a/b.c" -> "a/b").
 std::string WithoutExtension(const std::string& path) {
   const std::size_t slash = path.rfind('/');
@@ -48,6 +52,7 @@ team::Clock ClockOf(const ScriptFlags& flags) {
 
 std::string ScriptLogBase(const std::string& replay_path, const std::string& policy_text) {
   if (!replay_path.empty()) return WithoutExtension(replay_path);
+  if (policy_text == "external") return "external";
   const std::string path = policy_text.substr(policy_text.find(':') + 1);
   const std::size_t slash = path.rfind('/');
   return WithoutExtension(slash == std::string::npos ? path : path.substr(slash + 1));
@@ -57,9 +62,17 @@ void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team
                      const std::string& log_base, const ScriptFlags& flags,
                      control::PolicyKind* kind, control::PolicyOptions* options) {
   std::string path, why;
+  team::ScriptConfig& s = options->script;
+  if (text == "external") {  // a script started by hand, waited for as long as a person needs
+    *kind = control::PolicyKind::kScript;
+    s.external = true;
+    s.clock = ClockOf(flags);
+    s.reply_timeout_s = s.connect_timeout_s = std::max(flags.timeout_s, kExternalTimeoutS);
+    s.log_path = log_base + (team == Team::kRed ? ".red.log" : ".blue.log");
+    return;
+  }
   if (!control::ParsePolicyName(text, kind, &path, &why)) throw BadInput(flag + ": " + why);
   if (*kind != control::PolicyKind::kScript) return;
-  team::ScriptConfig& s = options->script;
   s.path = path;
   s.python = flags.python;
   s.clock = ClockOf(flags);

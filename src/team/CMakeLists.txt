@@ -21,6 +21,7 @@ lynxstack_add_module(NAME team
     script_config.cc
     request.cc
     channel.cc
+    listener.cc
     script_process.cc
     standins.cc
     ${CMAKE_CURRENT_BINARY_DIR}/standins_files.cc

@@ -22,7 +22,7 @@ bool ScriptConfig::IsValid(std::string* why) const {
       .AtMost("connect_timeout_s", connect_timeout_s, 600.0)
       .Greater("reply_timeout_s", reply_timeout_s, 0.0)
       .AtMost("reply_timeout_s", reply_timeout_s, 600.0)
-      .That(!path.empty(), "path: empty")
+      .That(external || !path.empty(), "path: empty")
       .That(!log_path.empty(), "log_path: empty");
   return check.ok();
 }

@@ -61,16 +61,38 @@ std::string ResolveExecutable(const std::string& name) {
 ScriptProcess::~ScriptProcess() {
   Stop(0.0, 0.0);
   if (log_fd_ >= 0) ::close(log_fd_);
+  if (echo_fd_ >= 0) ::close(echo_fd_);
+}
+
+void ScriptProcess::EchoLog(const std::string& prefix) {
+  if (echo_fd_ < 0 && !log_path_.empty())
+    echo_fd_ = ::open(log_path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (echo_fd_ < 0) return;
+  char chunk[4096];
+  ssize_t n;
+  while ((n = ::read(echo_fd_, chunk, sizeof chunk)) > 0) {
+    std::string out;
+    for (ssize_t i = 0; i < n; ++i) {
+      if (echo_at_line_start_) out += prefix;
+      out += chunk[i];
+      echo_at_line_start_ = chunk[i] == '\n';
+    }
+    [[maybe_unused]] const ssize_t w = ::write(2, out.data(), out.size());
+  }
+}
+
+bool ScriptProcess::OpenLog(const std::string& path, std::string* why) {
+  log_path_ = path;
+  log_fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (log_fd_ < 0) {
+    *why = "cannot write the script's log " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  return true;
 }
 
 bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std::string* why) {
-  log_path_ = launch.log_path;
-  log_fd_ =
-      ::open(launch.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
-  if (log_fd_ < 0) {
-    *why = "cannot write the script's log " + launch.log_path + ": " + std::strerror(errno);
-    return false;
-  }
+  if (!OpenLog(launch.log_path, why)) return false;
   int pair[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) {
     *why = std::string("socketpair: ") + std::strerror(errno);

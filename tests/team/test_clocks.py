@@ -89,3 +89,63 @@ def test_trials_in_parallel_and_in_shards_give_the_same_rows(example, tmp_path):
     assert all(r["status"] == "ok" and int(r["score"]) >= 2 for r in parallel)
     logs = sorted(os.listdir(tmp_path / "parallel" / "scripts"))
     assert logs == ["seed-%d.red.log" % s for s in range(21, 25)]
+
+
+def test_external_waits_for_a_script_started_by_hand(write_script, tmp_path):
+    import json
+    import re
+    import socket
+    import subprocess
+
+    from conftest import BIN, PYTHON
+
+    script = write_script("""
+        import sys
+        import rospy
+        from arm_controller import ArmController
+        lynx = ArmController(sys.argv[1])
+        lynx.wait_for_start()
+        lynx.set_pos([0.4, 0, 0, 0, 0, 30])
+        rospy.sleep(1.5)
+        record(lynx.get_state()[0])
+    """)
+    match = subprocess.Popen([BIN, "match", "--red", "external", "--blue", "seed", "--duration",
+                              "2", "--clock", "lockstep", "--json"], cwd=tmp_path,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    said = match.stderr.readline() + match.stderr.readline()
+    command = re.search(r"LYNXSTACK_SOCKET=(\S+) LYNXSTACK_CLOCK=(\S+) PYTHONHASHSEED=0 "
+                        r"python3 (\S+) final.py red", said)
+    assert command, said
+    path, clock, launcher = command.groups()
+    env = dict(os.environ, LYNXSTACK_SOCKET=path, LYNXSTACK_CLOCK=clock, PYTHONHASHSEED="0")
+    by_hand = subprocess.Popen([PYTHON, launcher, script, "red"], cwd=tmp_path, env=env)
+    out, _ = match.communicate(timeout=120)
+    assert by_hand.wait(timeout=60) == 0
+    red = json.loads(out)["red"]
+    assert red["policy"] == "external" and red["script"]["exit"] == "external"
+    assert red["script"]["commands"] == 1
+    with open(tmp_path / "measured.json") as f:
+        assert abs(json.load(f)[0] - 0.4) < 0.02
+    # Once one script connected, nobody else can: the socket is gone.
+    with socket.socket(socket.AF_UNIX) as s:
+        with pytest.raises(OSError):
+            s.connect(path)
+
+
+def test_verbose_copies_the_scripts_output(write_script, tmp_path):
+    import subprocess
+
+    from conftest import BIN, PYTHON
+
+    script = write_script("""
+        import sys
+        from arm_controller import ArmController
+        lynx = ArmController(sys.argv[1])
+        print("hello from the script")
+    """)
+    proc = subprocess.run([BIN, "match", "--red", "script:" + script, "--blue", "none",
+                           "--duration", "1", "--clock", "lockstep", "--python", PYTHON,
+                           "--verbose"], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert "[red] hello from the script" in proc.stderr
+    assert "hello from the script" in (tmp_path / "final.red.log").read_text()

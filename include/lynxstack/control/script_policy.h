@@ -32,6 +32,7 @@
 #include "lynxstack/sim/arm_controller.h"
 #include "lynxstack/sim/course_setpoints.h"
 #include "lynxstack/team/channel.h"
+#include "lynxstack/team/listener.h"
 #include "lynxstack/team/request.h"
 #include "lynxstack/team/script_config.h"
 #include "lynxstack/team/script_process.h"
@@ -76,6 +77,9 @@ class ScriptPolicy final : public Policy {
     team::Request request;
     std::int64_t due_tick = 0;
   };
+  // Whether the channel is open: an external script's connection accepted
+  // by `deadline` (or it failed for good).
+  bool Connected(team::WallClock::time_point deadline);
   void BeginTick(const sim::Observation& o);
   void RunUntilWaiting();
   // Reads and handles one line; false when the script is waiting or gone.
@@ -92,6 +96,7 @@ class ScriptPolicy final : public Policy {
   team::StandinsDir standins_;
   team::ScriptProcess process_;
   team::LineChannel channel_;
+  team::UnixListener listener_;  // external only
   team::ScriptReport report_;
   PolicyStatistics stats_;
   sim::CourseSetpoints setpoints_;

@@ -16,7 +16,10 @@ const char* ToString(Clock clock);
 bool ParseClock(const std::string& text, Clock* clock);
 
 struct ScriptConfig {
-  std::string path;  // the script (absolute)
+  std::string path;  // the script (absolute); empty for an external one
+  // --red external: no process; the script is started by hand (an IDE) and
+  // connects to a socket whose path lynxstack prints on stderr.
+  bool external = false;
   std::string python = "python3";
   std::string log_path;  // its stdout and stderr, and lynxstack's lines about it
   Clock clock = Clock::kLockstep;
@@ -24,6 +27,7 @@ struct ScriptConfig {
   // from a reply to the next request: beyond either it is stopped as hung.
   double connect_timeout_s = 10.0;
   double reply_timeout_s = 5.0;
+  bool echo = false;  // also copy its log to stderr as it grows (--verbose)
 
   bool IsValid(std::string* why) const;
 };

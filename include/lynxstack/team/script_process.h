@@ -40,6 +40,9 @@ class ScriptProcess {
   // python that cannot be executed shows as exit 127 and a line in the log).
   bool Start(const ScriptLaunch& launch, LineChannel* channel, std::string* why);
 
+  // Only the log, for a script lynxstack does not start (external).
+  bool OpenLog(const std::string& path, std::string* why);
+
   // Ends it: waits up to grace_s for it to exit by itself, then SIGTERM to
   // its group, up to term_s more, then SIGKILL; reaps it. Idempotent.
   void Stop(double grace_s, double term_s);
@@ -49,11 +52,16 @@ class ScriptProcess {
   // Appends one line to the log (lynxstack's own lines, "lynxstack: ...").
   void Log(const std::string& line) const;
   const std::string& log_path() const { return log_path_; }
+  // Copies what the log gained since the last call to stderr, each line
+  // prefixed (match --verbose).
+  void EchoLog(const std::string& prefix);
 
  private:
   bool Exited(double wait_s);  // polls without reaping, up to wait_s
   pid_t pid_ = -1;
   int log_fd_ = -1;
+  int echo_fd_ = -1;  // the log, read from where the last echo stopped
+  bool echo_at_line_start_ = true;
   std::string log_path_;
   std::string exit_ = "not started";
 };
