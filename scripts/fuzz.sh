@@ -16,7 +16,7 @@
 # FuzzCorpus.NAME replays it in the ordinary build), with the fix.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(sensing_log state_json replay trials_csv trials_settings command_line)
+targets=(sensing_log state_json replay trials_csv trials_settings command_line team_request)
 # Eigen's allocator must be the one the prebuilt libraries use (Ceres and
 # KDL, Debian's, compiled without sanitizers): under ASan (__SANITIZE_ADDRESS__)
 # Eigen otherwise switches to its own aligned malloc, and a matrix that
