@@ -86,6 +86,7 @@ MatchResult PlayMatch(const MatchOptions& options) {
     }
   }
   const auto clock_start = team::WallClock::now();
+  double realtime_max_late_s = 0.0;
   CommandGuard red_guard(LynxModel::Al5d()), blue_guard(LynxModel::Al5d());
   const auto write_frame = [&] {
     const sim::ReplayBeliefs beliefs{BeliefOf(*red), BeliefOf(*blue)};
@@ -94,9 +95,12 @@ MatchResult PlayMatch(const MatchOptions& options) {
   if (replay) write_frame();
   while (!world.match_over()) {
     if (realtime) {
-      ServeScriptsUntil(scripts,
-                        clock_start + std::chrono::duration_cast<team::WallClock::duration>(
-                                          std::chrono::duration<double>(world.time_s())));
+      const auto due = clock_start + std::chrono::duration_cast<team::WallClock::duration>(
+                                         std::chrono::duration<double>(world.time_s()));
+      ServeScriptsUntil(scripts, due);
+      // A tick that starts late delays the commands that came before it.
+      const double late_s = std::chrono::duration<double>(team::WallClock::now() - due).count();
+      realtime_max_late_s = std::max(realtime_max_late_s, late_s);
     }
     // Both observe the same instant; both commands apply over the next period.
     const sim::Observation o_red = world.Observe(Team::kRed);
@@ -124,6 +128,7 @@ MatchResult PlayMatch(const MatchOptions& options) {
   result.events = world.events();
   result.final_blocks = world.TrueBlockStates();
   result.sim_time_s = world.time_s();
+  if (realtime) result.realtime_max_late_s = realtime_max_late_s;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -214,6 +214,8 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
                               ? nlohmann::ordered_json(nullptr)
                               : nlohmann::ordered_json(ToString(r.score.decided_by));
         out["wall_time_s"] = r.wall_time_s;
+        out["clock"] = team::ToString(options.clock);
+        if (r.realtime_max_late_s) out["realtime_max_late_ms"] = 1e3 * *r.realtime_max_late_s;
         std::cout << out.dump(2) << "\n";
       } else {
         char line[200];

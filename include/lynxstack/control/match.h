@@ -52,6 +52,10 @@ struct MatchResult {
   std::vector<BlockState> final_blocks;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
+  // Realtime with a script: how late the latest of the ticks began after its wall
+  // deadline. A command arrives at most one period plus this before the
+  // simulator applies it.
+  std::optional<double> realtime_max_late_s;
   const TeamResult& team(Team t) const { return t == Team::kRed ? red : blue; }
 };
 
