@@ -358,6 +358,25 @@ TEST(Cli, MatchBadFlags) {
   }
 }
 
+TEST(Cli, MatchBadScriptFlagsAreNamed) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"match --red script:/nonexistent/final.py", "match: --red: script: cannot read"},
+      {"match --blue script:", "match: --blue: script: names no file"},
+      {"match --red script:/tmp", "cannot read '/tmp'"},
+      {"match --red bogus", "'bogus' is not optimal, seed, none, sweeper, rammer or script:PATH"},
+      {"match --red script:/etc/hostname --python /nonexistent/python3",
+       "--python: no executable '/nonexistent/python3'"},
+      {"match --clock fast", "--clock"},
+      {"match --script-timeout 0", "--script-timeout"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CliResult r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(CountLines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+  }
+}
+
 TEST(Cli, CannotWriteOutputIsARuntimeFailure) {
   const CliResult r = RunCli("world --out /nonexistent/dir/w.json");
   EXPECT_EQ(r.exit_code, 1);

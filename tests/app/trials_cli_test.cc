@@ -130,8 +130,11 @@ TEST(TrialsCli, BadFlagsAreNamed) {
       {"--test match --shard 3/2 --out " + d, "--shard: not K/N"},
       {"--test match --trials 2 --shard 1/3 --out " + d, "leave some empty"},
       {"--test match --trials 0 --out " + d, "trials = 0"},
-      {"--test match --policy none --out " + d, "--policy: not optimal or seed"},
+      {"--test match --policy none --out " + d, "--policy: not optimal, seed or script:PATH"},
       {"--test match --sensing fog --out " + d, "--sensing: not camera or exact"},
+      {"--test static --policy script:/etc/hostname --out " + d,
+       "test: a script plays only in a match"},
+      {"--test match --opponent script:/nonexistent.py --out " + d, "--opponent: script: cannot"},
       {"--test match", "--out DIR is required"},
   };
   for (const auto& [args, message] : cases) {
