@@ -10,6 +10,7 @@ request raises MatchOver, a SystemExit, and the script ends with status 0.
 import json
 import math
 import os
+import select
 import socket
 import time as _time
 
@@ -83,6 +84,7 @@ def match_time():
 
 
 def sleep(seconds):
+    global shutdown
     seconds = float(seconds)
     if math.isnan(seconds):
         raise ValueError("Invalid value NaN (not a number)")
@@ -90,15 +92,23 @@ def sleep(seconds):
         raise ValueError("sleep length must be non-negative")
     if LOCKSTEP:
         request("sleep", s=min(seconds, 1e6))
-    else:
+    elif _sock is None:
         _real_sleep(seconds)
+    else:
+        # The wall's time, but woken when lynxstack closes the channel (it
+        # sends nothing unasked, so readable means the match is over).
+        if select.select([_sock], [], [], seconds)[0]:
+            shutdown = True
+            raise MatchOver()
 
 
 def patch_time():
-    """Lockstep: the script's clock is the match's."""
+    """Lockstep: the script's clock is the match's. Realtime: the wall's,
+    with a sleep that ends when the match does."""
     _time.sleep = sleep
-    _time.time = lambda: EPOCH_S + match_time()
-    _time.monotonic = match_time
+    if LOCKSTEP:
+        _time.time = lambda: EPOCH_S + match_time()
+        _time.monotonic = match_time
 
 
 def report_error(text):

@@ -3,7 +3,8 @@
 As `cd <folder>; python3 SCRIPT COLOR` would, with lynxstack's stand-ins for
 arm_controller and rospy first on the path (ahead of any copy the script's
 folder or its sys.path.append of the course's Core folder would find) and,
-in lockstep, time.sleep, time.time and time.monotonic on the match clock.
+in lockstep, time.sleep, time.time and time.monotonic on the match clock
+(in realtime only time.sleep is replaced, by one that ends with the match).
 """
 
 import os
@@ -19,8 +20,7 @@ sys.path.insert(0, standins)
 import _lynxstack_channel as channel  # noqa: E402
 
 channel.connect(color)
-if channel.LOCKSTEP:
-    channel.patch_time()
+channel.patch_time()
 sys.argv = [script, color]
 try:
     runpy.run_path(script, run_name="__main__")
