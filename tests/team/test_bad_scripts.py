@@ -2,7 +2,6 @@
 bad script's arm holds, lynxstack exits 0 with the failure in its result,
 and it never waits on a script beyond --script-timeout of wall time."""
 
-import os
 import stat
 
 # Blue watches red's arm through get_opponent_state() and records it.

@@ -1,5 +1,6 @@
-"""Both clocks: the course-style example scores on each, against every
-built-in policy and against itself; lockstep is repeatable byte for byte."""
+"""Lockstep: the course-style example against every built-in policy and
+itself, repeatable byte for byte; trials in parallel and in shards;
+--red external; --verbose. (Realtime: test_realtime.py.)"""
 
 import filecmp
 import os
@@ -27,34 +28,6 @@ def test_the_example_stacks_its_statics_in_lockstep(example, match):
     assert red["script"]["error"] == "" and red["script"]["malformed"] == 0
     assert red["commands_held"] == {"non_finite": 0, "out_of_limit": 0}
     assert "stacked: 3 high" in m.log()
-
-
-@pytest.mark.parametrize("opponent", ["none", "optimal", "script"])
-def test_the_example_scores_in_real_time(example, match, opponent):
-    # Its first block is placed about 10 s into the match.
-    m = match(red=example, blue=example if opponent == "script" else opponent, duration=13,
-              clock="realtime")
-    assert m.team("red")["score"] >= 2
-    assert m.team("red")["script"]["exit"] == "exit 0"
-    assert m.result["wall_time_s"] >= 13.0, "match time at the wall clock's pace"
-    assert m.result["clock"] == "realtime" and "realtime_max_late_ms" in m.result
-    assert "stacked: 1 high" in m.log()
-
-
-def test_before_the_start_in_real_time_there_is_no_state(write_script, match):
-    script = write_script("""
-        import sys
-        import rospy
-        from arm_controller import ArmController
-        lynx = ArmController(sys.argv[1])
-        before = lynx.get_state(), lynx.get_object_state()[0], rospy.get_time()
-        lynx.wait_for_start()
-        after = lynx.get_state()
-        record(dict(before=before, after=after))
-    """)
-    r = match(red=script, duration=1, clock="realtime").measured()
-    assert r["before"] == [[[], []], [], 0.0]
-    assert len(r["after"][0]) == 6
 
 
 @pytest.mark.parametrize("opponent", ["optimal", "seed", "sweeper", "rammer", "script"])
