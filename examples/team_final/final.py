@@ -7,7 +7,7 @@ Only the course's interface is used: ArmController, rospy, numpy.
 """
 
 import sys
-from math import asin, atan2, cos, pi, sin, sqrt
+from math import asin, atan2, cos, pi, sqrt
 from os import getcwd
 
 import numpy as np

@@ -221,12 +221,12 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
   cmd->add_flag("--per-match", f->per_match, "also list every match");
   cmd->callback([&action, f] {
     if (f->last < f->first) throw BadInput("bench match: --last must not be before --first");
-    control::MatchOptions& o = f->options;
-    o.clock = ClockOf(f->script);
+    control::MatchOptions& options = f->options;
+    options.clock = ClockOf(f->script);
     ParseTeamPolicy("bench match: --red", f->red, Team::kRed, ScriptLogBase("", f->red), f->script,
-                    &o.red, &o.red_options);
+                    &options.red, &options.red_options);
     ParseTeamPolicy("bench match: --blue", f->blue, Team::kBlue, ScriptLogBase("", f->blue),
-                    f->script, &o.blue, &o.blue_options);
+                    f->script, &options.blue, &options.blue_options);
     action = [f] {
       control::MatchOptions o = f->options;
       control::ParseBlockSet(f->blocks, &o.red_options.blocks);

@@ -7,7 +7,6 @@ Debian's /usr/bin/python3 (numpy from python3-numpy).
 import json
 import os
 import subprocess
-import sys
 import textwrap
 
 import pytest
