@@ -115,6 +115,11 @@ void ScriptPolicy::Fail(const std::string& failure) {
   channel_.Close();
   setpoints_.Hold();
   deferred_.reset();
+  // Stopped now, not at the end: a hung script would spin beside the match.
+  if (process_.exit_description() == "running") {
+    process_.Stop(0.0, kTermGraceS);
+    report_.exit = process_.exit_description();
+  }
 }
 
 double ScriptPolicy::ReplyTime() const {

@@ -87,7 +87,7 @@ def test_hangs_and_is_stopped(write_script, match, tmp_path):
     """, blue=blue)
     s = m.team("red")["script"]
     assert "hung" in s["failure"] and "t = 1.20 s" in s["failure"]
-    assert s["exit"] == "signal SIGTERM"
+    assert s["exit"] == "signal SIGTERM", "stopped when found hung"
     assert m.result["wall_time_s"] < 1.0 + 5.0, "waited one --script-timeout, not more"
     m.folder = str(tmp_path / "blue")
     assert_holds(m)
