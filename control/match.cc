@@ -53,6 +53,14 @@ std::vector<sim::ReplaySkill> SkillsOf(const Policy& policy) {
   return skills;
 }
 
+// A policy's name in the replay: a script by its file's name, so that the
+// same script gives the same replay from any folder.
+std::string ReplayName(PolicyKind kind, const PolicyOptions& options) {
+  if (kind != PolicyKind::kScript) return ToString(kind);
+  if (options.script.external) return "external";
+  return "script:" + options.script.path.substr(options.script.path.rfind('/') + 1);
+}
+
 }  // namespace
 
 MatchResult PlayMatch(const MatchOptions& options) {
@@ -112,8 +120,8 @@ MatchResult PlayMatch(const MatchOptions& options) {
   }
   for (ScriptPolicy* s : scripts) s->EndMatch();
   if (replay) {
-    replay->WriteSkills(Team::kRed, ToString(options.red), SkillsOf(*red));
-    replay->WriteSkills(Team::kBlue, ToString(options.blue), SkillsOf(*blue));
+    replay->WriteSkills(Team::kRed, ReplayName(options.red, red_options), SkillsOf(*red));
+    replay->WriteSkills(Team::kBlue, ReplayName(options.blue, blue_options), SkillsOf(*blue));
     replay->Finish(world);
   }
 
