@@ -83,15 +83,26 @@ def match_time():
     return request("time")["t"]
 
 
-def sleep(seconds):
-    global shutdown
+def _checked(seconds):
     seconds = float(seconds)
     if math.isnan(seconds):
         raise ValueError("Invalid value NaN (not a number)")
     if seconds < 0:
         raise ValueError("sleep length must be non-negative")
+    return min(seconds, 1e6)
+
+
+def sleep_match(seconds):
+    """rospy.sleep: in match time on both clocks (rospy on Gazebo's sim time)."""
+    request("sleep", s=_checked(seconds))
+
+
+def sleep(seconds):
+    """time.sleep: match time in lockstep, the wall's in realtime."""
+    global shutdown
+    seconds = _checked(seconds)
     if LOCKSTEP:
-        request("sleep", s=min(seconds, 1e6))
+        request("sleep", s=seconds)
     elif _sock is None:
         _real_sleep(seconds)
     else:

@@ -1,8 +1,9 @@
 """lynxstack's stand-in for what team scripts used of rospy, on the match clock.
 
 get_time() and Time.now() are match time (s since the start signal);
-sleep() and Rate.sleep() wait in match time: in lockstep the match advances
-while the script sleeps, in realtime they are the wall clock's time.sleep.
+sleep() and Rate.sleep() wait in match time on both clocks, as rospy did on
+Gazebo's simulated time: they end at the first tick at or after their end
+(in realtime, if the simulator falls behind the wall clock, they wait for it).
 """
 
 import sys
@@ -91,7 +92,7 @@ def get_rostime():
 def sleep(duration):
     seconds = duration.to_sec() if isinstance(duration, Duration) else float(duration)
     if seconds > 0:
-        _channel.sleep(seconds)
+        _channel.sleep_match(seconds)
 
 
 class Rate:
