@@ -6,6 +6,7 @@ Debian's /usr/bin/python3 (numpy from python3-numpy).
 
 import json
 import os
+import shutil
 import subprocess
 import textwrap
 
@@ -44,6 +45,15 @@ def record(obj, name="measured.json"):
     with open(name, "w") as _f:
         _json.dump(obj, _f)
 """
+
+
+@pytest.fixture
+def example(tmp_path):
+    """A copy of examples/team_final, as a team's submission folder."""
+    folder = tmp_path / "submission"
+    folder.mkdir()
+    shutil.copy(EXAMPLE, folder / "final.py")
+    return str(folder / "final.py")
 
 
 @pytest.fixture

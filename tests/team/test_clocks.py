@@ -8,16 +8,6 @@ import shutil
 
 import pytest
 
-from conftest import EXAMPLE
-
-
-@pytest.fixture
-def example(tmp_path):
-    """A copy of examples/team_final, as a team's submission folder."""
-    folder = tmp_path / "submission"
-    folder.mkdir()
-    shutil.copy(EXAMPLE, folder / "final.py")
-    return str(folder / "final.py")
 
 
 def test_the_example_stacks_its_statics_in_lockstep(example, match):

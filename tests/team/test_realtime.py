@@ -1,19 +1,7 @@
 """Realtime: match time at the wall clock's pace, as in Gazebo. The
 course-style example against every built-in policy and against itself."""
 
-import shutil
-
 import pytest
-
-from conftest import EXAMPLE
-
-
-@pytest.fixture
-def example(tmp_path):
-    folder = tmp_path / "submission"
-    folder.mkdir()
-    shutil.copy(EXAMPLE, folder / "final.py")
-    return str(folder / "final.py")
 
 
 @pytest.mark.parametrize("opponent", ["none", "optimal", "seed", "sweeper", "rammer", "script"])
