@@ -1,5 +1,6 @@
 #include "lynxstack/estimators/synthetic_log.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lynxstack/core/geometry.h"
@@ -19,11 +20,14 @@ SyntheticLog MakeSyntheticLog(const SyntheticLogSpec& spec, std::uint64_t seed) 
       Eigen::Vector3d p = truth.Position(track, t);
       double yaw = truth.Yaw(track, t);
       if (spec.removed_track && *spec.removed_track == i && t >= spec.removal_time_s) {
-        const double dt = t - spec.removal_time_s;
-        const Eigen::Vector3d at = truth.Position(track, spec.removal_time_s);
+        // Dragged at half the rate, then lifted from where the drag ended.
+        const double t_lift = spec.removal_time_s + 0.5 * spec.removal_drag_s;
+        const double t_track = spec.removal_time_s + 0.5 * (t - spec.removal_time_s);
+        const double dt = std::max(0.0, t - spec.removal_time_s - spec.removal_drag_s);
+        const Eigen::Vector3d at = truth.Position(track, std::min(t_track, t_lift));
         const Eigen::Vector2d out = (at.head<2>() - truth.center_m).normalized();
         p = at + Eigen::Vector3d(0.1 * dt * out.x(), 0.1 * dt * out.y(), 0.2 * dt);
-        yaw = truth.Yaw(track, spec.removal_time_s);
+        yaw = truth.Yaw(track, std::min(t_track, t_lift));
       }
       // Every draw happens whether used or not, so streams stay aligned.
       const double u = rng.Uniform01();

@@ -91,14 +91,18 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
                                   : 0.0;
         if (ep > options_.gate_sigma + widen || ey > options_.gate_sigma) {
           ++stats_.rejected_last_update;
+          if (consecutive_rejects_[i] == 0) rejects_since_s_[i] = s.capture_time_s;
           if (++consecutive_rejects_[i] >= options_.gate_reject_count) {
+            const double onset_s = rejects_since_s_[i];
             stats_.dropped_blocks.push_back(s.name);
             estimate_.tracks.erase(estimate_.tracks.begin() + long(i));
             consecutive_rejects_.erase(consecutive_rejects_.begin() + long(i));
+            rejects_since_s_.erase(rejects_since_s_.begin() + long(i));
             // Its samples leave the window too.
             window_.erase(std::remove_if(window_.begin(), window_.end(),
                                          [&s](const BlockSample& w) { return w.name == s.name; }),
                           window_.end());
+            if (estimate_.tracks.empty()) HoldRateFrom(onset_s - options_.window_s);
           }
           continue;
         }
@@ -143,23 +147,55 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
     if (!fit.ok()) return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kWaiting;
     estimate_ = fit.estimate;
     consecutive_rejects_.assign(estimate_.tracks.size(), 0);
+    rejects_since_s_.assign(estimate_.tracks.size(), 0.0);
     has_estimate_ = true;
     ComputeCovariance();
+    Remember(newest);
     return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
   }
-  // With no tracked block left in the window (all lifted off or dropped),
-  // there is nothing to solve: the rate and centre stand as last estimated
-  // (the table turns on), and blocks seen riding it are adopted under them.
+  // With no tracked block left in the window (all lifted off or dropped,
+  // or hidden for a window), there is nothing to solve: the rate and centre
+  // stand, with their covariance, as last estimated (the table turns on),
+  // and blocks seen riding it are adopted under them.
   const bool tracked_in_window =
       std::any_of(window_.begin(), window_.end(),
                   [this](const BlockSample& w) { return estimate_.Find(w.name) != nullptr; });
   if (tracked_in_window && !Solve()) return TrackerStatus::kSolverFailed;
-  AdoptNewBlocks();
-  ComputeCovariance();
+  const int adopted = AdoptNewBlocks();
+  if (tracked_in_window || adopted > 0) {
+    ComputeCovariance();
+    stats_.rate_held_from_s = std::numeric_limits<double>::quiet_NaN();
+    Remember(newest);
+  }
   return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
 }
 
-void TurntableTracker::AdoptNewBlocks() {
+void TurntableTracker::Remember(double newest_t_s) {
+  const long globals = options_.fit.fixed_center_m ? 2 : 4;
+  if (covariance_.rows() < globals || !covariance_.allFinite()) return;
+  history_.push_back({newest_t_s, estimate_.omega_rad_per_s, estimate_.center_m, estimate_.height_m,
+                      covariance_.topLeftCorner(globals, globals)});
+  // HoldRateFrom looks back a window before a reject run that began at
+  // most a window ago: three windows of snapshots cover it.
+  while (history_.size() > 1 && history_.front().newest_t_s < newest_t_s - 3 * options_.window_s) {
+    history_.pop_front();
+  }
+}
+
+void TurntableTracker::HoldRateFrom(double t_s) {
+  if (history_.empty()) return;  // nothing better than what is there
+  auto it = std::find_if(history_.rbegin(), history_.rend(),
+                         [t_s](const RateSnapshot& r) { return r.newest_t_s <= t_s; });
+  const RateSnapshot& held = it != history_.rend() ? *it : history_.front();
+  estimate_.omega_rad_per_s = held.omega_rad_per_s;
+  estimate_.center_m = held.center_m;
+  estimate_.height_m = held.height_m;
+  covariance_ = held.covariance;
+  stats_.rate_held_from_s = held.newest_t_s;
+}
+
+int TurntableTracker::AdoptNewBlocks() {
+  int adopted = 0;
   // Samples of blocks not in the model, by block.
   std::map<std::string, std::vector<const BlockSample*>> untracked;
   for (const BlockSample& s : window_) {
@@ -205,7 +241,10 @@ void TurntableTracker::AdoptNewBlocks() {
     if (fit < 0.9 * double(samples.size())) continue;
     estimate_.tracks.push_back(track);
     consecutive_rejects_.push_back(0);
+    rejects_since_s_.push_back(0.0);
+    ++adopted;
   }
+  return adopted;
 }
 
 bool TurntableTracker::Solve() {
@@ -303,6 +342,10 @@ std::string TurntableTracker::BriefReport() const {
                 estimate_.tracks.size(), estimate_.omega_rad_per_s, omega_std_rad_per_s(),
                 stats_.samples_in_window, stats_.rejected_last_update, stats_.iterations);
   std::string out = line;
+  if (std::isfinite(stats_.rate_held_from_s)) {
+    std::snprintf(line, sizeof line, "; rate held from t = %.2f s", stats_.rate_held_from_s);
+    out += line;
+  }
   for (std::size_t k = 0; k < stats_.dropped_blocks.size(); ++k) {
     out += (k == 0 ? "; dropped " : ", ") + stats_.dropped_blocks[k];
   }

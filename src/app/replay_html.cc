@@ -163,7 +163,7 @@ json PackReplay(std::istream& in, const std::string& path, double fps) {
             const json& b = j["belief"][team];
             if (b.contains("omega") && b["omega"].is_number())
               v[0] = r.Float(b["omega"].get<double>(), "omega");
-            // A null standard deviation is an infinite one (no tracked block).
+            // A null standard deviation is an infinite one (no information).
             if (b.contains("omega_std")) {
               v[1] = b["omega_std"].is_number() ? r.Float(b["omega_std"].get<double>(), "omega_std")
                                                 : std::numeric_limits<float>::infinity();

@@ -164,7 +164,7 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
   FillStatistics(st, red_guard.statistics(), &r);
   r.lifted = st.interceptions_succeeded > 0;
   r.replans = std::max(0, int(st.planner_solve_ms.size()) - 1);
-  // An estimate with no tracked block left has an infinite standard
+  // An estimate without information on the rate has an infinite standard
   // deviation: left empty (the CSV holds finite numbers; found by the fault
   // trials, whose rows of such trials were refused as unreadable).
   if (belief) {

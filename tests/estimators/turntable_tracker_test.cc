@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -132,6 +133,45 @@ TEST(TurntableTracker, AdoptsABlockAfterTheLastOneLeft) {
   // phase, is centimetres off.
   EXPECT_LT(max_error_m, 0.005);
   EXPECT_NEAR(tracker.estimate().omega_rad_per_s, 0.6, 0.02);
+}
+
+// The last tracked block gripped (dragged at half the table's rate for
+// 0.4 s), then lifted: one warm step a tick follows it, so the
+// rate is dragged far off before the gate drops the track. With no block
+// left the tracker must hold the rate it had before the grip, with a
+// finite standard deviation that covers its error.
+TEST(TurntableTracker, HoldsTheLastGoodRateWhenTheLastBlockLeaves) {
+  SyntheticLogSpec spec = Table(0.5);
+  spec.truth.tracks.resize(1);
+  spec.removed_track = 0;
+  spec.removal_time_s = 4.0;
+  spec.removal_drag_s = 0.4;
+  spec.duration_s = 6.0;
+  const SyntheticLog log = MakeSyntheticLog(spec, 6);
+  TurntableTracker tracker;
+  double worst_dragged = 0.0, std_before = 0.0;
+  Replay(log, tracker, [&](double t, TrackerStatus) {
+    if (t > 3.9 && t < 4.0) std_before = tracker.omega_std_rad_per_s();
+    if (t > 4.0 && !tracker.estimate().tracks.empty()) {
+      worst_dragged = std::max(worst_dragged, std::abs(tracker.estimate().omega_rad_per_s - 0.5));
+    }
+  });
+  ASSERT_EQ(tracker.statistics().dropped_blocks.size(), 1u);
+  ASSERT_TRUE(tracker.estimate().tracks.empty());
+  // The drag is the test's premise: beyond 2 sigma before the drop (the
+  // estimate that took the drop's samples would keep that error for good).
+  EXPECT_GT(worst_dragged, 2 * std_before);
+  const double held_std = tracker.omega_std_rad_per_s();
+  const double held_error = std::abs(tracker.estimate().omega_rad_per_s - 0.5);
+  ASSERT_TRUE(std::isfinite(held_std));
+  EXPECT_LT(held_std, 2 * std_before);
+  EXPECT_LT(held_error, 2 * held_std);
+  EXPECT_LT(held_error, 0.5 * worst_dragged);
+  // From samples before the grip (the first rejected sample comes after
+  // it), a window before the reject run.
+  EXPECT_LE(tracker.statistics().rate_held_from_s, 4.0);
+  EXPECT_NE(tracker.BriefReport().find("rate held from t = "), std::string::npos)
+      << tracker.BriefReport();
 }
 
 TEST(TurntableTracker, FixedCentreAndBadSamples) {

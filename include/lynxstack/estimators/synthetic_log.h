@@ -28,8 +28,12 @@ struct SyntheticLogSpec {
   double outlier_magnitude_m = 0.05;
   // If set, this track is picked up at removal_time_s: from then on its
   // samples rise at 0.2 m/s and drift outwards, as a block in a gripper.
+  // With removal_drag_s > 0 it is first dragged for that long, turning at
+  // half the table's rate (fingers closing on it, as the simulator shows a
+  // gripper slowing a block before it lifts it).
   std::optional<std::size_t> removed_track;
   double removal_time_s = 0.0;
+  double removal_drag_s = 0.0;
 };
 
 struct SyntheticLog {

@@ -14,10 +14,20 @@
 // yaw and their covariance at any time, propagated from the parameters'
 // Gauss-Newton covariance (J^T J)^-1 of the sigma-scaled residuals.
 //
+// A block lifted off drags the fit with it before the gate sees it leave
+// (gripped, it slows with the fingers while one warm step a tick follows
+// it). With other blocks tracked their samples pull the rate back; when the
+// last tracked block is dropped there are none, so the tracker holds the
+// rate, centre and height, and their covariance, it had one window before
+// that block's first rejected sample: an estimate none of whose samples saw
+// the departure. Blocks seen riding the table later are adopted under it.
+//
 // Never throws: statuses say what happened; on a failed solve the previous
 // estimate is kept.
 
 #include <Eigen/Core>
+#include <deque>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +70,9 @@ struct TrackerStatistics {
   int rejected_last_update = 0;
   int iterations = 0;
   std::vector<std::string> dropped_blocks;  // dropped as off the table
+  // With no block tracked: the newest sample time of the estimate held
+  // (the constructor's NaN otherwise).
+  double rate_held_from_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 class TurntableTracker {
@@ -92,8 +105,24 @@ class TurntableTracker {
   // min_motion_m and min_motion_yaw_rad) and whose samples follow the
   // model at the current rate and centre join it; the next solve refines
   // their tracks.
-  void AdoptNewBlocks();
+  // Returns the number adopted.
+  int AdoptNewBlocks();
   void ComputeCovariance();
+  // The rate, centre and height with their covariance as estimated from
+  // samples no newer than t_s (the oldest kept if none is that old).
+  void HoldRateFrom(double t_s);
+  // Adds the present estimate to history_ (if its covariance is finite).
+  void Remember(double newest_t_s);
+
+  // The global parameters and their covariance after a solve, by the
+  // newest sample time: the last few windows' worth.
+  struct RateSnapshot {
+    double newest_t_s = 0.0;
+    double omega_rad_per_s = 0.0;
+    Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
+    double height_m = 0.0;
+    Eigen::MatrixXd covariance;  // of the global parameters (cramer_rao.h order)
+  };
 
   TrackerOptions options_;
   std::vector<BlockSample> window_;  // in time order
@@ -101,6 +130,8 @@ class TurntableTracker {
   TurntableEstimate estimate_;
   Eigen::MatrixXd covariance_;
   std::vector<int> consecutive_rejects_;  // per track
+  std::vector<double> rejects_since_s_;   // per track: the run's first sample time
+  std::deque<RateSnapshot> history_;
   TrackerStatistics stats_;
 };
 
