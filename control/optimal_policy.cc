@@ -18,6 +18,7 @@
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
+#include "lynxstack/ocp/finger_clearance.h"
 
 namespace lynxstack::control {
 namespace {
@@ -34,6 +35,74 @@ std::vector<Column> Obstacles(const BlockMemory& memory, const std::string& exce
     columns.push_back(BlockColumn(b.X_BC.translation(), 0.01));
   }
   return columns;
+}
+
+// Whether no block lies on the resting block b or leans on it: no centre
+// within an edge and a half horizontally and more than half an edge higher.
+bool NothingOn(const BlockMemory& memory, const RememberedBlock& b) {
+  for (const RememberedBlock& o : memory.blocks()) {
+    if (o.name == b.name || o.place == BlockPlace::kHeld || o.place == BlockPlace::kGone) continue;
+    if ((o.p_B_mean - b.p_B_mean).head<2>().norm() < 1.5 * course::kBlockEdgeM &&
+        o.p_B_mean.z() > b.p_B_mean.z() + 0.5 * course::kBlockEdgeM) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether a top grasp of the resting block b, at configuration q_grasp,
+// can come down without touching another block (NothingOn is the
+// caller's): at the pick's hover point the gripper, open, above every
+// other block's column (the columns the move there keeps above,
+// Obstacles); and on the way down and at the grasp the open fingers clear
+// of every neighbour whose top is above their tips, by the interception
+// planner's test and margin (ocp/finger_clearance.h), and no point of the
+// gripper at the grasp inside the column, widened by that margin, of a
+// neighbour whose top is above b's (a stack beside it); and the lift's end
+// within reach.
+bool TopGraspClear(const LynxModel& model, const BlockMemory& memory, const RememberedBlock& b,
+                   const Eigen::Isometry3d& X_BE, const JointVector& q_grasp,
+                   const PickOptions& pick) {
+  constexpr double kTipBelowCentreM = 0.005;
+  const double half_edge = 0.5 * course::kBlockEdgeM;
+  const Eigen::Vector3d& c = b.p_B_mean;
+  const double psi = std::atan2(X_BE.linear()(1, 0), X_BE.linear()(0, 0));
+  const double half_opening = model.gripper.HalfOpeningM(pick.open_mm);
+  std::vector<Column> taller;  // neighbours whose tops are above b's
+  for (const RememberedBlock& o : memory.blocks()) {
+    if (o.name == b.name || o.place == BlockPlace::kHeld || o.place == BlockPlace::kGone) continue;
+    const Eigen::Vector3d& p = o.p_B_mean;
+    if (p.z() > c.z() + 0.002) taller.push_back(BlockColumn(p, ocp::kFingerClearanceMarginM));
+    if (c.z() - kTipBelowCentreM > p.z() + half_edge + 0.002) continue;
+    if (ocp::OpenFingerClearance(model.gripper, half_opening, X_BE.translation().head<2>(), psi,
+                                 p.head<2>()) < ocp::kFingerClearanceMarginM) {
+      return false;
+    }
+  }
+  const auto above = [&](const JointVector& q, const std::vector<Column>& columns, double margin) {
+    for (const Eigen::Vector3d& p : GripperPoints(model, q)) {
+      for (const Column& col : columns) {
+        if ((p.head<2>() - col.center_B).norm() < col.radius_m && p.z() < col.top_z_m + margin) {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  if (!above(q_grasp, taller, 0.0)) return false;
+  Eigen::Isometry3d X_hover = X_BE;
+  X_hover.translation().z() += pick.hover_height_m;
+  IkOptions ik;
+  ik.q_reference = q_grasp;
+  const IkResult hover = SolveIk(model, X_hover, ik);
+  if (!hover.exact() ||
+      !above(hover.solutions.front(), Obstacles(memory, b.name), pick.clearance_margin_m)) {
+    return false;
+  }
+  // The lift's end within reach (the goal's far half is not, gripper down).
+  Eigen::Isometry3d X_lift = X_BE;
+  X_lift.translation().z() += pick.lift_height_m;
+  return SolveIk(model, X_lift, ik).exact();
 }
 
 }  // namespace
@@ -78,6 +147,7 @@ void OptimalPolicy::UpdateTower(const SkillContext& ctx) {
   // keep-outs; the descent starts above them, so that the move to its start
   // has nothing of them in the way.
   tower_keep_clear_.clear();
+  tower_keep_clear_names_.clear();
   tower_place_options_ = place_options_;
   double top_z = -std::numeric_limits<double>::infinity();
   for (const RememberedBlock& b : ctx.memory.blocks()) {
@@ -86,6 +156,7 @@ void OptimalPolicy::UpdateTower(const SkillContext& ctx) {
       continue;
     }
     tower_keep_clear_.push_back(BlockColumn(b.p_B_mean, place_options_.clearance_margin_m));
+    tower_keep_clear_names_.push_back(b.name);
     top_z = std::max(top_z, tower_keep_clear_.back().top_z_m);
   }
   // The held block's bottom (half an edge below its centre) a margin and
@@ -99,10 +170,15 @@ void OptimalPolicy::UpdateTower(const SkillContext& ctx) {
 }
 
 std::optional<PlacementChoice> OptimalPolicy::PlaceOnTower(const Eigen::Isometry3d& X_EC,
-                                                           const JointVector& q_reference) const {
+                                                           const JointVector& q_reference,
+                                                           const std::string& except) const {
+  std::vector<Column> keep_clear;
+  for (std::size_t k = 0; k < tower_keep_clear_.size(); ++k) {
+    if (tower_keep_clear_names_[k] != except) keep_clear.push_back(tower_keep_clear_[k]);
+  }
   return ChoosePlacement(model(), X_EC, tower_.next_B, tower_place_options_.release_gap_m,
                          tower_place_options_.approach_height_m, q_reference, GoalCenterB(team()),
-                         tower_keep_clear_);
+                         keep_clear);
 }
 
 std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
@@ -241,7 +317,13 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
   } best;
   statics_reachable_ = 0;
   const bool race = RaceOn(ctx) && !parked_in_race;
+  const std::set<std::string> standing = StandingGoalBlocks(ctx);
   for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.place == BlockPlace::kOwnGoal) {
+      const std::optional<GoalPick> g = BestGoalPick(ctx, b, standing);
+      if (g && g->cost < best.cost) best = {&b, g->grasp, g->cost, g->side};
+      continue;
+    }
     // Own statics, and turntable blocks parked on the own platforms once
     // the turntable is no longer contested (above the statics).
     const bool parked = parked_.count(b.name) > 0;
@@ -297,6 +379,11 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
   PickOptions po;
   po.squeeze_mm = options_.squeeze_mm;
   holding_.reset();
+  picking_from_goal_ = best.block->place == BlockPlace::kOwnGoal;
+  if (picking_from_goal_) {
+    ++stats().goal_picks;
+    if (!best.side) po = GoalPickOptions();
+  }
   if (best.side) {
     SidePickOptions so;
     so.pick = po;
@@ -305,6 +392,94 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
   }
   return std::make_unique<TopPickSkill>(best.block->name, best.grasp.X_BE, best.grasp.q,
                                         Obstacles(ctx.memory, best.block->name), po);
+}
+
+PickOptions OptimalPolicy::GoalPickOptions() const {
+  // Among a fallen tower's blocks the fingers come down open only as far as
+  // on a turning block, 5 mm each side: fully open they reach 28 mm out and
+  // would need neighbours 44 mm away.
+  PickOptions po;
+  po.squeeze_mm = options_.squeeze_mm;
+  po.open_mm = options_.intercept_open_mm;
+  return po;
+}
+
+std::set<std::string> OptimalPolicy::StandingGoalBlocks(const SkillContext& ctx) const {
+  // The tower being built, and every other site's stack of two and more:
+  // a single block at another site is a fallen tower's bottom, better on
+  // top of this one.
+  std::set<std::string> standing(tower_.blocks.begin(), tower_.blocks.end());
+  const std::vector<Eigen::Vector2d> sites = TowerSitesB(team());
+  for (std::size_t s = 0; s < sites.size(); ++s) {
+    if (s == tower_site_) continue;
+    const TowerView v = ViewTower(ctx.memory, sites[s], 0.5, 0.003, TowerSiteRadiusM(s));
+    if (v.blocks.size() >= 2) standing.insert(v.blocks.begin(), v.blocks.end());
+  }
+  return standing;
+}
+
+std::optional<OptimalPolicy::GoalPick> OptimalPolicy::BestGoalPick(
+    const SkillContext& ctx, const RememberedBlock& b,
+    const std::set<std::string>& standing) const {
+  if (!options_.rebuild_from_goal || standing.count(b.name)) return std::nullopt;
+  // (Tried twice in vain, it is left: seed 1012, a block beside a tower of
+  // nine, its hover reachable only through the tower's column.)
+  const auto tries = goal_pick_failures_.find(b.name);
+  if (tries != goal_pick_failures_.end() && tries->second >= 2) return std::nullopt;
+  const auto failed = failed_at_s_.find(b.name);
+  if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) {
+    return std::nullopt;
+  }
+  if (!NothingOn(ctx.memory, b)) return std::nullopt;
+  const JointVector q_ref = ctx.arm.ReferenceQ(ctx.obs.t_s);
+  CubeGraspOptions go;
+  go.include_side_grasps = false;
+  go.q_reference = q_ref;
+  Eigen::Isometry3d X_BC = b.X_BC;
+  X_BC.translation() = b.p_B_mean;
+  // After every block still to be taken off the platforms (a block in the
+  // goal scores already; on the tower it scores more), side grasps after
+  // top grasps.
+  std::optional<GoalPick> best;
+  for (const CubeGrasp& g : FeasibleCubeGrasps(model(), X_BC, go)) {
+    if (!TopGraspClear(model(), ctx.memory, b, g.X_BE, g.q, GoalPickOptions())) continue;
+    const std::optional<PlacementChoice> place =
+        PlaceOnTower(g.X_BE.inverse() * X_BC, g.q, /*except=*/b.name);
+    if (!place) continue;
+    const double cost = 100.0 + (place->white_up ? 0.0 : 10.0) + (g.q - q_ref).norm();
+    if (!best || cost < best->cost) best = GoalPick{g, false, cost};
+  }
+  if (best) return best;
+  // The goal's far half is beyond a top grasp's reach: from the side
+  // (SidePickSkill), if nothing is in its sweep, nothing stands within 35
+  // mm of the block (the fingers come in fully open beside it) and the
+  // block is near square to the approach (the squeeze squares it).
+  for (const RememberedBlock& o : ctx.memory.blocks()) {
+    if (o.name == b.name || o.place == BlockPlace::kHeld || o.place == BlockPlace::kGone) continue;
+    if (InSidePickSweep(model(), b.p_B_mean, o.p_B_mean)) return std::nullopt;
+    if ((o.p_B_mean - b.p_B_mean).head<2>().norm() < 0.035 &&
+        o.p_B_mean.z() > b.p_B_mean.z() - 0.5 * course::kBlockEdgeM) {
+      return std::nullopt;
+    }
+  }
+  // (The tilt: the most vertical of its axes against e_z.)
+  if (X_BC.linear().row(2).cwiseAbs().maxCoeff() < std::cos(10.0 * M_PI / 180.0)) {
+    return std::nullopt;
+  }
+  SidePickSkill side(b.name, b.p_B_mean, {});
+  IkOptions ik;
+  ik.q_reference = q_ref;
+  const IkResult at = SolveIk(model(), side.grasp(), ik);
+  if (!at.exact()) return std::nullopt;
+  const std::optional<PlacementChoice> place =
+      PlaceOnTower(side.grasp().inverse() * X_BC, at.solutions.front(), /*except=*/b.name);
+  if (!place) return std::nullopt;
+  CubeGrasp g;
+  g.kind = GraspKind::kSide;
+  g.X_BE = side.grasp();
+  g.q = at.solutions.front();
+  return GoalPick{g, true,
+                  120.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm()};
 }
 
 bool OptimalPolicy::RegraspAffordable(const SkillContext& ctx) const {
@@ -416,6 +591,7 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
     if (status == SkillStatus::kSucceeded) {
       holding_ = pick->held();
     } else {
+      if (picking_from_goal_) ++goal_pick_failures_[skill.target()];
       failed_at_s_[skill.target()] = t;
       ctx.arm.set_gripper_mm(30.0);
     }

@@ -1,6 +1,8 @@
 #include "lynxstack/control/pick_skill.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "lynxstack/control/grasp_geometry.h"
@@ -80,6 +82,13 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
   ArmMotion& arm = ctx.arm;
   switch (phase_) {
     case Phase::kStart: {
+      // From a static platform, or off the own goal (a rebuild).
+      if (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB &&
+          b.place != BlockPlace::kOwnGoal) {
+        return Fail(std::string("the block is not at rest on the own side (") + ToString(b.place) +
+                    ")");
+      }
+      start_place_ = b.place;
       Eigen::Isometry3d X_hover = X_BE_grasp_;
       X_hover.translation().z() += pick().hover_height_m;
       IkOptions ik;
@@ -87,14 +96,56 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
       const IkResult hover = SolveIk(arm.model(), X_hover, ik);
       if (!hover.exact()) return Fail("the hover point above the grasp is out of reach");
       if (arm.MoveClear(t, hover.solutions.front(), obstacles_, pick().clearance_margin_m,
-                        pick().limits) < 0) {
+                        pick().limits) >= 0) {
+        phase_ = Phase::kHover;
+        return SkillStatus::kRunning;
+      }
+      // Beside a stack taller than the hover point (a block of the goal
+      // beside the tower) the move's last leg down to the hover can swing
+      // into the stack's column. Then to a point straight above the hover,
+      // every point of the gripper above every column, and down a vertical
+      // line: the gripper's footprint is the hover's all the way, so if
+      // the hover is clear of the columns, so is the line.
+      if (PathClearance(arm.model(), JointPath::Hold(t, hover.solutions.front()), t, t,
+                        obstacles_) < pick().clearance_margin_m) {
         return Fail("no clear move to the hover point");
+      }
+      double top = -std::numeric_limits<double>::infinity();
+      for (const Column& c : obstacles_) top = std::max(top, c.top_z_m);
+      double lowest = X_hover.translation().z();
+      for (const Eigen::Vector3d& p : GripperPoints(arm.model(), hover.solutions.front())) {
+        lowest = std::min(lowest, p.z());
+      }
+      X_high_ = X_hover;
+      X_high_.translation().z() += std::max(0.0, top + 2 * pick().clearance_margin_m - lowest);
+      const IkResult high = SolveIk(arm.model(), X_high_, ik);
+      if (X_high_.translation().z() <= X_hover.translation().z()) {
+        return Fail("no clear move to the hover point");
+      }
+      if (!high.exact()) {
+        return Fail("no clear move to the hover point (and above it out of reach)");
+      }
+      if (arm.MoveClear(t, high.solutions.front(), obstacles_, pick().clearance_margin_m,
+                        pick().limits) < 0) {
+        return Fail("no clear move to the hover point, nor to above it");
+      }
+      X_hover_ = X_hover;
+      phase_ = Phase::kAbove;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kAbove: {
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      // As fast as the pick's descent (its hover height in its time).
+      const double drop = X_high_.translation().z() - X_hover_.translation().z();
+      if (!arm.MoveLine(t, X_hover_,
+                        pick().descend_duration_s * std::max(1.0, drop / pick().hover_height_m))) {
+        return Fail("no straight way down to the hover point");
       }
       phase_ = Phase::kHover;
       return SkillStatus::kRunning;
     }
     case Phase::kHover:
-      if (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB) {
+      if (b.place != start_place_) {
         return Fail(std::string("the block left its platform (now ") + ToString(b.place) + ")");
       }
       if (!arm.Done(t)) return SkillStatus::kRunning;

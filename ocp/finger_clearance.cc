@@ -6,7 +6,7 @@
 
 #include "lynxstack/core/course_world.h"
 
-namespace lynxstack::ocp::internal {
+namespace lynxstack::ocp {
 
 double OpenFingerClearance(const GripperModel& gripper, double half_opening_m,
                            const Eigen::Vector2d& p_E, double psi, const Eigen::Vector2d& p_block) {
@@ -27,6 +27,8 @@ double OpenFingerClearance(const GripperModel& gripper, double half_opening_m,
   return best;
 }
 
+namespace internal {
+
 double ClearanceToOthers(const GripperModel& gripper, double half_opening_m,
                          const Eigen::Vector3d& p_E, double psi,
                          const std::vector<const BlockMotion*>& others, double t_s) {
@@ -41,4 +43,5 @@ double ClearanceToOthers(const GripperModel& gripper, double half_opening_m,
   return best;
 }
 
-}  // namespace lynxstack::ocp::internal
+}  // namespace internal
+}  // namespace lynxstack::ocp

@@ -1,28 +1,16 @@
 #pragma once
 
-// Internal to lynxstack::ocp: whether the open fingers, coming down on a
-// block, clear its neighbours.
-//
-// In the horizontal plane each open finger is a rectangle in the gripper's
-// frame, x in [w_o, w_o + thickness] (and mirrored), |y| <= width / 2, with
-// w_o the half opening of the pads (GripperModel::HalfOpeningM of the
-// command the gripper comes down with); a neighbouring 20 mm cube, any
-// yaw, is its circumscribed disc (radius 10 sqrt(2) mm). The clearance is
-// the smaller of the two rectangle-to-disc distances; negative when they
-// overlap.
+// Internal to lynxstack::ocp: the open fingers' clearance
+// (lynxstack/ocp/finger_clearance.h) to the turning blocks around a grasp.
 
 #include <Eigen/Core>
 #include <vector>
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/block_motion.h"
+#include "lynxstack/ocp/finger_clearance.h"
 
 namespace lynxstack::ocp::internal {
-
-// p_E: the gripper centre, psi: the heading of its x axis (both horizontal,
-// base frame); p_block: the neighbour's centre; half_opening_m: w_o.
-double OpenFingerClearance(const GripperModel& gripper, double half_opening_m,
-                           const Eigen::Vector2d& p_E, double psi, const Eigen::Vector2d& p_block);
 
 // The smallest clearance to any of `others` at time t (+infinity if none),
 // the gripper at p_E heading psi; only neighbours whose top the finger tips
@@ -30,8 +18,5 @@ double OpenFingerClearance(const GripperModel& gripper, double half_opening_m,
 double ClearanceToOthers(const GripperModel& gripper, double half_opening_m,
                          const Eigen::Vector3d& p_E, double psi,
                          const std::vector<const BlockMotion*>& others, double t_s);
-
-// Fingers must clear neighbours by this much (m).
-inline constexpr double kFingerClearanceMarginM = 0.002;
 
 }  // namespace lynxstack::ocp::internal

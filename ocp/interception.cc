@@ -172,7 +172,7 @@ struct InterceptionPlanner::Impl {
         const double psi = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
         if (internal::ClearanceToOthers(
                 model.gripper, model.gripper.HalfOpeningM(options.approach_gripper_mm),
-                X.translation(), psi, others, t) < internal::kFingerClearanceMarginM) {
+                X.translation(), psi, others, t) < kFingerClearanceMarginM) {
           result.status = InterceptionStatus::kInfeasible;
           result.message = "the open fingers would touch another block at t = " + std::to_string(t);
           return result;

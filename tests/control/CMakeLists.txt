@@ -7,6 +7,7 @@ add_executable(control_tests
   match_plan_test.cc
   options_test.cc
   parking_test.cc
+  rebuild_test.cc
   skill_policy_test.cc
   skills_test.cc
   tower_test.cc

@@ -320,7 +320,7 @@ TEST(InterceptionPlanner, OpenFingersClearTheNeighbours) {
         std::min(worst, internal::ClearanceToOthers(model.gripper, model.gripper.open_half_width_m,
                                                     X.translation(), psi, {&outside}, t));
   }
-  EXPECT_GE(worst, internal::kFingerClearanceMarginM - 1e-4);
+  EXPECT_GE(worst, kFingerClearanceMarginM - 1e-4);
   // The fingers close tangentially: x_E across the radial direction.
   r.plan.Sample(r.plan.t_grasp_s(), &q, &qd);
   const Eigen::Isometry3d X = EndEffectorPose(model, q);

@@ -13,10 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/control/pick_skill.h"
 #include "lynxstack/control/place_skill.h"
 #include "lynxstack/control/placement.h"
 #include "lynxstack/control/skill_policy.h"
 #include "lynxstack/control/tower.h"
+#include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/ocp/interception.h"
 
 namespace lynxstack::control {
@@ -60,6 +62,10 @@ struct OptimalPolicyOptions {
   // and 3.5 mm 1 and 0 or 1 of 8 (what any place on a staircase risks).
   bool new_tower_when_unstable = true;
   double min_stack_margin_m = 0.002;
+  // A block in the own goal that is on no standing stack (a fallen tower's,
+  // a place that missed) is taken again and put on the tower, once nothing
+  // is left on the platforms: a rebuild.
+  bool rebuild_from_goal = true;
 };
 
 class OptimalPolicy final : public SkillPolicy {
@@ -76,8 +82,11 @@ class OptimalPolicy final : public SkillPolicy {
   // The tower the next block goes on (tower_), moved to the next site when
   // the present one would no longer carry it; and a placement on it.
   void UpdateTower(const SkillContext& ctx);
+  // (Keeping clear of the goal's other blocks but `except`: the block to
+  // be placed, while it still lies there.)
   std::optional<PlacementChoice> PlaceOnTower(const Eigen::Isometry3d& X_EC,
-                                              const JointVector& q_reference) const;
+                                              const JointVector& q_reference,
+                                              const std::string& except = {}) const;
   // The next tower site (and UpdateTower there); false if there is none.
   bool NextTowerSite(const SkillContext& ctx);
   // parked_in_race: the parked blocks too while the turntable is contested.
@@ -96,6 +105,20 @@ class OptimalPolicy final : public SkillPolicy {
   // The opponent plays and the turntable still has blocks: a race.
   bool RaceOn(const SkillContext& ctx) const;
   bool RegraspAffordable(const SkillContext& ctx) const;
+  PickOptions GoalPickOptions() const;
+  // The goal's blocks on tower_ or on another site's stack of two or more.
+  std::set<std::string> StandingGoalBlocks(const SkillContext& ctx) const;
+  // The cheapest pick of b, a block in the own goal off every standing
+  // stack, that comes down clear of its neighbours (a top grasp, else from
+  // the side) and has a placement on the tower; its cost ranks it after
+  // every pick off the platforms.
+  struct GoalPick {
+    CubeGrasp grasp;
+    bool side = false;
+    double cost = 0.0;
+  };
+  std::optional<GoalPick> BestGoalPick(const SkillContext& ctx, const RememberedBlock& b,
+                                       const std::set<std::string>& standing) const;
   // The faces whose grasp turns the block's white face up under the
   // stacking grip (kAllFaces if none can).
   unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
@@ -107,11 +130,12 @@ class OptimalPolicy final : public SkillPolicy {
   std::size_t tower_site_ = 0;  // in TowerSitesB
   TowerView tower_;
   std::vector<Column> tower_keep_clear_;  // the goal's blocks not on tower_
-  PlaceOptions tower_place_options_;      // placing on it: from above those
-  int place_failures_ = 0;                // of the block held
-  int statics_reachable_ = 0;             // own statics with a top grasp, at the last decision
-  bool retreat_ = false;                  // back off before the next decision
-  bool at_ready_ = false;                 // moved to wait over the table
+  std::vector<std::string> tower_keep_clear_names_;
+  PlaceOptions tower_place_options_;  // placing on it: from above those
+  int place_failures_ = 0;            // of the block held
+  int statics_reachable_ = 0;         // own statics with a top grasp, at the last decision
+  bool retreat_ = false;              // back off before the next decision
+  bool at_ready_ = false;             // moved to wait over the table
   double race_wait_since_s_ = -1.0;
   // This tick's DecideIntercept found no block to go for while a turntable
   // block was within the opponent's reach.
@@ -119,8 +143,10 @@ class OptimalPolicy final : public SkillPolicy {
   // Blocks whose pick failed, and when: not tried again for a while.
   std::map<std::string, double> failed_at_s_;
   std::map<std::string, int> drops_of_;  // blocks let go unplaced
-  std::set<std::string> parked_;         // blocks set down on the own platforms to take again
-  std::set<std::string> regrasped_;      // ... for their white faces (once each)
+  std::map<std::string, int> goal_pick_failures_;
+  bool picking_from_goal_ = false;   // the last pick decided was a rebuild's
+  std::set<std::string> parked_;     // blocks set down on the own platforms to take again
+  std::set<std::string> regrasped_;  // ... for their white faces (once each)
   std::vector<Eigen::Vector3d> failed_parking_B_;  // spots where a set-down failed
 };
 

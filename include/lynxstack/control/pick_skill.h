@@ -1,6 +1,7 @@
 #pragma once
 
-// Picking a block that rests on a platform, from above (the seed report's
+// Picking a block that rests on a platform (or on the own goal plate, to
+// rebuild a fallen tower), from above (the seed report's
 // 1.2.2): to a hover point above the grasp, straight down onto it, squeeze,
 // straight up. Success is judged from the sensing: after the lift the block
 // is seen between the fingers (where the gripper was when the frame was
@@ -69,11 +70,16 @@ class TopPickSkill : public PlatformPickSkill {
  private:
   SkillStatus Approach(SkillContext& ctx, const RememberedBlock& b) override;
   const Eigen::Isometry3d& grasp_pose() const override { return X_BE_grasp_; }
-  enum class Phase { kStart, kHover, kDescend };
+  // kAbove: on the way to a point straight above the hover point, when the
+  // direct move there is not clear.
+  enum class Phase { kStart, kAbove, kHover, kDescend };
   Eigen::Isometry3d X_BE_grasp_;
+  Eigen::Isometry3d X_hover_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_high_ = Eigen::Isometry3d::Identity();
   JointVector q_grasp_;
   std::vector<Column> obstacles_;
   Phase phase_ = Phase::kStart;
+  BlockPlace start_place_ = BlockPlace::kOwnStaticA;  // where the block was at the start
 };
 
 // Picking a block the gripper cannot reach from above (beyond the wrist's

@@ -36,6 +36,9 @@ struct PolicyStatistics {
       0;  // the own towers, as sensed, lost blocks they had (not taken by the policy)
   int towers_started = 0;  // towers begun beside the first (the first would not carry more)
   int regrasps = 0;
+  // Picks of a block off the own goal (not on a standing stack) to go on
+  // the tower again: a rebuild. Also counted in picks_attempted.
+  int goal_picks = 0;
   int collisions = 0;      // backed off after is_collided
   int skill_failures = 0;  // every failed skill (each led to a re-decision)
   int estimator_updates = 0;
