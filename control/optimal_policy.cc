@@ -197,10 +197,19 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
     }
     // A turntable block that would go on the tower with its white face down
     // or sideways is set down with the face turned (and taken again) when
-    // the clock allows: the report's 3.1.2, Team 8's regrasps. (A static's
-    // face is worth a point, not three: not worth the time.)
-    if (held != nullptr && held->kind == BlockKind::kDynamic && !regrasped_.count(held->name) &&
-        RegraspAffordable(ctx)) {
+    // the clock allows: the report's 3.1.2, Team 8's regrasps. A static's
+    // too (a point, not three) if the clock also allows a regrasp for every
+    // turntable block still to come: alone the last block is placed at
+    // about 35 s, and on tuning seeds 1001-1020 statics ended white face up
+    // 29 times in 80 (turntable blocks 83 in 100). Not a static taken from
+    // the side (beyond a top grasp's reach, a set-down there and a second
+    // pick are at the edge of the reach: tuning seed 1029 dropped one).
+    const bool regrasp_kind =
+        held != nullptr &&
+        (held->kind == BlockKind::kDynamic ||
+         (options_.regrasp_statics && held->kind == BlockKind::kStatic && !held_from_side_ &&
+          RegraspAffordable(ctx, options_.regrasp_s * double(TurntableBlocksLeft(ctx)))));
+    if (regrasp_kind && !regrasped_.count(held->name) && RegraspAffordable(ctx)) {
       const std::optional<PlacementChoice> place =
           PlaceOnTower(holding_->X_EC, ctx.arm.ReferenceQ(ctx.obs.t_s));
       if (place && !place->white_up) {
@@ -337,8 +346,14 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
     go.q_reference = q_ref;
     Eigen::Isometry3d X_BC = b.X_BC;
     X_BC.translation() = b.p_B_mean;
-    const std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model(), X_BC, go);
-    const double later = parked ? 50.0 : 0.0;  // statics first
+    // Top grasps whose lift ends within reach (at the edge of the reach a
+    // grasp can be, its lift not: tuning seed 11 tried one 6 times).
+    std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model(), X_BC, go);
+    grasps.erase(std::remove_if(grasps.begin(), grasps.end(),
+                                [&](const CubeGrasp& g) { return !LiftReachable(g.X_BE, g.q); }),
+                 grasps.end());
+    // Statics first (a static set down for its face is one of them).
+    const double later = parked && b.kind == BlockKind::kDynamic ? 50.0 : 0.0;
     if (grasps.empty()) {
       // Beyond a top grasp: from the side, if that and its way-points reach.
       SidePickSkill side(b.name, b.p_B_mean, {});
@@ -363,7 +378,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
       }
       continue;
     }
-    if (!parked) ++statics_reachable_;
+    if (!parked || b.kind == BlockKind::kStatic) ++statics_reachable_;
     bool placeable = false;
     for (const CubeGrasp& g : grasps) {
       const Eigen::Isometry3d X_EC(g.X_BE.inverse() * X_BC);
@@ -392,6 +407,15 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
   }
   return std::make_unique<TopPickSkill>(best.block->name, best.grasp.X_BE, best.grasp.q,
                                         Obstacles(ctx.memory, best.block->name), po);
+}
+
+bool OptimalPolicy::LiftReachable(const Eigen::Isometry3d& X_BE_grasp,
+                                  const JointVector& q_grasp) const {
+  Eigen::Isometry3d X_lift = X_BE_grasp;
+  X_lift.translation().z() += PickOptions{}.lift_height_m;
+  IkOptions ik;
+  ik.q_reference = q_grasp;
+  return SolveIk(model(), X_lift, ik).exact();
 }
 
 PickOptions OptimalPolicy::GoalPickOptions() const {
@@ -482,11 +506,17 @@ std::optional<OptimalPolicy::GoalPick> OptimalPolicy::BestGoalPick(
                   120.0 + (place->white_up ? 0.0 : 10.0) + (at.solutions.front() - q_ref).norm()};
 }
 
-bool OptimalPolicy::RegraspAffordable(const SkillContext& ctx) const {
+int OptimalPolicy::TurntableBlocksLeft(const SkillContext& ctx) const {
+  int n = 0;
+  for (const RememberedBlock& b : ctx.memory.blocks()) n += b.place == BlockPlace::kTurntable;
+  return n;
+}
+
+bool OptimalPolicy::RegraspAffordable(const SkillContext& ctx, double reserve_s) const {
   if (!options_.regrasp_for_white || RaceOn(ctx)) return false;
   // The work left (each block not yet on the tower, this one included) and
   // a regrasp, within the time left less a margin.
-  double work = options_.regrasp_s;
+  double work = options_.regrasp_s + reserve_s;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
     if (b.place == BlockPlace::kTurntable) work += options_.dynamic_cycle_s;
     const bool mine = (b.kind == BlockKind::kStatic && b.owner == team()) || parked_.count(b.name);
@@ -507,9 +537,12 @@ bool OptimalPolicy::RaceOn(const SkillContext& ctx) const {
 }
 
 std::unique_ptr<Skill> OptimalPolicy::DecidePark(SkillContext& ctx, bool white_side_only) {
-  const std::optional<ParkingChoice> spot =
-      ChooseParking(model(), holding_->X_EC, ctx.memory, holding_->name,
-                    ctx.arm.ReferenceQ(ctx.obs.t_s), place_options_, failed_parking_B_);
+  // A regrasp's set-down is a choice, not a race's: 15 mm inside the plate's
+  // edges, not 5 (tuning seed 1029: a static set down 4 mm inside, pushed
+  // off by the fingers coming down to take it again).
+  const std::optional<ParkingChoice> spot = ChooseParking(
+      model(), holding_->X_EC, ctx.memory, holding_->name, ctx.arm.ReferenceQ(ctx.obs.t_s),
+      place_options_, failed_parking_B_, white_side_only ? 0.015 : 0.005);
   if (!spot || (white_side_only && !spot->white_side)) return nullptr;
   PlaceOptions po = place_options_;
   po.expected_place =
@@ -590,6 +623,7 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
   if (auto* pick = dynamic_cast<PlatformPickSkill*>(&skill)) {
     if (status == SkillStatus::kSucceeded) {
       holding_ = pick->held();
+      held_from_side_ = dynamic_cast<SidePickSkill*>(&skill) != nullptr;
     } else {
       if (picking_from_goal_) ++goal_pick_failures_[skill.target()];
       failed_at_s_[skill.target()] = t;
@@ -600,6 +634,7 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
   if (auto* intercept = dynamic_cast<InterceptSkill*>(&skill)) {
     if (status == SkillStatus::kSucceeded) {
       holding_ = intercept->held();
+      held_from_side_ = false;
     } else {
       failed_at_s_[intercept->target()] = t;
       ctx.arm.set_gripper_mm(30.0);

@@ -18,11 +18,13 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
                                            const BlockMemory& memory, const std::string& block,
                                            const JointVector& q_reference,
                                            const PlaceOptions& place,
-                                           const std::vector<Eigen::Vector3d>& avoid_B) {
+                                           const std::vector<Eigen::Vector3d>& avoid_B,
+                                           double inside_edge_m) {
   constexpr double kFreeRadiusM = 0.035;
   constexpr double kStepM = 0.01;
   constexpr double kAvoidRadiusM = 0.02;
-  const double half = 0.5 * course::kPlatformSizeM - 0.015;  // the block and 5 mm inside the edge
+  // The block and inside_edge_m inside the plate's edge.
+  const double half = 0.5 * (course::kPlatformSizeM - course::kBlockEdgeM) - inside_edge_m;
   std::optional<ParkingChoice> best;
   double best_cost = std::numeric_limits<double>::infinity();
   IkOptions ik;
@@ -97,9 +99,11 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
           if (std::isfinite(white)) {
             const Eigen::Isometry3d X_grasp =
                 MakePose(TopGraspRotation(TopGraspYawForWhiteOnTop(white)), p);
-            Eigen::Isometry3d X_hover = X_grasp;
+            Eigen::Isometry3d X_hover = X_grasp, X_lift = X_grasp;
             X_hover.translation().z() += PickOptions{}.hover_height_m;
-            repick = SolveIk(model, X_grasp, ik).exact() && SolveIk(model, X_hover, ik).exact();
+            X_lift.translation().z() += PickOptions{}.lift_height_m;
+            repick = SolveIk(model, X_grasp, ik).exact() && SolveIk(model, X_hover, ik).exact() &&
+                     SolveIk(model, X_lift, ik).exact();
           }
           const double cost = (repick ? 0.0 : 100.0) + (at.solutions.front() - q_reference).norm();
           if (cost < best_cost) {

@@ -49,6 +49,9 @@ struct OptimalPolicyOptions {
   // Regrasps for white faces when the clock allows: a set-down and a pick
   // take about this long; the rest of the work must still fit with margin.
   bool regrasp_for_white = true;
+  // Statics too (a point each), when a regrasp for every turntable block
+  // still to come fits as well.
+  bool regrasp_statics = true;
   double regrasp_s = 3.0;
   double regrasp_margin_s = 5.0;
   // Turntable blocks first while the tracker has no estimate yet: wait over
@@ -104,8 +107,12 @@ class OptimalPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> DecidePark(SkillContext& ctx, bool white_side_only = false);
   // The opponent plays and the turntable still has blocks: a race.
   bool RaceOn(const SkillContext& ctx) const;
-  bool RegraspAffordable(const SkillContext& ctx) const;
+  // ... with reserve_s of the time left kept for other work.
+  bool RegraspAffordable(const SkillContext& ctx, double reserve_s = 0.0) const;
+  int TurntableBlocksLeft(const SkillContext& ctx) const;
   PickOptions GoalPickOptions() const;
+  // Whether the end of a top pick's straight lift from the grasp is in reach.
+  bool LiftReachable(const Eigen::Isometry3d& X_BE_grasp, const JointVector& q_grasp) const;
   // The goal's blocks on tower_ or on another site's stack of two or more.
   std::set<std::string> StandingGoalBlocks(const SkillContext& ctx) const;
   // The cheapest pick of b, a block in the own goal off every standing
@@ -127,7 +134,8 @@ class OptimalPolicy final : public SkillPolicy {
   PlaceOptions place_options_;
   std::unique_ptr<ocp::InterceptionPlanner> planner_;
   std::optional<HeldBlock> holding_;
-  std::size_t tower_site_ = 0;  // in TowerSitesB
+  bool held_from_side_ = false;  // holding_ came from a side pick
+  std::size_t tower_site_ = 0;   // in TowerSitesB
   TowerView tower_;
   std::vector<Column> tower_keep_clear_;  // the goal's blocks not on tower_
   std::vector<std::string> tower_keep_clear_names_;

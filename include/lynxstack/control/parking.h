@@ -32,18 +32,20 @@ struct ParkingChoice {
   bool white_side = false;  // its white face on a side once down
 };
 
-// A free spot on the own static platforms (35 mm from every block seen
+// A free spot on the own static platforms (the block inside_edge_m or more
+// inside the plate's edges; 35 mm from every block seen
 // there, and out of the side-pick sweep, InSidePickSweep, of every own
 // static that a top grasp does not reach, or would not 1 cm further out),
 // 20 mm from every spot in avoid_B (where set-downs failed), reachable
 // with the put-down grip and its approach point, clear of the plate, and
-// from which a top grasp with +y_E at the white face (and its hover)
+// from which a top grasp with +y_E at the white face (its hover and lift)
 // reaches the block again; white-side outcomes first, then the nearest
 // configuration. nullopt if none.
 std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::Isometry3d& X_EC,
                                            const BlockMemory& memory, const std::string& block,
                                            const JointVector& q_reference,
                                            const PlaceOptions& place,
-                                           const std::vector<Eigen::Vector3d>& avoid_B = {});
+                                           const std::vector<Eigen::Vector3d>& avoid_B = {},
+                                           double inside_edge_m = 0.005);
 
 }  // namespace lynxstack::control
