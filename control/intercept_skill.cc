@@ -142,6 +142,11 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
           options_.opponent_clearance_m) {
         return Fail("the opponent's hand is coming down at the grasp");
       }
+      if (ctx.opponent.active() && (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() <
+                                       options_.opponent_race_m) {
+        race_refused_ = true;
+        return Fail("the opponent's gripper is at the grasp (a race not to run)");
+      }
       ++ctx.stats.interceptions_attempted;
       phase_ = Phase::kApproach;
       return SkillStatus::kRunning;

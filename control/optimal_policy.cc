@@ -579,6 +579,14 @@ unsigned OptimalPolicy::WhiteFaceMask(const SkillContext& ctx, const std::string
   return 1u << unsigned(((k % 4) + 4) % 4);
 }
 
+bool OptimalPolicy::Contested(const SkillContext& ctx, const RememberedBlock& b) const {
+  const Eigen::Vector3d& p = b.X_BC.translation();
+  return ctx.opponent.ReachDistanceTo(p, options_.opponent_reach_z_m) <
+             options_.opponent_clearance_m ||
+         (ctx.opponent.active() &&
+          (ctx.opponent.gripper_B() - p).head<2>().norm() < options_.opponent_race_m);
+}
+
 std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
   if (!ctx.tracker.has_estimate() || options_.blocks == BlockSet::kStaticOnly) return nullptr;
   // The tracked blocks on the table, the opponent's arm clear of them, the
@@ -590,10 +598,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     if (b == nullptr || b->place != BlockPlace::kTurntable) continue;
     const auto failed = failed_at_s_.find(b->name);
     if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) continue;
-    if (ctx.opponent.ReachDistanceTo(b->X_BC.translation(), options_.opponent_reach_z_m) <
-        options_.opponent_clearance_m) {
-      continue;
-    }
+    if (Contested(ctx, *b)) continue;
     candidates.push_back(b);
   }
   // Nothing to go for while the other arm is at the table: yielding to it
@@ -601,9 +606,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
   // have failed a plan a moment ago, and be skipped for that).
   for (const RememberedBlock& b : ctx.memory.blocks()) {
     if (!candidates.empty() || yielding_) break;
-    yielding_ = b.place == BlockPlace::kTurntable &&
-                ctx.opponent.ReachDistanceTo(b.X_BC.translation(), options_.opponent_reach_z_m) <
-                    options_.opponent_clearance_m;
+    yielding_ = b.place == BlockPlace::kTurntable && Contested(ctx, b);
   }
   std::sort(
       candidates.begin(), candidates.end(), [](const RememberedBlock* a, const RememberedBlock* b) {
@@ -613,6 +616,7 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     InterceptOptions io;
     io.squeeze_mm = options_.squeeze_mm;
     io.open_mm = options_.intercept_open_mm;
+    io.opponent_race_m = options_.opponent_race_m;
     return std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io);
   }
   return nullptr;
@@ -636,7 +640,9 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
       holding_ = intercept->held();
       held_from_side_ = false;
     } else {
-      failed_at_s_[intercept->target()] = t;
+      // A race refused is no failure of the block: soon again.
+      failed_at_s_[intercept->target()] =
+          intercept->race_refused() ? t - kRetryAfterS + options_.race_retry_s : t;
       ctx.arm.set_gripper_mm(30.0);
       retreat_ = intercept->backed_off();
     }

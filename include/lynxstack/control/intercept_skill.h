@@ -41,6 +41,12 @@ struct InterceptOptions {
   double opponent_reach_z_m = 0.16;
   double opponent_abort_m = 0.06;
   double opponent_contact_m = 0.15;  // is_collided() with the opponent this near
+  // A race not to run: no approach starts while the opponent's gripper is
+  // this close (horizontally) to the planned grasp. Measured at the start
+  // of 238 approaches against the seed policy (tuning seeds 1-30, exact
+  // sensing, both colours): with its gripper within 5 cm of the grasp 5 %
+  // were lifted, 5 to 8 cm 42 %, beyond 8 cm 94 %.
+  double opponent_race_m = 0.08;
   // A gripper lower than this goes up to it before the cold plan.
   double lift_first_z_m = 0.11;
 };
@@ -59,6 +65,8 @@ class InterceptSkill : public Skill {
   int replans() const { return replans_; }
   // Whether it gave up for the opponent or a collision (then retreat).
   bool backed_off() const { return backed_off_; }
+  // Whether it did not start: the opponent's gripper at the grasp.
+  bool race_refused() const { return race_refused_; }
   // The planned grasp time (zero before a plan) and the block's predicted
   // centre then (base frame), for overlays.
   double t_grasp_s() const { return plan_.t_grasp_s(); }
@@ -86,6 +94,7 @@ class InterceptSkill : public Skill {
   double last_plan_s_ = -1e9;
   int replans_ = 0;
   bool backed_off_ = false;
+  bool race_refused_ = false;
   bool lifted_first_ = false;
   double phase_end_s_ = 0.0;
   HeldBlock held_;

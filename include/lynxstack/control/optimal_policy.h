@@ -40,6 +40,10 @@ struct OptimalPolicyOptions {
   // down (below opponent_reach_z_m) within this of it, horizontally.
   double opponent_clearance_m = 0.10;
   double opponent_reach_z_m = 0.16;
+  // ... and while the opponent's gripper is within this of it horizontally
+  // (InterceptOptions::opponent_race_m, which says what it was measured on).
+  double opponent_race_m = 0.08;
+  double race_retry_s = 0.5;                 // a block refused so is tried again after this
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;             // the first decision waits this long
   // While the opponent races for the turntable's blocks, set the ones taken
@@ -101,6 +105,9 @@ class OptimalPolicy final : public SkillPolicy {
                                             bool* no_placement);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
+  // A turntable block the opponent is at: its hand coming down within
+  // opponent_clearance_m, or its gripper within opponent_race_m.
+  bool Contested(const SkillContext& ctx, const RememberedBlock& b) const;
   std::unique_ptr<Skill> MoveToReady(SkillContext& ctx);
   // A set-down on the own platforms; white_side_only: only where the block
   // can be taken again to go on the tower white face up (a regrasp).
