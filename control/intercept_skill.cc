@@ -137,6 +137,16 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
           }
         }
       }
+      // An approach the opponent's arm is already at would be abandoned at
+      // its first tick: not worth a cold plan (against the rammer, 60 of 74
+      // plans of tuning seed 7 failed, 166 ms each at the median).
+      {
+        const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
+        if (ctx.opponent.DistanceTo(p_E) < options_.opponent_abort_m) {
+          backed_off_ = true;
+          return Fail("the opponent's arm is at the gripper");
+        }
+      }
       if (!Solve(ctx, /*warm=*/false, &why)) return Fail(why);
       if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
           options_.opponent_clearance_m) {

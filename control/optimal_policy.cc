@@ -640,9 +640,17 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
       holding_ = intercept->held();
       held_from_side_ = false;
     } else {
-      // A race refused is no failure of the block: soon again.
-      failed_at_s_[intercept->target()] =
-          intercept->race_refused() ? t - kRetryAfterS + options_.race_retry_s : t;
+      // A race refused is no failure of the block: soon again. A block
+      // whose plans keep failing is tried ever less often, 3, 6, then 12 s
+      // after (against the rammer blocks it knocked about failed 60 plans
+      // of 74 in tuning seed 7, 166 ms each at the median).
+      const bool plan_failed = intercept->failure().rfind("interception plan:", 0) == 0;
+      int& in_a_row = plan_failures_in_a_row_[intercept->target()];
+      in_a_row = plan_failed ? in_a_row + 1 : 0;
+      const double wait_s = kRetryAfterS * double(1 << std::min(2, std::max(0, in_a_row - 1)));
+      failed_at_s_[intercept->target()] = intercept->race_refused()
+                                              ? t - kRetryAfterS + options_.race_retry_s
+                                              : t + wait_s - kRetryAfterS;
       ctx.arm.set_gripper_mm(30.0);
       retreat_ = intercept->backed_off();
     }
