@@ -394,11 +394,9 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
   PickOptions po;
   po.squeeze_mm = options_.squeeze_mm;
   holding_.reset();
-  picking_from_goal_ = best.block->place == BlockPlace::kOwnGoal;
-  if (picking_from_goal_) {
-    ++stats().goal_picks;
-    if (!best.side) po = GoalPickOptions();
-  }
+  // (Counted when it ends: Decide may run an interception instead.)
+  goal_pick_target_ = best.block->place == BlockPlace::kOwnGoal ? best.block->name : "";
+  if (!goal_pick_target_.empty() && !best.side) po = GoalPickOptions();
   if (best.side) {
     SidePickOptions so;
     so.pick = po;
@@ -625,11 +623,13 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
 void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   if (auto* pick = dynamic_cast<PlatformPickSkill*>(&skill)) {
+    const bool from_goal = !goal_pick_target_.empty() && skill.target() == goal_pick_target_;
+    stats().goal_picks += from_goal ? 1 : 0;
     if (status == SkillStatus::kSucceeded) {
       holding_ = pick->held();
       held_from_side_ = dynamic_cast<SidePickSkill*>(&skill) != nullptr;
     } else {
-      if (picking_from_goal_) ++goal_pick_failures_[skill.target()];
+      if (from_goal) ++goal_pick_failures_[skill.target()];
       failed_at_s_[skill.target()] = t;
       ctx.arm.set_gripper_mm(30.0);
     }

@@ -160,7 +160,7 @@ class OptimalPolicy final : public SkillPolicy {
   std::map<std::string, int> drops_of_;  // blocks let go unplaced
   std::map<std::string, int> goal_pick_failures_;
   std::map<std::string, int> plan_failures_in_a_row_;  // interception plans, per block
-  bool picking_from_goal_ = false;                     // the last pick decided was a rebuild's
+  std::string goal_pick_target_;     // the block of the last pick decided, if a rebuild's
   std::set<std::string> parked_;     // blocks set down on the own platforms to take again
   std::set<std::string> regrasped_;  // ... for their white faces (once each)
   std::vector<Eigen::Vector3d> failed_parking_B_;  // spots where a set-down failed
