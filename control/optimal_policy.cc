@@ -37,6 +37,19 @@ std::vector<Column> Obstacles(const BlockMemory& memory, const std::string& exce
   return columns;
 }
 
+// Whether a top pick's straight lift from the grasp X_BE (configuration
+// q_grasp) ends within reach: at the edge of the reach a grasp can be, its
+// lift not (the goal's far half gripper down; tuning seed 11 tried such a
+// static 6 times).
+bool LiftEndReachable(const LynxModel& model, const Eigen::Isometry3d& X_BE,
+                      const JointVector& q_grasp, double lift_height_m) {
+  Eigen::Isometry3d X_lift = X_BE;
+  X_lift.translation().z() += lift_height_m;
+  IkOptions ik;
+  ik.q_reference = q_grasp;
+  return SolveIk(model, X_lift, ik).exact();
+}
+
 // Whether no block lies on the resting block b or leans on it: no centre
 // within an edge and a half horizontally and more than half an edge higher.
 bool NothingOn(const BlockMemory& memory, const RememberedBlock& b) {
@@ -99,10 +112,7 @@ bool TopGraspClear(const LynxModel& model, const BlockMemory& memory, const Reme
       !above(hover.solutions.front(), Obstacles(memory, b.name), pick.clearance_margin_m)) {
     return false;
   }
-  // The lift's end within reach (the goal's far half is not, gripper down).
-  Eigen::Isometry3d X_lift = X_BE;
-  X_lift.translation().z() += pick.lift_height_m;
-  return SolveIk(model, X_lift, ik).exact();
+  return LiftEndReachable(model, X_BE, q_grasp, pick.lift_height_m);
 }
 
 }  // namespace
@@ -350,7 +360,10 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
     // grasp can be, its lift not: tuning seed 11 tried one 6 times).
     std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model(), X_BC, go);
     grasps.erase(std::remove_if(grasps.begin(), grasps.end(),
-                                [&](const CubeGrasp& g) { return !LiftReachable(g.X_BE, g.q); }),
+                                [&](const CubeGrasp& g) {
+                                  return !LiftEndReachable(model(), g.X_BE, g.q,
+                                                           PickOptions{}.lift_height_m);
+                                }),
                  grasps.end());
     // Statics first (a static set down for its face is one of them).
     const double later = parked && b.kind == BlockKind::kDynamic ? 50.0 : 0.0;
@@ -405,15 +418,6 @@ std::unique_ptr<Skill> OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool
   }
   return std::make_unique<TopPickSkill>(best.block->name, best.grasp.X_BE, best.grasp.q,
                                         Obstacles(ctx.memory, best.block->name), po);
-}
-
-bool OptimalPolicy::LiftReachable(const Eigen::Isometry3d& X_BE_grasp,
-                                  const JointVector& q_grasp) const {
-  Eigen::Isometry3d X_lift = X_BE_grasp;
-  X_lift.translation().z() += PickOptions{}.lift_height_m;
-  IkOptions ik;
-  ik.q_reference = q_grasp;
-  return SolveIk(model(), X_lift, ik).exact();
 }
 
 PickOptions OptimalPolicy::GoalPickOptions() const {

@@ -26,6 +26,16 @@ SyntheticLogSpec Table(double omega) {
   return spec;
 }
 
+// One block on a table turning at omega, picked up at removal_time_s.
+SyntheticLogSpec OneBlockLeaving(double omega, double removal_time_s, double duration_s) {
+  SyntheticLogSpec spec = Table(omega);
+  spec.truth.tracks.resize(1);
+  spec.removed_track = 0;
+  spec.removal_time_s = removal_time_s;
+  spec.duration_s = duration_s;
+  return spec;
+}
+
 // Feeds a log to the tracker in 20 ms ticks, as the control loop would.
 template <typename OnTick>
 void Replay(const SyntheticLog& log, TurntableTracker& tracker, OnTick on_tick) {
@@ -100,11 +110,7 @@ TEST(TurntableTracker, GatesOutliersAndDropsABlockThatLeaves) {
 // rate and centre the table had. No tracked block in the window must not
 // stop the tracker for good.
 TEST(TurntableTracker, AdoptsABlockAfterTheLastOneLeft) {
-  SyntheticLogSpec before = Table(0.6);
-  before.truth.tracks.resize(1);
-  before.removed_track = 0;
-  before.removal_time_s = 3.0;
-  before.duration_s = 4.5;
+  const SyntheticLogSpec before = OneBlockLeaving(0.6, 3.0, 4.5);
   SyntheticLogSpec after = Table(0.6);
   after.truth.tracks = {after.truth.tracks[1]};
   after.t_start_s = 5.0;
@@ -141,12 +147,8 @@ TEST(TurntableTracker, AdoptsABlockAfterTheLastOneLeft) {
 // left the tracker must hold the rate it had before the grip, with a
 // finite standard deviation that covers its error.
 TEST(TurntableTracker, HoldsTheLastGoodRateWhenTheLastBlockLeaves) {
-  SyntheticLogSpec spec = Table(0.5);
-  spec.truth.tracks.resize(1);
-  spec.removed_track = 0;
-  spec.removal_time_s = 4.0;
+  SyntheticLogSpec spec = OneBlockLeaving(0.5, 4.0, 6.0);
   spec.removal_drag_s = 0.4;
-  spec.duration_s = 6.0;
   const SyntheticLog log = MakeSyntheticLog(spec, 6);
   TurntableTracker tracker;
   double worst_dragged = 0.0, std_before = 0.0;

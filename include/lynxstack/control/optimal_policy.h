@@ -118,8 +118,6 @@ class OptimalPolicy final : public SkillPolicy {
   bool RegraspAffordable(const SkillContext& ctx, double reserve_s = 0.0) const;
   int TurntableBlocksLeft(const SkillContext& ctx) const;
   PickOptions GoalPickOptions() const;
-  // Whether the end of a top pick's straight lift from the grasp is in reach.
-  bool LiftReachable(const Eigen::Isometry3d& X_BE_grasp, const JointVector& q_grasp) const;
   // The goal's blocks on tower_ or on another site's stack of two or more.
   std::set<std::string> StandingGoalBlocks(const SkillContext& ctx) const;
   // The cheapest pick of b, a block in the own goal off every standing
