@@ -102,7 +102,7 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
             window_.erase(std::remove_if(window_.begin(), window_.end(),
                                          [&s](const BlockSample& w) { return w.name == s.name; }),
                           window_.end());
-            if (estimate_.tracks.empty()) HoldRateFrom(onset_s - options_.window_s);
+            RollBackTo(onset_s - options_.window_s);
           }
           continue;
         }
@@ -175,23 +175,34 @@ void TurntableTracker::Remember(double newest_t_s) {
   if (covariance_.rows() < globals || !covariance_.allFinite()) return;
   history_.push_back({newest_t_s, estimate_.omega_rad_per_s, estimate_.center_m, estimate_.height_m,
                       covariance_.topLeftCorner(globals, globals)});
-  // HoldRateFrom looks back a window before a reject run that began at
+  // RollBackTo looks back a window before a reject run that began at
   // most a window ago: three windows of snapshots cover it.
   while (history_.size() > 1 && history_.front().newest_t_s < newest_t_s - 3 * options_.window_s) {
     history_.pop_front();
   }
 }
 
-void TurntableTracker::HoldRateFrom(double t_s) {
+void TurntableTracker::RollBackTo(double t_s) {
   if (history_.empty()) return;  // nothing better than what is there
   auto it = std::find_if(history_.rbegin(), history_.rend(),
                          [t_s](const RateSnapshot& r) { return r.newest_t_s <= t_s; });
-  const RateSnapshot& held = it != history_.rend() ? *it : history_.front();
+  if (it == history_.rend()) it = std::prev(history_.rend());  // the oldest
+  const RateSnapshot& held = *it;
   estimate_.omega_rad_per_s = held.omega_rad_per_s;
   estimate_.center_m = held.center_m;
   estimate_.height_m = held.height_m;
-  covariance_ = held.covariance;
-  stats_.rate_held_from_s = held.newest_t_s;
+  if (estimate_.tracks.empty()) {
+    // Nothing to solve until a block is adopted: the held covariance is
+    // the estimate's. (With tracks left, the solve that follows
+    // recomputes it for them.)
+    covariance_ = held.covariance;
+    stats_.rate_held_from_s = held.newest_t_s;
+  }
+  // The snapshots after it saw the departing block: a later roll-back must
+  // not land on one (seed 1 against seed: one block dragged the rate to
+  // 0.468 before its drop, and the last block's drop a second later held
+  // that).
+  history_.erase(it.base(), history_.end());
 }
 
 int TurntableTracker::AdoptNewBlocks() {

@@ -16,11 +16,12 @@
 //
 // A block lifted off drags the fit with it before the gate sees it leave
 // (gripped, it slows with the fingers while one warm step a tick follows
-// it). With other blocks tracked their samples pull the rate back; when the
-// last tracked block is dropped there are none, so the tracker holds the
-// rate, centre and height, and their covariance, it had one window before
-// that block's first rejected sample: an estimate none of whose samples saw
-// the departure. Blocks seen riding the table later are adopted under it.
+// it). So when a track is dropped the rate, centre and height go back to
+// what they were one window before that block's first rejected sample (an
+// estimate none of whose samples saw the departure), and the snapshots
+// since are forgotten. With other blocks tracked the solves go on from
+// there; with none left, that estimate and its covariance are held, and
+// blocks seen riding the table later are adopted under it.
 //
 // Never throws: statuses say what happened; on a failed solve the previous
 // estimate is kept.
@@ -110,7 +111,9 @@ class TurntableTracker {
   void ComputeCovariance();
   // The rate, centre and height with their covariance as estimated from
   // samples no newer than t_s (the oldest kept if none is that old).
-  void HoldRateFrom(double t_s);
+  // Sets them (and, with no track left, holds them: rate_held_from_s) and
+  // forgets the later snapshots.
+  void RollBackTo(double t_s);
   // Adds the present estimate to history_ (if its covariance is finite).
   void Remember(double newest_t_s);
 
@@ -121,7 +124,9 @@ class TurntableTracker {
     double omega_rad_per_s = 0.0;
     Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
     double height_m = 0.0;
-    Eigen::MatrixXd covariance;  // of the global parameters (cramer_rao.h order)
+    // Of the global parameters (cramer_rao.h order: 4, or 2 with a fixed
+    // centre); at most 4 x 4, so kept without a heap allocation per update.
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4> covariance;
   };
 
   TrackerOptions options_;
