@@ -13,6 +13,8 @@ lynxstack_add_module(NAME control
     pick_skill.cc
     place_skill.cc
     intercept_skill.cc
+    nudge.cc
+    nudge_skill.cc
     retreat_skill.cc
     move_skill.cc
     turntable_prediction.cc

@@ -25,6 +25,20 @@ constexpr double kLiftPullsM[] = {0.0, 0.02, 0.04};
 
 }  // namespace
 
+bool LiftAboveFirst(ArmMotion& arm, double t_s, double min_z_m, double duration_s) {
+  const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t_s));
+  if (X.translation().z() >= min_z_m) return false;
+  const Eigen::Vector3d back =
+      -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+  for (const double pull : {0.0, 0.03, 0.06}) {
+    Eigen::Isometry3d X_up = X;
+    X_up.translation().z() = min_z_m + 0.01;
+    X_up.translation() += pull * back;
+    if (arm.MoveLine(t_s, X_up, duration_s)) return true;
+  }
+  return false;
+}
+
 Eigen::Isometry3d InterceptSkill::LiftTarget(const LynxModel& model, const JointVector& q_end,
                                              double pull_m) const {
   Eigen::Isometry3d X = EndEffectorPose(model, q_end);
@@ -122,19 +136,11 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       // cannot climb over it (ocp/interception.h), and Ipopt spends its
       // iterations finding that out. A low start goes up first (straight up,
       // or up and towards the base), once.
-      const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t));
-      if (!lifted_first_ && X.translation().z() < options_.lift_first_z_m) {
+      if (!lifted_first_) {
         lifted_first_ = true;
-        const Eigen::Vector3d back =
-            -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
-        for (const double pull : {0.0, 0.03, 0.06}) {
-          Eigen::Isometry3d X_up = X;
-          X_up.translation().z() = options_.lift_first_z_m + 0.01;
-          X_up.translation() += pull * back;
-          if (arm.MoveLine(t, X_up, options_.lift_duration_s)) {
-            phase_ = Phase::kLiftFirst;
-            return SkillStatus::kRunning;
-          }
+        if (LiftAboveFirst(arm, t, options_.lift_first_z_m, options_.lift_duration_s)) {
+          phase_ = Phase::kLiftFirst;
+          return SkillStatus::kRunning;
         }
       }
       // An approach the opponent's arm is already at would be abandoned at

@@ -589,18 +589,44 @@ bool OptimalPolicy::Contested(const SkillContext& ctx, const RememberedBlock& b)
           (ctx.opponent.gripper_B() - p).head<2>().norm() < options_.opponent_race_m);
 }
 
+std::vector<TableBlock> OptimalPolicy::UntrackedTableBlocks(const SkillContext& ctx) const {
+  // Carried by the table since they were seen: turned by omega dt about
+  // its axis.
+  const estimators::TurntableEstimate& e = ctx.tracker.estimate();
+  std::vector<TableBlock> untracked;
+  for (const RememberedBlock& b : ctx.memory.blocks()) {
+    if (b.place != BlockPlace::kTurntable || e.Find(b.name) != nullptr) continue;
+    const double turn = e.omega_rad_per_s * (ctx.obs.t_s - b.latest.capture_time_s);
+    const Eigen::Vector2d r = b.latest.X_WB.translation().head<2>() - e.center_m;
+    untracked.push_back({b.name, e.center_m + Eigen::Rotation2Dd(turn) * r,
+                         estimators::CubeYaw(b.latest.X_WB.linear()) + turn});
+  }
+  return untracked;
+}
+
 std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
   if (!ctx.tracker.has_estimate() || options_.blocks == BlockSet::kStaticOnly) return nullptr;
   // The tracked blocks on the table, the opponent's arm clear of them, the
   // nearest to the own base first (a failed plan hands over to the next
   // within the tick).
+  // Blocks no face of which the open fingers can come down on (the
+  // planner's kNoStart) are pushed apart when nothing else can be taken.
+  const double half_opening = model().gripper.HalfOpeningM(options_.intercept_open_mm);
+  const std::vector<TableBlock> untracked = UntrackedTableBlocks(ctx);
+  const std::vector<std::string> graspable = GraspableBlocks(
+      model().gripper, half_opening, ctx.tracker.estimate(), ctx.obs.t_s, untracked);
   std::vector<const RememberedBlock*> candidates;
+  std::vector<std::string> clustered;
   for (const estimators::BlockTrack& track : ctx.tracker.estimate().tracks) {
     const RememberedBlock* b = ctx.memory.Find(track.name);
     if (b == nullptr || b->place != BlockPlace::kTurntable) continue;
     const auto failed = failed_at_s_.find(b->name);
     if (failed != failed_at_s_.end() && ctx.obs.t_s - failed->second < kRetryAfterS) continue;
     if (Contested(ctx, *b)) continue;
+    if (std::find(graspable.begin(), graspable.end(), b->name) == graspable.end()) {
+      clustered.push_back(b->name);
+      continue;
+    }
     candidates.push_back(b);
   }
   // Nothing to go for while the other arm is at the table: yielding to it
@@ -620,6 +646,16 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     io.open_mm = options_.intercept_open_mm;
     io.opponent_race_m = options_.opponent_race_m;
     return std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io);
+  }
+  if (options_.nudge_clusters && !clustered.empty()) {
+    const std::optional<Nudge> nudge =
+        ChooseNudge(model().gripper, half_opening, ctx.tracker.estimate(), ctx.obs.t_s, clustered,
+                    untracked, options_.nudge.nudge);
+    if (nudge) {
+      NudgeSkillOptions o = options_.nudge;
+      o.opponent_race_m = options_.opponent_race_m;
+      return std::make_unique<NudgeSkill>(*nudge, *planner_, o);
+    }
   }
   return nullptr;
 }
@@ -658,6 +694,14 @@ void OptimalPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx
       ctx.arm.set_gripper_mm(30.0);
       retreat_ = intercept->backed_off();
     }
+    return;
+  }
+  if (auto* nudge = dynamic_cast<NudgeSkill*>(&skill)) {
+    if (status == SkillStatus::kFailed) {
+      failed_at_s_[nudge->target()] = t;
+      retreat_ = nudge->backed_off();
+    }
+    ctx.arm.set_gripper_mm(30.0);
     return;
   }
   if (auto* place = dynamic_cast<PlaceSkill*>(&skill)) {

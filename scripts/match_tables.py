@@ -57,15 +57,16 @@ def main(paths):
     print()
 
     print('| setting | team | picks ok / tried | interceptions lifted / closed / started '
-          '| places ok / tried | drops | towers toppled | towers begun | picks from the goal | backed off '
+          '| places ok / tried | drops | towers toppled | towers begun | picks from the goal | nudges ok / tried | backed off '
           '| stalls > 5 s | safe holds | failed skills |')
-    print('|---|---|---|---|---|---|---|---|---|---|---|---|---|')
+    print('|---|---|---|---|---|---|---|---|---|---|---|---|---|---|')
     for _, d in runs:
         for colour, t in teams(d):
             print(f"| {setting(d)} | {colour} {d[colour]} | {t['picks_succeeded']} / {t['picks_attempted']} | "
                   f"{t['interceptions_succeeded']} / {t['interceptions_closed']} / "
                   f"{t['interceptions_attempted']} | {t['places_succeeded']} / {t['places_attempted']} | "
                   f"{t['drops']} | {t['towers_toppled']} | {t['towers_started']} | {t.get('goal_picks', 0)} | "
+                  f"{t.get('nudges_succeeded', 0)} / {t.get('nudges_attempted', 0)} | "
                   f"{t['collisions_backed_off']} | {t['stalls_over_5s']} | {t['safe_holds']} | "
                   f"{t['skill_failures']} |")
     print()

@@ -109,6 +109,8 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["towers_toppled"] = Sum(m, [&](auto& x) { return T(x).stats.towers_toppled; });
   j["towers_started"] = Sum(m, [&](auto& x) { return T(x).stats.towers_started; });
   j["goal_picks"] = Sum(m, [&](auto& x) { return T(x).stats.goal_picks; });
+  j["nudges_attempted"] = Sum(m, [&](auto& x) { return T(x).stats.nudges_attempted; });
+  j["nudges_succeeded"] = Sum(m, [&](auto& x) { return T(x).stats.nudges_succeeded; });
   j["collisions_backed_off"] = Sum(m, [&](auto& x) { return T(x).stats.collisions; });
   j["skill_failures"] = Sum(m, [&](auto& x) { return T(x).stats.skill_failures; });
   j["safe_holds"] = Sum(m, [&](auto& x) { return T(x).stats.safe_holds; });
@@ -166,11 +168,11 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << m1(j["failed_picks"]) << "\n"
       << "  drops " << j["drops"] << ", towers toppled (as sensed) " << j["towers_toppled"]
       << ", towers begun beside the first " << j["towers_started"] << ", picks from the goal "
-      << j["goal_picks"] << ", collisions backed off " << j["collisions_backed_off"]
-      << ", failed skills " << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"]
-      << ", safe holds " << j["safe_holds"] << ", commands held by the guard "
-      << j["commands_held_non_finite"] << " non-finite, " << j["commands_held_out_of_limit"]
-      << " out of limit\n"
+      << j["goal_picks"] << ", nudges " << j["nudges_succeeded"] << "/" << j["nudges_attempted"]
+      << ", collisions backed off " << j["collisions_backed_off"] << ", failed skills "
+      << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"] << ", safe holds "
+      << j["safe_holds"] << ", commands held by the guard " << j["commands_held_non_finite"]
+      << " non-finite, " << j["commands_held_out_of_limit"] << " out of limit\n"
       << "  planner: " << j["planner_solves"] << " solves, median "
       << j["planner_ms"]["median"].get<double>() << " ms, max "
       << j["planner_ms"]["max"].get<double>() << " ms\n";

@@ -51,6 +51,8 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
   j["towers_started"] = s.towers_started;
   j["regrasps"] = s.regrasps;
   j["goal_picks"] = s.goal_picks;
+  j["nudges_attempted"] = s.nudges_attempted;
+  j["nudges_succeeded"] = s.nudges_succeeded;
   j["collisions"] = s.collisions;
   j["skill_failures"] = s.skill_failures;
   j["safe_holds"] = s.safe_holds;
@@ -99,18 +101,18 @@ void PrintTeam(const char* label, const control::TeamResult& team, std::ostream&
                 "%s (%s): picks %d/%d, interceptions %d/%d (fingers closed on %d), places %d/%d, "
                 "drops %d, towers "
                 "toppled %d, towers begun beside the first %d, regrasps %d, picks from the goal "
-                "%d, collisions %d, failed "
+                "%d, nudges %d/%d, collisions %d, failed "
                 "skills %d, safe holds %d, commands held by the guard %d\n"
                 "    planner: %zu solves (%d failed), median %.1f ms, p90 %.1f ms, max %.1f ms; "
                 "estimator: %d updates, median %.2f ms\n",
                 label, control::ToString(team.policy), s.picks_succeeded, s.picks_attempted,
                 s.interceptions_succeeded, s.interceptions_attempted, s.interceptions_closed,
                 s.places_succeeded, s.places_attempted, s.drops, s.towers_toppled, s.towers_started,
-                s.regrasps, s.goal_picks, s.collisions, s.skill_failures, s.safe_holds,
-                team.guard.held(), s.planner_solve_ms.size(), s.planner_failures,
-                Quantile(s.planner_solve_ms, 0.5), Quantile(s.planner_solve_ms, 0.9),
-                Quantile(s.planner_solve_ms, 1.0), s.estimator_updates,
-                Quantile(s.estimator_update_ms, 0.5));
+                s.regrasps, s.goal_picks, s.nudges_succeeded, s.nudges_attempted, s.collisions,
+                s.skill_failures, s.safe_holds, team.guard.held(), s.planner_solve_ms.size(),
+                s.planner_failures, Quantile(s.planner_solve_ms, 0.5),
+                Quantile(s.planner_solve_ms, 0.9), Quantile(s.planner_solve_ms, 1.0),
+                s.estimator_updates, Quantile(s.estimator_update_ms, 0.5));
   out << line;
   if (team.script) {
     const team::ScriptReport& r = *team.script;

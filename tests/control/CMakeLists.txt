@@ -5,6 +5,7 @@ add_executable(control_tests
   command_guard_test.cc
   joint_path_test.cc
   match_plan_test.cc
+  nudge_test.cc
   options_test.cc
   parking_test.cc
   rebuild_test.cc

@@ -11,7 +11,7 @@ namespace lynxstack::control {
 namespace {
 
 TEST(MatchOptions, DefaultsValidAndEachBadFieldNamed) {
-  test::ExpectDefaultsValidAndEachBadFieldNamed<MatchOptions>({
+  ::lynxstack::test::ExpectDefaultsValidAndEachBadFieldNamed<MatchOptions>({
       {"duration_s", [](auto& o) { o.duration_s = 0.0; }},
       {"duration_s", [](auto& o) { o.duration_s = std::nan(""); }},
       {"sensing.rate_hz", [](auto& o) { o.sensing.rate_hz = -30.0; }},

@@ -51,6 +51,12 @@ struct InterceptOptions {
   double lift_first_z_m = 0.11;
 };
 
+// An approach planned as one quintic cannot climb over the table from low
+// beside it (ocp/interception.h): a gripper lower than min_z_m is first
+// moved straight up to 1 cm above it (or up and towards the base). True if
+// that move was started.
+bool LiftAboveFirst(ArmMotion& arm, double t_s, double min_z_m, double duration_s);
+
 class InterceptSkill : public Skill {
  public:
   // `planner` is the policy's (one per process: MUMPS). face_mask: the

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/control/nudge_skill.h"
 #include "lynxstack/control/pick_skill.h"
 #include "lynxstack/control/place_skill.h"
 #include "lynxstack/control/placement.h"
@@ -73,6 +74,10 @@ struct OptimalPolicyOptions {
   // a place that missed) is taken again and put on the tower, once nothing
   // is left on the platforms: a rebuild.
   bool rebuild_from_goal = true;
+  // Turntable blocks none of which has a face the open fingers can come
+  // down on clear of the others (a cluster) are pushed apart (nudge.h).
+  bool nudge_clusters = true;
+  NudgeSkillOptions nudge;
 };
 
 class OptimalPolicy final : public SkillPolicy {
@@ -105,6 +110,9 @@ class OptimalPolicy final : public SkillPolicy {
                                             bool* no_placement);
   std::unique_ptr<Skill> DecidePlace(SkillContext& ctx);
   std::unique_ptr<Skill> DecideIntercept(SkillContext& ctx);
+  // The turntable's blocks the tracker does not follow (yet), where the
+  // table has carried them since they were last seen.
+  std::vector<TableBlock> UntrackedTableBlocks(const SkillContext& ctx) const;
   // A turntable block the opponent is at: its hand coming down within
   // opponent_clearance_m, or its gripper within opponent_race_m.
   bool Contested(const SkillContext& ctx, const RememberedBlock& b) const;

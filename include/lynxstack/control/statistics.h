@@ -39,6 +39,10 @@ struct PolicyStatistics {
   // Picks of a block off the own goal (not on a standing stack) to go on
   // the tower again: a rebuild. Also counted in picks_attempted.
   int goal_picks = 0;
+  // Pushes of a turntable block apart from others too close to grasp it
+  // (nudge.h): started (a plan) and seen to have moved the block.
+  int nudges_attempted = 0;
+  int nudges_succeeded = 0;
   int collisions = 0;      // backed off after is_collided
   int skill_failures = 0;  // every failed skill (each led to a re-decision)
   int estimator_updates = 0;
