@@ -153,6 +153,32 @@ TEST(Match, OptimalAgainstItselfNeitherCollidesNorDeadlocks) {
   }
 }
 
+// Report seed 2021, exact sensing, alone: three turntable blocks 28 to 37
+// mm apart. Judged against each neighbour's circumscribed disc no face of
+// any could be taken (16 of 18 plans failed, 94 points); against their
+// squares (ocp/finger_clearance.h) every turntable block is taken.
+TEST(Match, OptimalTakesTurntableBlocksThatSitCloseTogether) {
+  const MatchResult r =
+      Play(2021, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Exact());
+  EXPECT_EQ(r.score.red.num_dynamic, 5);
+  EXPECT_GE(r.score.red.score, 230);
+  EXPECT_LE(r.red.stats.planner_failures, 2);
+}
+
+// Against the rammer (it drives its gripper at the other's): whatever it
+// does to the turntable, the statics, beyond its reach, are stacked (four
+// of them: 20 points at least), plans it makes futile are not repeated
+// without end (it made 430 in 10 matches before plans that keep failing
+// were spaced out; 33 here), and the policy never stalls.
+TEST(Match, OptimalAgainstTheRammerStacksItsStaticsWithoutStalling) {
+  const MatchResult r =
+      Play(1, PolicyKind::kOptimal, PolicyKind::kRammer, sim::SensingConfig::Camera());
+  EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
+  EXPECT_GE(r.score.red.score, 20);
+  EXPECT_LE(r.red.stats.planner_solve_ms.size(), 60u);
+  EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
+}
+
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
   const MatchResult a =
       Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
