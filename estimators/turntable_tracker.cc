@@ -58,6 +58,7 @@ bool TrackerOptions::IsValid(std::string* why) const {
       .AtLeast("max_iterations", max_iterations, 1)
       .Greater("gate_sigma", gate_sigma, 0.0)
       .AtLeast("gate_reject_count", gate_reject_count, 1)
+      .Greater("max_track_radius_m", max_track_radius_m, 0.0)
       .Nested("fit", fit_ok, fit_why);
   return check.ok();
 }
@@ -123,7 +124,14 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
   stats_.samples_in_window = int(window_.size());
 
   if (!has_estimate_) {
+    const auto within_reach = [&](const TurntableFitResult& f) {
+      for (const BlockTrack& track : f.estimate.tracks) {
+        if (!(track.radius_m <= options_.max_track_radius_m)) return false;
+      }
+      return true;
+    };
     TurntableFitResult fit = FitTurntable(window_, options_.fit);
+    if (fit.ok() && !within_reach(fit)) fit.status = FitStatus::kNotIdentifiable;
     // The data may refute the assumed noise: most samples outliers of the
     // fit (a camera worse than assumed: at 5 mm per axis against an assumed
     // 1 mm, every sample is beyond the 5-sigma threshold). Then the position
@@ -137,7 +145,8 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
         TurntableFitOptions wider = options_.fit;
         wider.position_sigma_m *= scale;
         const TurntableFitResult retry = FitTurntable(window_, wider);
-        if (retry.ok() && 10 * retry.outliers < retry.samples_used + retry.outliers) {
+        if (retry.ok() && within_reach(retry) &&
+            10 * retry.outliers < retry.samples_used + retry.outliers) {
           options_.fit = wider;
           fit = retry;
           break;
@@ -241,6 +250,7 @@ int TurntableTracker::AdoptNewBlocks() {
     double yaw0 = std::atan2(ys, yc) / 4;
     if (yaw0 < 0) yaw0 += M_PI / 2;
     const BlockTrack track{name, radii[radii.size() / 2], std::atan2(ps, pc), yaw0};
+    if (!(track.radius_m <= options_.max_track_radius_m)) continue;
     // Only if its samples ride the table as the model says (a block lifted
     // off moves, but not on a circle at the table's rate): 90 % within the
     // gate.

@@ -39,6 +39,7 @@ TEST(TrackerOptions, DefaultsValidAndEachBadFieldNamed) {
       {"max_iterations", [](auto& o) { o.max_iterations = 0; }},
       {"gate_sigma", [](auto& o) { o.gate_sigma = kNan; }},
       {"gate_reject_count", [](auto& o) { o.gate_reject_count = 0; }},
+      {"max_track_radius_m", [](auto& o) { o.max_track_radius_m = 0.0; }},
       {"fit.left_min_samples", [](auto& o) { o.fit.left_min_samples = -3; }},
   });
 }

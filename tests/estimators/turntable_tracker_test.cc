@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "lynxstack/estimators/synthetic_log.h"
 
@@ -195,7 +198,6 @@ TEST(TurntableTracker, FixedCentreAndBadSamples) {
   EXPECT_EQ(waiting.Update({log.samples[0]}), TrackerStatus::kWaiting);
   EXPECT_FALSE(waiting.Predict("cube_dynamic1", 0.0).has_value());
 }
-
 }  // namespace
 }  // namespace lynxstack::estimators
 
@@ -225,6 +227,69 @@ TEST(TurntableTracker, WidensItsSigmaWhenTheDataRefuteIt) {
     EXPECT_LT(std::abs(error), 4 * tracker.omega_std_rad_per_s() + 1e-4) << sigma;
     EXPECT_LT(std::abs(error), 0.03) << sigma;
   }
+}
+
+// Two statics at rest on a platform beside the table, seen through 5 mm
+// of noise, for 2 s before the table's blocks come into view: at a widened
+// sigma their scatter can pass the motion test, and two points at rest fit
+// a circle of any size at a rate of zero (under the noise fault, match
+// seed 2 alone, a 33 m circle; the five turntable blocks were never
+// adopted against it and not one was taken). No track may lie beyond the
+// table: over 4 seeded logs the statics are never tracked and the rate is
+// found; without the bound they are tracked in 2 of them (6 of 20 over 6 s).
+TEST(TurntableTracker, NeverTracksBlocksBeyondTheTable) {
+  const auto run = [](std::uint64_t seed, double max_radius, bool* static_tracked) {
+    SyntheticLogSpec spec = Table(0.5);
+    spec.position_sigma_m = 0.005;
+    spec.duration_s = 4.0;
+    SyntheticLog log = MakeSyntheticLog(spec, seed);
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, 0.005);
+    const Eigen::Vector2d statics[] = {{-0.080, 0.277}, {-0.067, 0.233}};
+    // The table's blocks come into view 2 s after the statics.
+    std::vector<BlockSample> samples;
+    for (const BlockSample& s : log.samples) {
+      if (s.capture_time_s >= 2.0) samples.push_back(s);
+    }
+    for (double t = 0.0; t < spec.duration_s; t += 1.0 / 30.0) {
+      for (int k = 0; k < 2; ++k) {
+        BlockSample s;
+        s.name = BlockName(BlockKind::kStatic, 2 * k + 1);
+        s.capture_time_s = t;
+        s.X_WB = Eigen::Isometry3d::Identity();
+        s.X_WB.translation() = Eigen::Vector3d(statics[k].x() + noise(rng),
+                                               statics[k].y() + noise(rng), 0.01 + noise(rng));
+        samples.push_back(s);
+      }
+    }
+    std::stable_sort(samples.begin(), samples.end(),
+                     [](const BlockSample& a, const BlockSample& b) {
+                       return a.capture_time_s < b.capture_time_s;
+                     });
+    log.samples = samples;
+    TrackerOptions options;
+    options.max_track_radius_m = max_radius;
+    TurntableTracker tracker(options);
+    *static_tracked = false;
+    Replay(log, tracker, [&](double, TrackerStatus) {
+      for (const BlockTrack& track : tracker.estimate().tracks) {
+        *static_tracked |= track.name.find("static") != std::string::npos;
+      }
+    });
+    return tracker;
+  };
+  int unbounded_failures = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    bool static_tracked = false;
+    const TurntableTracker tracker =
+        run(seed, TrackerOptions{}.max_track_radius_m, &static_tracked);
+    EXPECT_FALSE(static_tracked) << "seed " << seed;
+    ASSERT_TRUE(tracker.has_estimate()) << "seed " << seed;
+    EXPECT_NEAR(tracker.estimate().omega_rad_per_s, 0.5, 0.05) << "seed " << seed;
+    run(seed, 1e9, &static_tracked);
+    unbounded_failures += static_tracked ? 1 : 0;
+  }
+  EXPECT_GE(unbounded_failures, 2);
 }
 
 }  // namespace

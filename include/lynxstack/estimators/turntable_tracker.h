@@ -45,6 +45,12 @@ struct TrackerOptions {
   int max_iterations = 1;   // per Update: one warm Gauss-Newton step
   double gate_sigma = 5.0;
   int gate_reject_count = 5;
+  // No block rides the table farther than this from its axis (the table's
+  // radius is 0.1 m): a first fit, or an adopted track, beyond it is not
+  // taken. Under 5 mm of noise two statics at rest on a platform once
+  // passed the motion test and fitted a circle 33 m wide at a rate of
+  // zero, and the turntable's blocks were never adopted against it.
+  double max_track_radius_m = 0.15;
 
   bool IsValid(std::string* why) const;
 };
