@@ -50,23 +50,30 @@ bool HasClearFace(const GripperModel& gripper, double half_opening_m,
 
 std::vector<TableBlock> AfterPush(const std::vector<TableBlock>& start, std::size_t i,
                                   const Eigen::Vector2d& u, double d, int* carried) {
-  constexpr double kContactM = 0.0005, kStepM = 0.0005;
-  std::vector<double> moved(start.size(), -1.0);  // how far each moves; -1: not at all
+  // A block is met where one more step of the pusher's would overlap it by
+  // more than kOverlapM (a block the pushed one slides along, touching,
+  // is not met); it then moves by what is left. Each block moves by the
+  // most any pusher leaves it (re-queued when that grows).
+  constexpr double kOverlapM = 0.0001, kStepM = 0.0005;
+  std::vector<double> moved(start.size(), 0.0);
   moved[i] = d;
   std::vector<std::size_t> front = {i};
   while (!front.empty()) {
     const std::size_t m = front.back();
     front.pop_back();
     const TableBlock& b = start[m];
+    const int steps = int(std::ceil(moved[m] / kStepM));
     for (std::size_t j = 0; j < start.size(); ++j) {
-      if (moved[j] >= 0.0) continue;
-      const int steps = int(std::ceil(moved[m] / kStepM));
-      for (int k = 0; k <= steps; ++k) {
-        const double s = moved[m] * k / std::max(1, steps);
-        if (ocp::CubeToCubeClearance(b.p_W + s * u, b.yaw_rad, start[j].p_W, start[j].yaw_rad) <
-            kContactM) {
-          moved[j] = std::max(0.0, moved[m] - s);
-          front.push_back(j);
+      if (j == m || j == i) continue;
+      for (int k = 0; k < steps; ++k) {
+        const double s_next = moved[m] * (k + 1) / steps;
+        if (ocp::CubeToCubeClearance(b.p_W + s_next * u, b.yaw_rad, start[j].p_W,
+                                     start[j].yaw_rad) < -kOverlapM) {
+          const double left = moved[m] * (steps - k) / steps;
+          if (left > moved[j] + 1e-12) {
+            moved[j] = left;
+            front.push_back(j);
+          }
           break;
         }
       }
@@ -75,7 +82,7 @@ std::vector<TableBlock> AfterPush(const std::vector<TableBlock>& start, std::siz
   std::vector<TableBlock> after = start;
   if (carried != nullptr) *carried = 0;
   for (std::size_t j = 0; j < start.size(); ++j) {
-    if (moved[j] < 0.0) continue;
+    if (moved[j] <= 0.0) continue;
     after[j].p_W += moved[j] * u;
     if (carried != nullptr && j != i) ++*carried;
   }
@@ -124,8 +131,10 @@ std::optional<Nudge> ChooseNudge(const GripperModel& gripper, double grasp_half_
         int carried = 0;
         const std::vector<TableBlock> after = AfterPush(blocks, i, u, d, &carried);
         bool ok = true;
-        for (const TableBlock& m : after) {
-          ok = ok && (m.p_W - estimate.center_m).norm() <= options.max_radius_m + 1e-9;
+        for (std::size_t j = 0; j < after.size(); ++j) {
+          const bool moved = j == i || (after[j].p_W - blocks[j].p_W).squaredNorm() > 0.0;
+          ok = ok &&
+               (!moved || (after[j].p_W - estimate.center_m).norm() <= options.max_radius_m + 1e-9);
         }
         // The closed fingers from the standoff to the push's end, sampled
         // every 2 mm, against the other blocks where they stand.

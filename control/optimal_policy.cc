@@ -647,7 +647,9 @@ std::unique_ptr<Skill> OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     io.opponent_race_m = options_.opponent_race_m;
     return std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io);
   }
-  if (options_.nudge_clusters && !clustered.empty()) {
+  // (Not while the opponent is at the table: the blocks a push carries
+  // may be the ones under its hand.)
+  if (options_.nudge_clusters && !clustered.empty() && !yielding_) {
     const std::optional<Nudge> nudge =
         ChooseNudge(model().gripper, half_opening, ctx.tracker.estimate(), ctx.obs.t_s, clustered,
                     untracked, options_.nudge.nudge);

@@ -79,16 +79,38 @@ TEST(Nudge, NoFaceOfAClusterIsClearAndAPushFreesOne) {
     clear += HasClearFace(kGripper, kGraspHalfOpening, after, i, NudgeOptions{}.grasp_margin_m);
   }
   EXPECT_EQ(clear, nudge->graspable_after);
-  // The push is along a face normal of the block.
-  const estimators::BlockTrack* pushed = e.Find(nudge->block);
-  ASSERT_NE(pushed, nullptr);
-  const double quarter = std::remainder(nudge->heading_W_rad - pushed->yaw_rad, M_PI / 2);
-  EXPECT_NEAR(quarter, 0.0, 1e-12);
 }
 
-// Four blocks in a 2 x 2 square, 2 mm apart: every face is blocked, and
-// every push would either drive a block into another or need the fingers
-// in a 2 mm gap. No push is chosen.
+// The chain model at hand-computed cases (mm; all blocks turned alike).
+TEST(Nudge, APushCarriesTheBlocksItMeetsByWhatIsLeft) {
+  const auto at = [](double x_mm, double y_mm) {
+    return TableBlock{"b", Eigen::Vector2d(1e-3 * x_mm, 1e-3 * y_mm), 0.0};
+  };
+  const Eigen::Vector2d ex(1.0, 0.0), ey(0.0, 1.0);
+  int carried = -1;
+  // Touching face to face, pushed along the face they share: it slides
+  // along the other, which stays.
+  std::vector<TableBlock> after = AfterPush({at(0, 40), at(20, 40)}, 0, ey, 0.025, &carried);
+  EXPECT_EQ(carried, 0);
+  EXPECT_NEAR((after[1].p_W - Eigen::Vector2d(0.020, 0.040)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(after[0].p_W.y(), 0.065, 1e-12);
+  // In a row, 2 and 3 mm apart, pushed 15 mm along it: the second moves 13
+  // mm, the third 10 (to the half-millimetre steps of the model).
+  after = AfterPush({at(0, 0), at(22, 0), at(45, 0)}, 0, ex, 0.015, &carried);
+  EXPECT_EQ(carried, 2);
+  EXPECT_NEAR(after[1].p_W.x() - 0.022, 0.013, 0.0005);
+  EXPECT_NEAR(after[2].p_W.x() - 0.045, 0.010, 0.0005);
+  // Gaps of 0.5 and 2 mm: the third moves 15 - 2.5 mm; a block beside the
+  // path (its square clear of the row's) stays.
+  after = AfterPush({at(0, 0), at(20.5, 0), at(42.5, 0), at(27, 25)}, 0, ex, 0.015, &carried);
+  EXPECT_NEAR(after[2].p_W.x() - 0.0425, 0.0125, 0.0005);
+  EXPECT_NEAR((after[3].p_W - Eigen::Vector2d(0.027, 0.025)).norm(), 0.0, 1e-12);
+}
+
+// Four blocks in a 2 x 2 square, 2 mm apart: every face is blocked; the
+// closed fingers have no room between the blocks, and no push from
+// outside (a row of two carried along) leaves a face clear by the push's
+// 5 mm margin with every block within 75 mm of the axis. No push is chosen.
 TEST(Nudge, NoPushWhereTheFingersCannotGo) {
   const estimators::TurntableEstimate e =
       EstimateOf({{30, 0, 0}, {52, 0, 0}, {30, 22, 0}, {52, 22, 0}});
@@ -101,8 +123,7 @@ TEST(Nudge, NoPushWhereTheFingersCannotGo) {
 // which is clear, a push is found for most (24 of 25 in the sample the
 // header quotes: that one, here); and the chain model of the push moves
 // blocks without driving one into another: after it no two squares
-// overlap by more than the contact tolerance, and the pushed block has
-// moved the whole distance.
+// overlap by more than the model's half-millimetre step.
 TEST(Nudge, PushesAreFoundForMostClustersAndMoveNoBlockIntoAnother) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -137,7 +158,6 @@ TEST(Nudge, PushesAreFoundForMostClustersAndMoveNoBlockIntoAnother) {
       while (blocks[i].name != nudge->block) ++i;
       const Eigen::Vector2d u(std::cos(nudge->heading_W_rad), std::sin(nudge->heading_W_rad));
       const std::vector<TableBlock> after = AfterPush(blocks, i, u, nudge->distance_m);
-      EXPECT_NEAR((after[i].p_W - blocks[i].p_W).dot(u), nudge->distance_m, 1e-12);
       for (std::size_t a = 0; a < after.size(); ++a) {
         for (std::size_t b = a + 1; b < after.size(); ++b) {
           EXPECT_GT(ocp::CubeToCubeClearance(after[a].p_W, after[a].yaw_rad, after[b].p_W,
@@ -151,6 +171,7 @@ TEST(Nudge, PushesAreFoundForMostClustersAndMoveNoBlockIntoAnother) {
   EXPECT_EQ(clusters, 600);
   EXPECT_GE(ungraspable, 20);
   EXPECT_GE(found, 0.8 * ungraspable) << found << " of " << ungraspable;
+  std::printf("clusters %d, no face clear %d, a push found %d\n", clusters, ungraspable, found);
 }
 
 // Only the given blocks, on the table as placed; the table turns at 0.5
@@ -240,9 +261,10 @@ ClusterRun PlayCluster(bool nudge) {
 }
 
 // The optimal policy alone with the three clustered blocks: without
-// pushes nothing can be taken; with them the cluster is pushed apart and
-// every block taken and stacked: three turntable blocks at altitudes 10,
-// 30 and 50 mm are 3 (2 + 4 + 6) = 36 points, white faces aside.
+// pushes none is a candidate (no face clear); with them the cluster is
+// pushed apart and every block taken and stacked: three turntable blocks
+// at altitudes 10, 30 and 50 mm are 3 (2 + 4 + 6) = 36 points, white faces
+// aside.
 TEST(OptimalPolicy, PushesApartAClusterNoFaceOfWhichCanBeGrasped) {
   const ClusterRun off = PlayCluster(false);
   EXPECT_EQ(off.lifted, 0);

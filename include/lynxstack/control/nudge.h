@@ -76,9 +76,11 @@ bool HasClearFace(const GripperModel& gripper, double half_opening_m,
                   const std::vector<TableBlock>& blocks, std::size_t i, double margin_m);
 
 // The blocks after blocks[i] is pushed d along u (a unit vector): it moves
-// by d, each block it meets (their squares within 0.5 mm) by what is left
-// of d from there, and so on down the chain; turns in the contacts are
-// neglected. `carried`: how many moved in front of it.
+// by d, each block it meets (where a further step would make their squares
+// overlap: a block it slides along is not met) by what is left of d from
+// there, and so on down the chain, each by the most any pusher leaves it;
+// turns in the contacts are neglected. `carried`: how many moved in front
+// of it.
 std::vector<TableBlock> AfterPush(const std::vector<TableBlock>& blocks, std::size_t i,
                                   const Eigen::Vector2d& u, double d, int* carried = nullptr);
 
