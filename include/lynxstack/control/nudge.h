@@ -27,9 +27,10 @@
 // Why blocks are carried: in a cluster no face of which is clear, each
 // block's two finger axes are blocked, and where a finger would come down
 // the closed fingers cannot either; so a push of a block with the fingers
-// on a free side drives it into a neighbour. Of 25 such clusters of three
-// and four blocks sampled (tests/control/nudge_test.cc), none had a push
-// that moved one block alone, 24 one that carried others.
+// on a free side drives it into a neighbour. Of 248 such clusters of three
+// and four blocks sampled, none had a push of one block alone that freed a
+// face; of the 25 in the test's sample (tests/control/nudge_test.cc), 24
+// have one that carries others.
 
 #include <Eigen/Core>
 #include <optional>
