@@ -102,8 +102,13 @@ BlockScore ScoreBlock(const BlockState& block) {
   s.kind = id->kind;
   s.value = id->kind == BlockKind::kStatic ? 1 : 3;
   const double z_mm = block.X_WB.translation().z() * 1e3;
-  // std::round rounds half away from zero, as Python 2's round did.
-  s.altitude_mm = 10 * int(std::round((z_mm - kGoalFloorMm) / 10.0));
+  // std::round rounds half away from zero, as Python 2's round did. Any
+  // finite height is scored: beyond 10 km up or down (no block of a match
+  // is there; a state file may say so) the layer count is held at 1e6, so
+  // that it and the points stay within an int.
+  constexpr double kMaxLayers = 1e6;
+  s.altitude_mm =
+      10 * int(std::clamp(std::round((z_mm - kGoalFloorMm) / 10.0), -kMaxLayers, kMaxLayers));
   s.side_bonus = block.X_WB.linear()(2, 2) > 0.9 ? 1 : 0;
   s.points = s.value * (1 + s.altitude_mm / 10 + s.side_bonus);
   return s;

@@ -85,6 +85,16 @@ TEST(Referee, AltitudeRoundsHalfAwayFromZero) {
   EXPECT_EQ(ScoreBlock(At("cube_static1", {100, 500, 35.0})).altitude_mm, -10);
 }
 
+// A state file may put a block anywhere finite (the fuzzer found 8.4e8 m
+// up, which overflowed the int the layer count was cast to): far heights
+// are held at a million layers, either way.
+TEST(Referee, FarHeightsScoreWithoutOverflow) {
+  const BlockScore up = ScoreBlock(At("cube_dynamic1", {100, 500, 8.35939e11}));
+  EXPECT_EQ(up.altitude_mm, 10000000);
+  EXPECT_EQ(up.points, 3 * (1 + 1000000));
+  EXPECT_EQ(ScoreBlock(At("cube_static1", {100, 500, -1e300})).altitude_mm, -10000000);
+}
+
 TEST(Referee, GoalBoxesAreStrict) {
   EXPECT_EQ(ScoreMatch({At("cube_static1", {50.0, 500, 50})}).blue.score, 0);
   EXPECT_GT(ScoreMatch({At("cube_static1", {50.001, 500, 50})}).blue.score, 0);
