@@ -186,9 +186,16 @@ std::optional<PlacementChoice> OptimalPolicy::PlaceOnTower(const Eigen::Isometry
   for (std::size_t k = 0; k < tower_keep_clear_.size(); ++k) {
     if (tower_keep_clear_names_[k] != except) keep_clear.push_back(tower_keep_clear_[k]);
   }
+  // The block square on the one below (placement.h, kAlignedSquareYawRad);
+  // the first one square to the radial line from the base, where the
+  // stacking grip (the only one that reaches above the third layer) holds
+  // the blocks above it.
+  const double square_yaw_rad = tower_.X_BC.empty()
+                                    ? SquareYawRad(StackingGripRotation(tower_.next_B))
+                                    : SquareYawRad(tower_.X_BC.back().linear());
   return ChoosePlacement(model(), X_EC, tower_.next_B, tower_place_options_.release_gap_m,
                          tower_place_options_.approach_height_m, q_reference, GoalCenterB(team()),
-                         keep_clear);
+                         keep_clear, square_yaw_rad);
 }
 
 std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "lynxstack/control/grasp_geometry.h"
+#include "lynxstack/control/tower.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/inverse_kinematics.h"
@@ -29,7 +30,8 @@ Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
 std::optional<PlacementChoice> ChoosePlacement(
     const LynxModel& model, const Eigen::Isometry3d& X_EC, const Eigen::Vector3d& p_B_target,
     double release_gap_m, double approach_height_m, const JointVector& q_reference,
-    const Eigen::Vector3d& plate_center_B, const std::vector<Column>& keep_clear) {
+    const Eigen::Vector3d& plate_center_B, const std::vector<Column>& keep_clear,
+    std::optional<double> square_yaw_rad) {
   const Eigen::Vector3d p_release = p_B_target + release_gap_m * Eigen::Vector3d::UnitZ();
   std::optional<PlacementChoice> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -71,8 +73,14 @@ std::optional<PlacementChoice> ChoosePlacement(
     c.stacking_grip = stacking;
     c.white_up = WhiteFaceUp(R_BE * X_EC.linear());
     c.q = at.solutions.front();
-    // White up first, then the nearest configuration.
-    const double cost = (c.white_up ? 0.0 : 100.0) + (c.q - q_reference).norm();
+    if (square_yaw_rad) {
+      c.square_yaw_error_rad =
+          SquareYawDifferenceRad(SquareYawRad(R_BE * X_EC.linear()), *square_yaw_rad);
+    }
+    // White up first, then aligned, then the nearest configuration.
+    const double cost = (c.white_up ? 0.0 : 100.0) +
+                        (c.square_yaw_error_rad > kAlignedSquareYawRad ? 50.0 : 0.0) +
+                        (c.q - q_reference).norm();
     if (cost < best_cost) {
       best_cost = cost;
       best = c;
@@ -80,6 +88,11 @@ std::optional<PlacementChoice> ChoosePlacement(
   };
   // Gripper down at eight yaws (the block turns about the vertical only).
   for (int k = 0; k < 8; ++k) consider(TopGraspRotation(k * M_PI / 4), false);
+  if (square_yaw_rad) {
+    // SquareYawRad(RotZ(psi) R) = psi + SquareYawRad(R), modulo a quarter turn.
+    const double psi0 = *square_yaw_rad - SquareYawRad(TopGraspRotation(0.0) * X_EC.linear());
+    for (int m = 0; m < 4; ++m) consider(TopGraspRotation(psi0 + m * 0.5 * M_PI), false);
+  }
   consider(StackingGripRotation(p_release), true);
   return best;
 }

@@ -62,6 +62,16 @@ double InsideFootprint(const Eigen::Vector2d& p, const Eigen::Isometry3d& X_BC) 
 
 }  // namespace
 
+double SquareYawRad(const Eigen::Matrix3d& R_BC) {
+  const Eigen::Vector2d n = FootprintNormals(R_BC)[0];
+  const double yaw = std::fmod(std::atan2(n.y(), n.x()), 0.5 * M_PI);
+  return yaw < 0.0 ? yaw + 0.5 * M_PI : yaw;
+}
+
+double SquareYawDifferenceRad(double a_rad, double b_rad) {
+  return std::abs(std::remainder(a_rad - b_rad, 0.5 * M_PI));
+}
+
 double StackMarginM(const std::vector<Eigen::Isometry3d>& X_BC) {
   double least = std::numeric_limits<double>::infinity();
   Eigen::Vector2d sum_above = Eigen::Vector2d::Zero();

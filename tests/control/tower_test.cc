@@ -233,6 +233,66 @@ TEST(ChoosePlacement, KeepsTheDescentClearOfAnotherTower) {
   }
 }
 
+// A cube turned theta about the vertical, with any of its 24 quarter-turn
+// orientations before that, has its square at theta modulo a quarter turn
+// (2000 seeded cases); the difference of two yaws is the least turn between
+// the squares.
+TEST(SquareYaw, IsTheFootprintsYawModuloAQuarterTurn) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-4.0 * M_PI, 4.0 * M_PI);
+  std::uniform_int_distribution<int> quarter(0, 3);
+  for (int i = 0; i < 2000; ++i) {
+    const double theta = angle(rng);
+    const Eigen::Matrix3d R_face = RotX(quarter(rng) * 0.5 * M_PI) *
+                                   RotY(quarter(rng) * 0.5 * M_PI) *
+                                   RotZ(quarter(rng) * 0.5 * M_PI);
+    const double yaw = SquareYawRad(RotZ(theta) * R_face);
+    ASSERT_GE(yaw, 0.0);
+    ASSERT_LT(yaw, 0.5 * M_PI);
+    ASSERT_LT(SquareYawDifferenceRad(yaw, theta), 1e-9) << "case " << i;
+  }
+  EXPECT_NEAR(SquareYawDifferenceRad(0.1, 0.1 + 3 * 0.5 * M_PI + 0.3), 0.3, 1e-12);
+  EXPECT_NEAR(SquareYawDifferenceRad(0.1, 0.1 - 0.5 * M_PI - 0.3), 0.3, 1e-12);
+  EXPECT_NEAR(SquareYawDifferenceRad(0.0, 0.25 * M_PI), 0.25 * M_PI, 1e-12);
+}
+
+// The first block on the goal, held turned by a seeded yaw in the gripper
+// (and face over face), asked to go down square to a seeded yaw: it does,
+// within kAlignedSquareYawRad (the gripper-down yaws that give it exactly
+// are tried; within the bound the nearest configuration wins), where the eight usual
+// gripper yaws alone leave it up to 22.5 degrees off; the error the choice
+// reports is the one its rotation gives.
+TEST(ChoosePlacement, PutsTheBlockSquareToTheYawAskedFor) {
+  const LynxModel model = LynxModel::Al5d();
+  const Eigen::Vector3d goal = GoalCenterB(Team::kRed);
+  const Eigen::Vector3d target = goal + Eigen::Vector3d(0, 0, 0.5 * kEdge);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_int_distribution<int> quarter(0, 3);
+  int off_without = 0;
+  const int n = 100;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Isometry3d X_EC =
+        MakePose(RotZ(angle(rng)) * RotX(quarter(rng) * 0.5 * M_PI), Eigen::Vector3d::Zero());
+    const double wanted = angle(rng);
+    const std::optional<PlacementChoice> c =
+        ChoosePlacement(model, X_EC, target, 0.001, 0.03, JointVector::Zero(), goal, {}, wanted);
+    ASSERT_TRUE(c.has_value()) << "case " << i;
+    EXPECT_LE(c->square_yaw_error_rad, kAlignedSquareYawRad) << "case " << i;
+    EXPECT_NEAR(SquareYawDifferenceRad(SquareYawRad(c->R_BE * X_EC.linear()), wanted),
+                c->square_yaw_error_rad, 1e-9);
+    const std::optional<PlacementChoice> plain =
+        ChoosePlacement(model, X_EC, target, 0.001, 0.03, JointVector::Zero(), goal);
+    ASSERT_TRUE(plain.has_value());
+    EXPECT_EQ(plain->white_up, c->white_up) << "case " << i;
+    off_without += SquareYawDifferenceRad(SquareYawRad(plain->R_BE * X_EC.linear()), wanted) >
+                   kAlignedSquareYawRad;
+  }
+  // Uniform yaws: the nearest of the eight is more than 10 degrees off in
+  // about (22.5 - 10) / 22.5 of the cases.
+  EXPECT_GT(off_without, n / 3);
+}
+
 // The optimal policy's decision: a tower with a staircase of three blocks
 // 5.5 mm apart on top (margin 1.75 mm; with the next block on it, pulled
 // 3 mm back towards the axis, 1.83 mm: under the policy's 2 mm) gets no

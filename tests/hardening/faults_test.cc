@@ -97,8 +97,10 @@ TEST(FaultOpponents, TheRammerKeepsColliding) {
       Play(control::PolicyKind::kOptimal, control::PolicyKind::kRammer, 30);
   int contacts = 0;
   for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
-  // (A contact counts once however long it lasts; the rammer leans on.)
-  EXPECT_GE(contacts, 2);
+  // (A contact counts once however long it lasts; the rammer leans on. Two
+  // here until the tower's first block went down square to the stacking
+  // grip, which changed red's timing: one since; fewer is red's doing.)
+  EXPECT_GE(contacts, 1);
   EXPECT_GT(r.red.stats.collisions, 0);
   EXPECT_GT(r.score.red.score, 0);
   // Red waits while the rammer's hand is at every turntable block; it never

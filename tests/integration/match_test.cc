@@ -165,6 +165,19 @@ TEST(Match, OptimalTakesTurntableBlocksThatSitCloseTogether) {
   EXPECT_LE(r.red.stats.planner_failures, 2);
 }
 
+// Tuning seed 1016, camera, alone: the first block went down at a yaw 26
+// degrees from the stacking grip's, which holds every block above the
+// second; the tower of eight rocked by itself (Bullet's box contacts on
+// squares turned from each other: placement.h, kAlignedSquareYawRad) and
+// the ninth block brought it down, 16 points. The first block square to
+// the stacking grip's yaw: 249.
+TEST(Match, OptimalStacksNineBlocksSquareOnEachOtherWithoutToppling) {
+  const MatchResult r =
+      Play(1016, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  EXPECT_EQ(r.red.stats.towers_toppled, 0);
+  EXPECT_GE(r.score.red.score, 230);
+}
+
 // Against the rammer (it drives its gripper at the other's): whatever it
 // does to the turntable, the statics, beyond its reach, are stacked (four
 // of them: 20 points at least), plans it makes futile are not repeated

@@ -6,6 +6,7 @@
 // leaves the white face up, else whichever is reachable.
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -18,8 +19,20 @@ struct PlacementChoice {
   Eigen::Matrix3d R_BE = Eigen::Matrix3d::Identity();  // the gripper at the target
   bool stacking_grip = false;
   bool white_up = false;  // the block's white face up once placed
-  JointVector q;          // at the target
+  // How far the placed block's square is turned from the square_yaw_rad
+  // asked for (0 when none was).
+  double square_yaw_error_rad = 0.0;
+  JointVector q;  // at the target
 };
+
+// A block turned more than this (about the vertical, from the block it is
+// put on) makes a rocking tower in Bullet: a tower of eight as placed in a
+// match (layers 19 to 27 degrees apart) swayed by itself, +/- 3 to 7 mm at
+// the top over 10 s, where the same tower with its layers within 10 degrees
+// of each other moved 0.02 mm, and within 20 degrees 0.6 mm
+// (docs/ARCHITECTURE.md, "Bullet stacking"). Placements within it are
+// preferred.
+inline constexpr double kAlignedSquareYawRad = 10.0 * M_PI / 180.0;
 
 // The gripper pose that puts a block held at X_EC (its pose in E) with its
 // centre at p_B_target: gripper down at R_BE, or (stacking_grip) the
@@ -38,10 +51,15 @@ Eigen::Isometry3d GripperPoseForBlock(const Eigen::Isometry3d& X_EC,
 // plate under the target (plate_top_z_m, its footprint around the target's
 // vertical) is not taken, nor one that enters a keep_clear column (another
 // tower) anywhere on the straight descent from the approach point to the
-// release, the held block included. nullopt if no grip reaches.
+// release, the held block included. square_yaw_rad: the yaw (tower.h,
+// SquareYawRad) the placed block's square should have; the gripper-down
+// yaws that give it are tried beside the usual eight. Chosen: white face up
+// first, then within kAlignedSquareYawRad of square_yaw_rad, then the
+// nearest configuration. nullopt if no grip reaches.
 std::optional<PlacementChoice> ChoosePlacement(
     const LynxModel& model, const Eigen::Isometry3d& X_EC, const Eigen::Vector3d& p_B_target,
     double release_gap_m, double approach_height_m, const JointVector& q_reference,
-    const Eigen::Vector3d& plate_center_B, const std::vector<Column>& keep_clear = {});
+    const Eigen::Vector3d& plate_center_B, const std::vector<Column>& keep_clear = {},
+    std::optional<double> square_yaw_rad = std::nullopt);
 
 }  // namespace lynxstack::control

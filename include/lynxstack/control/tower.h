@@ -47,6 +47,13 @@ TowerView ViewTower(const BlockMemory& memory, const Eigen::Vector2d& base_xy_B,
 // with fewer than two blocks there is no interface: +infinity.
 double StackMarginM(const std::vector<Eigen::Isometry3d>& X_BC);
 
+// The yaw of a cube's footprint square (the horizontal direction of its
+// most horizontal axis), as an angle in [0, pi/2): a quarter turn maps the
+// square onto itself. roll and pitch are taken to be quarter-turn multiples.
+double SquareYawRad(const Eigen::Matrix3d& R_BC);
+// How far apart two squares' yaws are, in [0, pi/4].
+double SquareYawDifferenceRad(double a_rad, double b_rad);
+
 // Where the own towers stand, in order of use (base frame, on the goal
 // plate's top): the goal's centre, then the plate's corner nearest the base,
 // 34 mm along both axes from the centre. A block there stays 2 mm inside
