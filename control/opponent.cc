@@ -11,7 +11,8 @@ OpponentView::OpponentView(const LynxModel& model, Team own_team, const Opponent
     : model_(model),
       options_(options),
       opponent_(own_team == Team::kRed ? Team::kBlue : Team::kRed) {
-  X_B_opponent_base_ = X_WBase(own_team).inverse() * X_WBase(opponent_);
+  X_W_own_base_ = X_WBase(own_team);
+  X_B_opponent_base_ = X_W_own_base_.inverse() * X_WBase(opponent_);
 }
 
 void OpponentView::Update(const sim::Observation& o, const BlockMemory& memory) {
@@ -58,6 +59,10 @@ void OpponentView::Update(const sim::Observation& o, const BlockMemory& memory) 
         p_W.z() > course::kTurntableTopZM + course::kBlockEdgeM;
     if (in_goal || in_gripper) taken_.push_back(b.name);
   }
+}
+
+bool OpponentView::Holds(const RememberedBlock& b) const {
+  return (X_W_own_base_.inverse() * b.latest.X_WB.translation() - gripper_B_).norm() < 0.04;
 }
 
 double OpponentView::DistanceTo(const Eigen::Vector3d& p_B) const {

@@ -245,7 +245,10 @@ std::unique_ptr<Skill> OptimalPolicy::Decide(SkillContext& ctx) {
   std::unique_ptr<Skill> pick = DecidePick(ctx);
   int dynamics = 0;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
-    if (b.kind == BlockKind::kDynamic && b.place == BlockPlace::kTurntable) ++dynamics;
+    if (b.kind == BlockKind::kDynamic && b.place == BlockPlace::kTurntable &&
+        !ctx.opponent.Holds(b)) {
+      ++dynamics;
+    }
   }
   if (pick && dynamics > 0 && options_.blocks == BlockSet::kAll) {
     MatchPlanInputs in;

@@ -6,6 +6,7 @@ add_executable(control_tests
   joint_path_test.cc
   match_plan_test.cc
   nudge_test.cc
+  opponent_test.cc
   options_test.cc
   parking_test.cc
   rebuild_test.cc

@@ -69,17 +69,9 @@ TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
   EXPECT_EQ(s.safe_holds, 0);
 }
 
-// Seed 20, camera sensing: red parks turntable blocks it took while the
-// seed's arm works the table, stacks its statics, and is left with no
-// block on the table to race for (the seed's gripper at the last ones). It
-// must not wait for the race to end with its parked blocks off the tower:
-// after race_wait_s it stacks a parked block while the seed is still
-// taking the last one. (Until commit 18db10f it waited. The case was seed
-// 19 as blue, then seed 5 on exact sensing until the race rule of
-// OptimalRunsOnlyTheRacesItWinsAgainstSeed changed that match.)
-TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
-  const MatchResult r =
-      Play(20, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+// A turntable block red parked, took up again while the seed policy was
+// still taking turntable blocks, and stacked.
+bool StacksAParkedBlockInTheRace(const MatchResult& r) {
   // The seed's fingers closing on a turntable block, for the last time:
   // that block was on the table until then, so the race was on.
   double race_on_until_s = 0.0;
@@ -89,7 +81,7 @@ TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
       race_on_until_s = e.t_s;
     }
   }
-  ASSERT_GT(race_on_until_s, 0.0);
+  if (race_on_until_s <= 0.0) return false;
   // A turntable block red placed (parked), took up again before the race
   // was over, and placed on the tower.
   const std::vector<SkillRecord>& skills = r.red.stats.skills;
@@ -108,7 +100,24 @@ TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
                                skills[i + 1].succeeded && skills[i + 1].target == pick.target;
     stacked_in_race = stacked_in_race || (parked_before && stacked_after);
   }
-  EXPECT_TRUE(stacked_in_race);
+  return stacked_in_race;
+}
+
+// Seed 84, camera sensing: red parks turntable blocks it took while the
+// seed's arm works the table, stacks its statics, and is left with no
+// block on the table to race for (the seed's gripper at the last ones). It
+// must not wait for the race to end with its parked blocks off the tower:
+// after race_wait_s it stacks a parked block while the seed is still
+// taking the last one. (Until commit 18db10f it waited. The case was seed
+// 19 as blue, then seed 5 on exact sensing until the race rule of
+// OptimalRunsOnlyTheRacesItWinsAgainstSeed changed that match, then seed
+// 20 on camera until OpponentView::Holds changed that one: of seeds 1 to
+// 220, both presets, red, 84, 101, 113, 147, 149 and 189 on camera and 88
+// and 111 on exact play it out now.)
+TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
+  const MatchResult r =
+      Play(84, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+  EXPECT_TRUE(StacksAParkedBlockInTheRace(r));
   EXPECT_GE(r.score.red.num_dynamic, 1);
   EXPECT_EQ(r.red.stats.safe_holds, 0);
 }
@@ -176,6 +185,19 @@ TEST(Match, OptimalStacksNineBlocksSquareOnEachOtherWithoutToppling) {
       Play(1016, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
   EXPECT_EQ(r.red.stats.towers_toppled, 0);
   EXPECT_GE(r.score.red.score, 230);
+}
+
+// Tuning seed 1, camera, red against seed: the seed policy goes for the
+// table's blocks from the first tick. Its first one, just lifted, still
+// counted as on the table (6 mm up, seen at the seed's gripper), and the
+// match plan, reckoning five blocks left instead of four, took a static
+// first: red 85 to blue's 83. Not counted (OpponentView::Holds), red races
+// for the table's blocks at once and takes three of them.
+TEST(Match, OptimalRacesTheSeedPolicyForTheTableFromTheStart) {
+  const MatchResult r =
+      Play(1, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+  EXPECT_GE(r.score.red.num_dynamic, 3);
+  EXPECT_GE(r.score.red.score - r.score.blue.score, 40);
 }
 
 // Against the rammer (it drives its gripper at the other's): whatever it

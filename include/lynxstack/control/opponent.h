@@ -45,6 +45,11 @@ class OpponentView {
   double ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const;
   // The opponent's gripper centre now, own base frame.
   const Eigen::Vector3d& gripper_B() const { return gripper_B_; }
+  // Whether the block is at its fingers (its last sample within 40 mm of
+  // the gripper's centre now: the seed policy's grip holds a block 30 mm
+  // from it, seen 50 ms late on camera): taken, or about to be, however low
+  // it still is.
+  bool Holds(const RememberedBlock& b) const;
   // Turntable blocks it has taken so far (seen in its gripper or its goal).
   int dynamic_taken() const { return int(taken_.size()); }
   // Its expected rate of taking turntable blocks (1/s): zero while it has
@@ -55,6 +60,7 @@ class OpponentView {
   LynxModel model_;
   OpponentOptions options_;
   Eigen::Isometry3d X_B_opponent_base_;
+  Eigen::Isometry3d X_W_own_base_;
   Team opponent_;
   bool started_ = false;
   JointVector q_start_ = JointVector::Zero();
