@@ -185,6 +185,86 @@ TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
   EXPECT_EQ(lifted, cases);
 }
 
+// A race given up before it starts: blue's gripper held 20 cm over the
+// table's axis (above the 16 cm under which a hand counts as coming down),
+// red's block 5 cm out, so every grasp point is within the 8 cm of blue's
+// gripper that make a race not worth running
+// (InterceptOptions::opponent_race_m): the plan is made, no approach
+// starts (none counted), and red's gripper never comes over the table.
+// With blue at its start pose the same interception lifts the block.
+TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
+  const LynxModel model = LynxModel::Al5d();
+  for (const bool blue_over_the_table : {true, false}) {
+    SCOPED_TRACE(blue_over_the_table ? "blue over the table" : "blue at its start");
+    sim::SimConfig config;
+    config.sensing = sim::SensingConfig::Exact();
+    const double phase = -M_PI / 2 - 0.6;
+    config.initial_blocks = {
+        {"cube_dynamic1", Pose(0.05 * std::cos(phase), 0.05 * std::sin(phase), 0.06, 0, 0, 0.2)}};
+    sim::CourseSim world(config);
+    sim::JointCommand blue;
+    blue.q_ref = world.TrueArmState(Team::kBlue).q;
+    Eigen::Vector3d blue_target_W(0, 0, 0.0);
+    if (blue_over_the_table) {
+      // 20 cm over the axis, the gripper horizontal along the line from
+      // blue's base (gripper down, blue reaches no higher than 15 cm there).
+      blue_target_W = Eigen::Vector3d(0, 0, 0.20);
+      const Eigen::Vector3d p_B = X_WBase(Team::kBlue).inverse() * blue_target_W;
+      const double heading = std::atan2(p_B.y(), p_B.x());
+      Eigen::Matrix3d R;
+      R.col(2) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+      R.col(0) = Eigen::Vector3d::UnitZ();
+      R.col(1) = R.col(2).cross(R.col(0));
+      const IkResult ik = SolveIk(model, MakePose(R, p_B));
+      ASSERT_TRUE(ik.exact());
+      blue.q_ref = ik.solutions.front();
+    }
+    ocp::InterceptionOptions io;
+    io.approach_gripper_mm = 18.0;
+    ocp::InterceptionPlanner planner(model, io);
+    HarnessPolicy policy(
+        [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+          // Blue has had 2 s to get there; the tracker its first second.
+          if (ctx.obs.t_s < 2.0 || !ctx.tracker.has_estimate()) return nullptr;
+          InterceptOptions o;
+          o.open_mm = 18.0;
+          return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
+        },
+        1, /*use_tracker=*/true);
+    double nearest_to_axis_m = 1.0;
+    while (!policy.done() && world.time_s() < 10.0) {
+      const sim::Observation o = world.Observe(Team::kRed);
+      world.Observe(Team::kBlue);
+      world.SetCommand(Team::kRed, policy.Step(o));
+      world.SetCommand(Team::kBlue, blue);
+      world.Step();
+      const Eigen::Vector3d p_E =
+          X_WBase(Team::kRed) *
+          EndEffectorPose(model, world.TrueArmState(Team::kRed).q).translation();
+      nearest_to_axis_m = std::min(nearest_to_axis_m, p_E.head<2>().norm());
+    }
+    ASSERT_EQ(policy.statuses().size(), 1u);
+    if (blue_over_the_table) {
+      const Eigen::Vector3d blue_W =
+          X_WBase(Team::kBlue) *
+          EndEffectorPose(model, world.TrueArmState(Team::kBlue).q).translation();
+      // (Held by bare set-points, without the servo's gravity terms, its
+      // gripper sags about a centimetre.)
+      EXPECT_LT(blue_W.head<2>().norm(), 0.02);
+      EXPECT_GT(blue_W.z(), 0.17);
+      EXPECT_EQ(policy.statuses()[0], SkillStatus::kFailed);
+      EXPECT_NE(policy.failures()[0].find("a race not to run"), std::string::npos)
+          << policy.failures()[0];
+      EXPECT_EQ(policy.statistics().interceptions_attempted, 0);
+      EXPECT_GT(nearest_to_axis_m, 0.15);  // the table's rim is 0.1 m out
+    } else {
+      EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded) << policy.failures()[0];
+      EXPECT_EQ(policy.statistics().interceptions_attempted, 1);
+      EXPECT_TRUE(HeldAbove(world, "cube_dynamic1", 0.085));
+    }
+  }
+}
+
 // A tower of k blocks at red's goal (ideal poses, settled), red's block on
 // static A: pick it and place it on top, k = 0..8.
 TEST(PlaceSkill, PlacesOnEveryLayerOfTheTower) {
