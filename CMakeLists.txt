@@ -64,6 +64,7 @@ add_subdirectory(ocp)
 add_subdirectory(control)
 add_subdirectory(src/trials)
 add_subdirectory(src/app)
+add_subdirectory(src/python)
 
 if(LYNXSTACK_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)

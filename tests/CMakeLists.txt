@@ -29,6 +29,7 @@ add_subdirectory(viewer)
 add_subdirectory(install_consumer)
 add_subdirectory(fuzz)
 add_subdirectory(hardening)
+add_subdirectory(python)
 
 # The sources as clang-format makes them (.clang-format: Google, 100
 # columns); scripts/check_format.sh --fix formats them.

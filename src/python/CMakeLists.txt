@@ -1,0 +1,53 @@
+# The `lynxstack` Python module (pybind11, Debian's pybind11-dev 2.10) over
+# the library: built into build/python/lynxstack/ (PYTHONPATH=build/python
+# imports it), installed where Debian's python3 finds it. The compiled part
+# (_lynxstack) returns what the command-line tool prints, through the same
+# functions (app/json_output.h); lynxstack/__init__.py gives it its Python
+# face (numpy arrays, dicts, exceptions). Debian's python3, not the first on
+# PATH: the module is built against its headers and ABI.
+option(LYNXSTACK_BUILD_PYTHON "Build the lynxstack Python module" ON)
+if(NOT LYNXSTACK_BUILD_PYTHON)
+  return()
+endif()
+# Not in the sanitizer and fuzzing trees: an instrumented module needs the
+# sanitizer's runtime preloaded into python3 (not done yet, issue 24).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "lynxstack: no Python module in a sanitizer build")
+  return()
+endif()
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+find_package(pybind11 2.10 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "lynxstack: pybind11 not found (scripts/setup.sh installs pybind11-dev): "
+                 "no Python module")
+  return()
+endif()
+
+set(LYNXSTACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/lynxstack)
+# NO_EXTRAS: no link-time optimisation (GCC 12 and -O2 only: docs/ARCHITECTURE.md).
+pybind11_add_module(lynxstack_python MODULE NO_EXTRAS module.cc)
+set_target_properties(lynxstack_python PROPERTIES
+  OUTPUT_NAME _lynxstack
+  LIBRARY_OUTPUT_DIRECTORY ${LYNXSTACK_PYTHON_DIR})
+target_link_libraries(lynxstack_python PRIVATE lynxstack_commands lynxstack_warnings)
+
+# The pure-Python part, copied beside it at build time (edits propagate).
+add_custom_command(
+  OUTPUT ${LYNXSTACK_PYTHON_DIR}/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/lynxstack/__init__.py
+          ${LYNXSTACK_PYTHON_DIR}/__init__.py
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lynxstack/__init__.py)
+add_custom_target(lynxstack_python_files ALL DEPENDS ${LYNXSTACK_PYTHON_DIR}/__init__.py)
+add_dependencies(lynxstack_python lynxstack_python_files)
+
+# Where Debian's python3 looks for packages under the install prefix
+# (/usr/lib/python3/dist-packages for /usr, else lib/python3.X/dist-packages).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(_site lib/python3/dist-packages)
+else()
+  set(_site lib/python${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}/dist-packages)
+endif()
+set(LYNXSTACK_PYTHON_INSTALL_DIR ${_site} CACHE STRING
+    "where the lynxstack module is installed, relative to the prefix")
+install(TARGETS lynxstack_python LIBRARY DESTINATION ${LYNXSTACK_PYTHON_INSTALL_DIR}/lynxstack)
+install(FILES lynxstack/__init__.py DESTINATION ${LYNXSTACK_PYTHON_INSTALL_DIR}/lynxstack)

@@ -1,0 +1,155 @@
+// _lynxstack: the compiled part of the `lynxstack` Python module. Each
+// function returns what the command-line tool computes for the same input,
+// through the same library calls (and, where the tool prints JSON, the same
+// JSON text, which lynxstack/__init__.py turns into a dict). Bad input
+// raises ValueError with the tool's one-line message; nothing here aborts
+// the interpreter.
+
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "json_output.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/inverse_kinematics.h"
+#include "lynxstack/core/referee.h"
+#include "lynxstack/core/state_file.h"
+
+namespace py = pybind11;
+
+namespace lynxstack::python {
+namespace {
+
+using Matrix4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+
+// `lynxstack kin fk Q`: the end effector's pose in the base frame.
+Matrix4 Fk(const JointVector& q) {
+  if (!q.allFinite()) throw py::value_error("fk: joint positions must be finite");
+  return EndEffectorPose(LynxModel::Al5d(), q).matrix();
+}
+
+// `lynxstack kin ik`: every solution within the joint limits, nearest to
+// q_reference (q = 0 by default) first, and whether the orientation was
+// matched.
+py::tuple Ik(const Matrix4& T, const std::optional<JointVector>& q_reference) {
+  if (!T.allFinite()) throw py::value_error("ik: the pose must be finite");
+  if ((T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9) {
+    throw py::value_error("ik: the pose's last row must be [0, 0, 0, 1]");
+  }
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.matrix() = T;
+  IkOptions options;
+  options.rotation_tolerance = 1e-4;  // as the command: rotations printed to 4+ digits
+  if (q_reference) {
+    if (!q_reference->allFinite()) throw py::value_error("ik: q_reference must be finite");
+    options.q_reference = *q_reference;
+  }
+  const IkResult result = SolveIk(LynxModel::Al5d(), X, options);
+  if (result.status == IkStatus::kInvalidInput) {
+    throw py::value_error("ik: " + result.message +
+                          " (R must be orthonormal to 1e-4 with det +1, all values finite)");
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, kNumArmJoints, Eigen::RowMajor> q(
+      Eigen::Index(result.solutions.size()), kNumArmJoints);
+  for (std::size_t i = 0; i < result.solutions.size(); ++i) {
+    q.row(Eigen::Index(i)) = result.solutions[i].transpose();
+  }
+  const bool exact = result.orientation_error_rad <= options.exact_tolerance_rad;
+  return py::make_tuple(q, exact);
+}
+
+// `lynxstack score STATE.json --json`, from the state file's text.
+std::string ScoreJson(const std::string& text, const std::string& source, const std::string& rule) {
+  if (rule != "code" && rule != "supported") {
+    throw py::value_error("score: rule must be 'code' or 'supported', not '" + rule + "'");
+  }
+  std::vector<BlockState> blocks;
+  try {
+    blocks = ParseStateJson(text, source);
+  } catch (const StateFileError& e) {
+    throw py::value_error(std::string("score: ") + e.what());
+  }
+  RefereeOptions options;
+  options.rule = rule == "supported" ? ScoringRule::kSupported : ScoringRule::kCode;
+  return app::MatchScoreToJson(ScoreMatch(blocks, options)).dump(2);
+}
+
+// Redirects a standard stream into a string for its lifetime.
+class Capture {
+ public:
+  explicit Capture(std::ostream& stream) : stream_(stream), old_(stream.rdbuf(text_.rdbuf())) {}
+  ~Capture() { stream_.rdbuf(old_); }
+  Capture(const Capture&) = delete;
+  Capture& operator=(const Capture&) = delete;
+  std::string text() const { return text_.str(); }
+
+ private:
+  std::ostream& stream_;
+  std::ostringstream text_;
+  std::streambuf* old_;
+};
+
+// `lynxstack ARGS...` in this process: the command's own parsing, checks
+// and work (app/command.h), its standard output and error captured.
+// Returns (exit code, stdout, stderr) as main() would have exited and
+// printed; the GIL is released while the command's action runs. (std::cout
+// and std::cerr are the process's: other C++ output in those seconds would
+// be captured too.)
+py::tuple RunCommand(const std::vector<std::string>& args) {
+  CLI::App app{"lynxstack", "lynxstack"};
+  app::Action action;
+  app::RegisterCommands(app, action);
+  std::vector<std::string> argv_text = {"lynxstack"};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  int code = app::kExitOk;
+  std::string out, err;
+  {
+    Capture capture_out(std::cout), capture_err(std::cerr);
+    try {
+      app.parse(int(argv.size()), argv.data());
+    } catch (const CLI::ParseError& e) {
+      std::cerr << "lynxstack: " << e.what() << "\n";
+      code = app::kExitBadInput;
+    } catch (const app::BadInput& e) {
+      std::cerr << "lynxstack: " << e.what() << "\n";
+      code = app::kExitBadInput;
+    }
+    if (code == app::kExitOk) {
+      py::gil_scoped_release release;
+      try {
+        code = action ? action() : app::kExitBadInput;
+      } catch (const app::BadInput& e) {
+        std::cerr << "lynxstack: " << e.what() << "\n";
+        code = app::kExitBadInput;
+      } catch (const std::exception& e) {
+        std::cerr << "lynxstack: error: " << e.what() << "\n";
+        code = app::kExitFailure;
+      }
+    }
+    out = capture_out.text();
+    err = capture_err.text();
+  }
+  return py::make_tuple(code, out, err);
+}
+
+}  // namespace
+}  // namespace lynxstack::python
+
+PYBIND11_MODULE(_lynxstack, m) {
+  using namespace lynxstack::python;
+  m.doc() = "The compiled part of lynxstack (use the lynxstack package).";
+  m.def("fk", &Fk, py::arg("q"));
+  m.def("ik", &Ik, py::arg("T"), py::arg("q_reference") = std::nullopt);
+  m.def("score_json", &ScoreJson, py::arg("text"), py::arg("source"), py::arg("rule"));
+  m.def("run_command", &RunCommand, py::arg("args"));
+}

@@ -1,0 +1,148 @@
+"""`import lynxstack` against the `lynxstack` command on the same inputs:
+the same numbers, bit for bit (the command prints doubles to 17 digits);
+and bad input raising the command's message as ValueError or
+FileNotFoundError."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import lynxstack
+
+BIN = os.environ["LYNXSTACK_BIN"]
+
+
+def cli(*args):
+    out = subprocess.run([BIN, *map(str, args)], check=True, capture_output=True, text=True)
+    return out.stdout
+
+
+def seeded_q(n, seed):
+    # Uniform over a box a little wider than the arm's joint ranges, so that
+    # poses at and beyond the limits come up too.
+    rng = np.random.default_rng(seed)
+    lo = np.array([-1.4, -1.2, -1.8, -1.9, -2.0])
+    hi = np.array([1.4, 1.4, 1.7, 1.7, 1.5])
+    return lo + (hi - lo) * rng.random((n, 5))
+
+
+def test_fk_is_the_commands_pose():
+    for q in seeded_q(100, 1):
+        T = lynxstack.fk(q)
+        d = json.loads(cli("kin", "fk", "--", *(repr(float(v)) for v in q)))
+        assert T.shape == (4, 4)
+        assert np.array_equal(T[:3, 3], np.array(d["p"]))
+        assert np.array_equal(T[:3, :3], np.array(d["R"]))
+        assert np.array_equal(T[3], [0, 0, 0, 1])
+
+
+def test_ik_gives_the_commands_solutions_and_they_reach_the_pose():
+    reached = 0
+    for q in seeded_q(60, 2):
+        T = lynxstack.fk(q)
+        sol, exact = lynxstack.ik(T)
+        flat = [repr(float(v)) for v in np.concatenate([T[:3, 3], T[:3, :3].ravel()])]
+        d = json.loads(cli("kin", "ik", "--", *flat))
+        assert sol.shape == (len(d["solutions"]), 5)
+        assert exact == d["exact"]
+        if len(d["solutions"]):
+            assert np.array_equal(sol, np.array(d["solutions"]))
+        # Every solution puts the end effector at T (1e-9 m: the closed form).
+        for s in sol:
+            assert np.allclose(lynxstack.fk(s)[:3, 3], T[:3, 3], atol=1e-9)
+        reached += len(sol) > 0
+    assert reached > 10  # the seeded poses are mostly the arm's own
+
+
+def test_ik_orders_solutions_by_the_reference():
+    q = np.array([0.3, 0.4, -0.6, 0.5, 0.2])
+    sol, _ = lynxstack.ik(lynxstack.fk(q), q_reference=q)
+    assert len(sol) >= 1
+    assert np.allclose(sol[0], q, atol=1e-9)
+
+
+@pytest.mark.parametrize("seed", [1, 7, 12])
+def test_score_is_the_commands_from_a_file_and_from_a_dict(tmp_path, seed):
+    path = tmp_path / "state.json"
+    cli("world", "--seed", seed, "--resting", "--out", path)
+    expected = json.loads(cli("score", path, "--json"))
+    assert lynxstack.score(path) == expected
+    with open(path) as f:
+        assert lynxstack.score(json.load(f)) == expected
+    supported = json.loads(cli("score", path, "--json", "--rule", "supported"))
+    assert lynxstack.score(str(path), rule="supported") == supported
+
+
+def test_bad_input_raises_the_commands_message():
+    with pytest.raises(ValueError, match="5 joint positions"):
+        lynxstack.fk([0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="finite"):
+        lynxstack.fk([0.0, np.nan, 0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="4 x 4"):
+        lynxstack.ik(np.eye(3))
+    with pytest.raises(ValueError, match="orthonormal"):
+        lynxstack.ik(np.diag([2.0, 1.0, 1.0, 1.0]))
+    with pytest.raises(ValueError, match="finite"):
+        lynxstack.ik(np.full((4, 4), np.inf))
+    with pytest.raises(FileNotFoundError):
+        lynxstack.score("/nonexistent/state.json")
+    with pytest.raises(ValueError, match="unknown block"):
+        lynxstack.score({"units": "mm", "blocks": [{"name": "cube_nine", "pose": np.eye(4)}]})
+    with pytest.raises(ValueError, match="rule"):
+        lynxstack.score({"units": "mm", "blocks": []}, rule="lenient")
+
+
+# Measured times (wall clock) differ from run to run; everything else of a
+# match is deterministic.
+TIMING_KEYS = {"wall_time_s", "median_ms", "p90_ms", "max_ms", "total_ms", "realtime_max_late_ms",
+               "planner_ms"}
+
+
+def without_timings(d):
+    if isinstance(d, dict):
+        return {k: without_timings(v) for k, v in d.items() if k not in TIMING_KEYS}
+    if isinstance(d, list):
+        return [without_timings(v) for v in d]
+    return d
+
+
+@pytest.mark.parametrize("seed,sensing,fault", [(3, "camera", None), (5, "exact", None),
+                                                (2, "camera", "noise")])
+def test_match_is_the_commands(seed, sensing, fault, tmp_path):
+    replay = tmp_path / "m.jsonl"
+    d = lynxstack.match(red="optimal", blue="seed", seed=seed, duration=20, sensing=sensing,
+                        fault=fault, replay=replay)
+    args = ["match", "--red", "optimal", "--blue", "seed", "--seed", seed, "--duration", "20",
+            "--sensing", sensing, "--json"]
+    if fault:
+        args += ["--fault", fault]
+    c = json.loads(cli(*args))
+    assert without_timings(d) == without_timings(c)
+    assert d["red"]["score"] == c["red"]["score"] and d["seed"] == seed
+    assert replay.stat().st_size > 0
+    # The same seed, the same match.
+    assert without_timings(lynxstack.match(seed=seed, duration=20, sensing=sensing,
+                                           fault=fault)) == without_timings(d)
+
+
+def test_bench_match_is_the_commands():
+    d = lynxstack.bench_match(red="optimal", blue="none", first=1, last=2, duration=10)
+    c = json.loads(cli("bench", "match", "--red", "optimal", "--blue", "none", "--first", 1,
+                       "--last", 2, "--duration", "10", "--json", "--per-match"))
+    assert without_timings(d) == without_timings(c)
+    assert [m["seed"] for m in d["per_match"]] == [1, 2]
+
+
+def test_bad_match_arguments_raise_the_commands_message():
+    with pytest.raises(ValueError, match="--red: 'bogus' is not optimal"):
+        lynxstack.match(red="bogus")
+    with pytest.raises(ValueError, match="--sensing"):
+        lynxstack.match(sensing="radar")
+    with pytest.raises(ValueError, match="--duration"):
+        lynxstack.match(duration=0.0)
+    with pytest.raises(ValueError, match="--fault"):
+        lynxstack.match(fault="gravity")
+    with pytest.raises(ValueError):
+        lynxstack.bench_match(first=5, last=1)
