@@ -146,3 +146,100 @@ def test_bad_match_arguments_raise_the_commands_message():
         lynxstack.match(fault="gravity")
     with pytest.raises(ValueError):
         lynxstack.bench_match(first=5, last=1)
+
+
+SOURCE = os.path.join(os.path.dirname(__file__), "..", "..")
+LOG = os.path.join(SOURCE, "notebooks_data", "calibration", "sim_seed1_camera_10s.csv")
+
+
+def read_log(path):
+    t, names, p, q = [], [], [], []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or line.startswith("t,"):
+                continue
+            r = line.strip().split(",")
+            t.append(float(r[0]))
+            names.append(r[1])
+            p.append([float(v) for v in r[2:5]])
+            q.append([float(v) for v in r[5:9]])
+    return np.array(t), names, np.array(p), np.array(q)
+
+
+def rotation(q):
+    w, x, y, z = q / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def test_calibrate_is_the_commands_from_a_log_and_from_arrays():
+    expected = json.loads(cli("calibrate", LOG, "--json"))
+    assert lynxstack.calibrate(LOG) == expected
+    assert expected["status"] == "ok"
+    t, names, p, q = read_log(LOG)
+    T = np.zeros((len(t), 4, 4))
+    T[:, :3, :3] = [rotation(qq) for qq in q]
+    T[:, :3, 3] = p
+    T[:, 3, 3] = 1.0
+    from_poses = lynxstack.calibrate(t, names, poses=T)
+    # The same samples but for the quaternion's round trip through a matrix
+    # (1e-16): the same fit to 1e-9 relative.
+    assert from_poses["omega"] == pytest.approx(expected["omega"], rel=1e-9)
+    assert from_poses["omega_std"] == pytest.approx(expected["omega_std"], rel=1e-6)
+    assert from_poses["center"] == pytest.approx(expected["center"], abs=1e-9)
+    assert [b["name"] for b in from_poses["blocks"]] == [b["name"] for b in expected["blocks"]]
+    # Positions only: the command's --no-yaw on the same log.
+    no_yaw = json.loads(cli("calibrate", LOG, "--json", "--no-yaw"))
+    from_positions = lynxstack.calibrate(t, names, positions=p, no_yaw=True)
+    assert from_positions["omega"] == pytest.approx(no_yaw["omega"], rel=1e-12)
+    assert from_positions["omega_std"] == pytest.approx(no_yaw["omega_std"], rel=1e-9)
+
+
+def test_bad_calibration_input_raises():
+    with pytest.raises(FileNotFoundError):
+        lynxstack.calibrate("/nonexistent/log.csv")
+    t, names, p, _ = read_log(LOG)
+    with pytest.raises(ValueError, match="one name per sample"):
+        lynxstack.calibrate(t, names[:-1], positions=p, no_yaw=True)
+    with pytest.raises(ValueError, match="N x 3"):
+        lynxstack.calibrate(t, names, positions=p[:, :2], no_yaw=True)
+    with pytest.raises(ValueError, match="yaws are needed"):
+        lynxstack.calibrate(t, names, positions=p)
+    with pytest.raises(ValueError, match="--sigma-pos"):  # the command's own check
+        lynxstack.calibrate(t, names, positions=p, no_yaw=True, sigma_pos=-1.0)
+
+
+def test_read_replay_gives_every_frame_as_arrays(tmp_path):
+    path = tmp_path / "m.jsonl"
+    lynxstack.match(red="optimal", blue="seed", seed=4, duration=10, sensing="exact",
+                    replay=path)
+    r = lynxstack.read_replay(path)
+    n = len(r["t"])
+    assert n == 501  # 0 to 10 s every 20 ms
+    assert np.allclose(np.diff(r["t"]), 0.02)
+    assert r["poses"].shape == (n, 29, 7)  # 13 blocks, 8 bodies an arm
+    assert all(name.startswith("cube_") for name in r["bodies"][:13])
+    assert np.allclose(np.linalg.norm(r["poses"][:, :, 3:], axis=2), 1.0, atol=1e-6)
+    assert r["gripper_mm"]["red"].shape == (n,)
+    # The optimal policy's tracker believes a rate near the table's 0.5
+    # rad/s once it has one; the seed policy estimates none.
+    omega = r["belief"]["red"]["omega"]
+    assert np.nanmedian(omega[r["t"] > 3.0]) == pytest.approx(0.5, abs=0.01)
+    assert "blue" not in r["belief"] or np.all(np.isnan(r["belief"]["blue"]["omega"]))
+    lines = [json.loads(line) for line in open(path)]
+    assert len(r["events"]) == sum("event" in d for d in lines)
+    assert set(r["skills"]) == {"red", "blue"}
+
+
+def test_bad_replays_raise_with_the_line(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        lynxstack.read_replay(tmp_path / "none.jsonl")
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text('{"format": "something-else"}\n')
+    with pytest.raises(ValueError, match="bad.jsonl:1: not a lynxstack replay"):
+        lynxstack.read_replay(bad)
+    broken = tmp_path / "broken.jsonl"
+    broken.write_text('{"format": "lynxstack-replay", "bodies": []}\n{"t": 0.0, "poses": [\n')
+    with pytest.raises(ValueError, match="broken.jsonl:2: not JSON"):
+        lynxstack.read_replay(broken)

@@ -4,6 +4,9 @@
     T = lynxstack.fk([0.0, 0.5, -0.5, 0.0, 0.0])      # 4 x 4, base frame, m
     q, exact = lynxstack.ik(T)                         # every solution, nearest first
     lynxstack.score("final_state.json")                # the course referee's result
+    m = lynxstack.match(red="optimal", blue="seed", seed=7, replay="m.jsonl")
+    r = lynxstack.read_replay("m.jsonl")               # numpy arrays per frame
+    fit = lynxstack.calibrate("log.csv")               # the turntable's rate, centre, std
 
 Every function returns what the `lynxstack` command prints for the same
 input (docs/PYTHON.md); bad input raises ValueError (or FileNotFoundError)
@@ -16,7 +19,7 @@ import numpy as np
 
 from . import _lynxstack
 
-__all__ = ["fk", "ik", "score", "match", "bench_match"]
+__all__ = ["fk", "ik", "score", "match", "bench_match", "calibrate", "read_replay"]
 
 
 def _run(args):
@@ -109,6 +112,162 @@ def score(state, rule="code"):
         text = json.dumps(state, default=_json_default)
         source = "<state>"
     return json.loads(_lynxstack.score_json(text, source, rule))
+
+
+def calibrate(log, names=None, poses=None, positions=None, yaws=None, units="m",
+              fix_center=None, sigma_pos=0.001, sigma_yaw_deg=1.0, no_yaw=False,
+              trust_sigmas=False):
+    """The turntable's rate and centre with their uncertainty, fitted on
+    Ceres, as `lynxstack calibrate LOG --json` (the same dict).
+
+    `log` is a sensing log's path (CSV t,name,x,y,z,qw,qx,qy,qz), or the
+    samples' times (s, N) with `names` (N block names) and either `poses`
+    (N x 4 x 4, world frame) or `positions` (N x 3) and `yaws` (N, rad,
+    about world z; or None with no_yaw). From arrays, the samples are
+    written to a temporary log at full precision and fitted by the same
+    command. The other arguments are the command's options."""
+    if names is None:
+        path = os.fspath(log)
+        if not os.path.exists(path):
+            raise FileNotFoundError(f"calibrate: {path}: no such file")
+        return _calibrate_file(path, units, fix_center, sigma_pos, sigma_yaw_deg, no_yaw,
+                               trust_sigmas)
+    t = np.asarray(log, dtype=float)
+    n = t.shape[0] if t.ndim == 1 else -1
+    if t.ndim != 1 or len(names) != n:
+        raise ValueError(f"calibrate: t must be 1-D with one name per sample "
+                         f"(t {t.shape}, {len(names)} names)")
+    if poses is not None:
+        poses = np.asarray(poses, dtype=float)
+        if poses.shape != (n, 4, 4):
+            raise ValueError(f"calibrate: poses must be N x 4 x 4, not {poses.shape}")
+        p = poses[:, :3, 3]
+        q = np.array([_quaternion(R) for R in poses[:, :3, :3]]).reshape(n, 4)
+    elif positions is not None:
+        p = np.asarray(positions, dtype=float)
+        if p.shape != (n, 3):
+            raise ValueError(f"calibrate: positions must be N x 3, not {p.shape}")
+        yaw = np.zeros(n) if yaws is None else np.asarray(yaws, dtype=float)
+        if yaws is None and not no_yaw:
+            raise ValueError("calibrate: yaws are needed unless no_yaw=True")
+        if yaw.shape != (n,):
+            raise ValueError(f"calibrate: yaws must be N, not {yaw.shape}")
+        q = np.stack([np.cos(yaw / 2), np.zeros(n), np.zeros(n), np.sin(yaw / 2)], axis=1)
+    else:
+        raise ValueError("calibrate: give poses, or positions (and yaws)")
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "samples.csv")
+        with open(path, "w") as f:
+            f.write("# samples from numpy arrays (written by lynxstack.calibrate)\n")
+            f.write("t,name,x,y,z,qw,qx,qy,qz\n")
+            for k in range(n):
+                f.write(",".join([repr(float(t[k])), str(names[k])] +
+                                 [repr(float(v)) for v in p[k]] +
+                                 [repr(float(v)) for v in q[k]]) + "\n")
+        return _calibrate_file(path, units, fix_center, sigma_pos, sigma_yaw_deg, no_yaw,
+                               trust_sigmas)
+
+
+def _calibrate_file(path, units, fix_center, sigma_pos, sigma_yaw_deg, no_yaw, trust_sigmas):
+    args = ["calibrate", path, "--json", "--units", units, "--sigma-pos", repr(float(sigma_pos)),
+            "--sigma-yaw-deg", repr(float(sigma_yaw_deg))]
+    if fix_center is not None:
+        x, y = fix_center
+        args += ["--fix-center", f"{float(x)!r},{float(y)!r}"]
+    if no_yaw:
+        args.append("--no-yaw")
+    if trust_sigmas:
+        args.append("--trust-sigmas")
+    return json.loads(_run(args))
+
+
+def _quaternion(R):
+    """[qw, qx, qy, qz] of a rotation matrix (qw >= 0)."""
+    tr = np.trace(R)
+    if tr > 0:
+        w = np.sqrt(1.0 + tr) / 2
+        q = [w, (R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w),
+             (R[1, 0] - R[0, 1]) / (4 * w)]
+    else:
+        i = int(np.argmax(np.diag(R)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        r = np.sqrt(1.0 + R[i, i] - R[j, j] - R[k, k])
+        v = [0.0, 0.0, 0.0]
+        v[i] = r / 2
+        v[j] = (R[j, i] + R[i, j]) / (2 * r)
+        v[k] = (R[k, i] + R[i, k]) / (2 * r)
+        q = [(R[k, j] - R[j, k]) / (2 * r)] + v
+    q = np.array(q)
+    return q if q[0] >= 0 else -q
+
+
+def read_replay(path):
+    """A replay (`lynxstack match --replay`, docs/REPLAY_FORMAT.md) as numpy
+    arrays for plotting: a dict with
+      "header": the header line (bodies, platforms, seed, ...),
+      "bodies": the body names (blocks, then each arm's links and fingers),
+      "t": (F,) match times, "turntable_angle": (F,),
+      "gripper_mm": {"red": (F,), "blue": (F,)},
+      "poses": (F, B, 7) each body's [x, y, z, qw, qx, qy, qz] (world, m),
+      "belief": {team: {"omega": (F,), "omega_std": (F,), "grasp": (F, 3)}}
+                (NaN where the controller believed nothing at that tick),
+      "events": [dict, ...], "skills": {team: [dict, ...]}.
+    The replay holds the bodies' poses, not the arms' joint angles."""
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"read_replay: {path}: no such file")
+    frames, events, skills = [], [], {}
+    with open(path) as f:
+        try:
+            header = json.loads(f.readline())
+        except json.JSONDecodeError as e:
+            raise ValueError(f"read_replay: {path}:1: not JSON ({e.msg})") from None
+        if header.get("format") != "lynxstack-replay":
+            raise ValueError(f"read_replay: {path}:1: not a lynxstack replay (format: "
+                             f"{header.get('format')!r})")
+        for number, line in enumerate(f, start=2):
+            try:
+                d = json.loads(line)
+            except json.JSONDecodeError as e:
+                raise ValueError(f"read_replay: {path}:{number}: not JSON ({e.msg})") from None
+            if "poses" in d:
+                frames.append(d)
+            elif "event" in d:
+                events.append(d)
+            elif "skills" in d:
+                skills[d["skills"]["team"]] = d["skills"]["list"]
+    names = [b["name"] for b in header["bodies"]]
+    n = len(frames)
+    out = {
+        "header": header,
+        "bodies": names,
+        "t": np.array([d["t"] for d in frames], dtype=float),
+        "turntable_angle": np.array([d["turntable_angle"] for d in frames], dtype=float),
+        "gripper_mm": {team: np.array([d["gripper_mm"][team] for d in frames], dtype=float)
+                       for team in ("red", "blue")},
+        "poses": np.array([d["poses"] for d in frames], dtype=float).reshape(n, len(names), 7),
+        "belief": {},
+        "events": events,
+        "skills": skills,
+    }
+    for team in ("red", "blue"):
+        omega, omega_std, grasp = np.full(n, np.nan), np.full(n, np.nan), np.full((n, 3), np.nan)
+        seen = False
+        for k, d in enumerate(frames):
+            b = d.get("belief", {}).get(team)
+            if b is None:
+                continue
+            seen = True
+            if b.get("omega") is not None:
+                omega[k] = b["omega"]
+            if b.get("omega_std") is not None:
+                omega_std[k] = b["omega_std"]
+            if b.get("grasp") is not None:
+                grasp[k] = b["grasp"]
+        if seen:
+            out["belief"][team] = {"omega": omega, "omega_std": omega_std, "grasp": grasp}
+    return out
 
 
 def _json_default(x):
