@@ -108,7 +108,13 @@ bool ParseRequest(std::string_view line, Request* request, std::string* why) {
       known = true;
     }
   }
-  if (!known) return Fail(why, "unknown op \"" + name.substr(0, 40) + "\"");
+  // The name as JSON (quoted, escaped: a newline in it stays on the line;
+  // invalid UTF-8, or a character cut at 40 bytes, replaced).
+  if (!known) {
+    return Fail(
+        why, "unknown op " + nlohmann::json(name.substr(0, 40))
+                                 .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  }
   switch (r.op) {
     case Op::kHello:
     case Op::kArm:

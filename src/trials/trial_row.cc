@@ -220,7 +220,8 @@ bool FromCsv(const std::string& line, TrialRow* row, std::string* why) {
   }
   for (const std::size_t k : {std::size_t(3), std::size_t(4)}) {
     // A script is named "script:PATH", its path without commas or quotes.
-    const bool script = f[k].rfind("script:", 0) == 0 && f[k].size() > 7;
+    const bool script = f[k].rfind("script:", 0) == 0 && f[k].size() > 7 &&
+                        f[k].find_first_of(",\"\r\n") == std::string::npos;
     if (!script && !control::ParsePolicyKind(f[k], &policy)) {
       *why = std::string(k == 3 ? "policy" : "opponent") + ": not a policy: '" + f[k] + "'";
       return false;

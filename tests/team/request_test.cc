@@ -69,7 +69,9 @@ TEST(TeamRequest, NotARequest) {
   EXPECT_EQ(Rejected("set_pos 1 2 3"), "not JSON");
   EXPECT_EQ(Rejected("[1, 2]"), "not a JSON object");
   EXPECT_EQ(Rejected(R"({"q": [1]})"), "no \"op\" string");
-  EXPECT_NE(Rejected(R"({"op": "fly"})").find("unknown op"), std::string::npos);
+  EXPECT_EQ(Rejected(R"({"op": "fly"})"), "unknown op \"fly\"");
+  // Found by fuzz_team_request (CI run 14): the reason stays one line.
+  EXPECT_EQ(Rejected(R"({"op": "comm\nd", "q": [1, 2]})"), R"(unknown op "comm\nd")");
   EXPECT_EQ(Rejected(R"({"op": "command", "q": [NaN, 0, 0, 0, 0, 0]})"), "not JSON");
   EXPECT_NE(Rejected(std::string(kMaxRequestBytes + 1, ' ')).find("bytes"), std::string::npos);
   Rejected("");

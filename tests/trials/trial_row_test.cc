@@ -84,6 +84,9 @@ TEST(TrialRow, BadFieldsAreNamed) {
       // Found by fuzz_trials_csv: a quote in a name wrote back as another row.
       {"test", "\"ma\"\"tch\""},
       {"policy", "\"opt\"\"imal\""},
+      // Found by fuzz_trials_csv (CI run 14): a script path with a quote.
+      {"policy", "\"script:a\"\"b\""},
+      {"opponent", "\"script:a,b\""},
       {"opponent", "nobody"},
       {"sensing", "eyes"}};
   for (const auto& [column, value] : cases) {
