@@ -31,6 +31,7 @@ lynxstack_add_module(NAME control
     script_policy.cc
     policy.cc
     command_guard.cc
+    match_session.cc
     match.cc
     match_series.cc
   PUBLIC lynxstack::core lynxstack::sim lynxstack::team lynxstack::estimators lynxstack::ocp

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "lynxstack/control/match_session.h"
 #include "lynxstack/control/script_policy.h"
 #include "lynxstack/core/field_check.h"
-#include "lynxstack/sim/recorders.h"
 
 namespace lynxstack::control {
 
@@ -33,59 +33,12 @@ bool MatchOptions::IsValid(std::string* why) const {
   return check.ok();
 }
 
-namespace {
-
-sim::ReplayBelief BeliefOf(const Policy& policy) {
-  sim::ReplayBelief b;
-  if (const std::optional<RateBelief> rate = policy.turntable_rate()) {
-    b.omega_rad_per_s = rate->omega_rad_per_s;
-    b.omega_std_rad_per_s = rate->omega_std_rad_per_s;
-  }
-  b.grasp_W = policy.planned_grasp_W();
-  return b;
-}
-
-std::vector<sim::ReplaySkill> SkillsOf(const Policy& policy) {
-  std::vector<sim::ReplaySkill> skills;
-  for (const SkillRecord& r : policy.statistics().skills) {
-    skills.push_back({r.t_start_s, r.t_end_s, r.skill, r.target, r.succeeded, r.failure});
-  }
-  return skills;
-}
-
-// A policy's name in the replay: a script by its file's name, so that the
-// same script gives the same replay from any folder.
-std::string ReplayName(PolicyKind kind, const PolicyOptions& options) {
-  if (kind != PolicyKind::kScript) return ToString(kind);
-  if (options.script.external) return "external";
-  return "script:" + options.script.path.substr(options.script.path.rfind('/') + 1);
-}
-
-}  // namespace
-
 MatchResult PlayMatch(const MatchOptions& options) {
-  std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("invalid match options: " + why);
-  const auto wall_start = std::chrono::steady_clock::now();
-  sim::SimConfig config;
-  config.seed = options.seed;
-  config.sensing = options.sensing;
-  config.turntable = options.turntable;
-  config.knock = options.knock;
-  config.match_duration_s = options.duration_s;
-  sim::CourseSim world(config);
-  std::optional<sim::ReplayWriter> replay;
-  if (!options.replay_path.empty()) replay.emplace(options.replay_path, world);
-
-  PolicyOptions red_options = options.red_options, blue_options = options.blue_options;
-  red_options.script.clock = blue_options.script.clock = options.clock;
-  // Both scripts (if any) start here, before either is waited for.
-  std::unique_ptr<Policy> red = MakePolicy(options.red, Team::kRed, red_options);
-  std::unique_ptr<Policy> blue = MakePolicy(options.blue, Team::kBlue, blue_options);
-  std::vector<ScriptPolicy*> scripts;
-  for (Policy* p : {red.get(), blue.get()}) {
-    if (auto* s = dynamic_cast<ScriptPolicy*>(p)) scripts.push_back(s);
+  if (options.red == PolicyKind::kCommanded || options.blue == PolicyKind::kCommanded) {
+    throw std::invalid_argument("invalid match options: a commanded team plays in a MatchSession");
   }
+  MatchSession session({options, false});
+  const std::vector<ScriptPolicy*>& scripts = session.scripts();
   // Only a script can tell the clocks apart: built-in policies run as fast as they go.
   const bool realtime = options.clock == team::Clock::kRealtime && !scripts.empty();
   if (realtime) {  // the start signal, when every script is ready for it
@@ -95,50 +48,20 @@ MatchResult PlayMatch(const MatchOptions& options) {
   }
   const auto clock_start = team::WallClock::now();
   double realtime_max_late_s = 0.0;
-  CommandGuard red_guard(LynxModel::Al5d()), blue_guard(LynxModel::Al5d());
-  const auto write_frame = [&] {
-    const sim::ReplayBeliefs beliefs{BeliefOf(*red), BeliefOf(*blue)};
-    replay->WriteFrame(world, &beliefs);
-  };
-  if (replay) write_frame();
-  while (!world.match_over()) {
+  std::string why;
+  while (!session.over()) {
     if (realtime) {
       const auto due = clock_start + std::chrono::duration_cast<team::WallClock::duration>(
-                                         std::chrono::duration<double>(world.time_s()));
+                                         std::chrono::duration<double>(session.time_s()));
       ServeScriptsUntil(scripts, due);
       // A tick that starts late delays the commands that came before it.
       const double late_s = std::chrono::duration<double>(team::WallClock::now() - due).count();
       realtime_max_late_s = std::max(realtime_max_late_s, late_s);
     }
-    // Both observe the same instant; both commands apply over the next period.
-    const sim::Observation o_red = world.Observe(Team::kRed);
-    const sim::Observation o_blue = world.Observe(Team::kBlue);
-    world.SetCommand(Team::kRed, red_guard.Apply(red->Step(o_red)));
-    world.SetCommand(Team::kBlue, blue_guard.Apply(blue->Step(o_blue)));
-    world.Step();
-    if (replay) write_frame();
+    session.Step(std::nullopt, std::nullopt, &why);
   }
-  for (ScriptPolicy* s : scripts) s->EndMatch();
-  if (replay) {
-    replay->WriteSkills(Team::kRed, ReplayName(options.red, red_options), SkillsOf(*red));
-    replay->WriteSkills(Team::kBlue, ReplayName(options.blue, blue_options), SkillsOf(*blue));
-    replay->Finish(world);
-  }
-
-  MatchResult result;
-  result.score = world.Score();
-  result.red = {options.red, red->statistics(), red_guard.statistics(), std::nullopt};
-  result.blue = {options.blue, blue->statistics(), blue_guard.statistics(), std::nullopt};
-  for (TeamResult* t : {&result.red, &result.blue}) {
-    auto* s = dynamic_cast<const ScriptPolicy*>(t == &result.red ? red.get() : blue.get());
-    if (s) t->script = s->report();
-  }
-  result.events = world.events();
-  result.final_blocks = world.TrueBlockStates();
-  result.sim_time_s = world.time_s();
+  MatchResult result = session.Finish();
   if (realtime) result.realtime_max_late_s = realtime_max_late_s;
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

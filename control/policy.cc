@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <stdexcept>
 
 #include "lynxstack/control/fault_opponents.h"
 #include "lynxstack/control/optimal_policy.h"
@@ -42,6 +43,8 @@ const char* ToString(PolicyKind kind) {
       return "rammer";
     case PolicyKind::kScript:
       return "script";
+    case PolicyKind::kCommanded:
+      return "commanded";
   }
   return "unknown";
 }
@@ -125,6 +128,8 @@ std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptio
       return std::make_unique<RammerPolicy>(team);
     case PolicyKind::kScript:
       return std::make_unique<ScriptPolicy>(team, options.script);
+    case PolicyKind::kCommanded:
+      throw std::invalid_argument("MakePolicy: a commanded team's commands come from its session");
   }
   return std::make_unique<NonePolicy>();
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "lynxstack/core/course_world.h"
@@ -27,19 +28,34 @@ json PoseArray(const Eigen::Isometry3d& X) {
 
 json Vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-void Check(std::ofstream& out, const std::string& path) {
-  if (!out) throw std::runtime_error(path + ": write failed");
+void Check(const std::ostream& out, const std::string& path) {
+  if (!out)
+    throw std::runtime_error((path.empty() ? "the replay in memory" : path) + ": write failed");
 }
 
-}  // namespace
+json JointsArray(const JointVector& q) {
+  json a = json::array();
+  for (int i = 0; i < kNumArmJoints; ++i) a.push_back(Round(q[i], 1e-7));
+  return a;
+}
 
-ReplayWriter::ReplayWriter(const std::string& path, const CourseSim& sim)
-    : path_(path), out_(path, std::ios::binary) {
-  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+json BeliefJson(const ReplayBelief& b) {
+  json j = json::object();
+  if (b.omega_rad_per_s) j["omega"] = Round(*b.omega_rad_per_s, 1e-6);
+  if (b.omega_std_rad_per_s) j["omega_std"] = Round(*b.omega_std_rad_per_s, 1e-6);
+  if (b.grasp_W) {
+    j["grasp"] = {Round(b.grasp_W->x(), 1e-6), Round(b.grasp_W->y(), 1e-6),
+                  Round(b.grasp_W->z(), 1e-6)};
+  }
+  return j;
+}
+
+// The header line: the world's description, its bodies and their boxes.
+json Header(const CourseSim& sim) {
   const SimConfig& c = sim.config();
   json header;
   header["format"] = "lynxstack-replay";
-  header["version"] = kVersion;
+  header["version"] = ReplayWriter::kVersion;
   header["units"] = "m";
   header["seed"] = c.seed;
   header["control_period_s"] = c.control_period_s;
@@ -65,58 +81,11 @@ ReplayWriter::ReplayWriter(const std::string& path, const CourseSim& sim)
                          {"top_z", course::kTurntableTopZM}};
   header["robot_bases"] = {{"red", PoseArray(X_WBase(Team::kRed))},
                            {"blue", PoseArray(X_WBase(Team::kBlue))}};
-  out_ << header.dump() << "\n";
-  Check(out_, path_);
+  return header;
 }
 
-void ReplayWriter::WriteEvents(const CourseSim& sim) {
-  const std::vector<SimEvent>& events = sim.events();
-  for (; events_written_ < events.size(); ++events_written_) {
-    const SimEvent& e = events[events_written_];
-    json line = {{"t", e.t_s}, {"event", ToString(e.kind)}};
-    if (!e.arm.empty()) line["arm"] = e.arm;
-    if (!e.block.empty()) line["block"] = e.block;
-    out_ << line.dump() << "\n";
-  }
-}
-
-namespace {
-
-json BeliefJson(const ReplayBelief& b) {
-  json j = json::object();
-  if (b.omega_rad_per_s) j["omega"] = Round(*b.omega_rad_per_s, 1e-6);
-  if (b.omega_std_rad_per_s) j["omega_std"] = Round(*b.omega_std_rad_per_s, 1e-6);
-  if (b.grasp_W) {
-    j["grasp"] = {Round(b.grasp_W->x(), 1e-6), Round(b.grasp_W->y(), 1e-6),
-                  Round(b.grasp_W->z(), 1e-6)};
-  }
-  return j;
-}
-
-}  // namespace
-
-void ReplayWriter::WriteFrame(const CourseSim& sim, const ReplayBeliefs* beliefs) {
-  WriteEvents(sim);
-  json poses = json::array();
-  for (const BodyPose& b : sim.BodyPoses()) poses.push_back(PoseArray(b.X_W));
-  json frame = {{"t", sim.time_s()},
-                {"turntable_angle", sim.TurntableAngle()},
-                {"gripper_mm",
-                 {{"red", sim.TrueArmState(Team::kRed).gripper_mm},
-                  {"blue", sim.TrueArmState(Team::kBlue).gripper_mm}}},
-                {"poses", poses}};
-  if (beliefs != nullptr && !(beliefs->red.empty() && beliefs->blue.empty())) {
-    json b = json::object();
-    if (!beliefs->red.empty()) b["red"] = BeliefJson(beliefs->red);
-    if (!beliefs->blue.empty()) b["blue"] = BeliefJson(beliefs->blue);
-    frame["belief"] = b;
-  }
-  out_ << frame.dump() << "\n";
-  Check(out_, path_);
-}
-
-void ReplayWriter::WriteSkills(Team team, const std::string& policy,
-                               const std::vector<ReplaySkill>& skills) {
+std::string SkillsLine(Team team, const std::string& policy,
+                       const std::vector<ReplaySkill>& skills) {
   json list = json::array();
   for (const ReplaySkill& k : skills) {
     json j = {
@@ -125,22 +94,100 @@ void ReplayWriter::WriteSkills(Team team, const std::string& policy,
     if (!k.failure.empty()) j["failure"] = k.failure;
     list.push_back(j);
   }
-  out_ << json{{"skills", {{"team", ToString(team)}, {"policy", policy}, {"list", list}}}}.dump()
-       << "\n";
-  Check(out_, path_);
+  return json{{"skills", {{"team", ToString(team)}, {"policy", policy}, {"list", list}}}}.dump() +
+         "\n";
+}
+
+std::string FinalLine(const CourseSim& sim) {
+  const MatchScore score = sim.Score();
+  return json{{"final",
+               {{"t", sim.time_s()},
+                {"red_score", score.red.score},
+                {"blue_score", score.blue.score},
+                {"winner", ToString(score.winner)}}}}
+             .dump() +
+         "\n";
+}
+
+}  // namespace
+
+ReplayWriter::ReplayWriter(const std::string& path, const CourseSim& sim)
+    : path_(path), out_(std::make_unique<std::ofstream>(path, std::ios::binary)) {
+  if (!*out_) throw std::runtime_error(path + ": cannot open for writing");
+  *out_ << Header(sim).dump() << "\n";
+  Check(*out_, path_);
+}
+
+ReplayWriter::ReplayWriter(const CourseSim& sim) : out_(std::make_unique<std::ostringstream>()) {
+  *out_ << Header(sim).dump() << "\n";
+}
+
+std::string ReplayWriter::EventLines(const CourseSim& sim, std::size_t* written) const {
+  std::string text;
+  const std::vector<SimEvent>& events = sim.events();
+  for (; *written < events.size(); ++*written) {
+    const SimEvent& e = events[*written];
+    json line = {{"t", e.t_s}, {"event", ToString(e.kind)}};
+    if (!e.arm.empty()) line["arm"] = e.arm;
+    if (!e.block.empty()) line["block"] = e.block;
+    text += line.dump() + "\n";
+  }
+  return text;
+}
+
+void ReplayWriter::WriteFrame(const CourseSim& sim, const ReplayBeliefs* beliefs) {
+  *out_ << EventLines(sim, &events_written_);
+  json poses = json::array();
+  for (const BodyPose& b : sim.BodyPoses()) poses.push_back(PoseArray(b.X_W));
+  json arms = json::object();
+  for (Team team : {Team::kRed, Team::kBlue}) {
+    const JointCommand& c = sim.command(team);
+    arms[ToString(team)] = {{"q", JointsArray(sim.TrueArmState(team).q)},
+                            {"q_ref", JointsArray(c.q_ref)},
+                            {"gripper_ref_mm", Round(c.gripper_mm, 1e-6)}};
+  }
+  json frame = {{"t", sim.time_s()},
+                {"turntable_angle", sim.TurntableAngle()},
+                {"gripper_mm",
+                 {{"red", sim.TrueArmState(Team::kRed).gripper_mm},
+                  {"blue", sim.TrueArmState(Team::kBlue).gripper_mm}}},
+                {"poses", poses},
+                {"arms", arms}};
+  if (beliefs != nullptr && !(beliefs->red.empty() && beliefs->blue.empty())) {
+    json b = json::object();
+    if (!beliefs->red.empty()) b["red"] = BeliefJson(beliefs->red);
+    if (!beliefs->blue.empty()) b["blue"] = BeliefJson(beliefs->blue);
+    frame["belief"] = b;
+  }
+  *out_ << frame.dump() << "\n";
+  Check(*out_, path_);
+}
+
+void ReplayWriter::WriteSkills(Team team, const std::string& policy,
+                               const std::vector<ReplaySkill>& skills) {
+  *out_ << SkillsLine(team, policy, skills);
+  Check(*out_, path_);
 }
 
 void ReplayWriter::Finish(const CourseSim& sim) {
-  WriteEvents(sim);
-  const MatchScore score = sim.Score();
-  json final_line = {{"final",
-                      {{"t", sim.time_s()},
-                       {"red_score", score.red.score},
-                       {"blue_score", score.blue.score},
-                       {"winner", ToString(score.winner)}}}};
-  out_ << final_line.dump() << "\n";
-  out_.flush();
-  Check(out_, path_);
+  *out_ << EventLines(sim, &events_written_) << FinalLine(sim);
+  out_->flush();
+  Check(*out_, path_);
+}
+
+void ReplayWriter::SaveAs(const std::string& path, const CourseSim& sim, const TeamSkills& red,
+                          const TeamSkills& blue) const {
+  const auto* memory = dynamic_cast<const std::ostringstream*>(out_.get());
+  if (memory == nullptr)
+    throw std::logic_error("ReplayWriter::SaveAs: the replay is not in memory");
+  std::ofstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error(path + ": cannot open for writing");
+  std::size_t written = events_written_;
+  file << memory->str() << SkillsLine(Team::kRed, red.policy, red.skills)
+       << SkillsLine(Team::kBlue, blue.policy, blue.skills) << EventLines(sim, &written)
+       << FinalLine(sim);
+  file.flush();
+  Check(file, path);
 }
 
 namespace {

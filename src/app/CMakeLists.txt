@@ -28,6 +28,7 @@ add_library(lynxstack_commands STATIC
   sim_command.cc
   script_flags.cc
   match_command.cc
+  match_json.cc
   bench_match.cc
   trials_command.cc
   replay_command.cc

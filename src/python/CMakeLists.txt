@@ -25,7 +25,7 @@ endif()
 
 set(LYNXSTACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/lynxstack)
 # NO_EXTRAS: no link-time optimisation (GCC 12 and -O2 only: docs/ARCHITECTURE.md).
-pybind11_add_module(lynxstack_python MODULE NO_EXTRAS module.cc)
+pybind11_add_module(lynxstack_python MODULE NO_EXTRAS module.cc simulator.cc)
 set_target_properties(lynxstack_python PROPERTIES
   OUTPUT_NAME _lynxstack
   LIBRARY_OUTPUT_DIRECTORY ${LYNXSTACK_PYTHON_DIR})

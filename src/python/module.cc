@@ -18,10 +18,13 @@
 
 #include "command.h"
 #include "json_output.h"
+#include "lynxstack/core/course_world.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/referee.h"
 #include "lynxstack/core/state_file.h"
+#include "lynxstack/sim/sim_config.h"
+#include "simulator.h"
 
 namespace py = pybind11;
 
@@ -80,6 +83,35 @@ std::string ScoreJson(const std::string& text, const std::string& source, const 
   RefereeOptions options;
   options.rule = rule == "supported" ? ScoringRule::kSupported : ScoringRule::kCode;
   return app::MatchScoreToJson(ScoreMatch(blocks, options)).dump(2);
+}
+
+// The course's fixed geometry (world frame W, m): what a controller needs
+// to aim, as core/course_world.h has it.
+py::dict Course() {
+  py::dict d;
+  py::dict bases;
+  for (Team t : {Team::kRed, Team::kBlue}) bases[ToString(t)] = Matrix4(X_WBase(t).matrix());
+  d["robot_bases"] = bases;
+  py::list platforms;
+  for (const Platform& p : CoursePlatforms()) {
+    py::dict q;
+    q["kind"] = ToString(p.kind);
+    q["team"] = ToString(p.team);
+    q["top_center"] = Eigen::Vector3d(p.top_center_W);
+    q["size"] = Eigen::Vector3d(course::kPlatformSizeM, course::kPlatformSizeM,
+                                course::kPlatformThicknessM);
+    platforms.append(q);
+  }
+  d["platforms"] = platforms;
+  py::dict turntable;
+  turntable["center"] = Eigen::Vector2d(0, 0);
+  turntable["radius"] = course::kTurntableRadiusM;
+  turntable["top_z"] = course::kTurntableTopZM;
+  turntable["nominal_rate_rad_per_s"] = course::kTurntableNominalRateRadPerS;
+  d["turntable"] = turntable;
+  d["block_edge"] = course::kBlockEdgeM;
+  d["control_period_s"] = sim::SimConfig().control_period_s;
+  return d;
 }
 
 // Redirects a standard stream into a string for its lifetime.
@@ -152,4 +184,6 @@ PYBIND11_MODULE(_lynxstack, m) {
   m.def("ik", &Ik, py::arg("T"), py::arg("q_reference") = std::nullopt);
   m.def("score_json", &ScoreJson, py::arg("text"), py::arg("source"), py::arg("rule"));
   m.def("run_command", &RunCommand, py::arg("args"));
+  m.def("course", &Course);
+  BindSimulator(m);
 }

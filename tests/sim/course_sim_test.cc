@@ -278,6 +278,14 @@ TEST(Recorders, ReplayAndSensingLogAreWellFormed) {
                                    std::hypot(pose[5].get<double>(), pose[6].get<double>()));
       EXPECT_NEAR(qn, 1.0, 1e-6);  // quaternions rounded to 1e-7
     }
+    for (const char* arm : {"red", "blue"}) {
+      const nlohmann::json& a = lines[i]["arms"][arm];
+      ASSERT_EQ(a["q"].size(), 5u);
+      ASSERT_EQ(a["q_ref"].size(), 5u);
+      // Nobody commands the arms here: they track the default set-points.
+      for (int j = 0; j < 5; ++j) EXPECT_EQ(a["q_ref"][j].get<double>(), 0.0);
+      EXPECT_EQ(a["gripper_ref_mm"].get<double>(), 30.0);
+    }
   }
   EXPECT_EQ(frames, 21);  // t = 0, 0.02, ..., 0.4
   EXPECT_TRUE(lines.back().contains("final"));

@@ -25,11 +25,16 @@ enum class PolicyKind {
   kSweeper,  // sweeps the turntable
   kRammer,   // keeps driving into the other arm
   kScript,   // a team's Python script (script_policy.h; named "script:PATH")
+  // Commands handed in from outside the library, one per tick (a
+  // MatchSession's Step: the Python module's Simulator). MakePolicy makes
+  // none.
+  kCommanded,
 };
 
 const char* ToString(PolicyKind kind);
 // "none", "seed", "optimal", "sweeper", "rammer"; false for anything else
-// ("script" included: a script is named by ParsePolicyName).
+// ("script" included: a script is named by ParsePolicyName; "commanded" is
+// not a policy to name).
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind);
 
 // A policy's present belief about the turntable's rate, for trials and
@@ -70,6 +75,7 @@ struct PolicyOptions {
 bool ParsePolicyName(const std::string& text, PolicyKind* kind, std::string* script_path,
                      std::string* why);
 
+// Throws std::invalid_argument for kCommanded.
 std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptions& options = {});
 
 }  // namespace lynxstack::control

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,15 +38,19 @@ struct ReplaySkill {
 
 // Replay, JSON Lines, format "lynxstack-replay" version 2: a header line
 // (world description, bodies and their boxes), then one line per control
-// tick with every body's pose (and, from a match, what each controller
-// believed), event lines as they happen, each team's skills, and a final
-// line with the score. Throws std::runtime_error if the file cannot be
-// written.
+// tick with every body's pose, both arms' joints and set-points (and, from
+// a match, what each controller believed), event lines as they happen,
+// each team's skills, and a final line with the score. Written to a file as
+// the run goes, or kept in memory and saved (SaveAs) when asked. Throws
+// std::runtime_error if the file cannot be written.
 class ReplayWriter {
  public:
   static constexpr int kVersion = 2;
 
+  // To the file at `path`.
   ReplayWriter(const std::string& path, const CourseSim& sim);
+  // In memory, for SaveAs.
+  explicit ReplayWriter(const CourseSim& sim);
   // The poses now, preceded by the events since the previous frame.
   void WriteFrame(const CourseSim& sim, const ReplayBeliefs* beliefs = nullptr);
   // A team's policy and its skills, in order (once, before Finish).
@@ -53,10 +58,20 @@ class ReplayWriter {
   // Remaining events and the final line.
   void Finish(const CourseSim& sim);
 
+  // In memory: the frames so far, then each team's skills (red, blue), the
+  // remaining events and the final line, to the file at `path`, as if the
+  // run ended now. The writer goes on.
+  struct TeamSkills {
+    std::string policy;
+    std::vector<ReplaySkill> skills;
+  };
+  void SaveAs(const std::string& path, const CourseSim& sim, const TeamSkills& red,
+              const TeamSkills& blue) const;
+
  private:
-  void WriteEvents(const CourseSim& sim);
-  std::string path_;
-  std::ofstream out_;
+  std::string EventLines(const CourseSim& sim, std::size_t* written) const;
+  std::string path_;  // empty in memory
+  std::unique_ptr<std::ostream> out_;
   std::size_t events_written_ = 0;
 };
 

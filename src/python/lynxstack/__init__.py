@@ -19,7 +19,8 @@ import numpy as np
 
 from . import _lynxstack
 
-__all__ = ["fk", "ik", "score", "match", "bench_match", "calibrate", "read_replay"]
+__all__ = ["course", "fk", "ik", "score", "match", "bench_match", "trials", "calibrate", "read_replay",
+           "Simulator"]
 
 
 def _run(args):
@@ -68,6 +69,94 @@ def bench_match(red="optimal", blue="seed", first=1, last=50, duration=60.0, sen
     if per_match:
         args.append("--per-match")
     return json.loads(_run(args))
+
+
+def course():
+    """The course's fixed geometry in the world frame (m): a dict with
+      "robot_bases": {"red": 4 x 4, "blue": 4 x 4} (X_WBase: fk and ik work
+                     in a base frame; world = X_WBase @ base),
+      "platforms": [{"kind": "static_a" | "static_b" | "goal", "team",
+                     "top_center": (3,), "size": (3,)}, ...],
+      "turntable": {"center": (2,), "radius", "top_z", "nominal_rate_rad_per_s"},
+      "block_edge": the blocks' edge, "control_period_s": the tick."""
+    return _lynxstack.course()
+
+
+class Simulator:
+    """A match one control tick (20 ms, the course's 50 Hz) at a time, for a
+    controller written in Python.
+
+        sim = lynxstack.Simulator(seed=3, red="commanded", blue="seed")
+        while not sim.over:
+            o = sim.observation("red")       # what red's controller sees now
+            sim.step(red=my_controller(o))   # 6 numbers: q1..q5 (rad), gripper (mm)
+        print(sim.score()["red"]["score"]); sim.replay("mine.jsonl")
+
+    red, blue: "commanded" (the commands you pass to step()) or a built-in
+    policy ("optimal", "seed", "none", "sweeper", "rammer", "script:PATH"),
+    which then drives that arm. seed, duration (s), sensing ("camera" or
+    "exact") and fault (none, dropouts, latency, noise, rate-step, knock) as
+    for match(). Deterministic: the same settings and commands give the same
+    match, bit for bit; with two built-in policies, stepped to the end, it
+    is match()'s. record_replay keeps the replay in memory for replay();
+    python is the interpreter a script team runs on.
+
+    Each tick both teams observe the same instant, then both commands apply
+    over the next 20 ms, through the course's PID controllers and the same
+    command guard as every policy's (joint limits; a gripper in [-15, 30]
+    mm)."""
+
+    def __init__(self, seed=1, red="commanded", blue="seed", duration=60.0, sensing="camera",
+                 fault="none", record_replay=True, python="python3"):
+        self._sim = _lynxstack.Simulator(int(seed), float(duration), sensing, red, blue,
+                                         "none" if fault is None else fault, bool(record_replay),
+                                         python)
+
+    @property
+    def t(self):
+        """The match clock (s): 0 at the start, the duration at the end."""
+        return self._sim.t
+
+    @property
+    def over(self):
+        """Whether the match clock has reached the duration."""
+        return self._sim.over
+
+    def observation(self, team):
+        """What `team` ("red" or "blue") observes at this tick: a dict with
+          "t": the match clock (s), "team",
+          "q", "qd": its joints (5, rad) and their rates (rad/s),
+          "gripper_mm", "gripper_rate_mm_per_s": its gripper (30 open),
+          "opponent": the other arm's q, qd, gripper_mm, gripper_rate_mm_per_s,
+          "blocks": the block poses sensed since its previous tick, each
+                    {"name", "t": capture time (s), "pose": 4 x 4, world, m},
+          "collided": whether its arm touched anything in the last 0.3 s.
+        Asking twice in a tick gives the same observation."""
+        return self._sim.observation(team)
+
+    def step(self, red=None, blue=None):
+        """One control period (20 ms). Each commanded team needs a command:
+        six numbers (q1..q5 set-points in rad, the gripper in mm, 30 open,
+        lower closes) or a dict {"q": 5 values, "gripper_mm": g, "qd": 5
+        values (optional velocity feed-forward, rad/s)}. A team its policy
+        drives takes none. ValueError for a missing, extra, wrongly shaped
+        or non-finite command, or after the end."""
+        self._sim.step(red, blue)
+
+    def score(self):
+        """The course referee's result for the world now (as score())."""
+        return json.loads(self._sim.score_json())
+
+    def replay(self, path):
+        """Writes the replay of the match so far to `path` (JSON Lines,
+        docs/REPLAY_FORMAT.md; `lynxstack replay` makes its page), finished
+        as if the match ended now; the match can go on."""
+        self._sim.replay(os.fspath(path))
+
+    def result(self):
+        """The match's result as match() gives it (a commanded team's policy
+        is "commanded", with no statistics). Ends the match: no step() after."""
+        return json.loads(self._sim.result_json())
 
 
 def fk(q):
@@ -210,10 +299,13 @@ def read_replay(path):
       "t": (F,) match times, "turntable_angle": (F,),
       "gripper_mm": {"red": (F,), "blue": (F,)},
       "poses": (F, B, 7) each body's [x, y, z, qw, qx, qy, qz] (world, m),
+      "arms": {team: {"q": (F, 5) its joints (rad), "q_ref": (F, 5) the
+                      set-points it tracked over the tick before,
+                      "gripper_ref_mm": (F,)}} (NaN in a replay written
+                      before lynxstack recorded them),
       "belief": {team: {"omega": (F,), "omega_std": (F,), "grasp": (F, 3)}}
                 (NaN where the controller believed nothing at that tick),
-      "events": [dict, ...], "skills": {team: [dict, ...]}.
-    The replay holds the bodies' poses, not the arms' joint angles."""
+      "events": [dict, ...], "skills": {team: [dict, ...]}."""
     path = os.fspath(path)
     if not os.path.exists(path):
         raise FileNotFoundError(f"read_replay: {path}: no such file")
@@ -247,11 +339,18 @@ def read_replay(path):
         "gripper_mm": {team: np.array([d["gripper_mm"][team] for d in frames], dtype=float)
                        for team in ("red", "blue")},
         "poses": np.array([d["poses"] for d in frames], dtype=float).reshape(n, len(names), 7),
+        "arms": {},
         "belief": {},
         "events": events,
         "skills": skills,
     }
     for team in ("red", "blue"):
+        q, q_ref, g_ref = np.full((n, 5), np.nan), np.full((n, 5), np.nan), np.full(n, np.nan)
+        for k, d in enumerate(frames):
+            a = d.get("arms", {}).get(team)
+            if a is not None:
+                q[k], q_ref[k], g_ref[k] = a["q"], a["q_ref"], a["gripper_ref_mm"]
+        out["arms"][team] = {"q": q, "q_ref": q_ref, "gripper_ref_mm": g_ref}
         omega, omega_std, grasp = np.full(n, np.nan), np.full(n, np.nan), np.full((n, 3), np.nan)
         seen = False
         for k, d in enumerate(frames):

@@ -1,0 +1,108 @@
+// MatchSession: a commanded team is driven by exactly the commands it is
+// handed (a team handed the `none` policy's command every tick plays the
+// `none` policy's match, bit for bit), and Step refuses what does not fit.
+
+#include "lynxstack/control/match_session.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace lynxstack::control {
+namespace {
+
+SessionOptions Options(PolicyKind red, PolicyKind blue, double duration_s) {
+  SessionOptions o;
+  o.match.seed = 11;
+  o.match.duration_s = duration_s;
+  o.match.red = red;
+  o.match.blue = blue;
+  return o;
+}
+
+TEST(MatchSession, ACommandedTeamPlaysTheCommandsItIsHanded) {
+  // The none policy holds the default command (q = 0, gripper open).
+  const MatchResult played = PlayMatch(Options(PolicyKind::kNone, PolicyKind::kOptimal, 8.0).match);
+  MatchSession session(Options(PolicyKind::kCommanded, PolicyKind::kOptimal, 8.0));
+  std::string why;
+  int ticks = 0;
+  while (!session.over()) {
+    ASSERT_TRUE(session.Step(sim::JointCommand{}, std::nullopt, &why)) << why;
+    ++ticks;
+  }
+  EXPECT_EQ(ticks, 400);
+  const MatchResult stepped = session.Finish();
+  EXPECT_EQ(stepped.red.policy, PolicyKind::kCommanded);
+  ASSERT_EQ(stepped.final_blocks.size(), played.final_blocks.size());
+  for (std::size_t i = 0; i < played.final_blocks.size(); ++i) {
+    EXPECT_EQ(stepped.final_blocks[i].X_WB.matrix(), played.final_blocks[i].X_WB.matrix())
+        << played.final_blocks[i].name;
+  }
+  EXPECT_EQ(stepped.blue.stats.picks_succeeded, played.blue.stats.picks_succeeded);
+  EXPECT_GT(played.blue.stats.picks_succeeded, 0);  // blue did something to compare
+  EXPECT_EQ(stepped.score.blue.score, played.score.blue.score);
+}
+
+TEST(MatchSession, TheArmGoesWhereItIsCommanded) {
+  MatchSession session(Options(PolicyKind::kCommanded, PolicyKind::kNone, 3.0));
+  sim::JointCommand c;
+  c.q_ref << 0.4, 0.3, -0.3, 0.2, -0.5;
+  c.gripper_mm = 10.0;
+  std::string why;
+  while (!session.over()) ASSERT_TRUE(session.Step(c, std::nullopt, &why)) << why;
+  // The course's PID: the joints without a gravity load (the base's yaw,
+  // the wrist's roll) settle on their set-points; the others short of them
+  // by the gravity torque their clamped I-term leaves to P
+  // (PhysicalValidation's step responses), well within a tenth of the way.
+  const sim::ArmState& red = session.observation(Team::kRed).own;
+  const JointVector error = (red.q - c.q_ref).cwiseAbs();
+  EXPECT_LT(error[0], 0.005) << red.q.transpose();
+  EXPECT_LT(error[4], 0.005) << red.q.transpose();
+  for (int j = 0; j < kNumArmJoints; ++j) EXPECT_LT(error[j], 0.1 * std::abs(c.q_ref[j])) << j;
+  EXPECT_NEAR(red.gripper_mm, 10.0, 1.0);
+  EXPECT_EQ(session.world().command(Team::kRed).q_ref, c.q_ref);
+}
+
+TEST(MatchSession, ObservationsAreTakenOncePerTick) {
+  MatchSession session(Options(PolicyKind::kCommanded, PolicyKind::kNone, 1.0));
+  std::string why;
+  int samples = 0;
+  while (!session.over()) {
+    const sim::Observation& first = session.observation(Team::kRed);
+    const double t = first.t_s;
+    const std::size_t n = first.blocks.size();
+    // Asking again within the tick gives the same observation, samples and all.
+    EXPECT_EQ(session.observation(Team::kRed).blocks.size(), n);
+    EXPECT_EQ(session.observation(Team::kBlue).t_s, t);
+    EXPECT_DOUBLE_EQ(t, session.time_s());
+    samples += int(n);
+    ASSERT_TRUE(session.Step(sim::JointCommand{}, std::nullopt, &why)) << why;
+  }
+  // Camera sensing: 13 blocks at 30 Hz, 2 % dropped, for 1 s: about 380.
+  EXPECT_GT(samples, 300);
+}
+
+TEST(MatchSession, StepRefusesWhatDoesNotFit) {
+  MatchSession session(Options(PolicyKind::kCommanded, PolicyKind::kSeed, 0.04));
+  std::string why;
+  EXPECT_FALSE(session.Step(std::nullopt, std::nullopt, &why));
+  EXPECT_NE(why.find("red is commanded"), std::string::npos) << why;
+  EXPECT_FALSE(session.Step(sim::JointCommand{}, sim::JointCommand{}, &why));
+  EXPECT_NE(why.find("blue is driven by its policy"), std::string::npos) << why;
+  // A non-finite command is the guard's to hold, as a policy's is.
+  sim::JointCommand nan;
+  nan.q_ref[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(session.Step(nan, std::nullopt, &why)) << why;
+  EXPECT_TRUE(session.Step(sim::JointCommand{}, std::nullopt, &why)) << why;
+  EXPECT_TRUE(session.over());
+  EXPECT_FALSE(session.Step(sim::JointCommand{}, std::nullopt, &why));
+  EXPECT_NE(why.find("the match is over"), std::string::npos) << why;
+  EXPECT_EQ(session.Finish().red.guard.non_finite, 1);
+  EXPECT_THROW(PlayMatch(Options(PolicyKind::kCommanded, PolicyKind::kSeed, 1.0).match),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lynxstack::control

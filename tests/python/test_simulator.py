@@ -1,0 +1,167 @@
+"""lynxstack.Simulator: a controller written in Python (examples/simulator/
+pick_one.py) picks a static block and scores; two built-in policies stepped
+to the end play `match`'s match; the same commands give the same match; the
+replay holds what was commanded; bad commands raise."""
+import filecmp
+import os
+import sys
+
+import numpy as np
+import pytest
+
+import lynxstack
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "examples", "simulator"))
+from pick_one import PickOne  # noqa: E402
+
+
+def without_timings(d):
+    if isinstance(d, dict):
+        return {k: without_timings(v) for k, v in d.items()
+                if not (k.endswith("_ms") or k == "wall_time_s")}
+    if isinstance(d, list):
+        return [without_timings(x) for x in d]
+    return d
+
+
+def pick(seed, sensing, blue="none", replay=None):
+    sim = lynxstack.Simulator(seed=seed, red="commanded", blue=blue, duration=15, sensing=sensing,
+                              record_replay=replay is not None)
+    controller = PickOne(sim)
+    name = controller.nearest_static()
+    assert name is not None
+    controller.run(name)
+    t_placed = sim.t
+    while not sim.over:
+        controller.hold()
+    if replay is not None:
+        sim.replay(replay)
+    return sim, name, t_placed
+
+
+@pytest.mark.parametrize("seed,sensing,blue", [(1, "exact", "none"), (2, "camera", "none"),
+                                               (3, "camera", "seed"), (4, "exact", "optimal")])
+def test_a_python_controller_picks_a_static_block_and_scores(seed, sensing, blue):
+    sim, name, t_placed = pick(seed, sensing, blue)
+    assert t_placed < 10.0  # it was placed in the match, not cut off by its end
+    red = sim.score()["red"]
+    # The referee finds the block on red's goal plate, one layer up (a 10 mm
+    # altitude: its centre over the plate), and scores it: 1 point of value
+    # times (1 + its 1 cm of altitude), plus any side bonus.
+    assert [b["name"] for b in red["blocks"]] == [name]
+    assert red["blocks"][0]["altitude_mm"] == 10
+    assert red["score"] >= 2
+    result = sim.result()
+    assert result["red"]["policy"] == "commanded"
+    assert result["red"]["score"] == red["score"]
+    assert result["blue"]["policy"] == blue
+
+
+@pytest.mark.parametrize("seed,sensing,fault,red,blue", [
+    (3, "camera", "none", "optimal", "seed"),
+    (6, "exact", "noise", "seed", "optimal"),
+    (8, "camera", "none", "optimal", "optimal"),
+])
+def test_two_policies_stepped_to_the_end_play_the_commands_match(seed, sensing, fault, red, blue):
+    sim = lynxstack.Simulator(seed=seed, red=red, blue=blue, sensing=sensing, fault=fault,
+                              record_replay=False)
+    ticks = 0
+    while not sim.over:
+        sim.step()
+        ticks += 1
+    assert ticks == 3000  # 60 s at 50 Hz
+    m = lynxstack.match(red=red, blue=blue, seed=seed, sensing=sensing,
+                        fault=None if fault == "none" else fault, clock="lockstep")
+    assert without_timings(sim.result()) == without_timings(m)
+
+
+def test_the_same_commands_give_the_same_match(tmp_path):
+    a, name_a, t_a = pick(5, "camera", "seed", replay=tmp_path / "a.jsonl")
+    b, name_b, t_b = pick(5, "camera", "seed", replay=tmp_path / "b.jsonl")
+    assert (name_a, t_a) == (name_b, t_b)
+    assert filecmp.cmp(tmp_path / "a.jsonl", tmp_path / "b.jsonl", shallow=False)
+    assert without_timings(a.result()) == without_timings(b.result())
+
+
+def test_the_replay_holds_the_joints_and_the_commands(tmp_path):
+    sim = lynxstack.Simulator(seed=2, red="commanded", blue="seed", duration=2, sensing="exact")
+    rng = np.random.default_rng(2)
+    q_seen, commands = [], []
+    while not sim.over:
+        o = sim.observation("red")
+        assert o["team"] == "red" and o["opponent"]["q"].shape == (5,)
+        q_seen.append(o["q"])
+        c = np.append(0.3 * rng.standard_normal(5), 30.0 * rng.random())
+        commands.append(c)
+        sim.step(red=c)
+    q_seen.append(sim.observation("red")["q"])
+    sim.replay(tmp_path / "r.jsonl")
+    r = lynxstack.read_replay(tmp_path / "r.jsonl")
+    assert r["header"]["version"] == 2
+    assert r["t"].shape == (101,)
+    arms = r["arms"]["red"]
+    assert arms["q"].shape == (101, 5) and arms["q_ref"].shape == (101, 5)
+    # Frame k is written after tick k's step: the joints then (exact
+    # sensing observes the true joints; the replay rounds to 1e-7 rad) and
+    # the command that tick applied (within the joint limits, so unchanged
+    # by the guard; rounded to 1e-7 rad, 1e-6 mm).
+    assert np.abs(arms["q"] - np.array(q_seen)).max() <= 1e-7
+    within = np.array([np.all(np.abs(c[:5]) < 0.9) for c in commands])
+    assert within.sum() > 50
+    assert np.abs(arms["q_ref"][1:][within] - np.array(commands)[within, :5]).max() <= 1e-7
+    assert np.abs(arms["gripper_ref_mm"][1:] - np.array(commands)[:, 5]).max() <= 1e-6
+    # Blue's arm is the seed policy's: its joints are there too.
+    assert np.isfinite(r["arms"]["blue"]["q"]).all()
+
+
+def test_the_replay_can_be_saved_mid_match_and_the_match_goes_on(tmp_path):
+    sim = lynxstack.Simulator(seed=1, red="optimal", blue="seed", duration=1)
+    for _ in range(20):
+        sim.step()
+    sim.replay(tmp_path / "early.jsonl")
+    while not sim.over:
+        sim.step()
+    sim.replay(tmp_path / "late.jsonl")
+    early, late = (lynxstack.read_replay(tmp_path / p) for p in ("early.jsonl", "late.jsonl"))
+    assert early["t"].shape == (21,) and late["t"].shape == (51,)
+    assert np.array_equal(early["poses"], late["poses"][:21])
+    assert "red" in late["skills"] and "blue" in late["skills"]
+
+
+def test_bad_commands_and_settings_raise():
+    sim = lynxstack.Simulator(seed=1, blue="seed", duration=0.1)
+    for kwargs, message in [
+        ({}, "red is commanded: its command is missing"),
+        ({"red": [0] * 5}, "needs 6 values"),
+        ({"red": [0, 0, 0, 0, float("nan"), 30]}, "is not finite"),
+        ({"red": {"q": [0] * 5}}, "needs 'q' (5 values) and 'gripper_mm'"),
+        ({"red": {"q": [0] * 5, "gripper_mm": 30, "speed": 1}}, "unknown key 'speed'"),
+        ({"red": {"q": [0] * 4, "gripper_mm": 30}}, "not 6 numbers"),
+        ({"red": "fast"}, "not 6 numbers"),
+        ({"red": [0] * 6, "blue": [0] * 6}, "blue is driven by its policy"),
+    ]:
+        with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(")", r"\)")):
+            sim.step(**kwargs)
+    with pytest.raises(ValueError, match="team must be 'red' or 'blue'"):
+        sim.observation("green")
+    while not sim.over:
+        sim.step(red=[0, 0, 0, 0, 0, 30])
+    with pytest.raises(ValueError, match="the match is over"):
+        sim.step(red=[0, 0, 0, 0, 0, 30])
+    sim.result()
+    with pytest.raises(ValueError, match="finished by result"):
+        sim.step(red=[0, 0, 0, 0, 0, 30])
+    for kwargs, message in [
+        ({"red": "bogus"}, "'bogus' is not optimal, seed"),
+        ({"sensing": "lidar"}, "sensing must be 'camera' or 'exact'"),
+        ({"fault": "sweeper"}, "the sweeper and the rammer are policies"),
+        ({"fault": "gremlins"}, "fault must be none"),
+        ({"duration": 0}, "duration must be in"),
+        ({"duration": float("nan")}, "duration must be in"),
+        ({"red": "script:/no/such/file.py"}, "cannot read"),
+    ]:
+        with pytest.raises(ValueError, match=message):
+            lynxstack.Simulator(**kwargs)
+    no_replay = lynxstack.Simulator(seed=1, duration=0.1, record_replay=False)
+    with pytest.raises(ValueError, match="keeps no replay"):
+        no_replay.replay("x.jsonl")
