@@ -9,6 +9,7 @@
 #include "lynxstack/control/match_session.h"
 #include "lynxstack/control/script_policy.h"
 #include "lynxstack/core/field_check.h"
+#include "lynxstack/core/stop_request.h"
 
 namespace lynxstack::control {
 
@@ -58,6 +59,7 @@ MatchResult PlayMatch(const MatchOptions& options) {
       const double late_s = std::chrono::duration<double>(team::WallClock::now() - due).count();
       realtime_max_late_s = std::max(realtime_max_late_s, late_s);
     }
+    ThrowIfStopRequested();
     session.Step(std::nullopt, std::nullopt, &why);
   }
   MatchResult result = session.Finish();

@@ -16,6 +16,7 @@ lynxstack_add_module(NAME core
     state_file.cc
     turntable_motion.cc
     random_stream.cc
+    stop_request.cc
     version.cc
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -23,6 +24,7 @@
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/referee.h"
 #include "lynxstack/core/state_file.h"
+#include "lynxstack/core/stop_request.h"
 #include "lynxstack/sim/sim_config.h"
 #include "simulator.h"
 
@@ -32,6 +34,9 @@ namespace lynxstack::python {
 namespace {
 
 using Matrix4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+
+// What a shell reports for a process that SIGINT ended.
+constexpr int kExitStopped = 130;
 
 // `lynxstack kin fk Q`: the end effector's pose in the base frame.
 Matrix4 Fk(const JointVector& q) {
@@ -129,12 +134,42 @@ class Capture {
   std::streambuf* old_;
 };
 
+// While alive (on the interpreter's main thread, where Python handles
+// signals): SIGINT requests a stop (core/stop_request.h) instead of
+// waiting for the interpreter, which the command does not return to while
+// it runs; Python's handler comes back after. stopped(): whether one came.
+class StopOnSigint {
+ public:
+  StopOnSigint() {
+    const py::module_ threading = py::module_::import("threading");
+    active_ = threading.attr("current_thread")().is(threading.attr("main_thread")());
+    if (!active_) return;
+    ClearStopRequest();
+    struct sigaction on_sigint {};
+    on_sigint.sa_handler = [](int) { RequestStop(); };
+    sigemptyset(&on_sigint.sa_mask);
+    ::sigaction(SIGINT, &on_sigint, &previous_);
+  }
+  ~StopOnSigint() {
+    if (!active_) return;
+    ::sigaction(SIGINT, &previous_, nullptr);
+    ClearStopRequest();
+  }
+  StopOnSigint(const StopOnSigint&) = delete;
+  StopOnSigint& operator=(const StopOnSigint&) = delete;
+  bool stopped() const { return active_ && StopRequested(); }
+
+ private:
+  bool active_ = false;
+  struct sigaction previous_ {};
+};
+
 // `lynxstack ARGS...` in this process: the command's own parsing, checks
 // and work (app/command.h), its standard output and error captured.
 // Returns (exit code, stdout, stderr) as main() would have exited and
-// printed; the GIL is released while the command's action runs. (std::cout
-// and std::cerr are the process's: other C++ output in those seconds would
-// be captured too.)
+// printed, or kExitStopped if Ctrl-C stopped it; the GIL is released while
+// the command's action runs. (std::cout and std::cerr are the process's:
+// other C++ output in those seconds would be captured too.)
 py::tuple RunCommand(const std::vector<std::string>& args) {
   CLI::App app{"lynxstack", "lynxstack"};
   app::Action action;
@@ -145,6 +180,7 @@ py::tuple RunCommand(const std::vector<std::string>& args) {
   for (std::string& a : argv_text) argv.push_back(a.data());
   int code = app::kExitOk;
   std::string out, err;
+  StopOnSigint stop;
   {
     Capture capture_out(std::cout), capture_err(std::cerr);
     try {
@@ -163,6 +199,9 @@ py::tuple RunCommand(const std::vector<std::string>& args) {
       } catch (const app::BadInput& e) {
         std::cerr << "lynxstack: " << e.what() << "\n";
         code = app::kExitBadInput;
+      } catch (const Stopped& e) {
+        std::cerr << "lynxstack: " << e.what() << "\n";
+        code = kExitStopped;
       } catch (const std::exception& e) {
         std::cerr << "lynxstack: error: " << e.what() << "\n";
         code = app::kExitFailure;
@@ -171,6 +210,7 @@ py::tuple RunCommand(const std::vector<std::string>& args) {
     out = capture_out.text();
     err = capture_err.text();
   }
+  if (stop.stopped()) code = kExitStopped;  // also when it came as the command ended
   return py::make_tuple(code, out, err);
 }
 
@@ -184,6 +224,7 @@ PYBIND11_MODULE(_lynxstack, m) {
   m.def("ik", &Ik, py::arg("T"), py::arg("q_reference") = std::nullopt);
   m.def("score_json", &ScoreJson, py::arg("text"), py::arg("source"), py::arg("rule"));
   m.def("run_command", &RunCommand, py::arg("args"));
+  m.attr("EXIT_STOPPED") = kExitStopped;
   m.def("course", &Course);
   BindSimulator(m);
 }

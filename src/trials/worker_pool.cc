@@ -14,6 +14,8 @@
 #include <exception>
 #include <stdexcept>
 
+#include "lynxstack/core/stop_request.h"
+
 namespace lynxstack::trials {
 namespace {
 
@@ -125,6 +127,11 @@ void RunInWorkers(const std::vector<int>& tasks, int jobs, double time_limit_s,
   std::vector<Worker> running;
   std::size_t next = 0;
   while (next < tasks.size() || !running.empty()) {
+    if (StopRequested()) {  // no worker is left behind
+      for (Worker& w : running) ::kill(w.pid, SIGKILL);
+      for (Worker& w : running) Reap(w);
+      throw Stopped();
+    }
     while (next < tasks.size() && int(running.size()) < jobs) {
       running.push_back(Start(tasks[next++], task));
     }

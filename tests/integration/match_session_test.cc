@@ -10,6 +10,8 @@
 #include <limits>
 #include <string>
 
+#include "lynxstack/core/stop_request.h"
+
 namespace lynxstack::control {
 namespace {
 
@@ -102,6 +104,14 @@ TEST(MatchSession, StepRefusesWhatDoesNotFit) {
   EXPECT_EQ(session.Finish().red.guard.non_finite, 1);
   EXPECT_THROW(PlayMatch(Options(PolicyKind::kCommanded, PolicyKind::kSeed, 1.0).match),
                std::invalid_argument);
+}
+
+// Ctrl-C in the Python module: a match polls the stop request every tick.
+TEST(MatchSession, PlayMatchStopsOnRequest) {
+  RequestStop();
+  EXPECT_THROW(PlayMatch(Options(PolicyKind::kOptimal, PolicyKind::kSeed, 60.0).match), Stopped);
+  ClearStopRequest();
+  EXPECT_NO_THROW(PlayMatch(Options(PolicyKind::kNone, PolicyKind::kNone, 0.1).match));
 }
 
 }  // namespace

@@ -2,9 +2,13 @@
 the same numbers, bit for bit (the command prints doubles to 17 digits);
 and bad input raising the command's message as ValueError or
 FileNotFoundError."""
+import csv
 import json
 import os
+import signal
 import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
@@ -133,6 +137,41 @@ def test_bench_match_is_the_commands():
                        "--last", 2, "--duration", "10", "--json", "--per-match"))
     assert without_timings(d) == without_timings(c)
     assert [m["seed"] for m in d["per_match"]] == [1, 2]
+
+
+TRIAL_TIMING_COLUMNS = {"wall_time_s", "planner_ms_median", "planner_ms_max"}
+
+
+def test_trials_are_the_commands(tmp_path):
+    d = lynxstack.trials(test="static", trials=3, seed=4, jobs=2, out=tmp_path / "py")
+    c = json.loads(cli("trials", "--test", "static", "--trials", 3, "--seed", 4, "--jobs", 2,
+                       "--out", tmp_path / "cli", "--json"))
+    rows, frame = d.pop("rows"), d.pop("frame", None)
+    assert without_timings(d) == without_timings(c)
+    with open(tmp_path / "cli" / "trials.csv", newline="") as f:
+        cli_rows = list(csv.DictReader(f))
+    assert [r["seed"] for r in rows] == [4, 5, 6]
+    for mine, theirs in zip(rows, cli_rows):
+        assert mine.keys() == theirs.keys()
+        for k in mine.keys() - TRIAL_TIMING_COLUMNS:
+            assert mine[k] == lynxstack._csv_value(theirs[k]), k
+    if frame is not None:  # pandas is there: the same rows, as columns
+        assert list(frame["score"]) == [r["score"] for r in rows]
+
+
+@pytest.mark.parametrize("batch", ["trials", "bench"])
+def test_ctrl_c_stops_a_batch_and_kills_its_workers(batch):
+    script = os.path.join(os.path.dirname(__file__), "stop_a_batch.py")
+    p = subprocess.Popen([sys.executable, script, batch], stdout=subprocess.PIPE,
+                         stderr=subprocess.DEVNULL, text=True)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(3.0)  # into the batch: it would take a minute or more
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=120)
+    assert p.returncode == 0
+    lines = out.strip().splitlines()
+    assert lines[0].startswith("interrupted") and lines[0].endswith("children 0"), out
+    assert lines[1] == "after optimal"
 
 
 def test_bad_match_arguments_raise_the_commands_message():

@@ -5,13 +5,16 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "lynxstack/core/stop_request.h"
 #include "lynxstack/trials/run_trial.h"
 
 namespace lynxstack::trials {
@@ -27,6 +30,32 @@ std::map<int, WorkerOutcome> RunAll(const std::vector<int>& tasks, int jobs, dou
     out[i] = o;
   });
   return out;
+}
+
+// A stop request (Ctrl-C in the Python module) kills the running workers
+// and reaps them before Stopped is thrown: no task is reported after it, no
+// child process is left.
+TEST(RunInWorkers, StopsOnRequestAndLeavesNoWorkerBehind) {
+  std::vector<int> tasks;
+  for (int i = 0; i < 6; ++i) tasks.push_back(i);
+  std::vector<int> reported;
+  ClearStopRequest();
+  EXPECT_THROW(RunInWorkers(
+                   tasks, 3, 60.0,
+                   [](int i) {
+                     if (i > 0) ::sleep(30);  // what the stop must cut short
+                     return std::to_string(i);
+                   },
+                   [&](int i, const WorkerOutcome&) {
+                     reported.push_back(i);
+                     RequestStop();  // as the signal handler would
+                   }),
+               Stopped);
+  ClearStopRequest();
+  EXPECT_EQ(reported, std::vector<int>{0});
+  errno = 0;
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);  // no child at all
+  EXPECT_EQ(errno, ECHILD);
 }
 
 TEST(RunInWorkers, GivesEveryTasksOwnResultForAnyNumberOfJobs) {

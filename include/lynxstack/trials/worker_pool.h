@@ -24,7 +24,8 @@ struct WorkerOutcome {
 // not finished after time_limit_s of wall time is killed (SIGKILL).
 // done(i, outcome) is called in this process as each finishes, in the
 // order they finish. A task that throws is kFailed with the exception's
-// message.
+// message. On a stop request (core/stop_request.h) the running workers are
+// killed and reaped, and Stopped is thrown.
 void RunInWorkers(const std::vector<int>& tasks, int jobs, double time_limit_s,
                   const std::function<std::string(int)>& task,
                   const std::function<void(int, const WorkerOutcome&)>& done);

@@ -25,10 +25,14 @@ __all__ = ["course", "fk", "ik", "score", "match", "bench_match", "trials", "cal
 
 def _run(args):
     """`lynxstack ARGS...` in this process; its standard output, or the
-    command's one-line error as ValueError (bad input) or RuntimeError."""
+    command's one-line error as ValueError (bad input) or RuntimeError;
+    KeyboardInterrupt if Ctrl-C stopped it (a batch's workers are killed
+    first)."""
     code, out, err = _lynxstack.run_command([str(a) for a in args])
     if code == 0:
         return out
+    if code == _lynxstack.EXIT_STOPPED:
+        raise KeyboardInterrupt
     message = err.strip().splitlines()[-1] if err.strip() else f"lynxstack exited with {code}"
     if message.startswith("lynxstack: "):
         message = message[len("lynxstack: "):]
@@ -157,6 +161,69 @@ class Simulator:
         """The match's result as match() gives it (a commanded team's policy
         is "commanded", with no statistics). Ends the match: no step() after."""
         return json.loads(self._sim.result_json())
+
+
+def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sensing=None,
+           fault="none", jobs=None, time_limit=300.0, out=None, clock="lockstep",
+           python="python3", script_timeout=5.0):
+    """A batch of seeded trials, as `lynxstack trials ... --out DIR --json`:
+    each trial in a worker process (`jobs` at once, default one per core),
+    trial i on seed `seed` + i. test: "static", "dynamic", "untimed",
+    "match" (the seed report's four) or "intercept" (the interception
+    sweep); the other arguments are the command's options (docs/TRIALS.md).
+    `out`: the directory for trials.csv, summary.json, settings.json (a
+    temporary one, removed after, by default).
+
+    Returns the command's summary (the dict --json prints) with
+      "rows": a dict per trial, trials.csv's columns (numbers as numbers,
+              empty fields as None),
+      "frame": the rows as a pandas DataFrame (when pandas is installed).
+    Ctrl-C stops the batch: its workers are killed, KeyboardInterrupt is
+    raised, and `out` keeps nothing of it but what was written before."""
+    import csv
+    import tempfile
+
+    def run(directory):
+        args = ["trials", "--test", test, "--trials", trials, "--seed", seed, "--policy", policy,
+                "--fault", fault, "--time-limit", repr(float(time_limit)), "--out", directory,
+                "--clock", clock, "--python", python,
+                "--script-timeout", repr(float(script_timeout)), "--json"]
+        if opponent is not None:
+            args += ["--opponent", opponent]
+        if sensing is not None:
+            args += ["--sensing", sensing]
+        if jobs is not None:
+            args += ["--jobs", jobs]
+        summary = json.loads(_run(args))
+        with open(os.path.join(directory, "trials.csv"), newline="") as f:
+            summary["rows"] = [{k: _csv_value(v) for k, v in row.items()}
+                               for row in csv.DictReader(f)]
+        return summary
+
+    if out is None:
+        with tempfile.TemporaryDirectory() as d:
+            summary = run(d)
+    else:
+        summary = run(os.fspath(out))
+    try:
+        import pandas
+    except ImportError:
+        return summary
+    summary["frame"] = pandas.DataFrame(summary["rows"])
+    return summary
+
+
+def _csv_value(text):
+    """A trials.csv field as Python reads it: int, float, None if empty,
+    else the text."""
+    if text == "":
+        return None
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
 
 
 def fk(q):
