@@ -10,6 +10,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export LYNXSTACK_NOTEBOOKS_DATA=$here
+# matches_from_python imports the module from build/python (or LYNXSTACK_PYTHONPATH).
 # The kernel is Debian's python3 (where python3-pandas and python3-matplotlib are),
 # whatever python3 comes first on PATH.
 export PATH=/usr/bin:$PATH

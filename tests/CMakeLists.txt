@@ -40,7 +40,9 @@ add_test(NAME Format.SourcesAreClangFormatted
 # (notebooks_data/run_notebooks.sh).
 add_test(NAME Notebooks.ExecuteOnTheCheckedInData
          COMMAND bash ${PROJECT_SOURCE_DIR}/notebooks_data/run_notebooks.sh)
-set_tests_properties(Notebooks.ExecuteOnTheCheckedInData PROPERTIES TIMEOUT 600)
+# matches_from_python imports this tree's Python module.
+set_tests_properties(Notebooks.ExecuteOnTheCheckedInData PROPERTIES TIMEOUT 600
+  ENVIRONMENT "LYNXSTACK_PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 
 # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-asan/, which scripts/setup.sh builds under CI=true or

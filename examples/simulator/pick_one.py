@@ -36,6 +36,10 @@ class PickOne:
                            if p["kind"] == "goal" and p["team"] == team)
         self.edge = course["block_edge"]
         self.seen = {}  # each block's latest sensed pose (world)
+        # The set-points the arm tracks: the simulator starts it on q = 0,
+        # gripper open. A hold keeps them (the measured joints sag under
+        # gravity: commanding those, tick after tick, lets the arm down).
+        self.q_cmd, self.gripper_cmd = np.zeros(5), OPEN
 
     def observe(self):
         o = self.sim.observation(self.team)
@@ -46,13 +50,14 @@ class PickOne:
     def go(self, q, gripper, rate=1.0, settle_s=0.3):
         """Set-points along a straight joint-space line at `rate` rad/s,
         then held for settle_s."""
-        q0 = self.observe()["q"]
+        q0 = self.q_cmd
         n = max(1, int(np.ceil(np.max(np.abs(q - q0)) / (rate * 0.02))))
         for k in range(1, n + 1 + int(settle_s / 0.02)):
             if self.sim.over:
                 return
             self.observe()
-            self.sim.step(**{self.team: list(q0 + (q - q0) * min(k, n) / n) + [gripper]})
+            self.q_cmd, self.gripper_cmd = q0 + (q - q0) * min(k, n) / n, gripper
+            self.sim.step(**{self.team: list(self.q_cmd) + [gripper]})
 
     def solve(self, p_B, yaw, q_near):
         """Joints for the gripper at p_B pointing down, turned by yaw or
@@ -74,15 +79,16 @@ class PickOne:
         for name in by_distance:
             p = (self.X_BW @ self.seen[name])[:3, 3]
             try:
-                self.solve(p + [0, 0, 0.05], 0.0, self.observe()["q"])
+                self.solve(p + [0, 0, 0.05], 0.0, self.q_cmd)
                 return name
             except AssertionError:
                 continue
         return None
 
     def hold(self):
-        """One tick where the arm stays where it is, gripper open."""
-        self.sim.step(**{self.team: list(self.observe()["q"]) + [OPEN]})
+        """One tick on the present set-points."""
+        self.observe()
+        self.sim.step(**{self.team: list(self.q_cmd) + [self.gripper_cmd]})
 
     def run(self, name):
         """Picks `name` and places it on the goal plate."""
@@ -91,8 +97,7 @@ class PickOne:
         X_BB = self.X_BW @ self.seen[name]
         p, R = X_BB[:3, 3], X_BB[:3, :3]
         yaw = np.arctan2(R[1, 0], R[0, 0])
-        q = self.observe()["q"]
-        hover = self.solve(p + [0, 0, 0.05], yaw, q)
+        hover = self.solve(p + [0, 0, 0.05], yaw, self.q_cmd)
         grasp = self.solve(p + [0, 0, 0.005], yaw, hover)
         self.go(hover, OPEN)
         self.go(grasp, OPEN)

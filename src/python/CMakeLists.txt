@@ -9,12 +9,21 @@ option(LYNXSTACK_BUILD_PYTHON "Build the lynxstack Python module" ON)
 if(NOT LYNXSTACK_BUILD_PYTHON)
   return()
 endif()
-# Not in the sanitizer and fuzzing trees: an instrumented module needs the
-# sanitizer's runtime preloaded into python3 (not done yet, issue 24).
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  message(STATUS "lynxstack: no Python module in a sanitizer build")
+# Not in the fuzzing tree (it builds its fuzz targets only). In the
+# sanitizer tree (scripts/sanitize.sh) the module is instrumented like the
+# rest; python3 is not, so ASan's runtime must be loaded first, by
+# LD_PRELOAD: tests/python sets it from LYNXSTACK_ASAN_RUNTIME.
+if(CMAKE_CXX_FLAGS MATCHES "fuzzer")
+  message(STATUS "lynxstack: no Python module in a fuzzing build")
   return()
 endif()
+set(LYNXSTACK_ASAN_RUNTIME "")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE LYNXSTACK_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+set(LYNXSTACK_ASAN_RUNTIME "${LYNXSTACK_ASAN_RUNTIME}" CACHE INTERNAL
+    "the ASan runtime to preload into python3 for an instrumented module")
 set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 find_package(pybind11 2.10 CONFIG QUIET)
 if(NOT pybind11_FOUND)
@@ -30,6 +39,9 @@ set_target_properties(lynxstack_python PROPERTIES
   OUTPUT_NAME _lynxstack
   LIBRARY_OUTPUT_DIRECTORY ${LYNXSTACK_PYTHON_DIR})
 target_link_libraries(lynxstack_python PRIVATE lynxstack_commands lynxstack_warnings)
+if(LYNXSTACK_ASAN_RUNTIME)  # the module records the sanitizers' runtimes it needs
+  target_link_options(lynxstack_python PRIVATE -fsanitize=address,undefined)
+endif()
 
 # The pure-Python part, copied beside it at build time (edits propagate).
 add_custom_command(

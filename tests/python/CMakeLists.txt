@@ -4,12 +4,20 @@
 if(NOT TARGET lynxstack_python)
   return()
 endif()
+set(_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "LYNXSTACK_BIN=$<TARGET_FILE:lynxstack>")
+if(LYNXSTACK_ASAN_RUNTIME)
+  # The instrumented module in an uninstrumented python3 (src/python): ASan's
+  # runtime first, Python's allocations through malloc where ASan sees them.
+  # Leak checks off: the interpreter keeps its objects at exit by design.
+  list(APPEND _environment "LD_PRELOAD=${LYNXSTACK_ASAN_RUNTIME}" "PYTHONMALLOC=malloc"
+       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+endif()
 foreach(_suite Module Simulator)
   string(TOLOWER ${_suite} _file)
   add_test(NAME Python.${_suite}
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${_file}.py)
   set_tests_properties(Python.${_suite} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LYNXSTACK_BIN=$<TARGET_FILE:lynxstack>"
+    ENVIRONMENT "${_environment}"
     TIMEOUT 600)
 endforeach()
