@@ -1,6 +1,10 @@
 #include <CLI/CLI.hpp>
+#include <iostream>
+#include <string>
 
 #include "command.h"
+#include "lynxstack/core/stop_request.h"
+#include "lynxstack/core/version.h"
 
 namespace lynxstack::app {
 
@@ -16,6 +20,46 @@ void RegisterCommands(CLI::App& app, Action& action) {
   RegisterCalibrateCommand(app, action);
   RegisterSynthlogCommand(app, action);
   RegisterBenchCommand(app, action);
+}
+
+int RunCommandLine(int argc, char** argv, const std::function<int(const Action&)>& run) {
+  CLI::App app{
+      "lynxstack: optimisation-driven control of a Lynx AL5D that picks blocks "
+      "off a turning table and stacks them (MEAM 520 competition).",
+      "lynxstack"};
+  app.set_version_flag("--version", std::string("lynxstack ") + VersionString());
+  Action action;
+  RegisterCommands(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "lynxstack: " << e.what() << " (see 'lynxstack --help')\n";
+    return kExitBadInput;
+  } catch (const BadInput& e) {  // a flag's value, checked while parsing
+    std::cerr << "lynxstack: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!action) return kExitBadInput;
+
+  try {
+    return run ? run(action) : action();
+  } catch (const BadInput& e) {
+    std::cerr << "lynxstack: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const Stopped& e) {
+    std::cerr << "lynxstack: " << e.what() << "\n";
+    return kExitStopped;
+  } catch (const std::exception& e) {
+    std::cerr << "lynxstack: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
 }
 
 }  // namespace lynxstack::app

@@ -10,7 +10,6 @@
 #include <pybind11/stl.h>
 #include <signal.h>
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -34,9 +33,6 @@ namespace lynxstack::python {
 namespace {
 
 using Matrix4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
-
-// What a shell reports for a process that SIGINT ended.
-constexpr int kExitStopped = 130;
 
 // `lynxstack kin fk Q`: the end effector's pose in the base frame.
 Matrix4 Fk(const JointVector& q) {
@@ -164,53 +160,30 @@ class StopOnSigint {
   struct sigaction previous_ {};
 };
 
-// `lynxstack ARGS...` in this process: the command's own parsing, checks
-// and work (app/command.h), its standard output and error captured.
+// `lynxstack ARGS...` in this process (app::RunCommandLine: the command's
+// own parsing, checks and work), its standard output and error captured.
 // Returns (exit code, stdout, stderr) as main() would have exited and
-// printed, or kExitStopped if Ctrl-C stopped it; the GIL is released while
-// the command's action runs. (std::cout and std::cerr are the process's:
-// other C++ output in those seconds would be captured too.)
+// printed, the exit code kExitStopped if Ctrl-C stopped it. The GIL is
+// released while the command's action runs. (std::cout and std::cerr are
+// the process's: other C++ output in those seconds is captured too.)
 py::tuple RunCommand(const std::vector<std::string>& args) {
-  CLI::App app{"lynxstack", "lynxstack"};
-  app::Action action;
-  app::RegisterCommands(app, action);
   std::vector<std::string> argv_text = {"lynxstack"};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : argv_text) argv.push_back(a.data());
+  StopOnSigint stop;
   int code = app::kExitOk;
   std::string out, err;
-  StopOnSigint stop;
   {
     Capture capture_out(std::cout), capture_err(std::cerr);
-    try {
-      app.parse(int(argv.size()), argv.data());
-    } catch (const CLI::ParseError& e) {
-      std::cerr << "lynxstack: " << e.what() << "\n";
-      code = app::kExitBadInput;
-    } catch (const app::BadInput& e) {
-      std::cerr << "lynxstack: " << e.what() << "\n";
-      code = app::kExitBadInput;
-    }
-    if (code == app::kExitOk) {
+    code = app::RunCommandLine(int(argv.size()), argv.data(), [](const app::Action& action) {
       py::gil_scoped_release release;
-      try {
-        code = action ? action() : app::kExitBadInput;
-      } catch (const app::BadInput& e) {
-        std::cerr << "lynxstack: " << e.what() << "\n";
-        code = app::kExitBadInput;
-      } catch (const Stopped& e) {
-        std::cerr << "lynxstack: " << e.what() << "\n";
-        code = kExitStopped;
-      } catch (const std::exception& e) {
-        std::cerr << "lynxstack: error: " << e.what() << "\n";
-        code = app::kExitFailure;
-      }
-    }
+      return action();
+    });
     out = capture_out.text();
     err = capture_err.text();
   }
-  if (stop.stopped()) code = kExitStopped;  // also when it came as the command ended
+  if (stop.stopped()) code = app::kExitStopped;  // also when it came as the command ended
   return py::make_tuple(code, out, err);
 }
 
@@ -224,7 +197,7 @@ PYBIND11_MODULE(_lynxstack, m) {
   m.def("ik", &Ik, py::arg("T"), py::arg("q_reference") = std::nullopt);
   m.def("score_json", &ScoreJson, py::arg("text"), py::arg("source"), py::arg("rule"));
   m.def("run_command", &RunCommand, py::arg("args"));
-  m.attr("EXIT_STOPPED") = kExitStopped;
+  m.attr("EXIT_STOPPED") = lynxstack::app::kExitStopped;
   m.def("course", &Course);
   BindSimulator(m);
 }
