@@ -75,6 +75,21 @@ def test_two_policies_stepped_to_the_end_play_the_commands_match(seed, sensing, 
     assert without_timings(sim.result()) == without_timings(m)
 
 
+def test_a_team_script_plays_in_the_simulator_as_in_a_match(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the script's log goes to the working directory
+    script = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "team_final",
+                          "final.py")
+    sim = lynxstack.Simulator(seed=2, red="optimal", blue="script:" + script,
+                              python=sys.executable, duration=20, record_replay=False)
+    while not sim.over:
+        sim.step()
+    r = sim.result()
+    assert r["blue"]["script"]["exit"] == "exit 0" and r["blue"]["script"]["commands"] > 0
+    m = lynxstack.match(red="optimal", blue="script:" + script, seed=2, duration=20,
+                        clock="lockstep", python=sys.executable)
+    assert without_timings(r) == without_timings(m)
+
+
 def test_the_same_commands_give_the_same_match(tmp_path):
     a, name_a, t_a = pick(5, "camera", "seed", replay=tmp_path / "a.jsonl")
     b, name_b, t_b = pick(5, "camera", "seed", replay=tmp_path / "b.jsonl")

@@ -1,16 +1,20 @@
 """lynxstack from Python: the library in-process, numpy arrays in and out.
 
     import lynxstack
+    m = lynxstack.match(red="optimal", blue="seed", seed=7, replay="m.jsonl")
+    r = lynxstack.read_replay("m.jsonl")               # numpy arrays per frame
+    t = lynxstack.trials(test="match", trials=20)      # rows, and a DataFrame
+    fit = lynxstack.calibrate("log.csv")               # the turntable's rate, centre, std
     T = lynxstack.fk([0.0, 0.5, -0.5, 0.0, 0.0])      # 4 x 4, base frame, m
     q, exact = lynxstack.ik(T)                         # every solution, nearest first
     lynxstack.score("final_state.json")                # the course referee's result
-    m = lynxstack.match(red="optimal", blue="seed", seed=7, replay="m.jsonl")
-    r = lynxstack.read_replay("m.jsonl")               # numpy arrays per frame
-    fit = lynxstack.calibrate("log.csv")               # the turntable's rate, centre, std
+    sim = lynxstack.Simulator(seed=3, red="commanded", blue="seed")
+    sim.step(red=[0, 0, 0, 0, 0, 30])                  # one 20 ms tick of your controller
 
 Every function returns what the `lynxstack` command prints for the same
 input (docs/PYTHON.md); bad input raises ValueError (or FileNotFoundError)
-with the command's one-line message.
+with the command's one-line message; Ctrl-C stops a batch with
+KeyboardInterrupt.
 """
 import json
 import os
