@@ -12,18 +12,26 @@ endif()
 # Not in the fuzzing tree (it builds its fuzz targets only). In the
 # sanitizer tree (scripts/sanitize.sh) the module is instrumented like the
 # rest; python3 is not, so ASan's runtime must be loaded first, by
-# LD_PRELOAD: tests/python sets it from LYNXSTACK_ASAN_RUNTIME.
+# LD_PRELOAD, and libstdc++ with it (ASan looks up the real __cxa_throw
+# when it starts: with libstdc++ dlopen'ed later, the first exception
+# thrown aborts in its interceptor). tests/python preloads
+# LYNXSTACK_ASAN_RUNTIME, both libraries.
 if(CMAKE_CXX_FLAGS MATCHES "fuzzer")
   message(STATUS "lynxstack: no Python module in a fuzzing build")
   return()
 endif()
 set(LYNXSTACK_ASAN_RUNTIME "")
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                  OUTPUT_VARIABLE LYNXSTACK_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  foreach(_lib libasan.so libstdc++.so)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${_lib}
+                    OUTPUT_VARIABLE _path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    get_filename_component(_path "${_path}" REALPATH)
+    string(APPEND LYNXSTACK_ASAN_RUNTIME " ${_path}")
+  endforeach()
+  string(STRIP "${LYNXSTACK_ASAN_RUNTIME}" LYNXSTACK_ASAN_RUNTIME)
 endif()
 set(LYNXSTACK_ASAN_RUNTIME "${LYNXSTACK_ASAN_RUNTIME}" CACHE INTERNAL
-    "the ASan runtime to preload into python3 for an instrumented module")
+    "what to preload into python3 for an instrumented module (space-separated)")
 set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 find_package(pybind11 2.10 CONFIG QUIET)
 if(NOT pybind11_FOUND)

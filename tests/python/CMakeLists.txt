@@ -7,7 +7,8 @@ endif()
 set(_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "LYNXSTACK_BIN=$<TARGET_FILE:lynxstack>")
 if(LYNXSTACK_ASAN_RUNTIME)
   # The instrumented module in an uninstrumented python3 (src/python): ASan's
-  # runtime first, Python's allocations through malloc where ASan sees them.
+  # runtime and libstdc++ first, Python's allocations through malloc where
+  # ASan sees them.
   # Leak checks off: the interpreter keeps its objects at exit by design.
   list(APPEND _environment "LD_PRELOAD=${LYNXSTACK_ASAN_RUNTIME}" "PYTHONMALLOC=malloc"
        "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
