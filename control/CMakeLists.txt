@@ -2,6 +2,7 @@
 # (observations in, joint commands out), the estimators and the planners.
 lynxstack_add_module(NAME control
   SOURCES
+    statistics.cc
     joint_path.cc
     servo.cc
     arm_dynamics.cc

@@ -100,11 +100,12 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
     r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces);
     no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   }
-  ctx.stats.planner_solve_ms.push_back(
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  RecordSolve(
+      ctx.stats, warm ? "interception_replan" : "interception",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+      r.ok());
   last_plan_s_ = t;
   if (!r.ok()) {
-    ++ctx.stats.planner_failures;
     *why = std::string("interception plan: ") + ocp::ToString(r.status) + " (" + r.message + ")";
     return false;
   }

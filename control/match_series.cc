@@ -72,12 +72,19 @@ MatchSummary Summarise(std::uint64_t seed, const MatchResult& r) {
   return m;
 }
 
-std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first,
-                                      std::uint64_t last) {
+std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first, std::uint64_t last,
+                                      bool idle_too) {
   std::vector<MatchSummary> out;
   for (std::uint64_t seed = first; seed <= last; ++seed) {
     options.seed = seed;
     out.push_back(Summarise(seed, PlayMatch(options)));
+    if (idle_too) {
+      MatchOptions idle = options;
+      idle.red = idle.blue = PolicyKind::kNone;
+      idle.red_options = idle.blue_options = {};
+      idle.replay_path.clear();
+      out.back().idle_wall_time_s = PlayMatch(idle).wall_time_s;
+    }
   }
   return out;
 }

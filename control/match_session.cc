@@ -113,6 +113,7 @@ struct MatchSession::Impl {
   std::vector<ScriptPolicy*> scripts;
   CommandGuard red_guard{LynxModel::Al5d()}, blue_guard{LynxModel::Al5d()};
   sim::Observation observations[2];
+  std::vector<double> controller_ms[2];
   bool observed = false;
   bool replay_to_file = false;
   bool finished = false;
@@ -152,8 +153,16 @@ bool MatchSession::Step(const std::optional<sim::JointCommand>& red,
   }
   // Both observe the same instant; both commands apply over the next period.
   s.ObserveOnce();
-  s.world.SetCommand(Team::kRed, s.red_guard.Apply(s.red->Step(s.observations[0])));
-  s.world.SetCommand(Team::kBlue, s.blue_guard.Apply(s.blue->Step(s.observations[1])));
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const sim::JointCommand c_red = s.red->Step(s.observations[0]);
+  const auto t1 = Clock::now();
+  const sim::JointCommand c_blue = s.blue->Step(s.observations[1]);
+  const auto t2 = Clock::now();
+  s.controller_ms[0].push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  s.controller_ms[1].push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+  s.world.SetCommand(Team::kRed, s.red_guard.Apply(c_red));
+  s.world.SetCommand(Team::kBlue, s.blue_guard.Apply(c_blue));
   s.observed = false;
   s.world.Step();
   if (s.replay) s.WriteFrame();
@@ -185,8 +194,10 @@ MatchResult MatchSession::Finish() {
   }
   MatchResult result;
   result.score = s.world.Score();
-  result.red = {s.options.red, s.red->statistics(), s.red_guard.statistics(), std::nullopt};
-  result.blue = {s.options.blue, s.blue->statistics(), s.blue_guard.statistics(), std::nullopt};
+  result.red = {s.options.red, s.red->statistics(), s.red_guard.statistics(), std::nullopt,
+                s.controller_ms[0]};
+  result.blue = {s.options.blue, s.blue->statistics(), s.blue_guard.statistics(), std::nullopt,
+                 s.controller_ms[1]};
   for (TeamResult* t : {&result.red, &result.blue}) {
     auto* p = dynamic_cast<const ScriptPolicy*>(t == &result.red ? s.red.get() : s.blue.get());
     if (p) t->script = p->report();

@@ -57,10 +57,11 @@ bool NudgeSkill::Plan(SkillContext& ctx, std::string* why) {
   planner_.Reset();
   const auto t0 = std::chrono::steady_clock::now();
   const ocp::InterceptionResult plan = planner_.Plan(q0, qd0, t, start_B, {}, kAlongPush);
-  ctx.stats.planner_solve_ms.push_back(
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  RecordSolve(
+      ctx.stats, "nudge",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+      plan.ok());
   if (!plan.ok()) {
-    ++ctx.stats.planner_failures;
     *why = std::string("nudge plan: ") + ocp::ToString(plan.status) + " (" + plan.message + ")";
     return false;
   }

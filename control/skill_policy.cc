@@ -28,6 +28,7 @@ std::optional<Eigen::Vector3d> SkillPolicy::planned_grasp_W() const {
 }
 
 sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
+  const auto step_start = std::chrono::steady_clock::now();
   if (!started_) {
     // The course starts every arm at rest under the set-point q = 0.
     arm_.Reset(o.t_s, o.own.q, JointVector::Zero());
@@ -108,6 +109,9 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
     arm_.Reset(o.t_s, o.own.q, o.own.q);
   }
   c.qd_ref.setZero();
+  stats_.step_ms.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - step_start)
+          .count());
   return c;
 }
 

@@ -199,7 +199,7 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
     std::string red = "optimal", blue = "seed", sensing = "camera", blocks = "all";
     std::uint64_t first = 1, last = 50;
     double duration_s = 60.0;
-    bool json = false, per_match = false;
+    bool json = false, per_match = false, vs_idle = false;
     ScriptFlags script;
     control::MatchOptions options;
   };
@@ -223,6 +223,10 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--json", f->json, "print JSON");
   cmd->add_flag("--per-match", f->per_match, "also list every match");
+  cmd->add_flag("--vs-idle", f->vs_idle,
+                "also play each seed with both arms idle (the none policy) right after it, and "
+                "report each match's wall time over its idle one (what the controllers cost "
+                "beside the physics)");
   cmd->callback([&action, f] {
     if (f->last < f->first) throw BadInput("bench match: --last must not be before --first");
     control::MatchOptions& options = f->options;
@@ -237,7 +241,11 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       o.duration_s = f->duration_s;
       o.sensing =
           f->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
-      const std::vector<control::MatchSummary> m = control::PlayMatches(o, f->first, f->last);
+      const std::vector<control::MatchSummary> m =
+          control::PlayMatches(o, f->first, f->last, f->vs_idle);
+      const auto ratio = [](const control::MatchSummary& x) {
+        return x.wall_time_s / *x.idle_wall_time_s;
+      };
       nlohmann::ordered_json j;
       j["red"] = f->red;
       j["blue"] = f->blue;
@@ -252,6 +260,10 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       j["arm_contacts"] = Sum(m, [](auto& x) { return x.arm_contacts; });
       j["blocks_out_of_play"] = Sum(m, [](auto& x) { return x.out_of_play; });
       j["wall_time_s"] = ToJson(Over(m, [](auto& x) { return x.wall_time_s; }));
+      if (f->vs_idle) {
+        j["idle_wall_time_s"] = ToJson(Over(m, [](auto& x) { return *x.idle_wall_time_s; }));
+        j["wall_time_over_idle"] = ToJson(Over(m, ratio));
+      }
       j["red_team"] = TeamJson(m, true);
       j["blue_team"] = TeamJson(m, false);
       if (f->per_match) {
@@ -266,6 +278,10 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
                           {"blue_tower_standing", x.blue.tower_standing},
                           {"winner", ToString(x.winner)},
                           {"wall_time_s", x.wall_time_s}});
+          if (f->vs_idle) {
+            rows.back()["idle_wall_time_s"] = *x.idle_wall_time_s;
+            rows.back()["wall_time_over_idle"] = ratio(x);
+          }
         }
         j["per_match"] = rows;
       }
@@ -281,6 +297,14 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
                 << j["blocks_out_of_play"] << "; wall time a match "
                 << j["wall_time_s"]["median"].get<double>() << " s median, "
                 << j["wall_time_s"]["max"].get<double>() << " s max\n";
+      if (f->vs_idle) {
+        std::printf(
+            "  wall time over the same seed with both arms idle: median %.2f, max %.2f "
+            "(idle %.2f s median)\n",
+            j["wall_time_over_idle"]["median"].get<double>(),
+            j["wall_time_over_idle"]["max"].get<double>(),
+            j["idle_wall_time_s"]["median"].get<double>());
+      }
       PrintTeam("red", j["red_team"], std::cout);
       if (f->blue != "none") PrintTeam("blue", j["blue_team"], std::cout);
       if (f->per_match) {
@@ -289,6 +313,8 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
                       static_cast<unsigned long long>(x.seed), x.red.score, x.red.blocks,
                       x.red.tower_standing ? "" : ", fell", x.blue.score, x.blue.blocks,
                       x.blue.tower_standing ? "" : ", fell", ToString(x.winner), x.wall_time_s);
+          if (f->vs_idle)
+            std::printf("           idle %.2f s: x %.2f\n", *x.idle_wall_time_s, ratio(x));
         }
       }
       return kExitOk;

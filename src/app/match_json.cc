@@ -6,6 +6,8 @@
 namespace lynxstack::app {
 namespace {
 
+double Total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
 nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamScore& score,
                                   const MatchScore& match, Team t) {
   const control::PolicyStatistics& s = team.stats;
@@ -33,18 +35,43 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
   j["safe_holds"] = s.safe_holds;
   j["commands_held"] = {{"non_finite", team.guard.non_finite},
                         {"out_of_limit", team.guard.out_of_limit}};
-  j["planner"] = {
-      {"solves", s.planner_solve_ms.size()},
-      {"failures", s.planner_failures},
-      {"median_ms", Quantile(s.planner_solve_ms, 0.5)},
-      {"p90_ms", Quantile(s.planner_solve_ms, 0.9)},
-      {"max_ms", Quantile(s.planner_solve_ms, 1.0)},
-      {"total_ms", std::accumulate(s.planner_solve_ms.begin(), s.planner_solve_ms.end(), 0.0)}};
+  nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
+  for (const auto& [kind, k] : s.solves_by_kind) {
+    by_kind[kind] = {{"solves", k.ms.size()},
+                     {"failures", k.failures},
+                     {"median_ms", Quantile(k.ms, 0.5)},
+                     {"p99_ms", Quantile(k.ms, 0.99)},
+                     {"max_ms", Quantile(k.ms, 1.0)},
+                     {"total_ms", Total(k.ms)}};
+  }
+  j["planner"] = {{"solves", s.planner_solve_ms.size()},
+                  {"failures", s.planner_failures},
+                  {"median_ms", Quantile(s.planner_solve_ms, 0.5)},
+                  {"p90_ms", Quantile(s.planner_solve_ms, 0.9)},
+                  {"max_ms", Quantile(s.planner_solve_ms, 1.0)},
+                  {"total_ms", Total(s.planner_solve_ms)},
+                  {"by_kind", by_kind}};
   j["estimator"] = {{"updates", s.estimator_updates},
                     {"median_ms", Quantile(s.estimator_update_ms, 0.5)},
                     {"p90_ms", Quantile(s.estimator_update_ms, 0.9)},
-                    {"total_ms", std::accumulate(s.estimator_update_ms.begin(),
-                                                 s.estimator_update_ms.end(), 0.0)}};
+                    {"total_ms", Total(s.estimator_update_ms)}};
+  // The policy's time per tick as the match measured it, and where it went:
+  // the estimator's updates, the planners' solves, and the rest of the
+  // policy's own Step (its decisions: memory, skills, IK and clearance
+  // checks), when the policy times its Step.
+  const double estimator_ms = Total(s.estimator_update_ms);
+  const double planners_ms = Total(s.planner_solve_ms);
+  j["controller"] = {
+      {"ticks", team.controller_ms.size()},
+      {"total_ms", Total(team.controller_ms)},
+      {"median_ms", Quantile(team.controller_ms, 0.5)},
+      {"p99_ms", Quantile(team.controller_ms, 0.99)},
+      {"max_ms", Quantile(team.controller_ms, 1.0)},
+      {"estimator_ms", estimator_ms},
+      {"planners_ms", planners_ms},
+      {"decisions_ms",
+       s.step_ms.empty() ? nlohmann::ordered_json(nullptr)
+                         : nlohmann::ordered_json(Total(s.step_ms) - estimator_ms - planners_ms)}};
   nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
   for (const BlockScore& b : match.blocks) {
     if (b.scored_for != t) continue;

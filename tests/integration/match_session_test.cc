@@ -106,6 +106,41 @@ TEST(MatchSession, StepRefusesWhatDoesNotFit) {
                std::invalid_argument);
 }
 
+// Where a policy's time goes: the match times each Step from outside; the
+// policy times its own Step, its tracker updates and its planner solves.
+// The parts add up to the outside measure within 10 % (the rest is the
+// call), and the solves by kind add up to the solves.
+TEST(MatchSession, APolicysTimeSplitsIntoEstimatorPlannersAndDecisions) {
+  const MatchResult r = PlayMatch(Options(PolicyKind::kOptimal, PolicyKind::kSeed, 20.0).match);
+  for (const TeamResult* t : {&r.red, &r.blue}) {
+    const PolicyStatistics& s = t->stats;
+    ASSERT_EQ(t->controller_ms.size(), 1000u);
+    ASSERT_EQ(s.step_ms.size(), 1000u);
+    double outside = 0, inside = 0, estimator = 0, planners = 0;
+    for (double ms : t->controller_ms) outside += ms;
+    for (double ms : s.step_ms) inside += ms;
+    for (double ms : s.estimator_update_ms) estimator += ms;
+    for (double ms : s.planner_solve_ms) planners += ms;
+    EXPECT_LE(inside, outside);
+    EXPECT_GE(inside, 0.9 * outside);
+    EXPECT_LE(estimator + planners, inside);
+    std::size_t solves = 0;
+    int failures = 0;
+    for (const auto& [kind, k] : s.solves_by_kind) {
+      solves += k.ms.size();
+      failures += k.failures;
+      EXPECT_TRUE(kind == "interception" || kind == "interception_replan" || kind == "nudge")
+          << kind;
+    }
+    EXPECT_EQ(solves, s.planner_solve_ms.size());
+    EXPECT_EQ(failures, s.planner_failures);
+  }
+  // Optimal tracks the table and plans interceptions; seed does neither.
+  EXPECT_GT(r.red.stats.solves_by_kind.count("interception"), 0u);
+  EXPECT_GT(r.red.stats.estimator_updates, 0);
+  EXPECT_TRUE(r.blue.stats.planner_solve_ms.empty());
+}
+
 // Ctrl-C in the Python module: a match polls the stop request every tick.
 TEST(MatchSession, PlayMatchStopsOnRequest) {
   RequestStop();

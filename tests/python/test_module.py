@@ -98,15 +98,16 @@ def test_bad_input_raises_the_commands_message():
         lynxstack.score({"units": "mm", "blocks": []}, rule="lenient")
 
 
-# Measured times (wall clock) differ from run to run; everything else of a
-# match is deterministic.
+# Measured times (wall clock: these and every key ending in _ms) differ
+# from run to run; everything else of a match is deterministic.
 TIMING_KEYS = {"wall_time_s", "median_ms", "p90_ms", "max_ms", "total_ms", "realtime_max_late_ms",
                "planner_ms"}
 
 
 def without_timings(d):
     if isinstance(d, dict):
-        return {k: without_timings(v) for k, v in d.items() if k not in TIMING_KEYS}
+        return {k: without_timings(v) for k, v in d.items()
+                if k not in TIMING_KEYS and not k.endswith("_ms")}
     if isinstance(d, list):
         return [without_timings(v) for v in d]
     return d

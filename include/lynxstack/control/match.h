@@ -43,6 +43,8 @@ struct TeamResult {
   PolicyStatistics stats;
   GuardStatistics guard;                     // the team's commands the command guard replaced
   std::optional<team::ScriptReport> script;  // a script team's
+  // Each tick's Step of the team's policy, timed by the match (metrics only).
+  std::vector<double> controller_ms;
 };
 
 struct MatchResult {

@@ -39,12 +39,17 @@ struct MatchSummary {
   int arm_contacts = 0;
   int out_of_play = 0;
   double wall_time_s = 0.0;
+  // PlayMatches with idle_too: the wall time of the same seed and settings
+  // with both arms idle (the none policy), played right after: what the
+  // simulation alone costs, for the controllers' share of wall_time_s.
+  std::optional<double> idle_wall_time_s;
 };
 
 MatchSummary Summarise(std::uint64_t seed, const MatchResult& r);
 
-// Plays options with seeds first..last (inclusive), in order.
-std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first,
-                                      std::uint64_t last);
+// Plays options with seeds first..last (inclusive), in order; with
+// idle_too each seed also with both arms idle, right after it.
+std::vector<MatchSummary> PlayMatches(MatchOptions options, std::uint64_t first, std::uint64_t last,
+                                      bool idle_too = false);
 
 }  // namespace lynxstack::control

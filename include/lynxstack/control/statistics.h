@@ -4,10 +4,17 @@
 // failures by kind, and the planners' and estimator's work. Wall times are
 // recorded as metrics only; no decision reads them.
 
+#include <map>
 #include <string>
 #include <vector>
 
 namespace lynxstack::control {
+
+// Planner solves of one kind: each one's wall time, and how many failed.
+struct SolveStatistics {
+  std::vector<double> ms;
+  int failures = 0;
+};
 
 // A skill that ended: when, which, how, and why if it failed.
 struct SkillRecord {
@@ -50,7 +57,13 @@ struct PolicyStatistics {
   int safe_holds = 0;                    // its own commands it replaced by a hold (non-finite); the
                                          // command guard counts apart (GuardStatistics)
   std::vector<double> planner_solve_ms;  // every planner solve
+  // The same solves by kind (RecordSolve): "interception" (a plan from
+  // scratch), "interception_replan" (warm, from the plan before), "nudge".
+  std::map<std::string, SolveStatistics> solves_by_kind;
   std::vector<double> estimator_update_ms;
+  // Each tick's Step as the policy timed it (estimator and planners
+  // included); empty for a policy that does not time itself.
+  std::vector<double> step_ms;
   // Each successful place: how far from its target the block was seen
   // after the release, horizontally (mm).
   std::vector<double> placement_error_mm;
@@ -61,5 +74,9 @@ struct PolicyStatistics {
   // stall; the whole gap, yielding or not, is MatchSeries' longest_idle_s.
   double longest_stall_s = 0.0;
 };
+
+// Counts a planner solve in planner_solve_ms, planner_failures and
+// solves_by_kind[kind].
+void RecordSolve(PolicyStatistics& stats, const std::string& kind, double ms, bool ok);
 
 }  // namespace lynxstack::control
