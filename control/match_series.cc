@@ -18,6 +18,7 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
   t.script = r.team(team).script;
   t.stats = r.team(team).stats;
   t.guard = r.team(team).guard;
+  for (double ms : r.team(team).controller_ms) t.controller_s += 1e-3 * ms;
   // Standing: the goal's blocks form straight stacks (every centre within
   // 5 mm of a layer's height, on the plate or within half an edge of a
   // block one layer below), no more of them than the policy began towers.

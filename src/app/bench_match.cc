@@ -137,6 +137,25 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["failures_by_kind"] = failures;
   j["planner_solves"] = plans.size();
   j["planner_ms"] = ToJson(Describe(plans));
+  // The policy's time a match (s) and its parts (match --json's
+  // "controller"): the tracker's updates, the planners' solves, and the
+  // rest of the policy's own Step (0 for a policy that does not time it).
+  const auto total_s = [](const std::vector<double>& ms) {
+    double s = 0;
+    for (double v : ms) s += 1e-3 * v;
+    return s;
+  };
+  j["controller_s"] = {
+      {"total", ToJson(Over(m, [&](auto& x) { return T(x).controller_s; }))},
+      {"estimator",
+       ToJson(Over(m, [&](auto& x) { return total_s(T(x).stats.estimator_update_ms); }))},
+      {"planners", ToJson(Over(m, [&](auto& x) { return total_s(T(x).stats.planner_solve_ms); }))},
+      {"decisions", ToJson(Over(m, [&](auto& x) {
+         const auto& st = T(x).stats;
+         return st.step_ms.empty() ? 0.0
+                                   : total_s(st.step_ms) - total_s(st.estimator_update_ms) -
+                                         total_s(st.planner_solve_ms);
+       }))}};
   return j;
 }
 
@@ -176,6 +195,14 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << "  planner: " << j["planner_solves"] << " solves, median "
       << j["planner_ms"]["median"].get<double>() << " ms, max "
       << j["planner_ms"]["max"].get<double>() << " ms\n";
+  const auto median = [&](const char* part) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", j["controller_s"][part]["median"].get<double>());
+    return std::string(b);
+  };
+  out << "  controller s a match (medians): " << median("total") << " (estimator "
+      << median("estimator") << ", planners " << median("planners") << ", decisions "
+      << median("decisions") << ")\n";
   if (j.contains("script")) {
     const nlohmann::ordered_json& s = j["script"];
     out << "  script " << s["path"].get<std::string>() << ": ends";

@@ -29,6 +29,7 @@ struct TeamSummary {
   double longest_idle_s = 0.0;  // between two skills
   PolicyStatistics stats;
   GuardStatistics guard;
+  double controller_s = 0.0;                 // the policy's Steps, timed by the match (TeamResult)
   std::optional<team::ScriptReport> script;  // a script team's
 };
 
