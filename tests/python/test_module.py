@@ -100,8 +100,8 @@ def test_bad_input_raises_the_commands_message():
 
 # Measured times (wall clock: these and every key ending in _ms) differ
 # from run to run; everything else of a match is deterministic.
-TIMING_KEYS = {"wall_time_s", "median_ms", "p90_ms", "max_ms", "total_ms", "realtime_max_late_ms",
-               "planner_ms"}
+TIMING_KEYS = {"wall_time_s", "planner_ms", "controller_s", "idle_wall_time_s",
+               "wall_time_over_idle"}
 
 
 def without_timings(d):
