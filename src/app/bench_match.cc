@@ -17,6 +17,7 @@
 #include "command.h"
 #include "lynxstack/control/match_series.h"
 #include "lynxstack/trials/trial_summary.h"
+#include "match_json.h"
 #include "script_flags.h"
 
 namespace lynxstack::app {
@@ -137,6 +138,25 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
   j["failures_by_kind"] = failures;
   j["planner_solves"] = plans.size();
   j["planner_ms"] = ToJson(Describe(plans));
+  // The solves by kind, pooled over the matches.
+  std::map<std::string, control::SolveStatistics> kinds_pooled;
+  for (const auto& x : m) {
+    for (const auto& [kind, k] : T(x).stats.solves_by_kind) {
+      control::SolveStatistics& p = kinds_pooled[kind];
+      p.ms.insert(p.ms.end(), k.ms.begin(), k.ms.end());
+      p.failures += k.failures;
+    }
+  }
+  nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
+  for (const auto& [kind, k] : kinds_pooled) {
+    by_kind[kind] = {{"solves", k.ms.size()},
+                     {"failures", k.failures},
+                     {"median_ms", Quantile(k.ms, 0.5)},
+                     {"p90_ms", Quantile(k.ms, 0.9)},
+                     {"p99_ms", Quantile(k.ms, 0.99)},
+                     {"max_ms", Quantile(k.ms, 1.0)}};
+  }
+  j["planner_by_kind"] = by_kind;
   // The policy's time a match (s) and its parts (match --json's
   // "controller"): the tracker's updates, the planners' solves, and the
   // rest of the policy's own Step (0 for a policy that does not time it).
@@ -195,6 +215,14 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << "  planner: " << j["planner_solves"] << " solves, median "
       << j["planner_ms"]["median"].get<double>() << " ms, max "
       << j["planner_ms"]["max"].get<double>() << " ms\n";
+  for (const auto& [kind, k] : j["planner_by_kind"].items()) {
+    char b[160];
+    std::snprintf(
+        b, sizeof b, "    %s: %d solves (%d failed), median %.1f ms, p99 %.1f ms, max %.1f ms\n",
+        kind.c_str(), k["solves"].get<int>(), k["failures"].get<int>(),
+        k["median_ms"].get<double>(), k["p99_ms"].get<double>(), k["max_ms"].get<double>());
+    out << b;
+  }
   const auto median = [&](const char* part) {
     char b[32];
     std::snprintf(b, sizeof b, "%.3f", j["controller_s"][part]["median"].get<double>());
