@@ -1,6 +1,8 @@
 // Speed of the online turntable tracker's Update: a 1 s window of 5 blocks
 // at 30 Hz (150 samples), one new frame (5 samples) per call, warm-started,
-// against the offline fit of the same window from scratch in the same run.
+// against the offline fit of the same window from scratch in the same run;
+// with a solve on every update, every second and every third
+// (TrackerOptions::solve_every).
 //
 //   build/bin/bench_estimator_speed --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true
@@ -28,9 +30,12 @@ SyntheticLog Log() {
   return MakeSyntheticLog(spec, 1);
 }
 
+// Arg: TrackerOptions::solve_every (1: a solve on every update).
 void BM_TrackerUpdate_1sWindow_5Blocks_30Hz(benchmark::State& state) {
   const SyntheticLog log = Log();
-  TurntableTracker tracker;
+  TrackerOptions options;
+  options.solve_every = int(state.range(0));
+  TurntableTracker tracker(options);
   std::size_t k = 0;
   const auto next_frame = [&] {
     std::vector<BlockSample> frame(log.samples.begin() + long(k),
@@ -52,7 +57,7 @@ void BM_TrackerUpdate_1sWindow_5Blocks_30Hz(benchmark::State& state) {
   state.counters["iterations"] = tracker.statistics().iterations;
   state.counters["failures"] = failures;
 }
-BENCHMARK(BM_TrackerUpdate_1sWindow_5Blocks_30Hz)->Iterations(3000);
+BENCHMARK(BM_TrackerUpdate_1sWindow_5Blocks_30Hz)->Arg(1)->Arg(2)->Arg(3)->Iterations(3000);
 
 void BM_OfflineFit_Same1sWindow(benchmark::State& state) {
   const SyntheticLog log = Log();

@@ -56,6 +56,7 @@ bool TrackerOptions::IsValid(std::string* why) const {
   check.Greater("window_s", window_s, 0.0)
       .Finite("window_s", window_s)
       .AtLeast("max_iterations", max_iterations, 1)
+      .AtLeast("solve_every", solve_every, 1)
       .Greater("gate_sigma", gate_sigma, 0.0)
       .AtLeast("gate_reject_count", gate_reject_count, 1)
       .Greater("max_track_radius_m", max_track_radius_m, 0.0)
@@ -73,7 +74,9 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
   std::string why;
   if (!options_.IsValid(&why)) return TrackerStatus::kInvalidInput;
   stats_.rejected_last_update = 0;
+  stats_.solved_last_update = false;
   bool bad_sample = false;
+  bool dropped = false;
   double newest = window_.empty() ? -1e300 : window_.back().capture_time_s;
   for (const BlockSample& s : samples) {
     if (!std::isfinite(s.capture_time_s) || !s.X_WB.matrix().allFinite()) {
@@ -104,6 +107,7 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
                                          [&s](const BlockSample& w) { return w.name == s.name; }),
                           window_.end());
             RollBackTo(onset_s - options_.window_s);
+            dropped = true;
           }
           continue;
         }
@@ -158,6 +162,8 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
     consecutive_rejects_.assign(estimate_.tracks.size(), 0);
     rejects_since_s_.assign(estimate_.tracks.size(), 0.0);
     has_estimate_ = true;
+    stats_.solved_last_update = true;
+    updates_since_solve_ = 0;
     ComputeCovariance();
     Remember(newest);
     return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
@@ -166,6 +172,11 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
   // or hidden for a window), there is nothing to solve: the rate and centre
   // stand, with their covariance, as last estimated (the table turns on),
   // and blocks seen riding it are adopted under them.
+  if (++updates_since_solve_ < options_.solve_every && !dropped) {
+    return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
+  }
+  updates_since_solve_ = 0;
+  stats_.solved_last_update = true;
   const bool tracked_in_window =
       std::any_of(window_.begin(), window_.end(),
                   [this](const BlockSample& w) { return estimate_.Find(w.name) != nullptr; });

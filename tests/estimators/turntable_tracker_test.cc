@@ -53,10 +53,12 @@ void Replay(const SyntheticLog& log, TurntableTracker& tracker, OnTick on_tick) 
   }
 }
 
-TEST(TurntableTracker, TracksTheRateWithHonestUncertainty) {
+void TracksTheRateWithHonestUncertainty(int solve_every) {
   const SyntheticLogSpec spec = Table(0.7);
   const SyntheticLog log = MakeSyntheticLog(spec, 1);
-  TurntableTracker tracker;
+  TrackerOptions options;
+  options.solve_every = solve_every;
+  TurntableTracker tracker(options);
   int ok = 0, within_2sigma = 0, predictions = 0, prediction_within_3sigma = 0;
   Replay(log, tracker, [&](double t, TrackerStatus status) {
     if (t < 1.0) return;  // the first window
@@ -78,6 +80,30 @@ TEST(TurntableTracker, TracksTheRateWithHonestUncertainty) {
   EXPECT_GT(double(within_2sigma) / ok, 0.85);
   EXPECT_GT(double(prediction_within_3sigma) / predictions, 0.95);
   EXPECT_LT(tracker.omega_std_rad_per_s(), 0.01);
+}
+
+// With a solve on every update and on every third (the estimate standing
+// between solves: issue 25's cheaper tracker), the same bounds.
+TEST(TurntableTracker, TracksTheRateWithHonestUncertainty) {
+  for (const int solve_every : {1, 3}) {
+    SCOPED_TRACE("solve_every " + std::to_string(solve_every));
+    TracksTheRateWithHonestUncertainty(solve_every);
+  }
+}
+
+TEST(TurntableTracker, SolvesOnEveryNthUpdate) {
+  const SyntheticLog log = MakeSyntheticLog(Table(0.7), 2);
+  TrackerOptions options;
+  options.solve_every = 3;
+  TurntableTracker tracker(options);
+  int solved = 0, updates = 0;
+  Replay(log, tracker, [&](double t, TrackerStatus) {
+    if (t < 1.0) return;
+    ++updates;
+    solved += tracker.statistics().solved_last_update ? 1 : 0;
+  });
+  // An Update each 20 ms tick (Replay), a solve on every third.
+  EXPECT_NEAR(double(solved) / updates, 1.0 / 3.0, 0.02) << solved << " of " << updates;
 }
 
 TEST(TurntableTracker, GatesOutliersAndDropsABlockThatLeaves) {

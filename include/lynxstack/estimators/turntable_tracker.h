@@ -42,7 +42,13 @@ namespace lynxstack::estimators {
 struct TrackerOptions {
   double window_s = 1.0;
   TurntableFitOptions fit;  // sigmas, fixed centre, yaw on/off
-  int max_iterations = 1;   // per Update: one warm Gauss-Newton step
+  int max_iterations = 1;   // per solve: one warm Gauss-Newton step
+  // Re-solve on every solve_every-th Update (1: each). Between solves the
+  // new samples are gated against the standing estimate and join the
+  // window; the estimate, its covariance and Predict stand from the last
+  // solve (a solve is not skipped after a track is dropped). Issue 25
+  // measures what fewer solves cost in accuracy.
+  int solve_every = 1;
   double gate_sigma = 5.0;
   int gate_reject_count = 5;
   // No block rides the table farther than this from its axis (the table's
@@ -76,6 +82,7 @@ struct TrackerStatistics {
   int samples_in_window = 0;
   int rejected_last_update = 0;
   int iterations = 0;
+  bool solved_last_update = false;          // Update re-solved (else the estimate stood)
   std::vector<std::string> dropped_blocks;  // dropped as off the table
   // With no block tracked: the newest sample time of the estimate held
   // (the constructor's NaN otherwise).
@@ -143,6 +150,7 @@ class TurntableTracker {
   std::vector<int> consecutive_rejects_;  // per track
   std::vector<double> rejects_since_s_;   // per track: the run's first sample time
   std::deque<RateSnapshot> history_;
+  int updates_since_solve_ = 0;
   TrackerStatistics stats_;
 };
 
