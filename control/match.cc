@@ -23,7 +23,9 @@ bool MatchOptions::IsValid(std::string* why) const {
       .AtMost("duration_s", duration_s, 3600.0)
       .Nested("sensing", sensing_ok, sensing_why)
       .Nested("turntable", turntable_ok, turntable_why)
-      .Nested("knock", knock_ok, knock_why);
+      .Nested("knock", knock_ok, knock_why)
+      .AtLeast("red_options.tracker_solve_every", red_options.tracker_solve_every, 1)
+      .AtLeast("blue_options.tracker_solve_every", blue_options.tracker_solve_every, 1);
   for (const auto& [name, kind, policy] : {std::tuple{"red_options.script", red, &red_options},
                                            {"blue_options.script", blue, &blue_options}}) {
     if (kind != PolicyKind::kScript) continue;

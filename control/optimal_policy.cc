@@ -118,7 +118,7 @@ bool TopGraspClear(const LynxModel& model, const BlockMemory& memory, const Reme
 }  // namespace
 
 OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
-    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true),
+    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true, options.tracker),
       options_(options),
       planner_(std::make_unique<ocp::InterceptionPlanner>(model(), [&] {
         ocp::InterceptionOptions o;

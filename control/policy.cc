@@ -120,6 +120,7 @@ std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptio
     case PolicyKind::kOptimal: {
       OptimalPolicyOptions o;
       o.blocks = options.blocks;
+      o.tracker.solve_every = options.tracker_solve_every;
       return std::make_unique<OptimalPolicy>(team, o);
     }
     case PolicyKind::kSweeper:

@@ -7,13 +7,15 @@
 
 namespace lynxstack::control {
 
-SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker)
+SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker,
+                         const estimators::TrackerOptions& tracker)
     : team_(team),
       model_(LynxModel::Al5d()),
       arm_(model_, servo),
       memory_(team),
       opponent_(model_, team),
-      use_tracker_(use_tracker) {}
+      use_tracker_(use_tracker),
+      tracker_(tracker) {}
 
 std::optional<RateBelief> SkillPolicy::turntable_rate() const {
   if (!use_tracker_ || !tracker_.has_estimate()) return std::nullopt;

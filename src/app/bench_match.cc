@@ -255,6 +255,7 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
     std::uint64_t first = 1, last = 50;
     double duration_s = 60.0;
     bool json = false, per_match = false, vs_idle = false;
+    int tracker_solve_every = 1;
     ScriptFlags script;
     control::MatchOptions options;
   };
@@ -278,6 +279,12 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--json", f->json, "print JSON");
   cmd->add_flag("--per-match", f->per_match, "also list every match");
+  cmd->add_option(
+         "--tracker-solve-every", f->tracker_solve_every,
+         "the optimal policies' turntable trackers re-solve on every N-th update (1: each; "
+         "issue 25's measure of a cheaper tracker)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   cmd->add_flag("--vs-idle", f->vs_idle,
                 "also play each seed with both arms idle (the none policy) right after it, and "
                 "report each match's wall time over its idle one (what the controllers cost "
@@ -293,6 +300,8 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
     action = [f] {
       control::MatchOptions o = f->options;
       control::ParseBlockSet(f->blocks, &o.red_options.blocks);
+      o.red_options.tracker_solve_every = o.blue_options.tracker_solve_every =
+          f->tracker_solve_every;
       o.duration_s = f->duration_s;
       o.sensing =
           f->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
@@ -309,6 +318,7 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       j["duration_s"] = f->duration_s;
       j["sensing"] = f->sensing;
       j["blocks"] = f->blocks;
+      j["tracker_solve_every"] = f->tracker_solve_every;
       j["red_wins"] = Count(m, [](auto& x) { return x.winner == Winner::kRed; });
       j["blue_wins"] = Count(m, [](auto& x) { return x.winner == Winner::kBlue; });
       j["ties"] = Count(m, [](auto& x) { return x.winner == Winner::kTie; });

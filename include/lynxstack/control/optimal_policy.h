@@ -26,6 +26,9 @@ namespace lynxstack::control {
 
 struct OptimalPolicyOptions {
   BlockSet blocks = BlockSet::kAll;
+  // The turntable tracker's (estimators/turntable_tracker.h); its
+  // solve_every is PolicyOptions' tracker_solve_every.
+  estimators::TrackerOptions tracker;
   double squeeze_mm = -15.0;
   // The gripper comes down on a turning block this open: 5 mm each side of
   // the block, so the pads' outsides are 8 mm closer in than fully open and

@@ -66,6 +66,9 @@ bool ParseBlockSet(const std::string& text, BlockSet* set);
 
 struct PolicyOptions {
   BlockSet blocks = BlockSet::kAll;
+  // The optimal policy's tracker re-solves on every N-th update
+  // (TrackerOptions::solve_every; bench match --tracker-solve-every).
+  int tracker_solve_every = 1;
   team::ScriptConfig script;  // kScript's
 };
 

@@ -28,7 +28,8 @@ class SkillPolicy : public Policy {
   std::optional<Eigen::Vector3d> planned_grasp_W() const final;
 
  protected:
-  SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker);
+  SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker,
+              const estimators::TrackerOptions& tracker = {});
 
   // Called every tick before the skill steps (the seed policy reads the
   // blocks' turning from it).
