@@ -9,6 +9,15 @@ import shutil
 import pytest
 
 
+def without_timings(d):
+    """A result without its measured times (wall_time_s, every *_ms)."""
+    if isinstance(d, dict):
+        return {k: without_timings(v) for k, v in d.items()
+                if k != "wall_time_s" and not k.endswith("_ms")}
+    if isinstance(d, list):
+        return [without_timings(v) for v in d]
+    return d
+
 
 def test_the_example_stacks_its_statics_in_lockstep(example, match):
     m = match(red=example, duration=60)
@@ -41,9 +50,7 @@ def test_lockstep_is_repeatable_byte_for_byte(example, match, tmp_path):
     assert filecmp.cmp(tmp_path / "replay.jsonl", tmp_path / "first.jsonl", shallow=False)
     assert filecmp.cmp(second.team("red")["script"]["log"], tmp_path / "first.log",
                        shallow=False)
-    first.result.pop("wall_time_s")
-    second.result.pop("wall_time_s")
-    assert first.result == second.result
+    assert without_timings(first.result) == without_timings(second.result)
 
 
 def test_trials_in_parallel_and_in_shards_give_the_same_rows(example, tmp_path):
