@@ -46,6 +46,7 @@ MatchResult PlayMatch(const MatchOptions& options) {
   const bool realtime = options.clock == team::Clock::kRealtime && !scripts.empty();
   if (realtime) {  // the start signal, when every script is ready for it
     while (!std::all_of(scripts.begin(), scripts.end(), [](auto* s) { return s->ready(); })) {
+      ThrowIfStopRequested();
       ServeScriptsUntil(scripts, team::WallClock::now() + std::chrono::milliseconds(5));
     }
   }

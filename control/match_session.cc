@@ -138,6 +138,10 @@ const sim::Observation& MatchSession::observation(Team team) {
 bool MatchSession::Step(const std::optional<sim::JointCommand>& red,
                         const std::optional<sim::JointCommand>& blue, std::string* why) {
   Impl& s = *impl_;
+  if (s.finished) {
+    *why = "the match was finished";
+    return false;
+  }
   if (s.world.match_over()) {
     *why = "the match is over (t = " + std::to_string(s.world.time_s()) + " s)";
     return false;

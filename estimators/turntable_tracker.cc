@@ -176,11 +176,11 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
     return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
   }
   updates_since_solve_ = 0;
-  stats_.solved_last_update = true;
   const bool tracked_in_window =
       std::any_of(window_.begin(), window_.end(),
                   [this](const BlockSample& w) { return estimate_.Find(w.name) != nullptr; });
   if (tracked_in_window && !Solve()) return TrackerStatus::kSolverFailed;
+  stats_.solved_last_update = tracked_in_window;
   const int adopted = AdoptNewBlocks();
   if (tracked_in_window || adopted > 0) {
     ComputeCovariance();

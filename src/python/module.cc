@@ -131,14 +131,19 @@ class Capture {
 };
 
 // While alive (on the interpreter's main thread, where Python handles
-// signals): SIGINT requests a stop (core/stop_request.h) instead of
-// waiting for the interpreter, which the command does not return to while
-// it runs; Python's handler comes back after. stopped(): whether one came.
+// signals, and while SIGINT is Python's KeyboardInterrupt): SIGINT requests a stop
+// (core/stop_request.h) instead of waiting for the interpreter, which the command does not return
+// to while it runs; Python's handler comes back after. stopped(): whether one came.
 class StopOnSigint {
  public:
   StopOnSigint() {
     const py::module_ threading = py::module_::import("threading");
-    active_ = threading.attr("current_thread")().is(threading.attr("main_thread")());
+    const py::module_ signal = py::module_::import("signal");
+    // Only in place of Python's own Ctrl-C (KeyboardInterrupt): a SIGINT
+    // ignored, or handled by the program, stays as it is.
+    active_ =
+        threading.attr("current_thread")().is(threading.attr("main_thread")()) &&
+        signal.attr("getsignal")(signal.attr("SIGINT")).is(signal.attr("default_int_handler"));
     if (!active_) return;
     ClearStopRequest();
     struct sigaction on_sigint {};

@@ -159,13 +159,10 @@ class Simulator {
     std::optional<sim::JointCommand> r, b;
     if (!red.is_none()) r = CommandOf("red", red);
     if (!blue.is_none()) b = CommandOf("blue", blue);
+    // The GIL is held through the tick (under a millisecond): no other
+    // thread can reach this simulator's state meanwhile.
     std::string why;
-    bool ok;
-    {
-      py::gil_scoped_release release;
-      ok = session_->Step(r, b, &why);
-    }
-    if (!ok) throw py::value_error("Simulator.step: " + why);
+    if (!session_->Step(r, b, &why)) throw py::value_error("Simulator.step: " + why);
   }
 
   std::string ScoreJson() const { return app::MatchScoreToJson(session_->Score()).dump(2); }

@@ -172,6 +172,11 @@ def test_ctrl_c_stops_a_batch_and_kills_its_workers(batch):
     assert p.returncode == 0
     lines = out.strip().splitlines()
     assert lines[0].startswith("interrupted") and lines[0].endswith("children 0"), out
+    # Stopped where the signal came (about 3 s in), not when the batch would
+    # have ended (a minute or more): within a tick of a match, or the pool's
+    # next wake.
+    seconds = float(lines[0].split()[2])
+    assert seconds < 10.0, out
     assert lines[1] == "after optimal"
 
 

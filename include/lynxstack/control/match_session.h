@@ -51,7 +51,7 @@ class MatchSession {
   // One control period. A commanded team's command is required (false with
   // `why` set if it is missing, or given for a team its policy drives; a
   // non-finite command is the command guard's to hold, as a policy's is).
-  // False after the end.
+  // False after the end, and after Finish.
   bool Step(const std::optional<sim::JointCommand>& red,
             const std::optional<sim::JointCommand>& blue, std::string* why);
 

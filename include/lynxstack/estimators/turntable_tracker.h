@@ -46,8 +46,9 @@ struct TrackerOptions {
   // Re-solve on every solve_every-th Update (1: each). Between solves the
   // new samples are gated against the standing estimate and join the
   // window; the estimate, its covariance and Predict stand from the last
-  // solve (a solve is not skipped after a track is dropped). Issue 25
-  // measures what fewer solves cost in accuracy.
+  // solve, and new blocks are adopted only at a solve (a solve is not
+  // skipped after a track is dropped). Issue 25 measures what fewer solves
+  // cost in accuracy.
   int solve_every = 1;
   double gate_sigma = 5.0;
   int gate_reject_count = 5;
@@ -82,7 +83,8 @@ struct TrackerStatistics {
   int samples_in_window = 0;
   int rejected_last_update = 0;
   int iterations = 0;
-  bool solved_last_update = false;          // Update re-solved (else the estimate stood)
+  // Update fitted or re-solved successfully (else the estimate stood).
+  bool solved_last_update = false;
   std::vector<std::string> dropped_blocks;  // dropped as off the table
   // With no block tracked: the newest sample time of the estimate held
   // (the constructor's NaN otherwise).
