@@ -102,6 +102,8 @@ TEST(MatchSession, StepRefusesWhatDoesNotFit) {
   EXPECT_FALSE(session.Step(sim::JointCommand{}, std::nullopt, &why));
   EXPECT_NE(why.find("the match is over"), std::string::npos) << why;
   EXPECT_EQ(session.Finish().red.guard.non_finite, 1);
+  EXPECT_FALSE(session.Step(sim::JointCommand{}, std::nullopt, &why));
+  EXPECT_NE(why.find("the match was finished"), std::string::npos) << why;
   EXPECT_THROW(PlayMatch(Options(PolicyKind::kCommanded, PolicyKind::kSeed, 1.0).match),
                std::invalid_argument);
 }
