@@ -18,9 +18,13 @@ FieldCheck::FieldCheck(std::string* why) : why_(why) {
   if (why_ != nullptr) why_->clear();
 }
 
+// The message is built only for the first failure: IsValid runs on hot
+// paths (a tracker's every update), where formatting every field cost more
+// than the checks.
 FieldCheck& FieldCheck::Compare(bool holds, const char* field, double value, const char* relation,
                                 double bound) {
-  return That(holds, std::string(field) + " = " + Number(value) + ": must be " + relation + " " +
+  if (!ok_ || holds) return *this;
+  return That(false, std::string(field) + " = " + Number(value) + ": must be " + relation + " " +
                          Number(bound));
 }
 
@@ -41,8 +45,8 @@ FieldCheck& FieldCheck::AtMost(const char* field, double value, double bound) {
 }
 
 FieldCheck& FieldCheck::Finite(const char* field, double value) {
-  return That(std::isfinite(value),
-              std::string(field) + " = " + Number(value) + ": must be finite");
+  if (!ok_ || std::isfinite(value)) return *this;
+  return That(false, std::string(field) + " = " + Number(value) + ": must be finite");
 }
 
 FieldCheck& FieldCheck::That(bool holds, const std::string& message) {
@@ -54,7 +58,8 @@ FieldCheck& FieldCheck::That(bool holds, const std::string& message) {
 }
 
 FieldCheck& FieldCheck::Nested(const char* name, bool ok, const std::string& nested_why) {
-  return That(ok, std::string(name) + "." + nested_why);
+  if (!ok_ || ok) return *this;
+  return That(false, std::string(name) + "." + nested_why);
 }
 
 }  // namespace lynxstack
