@@ -1,6 +1,7 @@
-// Accuracy of the offline turntable fit against the physical limit.
+// Accuracy of the turntable estimators against the physical limit.
 //
 //   build/bin/bench_estimator_accuracy [--logs N] [--seed S] [--json] [--per-log FILE.csv]
+//                                      [--tracker [--solve-every K]]
 //
 // For each of N seeded synthetic logs (lynxstack::estimators::
 // MakeSyntheticLog) with known truth, drawn over rates, radii, noise levels
@@ -13,7 +14,14 @@
 // 1-sigma interval |omega_hat - omega| <= omega_std. --per-log writes a row
 // per log (condition, its draw, omega_hat, omega_std, the bound; the fit's
 // status), what notebooks_data/notebooks/estimator_vs_crlb.ipynb plots.
+//
+// --tracker runs the online tracker instead (turntable_tracker.h, its
+// default 1 s window, one warm Gauss-Newton step a solve, a solve every K
+// frames): the log is fed frame by frame (the samples of one capture time)
+// and judged at its last solve, against the bound of what the tracker's
+// window held then (the oracle's samples of the last window_s before it).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +33,7 @@
 #include "lynxstack/estimators/cramer_rao.h"
 #include "lynxstack/estimators/synthetic_log.h"
 #include "lynxstack/estimators/turntable_fit.h"
+#include "lynxstack/estimators/turntable_tracker.h"
 
 using namespace lynxstack;
 using namespace lynxstack::estimators;
@@ -33,6 +42,46 @@ namespace {
 
 enum Condition { kGaussian, kOutliers, kRemoved, kNumConditions };
 const char* kConditionNames[] = {"gaussian", "outliers_10pct_5cm", "block_removed"};
+
+// One estimate of a log's omega, and the span of samples it stands on.
+struct Estimate {
+  bool ok = false;
+  std::string status;
+  double omega_hat = NAN, omega_std = NAN;
+  double from_s = -INFINITY, to_s = INFINITY;
+};
+
+Estimate Fit(const SyntheticLog& log, const TurntableFitOptions& options) {
+  const TurntableFitResult fit = FitTurntable(log.samples, options);
+  return {fit.ok(), ToString(fit.status), fit.estimate.omega_rad_per_s, fit.omega_std_rad_per_s};
+}
+
+Estimate Track(const SyntheticLog& log, const TurntableFitOptions& fit, int solve_every) {
+  TrackerOptions options;
+  options.fit = fit;
+  options.solve_every = solve_every;
+  TurntableTracker tracker(options);
+  Estimate e;
+  e.status = "waiting";
+  for (std::size_t i = 0; i < log.samples.size();) {
+    std::size_t j = i;
+    while (j < log.samples.size() && log.samples[j].capture_time_s == log.samples[i].capture_time_s)
+      ++j;
+    const TrackerStatus status =
+        tracker.Update({log.samples.begin() + long(i), log.samples.begin() + long(j)});
+    if (status == TrackerStatus::kSolverFailed) e.status = ToString(status);
+    if (tracker.statistics().solved_last_update) {
+      e.ok = true;
+      e.status = "ok";
+      e.omega_hat = tracker.estimate().omega_rad_per_s;
+      e.omega_std = tracker.omega_std_rad_per_s();
+      e.to_s = log.samples[i].capture_time_s;
+      e.from_s = e.to_s - options.window_s;
+    }
+    i = j;
+  }
+  return e;
+}
 
 struct Tally {
   int logs = 0, failed = 0, covered = 0;
@@ -46,6 +95,8 @@ int main(int argc, char** argv) {
   int logs = 1000;
   std::uint64_t seed = 1;
   bool json = false;
+  bool tracker = false;
+  int solve_every = TrackerOptions{}.solve_every;
   std::FILE* per_log = nullptr;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--logs") && i + 1 < argc) {
@@ -54,6 +105,11 @@ int main(int argc, char** argv) {
       seed = std::strtoull(argv[++i], nullptr, 10);
     } else if (!std::strcmp(argv[i], "--json")) {
       json = true;
+    } else if (!std::strcmp(argv[i], "--tracker")) {
+      tracker = true;
+    } else if (!std::strcmp(argv[i], "--solve-every") && i + 1 < argc &&
+               std::atoi(argv[i + 1]) >= 1) {
+      solve_every = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--per-log") && i + 1 < argc) {
       per_log = std::fopen(argv[++i], "w");
       if (per_log == nullptr) {
@@ -65,7 +121,9 @@ int main(int argc, char** argv) {
                    "position_sigma_m,status,omega_hat_rad_per_s,omega_std_rad_per_s,"
                    "crlb_std_rad_per_s\n");
     } else {
-      std::fprintf(stderr, "usage: %s [--logs N] [--seed S] [--json] [--per-log FILE.csv]\n",
+      std::fprintf(stderr,
+                   "usage: %s [--logs N] [--seed S] [--json] [--per-log FILE.csv] [--tracker "
+                   "[--solve-every K>=1]]\n",
                    argv[0]);
       return 2;
     }
@@ -98,39 +156,53 @@ int main(int argc, char** argv) {
     TurntableFitOptions options;
     options.position_sigma_m = spec.position_sigma_m;
     options.yaw_sigma_rad = spec.yaw_sigma_rad;
-    const TurntableFitResult fit = FitTurntable(log.samples, options);
-    // The bound from what an oracle would keep: inliers, before the lift.
+    const Estimate fit = tracker ? Track(log, options, solve_every) : Fit(log, options);
+    // The bound from what an oracle would keep: inliers, before the lift,
+    // within the estimate's span.
     std::vector<BlockSample> kept;
     for (std::size_t i = 0; i < log.samples.size(); ++i) {
       const BlockSample& s = log.samples[i];
       if (log.is_outlier[i]) continue;
+      if (s.capture_time_s < fit.from_s || s.capture_time_s > fit.to_s) continue;
       if (spec.removed_track && s.name == spec.truth.tracks[*spec.removed_track].name &&
           s.capture_time_s >= spec.removal_time_s) {
         continue;
       }
       kept.push_back(s);
     }
-    const double crlb = OmegaCramerRaoStd(spec.truth, kept, options);
+    // Over the tracks the kept samples see (a block lifted off a window
+    // before the tracker's last solve has none there).
+    TurntableEstimate seen = spec.truth;
+    seen.tracks.clear();
+    for (const BlockTrack& track : spec.truth.tracks) {
+      if (std::any_of(kept.begin(), kept.end(),
+                      [&](const BlockSample& s) { return s.name == track.name; }))
+        seen.tracks.push_back(track);
+    }
+    const double crlb = OmegaCramerRaoStd(seen, kept, options);
     Tally& t = tally[condition];
     ++t.logs;
     if (per_log != nullptr) {
       std::fprintf(per_log, "%d,%s,%.17g,%d,%.17g,%g,%.17g,%s,%.17g,%.17g,%.17g\n", k,
                    kConditionNames[condition], spec.truth.omega_rad_per_s, num_blocks,
-                   spec.duration_s, spec.rate_hz, spec.position_sigma_m, ToString(fit.status),
-                   fit.estimate.omega_rad_per_s, fit.omega_std_rad_per_s, crlb);
+                   spec.duration_s, spec.rate_hz, spec.position_sigma_m, fit.status.c_str(),
+                   fit.omega_hat, fit.omega_std, crlb);
     }
-    if (!fit.ok()) {
+    if (!fit.ok) {
       ++t.failed;
       continue;
     }
-    const double err = fit.estimate.omega_rad_per_s - spec.truth.omega_rad_per_s;
+    const double err = fit.omega_hat - spec.truth.omega_rad_per_s;
     t.sum_ratio2 += (err / crlb) * (err / crlb);
     t.sum_err2 += err * err;
     t.sum_crlb2 += crlb * crlb;
-    t.covered += std::abs(err) <= fit.omega_std_rad_per_s ? 1 : 0;
+    t.covered += std::abs(err) <= fit.omega_std ? 1 : 0;
   }
   if (json)
-    std::printf("{\"logs\": %d, \"seed\": %llu, \"conditions\": {", logs, (unsigned long long)seed);
+    std::printf(
+        "{\"logs\": %d, \"seed\": %llu, \"estimator\": \"%s\", \"solve_every\": %d, "
+        "\"conditions\": {",
+        logs, (unsigned long long)seed, tracker ? "tracker" : "fit", solve_every);
   else
     std::printf("%-20s %6s %7s %13s %10s %14s %14s\n", "condition", "logs", "failed",
                 "rms(err/crlb)", "coverage", "rms err", "rms crlb");

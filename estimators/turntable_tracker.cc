@@ -121,10 +121,14 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
                 std::find_if(window_.begin(), window_.end(), [&](const BlockSample& w) {
                   return w.capture_time_s >= newest - options_.window_s;
                 }));
-  // Keep the window in time order (samples may arrive out of order).
-  std::stable_sort(window_.begin(), window_.end(), [](const BlockSample& a, const BlockSample& b) {
+  // Keep the window in time order (samples may arrive out of order; they
+  // rarely do, and the check is a pass where the sort allocated a buffer).
+  const auto earlier = [](const BlockSample& a, const BlockSample& b) {
     return a.capture_time_s < b.capture_time_s;
-  });
+  };
+  if (!std::is_sorted(window_.begin(), window_.end(), earlier)) {
+    std::stable_sort(window_.begin(), window_.end(), earlier);
+  }
   stats_.samples_in_window = int(window_.size());
 
   if (!has_estimate_) {
@@ -179,7 +183,15 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
   const bool tracked_in_window =
       std::any_of(window_.begin(), window_.end(),
                   [this](const BlockSample& w) { return estimate_.Find(w.name) != nullptr; });
-  if (tracked_in_window && !Solve()) return TrackerStatus::kSolverFailed;
+  // After a drop the estimate was rolled back to before the departing
+  // block's reject run (RollBackTo), which may be far from what the window
+  // now says (near the tracker's start, its first short-window fit): that
+  // solve runs to convergence, not a step (bench_estimator_accuracy
+  // --tracker: one log in 200 with a lifted block ended 20 bounds off).
+  constexpr int kStepsAfterDrop = 10;
+  if (tracked_in_window && !Solve(dropped ? std::max(kStepsAfterDrop, options_.max_iterations)
+                                          : options_.max_iterations))
+    return TrackerStatus::kSolverFailed;
   stats_.solved_last_update = tracked_in_window;
   const int adopted = AdoptNewBlocks();
   if (tracked_in_window || adopted > 0) {
@@ -279,7 +291,7 @@ int TurntableTracker::AdoptNewBlocks() {
   return adopted;
 }
 
-bool TurntableTracker::Solve() {
+bool TurntableTracker::Solve(int accepted_steps) {
   // Re-reference the phases to the window's mean time.
   double t_sum = 0.0;
   for (const BlockSample& s : window_) t_sum += s.capture_time_s;
@@ -327,13 +339,33 @@ bool TurntableTracker::Solve() {
         problem.SetManifold(b.data(), new ceres::SubsetManifold(3, {2}));
     }
   }
+  // Counts the solve's accepted steps and ends it at accepted_steps of
+  // them (or at convergence). Ceres' own iteration limit counts rejected steps too: with one
+  // iteration, a rejected first step (the Cauchy loss makes a full
+  // Gauss-Newton step overshoot now and then) left the estimate where it
+  // was, the next solve began with the same trust region and was rejected
+  // again, and the tracker stood still for seconds while the data moved
+  // away (bench_estimator_accuracy --tracker, one log in 200 with 10 %
+  // outliers at 21 bounds' error).
+  struct AcceptedSteps : ceres::IterationCallback {
+    int wanted = 1, taken = 0;
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+      if (s.iteration > 0 && s.step_is_successful) ++taken;
+      return taken >= wanted ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+    }
+  } accepted;
+  accepted.wanted = accepted_steps;
   ceres::Solver::Options so;
+  so.callbacks.push_back(&accepted);
   // 19 parameters against hundreds of residuals; each residual block holds
   // one track's (r, phi, psi), so the Schur complement eliminates those and
   // solves for the 4 global parameters (measured faster than the dense
   // normal equations, docs/BENCHMARKS.md).
   so.linear_solver_type = ceres::DENSE_SCHUR;
-  so.max_num_iterations = options_.max_iterations;
+  // A rejected step shrinks the trust region; a few of them in a row are
+  // allowed before the solve gives up with the estimate it had.
+  constexpr int kRejectedStepsAllowed = 8;
+  so.max_num_iterations = accepted_steps + kRejectedStepsAllowed;
   so.logging_type = ceres::SILENT;
   so.num_threads = 1;
   ceres::Solver::Summary summary;

@@ -255,7 +255,7 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
     std::uint64_t first = 1, last = 50;
     double duration_s = 60.0;
     bool json = false, per_match = false, vs_idle = false;
-    int tracker_solve_every = 1;
+    int tracker_solve_every = control::PolicyOptions{}.tracker_solve_every;
     ScriptFlags script;
     control::MatchOptions options;
   };
@@ -281,8 +281,7 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
   cmd->add_flag("--per-match", f->per_match, "also list every match");
   cmd->add_option(
          "--tracker-solve-every", f->tracker_solve_every,
-         "the optimal policies' turntable trackers re-solve on every N-th update (1: each; "
-         "issue 25's measure of a cheaper tracker)")
+         "the optimal policies' turntable trackers re-solve on every N-th update (1: each)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_flag("--vs-idle", f->vs_idle,

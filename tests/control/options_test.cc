@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "lynxstack/control/match.h"
+#include "lynxstack/estimators/turntable_tracker.h"
 #include "test_utils/options_checks.h"
 
 namespace lynxstack::control {
@@ -15,7 +16,13 @@ TEST(MatchOptions, DefaultsValidAndEachBadFieldNamed) {
       {"duration_s", [](auto& o) { o.duration_s = 0.0; }},
       {"duration_s", [](auto& o) { o.duration_s = std::nan(""); }},
       {"sensing.rate_hz", [](auto& o) { o.sensing.rate_hz = -30.0; }},
+      {"red_options.tracker_solve_every", [](auto& o) { o.red_options.tracker_solve_every = 0; }},
   });
+}
+
+// policy.h keeps the tracker's header out and states its default again.
+TEST(PolicyOptions, TrackerSolveEveryIsTheTrackersDefault) {
+  EXPECT_EQ(PolicyOptions{}.tracker_solve_every, estimators::TrackerOptions{}.solve_every);
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ bool StacksAParkedBlockInTheRace(const MatchResult& r) {
   return stacked_in_race;
 }
 
-// Seed 84, camera sensing: red parks turntable blocks it took while the
+// Seed 101, camera sensing: red parks turntable blocks it took while the
 // seed's arm works the table, stacks its statics, and is left with no
 // block on the table to race for (the seed's gripper at the last ones). It
 // must not wait for the race to end with its parked blocks off the tower:
@@ -111,12 +111,13 @@ bool StacksAParkedBlockInTheRace(const MatchResult& r) {
 // taking the last one. (Until commit 18db10f it waited. The case was seed
 // 19 as blue, then seed 5 on exact sensing until the race rule of
 // OptimalRunsOnlyTheRacesItWinsAgainstSeed changed that match, then seed
-// 20 on camera until OpponentView::Holds changed that one: of seeds 1 to
-// 220, both presets, red, 84, 101, 113, 147, 149 and 189 on camera and 88
-// and 111 on exact play it out now.)
+// 20 on camera until OpponentView::Holds changed that one, then seed 84 on
+// camera until the tracker's solve every third frame changed that one: of
+// seeds 1 to 134, both presets, red, 101, 113 and 134 on camera and 88 and
+// 111 on exact play it out now.)
 TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
   const MatchResult r =
-      Play(84, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+      Play(101, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
   EXPECT_TRUE(StacksAParkedBlockInTheRace(r));
   EXPECT_GE(r.score.red.num_dynamic, 1);
   EXPECT_EQ(r.red.stats.safe_holds, 0);

@@ -68,8 +68,8 @@ struct PolicyOptions {
   BlockSet blocks = BlockSet::kAll;
   // The optimal policy's tracker re-solves on every N-th update
   // (TrackerOptions::solve_every; bench match --tracker-solve-every).
-  int tracker_solve_every = 1;
-  team::ScriptConfig script;  // kScript's
+  int tracker_solve_every = 3;  // TrackerOptions' default
+  team::ScriptConfig script;    // kScript's
 };
 
 // A policy as the command line and the trials' rows name it: a built-in's

@@ -42,14 +42,15 @@ namespace lynxstack::estimators {
 struct TrackerOptions {
   double window_s = 1.0;
   TurntableFitOptions fit;  // sigmas, fixed centre, yaw on/off
-  int max_iterations = 1;   // per solve: one warm Gauss-Newton step
+  int max_iterations = 1;   // per solve: accepted warm Gauss-Newton steps
   // Re-solve on every solve_every-th Update (1: each). Between solves the
   // new samples are gated against the standing estimate and join the
   // window; the estimate, its covariance and Predict stand from the last
   // solve, and new blocks are adopted only at a solve (a solve is not
-  // skipped after a track is dropped). Issue 25 measures what fewer solves
-  // cost in accuracy.
-  int solve_every = 1;
+  // skipped after a track is dropped). At 3 the rate is as near its
+  // Cramer-Rao bound as at 1 (bench_estimator_accuracy --tracker) for a
+  // third of the cost an update (docs/BENCHMARKS.md).
+  int solve_every = 3;
   double gate_sigma = 5.0;
   int gate_reject_count = 5;
   // No block rides the table farther than this from its axis (the table's
@@ -115,7 +116,9 @@ class TurntableTracker {
   std::optional<PredictedPose> Predict(const std::string& block, double t_s) const;
 
  private:
-  bool Solve();
+  // Warm-started from the estimate: up to accepted_steps accepted
+  // Gauss-Newton steps (rejected ones do not count, up to a few).
+  bool Solve(int accepted_steps);
   // Blocks in the window but not in the model that ride the table by the
   // offline fit's own test (estimators/on_table.h, with the fit options'
   // min_motion_m and min_motion_yaw_rad) and whose samples follow the
