@@ -246,6 +246,18 @@ int TurntableTracker::AdoptNewBlocks() {
   }
   for (const auto& [name, samples] : untracked) {
     if (int(samples.size()) < options_.fit.min_samples_per_block) continue;
+    // Its radius about the current centre, by the median: a block beyond
+    // the table's reach is no track, whatever its motion, and is refused
+    // before the on-table test (the blocks on the platforms are in the
+    // window at every solve, and testing them was most of a match's
+    // tracker time).
+    std::vector<double> radii;
+    for (const BlockSample* s : samples) {
+      radii.push_back((s->X_WB.translation().head<2>() - estimate_.center_m).norm());
+    }
+    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
+    const double radius_m = radii[radii.size() / 2];
+    if (!(radius_m <= options_.max_track_radius_m)) continue;
     std::vector<double> t_s, yaw_rad;
     std::vector<Eigen::Vector3d> p_W;
     for (const BlockSample* s : samples) {
@@ -254,26 +266,22 @@ int TurntableTracker::AdoptNewBlocks() {
       yaw_rad.push_back(CubeYaw(s->X_WB.linear()));
     }
     if (!internal::IsOnTable(t_s, p_W, yaw_rad, options_.fit)) continue;
-    // Its track under the current rate and centre: radius and phase and yaw
-    // at t_ref by medians and circular means.
-    std::vector<double> radii;
+    // Its track under the current rate and centre: phase and yaw at t_ref
+    // by circular means.
     double ps = 0, pc = 0, ys = 0, yc = 0;
-    for (const BlockSample* s : samples) {
-      const Eigen::Vector2d d = s->X_WB.translation().head<2>() - estimate_.center_m;
-      const double dt = s->capture_time_s - estimate_.t_ref_s;
-      radii.push_back(d.norm());
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const Eigen::Vector2d d = p_W[k].head<2>() - estimate_.center_m;
+      const double dt = t_s[k] - estimate_.t_ref_s;
       const double phase = std::atan2(d.y(), d.x()) - estimate_.omega_rad_per_s * dt;
-      const double yaw = CubeYaw(s->X_WB.linear()) - estimate_.omega_rad_per_s * dt;
+      const double yaw = yaw_rad[k] - estimate_.omega_rad_per_s * dt;
       ps += std::sin(phase);
       pc += std::cos(phase);
       ys += std::sin(4 * yaw);
       yc += std::cos(4 * yaw);
     }
-    std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
     double yaw0 = std::atan2(ys, yc) / 4;
     if (yaw0 < 0) yaw0 += M_PI / 2;
-    const BlockTrack track{name, radii[radii.size() / 2], std::atan2(ps, pc), yaw0};
-    if (!(track.radius_m <= options_.max_track_radius_m)) continue;
+    const BlockTrack track{name, radius_m, std::atan2(ps, pc), yaw0};
     // Only if its samples ride the table as the model says (a block lifted
     // off moves, but not on a circle at the table's rate): 90 % within the
     // gate.
