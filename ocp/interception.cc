@@ -33,6 +33,7 @@ bool InterceptionOptions::IsValid(std::string* why) const {
       .Greater("keep_out_falloff_m", keep_out_falloff_m, 0.0)
       .That(keep_out_center_m.allFinite(), "keep_out_center_m: must be finite")
       .AtLeast("cold_start_retries", cold_start_retries, 0)
+      .AtLeast("replan_max_iterations", replan_max_iterations, 1)
       // The open fingers 2 mm clear of the block at least.
       .AtLeast("approach_gripper_mm", approach_gripper_mm, 13.5)
       .AtMost("approach_gripper_mm", approach_gripper_mm, 30.0)
@@ -151,7 +152,7 @@ struct InterceptionPlanner::Impl {
         return std::make_unique<InterceptionNlp>(model, options, q0, qd0, t0, block, face, g);
       };
       const int iterations_so_far = run.iterations;
-      run = runner.SolveRefined(make, grid, start);
+      run = runner.SolveRefined(make, grid, start, use_warm ? options.replan_max_iterations : 0);
       run.iterations += iterations_so_far;
       if (!use_warm) result.cold_starts = attempt + 1;
       if (run.ok()) break;

@@ -5,7 +5,6 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 
 namespace lynxstack::ocp::internal {
@@ -283,7 +282,9 @@ struct IpoptRunner::Impl {
 
   // One Ipopt solve; fills out's status, message, solution, objective,
   // violation, and adds the iterations.
-  void SolveOnce(const TrajectoryNlp& nlp, const PrimalDual& start, RunOutcome* out) {
+  void SolveOnce(const TrajectoryNlp& nlp, const PrimalDual& start, int max_iterations,
+                 RunOutcome* out) {
+    app->Options()->SetIntegerValue("max_iter", max_iterations);
     const bool warm = start.lambda.size() == nlp.num_constraints();
     app->Options()->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
     if (warm) {
@@ -359,7 +360,7 @@ bool IpoptRunner::initialised() const { return impl_->app_ok; }
 
 RunOutcome IpoptRunner::SolveRefined(
     const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make, SampleGrid grid,
-    const PrimalDual& start) {
+    const PrimalDual& start, int max_total_iterations) {
   RunOutcome out;
   if (!impl_->app_ok) {
     out.message = "Ipopt failed to initialise";
@@ -369,7 +370,17 @@ RunOutcome IpoptRunner::SolveRefined(
   std::unique_ptr<TrajectoryNlp> nlp = make(grid);
   for (int pass = 0;; ++pass) {
     out.grid = grid;
-    impl_->SolveOnce(*nlp, from, &out);
+    int max_iterations = impl_->settings.max_iterations;
+    if (max_total_iterations > 0) {
+      max_iterations = std::min(max_iterations, max_total_iterations - out.iterations);
+      if (max_iterations <= 0) {
+        out.status = RunStatus::kIterationLimit;
+        out.message = "the re-solves after the check pass spent the " +
+                      std::to_string(max_total_iterations) + " iterations allowed";
+        return out;
+      }
+    }
+    impl_->SolveOnce(*nlp, from, max_iterations, &out);
     if (!out.ok()) return out;
     const SampleGrid more = nlp->Violations(out.solution.x);
     if (more.empty()) return out;

@@ -52,10 +52,12 @@ class IpoptRunner {
   // solution with Violations, and while it fails (at most max_refinements
   // times) adds the failing points to the grid and re-solves warm from the
   // solution, multipliers carried over by RowKey. ok() only if the last
-  // solution passed the check.
+  // solution passed the check. max_total_iterations > 0 bounds the Ipopt
+  // iterations of all the solves together (each solve also at most the
+  // settings' max_iterations); past it, kIterationLimit.
   RunOutcome SolveRefined(
       const std::function<std::unique_ptr<TrajectoryNlp>(const SampleGrid&)>& make, SampleGrid grid,
-      const PrimalDual& start);
+      const PrimalDual& start, int max_total_iterations = 0);
 
  private:
   struct Impl;

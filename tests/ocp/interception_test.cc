@@ -234,6 +234,37 @@ TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {
   EXPECT_NEAR(warm.plan.t_grasp_s(), cold.plan.t_grasp_s(), 0.1);
 }
 
+// A warm re-plan spends at most replan_max_iterations Ipopt iterations,
+// refinements included, and says so when they run out.
+TEST(InterceptionPlanner, AWarmReplanStopsAtItsIterationBudget) {
+  const LynxModel model = LynxModel::Al5d();
+  const TurntableBlockMotion block = Block(-2.4);
+  const TurntableBlockMotion updated(
+      Motion(Eigen::Vector2d(0.2, 0.2), 0.52, 0.06, -2.4 + 0.01, 0.3, 0.06, 0.0));
+  int unbounded_iterations = 0;
+  for (const int budget : {1000, 2, 1}) {
+    SCOPED_TRACE("budget " + std::to_string(budget));
+    InterceptionOptions options;
+    options.replan_max_iterations = budget;
+    InterceptionPlanner planner(model, options);
+    const InterceptionResult cold =
+        planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
+    ASSERT_TRUE(cold.ok()) << cold.message;
+    JointVector q, qd;
+    cold.plan.Sample(0.02, &q, &qd);
+    const InterceptionResult warm = planner.Replan(q, qd, 0.02, updated);
+    EXPECT_LE(warm.iterations, budget);
+    if (budget == 1000) {
+      ASSERT_TRUE(warm.ok()) << warm.message;
+      unbounded_iterations = warm.iterations;
+    } else if (budget < unbounded_iterations) {
+      EXPECT_EQ(warm.status, PlanStatus::kIterationLimit) << warm.message;
+    }
+  }
+  // The budgets below bind: the re-plan needs more.
+  EXPECT_GT(unbounded_iterations, 2);
+}
+
 // Seeded problems as a match poses them (any phase, 0.3 to 1.0 rad/s, the
 // arm at rest at its start or hovering over the table), on a deliberately
 // coarse grid (one sample per segment): the check pass must refine some,

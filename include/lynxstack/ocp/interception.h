@@ -80,6 +80,12 @@ struct InterceptionOptions {
   // this opening), and must still clear the block by 2 mm a side (>= 13.5).
   double approach_gripper_mm = 30.0;
   int cold_start_retries = 2;  // a failed cold Plan restarts from the next approach duration
+  // Ipopt iterations a warm re-plan (Replan) may spend, summed over its
+  // check pass's re-solves; beyond them it returns kIterationLimit and the
+  // caller keeps the plan it has. Over the tuning seeds 1-30 (camera) the
+  // re-plans that succeeded took 2 to 27 iterations (median 6), those that
+  // failed 17 to 52, at about 1.5 ms each (docs/BENCHMARKS.md).
+  int replan_max_iterations = 20;
 
   bool IsValid(std::string* why) const;
 };
