@@ -148,23 +148,12 @@ nlohmann::ordered_json TeamJson(const std::vector<control::MatchSummary>& m, boo
     }
   }
   nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
-  for (const auto& [kind, k] : kinds_pooled) {
-    by_kind[kind] = {{"solves", k.ms.size()},
-                     {"failures", k.failures},
-                     {"median_ms", Quantile(k.ms, 0.5)},
-                     {"p90_ms", Quantile(k.ms, 0.9)},
-                     {"p99_ms", Quantile(k.ms, 0.99)},
-                     {"max_ms", Quantile(k.ms, 1.0)}};
-  }
+  for (const auto& [kind, k] : kinds_pooled) by_kind[kind] = SolvesToJson(k);
   j["planner_by_kind"] = by_kind;
   // The policy's time a match (s) and its parts (match --json's
   // "controller"): the tracker's updates, the planners' solves, and the
   // rest of the policy's own Step (0 for a policy that does not time it).
-  const auto total_s = [](const std::vector<double>& ms) {
-    double s = 0;
-    for (double v : ms) s += 1e-3 * v;
-    return s;
-  };
+  const auto total_s = [](const std::vector<double>& ms) { return 1e-3 * Total(ms); };
   j["controller_s"] = {
       {"total", ToJson(Over(m, [&](auto& x) { return T(x).controller_s; }))},
       {"estimator",

@@ -4,9 +4,20 @@
 #include <numeric>
 
 namespace lynxstack::app {
-namespace {
 
 double Total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
+nlohmann::ordered_json SolvesToJson(const control::SolveStatistics& k) {
+  return {{"solves", k.ms.size()},
+          {"failures", k.failures},
+          {"median_ms", Quantile(k.ms, 0.5)},
+          {"p90_ms", Quantile(k.ms, 0.9)},
+          {"p99_ms", Quantile(k.ms, 0.99)},
+          {"max_ms", Quantile(k.ms, 1.0)},
+          {"total_ms", Total(k.ms)}};
+}
+
+namespace {
 
 nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamScore& score,
                                   const MatchScore& match, Team t) {
@@ -36,14 +47,7 @@ nlohmann::ordered_json TeamToJson(const control::TeamResult& team, const TeamSco
   j["commands_held"] = {{"non_finite", team.guard.non_finite},
                         {"out_of_limit", team.guard.out_of_limit}};
   nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
-  for (const auto& [kind, k] : s.solves_by_kind) {
-    by_kind[kind] = {{"solves", k.ms.size()},
-                     {"failures", k.failures},
-                     {"median_ms", Quantile(k.ms, 0.5)},
-                     {"p99_ms", Quantile(k.ms, 0.99)},
-                     {"max_ms", Quantile(k.ms, 1.0)},
-                     {"total_ms", Total(k.ms)}};
-  }
+  for (const auto& [kind, k] : s.solves_by_kind) by_kind[kind] = SolvesToJson(k);
   j["planner"] = {{"solves", s.planner_solve_ms.size()},
                   {"failures", s.planner_failures},
                   {"median_ms", Quantile(s.planner_solve_ms, 0.5)},

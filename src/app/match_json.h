@@ -15,6 +15,14 @@ namespace lynxstack::app {
 // The q-quantile of v by linear interpolation (0 if empty).
 double Quantile(std::vector<double> v, double q);
 
+// The sum of v (0 if empty).
+double Total(const std::vector<double>& v);
+
+// Solves of one kind: {"solves", "failures", "median_ms", "p90_ms",
+// "p99_ms", "max_ms", "total_ms"} (match --json's planner.by_kind, bench
+// match's planner_by_kind pooled over its matches).
+nlohmann::ordered_json SolvesToJson(const control::SolveStatistics& solves);
+
 // What the result's header repeats of the match's settings.
 struct MatchJsonSettings {
   std::uint64_t seed = 1;
