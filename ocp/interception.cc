@@ -34,6 +34,7 @@ bool InterceptionOptions::IsValid(std::string* why) const {
       .That(keep_out_center_m.allFinite(), "keep_out_center_m: must be finite")
       .AtLeast("cold_start_retries", cold_start_retries, 0)
       .AtLeast("replan_max_iterations", replan_max_iterations, 1)
+      .AtLeast("cold_start_max_iterations", cold_start_max_iterations, 1)
       // The open fingers 2 mm clear of the block at least.
       .AtLeast("approach_gripper_mm", approach_gripper_mm, 13.5)
       .AtMost("approach_gripper_mm", approach_gripper_mm, 30.0)
@@ -119,9 +120,10 @@ struct InterceptionPlanner::Impl {
     internal::RunOutcome run;
     int face = 0;
     // A cold plan that fails is retried from the next plausible approach
-    // duration (ColdStartGuess's skip), up to cold_start_retries times; a
-    // warm re-plan that fails returns its status (the caller keeps the last
-    // good plan).
+    // duration (ColdStartGuess's skip), up to cold_start_retries times, each
+    // start with cold_start_max_iterations; a warm re-plan that fails (or
+    // spends replan_max_iterations) returns its status (the caller keeps
+    // the last good plan).
     for (int attempt = 0; attempt <= (use_warm ? 0 : options.cold_start_retries); ++attempt) {
       internal::PrimalDual start;
       if (use_warm) {
@@ -152,7 +154,9 @@ struct InterceptionPlanner::Impl {
         return std::make_unique<InterceptionNlp>(model, options, q0, qd0, t0, block, face, g);
       };
       const int iterations_so_far = run.iterations;
-      run = runner.SolveRefined(make, grid, start, use_warm ? options.replan_max_iterations : 0);
+      run = runner.SolveRefined(
+          make, grid, start,
+          use_warm ? options.replan_max_iterations : options.cold_start_max_iterations);
       run.iterations += iterations_so_far;
       if (!use_warm) result.cold_starts = attempt + 1;
       if (run.ok()) break;

@@ -265,6 +265,31 @@ TEST(InterceptionPlanner, AWarmReplanStopsAtItsIterationBudget) {
   EXPECT_GT(unbounded_iterations, 2);
 }
 
+// Each start of a cold plan spends at most cold_start_max_iterations, its
+// re-solves included.
+TEST(InterceptionPlanner, AColdPlanStopsAtItsIterationBudget) {
+  const LynxModel model = LynxModel::Al5d();
+  const TurntableBlockMotion block = Block(-2.4);
+  int unbounded_iterations = 0;
+  for (const int budget : {1000, 3}) {
+    SCOPED_TRACE("budget " + std::to_string(budget));
+    InterceptionOptions options;
+    options.cold_start_max_iterations = budget;
+    options.cold_start_retries = 0;
+    InterceptionPlanner planner(model, options);
+    const InterceptionResult cold =
+        planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0, block);
+    EXPECT_LE(cold.iterations, budget);
+    if (budget == 1000) {
+      ASSERT_TRUE(cold.ok()) << cold.message;
+      unbounded_iterations = cold.iterations;
+    } else {
+      EXPECT_EQ(cold.status, PlanStatus::kIterationLimit) << cold.message;
+    }
+  }
+  EXPECT_GT(unbounded_iterations, 3);
+}
+
 // Seeded problems as a match poses them (any phase, 0.3 to 1.0 rad/s, the
 // arm at rest at its start or hovering over the table), on a deliberately
 // coarse grid (one sample per segment): the check pass must refine some,

@@ -69,6 +69,7 @@ TEST(InterceptionOptions, DefaultsValidAndEachBadFieldNamed) {
       {"keep_out_center_m", [](auto& o) { o.keep_out_center_m.x() = kNan; }},
       {"cold_start_retries", [](auto& o) { o.cold_start_retries = -1; }},
       {"replan_max_iterations", [](auto& o) { o.replan_max_iterations = 0; }},
+      {"cold_start_max_iterations", [](auto& o) { o.cold_start_max_iterations = 0; }},
       {"approach_gripper_mm", [](auto& o) { o.approach_gripper_mm = 13.0; }},
       {"approach_gripper_mm", [](auto& o) { o.approach_gripper_mm = 31.0; }},
       {"min_approach_duration_s", [](auto& o) { o.min_approach_duration_s = 0.0; }},

@@ -86,6 +86,12 @@ struct InterceptionOptions {
   // re-plans that succeeded took 2 to 27 iterations (median 6), those that
   // failed 17 to 52, at about 1.5 ms each (docs/BENCHMARKS.md).
   int replan_max_iterations = 20;
+  // Ipopt iterations each start of a cold Plan may spend, its re-solves
+  // included. On the tuning seeds (1-30 against seed, exact; 1-15 alone,
+  // camera; 1-10 against the rammer) every start that succeeded took at
+  // most 39; the ones that failed (an infeasible problem, found by Ipopt's
+  // restoration phase at 2 to 4 ms an iteration) 16 to 109.
+  int cold_start_max_iterations = 40;
 
   bool IsValid(std::string* why) const;
 };
