@@ -18,7 +18,7 @@
 // --tracker runs the online tracker instead (turntable_tracker.h, its
 // default 1 s window, one warm Gauss-Newton step a solve, a solve every K
 // frames): the log is fed frame by frame (the samples of one capture time)
-// and judged at its last solve, against the bound of what the tracker's
+// and judged at its last successful solve, against the bound of what the tracker's
 // window held then (the oracle's samples of the last window_s before it).
 
 #include <algorithm>
@@ -69,7 +69,9 @@ Estimate Track(const SyntheticLog& log, const TurntableFitOptions& fit, int solv
       ++j;
     const TrackerStatus status =
         tracker.Update({log.samples.begin() + long(i), log.samples.begin() + long(j)});
-    if (status == TrackerStatus::kSolverFailed) e.status = ToString(status);
+    // Judged at the last successful solve; a failure counts only if none
+    // succeeded.
+    if (status == TrackerStatus::kSolverFailed && !e.ok) e.status = ToString(status);
     if (tracker.statistics().solved_last_update) {
       e.ok = true;
       e.status = "ok";

@@ -370,8 +370,9 @@ bool TurntableTracker::Solve(int accepted_steps) {
   // solves for the 4 global parameters (measured faster than the dense
   // normal equations, docs/BENCHMARKS.md).
   so.linear_solver_type = ceres::DENSE_SCHUR;
-  // A rejected step shrinks the trust region; a few of them in a row are
-  // allowed before the solve gives up with the estimate it had.
+  // A rejected step shrinks the trust region; up to this many rejected
+  // steps in all are allowed before the solve gives up with the estimate
+  // it had.
   constexpr int kRejectedStepsAllowed = 8;
   so.max_num_iterations = accepted_steps + kRejectedStepsAllowed;
   so.logging_type = ceres::SILENT;

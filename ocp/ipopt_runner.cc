@@ -369,7 +369,6 @@ RunOutcome IpoptRunner::SolveRefined(
   PrimalDual from = start;
   std::unique_ptr<TrajectoryNlp> nlp = make(grid);
   for (int pass = 0;; ++pass) {
-    out.grid = grid;
     int max_iterations = impl_->settings.max_iterations;
     if (max_total_iterations > 0) {
       max_iterations = std::min(max_iterations, max_total_iterations - out.iterations);
@@ -380,6 +379,9 @@ RunOutcome IpoptRunner::SolveRefined(
         return out;
       }
     }
+    // Only now the grid of the solve: a budget spent before it leaves the
+    // last solve's grid beside its solution.
+    out.grid = grid;
     impl_->SolveOnce(*nlp, from, max_iterations, &out);
     if (!out.ok()) return out;
     const SampleGrid more = nlp->Violations(out.solution.x);
