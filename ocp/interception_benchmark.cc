@@ -9,6 +9,7 @@
 
 #include "interception_nlp.h"
 #include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/random_stream.h"
@@ -70,6 +71,65 @@ bool RandomPlace(const LynxModel& model, int place, RandomStream& rng, Eigen::Is
   return false;
 }
 
+// One point-to-point solver's samples over the benchmark's problems.
+class SolverSamples {
+ public:
+  // A problem the solver attempted: its plan if it succeeded (else null),
+  // its time, iterations (or evaluations), whether the check pass refined
+  // it and whether it was the closed form.
+  void Add(const LynxModel& model, const PointToPointOptions& options, const JointVector& q0,
+           const PointToPointPlan* plan, double ms, int iterations, bool refined,
+           bool closed_form) {
+    ++attempted_;
+    if (!plan) return;
+    ms_.push_back(ms);
+    iterations_.push_back(iterations);
+    durations_.push_back(plan->t_end_s() - plan->t0_s);
+    refined_ += refined ? 1 : 0;
+    closed_form_ += closed_form ? 1 : 0;
+    // Its lowest point in the transfer and its widest in the lift and the
+    // descent, 1 ms apart.
+    const Eigen::Vector3d p_start = EndEffectorPose(model, q0).translation();
+    JointVector q, qd;
+    plan->Sample(plan->t_end_s(), &q, &qd);
+    const Eigen::Vector3d p_target = EndEffectorPose(model, q).translation();
+    for (double t = plan->t0_s; t <= plan->t_end_s(); t += 1e-3) {
+      plan->Sample(t, &q, &qd);
+      const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
+      const Eigen::Vector3d p = f.X_BF[kNumArmJoints].translation();
+      if (t <= plan->t_lift_s() || t >= plan->t_hover_s()) {
+        const Eigen::Vector3d e = p - (t <= plan->t_lift_s() ? p_start : p_target);
+        widest_ = std::max(widest_, e.head<2>().norm());
+      } else {
+        lowest_ = std::min({lowest_, p.z() - options.clearance_z_m,
+                            f.X_BF[4].translation().z() - options.clearance_z_m});
+      }
+    }
+  }
+
+  // Success rates over `feasible` problems.
+  PointToPointSolverStats Stats(int feasible) const {
+    PointToPointSolverStats s;
+    s.attempted = attempted_;
+    s.succeeded = int(ms_.size());
+    s.success_rate = feasible ? double(s.succeeded) / feasible : 0.0;
+    s.cold_ms = Of(ms_);
+    s.cold_samples_ms = ms_;
+    s.iterations = Of(iterations_);
+    s.refined_fraction = s.succeeded ? double(refined_) / s.succeeded : 0.0;
+    s.duration_s = Of(durations_);
+    s.least_clearance_m = s.succeeded ? lowest_ : 0.0;
+    s.widest_corridor_m = widest_;
+    s.closed_form = closed_form_;
+    return s;
+  }
+
+ private:
+  int attempted_ = 0, refined_ = 0, closed_form_ = 0;
+  std::vector<double> ms_, iterations_, durations_;
+  double lowest_ = 1e9, widest_ = 0.0;
+};
+
 }  // namespace
 
 PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t seed,
@@ -77,11 +137,15 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
   const LynxModel model = LynxModel::Al5d();
   PointToPointOptions options;
   options.trajectory = settings;
-  PointToPointPlanner planner(model, options);
+  options.closed_form_first = false;
+  PointToPointPlanner ipopt_planner(model, options);
+  PointToPointOptions default_options = options;
+  default_options.closed_form_first = true;
+  PointToPointPlanner default_planner(model, default_options);
   RandomStream rng(seed);
   PointToPointBenchmarkResult out;
-  std::vector<double> ipopt_ms, ipopt_iters, slsqp_ms, slsqp_evals;
-  int ipopt_refined = 0, slsqp_refined = 0;
+  SolverSamples ipopt, closed_form, slsqp;
+  std::vector<double> ratios, objective_ratios;
   for (int k = 0; k < problems; ++k) {
     ++out.problems;
     const int from = int(rng.UniformIndex(4));
@@ -92,23 +156,34 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
       continue;
     }
     const JointVector q0 = SolveIk(model, X_from).solutions.front();
-    auto t_start = std::chrono::steady_clock::now();
-    const PointToPointResult r = planner.Plan(q0, JointVector::Zero(), 0.0, X_to);
-    auto t_end = std::chrono::steady_clock::now();
+    // The two planners in alternating order, so that neither always runs on
+    // the other's warm caches.
+    PointToPointResult r, d;
+    double r_ms = 0.0, d_ms = 0.0;
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool ipopt_now = (pass == 0) == (k % 2 == 0);
+      const auto t_start = std::chrono::steady_clock::now();
+      PointToPointResult result =
+          (ipopt_now ? ipopt_planner : default_planner).Plan(q0, JointVector::Zero(), 0.0, X_to);
+      const double ms = Ms(t_start, std::chrono::steady_clock::now());
+      (ipopt_now ? r : d) = std::move(result);
+      (ipopt_now ? r_ms : d_ms) = ms;
+    }
     if (r.status == PlanStatus::kNoStart) {
       ++out.no_start;
       continue;
     }
-    ++out.ipopt.attempted;
-    if (r.ok()) {
-      ++out.ipopt.succeeded;
-      ipopt_ms.push_back(Ms(t_start, t_end));
-      ipopt_iters.push_back(r.iterations);
-      ipopt_refined += r.refinements > 0 ? 1 : 0;
+    ipopt.Add(model, options, q0, r.ok() ? &r.plan : nullptr, r_ms, r.iterations, r.refinements > 0,
+              false);
+    closed_form.Add(model, options, q0, d.ok() ? &d.plan : nullptr, d_ms, d.iterations,
+                    d.refinements > 0, d.closed_form);
+    if (r.ok() && d.ok()) {
+      ratios.push_back(d.plan.t_end_s() / r.plan.t_end_s());
+      objective_ratios.push_back(d.objective / r.objective);
     }
     // SLSQP from the same start on the same NLP, same check pass; the time
-    // includes the ends and the start guess, as the planner's does.
-    t_start = std::chrono::steady_clock::now();
+    // includes the ends and the start guess, as the planners' do.
+    const auto t_start = std::chrono::steady_clock::now();
     internal::PointToPointEnds ends;
     std::string message;
     internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, X_to, &ends,
@@ -123,28 +198,19 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
           internal::SampleGrid::Uniform(3, settings.samples_per_segment), x, settings.tolerance,
           settings.max_refinements);
     }
-    t_end = std::chrono::steady_clock::now();
-    ++out.slsqp.attempted;
-    if (s.success) {
-      ++out.slsqp.succeeded;
-      slsqp_ms.push_back(Ms(t_start, t_end));
-      slsqp_evals.push_back(s.evaluations);
-      slsqp_refined += s.failed_checks > 0 ? 1 : 0;
-    }
-    if (r.ok() || s.success) ++out.feasible;
+    const double s_ms = Ms(t_start, std::chrono::steady_clock::now());
+    PointToPointPlan s_plan;
+    if (s.success) s_plan = internal::PointToPointNlp(model, options, ends, s.grid).ToPlan(s.x);
+    slsqp.Add(model, options, q0, s.success ? &s_plan : nullptr, s_ms, s.evaluations,
+              s.failed_checks > 0, false);
+    if (r.ok() || d.ok() || s.success) ++out.feasible;
   }
-  out.ipopt.success_rate = out.feasible ? double(out.ipopt.succeeded) / out.feasible : 0.0;
-  out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
-  out.ipopt.cold_ms = Of(ipopt_ms);
-  out.ipopt.cold_samples_ms = ipopt_ms;
-  out.ipopt.iterations = Of(ipopt_iters);
-  out.ipopt.refined_fraction =
-      out.ipopt.succeeded ? double(ipopt_refined) / out.ipopt.succeeded : 0.0;
-  out.slsqp.cold_ms = Of(slsqp_ms);
-  out.slsqp.cold_samples_ms = slsqp_ms;
-  out.slsqp.iterations = Of(slsqp_evals);
-  out.slsqp.refined_fraction =
-      out.slsqp.succeeded ? double(slsqp_refined) / out.slsqp.succeeded : 0.0;
+  out.ipopt = ipopt.Stats(out.feasible);
+  out.closed_form = closed_form.Stats(out.feasible);
+  out.slsqp = slsqp.Stats(out.feasible);
+  out.duration_ratio = Of(ratios);
+  out.objective_ratio = Of(objective_ratios);
+  if (!ratios.empty()) out.duration_ratio_max = *std::max_element(ratios.begin(), ratios.end());
   return out;
 }
 

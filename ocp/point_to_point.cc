@@ -64,18 +64,33 @@ struct PointToPointPlanner::Impl {
     result.status = internal::MakePointToPointEnds(model, options, q0, qd0, t0, X_BE_target, &ends,
                                                    &result.message);
     if (!result.message.empty()) return result;
-    internal::PrimalDual start;
-    if (!internal::PointToPointStartGuess(model, options, ends, &start.x)) {
+    JointVector q_l, q_h;
+    if (!internal::LiftAndHoverConfigurations(model, ends, &q_l, &q_h)) {
       result.status = PlanStatus::kNoStart;
       result.message = "the lift or the hover point has no exact inverse kinematics";
       return result;
     }
+    const internal::SampleGrid grid =
+        internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment);
+    if (options.closed_form_first) {
+      const Eigen::VectorXd x = internal::PointToPointClosedForm(model, options, q_l, q_h);
+      const internal::PointToPointNlp nlp(model, options, ends, grid);
+      if (internal::HoldsEverywhere(nlp, x, options.trajectory.tolerance,
+                                    &result.constraint_violation)) {
+        result.status = PlanStatus::kSolved;
+        result.closed_form = true;
+        result.objective = nlp.Objective(x, nullptr);
+        result.plan = nlp.ToPlan(x);
+        return result;
+      }
+    }
+    internal::PrimalDual start;
+    start.x = internal::RestToRestTransfer(model, options, q_l, q_h,
+                                           internal::kStartGuessFractionOfLimits);
     const auto make =
         [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
       return std::make_unique<internal::PointToPointNlp>(model, options, ends, g);
     };
-    const internal::SampleGrid grid =
-        internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment);
     const internal::RunOutcome run = runner.SolveRefined(make, grid, start);
     internal::Summarise(run, &result);
     if (run.solution.x.size() == kNumVariables) {

@@ -274,8 +274,8 @@ PlanStatus MakePointToPointEnds(const LynxModel& model, const PointToPointOption
   return PlanStatus::kSolved;
 }
 
-bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& options,
-                            const PointToPointEnds& ends, Eigen::VectorXd* x0) {
+bool LiftAndHoverConfigurations(const LynxModel& model, const PointToPointEnds& ends,
+                                JointVector* q_l, JointVector* q_h) {
   IkOptions ik;
   ik.q_reference = ends.q0;
   const IkResult lift =
@@ -290,22 +290,52 @@ bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& o
                        Eigen::Vector3d(ends.p_target.x(), ends.p_target.y(), ends.z_hover)),
               ik);
   if (!lift.exact() || !hover.exact()) return false;
-  const JointVector q_l = lift.solutions.front(), q_h = hover.solutions.front();
-  // A rest-to-rest quintic over distance d in time T peaks at 1.875 d / T
-  // in velocity and 5.77 d / T^2 in acceleration: 70 % of the limits.
+  *q_l = lift.solutions.front();
+  *q_h = hover.solutions.front();
+  return true;
+}
+
+Eigen::VectorXd RestToRestTransfer(const LynxModel& model, const PointToPointOptions& options,
+                                   const JointVector& q_l, const JointVector& q_h,
+                                   double fraction) {
   const JointVector d = (q_h - q_l).cwiseAbs();
   double T = options.min_transfer_duration_s;
   for (int i = 0; i < kNumArmJoints; ++i) {
-    T = std::max(T, 1.875 * d[i] / (0.7 * model.limits[i].velocity_rad_per_s));
-    T = std::max(T, std::sqrt(5.7735 * d[i] / (0.7 * options.trajectory.acceleration_limits[i])));
+    T = std::max(T, 1.875 * d[i] / (fraction * model.limits[i].velocity_rad_per_s));
+    T = std::max(T,
+                 std::sqrt(5.7735 * d[i] / (fraction * options.trajectory.acceleration_limits[i])));
   }
-  x0->resize(kNumVariables);
-  x0->segment<5>(0) = q_l;
-  x0->segment<5>(5).setZero();
-  x0->segment<5>(10) = q_h;
-  x0->segment<5>(15).setZero();
-  (*x0)[kT] = std::min(T, options.max_transfer_duration_s);
+  Eigen::VectorXd x(kNumVariables);
+  x.segment<5>(0) = q_l;
+  x.segment<5>(5).setZero();
+  x.segment<5>(10) = q_h;
+  x.segment<5>(15).setZero();
+  x[kT] = std::min(T, options.max_transfer_duration_s);
+  return x;
+}
+
+bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& options,
+                            const PointToPointEnds& ends, Eigen::VectorXd* x0) {
+  JointVector q_l, q_h;
+  if (!LiftAndHoverConfigurations(model, ends, &q_l, &q_h)) return false;
+  *x0 = RestToRestTransfer(model, options, q_l, q_h, kStartGuessFractionOfLimits);
   return true;
+}
+
+Eigen::VectorXd PointToPointClosedForm(const LynxModel& model, const PointToPointOptions& options,
+                                       const JointVector& q_l, const JointVector& q_h) {
+  Eigen::VectorXd x =
+      RestToRestTransfer(model, options, q_l, q_h, 0.999 * (1.0 - options.trajectory.limit_margin));
+  // At rest at both points the objective is T + c / T^3 + (the lift's and
+  // the descent's efforts, fixed): a rest-to-rest quintic's effort over T
+  // is its effort over 1 s divided by T^3 (qdd scales as 1 / T^2, the
+  // quadrature's step as T). Convex in T, least at T* = (3 c)^(1/4).
+  double c = 0.0;
+  AddEffort({q_l, JointVector::Zero(), q_h, JointVector::Zero(), 1.0}, {-1, -1, -1, -1, -1},
+            options.trajectory, &c, nullptr);
+  x[kT] = std::clamp(std::max(x[kT], std::pow(3.0 * c, 0.25)), options.min_transfer_duration_s,
+                     options.max_transfer_duration_s);
+  return x;
 }
 
 }  // namespace lynxstack::ocp::internal

@@ -62,11 +62,33 @@ PlanStatus MakePointToPointEnds(const LynxModel& model, const PointToPointOption
                                 const Eigen::Isometry3d& X_BE_target, PointToPointEnds* ends,
                                 std::string* message);
 
-// The starting point: q_l, q_h by inverse kinematics of the lift and hover
-// poses (nearest q0 and q_g), at rest, T from the joint distance at 70 % of
-// the velocity and acceleration limits. False if either pose has no exact
-// solution.
+// The lift and hover configurations: inverse kinematics of the gripper-down
+// poses above p_start at z_lift (nearest q0) and above p_target at z_hover
+// (nearest q_g). False if either has no exact solution.
+bool LiftAndHoverConfigurations(const LynxModel& model, const PointToPointEnds& ends,
+                                JointVector* q_l, JointVector* q_h);
+
+// x with the arm at rest at q_l and q_h and the transfer a rest-to-rest
+// quintic as short as `fraction` of the joint velocity and acceleration
+// limits allows (at least min_transfer_duration_s, at most
+// max_transfer_duration_s): per joint, distance d over T peaks at
+// 1.875 d / T in velocity and 5.7735 d / T^2 in acceleration.
+Eigen::VectorXd RestToRestTransfer(const LynxModel& model, const PointToPointOptions& options,
+                                   const JointVector& q_l, const JointVector& q_h, double fraction);
+
+// Ipopt's starting point: the rest-to-rest transfer at 70 % of the limits.
+// False if the lift or the hover pose has no exact inverse kinematics.
+inline constexpr double kStartGuessFractionOfLimits = 0.7;
 bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& options,
                             const PointToPointEnds& ends, Eigen::VectorXd* x0);
+
+// The closed-form plan point_to_point.h tries first: the NLP's optimum
+// among plans at rest at both points, if no constraint but the joint
+// velocity and acceleration limits binds: the rest-to-rest transfer whose
+// duration minimises T + the effort, or the shortest the limits the NLP's
+// rows keep allow (tightened by the margin, less 0.1 % so that a peak
+// sampled exactly at it is inside), whichever is longer.
+Eigen::VectorXd PointToPointClosedForm(const LynxModel& model, const PointToPointOptions& options,
+                                       const JointVector& q_l, const JointVector& q_h);
 
 }  // namespace lynxstack::ocp::internal

@@ -85,6 +85,22 @@ void JointSampleRows(const SegmentPoint& p, const SegmentColumns& c, int r, Eige
   FillSegmentRows(p.qdd, c.q0, c.v0, c.q1, c.v1, c.t, &(*rows)[2]);
 }
 
+bool HoldsEverywhere(const TrajectoryNlp& nlp, const Eigen::VectorXd& x, double tolerance,
+                     double* violation) {
+  Eigen::VectorXd lower, upper;
+  nlp.VariableBounds(&lower, &upper);
+  if (x.size() != lower.size() || !x.allFinite() || (lower - x).maxCoeff() > 0 ||
+      (x - upper).maxCoeff() > 0)
+    return false;
+  Eigen::VectorXd g;
+  nlp.Constraints(x, &g, nullptr);
+  nlp.ConstraintBounds(&lower, &upper);
+  if (!g.allFinite()) return false;
+  const double excess = std::max({(lower - g).maxCoeff(), (g - upper).maxCoeff(), 0.0});
+  if (violation) *violation = excess;
+  return excess <= tolerance && nlp.Violations(x).empty();
+}
+
 SampledLimits::SampledLimits(const LynxModel& model, const TrajectorySettings& settings,
                              double fraction) {
   const double m = fraction * settings.limit_margin;

@@ -65,6 +65,14 @@ class TrajectoryNlp {
   virtual std::vector<RowKey> RowKeys() const = 0;
 };
 
+// Whether x is within the NLP's variable bounds, keeps every row within
+// `tolerance` of its bounds (Ipopt's constr_viol_tol is the settings'
+// tolerance too) and holds between the samples (Violations empty): what a
+// solver's accepted solution holds, tested without solving. *violation, if
+// not null, is the rows' largest excess over their bounds (0 if none).
+bool HoldsEverywhere(const TrajectoryNlp& nlp, const Eigen::VectorXd& x, double tolerance,
+                     double* violation = nullptr);
+
 // Kinematic quantities of a configuration the constraints use.
 struct Kinematics {
   LynxFramePoses frames;

@@ -32,6 +32,15 @@ nlohmann::ordered_json ToJson(const ocp::SolverStats& s, bool warm) {
   return j;
 }
 
+nlohmann::ordered_json ToJson(const ocp::PointToPointSolverStats& s) {
+  nlohmann::ordered_json j = ToJson(static_cast<const ocp::SolverStats&>(s), false);
+  j["duration_s"] = ToJson(s.duration_s);
+  j["least_clearance_m"] = s.least_clearance_m;
+  j["widest_corridor_m"] = s.widest_corridor_m;
+  j["closed_form"] = s.closed_form;
+  return j;
+}
+
 }  // namespace
 
 void RegisterBenchCommand(CLI::App& app, Action& action) {
@@ -42,7 +51,8 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
       "ocp",
       "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "
       "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start; "
-      "then as many point-to-point moves between the course's places, both solvers");
+      "then as many point-to-point moves between the course's places: Ipopt alone, the "
+      "planner's default (the closed form, Ipopt when it fails) and SLSQP");
   struct Flags {
     int problems = 200;
     std::uint64_t seed = 1;
@@ -87,6 +97,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
         rows("interception", "ipopt", "warm", r.ipopt.warm_samples_ms);
         rows("interception", "slsqp", "cold", r.slsqp.cold_samples_ms);
         rows("point_to_point", "ipopt", "cold", p2p.ipopt.cold_samples_ms);
+        rows("point_to_point", "closed_form_first", "cold", p2p.closed_form.cold_samples_ms);
         rows("point_to_point", "slsqp", "cold", p2p.slsqp.cold_samples_ms);
         if (!out) throw std::runtime_error(f->solves_csv + ": write failed");
       }
@@ -102,8 +113,12 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
         j["point_to_point"] = {{"problems", p2p.problems},
                                {"feasible", p2p.feasible},
                                {"no_start", p2p.no_start},
-                               {"ipopt", ToJson(p2p.ipopt, false)},
-                               {"slsqp", ToJson(p2p.slsqp, false)}};
+                               {"ipopt", ToJson(p2p.ipopt)},
+                               {"closed_form_first", ToJson(p2p.closed_form)},
+                               {"slsqp", ToJson(p2p.slsqp)},
+                               {"duration_ratio", ToJson(p2p.duration_ratio)},
+                               {"duration_ratio_max", p2p.duration_ratio_max},
+                               {"objective_ratio", ToJson(p2p.objective_ratio)}};
         std::cout << j.dump(2) << "\n";
       } else {
         std::printf("%d problems, %d with a reachable start, %d feasible (solved by either)\n",
@@ -127,16 +142,25 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
             100 * r.ipopt.refined_fraction, 100 * r.slsqp.refined_fraction, f->hessian.c_str());
         std::printf(
             "\npoint-to-point: %d problems, %d with reachable ends, %d feasible (solved by "
-            "either)\n",
+            "any)\n",
             p2p.problems, p2p.problems - p2p.no_start, p2p.feasible);
-        std::printf("%-7s %8s %28s %22s %10s\n", "solver", "success", "ms (median/p90/p99)",
-                    "iterations (med/p90)", "refined");
+        std::printf("%-12s %8s %24s %14s %8s %6s %10s %9s %7s\n", "solver", "success",
+                    "ms (median/p90/p99)", "iter (med/p90)", "refined", "closed", "duration s",
+                    "lowest mm", "wide mm");
         for (const auto& [name, s] :
-             {std::pair{"ipopt", p2p.ipopt}, std::pair{"slsqp", p2p.slsqp}}) {
-          std::printf("%-7s %7.1f%% %10.2f %8.2f %8.2f %10.0f %10.0f %9.1f%%\n", name,
-                      100 * s.success_rate, s.cold_ms.median, s.cold_ms.p90, s.cold_ms.p99,
-                      s.iterations.median, s.iterations.p90, 100 * s.refined_fraction);
+             {std::pair{"ipopt", p2p.ipopt}, std::pair{"closed+ipopt", p2p.closed_form},
+              std::pair{"slsqp", p2p.slsqp}}) {
+          std::printf(
+              "%-12s %7.1f%% %8.2f %7.2f %7.2f %6.0f %7.0f %7.1f%% %6d %10.3f %9.1f %7.1f\n", name,
+              100 * s.success_rate, s.cold_ms.median, s.cold_ms.p90, s.cold_ms.p99,
+              s.iterations.median, s.iterations.p90, 100 * s.refined_fraction, s.closed_form,
+              s.duration_s.median, 1e3 * s.least_clearance_m, 1e3 * s.widest_corridor_m);
         }
+        std::printf(
+            "closed+ipopt over ipopt, paired: plan duration median %.3f, p90 %.3f, max %.3f; "
+            "objective median %.3f, p90 %.3f\n",
+            p2p.duration_ratio.median, p2p.duration_ratio.p90, p2p.duration_ratio_max,
+            p2p.objective_ratio.median, p2p.objective_ratio.p90);
       }
       return kExitOk;
     };

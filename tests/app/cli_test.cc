@@ -308,9 +308,18 @@ TEST(Cli, BenchOcpPrintsBothSolvers) {
   EXPECT_TRUE(j["ipopt"].contains("warm_ms"));
   EXPECT_EQ(j["hessian"], "forward");
   EXPECT_EQ(j["point_to_point"]["problems"], 4);
-  for (const char* solver : {"ipopt", "slsqp"}) {
+  for (const char* solver : {"ipopt", "closed_form_first", "slsqp"}) {
     EXPECT_TRUE(j["point_to_point"][solver]["cold_ms"].contains("median")) << solver;
+    EXPECT_TRUE(j["point_to_point"][solver]["duration_s"].contains("median")) << solver;
+    EXPECT_TRUE(j["point_to_point"][solver].contains("least_clearance_m")) << solver;
   }
+  // Ipopt alone never takes the closed form; the default's plans are each
+  // the closed form or Ipopt's.
+  const auto& p2p = j["point_to_point"];
+  EXPECT_EQ(p2p["ipopt"]["closed_form"], 0);
+  EXPECT_LE(p2p["closed_form_first"]["closed_form"].get<int>(),
+            p2p["closed_form_first"]["succeeded"].get<int>());
+  EXPECT_TRUE(p2p["duration_ratio"].contains("median"));
   EXPECT_EQ(RunCli("bench ocp --problems 0").exit_code, 2);
   EXPECT_EQ(RunCli("bench ocp --problems 2 --hessian newton").exit_code, 2);
 }

@@ -89,6 +89,7 @@ struct SolverCase {
   const char* name;
   bool slsqp;
   HessianMode hessian;
+  bool closed_form_first = false;  // point-to-point only: the closed form before Ipopt
 };
 
 inline std::vector<SolverCase> EverySolver() {

@@ -88,9 +88,16 @@ void ExpectMoveHonoursItsConstraints(const PointToPointPlan& plan, const JointVe
 }
 
 // The course's moves (planning_examples.h) with each Hessian Ipopt can be
-// given and with the SLSQP peer, on the same NLP from the same start with the
-// same check pass: every solver's plan holds everything a move must.
+// given (Ipopt alone), with the planner's default (the closed form first) and
+// with the SLSQP peer, on the same NLP from the same start with the same
+// check pass: every solver's plan holds everything a move must.
 using examples::SolverCase;
+
+std::vector<SolverCase> EveryPointToPointSolver() {
+  std::vector<SolverCase> cases = examples::EverySolver();
+  cases.push_back({"ClosedFormFirst", false, HessianMode::kForwardDifferenceOfGradient, true});
+  return cases;
+}
 
 class PointToPointSolvers : public ::testing::TestWithParam<SolverCase> {};
 
@@ -131,6 +138,7 @@ TEST_P(PointToPointSolvers, PicksCarriesAndStacksWithoutSweepingThroughTheTower)
     options.clearance_z_m = m.clearance_z_m;
     options.approach_height_m = m.approach_height_m;
     options.trajectory.hessian = solver.hessian;
+    options.closed_form_first = solver.closed_form_first;
     ASSERT_TRUE(SolveIk(model, m.from).exact());
     const JointVector q0 = At(m.from);
     const PointToPointResult r = Solve(solver, model, options, q0, 1.5, m.to);
@@ -161,7 +169,105 @@ TEST_P(PointToPointSolvers, PicksCarriesAndStacksWithoutSweepingThroughTheTower)
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryHessianAndSlsqp, PointToPointSolvers,
-                         ::testing::ValuesIn(examples::EverySolver()), examples::SolverName);
+                         ::testing::ValuesIn(EveryPointToPointSolver()), examples::SolverName);
+
+// The objective of the NLP at x with the transfer's duration T, on the
+// planner's first grid.
+double ObjectiveAt(const internal::PointToPointNlp& nlp, Eigen::VectorXd x, double T) {
+  x[internal::kT] = T;
+  return nlp.Objective(x, nullptr);
+}
+
+// On every course move no constraint but the joint limits binds at rest at
+// the lift and hover points, so the default's plan is the closed form
+// (Ipopt not run): at rest at both points, its duration the objective's
+// least along T unless a shorter one breaks a constraint; a point of the
+// NLP, so Ipopt's optimum is no worse, and no more than 1.5 times better
+// (docs/BENCHMARKS.md: 1.21 at the median of bench ocp's moves).
+TEST(PointToPointPlanner, TheClosedFormIsTheBestPlanAtRestAtBothPoints) {
+  const LynxModel model = LynxModel::Al5d();
+  for (const examples::Move& m : examples::CourseMoves()) {
+    SCOPED_TRACE(m.what);
+    PointToPointOptions options;
+    options.clearance_z_m = m.clearance_z_m;
+    options.approach_height_m = m.approach_height_m;
+    const JointVector q0 = At(m.from);
+    const PointToPointResult r =
+        PointToPointPlanner(model, options).Plan(q0, JointVector::Zero(), 0.0, m.to);
+    ASSERT_TRUE(r.ok()) << r.BriefReport();
+    ASSERT_TRUE(r.closed_form);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_EQ(r.ipopt_status, -1);
+    EXPECT_EQ(r.plan.lift.v1, JointVector::Zero());
+    EXPECT_EQ(r.plan.transfer.v0, JointVector::Zero());
+    EXPECT_EQ(r.plan.transfer.v1, JointVector::Zero());
+
+    internal::PointToPointEnds ends;
+    std::string message;
+    ASSERT_EQ(internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, m.to,
+                                             &ends, &message),
+              PlanStatus::kSolved);
+    const internal::PointToPointNlp nlp(
+        model, options, ends,
+        internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment));
+    Eigen::VectorXd x(internal::kNumVariables);
+    x << r.plan.transfer.q0, r.plan.transfer.v0, r.plan.transfer.q1, r.plan.transfer.v1,
+        r.plan.transfer.duration_s;
+    const double T = x[internal::kT];
+    EXPECT_NEAR(nlp.Objective(x, nullptr), r.objective, 1e-12);
+    EXPECT_TRUE(internal::HoldsEverywhere(nlp, x, options.trajectory.tolerance));
+    EXPECT_GT(ObjectiveAt(nlp, x, 1.01 * T), r.objective);
+    Eigen::VectorXd shorter = x;
+    shorter[internal::kT] = 0.99 * T;
+    if (internal::HoldsEverywhere(nlp, shorter, options.trajectory.tolerance))
+      EXPECT_GT(ObjectiveAt(nlp, x, 0.99 * T), r.objective);
+
+    options.closed_form_first = false;
+    const PointToPointResult ipopt =
+        PointToPointPlanner(model, options).Plan(q0, JointVector::Zero(), 0.0, m.to);
+    ASSERT_TRUE(ipopt.ok()) << ipopt.BriefReport();
+    EXPECT_GT(ipopt.iterations, 0);
+    EXPECT_LE(ipopt.objective, r.objective + 1e-6);
+    EXPECT_LT(r.objective, 1.5 * ipopt.objective);
+  }
+}
+
+// From a pick low and far on static A, the lift point's configuration has
+// the wrist (joint 4) within the limits' margin: the closed form's transfer,
+// leaving it at rest, is still in it at its first samples (7 mrad beyond),
+// so the default runs Ipopt from the start Ipopt alone uses (whose plan
+// leaves the lift point moving) and plans exactly what Ipopt alone does
+// (bench ocp's seed 1, problem 96).
+TEST(PointToPointPlanner, FallsBackToIpoptWhenTheClosedFormBreaksAConstraint) {
+  const LynxModel model = LynxModel::Al5d();
+  const Eigen::Isometry3d from = Down(Eigen::Vector3d(0.3158, -0.0548, 0.0100), -1.3010);
+  const Eigen::Isometry3d to = Down(Eigen::Vector3d(0.2262, 0.1192, 0.1132), 0.2875);
+  ASSERT_TRUE(SolveIk(model, from).exact());
+  const JointVector q0 = At(from);
+  PointToPointOptions options;
+  // The premise: the lift point is in the margin.
+  internal::PointToPointEnds ends;
+  std::string message;
+  ASSERT_EQ(internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, to, &ends,
+                                           &message),
+            PlanStatus::kSolved);
+  JointVector q_l, q_h;
+  ASSERT_TRUE(internal::LiftAndHoverConfigurations(model, ends, &q_l, &q_h));
+  EXPECT_GT(q_l[3], internal::SampledLimits(model, options.trajectory, 1.0).q_hi[3]);
+  const PointToPointResult r =
+      PointToPointPlanner(model, options).Plan(q0, JointVector::Zero(), 0.0, to);
+  ASSERT_TRUE(r.ok()) << r.BriefReport();
+  EXPECT_FALSE(r.closed_form);
+  EXPECT_GT(r.iterations, 0);
+  ExpectMoveHonoursItsConstraints(r.plan, q0, to, options);
+  options.closed_form_first = false;
+  const PointToPointResult ipopt =
+      PointToPointPlanner(model, options).Plan(q0, JointVector::Zero(), 0.0, to);
+  ASSERT_TRUE(ipopt.ok());
+  EXPECT_EQ(r.iterations, ipopt.iterations);
+  EXPECT_EQ(r.objective, ipopt.objective);
+  EXPECT_EQ(r.plan.t_end_s(), ipopt.plan.t_end_s());
+}
 
 TEST(PointToPointPlanner, StatusesInsteadOfThrowing) {
   const LynxModel model = LynxModel::Al5d();

@@ -40,16 +40,35 @@ struct InterceptionBenchmarkResult {
   int warm_succeeded = 0;
 };
 
+// A point-to-point solver's figures, with what its plans are: durations
+// and how near they come to their constraints (measured 1 ms apart).
+struct PointToPointSolverStats : SolverStats {
+  Quantiles duration_s;  // t_end - t0 of the successful plans
+  // Over the successful plans: the lowest gripper or wrist centre in a
+  // transfer less clearance_z_m (negative: below it), and the gripper's
+  // farthest from its vertical line in a lift or a descent.
+  double least_clearance_m = 0.0;
+  double widest_corridor_m = 0.0;
+  int closed_form = 0;  // plans that were the closed form, Ipopt not run
+};
+
 // Point-to-point moves (point_to_point.h) between seeded gripper-down poses
-// over red's static platforms, its goal and the turntable: Ipopt, and SLSQP
-// on the same NLP from the same start with the same check pass.
+// over red's static platforms, its goal and the turntable, from the same
+// ends and start: Ipopt alone (closed_form_first off: the formulation before
+// the closed form), the planner's default (the closed form, Ipopt when it
+// fails), and SLSQP on the same NLP with the same check pass.
 struct PointToPointBenchmarkResult {
   int problems = 0;
   int feasible = 0;  // solved by at least one solver
   int no_start =
       0;  // a place with no exact inverse kinematics in 20 tries, or no lift or hover point
-  SolverStats ipopt;  // cold only
-  SolverStats slsqp;
+  PointToPointSolverStats ipopt;        // cold only
+  PointToPointSolverStats closed_form;  // closed form first
+  PointToPointSolverStats slsqp;
+  // Paired, over the problems both solved: the default's plan duration and
+  // objective (the NLP's, on its own final grid) over Ipopt's.
+  Quantiles duration_ratio, objective_ratio;
+  double duration_ratio_max = 0.0;
 };
 
 PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t seed,

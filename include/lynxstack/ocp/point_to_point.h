@@ -27,6 +27,15 @@
 //
 // Exact first derivatives (as interception.h); the Hessian per
 // TrajectorySettings::hessian.
+//
+// Before Ipopt (closed_form_first), the closed form: at rest at the lift
+// and hover points (q_l, q_h by inverse kinematics), the transfer a
+// rest-to-rest quintic as short as the tightened velocity and acceleration
+// limits allow. It is a point of the NLP above; when it keeps every row on
+// the NLP's grid and passes the check pass (no constraint would be active)
+// it is the plan and Ipopt does not run. It is not the NLP's optimum: it
+// stops at both points, where Ipopt's plan may pass through them moving
+// (docs/BENCHMARKS.md: its cost and its durations beside Ipopt's).
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -47,6 +56,7 @@ struct PointToPointOptions {
   double min_transfer_duration_s = 0.15;
   double max_transfer_duration_s = 4.0;
   double corridor_radius_m = 0.005;
+  bool closed_form_first = true;
   TrajectorySettings trajectory;
 
   bool IsValid(std::string* why) const;
@@ -64,9 +74,12 @@ struct PointToPointPlan {
   void Sample(double t_s, JointVector* q, JointVector* qd) const;
 };
 
-// The summary (status, Ipopt's code, iterations, ..., planning.h) and the plan.
+// The summary (status, Ipopt's code, iterations, ..., planning.h) and the
+// plan; closed_form when the plan is the closed form (Ipopt did not run:
+// ipopt_status -1, 0 iterations).
 struct PointToPointResult : SolverSummary {
   PointToPointPlan plan;
+  bool closed_form = false;
 };
 
 // One planner per thread (MUMPS is not thread-safe).
