@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "lynxstack/core/random_stream.h"
-#include "lynxstack/estimators/cramer_rao.h"
+#include "lynxstack/estimators/accuracy_logs.h"
 #include "lynxstack/estimators/synthetic_log.h"
 #include "lynxstack/estimators/turntable_fit.h"
 #include "lynxstack/estimators/turntable_tracker.h"
@@ -40,6 +40,7 @@ using namespace lynxstack::estimators;
 
 namespace {
 
+// In LogCondition's order.
 enum Condition { kGaussian, kOutliers, kRemoved, kNumConditions };
 const char* kConditionNames[] = {"gaussian", "outliers_10pct_5cm", "block_removed"};
 
@@ -60,28 +61,16 @@ Estimate Track(const SyntheticLog& log, const TurntableFitOptions& fit, int solv
   TrackerOptions options;
   options.fit = fit;
   options.solve_every = solve_every;
-  TurntableTracker tracker(options);
+  const TrackedLog tracked = TrackFrameByFrame(log, options);
+  // Judged at the last successful solve; a failure counts only if none
+  // succeeded.
   Estimate e;
-  e.status = "waiting";
-  for (std::size_t i = 0; i < log.samples.size();) {
-    std::size_t j = i;
-    while (j < log.samples.size() && log.samples[j].capture_time_s == log.samples[i].capture_time_s)
-      ++j;
-    const TrackerStatus status =
-        tracker.Update({log.samples.begin() + long(i), log.samples.begin() + long(j)});
-    // Judged at the last successful solve; a failure counts only if none
-    // succeeded.
-    if (status == TrackerStatus::kSolverFailed && !e.ok) e.status = ToString(status);
-    if (tracker.statistics().solved_last_update) {
-      e.ok = true;
-      e.status = "ok";
-      e.omega_hat = tracker.estimate().omega_rad_per_s;
-      e.omega_std = tracker.omega_std_rad_per_s();
-      e.to_s = log.samples[i].capture_time_s;
-      e.from_s = e.to_s - options.window_s;
-    }
-    i = j;
-  }
+  e.ok = tracked.solved;
+  e.status = tracked.solved ? "ok" : tracked.solver_failed ? "solver_failed" : "waiting";
+  e.omega_hat = tracked.omega_hat_rad_per_s;
+  e.omega_std = tracked.omega_std_rad_per_s;
+  e.to_s = tracked.solved_at_s;
+  e.from_s = e.to_s - options.window_s;
   return e;
 }
 
@@ -99,6 +88,7 @@ int main(int argc, char** argv) {
   bool json = false;
   bool tracker = false;
   int solve_every = TrackerOptions{}.solve_every;
+  bool solve_every_given = false;
   std::FILE* per_log = nullptr;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--logs") && i + 1 < argc) {
@@ -112,6 +102,7 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--solve-every") && i + 1 < argc &&
                std::atoi(argv[i + 1]) >= 1) {
       solve_every = std::atoi(argv[++i]);
+      solve_every_given = true;
     } else if (!std::strcmp(argv[i], "--per-log") && i + 1 < argc) {
       per_log = std::fopen(argv[++i], "w");
       if (per_log == nullptr) {
@@ -130,58 +121,26 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (solve_every_given && !tracker) {
+    std::fprintf(stderr, "bench_estimator_accuracy: --solve-every: only with --tracker\n");
+    return 2;
+  }
   RandomStream rng(seed);
   Tally tally[kNumConditions];
   for (int k = 0; k < logs; ++k) {
     const Condition condition = Condition(k % kNumConditions);
-    SyntheticLogSpec spec;
-    spec.truth.omega_rad_per_s = rng.Uniform(0.3, 1.0) * (rng.Uniform01() < 0.2 ? -1.0 : 1.0);
-    spec.truth.center_m = {rng.Uniform(-0.005, 0.005), rng.Uniform(-0.005, 0.005)};
-    spec.truth.height_m = 0.06;
-    const int num_blocks = 2 + int(rng.UniformIndex(4));  // 2..5
-    for (int b = 0; b < num_blocks; ++b) {
-      spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, b + 1), rng.Uniform(0.01, 0.085),
-                                   rng.Uniform(-M_PI, M_PI), rng.Uniform(0.0, M_PI / 2)});
-    }
-    spec.duration_s = rng.Uniform(1.0, 10.0);
-    spec.rate_hz = rng.Uniform01() < 0.5 ? 30.0 : 50.0;
-    spec.position_sigma_m = rng.Uniform(0.0005, 0.003);
-    spec.yaw_sigma_rad = rng.Uniform(0.5, 3.0) * M_PI / 180.0;
-    spec.t_start_s = rng.Uniform(0.0, 50.0);
-    spec.truth.t_ref_s = spec.t_start_s;
-    if (condition == kOutliers) spec.outlier_fraction = 0.10;
-    if (condition == kRemoved) {
-      spec.removed_track = 0;
-      spec.removal_time_s = spec.t_start_s + rng.Uniform(0.4, 0.7) * spec.duration_s;
-    }
+    const SyntheticLogSpec spec = DrawAccuracyLogSpec(rng, LogCondition(condition), 10.0);
+    const int num_blocks = int(spec.truth.tracks.size());
     const SyntheticLog log = MakeSyntheticLog(spec, rng.UniformIndex(1ull << 62));
     TurntableFitOptions options;
     options.position_sigma_m = spec.position_sigma_m;
     options.yaw_sigma_rad = spec.yaw_sigma_rad;
     const Estimate fit = tracker ? Track(log, options, solve_every) : Fit(log, options);
     // The bound from what an oracle would keep: inliers, before the lift,
-    // within the estimate's span.
-    std::vector<BlockSample> kept;
-    for (std::size_t i = 0; i < log.samples.size(); ++i) {
-      const BlockSample& s = log.samples[i];
-      if (log.is_outlier[i]) continue;
-      if (s.capture_time_s < fit.from_s || s.capture_time_s > fit.to_s) continue;
-      if (spec.removed_track && s.name == spec.truth.tracks[*spec.removed_track].name &&
-          s.capture_time_s >= spec.removal_time_s) {
-        continue;
-      }
-      kept.push_back(s);
-    }
-    // Over the tracks the kept samples see (a block lifted off a window
-    // before the tracker's last solve has none there).
-    TurntableEstimate seen = spec.truth;
-    seen.tracks.clear();
-    for (const BlockTrack& track : spec.truth.tracks) {
-      if (std::any_of(kept.begin(), kept.end(),
-                      [&](const BlockSample& s) { return s.name == track.name; }))
-        seen.tracks.push_back(track);
-    }
-    const double crlb = OmegaCramerRaoStd(seen, kept, options);
+    // within the estimate's span, over the tracks those samples see (a block
+    // lifted off a window before the tracker's last solve has none there).
+    const double crlb =
+        OmegaBoundOverSeenTracks(spec, OracleSamples(spec, log, fit.from_s, fit.to_s), options);
     Tally& t = tally[condition];
     ++t.logs;
     if (per_log != nullptr) {

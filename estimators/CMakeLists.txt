@@ -11,6 +11,7 @@ lynxstack_add_module(NAME estimators
     turntable_fit.cc
     synthetic_log.cc
     cramer_rao.cc
+    accuracy_logs.cc
     sensing_log.cc
     track_cost.cc
     turntable_tracker.cc

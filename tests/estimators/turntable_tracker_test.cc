@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "lynxstack/core/random_stream.h"
-#include "lynxstack/estimators/cramer_rao.h"
+#include "lynxstack/estimators/accuracy_logs.h"
 #include "lynxstack/estimators/synthetic_log.h"
 
 namespace lynxstack::estimators {
@@ -108,79 +108,35 @@ TEST(TurntableTracker, SolvesOnEveryNthUpdate) {
   EXPECT_NEAR(double(solved) / updates, 1.0 / 3.0, 0.02) << solved << " of " << updates;
 }
 
-// Over seeded logs drawn as bench_estimator_accuracy draws them (2-5
-// blocks, 30 or 50 Hz, 0.5-3 mm noise; half with 10 % outliers of 5 cm,
-// half with a block lifted off), fed a frame at a time: at its last solve
-// the tracker is within 6 bounds of the truth (the Cramer-Rao bound of the
-// inlier samples its window held then). Each solve once was one Ceres
-// iteration, rejected steps included: a rejected full step left the
-// estimate standing, and the next solve was rejected again (a log stood
-// still at 21 bounds off); and after a drop the rolled-back estimate got
-// one step to catch up with the window (20 bounds off): 6 of these 1000
-// logs failed so (3000 pass now).
+// Over 1000 seeded logs of bench_estimator_accuracy's draw (accuracy_logs.h),
+// 1 to 4 s long (the bench's go to 10), alternately with 10 % outliers and
+// with a block lifted off, fed a frame at a time: at its last solve the
+// tracker is within 6 bounds of the truth (the Cramer-Rao bound of the
+// inlier samples its window held then). The error over the bound is near
+// standard normal (the bench's RMS ratio is 0.99), whose largest of 1000
+// draws is about 3.3; the failures this guards against were at 20 bounds.
+// Each solve once was one Ceres iteration, rejected steps included: a
+// rejected full step left the estimate standing, and the next solve was
+// rejected again (a log stood still at 21 bounds off); and after a drop the
+// rolled-back estimate got one step to catch up with the window (20 bounds
+// off): 6 of these 1000 logs failed so (3000 pass now).
 TEST(TurntableTracker, KeepsUpWithTheDataOverSeededLogs) {
   RandomStream rng(25);
   for (int k = 0; k < 1000; ++k) {
     SCOPED_TRACE("log " + std::to_string(k));
-    SyntheticLogSpec spec;
-    spec.truth.omega_rad_per_s = rng.Uniform(0.3, 1.0) * (rng.Uniform01() < 0.2 ? -1.0 : 1.0);
-    spec.truth.center_m = {rng.Uniform(-0.005, 0.005), rng.Uniform(-0.005, 0.005)};
-    spec.truth.height_m = 0.06;
-    const int num_blocks = 2 + int(rng.UniformIndex(4));
-    for (int b = 0; b < num_blocks; ++b) {
-      spec.truth.tracks.push_back({BlockName(BlockKind::kDynamic, b + 1), rng.Uniform(0.01, 0.085),
-                                   rng.Uniform(-M_PI, M_PI), rng.Uniform(0.0, M_PI / 2)});
-    }
-    spec.duration_s = rng.Uniform(1.0, 4.0);
-    spec.rate_hz = rng.Uniform01() < 0.5 ? 30.0 : 50.0;
-    spec.position_sigma_m = rng.Uniform(0.0005, 0.003);
-    spec.yaw_sigma_rad = rng.Uniform(0.5, 3.0) * M_PI / 180.0;
-    spec.t_start_s = rng.Uniform(0.0, 50.0);
-    spec.truth.t_ref_s = spec.t_start_s;
-    if (k % 2 == 0) {
-      spec.outlier_fraction = 0.10;
-    } else {
-      spec.removed_track = 0;
-      spec.removal_time_s = spec.t_start_s + rng.Uniform(0.4, 0.7) * spec.duration_s;
-    }
+    const SyntheticLogSpec spec = DrawAccuracyLogSpec(
+        rng, k % 2 == 0 ? LogCondition::kOutliers : LogCondition::kBlockRemoved, 4.0);
     const SyntheticLog log = MakeSyntheticLog(spec, rng.UniformIndex(1ull << 62));
     TrackerOptions options;
     options.fit.position_sigma_m = spec.position_sigma_m;
     options.fit.yaw_sigma_rad = spec.yaw_sigma_rad;
     options.solve_every = 3;
-    TurntableTracker tracker(options);
-    double omega_hat = NAN, solved_at_s = NAN;
-    for (std::size_t i = 0; i < log.samples.size();) {
-      std::size_t j = i;
-      while (j < log.samples.size() &&
-             log.samples[j].capture_time_s == log.samples[i].capture_time_s)
-        ++j;
-      tracker.Update({log.samples.begin() + long(i), log.samples.begin() + long(j)});
-      if (tracker.statistics().solved_last_update) {
-        omega_hat = tracker.estimate().omega_rad_per_s;
-        solved_at_s = log.samples[i].capture_time_s;
-      }
-      i = j;
-    }
-    ASSERT_TRUE(std::isfinite(omega_hat));
-    std::vector<BlockSample> kept;
-    for (std::size_t i = 0; i < log.samples.size(); ++i) {
-      const BlockSample& s = log.samples[i];
-      const bool lifted = spec.removed_track && s.name == spec.truth.tracks[0].name &&
-                          s.capture_time_s >= spec.removal_time_s;
-      if (!log.is_outlier[i] && !lifted && s.capture_time_s <= solved_at_s &&
-          s.capture_time_s >= solved_at_s - options.window_s)
-        kept.push_back(s);
-    }
-    TurntableEstimate seen = spec.truth;
-    seen.tracks.clear();
-    for (const BlockTrack& track : spec.truth.tracks) {
-      if (std::any_of(kept.begin(), kept.end(),
-                      [&](const BlockSample& s) { return s.name == track.name; }))
-        seen.tracks.push_back(track);
-    }
-    const double bound = OmegaCramerRaoStd(seen, kept, options.fit);
-    EXPECT_LT(std::abs(omega_hat - spec.truth.omega_rad_per_s), 6 * bound);
+    const TrackedLog tracked = TrackFrameByFrame(log, options);
+    ASSERT_TRUE(tracked.solved);
+    const double bound = OmegaBoundOverSeenTracks(
+        spec, OracleSamples(spec, log, tracked.solved_at_s - options.window_s, tracked.solved_at_s),
+        options.fit);
+    EXPECT_LT(std::abs(tracked.omega_hat_rad_per_s - spec.truth.omega_rad_per_s), 6 * bound);
   }
 }
 
