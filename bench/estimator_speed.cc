@@ -54,7 +54,8 @@ void BM_TrackerUpdate_1sWindow_5Blocks_30Hz(benchmark::State& state) {
   }
   state.counters["samples_in_window"] = tracker.statistics().samples_in_window;
   state.counters["tracks"] = double(tracker.estimate().tracks.size());
-  state.counters["iterations"] = tracker.statistics().iterations;
+  state.counters["steps"] =
+      tracker.statistics().accepted_steps + tracker.statistics().rejected_steps;
   state.counters["failures"] = failures;
 }
 BENCHMARK(BM_TrackerUpdate_1sWindow_5Blocks_30Hz)->Arg(1)->Arg(2)->Arg(3)->Iterations(3000);

@@ -55,7 +55,7 @@ bool TrackerOptions::IsValid(std::string* why) const {
   FieldCheck check(why);
   check.Greater("window_s", window_s, 0.0)
       .Finite("window_s", window_s)
-      .AtLeast("max_iterations", max_iterations, 1)
+      .AtLeast("steps_per_solve", steps_per_solve, 1)
       .AtLeast("solve_every", solve_every, 1)
       .Greater("gate_sigma", gate_sigma, 0.0)
       .AtLeast("gate_reject_count", gate_reject_count, 1)
@@ -189,14 +189,19 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
   // solve runs to convergence, not a step (bench_estimator_accuracy
   // --tracker: one log in 200 with a lifted block ended 20 bounds off).
   constexpr int kStepsAfterDrop = 10;
-  if (tracked_in_window && !Solve(dropped ? std::max(kStepsAfterDrop, options_.max_iterations)
-                                          : options_.max_iterations))
+  bool moved = false;
+  if (tracked_in_window && !Solve(dropped ? std::max(kStepsAfterDrop, options_.steps_per_solve)
+                                          : options_.steps_per_solve,
+                                  &moved))
     return TrackerStatus::kSolverFailed;
-  stats_.solved_last_update = tracked_in_window;
+  stats_.solved_last_update = moved;
   const int adopted = AdoptNewBlocks();
-  if (tracked_in_window || adopted > 0) {
-    ComputeCovariance();
+  if (tracked_in_window || adopted > 0)
     stats_.rate_held_from_s = std::numeric_limits<double>::quiet_NaN();
+  // An estimate that stood (every step rejected) keeps its covariance and
+  // is not remembered again.
+  if (moved || adopted > 0) {
+    ComputeCovariance();
     Remember(newest);
   }
   return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
@@ -299,7 +304,7 @@ int TurntableTracker::AdoptNewBlocks() {
   return adopted;
 }
 
-bool TurntableTracker::Solve(int accepted_steps) {
+bool TurntableTracker::Solve(int accepted_steps, bool* moved) {
   // Re-reference the phases to the window's mean time.
   double t_sum = 0.0;
   for (const BlockSample& s : window_) t_sum += s.capture_time_s;
@@ -355,10 +360,11 @@ bool TurntableTracker::Solve(int accepted_steps) {
   // again, and the tracker stood still for seconds while the data moved
   // away (bench_estimator_accuracy --tracker, one log in 200 with 10 %
   // outliers at 21 bounds' error).
+  // (Iteration 0 is Ceres' evaluation at the start, reported successful.)
   struct AcceptedSteps : ceres::IterationCallback {
-    int wanted = 1, taken = 0;
+    int wanted = 1, taken = 0, rejected = 0;
     ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-      if (s.iteration > 0 && s.step_is_successful) ++taken;
+      if (s.iteration > 0) ++(s.step_is_successful ? taken : rejected);
       return taken >= wanted ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
     }
   } accepted;
@@ -379,8 +385,10 @@ bool TurntableTracker::Solve(int accepted_steps) {
   so.num_threads = 1;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  stats_.iterations = int(summary.iterations.size());
+  stats_.accepted_steps = accepted.taken;
+  stats_.rejected_steps = accepted.rejected;
   if (!summary.IsSolutionUsable()) return false;
+  *moved = accepted.taken > 0 || summary.termination_type == ceres::CONVERGENCE;
   estimate_.omega_rad_per_s = global[0];
   estimate_.center_m = {global[1], global[2]};
   estimate_.height_m = global[3];
@@ -411,9 +419,10 @@ std::string TurntableTracker::BriefReport() const {
   char line[160];
   std::snprintf(line, sizeof line,
                 "%zu blocks tracked: omega %.6g +/- %.2g rad/s, %d samples in the window (%d "
-                "rejected), %d iterations",
+                "rejected), %d steps (%d rejected)",
                 estimate_.tracks.size(), estimate_.omega_rad_per_s, omega_std_rad_per_s(),
-                stats_.samples_in_window, stats_.rejected_last_update, stats_.iterations);
+                stats_.samples_in_window, stats_.rejected_last_update,
+                stats_.accepted_steps + stats_.rejected_steps, stats_.rejected_steps);
   std::string out = line;
   if (std::isfinite(stats_.rate_held_from_s)) {
     std::snprintf(line, sizeof line, "; rate held from t = %.2f s", stats_.rate_held_from_s);

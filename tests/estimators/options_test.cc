@@ -36,7 +36,7 @@ TEST(TrackerOptions, DefaultsValidAndEachBadFieldNamed) {
   ExpectDefaultsValidAndEachBadFieldNamed<TrackerOptions>({
       {"window_s", [](auto& o) { o.window_s = 0.0; }},
       {"window_s", [](auto& o) { o.window_s = INFINITY; }},
-      {"max_iterations", [](auto& o) { o.max_iterations = 0; }},
+      {"steps_per_solve", [](auto& o) { o.steps_per_solve = 0; }},
       {"gate_sigma", [](auto& o) { o.gate_sigma = kNan; }},
       {"gate_reject_count", [](auto& o) { o.gate_reject_count = 0; }},
       {"max_track_radius_m", [](auto& o) { o.max_track_radius_m = 0.0; }},

@@ -42,7 +42,7 @@ namespace lynxstack::estimators {
 struct TrackerOptions {
   double window_s = 1.0;
   TurntableFitOptions fit;  // sigmas, fixed centre, yaw on/off
-  int max_iterations = 1;   // per solve: accepted warm Gauss-Newton steps
+  int steps_per_solve = 1;  // accepted warm Gauss-Newton steps a solve takes
   // Re-solve on every solve_every-th Update (1: each). Between solves the
   // new samples are gated against the standing estimate and join the
   // window; the estimate, its covariance and Predict stand from the last
@@ -83,8 +83,12 @@ struct PredictedPose {
 struct TrackerStatistics {
   int samples_in_window = 0;
   int rejected_last_update = 0;
-  int iterations = 0;
-  // Update fitted or re-solved successfully (else the estimate stood).
+  // The last warm solve's Gauss-Newton steps, accepted and rejected (a
+  // first fit is the offline fit's, not counted here).
+  int accepted_steps = 0, rejected_steps = 0;
+  // Update fitted, or re-solved and moved the estimate (or found it
+  // converged); false when the estimate stood: no solve this update, a
+  // failed one, or one whose every step was rejected.
   bool solved_last_update = false;
   std::vector<std::string> dropped_blocks;  // dropped as off the table
   // With no block tracked: the newest sample time of the estimate held
@@ -117,8 +121,10 @@ class TurntableTracker {
 
  private:
   // Warm-started from the estimate: up to accepted_steps accepted
-  // Gauss-Newton steps (rejected ones do not count, up to a few).
-  bool Solve(int accepted_steps);
+  // Gauss-Newton steps (rejected ones do not count, up to a few). False if
+  // Ceres' solution is not usable; *moved whether a step was accepted or
+  // the estimate was found converged.
+  bool Solve(int accepted_steps, bool* moved);
   // Blocks in the window but not in the model that ride the table by the
   // offline fit's own test (estimators/on_table.h, with the fit options'
   // min_motion_m and min_motion_yaw_rad) and whose samples follow the
