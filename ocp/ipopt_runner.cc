@@ -379,9 +379,10 @@ RunOutcome IpoptRunner::SolveRefined(
         return out;
       }
     }
-    // Only now the grid of the solve: a budget spent before it leaves the
-    // last solve's grid beside its solution.
+    // Only now the grid of the solve and its count: a budget spent before
+    // it leaves the last solve's grid beside its solution.
     out.grid = grid;
+    if (pass > 0) ++out.refinements;
     impl_->SolveOnce(*nlp, from, max_iterations, &out);
     if (!out.ok()) return out;
     const SampleGrid more = nlp->Violations(out.solution.x);
@@ -406,7 +407,6 @@ RunOutcome IpoptRunner::SolveRefined(
       if (it != index.end()) from.lambda[long(i)] = out.solution.lambda[it->second];
     }
     nlp = std::move(refined);
-    ++out.refinements;
   }
 }
 

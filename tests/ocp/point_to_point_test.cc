@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "ipopt_runner.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -267,6 +268,53 @@ TEST(PointToPointPlanner, FallsBackToIpoptWhenTheClosedFormBreaksAConstraint) {
   EXPECT_EQ(r.iterations, ipopt.iterations);
   EXPECT_EQ(r.objective, ipopt.objective);
   EXPECT_EQ(r.plan.t_end_s(), ipopt.plan.t_end_s());
+}
+
+// A budget that the first solve spends exactly, on a coarse grid whose
+// solution the check pass refines: the run stops before the re-solve, with
+// the first solve's solution beside the first solve's grid, no refinement
+// counted.
+TEST(IpoptRunner, ABudgetSpentBetweenPassesReturnsTheLastSolveWithItsGrid) {
+  const LynxModel model = LynxModel::Al5d();
+  const examples::Move m = examples::CourseMoves()[1];  // static A to the goal
+  PointToPointOptions options;
+  options.trajectory.samples_per_segment = 2;
+  const JointVector q0 = At(m.from);
+  internal::PointToPointEnds ends;
+  std::string message;
+  ASSERT_EQ(internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, m.to,
+                                           &ends, &message),
+            PlanStatus::kSolved);
+  internal::PrimalDual start;
+  ASSERT_TRUE(internal::PointToPointStartGuess(model, options, ends, &start.x));
+  const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
+    return std::make_unique<internal::PointToPointNlp>(model, options, ends, g);
+  };
+  const internal::SampleGrid grid = internal::SampleGrid::Uniform(3, 2);
+  // The first solve alone (no refinement allowed): its iterations, and a
+  // solution the check pass fails.
+  TrajectorySettings first_only = options.trajectory;
+  first_only.max_refinements = 0;
+  const internal::RunOutcome first =
+      internal::IpoptRunner(first_only).SolveRefined(make, grid, start);
+  ASSERT_EQ(first.status, internal::RunStatus::kIterationLimit) << first.message;
+  ASSERT_FALSE(make(grid)->Violations(first.solution.x).empty());
+  // Unbounded, the run refines once and succeeds.
+  const internal::RunOutcome full =
+      internal::IpoptRunner(options.trajectory).SolveRefined(make, grid, start);
+  ASSERT_TRUE(full.ok()) << full.message;
+  EXPECT_GE(full.refinements, 1);
+  EXPECT_GT(full.grid.points(), grid.points());
+  // With the first solve's iterations as the budget.
+  const internal::RunOutcome r =
+      internal::IpoptRunner(options.trajectory).SolveRefined(make, grid, start, first.iterations);
+  EXPECT_EQ(r.status, internal::RunStatus::kIterationLimit);
+  EXPECT_NE(r.message.find("spent the " + std::to_string(first.iterations)), std::string::npos)
+      << r.message;
+  EXPECT_EQ(r.iterations, first.iterations);
+  EXPECT_EQ(r.refinements, 0);
+  EXPECT_EQ(r.grid.points(), grid.points());
+  EXPECT_EQ(r.solution.x, first.solution.x);
 }
 
 TEST(PointToPointPlanner, StatusesInsteadOfThrowing) {
