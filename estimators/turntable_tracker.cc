@@ -199,11 +199,11 @@ TrackerStatus TurntableTracker::Update(const std::vector<BlockSample>& samples) 
   if (tracked_in_window || adopted > 0)
     stats_.rate_held_from_s = std::numeric_limits<double>::quiet_NaN();
   // An estimate that stood (every step rejected) keeps its covariance and
-  // is not remembered again.
-  if (moved || adopted > 0) {
-    ComputeCovariance();
-    Remember(newest);
-  }
+  // is not remembered again; after a drop it is the rolled-back estimate,
+  // one track fewer, whose covariance is computed all the same (with no
+  // track left RollBackTo set the held one).
+  if (moved || adopted > 0 || (dropped && tracked_in_window)) ComputeCovariance();
+  if (moved || adopted > 0) Remember(newest);
   return bad_sample ? TrackerStatus::kInvalidInput : TrackerStatus::kOk;
 }
 
@@ -389,6 +389,9 @@ bool TurntableTracker::Solve(int accepted_steps, bool* moved) {
   stats_.rejected_steps = accepted.rejected;
   if (!summary.IsSolutionUsable()) return false;
   *moved = accepted.taken > 0 || summary.termination_type == ceres::CONVERGENCE;
+  // Every step rejected: the estimate stands as it was, at its own t_ref
+  // (the parameters above are re-referenced to the window's).
+  if (!*moved) return true;
   estimate_.omega_rad_per_s = global[0];
   estimate_.center_m = {global[1], global[2]};
   estimate_.height_m = global[3];

@@ -108,6 +108,33 @@ TEST(TurntableTracker, SolvesOnEveryNthUpdate) {
   EXPECT_NEAR(double(solved) / updates, 1.0 / 3.0, 0.02) << solved << " of " << updates;
 }
 
+// A solve takes at most steps_per_solve accepted steps and at most 8
+// rejected ones; one that moved the estimate took a step (or found it
+// converged: then none); an update that did not solve leaves the counts of
+// the last solve. Over an 8 s log with 10 % outliers, most solves take every
+// step they may.
+TEST(TurntableTracker, CountsTheAcceptedAndRejectedStepsOfASolve) {
+  SyntheticLogSpec spec = Table(0.7);
+  spec.outlier_fraction = 0.1;
+  const SyntheticLog log = MakeSyntheticLog(spec, 4);
+  TrackerOptions options;
+  options.steps_per_solve = 2;
+  options.solve_every = 1;
+  TurntableTracker tracker(options);
+  int solves = 0, full = 0;
+  Replay(log, tracker, [&](double t, TrackerStatus) {
+    const TrackerStatistics& s = tracker.statistics();
+    if (t < 1.0 || !s.solved_last_update) return;
+    ++solves;
+    EXPECT_LE(s.accepted_steps, 2) << t;
+    EXPECT_LE(s.rejected_steps, 8) << t;
+    full += s.accepted_steps == 2 ? 1 : 0;
+  });
+  EXPECT_GT(solves, 300);
+  EXPECT_GT(full, solves / 2) << full << " of " << solves;
+  EXPECT_NE(tracker.BriefReport().find(" steps ("), std::string::npos) << tracker.BriefReport();
+}
+
 // Over 1000 seeded logs of bench_estimator_accuracy's draw (accuracy_logs.h),
 // 1 to 4 s long (the bench's go to 10), alternately with 10 % outliers and
 // with a block lifted off, fed a frame at a time: at its last solve the

@@ -113,7 +113,8 @@ class TurntableTracker {
   double position_sigma_m() const { return options_.fit.position_sigma_m; }
   // One line, as the fit's and the planners' BriefReport: "4 blocks
   // tracked: omega 0.5003 +/- 0.0012 rad/s, 30 samples in the window (0
-  // rejected), 1 iteration; dropped cube_dynamic2", or "no estimate yet".
+  // rejected), 1 steps (0 rejected); dropped cube_dynamic2", or "no
+  // estimate yet" (the steps are the last solve's).
   std::string BriefReport() const;
 
   // nullopt if there is no estimate or the block is not tracked.
