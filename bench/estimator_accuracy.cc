@@ -69,8 +69,10 @@ Estimate Track(const SyntheticLog& log, const TurntableFitOptions& fit, int solv
   e.status = tracked.solved ? "ok" : tracked.solver_failed ? "solver_failed" : "waiting";
   e.omega_hat = tracked.omega_hat_rad_per_s;
   e.omega_std = tracked.omega_std_rad_per_s;
-  e.to_s = tracked.solved_at_s;
-  e.from_s = e.to_s - options.window_s;
+  if (tracked.solved) {  // else the span stays all time, as for the fit
+    e.to_s = tracked.solved_at_s;
+    e.from_s = e.to_s - options.window_s;
+  }
   return e;
 }
 

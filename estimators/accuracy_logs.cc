@@ -10,7 +10,11 @@ namespace lynxstack::estimators {
 SyntheticLogSpec DrawAccuracyLogSpec(RandomStream& rng, LogCondition condition,
                                      double max_duration_s) {
   SyntheticLogSpec spec;
-  spec.truth.omega_rad_per_s = rng.Uniform(0.3, 1.0) * (rng.Uniform01() < 0.2 ? -1.0 : 1.0);
+  // The magnitude drawn before the sign (the operands of a product are
+  // unsequenced: the bench drew them so on GCC, and its figures stand on it).
+  const double omega_magnitude = rng.Uniform(0.3, 1.0);
+  const bool backwards = rng.Uniform01() < 0.2;
+  spec.truth.omega_rad_per_s = omega_magnitude * (backwards ? -1.0 : 1.0);
   spec.truth.center_m = {rng.Uniform(-0.005, 0.005), rng.Uniform(-0.005, 0.005)};
   spec.truth.height_m = 0.06;
   const int num_blocks = 2 + int(rng.UniformIndex(4));  // 2..5

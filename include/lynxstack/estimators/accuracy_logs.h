@@ -6,6 +6,7 @@
 // lengths under one of three conditions; the samples an oracle would keep
 // of it; and the Cramer-Rao bound of omega over those samples.
 
+#include <cmath>
 #include <vector>
 
 #include "lynxstack/core/random_stream.h"
@@ -44,8 +45,9 @@ double OmegaBoundOverSeenTracks(const SyntheticLogSpec& spec, const std::vector<
 struct TrackedLog {
   bool solved = false;         // some solve succeeded
   bool solver_failed = false;  // some Update returned kSolverFailed
-  double omega_hat_rad_per_s = 0.0, omega_std_rad_per_s = 0.0;
-  double solved_at_s = 0.0;  // the last successful solve's frame time
+  // NaN unless solved.
+  double omega_hat_rad_per_s = NAN, omega_std_rad_per_s = NAN;
+  double solved_at_s = NAN;  // the last successful solve's frame time
 };
 TrackedLog TrackFrameByFrame(const SyntheticLog& log, const TrackerOptions& options);
 
