@@ -33,6 +33,7 @@ Quantiles Of(std::vector<double> v) {
   q.median = at(0.5);
   q.p90 = at(0.9);
   q.p99 = at(0.99);
+  q.max = v.back();
   return q;
 }
 
@@ -174,7 +175,7 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
       continue;
     }
     ipopt.Add(model, options, q0, r.ok() ? &r.plan : nullptr, r_ms, r.iterations, r.refinements > 0,
-              false);
+              r.closed_form);
     closed_form.Add(model, options, q0, d.ok() ? &d.plan : nullptr, d_ms, d.iterations,
                     d.refinements > 0, d.closed_form);
     if (r.ok() && d.ok()) {

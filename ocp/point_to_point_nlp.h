@@ -76,9 +76,11 @@ bool LiftAndHoverConfigurations(const LynxModel& model, const PointToPointEnds& 
 Eigen::VectorXd RestToRestTransfer(const LynxModel& model, const PointToPointOptions& options,
                                    const JointVector& q_l, const JointVector& q_h, double fraction);
 
+// The fraction of the limits Ipopt's starting transfer moves at.
+inline constexpr double kStartGuessFractionOfLimits = 0.7;
+
 // Ipopt's starting point: the rest-to-rest transfer at 70 % of the limits.
 // False if the lift or the hover pose has no exact inverse kinematics.
-inline constexpr double kStartGuessFractionOfLimits = 0.7;
 bool PointToPointStartGuess(const LynxModel& model, const PointToPointOptions& options,
                             const PointToPointEnds& ends, Eigen::VectorXd* x0);
 

@@ -19,7 +19,7 @@ namespace lynxstack::app {
 namespace {
 
 nlohmann::ordered_json ToJson(const ocp::Quantiles& q) {
-  return {{"median", q.median}, {"p90", q.p90}, {"p99", q.p99}};
+  return {{"median", q.median}, {"p90", q.p90}, {"p99", q.p99}, {"max", q.max}};
 }
 
 nlohmann::ordered_json ToJson(const ocp::SolverStats& s, bool warm) {
@@ -144,17 +144,18 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
             "\npoint-to-point: %d problems, %d with reachable ends, %d feasible (solved by "
             "any)\n",
             p2p.problems, p2p.problems - p2p.no_start, p2p.feasible);
-        std::printf("%-12s %8s %24s %14s %8s %6s %10s %9s %7s\n", "solver", "success",
-                    "ms (median/p90/p99)", "iter (med/p90)", "refined", "closed", "duration s",
+        std::printf("%-12s %8s %32s %14s %8s %6s %10s %9s %7s\n", "solver", "success",
+                    "ms (median/p90/p99/max)", "iter (med/p90)", "refined", "closed", "duration s",
                     "lowest mm", "wide mm");
         for (const auto& [name, s] :
              {std::pair{"ipopt", p2p.ipopt}, std::pair{"closed+ipopt", p2p.closed_form},
               std::pair{"slsqp", p2p.slsqp}}) {
           std::printf(
-              "%-12s %7.1f%% %8.2f %7.2f %7.2f %6.0f %7.0f %7.1f%% %6d %10.3f %9.1f %7.1f\n", name,
-              100 * s.success_rate, s.cold_ms.median, s.cold_ms.p90, s.cold_ms.p99,
-              s.iterations.median, s.iterations.p90, 100 * s.refined_fraction, s.closed_form,
-              s.duration_s.median, 1e3 * s.least_clearance_m, 1e3 * s.widest_corridor_m);
+              "%-12s %7.1f%% %8.2f %7.2f %7.2f %7.2f %6.0f %7.0f %7.1f%% %6d %10.3f %9.1f %7.1f\n",
+              name, 100 * s.success_rate, s.cold_ms.median, s.cold_ms.p90, s.cold_ms.p99,
+              s.cold_ms.max, s.iterations.median, s.iterations.p90, 100 * s.refined_fraction,
+              s.closed_form, s.duration_s.median, 1e3 * s.least_clearance_m,
+              1e3 * s.widest_corridor_m);
         }
         std::printf(
             "closed+ipopt over ipopt, paired: plan duration median %.3f, p90 %.3f, max %.3f; "

@@ -294,7 +294,7 @@ TEST(Cli, CalibrateBadLogsSayWhatAndWhere) {
   EXPECT_EQ(RunCli("calibrate /nonexistent/log.csv").exit_code, 2);
 }
 
-TEST(Cli, BenchOcpPrintsBothSolvers) {
+TEST(Cli, BenchOcpPrintsEverySolver) {
   const CliResult r = RunCli("bench ocp --problems 4 --seed 3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -313,12 +313,13 @@ TEST(Cli, BenchOcpPrintsBothSolvers) {
     EXPECT_TRUE(j["point_to_point"][solver]["duration_s"].contains("median")) << solver;
     EXPECT_TRUE(j["point_to_point"][solver].contains("least_clearance_m")) << solver;
   }
-  // Ipopt alone never takes the closed form; the default's plans are each
-  // the closed form or Ipopt's.
+  // Ipopt alone never takes the closed form, the default does; the closed
+  // form is a point of the NLP, so its objective is no better than Ipopt's
+  // optimum.
   const auto& p2p = j["point_to_point"];
   EXPECT_EQ(p2p["ipopt"]["closed_form"], 0);
-  EXPECT_LE(p2p["closed_form_first"]["closed_form"].get<int>(),
-            p2p["closed_form_first"]["succeeded"].get<int>());
+  EXPECT_GE(p2p["closed_form_first"]["closed_form"].get<int>(), 1);
+  EXPECT_GE(p2p["objective_ratio"]["median"].get<double>(), 1.0 - 1e-6);
   EXPECT_TRUE(p2p["duration_ratio"].contains("median"));
   EXPECT_EQ(RunCli("bench ocp --problems 0").exit_code, 2);
   EXPECT_EQ(RunCli("bench ocp --problems 2 --hessian newton").exit_code, 2);

@@ -270,6 +270,59 @@ TEST(PointToPointPlanner, FallsBackToIpoptWhenTheClosedFormBreaksAConstraint) {
   EXPECT_EQ(r.plan.t_end_s(), ipopt.plan.t_end_s());
 }
 
+// HoldsEverywhere on the closed form of a course move and on points a step
+// off it: outside the variable bounds, an equality off by more than the
+// tolerance, a transfer too quick only between the first grid's samples
+// (a rest-to-rest quintic's acceleration is zero at s = 1/2, the one sample
+// of a 2-interval grid, and peaks at s = 0.21 and 0.79), not finite.
+TEST(HoldsEverywhere, TakesWhatAnIpoptSolutionMustHoldAndNothingElse) {
+  const LynxModel model = LynxModel::Al5d();
+  const examples::Move m = examples::CourseMoves()[3];  // static A to static B
+  PointToPointOptions options;
+  options.trajectory.samples_per_segment = 2;
+  const double tol = options.trajectory.tolerance;
+  internal::PointToPointEnds ends;
+  std::string message;
+  ASSERT_EQ(internal::MakePointToPointEnds(model, options, At(m.from), JointVector::Zero(), 0.0,
+                                           m.to, &ends, &message),
+            PlanStatus::kSolved);
+  JointVector q_l, q_h;
+  ASSERT_TRUE(internal::LiftAndHoverConfigurations(model, ends, &q_l, &q_h));
+  const Eigen::VectorXd x = internal::PointToPointClosedForm(model, options, q_l, q_h);
+  const internal::PointToPointNlp nlp(model, options, ends, internal::SampleGrid::Uniform(3, 2));
+  double violation = 1.0;
+  ASSERT_TRUE(internal::HoldsEverywhere(nlp, x, tol, &violation));
+  EXPECT_LE(violation, tol);
+
+  Eigen::VectorXd lower, upper;
+  nlp.VariableBounds(&lower, &upper);
+  Eigen::VectorXd outside = x;
+  outside[internal::kT] = upper[internal::kT] + 1e-9;
+  EXPECT_FALSE(internal::HoldsEverywhere(nlp, outside, 1e9));
+
+  Eigen::VectorXd off = x;
+  off[0] += 1e-4;  // the lift point's equalities off by ~1e-5
+  EXPECT_FALSE(internal::HoldsEverywhere(nlp, off, tol, &violation));
+  EXPECT_GT(violation, tol);
+  EXPECT_LT(violation, 1e-3);
+
+  // 10 % quicker than the acceleration limit allows breaks it at the
+  // peaks; the premise: the velocity, peaking at s = 1/2, stays within its
+  // limit.
+  const JointVector d = (q_h - q_l).cwiseAbs();
+  const internal::SampledLimits limits(model, options.trajectory, 1.0);
+  Eigen::VectorXd quick = x;
+  quick[internal::kT] = 0.9 * (5.7735 * d.cwiseQuotient(limits.a)).cwiseSqrt().maxCoeff();
+  ASSERT_LT((1.875 * d.cwiseQuotient(limits.v) / quick[internal::kT]).maxCoeff(), 1.0);
+  ASSERT_FALSE(nlp.Violations(quick).empty());
+  EXPECT_FALSE(internal::HoldsEverywhere(nlp, quick, tol, &violation));
+  EXPECT_LE(violation, tol);  // every row on the grid holds
+
+  Eigen::VectorXd nan = x;
+  nan[7] = std::nan("");
+  EXPECT_FALSE(internal::HoldsEverywhere(nlp, nan, 1e9));
+}
+
 // A budget that the first solve spends exactly, on a coarse grid whose
 // solution the check pass refines: the run stops before the re-solve, with
 // the first solve's solution beside the first solve's grid, no refinement

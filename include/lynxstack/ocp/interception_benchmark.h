@@ -15,7 +15,7 @@
 namespace lynxstack::ocp {
 
 struct Quantiles {
-  double median = 0.0, p90 = 0.0, p99 = 0.0;
+  double median = 0.0, p90 = 0.0, p99 = 0.0, max = 0.0;
 };
 
 struct SolverStats {

@@ -73,7 +73,8 @@ struct SolverSummary {
   std::string message;  // why, when not ok()
   // Ipopt's SolverReturn of the last solve (its enum value) and its name
   // ("SUCCESS", "LOCAL_INFEASIBILITY", "RESTORATION_FAILURE", ...); -1 and
-  // "" when Ipopt did not run (bad input, no start).
+  // "" when Ipopt did not run (bad input, no start, or a point-to-point
+  // move's closed form).
   int ipopt_status = -1;
   std::string ipopt_status_name;
   int iterations = 0;   // Ipopt iterations, summed over the refinements

@@ -30,11 +30,12 @@
 //
 // Before Ipopt (closed_form_first), the closed form: at rest at the lift
 // and hover points (q_l, q_h by inverse kinematics), the transfer a
-// rest-to-rest quintic as short as the tightened velocity and acceleration
-// limits allow. It is a point of the NLP above; when it keeps every row on
-// the NLP's grid and passes the check pass (no constraint would be active)
-// it is the plan and Ipopt does not run. It is not the NLP's optimum: it
-// stops at both points, where Ipopt's plan may pass through them moving
+// rest-to-rest quintic whose duration minimises the objective among such
+// plans, or is the shortest the tightened velocity and acceleration limits
+// allow, whichever is longer. It is a point of the NLP above; when it keeps
+// every row on the NLP's first grid and passes the check pass (no
+// constraint but those limits binds) it is the plan and Ipopt does not run. It is not the NLP's
+// optimum: it stops at both points, where Ipopt's plan may pass through them moving
 // (docs/BENCHMARKS.md: its cost and its durations beside Ipopt's).
 
 #include <Eigen/Geometry>
