@@ -44,11 +44,13 @@ void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* up
 void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
   lower->setZero(m_);
   upper->setZero(m_);
+  // The approach from the given start: its limits take the start in.
   const SampledLimits limits(model_, options_.trajectory, 1.0);
+  const SampledLimits approach_limits = limits.Including(q0_, qd0_);
   int r = 20;  // the equalities have [0, 0]
   for (int seg = 0; seg < 2; ++seg) {
     for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
-      limits.SetRowBounds(r, lower, upper);
+      (seg == 0 ? approach_limits : limits).SetRowBounds(r, lower, upper);
       r += 15;
       if (seg == 0) {
         for (int j = 0; j < kKeepOutPoints; ++j, ++r) {
@@ -313,6 +315,7 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
   // Half the NLP's tightening: the grid enforces the margin, the check
   // accepts half of it, so a point enters the grid only if it uses more.
   const SampledLimits limits(model_, options_.trajectory, 0.5);
+  const SampledLimits approach_limits = limits.Including(q0_, qd0_);
   const double t_a = t0_ + x[kT];
   const int K = options_.trajectory.check_samples_per_segment;
   SampleGrid out;
@@ -324,7 +327,7 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
       const double sk = double(k) / K;
       if (InGrid(grid, sk)) continue;
       const SegmentPoint p = s.At(sk);
-      bool bad = !limits.Hold(p);
+      bool bad = !(seg == 0 ? approach_limits : limits).Hold(p);
       if (!bad && seg == 0) {
         const Kinematics kin(model_, p.q.value);
         bad = std::min({KeepOutRow(kin.p_E, nullptr, nullptr), KeepOutRow(kin.o4, nullptr, nullptr),

@@ -41,11 +41,13 @@ void PointToPointNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* up
 void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
   lower->setZero(m_);
   upper->setZero(m_);
+  // The lift from the given start: its limits take the start in.
   const SampledLimits limits(model_, options_.trajectory, 1.0);
+  const SampledLimits lift_limits = limits.Including(ends_.q0, ends_.qd0);
   int r = 10;
   for (int seg = 0; seg < 3; ++seg) {
     for (std::size_t k = 0; k < grid_.segments[std::size_t(seg)].size(); ++k) {
-      limits.SetRowBounds(r, lower, upper);
+      (seg == 0 ? lift_limits : limits).SetRowBounds(r, lower, upper);
       if (seg == 1) {  // gripper and wrist above the clearance height
         (*lower)[r + 15] = options_.clearance_z_m;
         (*upper)[r + 15] = kNoBound;
@@ -197,6 +199,7 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
   const TrajectorySettings& ts = options_.trajectory;
   // Half the NLP's tightening, as interception_nlp.cc's check.
   const SampledLimits limits(model_, ts, 0.5);
+  const SampledLimits lift_limits = limits.Including(ends_.q0, ends_.qd0);
   const int K = ts.check_samples_per_segment;
   SampleGrid out;
   out.segments.resize(3);
@@ -207,7 +210,7 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
       const double sk = double(k) / K;
       if (InGrid(grid, sk)) continue;
       const SegmentPoint p = s.At(sk);
-      bool bad = !limits.Hold(p);
+      bool bad = !(seg == 0 ? lift_limits : limits).Hold(p);
       if (!bad) {
         const Kinematics kin(model_, p.q.value);
         if (seg == 1) {

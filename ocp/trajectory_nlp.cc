@@ -111,6 +111,14 @@ SampledLimits::SampledLimits(const LynxModel& model, const TrajectorySettings& s
   a = (1.0 - m) * settings.acceleration_limits;
 }
 
+SampledLimits SampledLimits::Including(const JointVector& q, const JointVector& qd) const {
+  SampledLimits wider = *this;
+  wider.q_lo = q_lo.cwiseMin(q);
+  wider.q_hi = q_hi.cwiseMax(q);
+  wider.v = v.cwiseMax(qd.cwiseAbs());
+  return wider;
+}
+
 bool SampledLimits::Hold(const SegmentPoint& p) const {
   return (p.q.value - q_hi).maxCoeff() <= 0 && (q_lo - p.q.value).maxCoeff() <= 0 &&
          (p.qd.value.cwiseAbs() - v).maxCoeff() <= 0 &&

@@ -110,6 +110,15 @@ void JointSampleRows(const SegmentPoint& p, const SegmentColumns& c, int r, Eige
 struct SampledLimits {
   JointVector q_lo, q_hi, v, a;
   SampledLimits(const LynxModel& model, const TrajectorySettings& settings, double fraction);
+  // These limits widened to take in a segment's given start state (q, qd)
+  // where it is in the margin: a start the arm is in (within the hard
+  // limits) but beyond the tightened ones would otherwise break the rows
+  // at the first samples, which no trajectory from it can meet (a quintic
+  // from rest moves 10 s^3 of its way by s: at the check pass's s = 1/32,
+  // 0.03 %), and every plan from there was infeasible (a match against the
+  // rammer stood 40 s so, its arm parked with the wrist 11 mrad in the
+  // margin).
+  SampledLimits Including(const JointVector& q, const JointVector& qd) const;
   bool Hold(const SegmentPoint& p) const;
   // The bounds of a sample's 15 joint rows (q, qd, qdd) from row r.
   void SetRowBounds(int r, Eigen::VectorXd* lower, Eigen::VectorXd* upper) const;

@@ -236,6 +236,46 @@ TEST(InterceptionPlanner, WarmReplanAfterAPredictionUpdate) {
 
 // A warm re-plan spends at most replan_max_iterations Ipopt iterations,
 // refinements included, and says so when they run out.
+// Where a match against the rammer parked red's arm: the wrist (joint 4)
+// 11 mrad beyond the check pass's tightened limit, within its hard limit.
+// Every interception from there was infeasible, the check pass's first
+// samples asking the wrist back inside the margin at once (a match stood
+// 40 s so, 0.64 s of Ipopt for these four); the approach's limits take the
+// start in now, and each plan holds everything else.
+TEST(InterceptionPlanner, PlansFromAStartInTheLimitsMargin) {
+  const LynxModel model = LynxModel::Al5d();
+  JointVector q0;
+  q0 << 0.7752267, 0.1816855, -0.3952147, 1.6927303, 0.9087074;
+  const InterceptionOptions options;
+  ASSERT_GT(q0[3], internal::SampledLimits(model, options.trajectory, 0.5).q_hi[3]);
+  ASSERT_LT(q0[3], model.limits[3].upper_rad);
+  InterceptionPlanner planner(model, options);
+  for (const TurntableMotion& m : examples::InterceptionBlocks()) {
+    const TurntableBlockMotion block(m);
+    const InterceptionResult r = planner.Plan(q0, JointVector::Zero(), 0.0, block);
+    ASSERT_TRUE(r.ok()) << r.BriefReport();
+    ExpectPlanHonoursItsConstraints(r.plan, block, options);
+  }
+}
+
+// The widened limits take in a start in the margin, and only that.
+TEST(SampledLimits, IncludingTakesInTheStartAndNothingElse) {
+  const LynxModel model = LynxModel::Al5d();
+  const internal::SampledLimits limits(model, TrajectorySettings{}, 1.0);
+  JointVector q = 0.5 * (limits.q_lo + limits.q_hi), qd = JointVector::Zero();
+  q[3] = limits.q_hi[3] + 0.01;
+  q[1] = limits.q_lo[1] - 0.02;
+  qd[2] = -(limits.v[2] + 0.1);
+  const internal::SampledLimits wider = limits.Including(q, qd);
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(wider.q_hi[i], i == 3 ? q[3] : limits.q_hi[i]);
+    EXPECT_EQ(wider.q_lo[i], i == 1 ? q[1] : limits.q_lo[i]);
+    EXPECT_EQ(wider.v[i], i == 2 ? -qd[2] : limits.v[i]);
+    EXPECT_EQ(wider.a[i], limits.a[i]);
+  }
+}
+
 TEST(InterceptionPlanner, AWarmReplanStopsAtItsIterationBudget) {
   const LynxModel model = LynxModel::Al5d();
   const TurntableBlockMotion block = Block(-2.4);
