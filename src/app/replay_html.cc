@@ -103,17 +103,20 @@ json PackReplay(std::istream& in, const std::string& path, double fps) {
     } catch (const json::exception& e) {
       r.Fail(std::string("not JSON: ") + e.what());
     }
-    // A field of the wrong type ("version": "2", a grasp of strings) is a
+    // A field of the wrong type (a "format" of 1, a grasp of strings) is a
     // bad line like any other, not an escaping nlohmann::json exception.
     try {
       if (r.line == 1) {
         if (!j.is_object() || j.value("format", "") != "lynxstack-replay") {
           r.Fail("not a lynxstack replay (no \"format\": \"lynxstack-replay\")");
         }
-        const int version = j.value("version", 0);
-        if (version != 1 && version != 2) {
-          r.Fail("version " + std::to_string(version) + ": this reads versions 1 and 2");
+        // Compared as JSON, not converted: a version of 1e60 made an int
+        // of it, undefined (the fuzzer found it).
+        const json version = j.value("version", json());
+        if (version != json(1) && version != json(2)) {
+          r.Fail("version " + version.dump() + ": this reads versions 1 and 2");
         }
+        if (j.contains("seed") && !j["seed"].is_number_integer()) r.Fail("seed: not an integer");
         if (!j.contains("bodies") || !j["bodies"].is_array() || j["bodies"].empty()) {
           r.Fail("no bodies");
         }
@@ -217,7 +220,7 @@ json PackReplay(std::istream& in, const std::string& path, double fps) {
     return a["t"].get<double>() < b["t"].get<double>();
   });
   json packed;
-  packed["seed"] = header.value("seed", 0);
+  packed["seed"] = header.value("seed", json(0));
   packed["sensing"] = header.value("sensing", "");
   packed["policies"] = policies;
   packed["frame_dt_s"] = period * every;

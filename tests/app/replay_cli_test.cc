@@ -70,7 +70,11 @@ TEST(ReplayCli, BadReplaysAreNamedByFileAndLine) {
       {header + "\n", ": no frames"},
       {header + "\n{\"mystery\": 1}\n", ":2: neither a frame"},
       // Fields of the wrong type: an escaping nlohmann exception before.
-      {"{\"format\": \"lynxstack-replay\", \"version\": \"2\"}\n", ":1: a field of the wrong type"},
+      {"{\"format\": \"lynxstack-replay\", \"version\": \"2\"}\n", ":1: version \"2\""},
+      // A number no int holds: undefined behaviour before (the fuzzer).
+      {"{\"format\": \"lynxstack-replay\", \"version\": 8.8e52}\n", ":1: version 8.8e+52"},
+      {header.substr(0, header.size() - 1) + ", \"seed\": 1e60}\n" + frame + "\n",
+       ":1: seed: not an integer"},
       {header + "\n{\"skills\": {\"team\": \"red\", \"list\": [1]}}\n",
        ":2: a field of the wrong type"},
       {header + "\n{\"skills\": {\"team\": 3}}\n", ":2: a field of the wrong type"},
