@@ -211,7 +211,6 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
   out.slsqp = slsqp.Stats(out.feasible);
   out.duration_ratio = Of(ratios);
   out.objective_ratio = Of(objective_ratios);
-  if (!ratios.empty()) out.duration_ratio_max = *std::max_element(ratios.begin(), ratios.end());
   return out;
 }
 

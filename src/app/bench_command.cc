@@ -117,7 +117,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
                                {"closed_form_first", ToJson(p2p.closed_form)},
                                {"slsqp", ToJson(p2p.slsqp)},
                                {"duration_ratio", ToJson(p2p.duration_ratio)},
-                               {"duration_ratio_max", p2p.duration_ratio_max},
+                               {"duration_ratio_max", p2p.duration_ratio.max},
                                {"objective_ratio", ToJson(p2p.objective_ratio)}};
         std::cout << j.dump(2) << "\n";
       } else {
@@ -160,7 +160,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
         std::printf(
             "closed+ipopt over ipopt, paired: plan duration median %.3f, p90 %.3f, max %.3f; "
             "objective median %.3f, p90 %.3f\n",
-            p2p.duration_ratio.median, p2p.duration_ratio.p90, p2p.duration_ratio_max,
+            p2p.duration_ratio.median, p2p.duration_ratio.p90, p2p.duration_ratio.max,
             p2p.objective_ratio.median, p2p.objective_ratio.p90);
       }
       return kExitOk;

@@ -172,6 +172,17 @@ TEST_P(PointToPointSolvers, PicksCarriesAndStacksWithoutSweepingThroughTheTower)
 INSTANTIATE_TEST_SUITE_P(EveryHessianAndSlsqp, PointToPointSolvers,
                          ::testing::ValuesIn(EveryPointToPointSolver()), examples::SolverName);
 
+// The ends of a move from q0 at rest at t = 0 to `to`; false, with a
+// failure, if it has none.
+bool EndsOf(const LynxModel& model, const PointToPointOptions& options, const JointVector& q0,
+            const Eigen::Isometry3d& to, internal::PointToPointEnds* ends) {
+  std::string message;
+  const PlanStatus status = internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(),
+                                                           0.0, to, ends, &message);
+  EXPECT_EQ(status, PlanStatus::kSolved) << message;
+  return status == PlanStatus::kSolved;
+}
+
 // The objective of the NLP at x with the transfer's duration T, on the
 // planner's first grid.
 double ObjectiveAt(const internal::PointToPointNlp& nlp, Eigen::VectorXd x, double T) {
@@ -204,10 +215,7 @@ TEST(PointToPointPlanner, TheClosedFormIsTheBestPlanAtRestAtBothPoints) {
     EXPECT_EQ(r.plan.transfer.v1, JointVector::Zero());
 
     internal::PointToPointEnds ends;
-    std::string message;
-    ASSERT_EQ(internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, m.to,
-                                             &ends, &message),
-              PlanStatus::kSolved);
+    ASSERT_TRUE(EndsOf(model, options, q0, m.to, &ends));
     const internal::PointToPointNlp nlp(
         model, options, ends,
         internal::SampleGrid::Uniform(3, options.trajectory.samples_per_segment));
@@ -220,8 +228,9 @@ TEST(PointToPointPlanner, TheClosedFormIsTheBestPlanAtRestAtBothPoints) {
     EXPECT_GT(ObjectiveAt(nlp, x, 1.01 * T), r.objective);
     Eigen::VectorXd shorter = x;
     shorter[internal::kT] = 0.99 * T;
-    if (internal::HoldsEverywhere(nlp, shorter, options.trajectory.tolerance))
+    if (internal::HoldsEverywhere(nlp, shorter, options.trajectory.tolerance)) {
       EXPECT_GT(ObjectiveAt(nlp, x, 0.99 * T), r.objective);
+    }
 
     options.closed_form_first = false;
     const PointToPointResult ipopt =
@@ -248,10 +257,7 @@ TEST(PointToPointPlanner, FallsBackToIpoptWhenTheClosedFormBreaksAConstraint) {
   PointToPointOptions options;
   // The premise: the lift point is in the margin.
   internal::PointToPointEnds ends;
-  std::string message;
-  ASSERT_EQ(internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, to, &ends,
-                                           &message),
-            PlanStatus::kSolved);
+  ASSERT_TRUE(EndsOf(model, options, q0, to, &ends));
   JointVector q_l, q_h;
   ASSERT_TRUE(internal::LiftAndHoverConfigurations(model, ends, &q_l, &q_h));
   EXPECT_GT(q_l[3], internal::SampledLimits(model, options.trajectory, 1.0).q_hi[3]);
@@ -282,10 +288,7 @@ TEST(HoldsEverywhere, TakesWhatAnIpoptSolutionMustHoldAndNothingElse) {
   options.trajectory.samples_per_segment = 2;
   const double tol = options.trajectory.tolerance;
   internal::PointToPointEnds ends;
-  std::string message;
-  ASSERT_EQ(internal::MakePointToPointEnds(model, options, At(m.from), JointVector::Zero(), 0.0,
-                                           m.to, &ends, &message),
-            PlanStatus::kSolved);
+  ASSERT_TRUE(EndsOf(model, options, At(m.from), m.to, &ends));
   JointVector q_l, q_h;
   ASSERT_TRUE(internal::LiftAndHoverConfigurations(model, ends, &q_l, &q_h));
   const Eigen::VectorXd x = internal::PointToPointClosedForm(model, options, q_l, q_h);
@@ -334,10 +337,7 @@ TEST(IpoptRunner, ABudgetSpentBetweenPassesReturnsTheLastSolveWithItsGrid) {
   options.trajectory.samples_per_segment = 2;
   const JointVector q0 = At(m.from);
   internal::PointToPointEnds ends;
-  std::string message;
-  ASSERT_EQ(internal::MakePointToPointEnds(model, options, q0, JointVector::Zero(), 0.0, m.to,
-                                           &ends, &message),
-            PlanStatus::kSolved);
+  ASSERT_TRUE(EndsOf(model, options, q0, m.to, &ends));
   internal::PrimalDual start;
   ASSERT_TRUE(internal::PointToPointStartGuess(model, options, ends, &start.x));
   const auto make = [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {

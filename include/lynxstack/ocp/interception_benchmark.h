@@ -68,7 +68,6 @@ struct PointToPointBenchmarkResult {
   // Paired, over the problems both solved: the default's plan duration and
   // objective (the NLP's, on its own final grid) over Ipopt's.
   Quantiles duration_ratio, objective_ratio;
-  double duration_ratio_max = 0.0;
 };
 
 PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t seed,
