@@ -56,15 +56,20 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 include(cmake/LynxstackModule.cmake)
-add_subdirectory(src/core)
+# The layers, each above everything it includes (docs/ARCHITECTURE.md;
+# tests/layers checks it): the ground, the simulator beside the estimators
+# and the planners, the controller, a team's script, the match, trials,
+# and on top the command and the Python package.
+add_subdirectory(src)
 add_subdirectory(sim)
-add_subdirectory(src/team)
 add_subdirectory(estimators)
 add_subdirectory(ocp)
 add_subdirectory(control)
-add_subdirectory(src/trials)
-add_subdirectory(src/app)
-add_subdirectory(src/python)
+add_subdirectory(team)
+add_subdirectory(match)
+add_subdirectory(trials)
+add_subdirectory(app)
+add_subdirectory(python)
 
 if(LYNXSTACK_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)

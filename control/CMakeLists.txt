@@ -1,5 +1,6 @@
-# lynxstack::control: the match controller, above the simulator's interface
+# lynxstack::control: the match controller, on the ground's vocabulary
 # (observations in, joint commands out), the estimators and the planners.
+# It never sees the simulator: the match (match/) brings them together.
 lynxstack_add_module(NAME control
   SOURCES
     statistics.cc
@@ -29,11 +30,7 @@ lynxstack_add_module(NAME control
     seed_skills.cc
     seed_policy.cc
     fault_opponents.cc
-    script_policy.cc
     policy.cc
     command_guard.cc
-    match_session.cc
-    match.cc
-    match_series.cc
-  PUBLIC lynxstack::core lynxstack::sim lynxstack::team lynxstack::estimators lynxstack::ocp
+  PUBLIC lynxstack::core lynxstack::estimators lynxstack::ocp
   PRIVATE nlohmann_json::nlohmann_json)

@@ -195,7 +195,7 @@ bool ArmMotion::MoveLine(double t_s, const Eigen::Isometry3d& X_BE_end, double d
   return true;
 }
 
-sim::JointCommand ArmMotion::Command(const sim::Observation& o) {
+JointCommand ArmMotion::Command(const Observation& o) {
   if (!started_) Reset(o.t_s, o.own.q, o.own.q);
   const double dt = std::max(1e-3, o.t_s - last_t_s_);
   last_t_s_ = o.t_s;
@@ -203,7 +203,7 @@ sim::JointCommand ArmMotion::Command(const sim::Observation& o) {
   constexpr double kPeriodS = 0.02;
   JointVector q, qd, qdd;
   path_.Sample(o.t_s + 0.5 * kPeriodS, &q, &qd, &qdd);
-  sim::JointCommand c;
+  JointCommand c;
   c.q_ref = servo_.SetPoint(q, qd, qdd, o.own.q, dt);
   c.gripper_mm = gripper_mm_;
   return c;

@@ -68,8 +68,8 @@ const RememberedBlock* BlockMemory::Find(const std::string& name) const {
   return nullptr;
 }
 
-void BlockMemory::Update(const sim::Observation& o, const LynxModel& model,
-                         const ArmHistory& history, bool gripper_closed) {
+void BlockMemory::Update(const Observation& o, const LynxModel& model, const ArmHistory& history,
+                         bool gripper_closed) {
   // Noisier sensing: the distance at which a sample restarts a mean grows
   // by five deviations of the noise beyond the nominal one (at large noise
   // about 5 sigma, which its 3-D norm exceeds in one sample of 10^5), and the

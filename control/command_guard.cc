@@ -16,7 +16,7 @@ CommandGuard::CommandGuard(const LynxModel& model)
   last_.gripper_mm = gripper_max_mm_;
 }
 
-sim::JointCommand CommandGuard::Apply(const sim::JointCommand& c) {
+JointCommand CommandGuard::Apply(const JointCommand& c) {
   const bool finite = c.q_ref.allFinite() && c.qd_ref.allFinite() && std::isfinite(c.gripper_mm);
   const bool within = finite && (c.q_ref.array() >= lower_rad_.array()).all() &&
                       (c.q_ref.array() <= upper_rad_.array()).all() &&

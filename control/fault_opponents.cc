@@ -20,7 +20,7 @@ constexpr double kLegS = 2.0;
 
 HostilePolicy::HostilePolicy(Team team) : team_(team), model_(LynxModel::Al5d()) {}
 
-sim::JointCommand HostilePolicy::Step(const sim::Observation& o) {
+JointCommand HostilePolicy::Step(const Observation& o) {
   const Eigen::Vector3d target_B = X_WBase(team_).inverse() * Target_W(o);
   // Gripper pointing down (z_E along -z), in the vertical plane through the
   // base axis and the target: the pose the five joints can reach. A target
@@ -48,13 +48,13 @@ sim::JointCommand HostilePolicy::Step(const sim::Observation& o) {
                                  .cwiseMin(kMaxJointSpeedRadPerS * kControlPeriodS);
     q_ref_ += step;
   }
-  sim::JointCommand c;
+  JointCommand c;
   c.q_ref = q_ref_.cwiseMax(model_.lower_limits()).cwiseMin(model_.upper_limits());
   c.gripper_mm = model_.gripper.command_max_mm;  // open: the widest broom
   return c;
 }
 
-Eigen::Vector3d SweeperPolicy::Target_W(const sim::Observation& o) {
+Eigen::Vector3d SweeperPolicy::Target_W(const Observation& o) {
   // A chord through the axis, perpendicular to the line between the bases,
   // out to the table's rim and a little beyond: the fingers cross every
   // radius the blocks ride at.
@@ -68,7 +68,7 @@ Eigen::Vector3d SweeperPolicy::Target_W(const sim::Observation& o) {
   return leg == 0 ? target : Eigen::Vector3d(-end.x(), -end.y(), kSweepZM);
 }
 
-Eigen::Vector3d RammerPolicy::Target_W(const sim::Observation& o) {
+Eigen::Vector3d RammerPolicy::Target_W(const Observation& o) {
   const Team other = team() == Team::kRed ? Team::kBlue : Team::kRed;
   const Eigen::Vector3d their_W =
       X_WBase(other) * EndEffectorPose(model(), o.opponent.q).translation();

@@ -15,7 +15,7 @@ OpponentView::OpponentView(const LynxModel& model, Team own_team, const Opponent
   X_B_opponent_base_ = X_W_own_base_.inverse() * X_WBase(opponent_);
 }
 
-void OpponentView::Update(const sim::Observation& o, const BlockMemory& memory) {
+void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
   const JointVector& q = o.opponent.q;
   if (!q.allFinite()) return;
   if (!started_) {

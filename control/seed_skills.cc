@@ -35,7 +35,7 @@ void Interpolate(ArmMotion& arm, double t, const JointVector& q_measured, const 
   arm.Follow(p);
 }
 
-bool Reached(const sim::Observation& o, const JointVector& q, double tolerance) {
+bool Reached(const Observation& o, const JointVector& q, double tolerance) {
   return (o.own.q - q).norm() < tolerance;
 }
 

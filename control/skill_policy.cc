@@ -29,7 +29,7 @@ std::optional<Eigen::Vector3d> SkillPolicy::planned_grasp_W() const {
   return X_WBase(team_) * *p_B;
 }
 
-sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
+JointCommand SkillPolicy::Step(const Observation& o) {
   const auto step_start = std::chrono::steady_clock::now();
   if (!started_) {
     // The course starts every arm at rest under the set-point q = 0.
@@ -103,7 +103,7 @@ sim::JointCommand SkillPolicy::Step(const sim::Observation& o) {
     skill_.reset();
   }
   last_tick_stalled_ = !skill_ && !YieldingToOpponent();
-  sim::JointCommand c = arm_.Command(o);
+  JointCommand c = arm_.Command(o);
   if (!c.q_ref.allFinite() || !std::isfinite(c.gripper_mm)) {
     ++stats_.safe_holds;
     c.q_ref = o.own.q;

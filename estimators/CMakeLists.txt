@@ -7,6 +7,7 @@ lynxstack_add_module(NAME estimators
   SOURCES
     turntable_model.cc
     sample_stats.cc
+    turntable_fit_options.cc
     on_table.cc
     turntable_fit.cc
     synthetic_log.cc

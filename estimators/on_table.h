@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "lynxstack/estimators/turntable_fit.h"
+#include "lynxstack/estimators/turntable_fit_options.h"
 
 namespace lynxstack::estimators::internal {
 

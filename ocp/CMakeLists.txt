@@ -11,9 +11,11 @@ lynxstack_add_module(NAME ocp
     planning.cc
     trajectory_nlp.cc
     ipopt_runner.cc
+    interception_problem.cc
     interception_nlp.cc
     interception.cc
     finger_clearance.cc
+    point_to_point_problem.cc
     point_to_point_nlp.cc
     point_to_point.cc
     slsqp_interception.cc

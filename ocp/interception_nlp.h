@@ -10,7 +10,7 @@
 
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/ocp/block_motion.h"
-#include "lynxstack/ocp/interception.h"
+#include "lynxstack/ocp/interception_problem.h"
 #include "trajectory_nlp.h"
 
 namespace lynxstack::ocp::internal {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lynxstack/core/lynx_model.h"
-#include "lynxstack/ocp/point_to_point.h"
+#include "lynxstack/ocp/point_to_point_problem.h"
 #include "trajectory_nlp.h"
 
 namespace lynxstack::ocp::internal {

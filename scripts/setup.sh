@@ -61,7 +61,7 @@ packages=(
   chromium python3-pil        # the replay page's test in a real browser, and its screenshots
   python3-matplotlib python3-pandas jupyter-nbconvert python3-ipykernel  # the notebooks
   python3-numpy python3-pytest  # team scripts (the stand-ins need numpy) and their tests
-  python3-dev pybind11-dev    # the lynxstack Python module (src/python)
+  python3-dev pybind11-dev    # the lynxstack Python module (python)
 )
 
 missing=()

@@ -14,7 +14,6 @@ lynxstack_add_module(NAME sim
     box_cylinder_collision.cc
     course_sim.cc
     recorders.cc
-    course_setpoints.cc
     arm_controller.cc
   PUBLIC lynxstack::core
   PRIVATE PkgConfig::BULLET_F64 nlohmann_json::nlohmann_json

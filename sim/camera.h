@@ -9,9 +9,9 @@
 #include <deque>
 #include <vector>
 
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/random_stream.h"
-#include "lynxstack/sim/arm_io.h"
 #include "lynxstack/sim/sim_config.h"
 
 namespace lynxstack::sim::internal {

@@ -12,8 +12,8 @@
 #include "camera.h"
 #include "lynx_multibody.h"
 #include "lynxstack/core/block_randomizer.h"
+#include "lynxstack/core/course_setpoints.h"
 #include "lynxstack/core/geometry.h"
-#include "lynxstack/sim/course_setpoints.h"
 
 namespace lynxstack::sim {
 

@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/lynx_model.h"
-#include "lynxstack/sim/arm_io.h"
 #include "lynxstack/sim/joint_controller.h"
 
 namespace lynxstack::sim::internal {

@@ -12,6 +12,7 @@ add_executable(core_tests
   core/state_file_test.cc
   core/field_check_test.cc
   core/demand_test.cc
+  core/course_setpoints_test.cc
 )
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(core_tests PRIVATE lynxstack::core GTest::gtest_main lynxstack_warnings)
@@ -21,9 +22,10 @@ add_subdirectory(sim)
 add_subdirectory(estimators)
 add_subdirectory(ocp)
 add_subdirectory(control)
+add_subdirectory(team)
+add_subdirectory(match)
 add_subdirectory(integration)
 add_subdirectory(trials)
-add_subdirectory(team)
 add_subdirectory(app)
 add_subdirectory(viewer)
 add_subdirectory(install_consumer)

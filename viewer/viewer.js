@@ -1,6 +1,6 @@
 // The replay page's player: the scene (three.js), the timeline and the
 // overlays, from the data `lynxstack replay --html` packs into the page
-// (src/app/replay_html.cc says how). World frame: z up, metres.
+// (app/replay_html.cc says how). World frame: z up, metres.
 (function () {
   'use strict';
   const D = JSON.parse(document.getElementById('lynx-data').textContent);

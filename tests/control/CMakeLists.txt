@@ -7,7 +7,6 @@ add_executable(control_tests
   match_plan_test.cc
   nudge_test.cc
   opponent_test.cc
-  options_test.cc
   parking_test.cc
   rebuild_test.cc
   skill_policy_test.cc
@@ -15,5 +14,7 @@ add_executable(control_tests
   tower_test.cc
 )
 target_include_directories(control_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(control_tests PRIVATE lynxstack::control GTest::gtest_main lynxstack_warnings)
+# The skills and policies are tested in closed loop, on the simulator
+# (skill_harness.h), so the tests link the match module that brings both.
+target_link_libraries(control_tests PRIVATE lynxstack::match GTest::gtest_main lynxstack_warnings)
 gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -55,7 +55,7 @@ int StaticsMisplaced(std::uint64_t seed, double told_sigma_m, std::mt19937_64& r
   ArmHistory history;
   int misplaced = 0;
   for (int k = 0; k < 300; ++k) {
-    sim::Observation o;
+    Observation o;
     o.t_s = k * kFramePeriodS;
     for (const BlockState& b : RandomizeBlocks(seed)) {
       if (b.name.find("dynamic") != std::string::npos) continue;
@@ -109,7 +109,7 @@ Carry CarryThenDrop(double told_sigma_m, std::mt19937_64& rng) {
   X_EC.translation() = Eigen::Vector3d(0.004, 0.0, 0.0045);
   Carry c;
   for (int k = 0; k < 200; ++k) {
-    sim::Observation o;
+    Observation o;
     o.t_s = k * kFramePeriodS;
     o.own.q = q;
     Eigen::Isometry3d X_WB = X_WE * X_EC;
@@ -174,7 +174,7 @@ TEST(BlockMemory, ARestingCentreIsTheMeanOnceItHasEnoughSamples) {
     told.set_position_sigma_m(kToldSigmaM);
     ArmHistory history;
     for (int k = 0; k < 20; ++k) {
-      sim::Observation o;
+      Observation o;
       o.t_s = k * kFramePeriodS;
       Eigen::Isometry3d X_WB = X_WB_true;
       X_WB.translation() += Noise(rng, kTrueSigmaM);

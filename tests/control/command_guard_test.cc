@@ -16,9 +16,9 @@ const LynxModel& Model() {
   return model;
 }
 
-sim::JointCommand RandomWithinLimits(RandomStream& rng) {
+JointCommand RandomWithinLimits(RandomStream& rng) {
   const LynxModel& m = Model();
-  sim::JointCommand c;
+  JointCommand c;
   for (int i = 0; i < kNumArmJoints; ++i) {
     c.q_ref[i] = rng.Uniform(m.limits[i].lower_rad, m.limits[i].upper_rad);
     const double v = m.limits[i].velocity_rad_per_s;
@@ -28,7 +28,7 @@ sim::JointCommand RandomWithinLimits(RandomStream& rng) {
   return c;
 }
 
-bool IsHoldOf(const sim::JointCommand& h, const sim::JointCommand& last) {
+bool IsHoldOf(const JointCommand& h, const JointCommand& last) {
   return h.q_ref == last.q_ref && h.qd_ref.isZero(0.0) && h.gripper_mm == last.gripper_mm;
 }
 
@@ -36,17 +36,17 @@ TEST(CommandGuard, PassesEveryCommandWithinLimitsUnchanged) {
   RandomStream rng(1);
   CommandGuard guard(Model());
   for (int k = 0; k < 5000; ++k) {
-    const sim::JointCommand c = RandomWithinLimits(rng);
-    const sim::JointCommand out = guard.Apply(c);
+    const JointCommand c = RandomWithinLimits(rng);
+    const JointCommand out = guard.Apply(c);
     ASSERT_TRUE(out.q_ref == c.q_ref && out.qd_ref == c.qd_ref && out.gripper_mm == c.gripper_mm);
   }
   EXPECT_EQ(guard.statistics().held(), 0);
   // The limits themselves are within.
-  sim::JointCommand edge;
+  JointCommand edge;
   edge.q_ref = Model().upper_limits();
   edge.qd_ref = -Model().velocity_limits();
   edge.gripper_mm = Model().gripper.command_min_mm;
-  const sim::JointCommand out = guard.Apply(edge);
+  const JointCommand out = guard.Apply(edge);
   EXPECT_TRUE(out.q_ref == edge.q_ref && out.gripper_mm == edge.gripper_mm);
   EXPECT_EQ(guard.statistics().held(), 0);
 }
@@ -61,9 +61,9 @@ TEST(CommandGuard, ReplacesEveryBadEntryByAHoldAndCountsIt) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   int non_finite = 0, out_of_limit = 0;
-  sim::JointCommand last = guard.Apply(RandomWithinLimits(rng));
+  JointCommand last = guard.Apply(RandomWithinLimits(rng));
   for (int k = 0; k < 4000; ++k) {
-    sim::JointCommand c = RandomWithinLimits(rng);
+    JointCommand c = RandomWithinLimits(rng);
     const int entry = int(rng.UniformIndex(11));
     const int kind = int(rng.UniformIndex(4));  // NaN, +-inf, below, above
     double* x = entry < 5 ? &c.q_ref[entry] : entry < 10 ? &c.qd_ref[entry - 5] : &c.gripper_mm;
@@ -81,7 +81,7 @@ TEST(CommandGuard, ReplacesEveryBadEntryByAHoldAndCountsIt) {
          : kind == 2 ? lo - step
                      : hi + step;
     ++(kind < 2 ? non_finite : out_of_limit);
-    const sim::JointCommand out = guard.Apply(c);
+    const JointCommand out = guard.Apply(c);
     ASSERT_TRUE(IsHoldOf(out, last)) << "entry " << entry << " kind " << kind;
     // A good command in between is what later holds hold.
     if (rng.Uniform01() < 0.3) last = guard.Apply(RandomWithinLimits(rng));
@@ -92,9 +92,9 @@ TEST(CommandGuard, ReplacesEveryBadEntryByAHoldAndCountsIt) {
 
 TEST(CommandGuard, BeforeAnyGoodCommandItHoldsTheCourseStart) {
   CommandGuard guard(Model());
-  sim::JointCommand bad;
+  JointCommand bad;
   bad.q_ref[1] = std::numeric_limits<double>::quiet_NaN();
-  const sim::JointCommand out = guard.Apply(bad);
+  const JointCommand out = guard.Apply(bad);
   EXPECT_TRUE(out.q_ref.isZero(0.0));
   EXPECT_TRUE(out.qd_ref.isZero(0.0));
   EXPECT_EQ(out.gripper_mm, Model().gripper.command_max_mm);
@@ -109,7 +109,7 @@ TEST(CommandGuard, InTheSimulatorGarbageCommandsHoldTheArmStill) {
   config.seed = 3;
   sim::CourseSim world(config);
   CommandGuard guard(Model());
-  sim::JointCommand target;
+  JointCommand target;
   target.q_ref << 0.4, 0.3, -0.3, 0.6, 0.2;
   target.gripper_mm = 10.0;
   for (int k = 0; k < 150; ++k) {
@@ -121,7 +121,7 @@ TEST(CommandGuard, InTheSimulatorGarbageCommandsHoldTheArmStill) {
   ASSERT_LT((q_before - target.q_ref).cwiseAbs().maxCoeff(), 0.05);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < 100; ++k) {
-    sim::JointCommand garbage = target;
+    JointCommand garbage = target;
     switch (k % 4) {
       case 0:
         garbage.q_ref[k % 5] = nan;
@@ -136,13 +136,13 @@ TEST(CommandGuard, InTheSimulatorGarbageCommandsHoldTheArmStill) {
         garbage.qd_ref[k % 5] = 1e6;
         break;
     }
-    const sim::JointCommand applied = guard.Apply(garbage);
+    const JointCommand applied = guard.Apply(garbage);
     ASSERT_TRUE(world.SetCommand(Team::kRed, applied));
     world.Step();
   }
   EXPECT_EQ(guard.statistics().non_finite, 50);
   EXPECT_EQ(guard.statistics().out_of_limit, 50);
-  const sim::ArmState after = world.TrueArmState(Team::kRed);
+  const ArmState after = world.TrueArmState(Team::kRed);
   ASSERT_TRUE(after.q.allFinite() && after.qd.allFinite());
   EXPECT_LT((after.q - q_before).cwiseAbs().maxCoeff(), 0.02);
   EXPECT_NEAR(after.gripper_mm, 10.0, 1.0);

@@ -251,7 +251,7 @@ ClusterRun PlayCluster(bool nudge) {
   options.nudge_clusters = nudge;
   OptimalPolicy policy(Team::kRed, options);
   while (world.time_s() < 40.0) {
-    const sim::Observation o = world.Observe(Team::kRed);
+    const Observation o = world.Observe(Team::kRed);
     world.Observe(Team::kBlue);
     world.SetCommand(Team::kRed, policy.Step(o));
     world.Step();

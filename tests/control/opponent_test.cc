@@ -25,7 +25,7 @@ TEST(OpponentView, HoldsTheBlocksWithin40MmOfItsGripper) {
     const Team own = i % 2 == 0 ? Team::kRed : Team::kBlue;
     const Team other = own == Team::kRed ? Team::kBlue : Team::kRed;
     OpponentView view(model, own);
-    sim::Observation o;
+    Observation o;
     o.team = own;
     for (int j = 0; j < kNumArmJoints; ++j) {
       const double lo = model.lower_limits()[j], hi = model.upper_limits()[j];

@@ -60,7 +60,7 @@ TEST(ChooseParking, KeepsOutOfTheStaticsSidePickSweepsOver300Layouts) {
       BlockMemory memory(team);
       ArmHistory history;
       for (int k = 0; k < 5; ++k) {
-        sim::Observation o;
+        Observation o;
         o.t_s = 0.02 * k;
         o.team = team;
         for (const BlockState& b : spawn) {

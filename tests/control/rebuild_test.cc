@@ -42,7 +42,7 @@ RebuildRun RebuildFrom(const std::vector<Eigen::Vector2d>& offsets, bool rebuild
   RebuildRun run;
   run.score_at_start = world.Score().red.score;
   while (world.time_s() < 30.0) {
-    const sim::Observation o = world.Observe(Team::kRed);
+    const Observation o = world.Observe(Team::kRed);
     world.Observe(Team::kBlue);
     world.SetCommand(Team::kRed, policy.Step(o));
     world.Step();

@@ -38,10 +38,10 @@ Tracking Track(const ServoOptions& options) {
   const double t_move_end = path.t_end_s();
   Tracking out;
   while (world.time_s() < t_move_end + 1.0) {
-    const sim::Observation o = world.Observe(Team::kRed);
+    const Observation o = world.Observe(Team::kRed);
     JointVector q, qd, qdd;
     path.Sample(o.t_s + 0.01, &q, &qd, &qdd);
-    sim::JointCommand c;
+    JointCommand c;
     c.q_ref = servo.SetPoint(q, qd, qdd, o.own.q, 0.02);
     world.SetCommand(Team::kRed, c);
     world.Step();

@@ -60,7 +60,7 @@ class HarnessPolicy final : public SkillPolicy {
 // policy is done or `timeout_s` of match time has passed.
 inline void RunSkills(sim::CourseSim& world, HarnessPolicy& policy, double timeout_s) {
   while (!policy.done() && !world.match_over() && world.time_s() < timeout_s) {
-    const sim::Observation o = world.Observe(Team::kRed);
+    const Observation o = world.Observe(Team::kRed);
     world.Observe(Team::kBlue);
     world.SetCommand(Team::kRed, policy.Step(o));
     world.Step();

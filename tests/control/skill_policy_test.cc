@@ -63,7 +63,7 @@ class ScriptedPolicy : public SkillPolicy {
 // 50 Hz for duration_s; returns red's statistics.
 PolicyStatistics Play(ScriptedPolicy& policy, double duration_s) {
   for (int k = 0; k * 0.02 < duration_s - 1e-9; ++k) {
-    sim::Observation o;
+    Observation o;
     o.t_s = 0.02 * k;
     policy.Step(o);
   }

@@ -202,7 +202,7 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
     config.initial_blocks = {
         {"cube_dynamic1", Pose(0.05 * std::cos(phase), 0.05 * std::sin(phase), 0.06, 0, 0, 0.2)}};
     sim::CourseSim world(config);
-    sim::JointCommand blue;
+    JointCommand blue;
     blue.q_ref = world.TrueArmState(Team::kBlue).q;
     Eigen::Vector3d blue_target_W(0, 0, 0.0);
     if (blue_over_the_table) {
@@ -233,7 +233,7 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
         1, /*use_tracker=*/true);
     double nearest_to_axis_m = 1.0;
     while (!policy.done() && world.time_s() < 10.0) {
-      const sim::Observation o = world.Observe(Team::kRed);
+      const Observation o = world.Observe(Team::kRed);
       world.Observe(Team::kBlue);
       world.SetCommand(Team::kRed, policy.Step(o));
       world.SetCommand(Team::kBlue, blue);
@@ -450,7 +450,7 @@ TEST(SkillPolicy, CountsATowerThatFalls) {
         1, /*use_tracker=*/false);
     RunSkills(world, policy, 4.0);
     for (int k = 0; k < 100; ++k) {  // 2 s: a fall is counted once it has lasted 0.5 s
-      const sim::Observation o = world.Observe(Team::kRed);
+      const Observation o = world.Observe(Team::kRed);
       world.SetCommand(Team::kRed, policy.Step(o));
       world.Step();
     }

@@ -181,7 +181,7 @@ TEST(TowerSites, ACornersTowerIsNotTheCentresTower) {
   BlockMemory memory(Team::kRed);
   ArmHistory history;
   for (int k = 0; k < 30; ++k) {
-    const sim::Observation o = world.Observe(Team::kRed);
+    const Observation o = world.Observe(Team::kRed);
     history.Add(o.t_s, o.own.q);
     memory.Update(o, LynxModel::Al5d(), history, false);
     world.Step();
@@ -346,7 +346,7 @@ SecondTowerRun PlaceOneStatic(sim::SimConfig config, OptimalPolicyOptions option
   // Until the first static is placed (and a little after).
   double placed_at_s = -1.0;
   while (world.time_s() < 15.0 && (placed_at_s < 0.0 || world.time_s() < placed_at_s + 0.5)) {
-    const sim::Observation o = world.Observe(Team::kRed);
+    const Observation o = world.Observe(Team::kRed);
     world.Observe(Team::kBlue);
     world.SetCommand(Team::kRed, policy.Step(o));
     world.Step();

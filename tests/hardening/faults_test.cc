@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "lynxstack/control/match.h"
+#include "lynxstack/match/match.h"
 #include "lynxstack/sim/course_sim.h"
 #include "lynxstack/trials/trial_settings.h"
 
@@ -65,22 +65,21 @@ TEST(Knock, NeverByDefault) {
   for (const sim::SimEvent& e : world.events()) EXPECT_NE(e.kind, sim::SimEventKind::kKnock);
 }
 
-control::MatchResult Play(control::PolicyKind red, control::PolicyKind blue, double duration_s) {
-  control::MatchOptions o;
+match::MatchResult Play(control::PolicyKind red, control::PolicyKind blue, double duration_s) {
+  match::MatchOptions o;
   o.seed = 6;
   o.duration_s = duration_s;
   o.sensing = sim::SensingConfig::Exact();
   o.red = red;
   o.blue = blue;
-  return control::PlayMatch(o);
+  return match::PlayMatch(o);
 }
 
 // Against an arm that does nothing, the sweeper alone clears blocks off the
 // turntable (they all stay on it for 30 s without it).
 TEST(FaultOpponents, TheSweeperScattersTheTurntable) {
-  const control::MatchResult calm =
-      Play(control::PolicyKind::kNone, control::PolicyKind::kNone, 30);
-  const control::MatchResult swept =
+  const match::MatchResult calm = Play(control::PolicyKind::kNone, control::PolicyKind::kNone, 30);
+  const match::MatchResult swept =
       Play(control::PolicyKind::kNone, control::PolicyKind::kSweeper, 30);
   const int calm_on = CountOnTurntable(calm.final_blocks);
   const int swept_on = CountOnTurntable(swept.final_blocks);
@@ -93,7 +92,7 @@ TEST(FaultOpponents, TheSweeperScattersTheTurntable) {
 // The rammer hits the optimal policy's arm; the optimal policy backs off and
 // keeps playing (it still scores), and never has a command refused.
 TEST(FaultOpponents, TheRammerKeepsColliding) {
-  const control::MatchResult r =
+  const match::MatchResult r =
       Play(control::PolicyKind::kOptimal, control::PolicyKind::kRammer, 30);
   int contacts = 0;
   for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;

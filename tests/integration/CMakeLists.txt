@@ -1,6 +1,5 @@
-# Tests across modules: the simulator's sensing into the estimator; full
-# matches of the policies.
-add_executable(integration_tests sim_tracker_test.cc match_test.cc match_session_test.cc)
+# Tests across modules: the simulator's sensing into the estimator.
+add_executable(integration_tests sim_tracker_test.cc)
 target_link_libraries(integration_tests PRIVATE lynxstack::sim lynxstack::estimators
-  lynxstack::control GTest::gtest_main lynxstack_warnings)
+  GTest::gtest_main lynxstack_warnings)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -20,7 +20,7 @@ TEST(SimToTracker, TracksTheSimulatedTurntableFromCameraObservations) {
   double worst_after_warmup = 0.0;
   for (int tick = 0; tick < 250; ++tick) {  // 5 s
     world.Step();
-    const sim::Observation o = world.Observe(Team::kRed);
+    const Observation o = world.Observe(Team::kRed);
     const estimators::TrackerStatus s = tracker.Update(o.blocks);
     ++updates;
     if (s != estimators::TrackerStatus::kOk) continue;

@@ -6,7 +6,7 @@ if(NOT TARGET lynxstack_python)
 endif()
 set(_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "LYNXSTACK_BIN=$<TARGET_FILE:lynxstack>")
 if(LYNXSTACK_ASAN_RUNTIME)
-  # The instrumented module in an uninstrumented python3 (src/python): ASan's
+  # The instrumented module in an uninstrumented python3 (python): ASan's
   # runtime and libstdc++ first, Python's allocations through malloc where
   # ASan sees them.
   # Leak checks off: the interpreter keeps its objects at exit by design.

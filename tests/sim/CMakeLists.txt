@@ -10,7 +10,6 @@ add_executable(sim_tests
   bullet_world_test.cc
   box_cylinder_collision_test.cc
   course_sim_test.cc
-  course_setpoints_test.cc
   physical_validation_test.cc
   options_test.cc
 )

@@ -13,8 +13,8 @@
 #include "lynxstack/control/clearance.h"
 #include "lynxstack/control/joint_path.h"
 #include "lynxstack/control/servo.h"
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/lynx_model.h"
-#include "lynxstack/sim/arm_io.h"
 
 namespace lynxstack::control {
 
@@ -76,7 +76,7 @@ class ArmMotion {
 
   // The command for the control period starting at o.t_s: the servo's
   // set-point for the reference in the middle of the period.
-  sim::JointCommand Command(const sim::Observation& o);
+  JointCommand Command(const Observation& o);
 
   const LynxModel& model() const { return model_; }
   const JointServo& servo() const { return servo_; }

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "lynxstack/control/arm_history.h"
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/lynx_model.h"
-#include "lynxstack/sim/arm_io.h"
 
 namespace lynxstack::control {
 
@@ -99,7 +99,7 @@ class BlockMemory {
   // far. `history` has the own arm's measured configurations (the gripper's
   // pose at each sample's capture time); gripper_closed says whether the
   // gripper is commanded closed.
-  void Update(const sim::Observation& o, const LynxModel& model, const ArmHistory& history,
+  void Update(const Observation& o, const LynxModel& model, const ArmHistory& history,
               bool gripper_closed);
 
   const std::vector<RememberedBlock>& blocks() const { return blocks_; }

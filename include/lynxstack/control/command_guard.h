@@ -13,8 +13,8 @@
 // under gravity down, tick after tick.) A policy that keeps sending bad
 // commands keeps its arm still.
 
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/lynx_model.h"
-#include "lynxstack/sim/arm_io.h"
 
 namespace lynxstack::control {
 
@@ -31,14 +31,14 @@ class CommandGuard {
 
   // The command to apply: `c` itself when it is finite and within limits,
   // else the safe hold.
-  sim::JointCommand Apply(const sim::JointCommand& c);
+  JointCommand Apply(const JointCommand& c);
 
   const GuardStatistics& statistics() const { return stats_; }
 
  private:
   JointVector lower_rad_, upper_rad_, velocity_rad_per_s_;
   double gripper_min_mm_, gripper_max_mm_;
-  sim::JointCommand last_;  // the last command applied, at rest
+  JointCommand last_;  // the last command applied, at rest
   GuardStatistics stats_;
 };
 

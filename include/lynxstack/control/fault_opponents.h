@@ -25,12 +25,12 @@ class HostilePolicy : public Policy {
   static constexpr double kMaxJointSpeedRadPerS = 1.5;
 
   explicit HostilePolicy(Team team);
-  sim::JointCommand Step(const sim::Observation& o) final;
+  JointCommand Step(const Observation& o) final;
   const PolicyStatistics& statistics() const final { return stats_; }
 
  protected:
   // Where the gripper should go now (world frame), gripper pointing down.
-  virtual Eigen::Vector3d Target_W(const sim::Observation& o) = 0;
+  virtual Eigen::Vector3d Target_W(const Observation& o) = 0;
   const LynxModel& model() const { return model_; }
   Team team() const { return team_; }
 
@@ -47,7 +47,7 @@ class SweeperPolicy final : public HostilePolicy {
   PolicyKind kind() const override { return PolicyKind::kSweeper; }
 
  protected:
-  Eigen::Vector3d Target_W(const sim::Observation& o) override;
+  Eigen::Vector3d Target_W(const Observation& o) override;
 };
 
 class RammerPolicy final : public HostilePolicy {
@@ -56,7 +56,7 @@ class RammerPolicy final : public HostilePolicy {
   PolicyKind kind() const override { return PolicyKind::kRammer; }
 
  protected:
-  Eigen::Vector3d Target_W(const sim::Observation& o) override;
+  Eigen::Vector3d Target_W(const Observation& o) override;
 };
 
 }  // namespace lynxstack::control

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "lynxstack/control/block_memory.h"
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/lynx_model.h"
-#include "lynxstack/sim/arm_io.h"
 
 namespace lynxstack::control {
 
@@ -28,7 +28,7 @@ class OpponentView {
  public:
   OpponentView(const LynxModel& model, Team own_team, const OpponentOptions& options = {});
 
-  void Update(const sim::Observation& o, const BlockMemory& memory);
+  void Update(const Observation& o, const BlockMemory& memory);
 
   // Whether it plays: it has moved (a playing opponent moves within the
   // first ticks; one that never moves takes no blocks).

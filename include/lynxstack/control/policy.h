@@ -6,14 +6,12 @@
 // sees nothing else: the simulator's ground truth is not reachable from an
 // Observation.
 
-#include <memory>
 #include <optional>
 #include <string>
 
 #include "lynxstack/control/statistics.h"
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
-#include "lynxstack/sim/arm_io.h"
-#include "lynxstack/team/script_config.h"
 
 namespace lynxstack::control {
 
@@ -48,7 +46,7 @@ class Policy {
  public:
   virtual ~Policy() = default;
   virtual PolicyKind kind() const = 0;
-  virtual sim::JointCommand Step(const sim::Observation& o) = 0;
+  virtual JointCommand Step(const Observation& o) = 0;
   virtual const PolicyStatistics& statistics() const = 0;
   // nullopt if the policy estimates no rate (or has no estimate yet).
   virtual std::optional<RateBelief> turntable_rate() const { return std::nullopt; }
@@ -63,22 +61,5 @@ enum class BlockSet { kAll, kStaticOnly, kDynamicOnly };
 
 const char* ToString(BlockSet set);
 bool ParseBlockSet(const std::string& text, BlockSet* set);
-
-struct PolicyOptions {
-  BlockSet blocks = BlockSet::kAll;
-  // The optimal policy's tracker re-solves on every N-th update
-  // (TrackerOptions::solve_every; bench match --tracker-solve-every).
-  int tracker_solve_every = 3;  // TrackerOptions' default
-  team::ScriptConfig script;    // kScript's
-};
-
-// A policy as the command line and the trials' rows name it: a built-in's
-// name, or "script:PATH" (PATH made absolute, and checked to be a readable
-// file). False with a one-line reason otherwise.
-bool ParsePolicyName(const std::string& text, PolicyKind* kind, std::string* script_path,
-                     std::string* why);
-
-// Throws std::invalid_argument for kCommanded.
-std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptions& options = {});
 
 }  // namespace lynxstack::control

@@ -15,8 +15,8 @@
 #include "lynxstack/control/block_memory.h"
 #include "lynxstack/control/opponent.h"
 #include "lynxstack/control/statistics.h"
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/estimators/turntable_tracker.h"
-#include "lynxstack/sim/arm_io.h"
 
 namespace lynxstack::control {
 
@@ -26,7 +26,7 @@ const char* ToString(SkillStatus status);
 
 // What a skill sees and drives during one tick.
 struct SkillContext {
-  const sim::Observation& obs;
+  const Observation& obs;
   const BlockMemory& memory;
   const ArmHistory& history;
   const estimators::TurntableTracker& tracker;

@@ -21,7 +21,7 @@ namespace lynxstack::control {
 
 class SkillPolicy : public Policy {
  public:
-  sim::JointCommand Step(const sim::Observation& o) final;
+  JointCommand Step(const Observation& o) final;
   const PolicyStatistics& statistics() const final { return stats_; }
   // The tracker's rate and its standard deviation, once it has an estimate.
   std::optional<RateBelief> turntable_rate() const final;

@@ -13,43 +13,14 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <map>
 #include <string>
 #include <vector>
 
-#include "lynxstack/sim/course_setpoints.h"
+#include "lynxstack/core/course_setpoints.h"
+#include "lynxstack/core/course_state.h"
 #include "lynxstack/sim/course_sim.h"
 
 namespace lynxstack::sim {
-
-struct CourseObjectState {
-  std::vector<std::string> names;
-  std::vector<Eigen::Matrix4d> poses_mm;  // world frame, translation in mm
-  // Finite differences of successive sensed poses (linear m/s, angular
-  // rad/s about world axes); zero until a block has been seen twice.
-  std::vector<Eigen::Matrix<double, 6, 1>> twists;
-};
-
-// What get_object_state() returns, kept from a team's sensing: Update() with
-// the samples each observation delivers; State() the latest of every block
-// seen so far.
-class CourseObjects {
- public:
-  void Update(const std::vector<BlockSample>& samples);
-  CourseObjectState State() const;
-
- private:
-  struct Seen {
-    BlockSample latest;
-    BlockSample previous;
-    bool has_previous = false;
-  };
-  std::map<std::string, Seen> seen_;
-};
-
-// The course's arm state in its units, rounded to 3 decimals as it was:
-// (positions, velocities), the gripper in mm and mm/s.
-std::pair<CourseVector, CourseVector> CourseRounded(const ArmState& s);
 
 class ArmController {
  public:

@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/referee.h"
-#include "lynxstack/sim/arm_io.h"
 #include "lynxstack/sim/sim_config.h"
 
 namespace lynxstack::sim {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
 
 namespace lynxstack::sim {
@@ -154,7 +155,7 @@ struct SimConfig {
   // The blocks are dropped from their spawn poses and left to settle this
   // long, arms at rest, before the match clock starts.
   double settle_time_s = 1.0;
-  double control_period_s = 0.02;  // the course's 50 Hz control loop
+  double control_period_s = kControlPeriodS;  // the course's 50 Hz control loop
   double match_duration_s = 60.0;
 
   bool IsValid(std::string* why) const;

@@ -1,7 +1,7 @@
 #pragma once
 
 // One request from a team script to lynxstack, as it comes over the channel:
-// a line of JSON, {"op": NAME, ...}. The stand-ins in src/team/python send
+// a line of JSON, {"op": NAME, ...}. The stand-ins in team/python send
 // them; docs/TEAM_SCRIPTS.md lists every one with its reply. Parsing checks
 // everything a request carries, so what leaves the parser is well formed
 // (a 6-vector has six entries; a null entry, the stand-ins' encoding of a

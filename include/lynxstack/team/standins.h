@@ -2,7 +2,7 @@
 
 // The Python side of a team script's match: lynxstack's stand-ins for the
 // course's `arm_controller` and for `rospy`, the channel module they share
-// and the launcher that runs the script (src/team/python), compiled into
+// and the launcher that runs the script (team/python), compiled into
 // lynxstack so that an installed binary needs no files. Each script gets a
 // private copy in a fresh directory only the user can open.
 

@@ -25,6 +25,7 @@
 
 #include "lynxstack/control/policy.h"
 #include "lynxstack/sim/sim_config.h"
+#include "lynxstack/team/script_config.h"
 
 namespace lynxstack::trials {
 

@@ -1,0 +1,173 @@
+// lynxstack match: play one simulated match between two policies and print
+// the referee's scoreboard and each team's statistics.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "json_output.h"
+#include "lynxstack/match/match.h"
+#include "lynxstack/trials/trial_settings.h"
+#include "match_json.h"
+#include "score_report.h"
+#include "script_flags.h"
+
+namespace lynxstack::app {
+namespace {
+
+void PrintTeam(const char* label, const match::TeamResult& team, std::ostream& out) {
+  const control::PolicyStatistics& s = team.stats;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s (%s): picks %d/%d, interceptions %d/%d (fingers closed on %d), places %d/%d, "
+                "drops %d, towers "
+                "toppled %d, towers begun beside the first %d, regrasps %d, picks from the goal "
+                "%d, nudges %d/%d, collisions %d, failed "
+                "skills %d, safe holds %d, commands held by the guard %d\n"
+                "    planner: %zu solves (%d failed), median %.1f ms, p90 %.1f ms, max %.1f ms; "
+                "estimator: %d updates, median %.2f ms\n",
+                label, control::ToString(team.policy), s.picks_succeeded, s.picks_attempted,
+                s.interceptions_succeeded, s.interceptions_attempted, s.interceptions_closed,
+                s.places_succeeded, s.places_attempted, s.drops, s.towers_toppled, s.towers_started,
+                s.regrasps, s.goal_picks, s.nudges_succeeded, s.nudges_attempted, s.collisions,
+                s.skill_failures, s.safe_holds, team.guard.held(), s.planner_solve_ms.size(),
+                s.planner_failures, Quantile(s.planner_solve_ms, 0.5),
+                Quantile(s.planner_solve_ms, 0.9), Quantile(s.planner_solve_ms, 1.0),
+                s.estimator_updates, Quantile(s.estimator_update_ms, 0.5));
+  out << line;
+  if (team.script) {
+    const team::ScriptReport& r = *team.script;
+    out << "    script " << (r.path.empty() ? "(external)" : r.path) << ": " << r.exit << ", "
+        << r.commands << " commands";
+    if (r.malformed > 0) out << ", " << r.malformed << " malformed requests";
+    if (r.ended_s) out << ", ended by itself at " << *r.ended_s << " s";
+    if (!r.error.empty()) out << "; raised " << r.error;
+    if (!r.failure.empty()) out << "; " << r.failure;
+    out << "; log " << r.log_path << "\n";
+  }
+}
+
+}  // namespace
+
+void RegisterMatchCommand(CLI::App& app, Action& action) {
+  CLI::App* cmd =
+      app.add_subcommand("match",
+                         "Play one simulated 60 s match between two policies; print the referee's "
+                         "scoreboard and each team's statistics");
+  struct Flags {
+    std::string red = "optimal";
+    std::string blue = "seed";
+    std::uint64_t seed = 1;
+    double duration_s = 60.0;
+    std::string sensing = "camera";
+    std::string replay;
+    std::string fault = "none";
+    bool json = false;
+    bool verbose = false;
+    ScriptFlags script;
+  };
+  auto flags = std::make_shared<Flags>();
+  cmd->add_option("--red", flags->red,
+                  "red's policy: optimal, seed, none, sweeper, rammer, script:PATH (a team's "
+                  "Python script, docs/TEAM_SCRIPTS.md) or external (a script you start by hand)")
+      ->capture_default_str();
+  cmd->add_option("--blue", flags->blue, "blue's policy, as --red")->capture_default_str();
+  AddScriptFlags(cmd, &flags->script, "realtime");
+  cmd->add_option("--seed", flags->seed, "world seed (blocks and sensing)")->capture_default_str();
+  cmd->add_option("--duration", flags->duration_s, "match length (s of simulated time)")
+      ->check(CLI::Range(0.02, 3600.0))
+      ->capture_default_str();
+  cmd->add_option("--sensing", flags->sensing,
+                  "exact: the course's exact poses at 50 Hz; camera: 30 Hz, 50 ms latency, "
+                  "1 mm and 1 degree noise, 2 % dropouts")
+      ->check(CLI::IsMember({"exact", "camera"}))
+      ->capture_default_str();
+  cmd->add_option("--replay", flags->replay, "write a replay (JSON Lines, docs/REPLAY_FORMAT.md)");
+  cmd->add_option("--fault", flags->fault,
+                  "a fault to play through, as lynxstack trials --fault (docs/HARDENING.md): none, "
+                  "dropouts, latency, noise, rate-step, knock; sweeper and rammer are blue")
+      ->capture_default_str();
+  cmd->add_flag("--json", flags->json, "print the result as JSON");
+  cmd->add_flag("--verbose", flags->verbose,
+                "also list every skill each policy ran, and copy a script's output to stderr "
+                "as it comes");
+  cmd->callback([&action, flags, cmd] {
+    match::MatchOptions options;
+    options.seed = flags->seed;
+    options.duration_s = flags->duration_s;
+    options.sensing =
+        flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
+    options.replay_path = flags->replay;
+    options.clock = ClockOf(flags->script);
+    ParseTeamPolicy("match: --red", flags->red, Team::kRed,
+                    ScriptLogBase(flags->replay, flags->red), flags->script, &options.red,
+                    &options.red_options);
+    ParseTeamPolicy("match: --blue", flags->blue, Team::kBlue,
+                    ScriptLogBase(flags->replay, flags->blue), flags->script, &options.blue,
+                    &options.blue_options);
+    options.red_options.script.echo = options.blue_options.script.echo = flags->verbose;
+    trials::Fault fault;
+    if (!trials::ParseFault(flags->fault, &fault)) {
+      throw BadInput(
+          "match: --fault: not none, dropouts, latency, noise, rate-step, knock, "
+          "sweeper or rammer: '" +
+          flags->fault + "'");
+    }
+    if (fault == trials::Fault::kSweeper || fault == trials::Fault::kRammer) {
+      if (cmd->count("--blue") > 0) {
+        throw BadInput("match: --fault " + flags->fault + " is blue's policy; drop --blue");
+      }
+      options.blue = fault == trials::Fault::kSweeper ? control::PolicyKind::kSweeper
+                                                      : control::PolicyKind::kRammer;
+      flags->blue = control::ToString(options.blue);
+    }
+    trials::ApplyFault(fault, trials::kRateStepInMatchS, &options.sensing, &options.turntable,
+                       &options.knock);
+    std::string why;
+    if (!options.IsValid(&why)) throw BadInput("match: " + why);
+    action = [flags, options] {
+      const match::MatchResult r = match::PlayMatch(options);
+      if (flags->json) {
+        std::cout << MatchResultToJson(r, {flags->seed, flags->duration_s, options.sensing.name,
+                                           flags->fault, options.clock})
+                         .dump(2)
+                  << "\n";
+      } else {
+        char line[200];
+        std::snprintf(
+            line, sizeof line,
+            "seed %llu: red %s against blue %s, %.0f s, sensing %s; %.2f s of wall time\n\n",
+            static_cast<unsigned long long>(flags->seed), flags->red.c_str(), flags->blue.c_str(),
+            r.sim_time_s, options.sensing.name.c_str(), r.wall_time_s);
+        std::cout << line;
+        PrintScoreReport(r.score, std::cout);
+        std::cout << "\n";
+        PrintTeam("red ", r.red, std::cout);
+        PrintTeam("blue", r.blue, std::cout);
+        if (flags->verbose) {
+          for (const auto* team : {&r.red, &r.blue}) {
+            std::cout << "\n" << (team == &r.red ? "red" : "blue") << " skills:\n";
+            for (const control::SkillRecord& k : team->stats.skills) {
+              std::snprintf(line, sizeof line, "  %6.2f-%6.2f %-12s %-14s %s%s\n", k.t_start_s,
+                            k.t_end_s, k.skill.c_str(), k.target.c_str(),
+                            k.succeeded ? "ok" : "FAILED: ", k.failure.c_str());
+              std::cout << line;
+            }
+          }
+        }
+        if (!flags->replay.empty()) std::cout << "\nreplay written to " << flags->replay << "\n";
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace lynxstack::app

@@ -1,0 +1,213 @@
+// _lynxstack.Simulator: a match one control tick at a time
+// (match::MatchSession) for a controller written in Python. The session
+// is PlayMatch's loop: a Simulator whose teams are both built-in policies,
+// stepped to the end, is `lynxstack match` for the same settings.
+
+#include "simulator.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "command.h"
+#include "json_output.h"
+#include "lynxstack/match/match_session.h"
+#include "lynxstack/trials/trial_settings.h"
+#include "match_json.h"
+#include "script_flags.h"
+
+namespace lynxstack::python {
+namespace {
+
+using Matrix4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+
+Team TeamNamed(const std::string& name) {
+  if (name == "red") return Team::kRed;
+  if (name == "blue") return Team::kBlue;
+  throw py::value_error("Simulator: team must be 'red' or 'blue', not '" + name + "'");
+}
+
+py::dict ArmDict(const ArmState& a) {
+  py::dict d;
+  d["q"] = JointVector(a.q);
+  d["qd"] = JointVector(a.qd);
+  d["gripper_mm"] = a.gripper_mm;
+  d["gripper_rate_mm_per_s"] = a.gripper_rate_mm_per_s;
+  return d;
+}
+
+py::dict ObservationDict(const Observation& o) {
+  py::dict d = ArmDict(o.own);
+  d["t"] = o.t_s;
+  d["team"] = ToString(o.team);
+  d["opponent"] = ArmDict(o.opponent);
+  py::list blocks;
+  for (const BlockSample& b : o.blocks) {
+    py::dict s;
+    s["name"] = b.name;
+    s["t"] = b.capture_time_s;
+    s["pose"] = Matrix4(b.X_WB.matrix());
+    blocks.append(s);
+  }
+  d["blocks"] = blocks;
+  d["collided"] = o.collided;
+  return d;
+}
+
+// A command as Python gives it: six numbers (q1..q5 in rad, the gripper in
+// mm), or {"q": 5 values, "gripper_mm": g[, "qd": 5 values]}.
+JointCommand CommandOf(const std::string& team, const py::handle& c) {
+  const std::string what = "Simulator.step: " + team + "'s command";
+  JointCommand out;
+  try {
+    if (py::isinstance<py::dict>(c)) {
+      const py::dict d = py::reinterpret_borrow<py::dict>(c);
+      for (const auto& [key, value] : d) {
+        const std::string k = py::str(key);
+        if (k != "q" && k != "qd" && k != "gripper_mm") {
+          throw py::value_error(what + ": unknown key '" + k + "' (q, qd, gripper_mm)");
+        }
+      }
+      if (!d.contains("q") || !d.contains("gripper_mm")) {
+        throw py::value_error(what + ": needs 'q' (5 values) and 'gripper_mm'");
+      }
+      out.q_ref = d["q"].cast<JointVector>();
+      out.gripper_mm = d["gripper_mm"].cast<double>();
+      if (d.contains("qd")) out.qd_ref = d["qd"].cast<JointVector>();
+    } else {
+      const Eigen::VectorXd v = c.cast<Eigen::VectorXd>();
+      if (v.size() != kNumArmJoints + 1) {
+        throw py::value_error(what + ": needs 6 values (q1..q5 in rad, the gripper in mm), not " +
+                              std::to_string(v.size()));
+      }
+      out.q_ref = v.head<kNumArmJoints>();
+      out.gripper_mm = v[kNumArmJoints];
+    }
+  } catch (const py::cast_error&) {
+    throw py::value_error(what + ": not 6 numbers, nor a dict of q, qd and gripper_mm");
+  }
+  if (!out.q_ref.allFinite() || !out.qd_ref.allFinite() || !std::isfinite(out.gripper_mm)) {
+    throw py::value_error(what + " is not finite");
+  }
+  return out;
+}
+
+class Simulator {
+ public:
+  Simulator(std::uint64_t seed, double duration_s, const std::string& sensing,
+            const std::string& red, const std::string& blue, const std::string& fault,
+            bool record_replay, const std::string& python)
+      : seed_(seed), fault_(fault) {
+    match::SessionOptions o;
+    match::MatchOptions& m = o.match;
+    m.seed = seed;
+    if (!(duration_s >= 0.02 && duration_s <= 3600.0)) {
+      throw py::value_error("Simulator: duration must be in [0.02, 3600] s, not " +
+                            std::to_string(duration_s));
+    }
+    m.duration_s = duration_s;
+    if (sensing != "camera" && sensing != "exact") {
+      throw py::value_error("Simulator: sensing must be 'camera' or 'exact', not '" + sensing +
+                            "'");
+    }
+    m.sensing = sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
+    app::ScriptFlags script;
+    script.python = python;
+    const auto team_policy = [&](const std::string& name, Team team, control::PolicyKind* kind,
+                                 match::PolicyOptions* options) {
+      if (name == "commanded") {
+        *kind = control::PolicyKind::kCommanded;
+        return;
+      }
+      try {
+        app::ParseTeamPolicy(std::string("Simulator: ") + ToString(team), name, team,
+                             app::ScriptLogBase("", name), script, kind, options);
+      } catch (const app::BadInput& e) {
+        throw py::value_error(std::string(e.what()) + " (or 'commanded': your commands)");
+      }
+    };
+    team_policy(red, Team::kRed, &m.red, &m.red_options);
+    team_policy(blue, Team::kBlue, &m.blue, &m.blue_options);
+    trials::Fault f;
+    if (!trials::ParseFault(fault, &f) || f == trials::Fault::kSweeper ||
+        f == trials::Fault::kRammer) {
+      throw py::value_error(
+          "Simulator: fault must be none, dropouts, latency, noise, rate-step or knock, not '" +
+          fault + "' (the sweeper and the rammer are policies: blue='sweeper')");
+    }
+    trials::ApplyFault(f, trials::kRateStepInMatchS, &m.sensing, &m.turntable, &m.knock);
+    std::string why;
+    if (!m.IsValid(&why)) throw py::value_error("Simulator: " + why);
+    o.replay_in_memory = record_replay;
+    session_ = std::make_unique<match::MatchSession>(o);
+    sensing_name_ = m.sensing.name;
+    duration_s_ = duration_s;
+  }
+
+  double t() const { return session_->time_s(); }
+  bool over() const { return session_->over(); }
+
+  py::dict Observation(const std::string& team) {
+    return ObservationDict(session_->observation(TeamNamed(team)));
+  }
+
+  void Step(const py::object& red, const py::object& blue) {
+    if (finished_) throw py::value_error("Simulator.step: the match was finished by result()");
+    std::optional<JointCommand> r, b;
+    if (!red.is_none()) r = CommandOf("red", red);
+    if (!blue.is_none()) b = CommandOf("blue", blue);
+    // The GIL is held through the tick (under a millisecond): no other
+    // thread can reach this simulator's state meanwhile.
+    std::string why;
+    if (!session_->Step(r, b, &why)) throw py::value_error("Simulator.step: " + why);
+  }
+
+  std::string ScoreJson() const { return app::MatchScoreToJson(session_->Score()).dump(2); }
+
+  void Replay(const std::string& path) const {
+    try {
+      session_->SaveReplay(path);
+    } catch (const std::logic_error&) {
+      throw py::value_error(
+          "Simulator.replay: this simulator keeps no replay (record_replay=False)");
+    } catch (const std::runtime_error& e) {
+      throw py::value_error(std::string("Simulator.replay: ") + e.what());
+    }
+  }
+
+  std::string ResultJson() {
+    finished_ = true;
+    return app::MatchResultToJson(session_->Finish(), {seed_, duration_s_, sensing_name_, fault_,
+                                                       team::Clock::kLockstep})
+        .dump(2);
+  }
+
+ private:
+  std::uint64_t seed_;
+  double duration_s_ = 60.0;
+  std::string fault_, sensing_name_;
+  bool finished_ = false;
+  std::unique_ptr<match::MatchSession> session_;
+};
+
+}  // namespace
+
+void BindSimulator(py::module_& m) {
+  py::class_<Simulator>(m, "Simulator")
+      .def(py::init<std::uint64_t, double, const std::string&, const std::string&,
+                    const std::string&, const std::string&, bool, const std::string&>(),
+           py::arg("seed"), py::arg("duration"), py::arg("sensing"), py::arg("red"),
+           py::arg("blue"), py::arg("fault"), py::arg("record_replay"), py::arg("python"))
+      .def_property_readonly("t", &Simulator::t)
+      .def_property_readonly("over", &Simulator::over)
+      .def("observation", &Simulator::Observation, py::arg("team"))
+      .def("step", &Simulator::Step, py::arg("red"), py::arg("blue"))
+      .def("score_json", &Simulator::ScoreJson)
+      .def("replay", &Simulator::Replay, py::arg("path"))
+      .def("result_json", &Simulator::ResultJson);
+}
+
+}  // namespace lynxstack::python

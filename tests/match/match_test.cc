@@ -1,0 +1,250 @@
+// Full seeded matches in closed loop: what a working controller must
+// achieve, not exact scores (those are in docs/RESULTS.md, over many seeds).
+
+#include "lynxstack/match/match.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace lynxstack::match {
+namespace {
+
+using namespace ::lynxstack::control;
+
+// The longest time the policy spent between skills (deciding, waiting).
+double LongestIdle(const PolicyStatistics& s) {
+  double idle = 0.0;
+  for (std::size_t k = 1; k < s.skills.size(); ++k) {
+    idle = std::max(idle, s.skills[k].t_start_s - s.skills[k - 1].t_end_s);
+  }
+  return idle;
+}
+
+MatchResult Play(std::uint64_t seed, PolicyKind red, PolicyKind blue, sim::SensingConfig sensing) {
+  MatchOptions o;
+  o.seed = seed;
+  o.red = red;
+  o.blue = blue;
+  o.sensing = sensing;
+  return PlayMatch(o);
+}
+
+TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
+  const MatchResult r =
+      Play(101, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  const PolicyStatistics& s = r.red.stats;
+  // All reachable statics and the five turntable blocks: 8 or 9 blocks.
+  EXPECT_GE(r.score.red.num_blocks, 8);
+  EXPECT_EQ(r.score.red.num_dynamic, 5);
+  EXPECT_GE(r.score.red.side_bonus_sum, 2);
+  EXPECT_GE(r.score.red.score, 180);
+  EXPECT_EQ(s.interceptions_succeeded, s.interceptions_attempted);
+  EXPECT_EQ(s.interceptions_closed, s.interceptions_attempted);
+  EXPECT_EQ(s.drops, 0);
+  EXPECT_EQ(s.safe_holds, 0);
+  // No stall: between its skills it never waited a second.
+  EXPECT_LT(LongestIdle(s), 1.0);
+  EXPECT_EQ(r.score.blue.score, 0);
+}
+
+// Seed 3, camera sensing: an interception at the table's far side used to
+// end co-moving with the wrist where no lift reached (the block was let go
+// on the table and knocked off it: 187 points). Plans are now taken only
+// where the lift reaches: every block the fingers close on is lifted.
+TEST(Match, OptimalAloneLiftsEveryTurntableBlockItGrasps) {
+  const MatchResult r =
+      Play(3, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  const PolicyStatistics& s = r.red.stats;
+  EXPECT_EQ(r.score.red.num_dynamic, 5);
+  EXPECT_EQ(s.interceptions_succeeded, s.interceptions_closed);
+  EXPECT_GE(r.score.red.score, 200);
+}
+
+TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
+  const MatchResult r =
+      Play(102, PolicyKind::kSeed, PolicyKind::kNone, sim::SensingConfig::Exact());
+  const PolicyStatistics& s = r.red.stats;
+  EXPECT_GE(s.picks_succeeded, 3);
+  EXPECT_GE(s.interceptions_succeeded, 3);
+  EXPECT_GE(r.score.red.num_blocks, 3);
+  EXPECT_EQ(s.safe_holds, 0);
+}
+
+// A turntable block red parked, took up again while the seed policy was
+// still taking turntable blocks, and stacked.
+bool StacksAParkedBlockInTheRace(const MatchResult& r) {
+  // The seed's fingers closing on a turntable block, for the last time:
+  // that block was on the table until then, so the race was on.
+  double race_on_until_s = 0.0;
+  for (const sim::SimEvent& e : r.events) {
+    if (e.kind == sim::SimEventKind::kGrasp && e.arm == "blue" &&
+        e.block.rfind("cube_dynamic", 0) == 0) {
+      race_on_until_s = e.t_s;
+    }
+  }
+  if (race_on_until_s <= 0.0) return false;
+  // A turntable block red placed (parked), took up again before the race
+  // was over, and placed on the tower.
+  const std::vector<SkillRecord>& skills = r.red.stats.skills;
+  bool stacked_in_race = false;
+  for (std::size_t i = 0; i < skills.size(); ++i) {
+    const SkillRecord& pick = skills[i];
+    if (pick.skill != "top_pick" || !pick.succeeded || pick.t_start_s >= race_on_until_s ||
+        pick.target.rfind("cube_dynamic", 0) != 0) {
+      continue;
+    }
+    const bool parked_before =
+        std::any_of(skills.begin(), skills.begin() + long(i), [&](const SkillRecord& k) {
+          return k.skill == "place" && k.succeeded && k.target == pick.target;
+        });
+    const bool stacked_after = i + 1 < skills.size() && skills[i + 1].skill == "place" &&
+                               skills[i + 1].succeeded && skills[i + 1].target == pick.target;
+    stacked_in_race = stacked_in_race || (parked_before && stacked_after);
+  }
+  return stacked_in_race;
+}
+
+// Seed 101, camera sensing: red parks turntable blocks it took while the
+// seed's arm works the table, stacks its statics, and is left with no
+// block on the table to race for (the seed's gripper at the last ones). It
+// must not wait for the race to end with its parked blocks off the tower:
+// after race_wait_s it stacks a parked block while the seed is still
+// taking the last one. (Until commit 18db10f it waited. The case was seed
+// 19 as blue, then seed 5 on exact sensing until the race rule of
+// OptimalRunsOnlyTheRacesItWinsAgainstSeed changed that match, then seed
+// 20 on camera until OpponentView::Holds changed that one, then seed 84 on
+// camera until the tracker's solve every third frame changed that one: of
+// seeds 1 to 134, both presets, red, 101, 113 and 134 on camera and 88 and
+// 111 on exact play it out now.)
+TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
+  const MatchResult r =
+      Play(101, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+  EXPECT_TRUE(StacksAParkedBlockInTheRace(r));
+  EXPECT_GE(r.score.red.num_dynamic, 1);
+  EXPECT_EQ(r.red.stats.safe_holds, 0);
+}
+
+// Races decided before they are run: no approach starts while the seed's
+// gripper is within 8 cm of the grasp (InterceptOptions::opponent_race_m).
+// Tuning seeds 4, 5, 7, 8 and 9, exact sensing (where the seed's rate is
+// exact and it races for every block): before the rule 23 approaches
+// started and 12 were lifted (52 %: the rest given up as the seed's arm
+// came close); with it 15 started and 14 were lifted, 14 turntable blocks
+// taken. A working rule lifts nearly every approach it starts and takes no
+// fewer blocks than the old one lifted.
+TEST(Match, OptimalRunsOnlyTheRacesItWinsAgainstSeed) {
+  int started = 0, lifted = 0, dynamic = 0;
+  for (const std::uint64_t seed : {4, 5, 7, 8, 9}) {
+    const MatchResult r =
+        Play(seed, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+    started += r.red.stats.interceptions_attempted;
+    lifted += r.red.stats.interceptions_succeeded;
+    dynamic += r.score.red.num_dynamic;
+    EXPECT_GT(r.score.red.score, r.score.blue.score) << "seed " << seed;
+  }
+  EXPECT_GE(lifted, 0.9 * started) << lifted << " of " << started;
+  EXPECT_GE(dynamic, 12);
+}
+
+// Against itself: the arms keep out of each other's way (the race rule
+// holds each back from a block the other's gripper is at) and neither
+// waits on the other for good: every turntable block ends in a goal, no
+// arm contact, no stall. (Before the rule, tuning seeds 1-30 on exact
+// sensing had 17 arm contacts; with it none.)
+TEST(Match, OptimalAgainstItselfNeitherCollidesNorDeadlocks) {
+  for (const std::uint64_t seed : {2, 3}) {
+    const MatchResult r =
+        Play(seed, PolicyKind::kOptimal, PolicyKind::kOptimal, sim::SensingConfig::Exact());
+    int contacts = 0;
+    for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
+    EXPECT_LE(contacts, 1) << "seed " << seed;
+    EXPECT_EQ(r.score.red.num_dynamic + r.score.blue.num_dynamic, 5) << "seed " << seed;
+    EXPECT_LT(r.red.stats.longest_stall_s, 5.0) << "seed " << seed;
+    EXPECT_LT(r.blue.stats.longest_stall_s, 5.0) << "seed " << seed;
+  }
+}
+
+// Report seed 2021, exact sensing, alone: three turntable blocks 28 to 37
+// mm apart. Judged against each neighbour's circumscribed disc no face of
+// any could be taken (16 of 18 plans failed, 94 points); against their
+// squares (ocp/finger_clearance.h) every turntable block is taken.
+TEST(Match, OptimalTakesTurntableBlocksThatSitCloseTogether) {
+  const MatchResult r =
+      Play(2021, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Exact());
+  EXPECT_EQ(r.score.red.num_dynamic, 5);
+  EXPECT_GE(r.score.red.score, 230);
+  EXPECT_LE(r.red.stats.planner_failures, 2);
+}
+
+// Tuning seed 1016, camera, alone: the first block went down at a yaw 26
+// degrees from the stacking grip's, which holds every block above the
+// second; the tower of eight rocked by itself (Bullet's box contacts on
+// squares turned from each other: placement.h, kAlignedSquareYawRad) and
+// the ninth block brought it down, 16 points. The first block square to
+// the stacking grip's yaw: 249.
+TEST(Match, OptimalStacksNineBlocksSquareOnEachOtherWithoutToppling) {
+  const MatchResult r =
+      Play(1016, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
+  EXPECT_EQ(r.red.stats.towers_toppled, 0);
+  EXPECT_GE(r.score.red.score, 230);
+}
+
+// Tuning seed 1, camera, red against seed: the seed policy goes for the
+// table's blocks from the first tick. Its first one, just lifted, still
+// counted as on the table (6 mm up, seen at the seed's gripper), and the
+// match plan, reckoning five blocks left instead of four, took a static
+// first: red 85 to blue's 83. Not counted (OpponentView::Holds), red races
+// for the table's blocks at once and takes three of them.
+TEST(Match, OptimalRacesTheSeedPolicyForTheTableFromTheStart) {
+  const MatchResult r =
+      Play(1, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+  EXPECT_GE(r.score.red.num_dynamic, 3);
+  EXPECT_GE(r.score.red.score - r.score.blue.score, 40);
+}
+
+// Against the rammer (it drives its gripper at the other's): whatever it
+// does to the turntable, the statics, beyond its reach, are stacked (four
+// of them: 20 points at least), plans it makes futile are not repeated
+// without end (it made 430 in 10 matches before plans that keep failing
+// were spaced out; 33 here), and the policy never stalls.
+TEST(Match, OptimalAgainstTheRammerStacksItsStaticsWithoutStalling) {
+  const MatchResult r =
+      Play(1, PolicyKind::kOptimal, PolicyKind::kRammer, sim::SensingConfig::Camera());
+  EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
+  EXPECT_GE(r.score.red.score, 20);
+  EXPECT_LE(r.red.stats.planner_solve_ms.size(), 60u);
+  EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
+}
+
+TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
+  const MatchResult a =
+      Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+  const MatchResult b =
+      Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
+  for (const MatchResult* r : {&a, &b}) {
+    EXPECT_GE(r->score.red.num_blocks, 4);
+    EXPECT_GE(r->score.blue.num_blocks, 2);
+    EXPECT_EQ(r->red.stats.safe_holds + r->blue.stats.safe_holds, 0);
+    for (const PolicyStatistics* s : {&r->red.stats, &r->blue.stats}) {
+      EXPECT_LE(s->interceptions_closed, s->interceptions_attempted);
+      EXPECT_LE(s->interceptions_succeeded, s->interceptions_closed);
+    }
+  }
+  // Bit for bit: every block's final pose, every event.
+  ASSERT_EQ(a.final_blocks.size(), b.final_blocks.size());
+  for (std::size_t i = 0; i < a.final_blocks.size(); ++i) {
+    EXPECT_EQ(a.final_blocks[i].X_WB.matrix(), b.final_blocks[i].X_WB.matrix())
+        << a.final_blocks[i].name;
+  }
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].t_s, b.events[i].t_s);
+    EXPECT_EQ(a.events[i].block, b.events[i].block);
+  }
+  EXPECT_EQ(a.score.red.score, b.score.red.score);
+  EXPECT_EQ(a.score.blue.score, b.score.blue.score);
+}
+
+}  // namespace
+}  // namespace lynxstack::match
