@@ -7,10 +7,10 @@
 #include <memory>
 #include <stdexcept>
 
-#include "lynxstack/control/fault_opponents.h"
-#include "lynxstack/control/none_policy.h"
-#include "lynxstack/control/optimal_policy.h"
-#include "lynxstack/control/seed_policy.h"
+#include "lynxstack/control/policies/hostile_policies.h"
+#include "lynxstack/control/policies/none_policy.h"
+#include "lynxstack/control/policies/optimal_policy.h"
+#include "lynxstack/control/policies/seed_policy.h"
 #include "lynxstack/team/script_policy.h"
 
 namespace lynxstack::match {

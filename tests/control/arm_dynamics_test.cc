@@ -3,7 +3,7 @@
 // positive definite M with 1/2 qd^T M qd the kinetic energy, both computed
 // here independently from the forward kinematics by central differences.
 
-#include "lynxstack/control/arm_dynamics.h"
+#include "lynxstack/control/motion/arm_dynamics.h"
 
 #include <gtest/gtest.h>
 

@@ -5,14 +5,14 @@
 // real drop or a block that really leaves is still seen within a few samples.
 // Each noisy case is also run at the nominal noise, where the defect shows.
 
-#include "lynxstack/control/block_memory.h"
+#include "lynxstack/control/belief/block_memory.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "lynxstack/control/arm_history.h"
+#include "lynxstack/control/belief/arm_history.h"
 #include "lynxstack/core/block_randomizer.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/forward_kinematics.h"

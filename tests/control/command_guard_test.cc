@@ -1,4 +1,4 @@
-#include "lynxstack/control/command_guard.h"
+#include "lynxstack/control/motion/command_guard.h"
 
 #include <gtest/gtest.h>
 

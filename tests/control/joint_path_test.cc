@@ -1,4 +1,4 @@
-#include "lynxstack/control/joint_path.h"
+#include "lynxstack/control/motion/joint_path.h"
 
 #include <gtest/gtest.h>
 

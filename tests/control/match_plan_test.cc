@@ -1,4 +1,4 @@
-#include "lynxstack/control/match_plan.h"
+#include "lynxstack/control/policies/match_plan.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // push on clusters no face of which can be grasped, the skill alone in the
 // simulator, and the optimal policy on a cluster.
 
-#include "lynxstack/control/nudge.h"
+#include "lynxstack/control/skills/nudge.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "control/skill_harness.h"
-#include "lynxstack/control/nudge_skill.h"
-#include "lynxstack/control/optimal_policy.h"
+#include "lynxstack/control/policies/optimal_policy.h"
+#include "lynxstack/control/skills/nudge_skill.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/ocp/finger_clearance.h"

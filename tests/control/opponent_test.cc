@@ -2,7 +2,7 @@
 // blocks are at its fingers, in the policy's own base frame (a frame
 // mistake puts the opponent's gripper half a metre off).
 
-#include "lynxstack/control/opponent.h"
+#include "lynxstack/control/belief/opponent.h"
 
 #include <gtest/gtest.h>
 

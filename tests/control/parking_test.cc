@@ -1,15 +1,15 @@
 // Where a turntable block is set down to be taken again (parking.h), and
 // the side pick's sweep it must keep out of (pick_skill.h).
 
-#include "lynxstack/control/parking.h"
+#include "lynxstack/control/policies/parking.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "lynxstack/control/arm_history.h"
-#include "lynxstack/control/block_memory.h"
-#include "lynxstack/control/pick_skill.h"
+#include "lynxstack/control/belief/arm_history.h"
+#include "lynxstack/control/belief/block_memory.h"
+#include "lynxstack/control/skills/pick_skill.h"
 #include "lynxstack/core/block_randomizer.h"
 #include "lynxstack/core/cube_grasps.h"
 

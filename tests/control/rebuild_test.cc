@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "lynxstack/control/optimal_policy.h"
-#include "lynxstack/control/tower.h"
+#include "lynxstack/control/belief/tower.h"
+#include "lynxstack/control/policies/optimal_policy.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/sim/course_sim.h"

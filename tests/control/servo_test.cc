@@ -2,11 +2,11 @@
 // that the arm follows a fast planned move and settles where it was sent,
 // which the course's plain set-points do not (gravity sag, lag).
 
-#include "lynxstack/control/servo.h"
+#include "lynxstack/control/motion/servo.h"
 
 #include <gtest/gtest.h>
 
-#include "lynxstack/control/joint_path.h"
+#include "lynxstack/control/motion/joint_path.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/sim/course_sim.h"
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "lynxstack/control/intercept_skill.h"
-#include "lynxstack/control/pick_skill.h"
-#include "lynxstack/control/skill_policy.h"
+#include "lynxstack/control/policies/skill_policy.h"
+#include "lynxstack/control/skills/intercept_skill.h"
+#include "lynxstack/control/skills/pick_skill.h"
 #include "lynxstack/sim/course_sim.h"
 
 namespace lynxstack::control::test {

@@ -2,7 +2,7 @@
 // time between two skills, less the ticks the policy yields to the
 // opponent, against a scripted policy whose idle spans and yields are known.
 
-#include "lynxstack/control/skill_policy.h"
+#include "lynxstack/control/policies/skill_policy.h"
 
 #include <gtest/gtest.h>
 

@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "lynxstack/control/parking.h"
-#include "lynxstack/control/place_skill.h"
-#include "lynxstack/control/placement.h"
-#include "lynxstack/control/tower.h"
+#include "lynxstack/control/belief/tower.h"
+#include "lynxstack/control/policies/parking.h"
+#include "lynxstack/control/skills/place_skill.h"
+#include "lynxstack/control/skills/placement.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"

@@ -2,7 +2,7 @@
 // values, invariants and Bullet's physics; the tower sites on the goal
 // plate; placements whose descent keeps clear of another tower.
 
-#include "lynxstack/control/tower.h"
+#include "lynxstack/control/belief/tower.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <limits>
 #include <random>
 
-#include "lynxstack/control/clearance.h"
-#include "lynxstack/control/optimal_policy.h"
-#include "lynxstack/control/placement.h"
-#include "lynxstack/control/skill_policy.h"
+#include "lynxstack/control/motion/clearance.h"
+#include "lynxstack/control/policies/optimal_policy.h"
+#include "lynxstack/control/policies/skill_policy.h"
+#include "lynxstack/control/skills/placement.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/sim/course_sim.h"

@@ -38,7 +38,11 @@ LAYERS = [
 ]
 # Folders with layers of their own inside, lowest first.
 INNER_LAYERS = {
-    "control": [],
+    "control": [
+        ["control/belief", "control/motion"],  # what it believes; how the arm moves
+        ["control/skills"],                    # pick, intercept, place, nudge, move, retreat
+        ["control/policies"],                  # who decides
+    ],
 }
 
 # Top-level folders that are no layer: the tests (above everything), and

@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "lynxstack/control/command_guard.h"
-#include "lynxstack/control/policy.h"
+#include "lynxstack/control/motion/command_guard.h"
+#include "lynxstack/control/policies/policy.h"
 #include "lynxstack/core/referee.h"
 #include "lynxstack/sim/course_sim.h"
 #include "lynxstack/team/script_config.h"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "lynxstack/control/command_guard.h"
+#include "lynxstack/control/motion/command_guard.h"
 #include "lynxstack/match/match_options.h"
 #include "lynxstack/match/match_result.h"
 #include "lynxstack/sim/recorders.h"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "lynxstack/control/policy.h"
+#include "lynxstack/control/policies/policy.h"
 #include "lynxstack/team/script_config.h"
 
 namespace lynxstack::match {

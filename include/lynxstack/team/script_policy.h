@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "lynxstack/control/policy.h"
+#include "lynxstack/control/policies/policy.h"
 #include "lynxstack/core/course_setpoints.h"
 #include "lynxstack/core/course_state.h"
 #include "lynxstack/team/channel.h"

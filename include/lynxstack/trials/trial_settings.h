@@ -23,7 +23,7 @@
 #include <optional>
 #include <string>
 
-#include "lynxstack/control/policy.h"
+#include "lynxstack/control/policies/policy.h"
 #include "lynxstack/sim/sim_config.h"
 #include "lynxstack/team/script_config.h"
 

@@ -1,0 +1,92 @@
+#include "lynxstack/control/belief/opponent.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "lynxstack/core/forward_kinematics.h"
+
+namespace lynxstack::control {
+
+OpponentView::OpponentView(const LynxModel& model, Team own_team, const OpponentOptions& options)
+    : model_(model),
+      options_(options),
+      opponent_(own_team == Team::kRed ? Team::kBlue : Team::kRed) {
+  X_W_own_base_ = X_WBase(own_team);
+  X_B_opponent_base_ = X_W_own_base_.inverse() * X_WBase(opponent_);
+}
+
+void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
+  const JointVector& q = o.opponent.q;
+  if (!q.allFinite()) return;
+  if (!started_) {
+    q_start_ = q;
+    started_ = true;
+  }
+  if ((q - q_start_).cwiseAbs().maxCoeff() > options_.active_after_rad) active_ = true;
+  points_.clear();
+  hand_points_.clear();
+  const JointVector q_ahead = (q + options_.lookahead_s * o.opponent.qd)
+                                  .cwiseMax(model_.lower_limits())
+                                  .cwiseMin(model_.upper_limits());
+  for (const JointVector& qq : {q, q_ahead}) {
+    const LynxFramePoses f = ForwardKinematicsAllFrames(model_, qq);
+    // Shoulder (frame 1), elbow (2), wrist centre (4), gripper (5).
+    const int chain[] = {1, 2, 4, 5};
+    for (int k = 0; k + 1 < 4; ++k) {
+      const Eigen::Vector3d a = X_B_opponent_base_ * f.X_BF[chain[k]].translation();
+      const Eigen::Vector3d b = X_B_opponent_base_ * f.X_BF[chain[k + 1]].translation();
+      for (int s = 0; s <= 4; ++s) {
+        points_.push_back(a + (b - a) * (s / 4.0));
+        if (k == 2) hand_points_.push_back(points_.back());
+      }
+    }
+  }
+  gripper_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q).translation();
+  gripper_ahead_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q_ahead).translation();
+  // Turntable blocks in its gripper or its goal are its.
+  const Eigen::Isometry3d X_W_opponent_base = X_WBase(opponent_);
+  const Platform& goal = FindPlatform(PlatformKind::kGoal, opponent_);
+  for (const RememberedBlock& b : memory.blocks()) {
+    if (b.kind != BlockKind::kDynamic) continue;
+    if (std::find(taken_.begin(), taken_.end(), b.name) != taken_.end()) continue;
+    const Eigen::Vector3d p_W = b.latest.X_WB.translation();
+    const Eigen::Vector2d d = (p_W - goal.top_center_W).head<2>();
+    const bool in_goal = std::abs(d.x()) < 0.5 * course::kPlatformSizeM &&
+                         std::abs(d.y()) < 0.5 * course::kPlatformSizeM &&
+                         p_W.z() > goal.top_center_W.z();
+    const bool in_gripper =
+        (p_W - X_W_opponent_base * EndEffectorPose(model_, q).translation()).norm() < 0.015 &&
+        p_W.z() > course::kTurntableTopZM + course::kBlockEdgeM;
+    if (in_goal || in_gripper) taken_.push_back(b.name);
+  }
+}
+
+bool OpponentView::Holds(const RememberedBlock& b) const {
+  return (X_W_own_base_.inverse() * b.latest.X_WB.translation() - gripper_B_).norm() < 0.04;
+}
+
+double OpponentView::DistanceTo(const Eigen::Vector3d& p_B) const {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : points_) d = std::min(d, (p - p_B).norm());
+  return d;
+}
+
+double OpponentView::ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const {
+  double d = std::numeric_limits<double>::infinity();
+  const bool rising = gripper_ahead_B_.z() > gripper_B_.z() + 0.01;
+  const bool going_away =
+      (gripper_ahead_B_ - p_B).head<2>().norm() > (gripper_B_ - p_B).head<2>().norm() + 0.005;
+  if (rising || going_away) return d;
+  for (const Eigen::Vector3d& p : hand_points_) {
+    if (p.z() < max_z_m) d = std::min(d, (p - p_B).head<2>().norm());
+  }
+  return d;
+}
+
+double OpponentView::take_rate_per_s(double t_s) const {
+  if (!active()) return 0.0;
+  // Its takes so far, with one expected take of the prior's worth of time.
+  return (double(taken_.size()) + 1.0) / (std::max(t_s, 0.0) + options_.prior_take_interval_s);
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,79 @@
+#include "lynxstack/control/policies/hostile_policies.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/inverse_kinematics.h"
+
+namespace lynxstack::control {
+namespace {
+
+// The end effector's height sweeping: the fingers reach finger_length / 2
+// below it, so at the top of the blocks (20 mm) plus 5 mm their tips pass
+// 5 mm over the table and hit the blocks' upper three quarters.
+constexpr double kSweepZM = course::kTurntableTopZM + course::kBlockEdgeM + 0.005;
+constexpr double kControlPeriodS = 0.02;
+constexpr double kLegS = 2.0;
+
+}  // namespace
+
+HostilePolicy::HostilePolicy(Team team) : team_(team), model_(LynxModel::Al5d()) {}
+
+JointCommand HostilePolicy::Step(const Observation& o) {
+  const Eigen::Vector3d target_B = X_WBase(team_).inverse() * Target_W(o);
+  // Gripper pointing down (z_E along -z), in the vertical plane through the
+  // base axis and the target: the pose the five joints can reach. A target
+  // out of reach is approached as far as the arm reaches towards it (along
+  // the line from the shoulder's height over the base).
+  IkResult ik;
+  for (double s = 1.0; s >= 0.45 && ik.solutions.empty(); s -= 0.05) {
+    Eigen::Vector3d p_B = target_B;
+    p_B.head<2>() *= s;
+    const double heading = std::atan2(p_B.y(), p_B.x());
+    Eigen::Matrix3d R;
+    R.col(2) = -Eigen::Vector3d::UnitZ();
+    R.col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+    R.col(1) = R.col(2).cross(R.col(0));
+    IkOptions options;
+    options.q_reference = q_ref_;
+    Eigen::Isometry3d X_BE = Eigen::Isometry3d::Identity();
+    X_BE.linear() = R;
+    X_BE.translation() = p_B;
+    ik = SolveIk(model_, X_BE, options);
+  }
+  if (!ik.solutions.empty()) {
+    const JointVector step = (ik.solutions.front() - q_ref_)
+                                 .cwiseMax(-kMaxJointSpeedRadPerS * kControlPeriodS)
+                                 .cwiseMin(kMaxJointSpeedRadPerS * kControlPeriodS);
+    q_ref_ += step;
+  }
+  JointCommand c;
+  c.q_ref = q_ref_.cwiseMax(model_.lower_limits()).cwiseMin(model_.upper_limits());
+  c.gripper_mm = model_.gripper.command_max_mm;  // open: the widest broom
+  return c;
+}
+
+Eigen::Vector3d SweeperPolicy::Target_W(const Observation& o) {
+  // A chord through the axis, perpendicular to the line between the bases,
+  // out to the table's rim and a little beyond: the fingers cross every
+  // radius the blocks ride at.
+  const Eigen::Vector3d across = Eigen::Vector3d(1, -1, 0).normalized();
+  const double reach = course::kTurntableRadiusM + 0.01;
+  const Eigen::Vector3d end = reach * across;
+  const Eigen::Vector3d target(end.x(), end.y(), kSweepZM);
+  // One end, then the other, kLegS each (long enough to get there at the
+  // joint speed it moves at).
+  const int leg = int(std::floor(o.t_s / kLegS)) % 2;
+  return leg == 0 ? target : Eigen::Vector3d(-end.x(), -end.y(), kSweepZM);
+}
+
+Eigen::Vector3d RammerPolicy::Target_W(const Observation& o) {
+  const Team other = team() == Team::kRed ? Team::kBlue : Team::kRed;
+  const Eigen::Vector3d their_W =
+      X_WBase(other) * EndEffectorPose(model(), o.opponent.q).translation();
+  // Out of reach (on its own side), as far towards it as the arm reaches.
+  return their_W;
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,247 @@
+#include "lynxstack/control/skills/intercept_skill.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "lynxstack/control/belief/turntable_prediction.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/inverse_kinematics.h"
+
+namespace lynxstack::control {
+
+InterceptSkill::InterceptSkill(std::string block, ocp::InterceptionPlanner& planner,
+                               unsigned face_mask, const InterceptOptions& options)
+    : block_(std::move(block)), planner_(planner), face_mask_(face_mask), options_(options) {
+  held_.name = block_;
+}
+
+namespace {
+
+// Straight up from the co-moving grasp, or up and towards the base when
+// straight up has no IK (the far side of the table).
+constexpr double kLiftPullsM[] = {0.0, 0.02, 0.04};
+
+}  // namespace
+
+bool LiftAboveFirst(ArmMotion& arm, double t_s, double min_z_m, double duration_s) {
+  const Eigen::Isometry3d X = EndEffectorPose(arm.model(), arm.ReferenceQ(t_s));
+  if (X.translation().z() >= min_z_m) return false;
+  const Eigen::Vector3d back =
+      -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+  for (const double pull : {0.0, 0.03, 0.06}) {
+    Eigen::Isometry3d X_up = X;
+    X_up.translation().z() = min_z_m + 0.01;
+    X_up.translation() += pull * back;
+    if (arm.MoveLine(t_s, X_up, duration_s)) return true;
+  }
+  return false;
+}
+
+Eigen::Isometry3d InterceptSkill::LiftTarget(const LynxModel& model, const JointVector& q_end,
+                                             double pull_m) const {
+  Eigen::Isometry3d X = EndEffectorPose(model, q_end);
+  const Eigen::Vector3d radial =
+      Eigen::Vector3d(X.translation().x(), X.translation().y(), 0).normalized();
+  X.translation() += options_.lift_height_m * Eigen::Vector3d::UnitZ() - pull_m * radial;
+  return X;
+}
+
+bool InterceptSkill::LiftReachable(const LynxModel& model,
+                                   const ocp::InterceptionPlan& plan) const {
+  JointVector q_end, qd_end;
+  plan.Sample(plan.t_end_s(), &q_end, &qd_end);
+  // As ArmMotion::MoveLine will check it (its default knots and tolerance).
+  const int n = std::max(1, int(std::ceil(options_.lift_duration_s / 0.04)));
+  std::vector<JointVector> knots;
+  for (const double pull : kLiftPullsM) {
+    if (StraightLineKnots(model, q_end, LiftTarget(model, q_end, pull), n, 0.02, &knots))
+      return true;
+  }
+  return false;
+}
+
+bool InterceptSkill::PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const {
+  const estimators::TurntableEstimate& e = ctx.tracker.estimate();
+  const estimators::BlockTrack* track = e.Find(block_);
+  if (!ctx.tracker.has_estimate() || track == nullptr) return false;
+  *p_B = BlockMotionInBase(e, *track, ctx.memory.X_BW()).Position(plan_.t_grasp_s());
+  return true;
+}
+
+bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
+  const double t = ctx.obs.t_s;
+  const estimators::TurntableEstimate& e = ctx.tracker.estimate();
+  const estimators::BlockTrack* track = e.Find(block_);
+  if (!ctx.tracker.has_estimate() || track == nullptr) {
+    *why = "the tracker has no estimate of the block";
+    return false;
+  }
+  const Eigen::Isometry3d& X_BW = ctx.memory.X_BW();
+  const ocp::TurntableBlockMotion motion = BlockMotionInBase(e, *track, X_BW);
+  std::vector<ocp::TurntableBlockMotion> neighbours;
+  for (const estimators::BlockTrack& other : e.tracks) {
+    if (other.name != block_) neighbours.push_back(BlockMotionInBase(e, other, X_BW));
+  }
+  std::vector<const ocp::BlockMotion*> others;
+  for (const auto& n : neighbours) others.push_back(&n);
+  JointVector q0, qd0;
+  ctx.arm.Reference(t, &q0, &qd0);
+  const auto start = std::chrono::steady_clock::now();
+  // A plan must end where the lift reaches (at the far side of the table
+  // the wrist can end co-moving at a joint limit with no lift from there:
+  // the fingers would let the block go on the table).
+  ocp::InterceptionResult r = warm ? planner_.Replan(q0, qd0, t, motion, others)
+                                   : planner_.Plan(q0, qd0, t, motion, others, face_mask_);
+  bool no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
+  // The preferred faces (the white face's) may all be blocked: any face then.
+  if (!warm && (!r.ok() || no_lift) && face_mask_ != ocp::kAllFaces) {
+    r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces);
+    no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
+  }
+  RecordSolve(
+      ctx.stats, warm ? "interception_replan" : "interception",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+      r.ok());
+  last_plan_s_ = t;
+  if (!r.ok()) {
+    *why = std::string("interception plan: ") + ocp::ToString(r.status) + " (" + r.message + ")";
+    return false;
+  }
+  if (no_lift) {
+    *why = "interception plan: no lift from where it ends";
+    return false;
+  }
+  plan_ = r.plan;
+  planned_grasp_B_ = motion.Position(plan_.t_grasp_s());
+  ctx.arm.Follow(JointPath::FromPlan(plan_));
+  return true;
+}
+
+std::optional<Eigen::Vector3d> InterceptSkill::planned_grasp_B() const {
+  // From the plan until the fingers close on the block.
+  if (phase_ == Phase::kApproach || phase_ == Phase::kCoMove) return planned_grasp_B_;
+  return std::nullopt;
+}
+
+SkillStatus InterceptSkill::Step(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  switch (phase_) {
+    case Phase::kPlan: {
+      std::string why;
+      arm.set_gripper_mm(options_.open_mm);
+      planner_.Reset();
+      // The approach is one quintic: from low over or beside the table it
+      // cannot climb over it (ocp/interception.h), and Ipopt spends its
+      // iterations finding that out. A low start goes up first (straight up,
+      // or up and towards the base), once.
+      if (!lifted_first_) {
+        lifted_first_ = true;
+        if (LiftAboveFirst(arm, t, options_.lift_first_z_m, options_.lift_duration_s)) {
+          phase_ = Phase::kLiftFirst;
+          return SkillStatus::kRunning;
+        }
+      }
+      // An approach the opponent's arm is already at would be abandoned at
+      // its first tick: not worth a cold plan (against the rammer, 60 of 74
+      // plans of tuning seed 7 failed, 166 ms each at the median).
+      {
+        const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
+        if (ctx.opponent.DistanceTo(p_E) < options_.opponent_abort_m) {
+          backed_off_ = true;
+          return Fail("the opponent's arm is at the gripper");
+        }
+      }
+      if (!Solve(ctx, /*warm=*/false, &why)) return Fail(why);
+      if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
+          options_.opponent_clearance_m) {
+        return Fail("the opponent's hand is coming down at the grasp");
+      }
+      if (ctx.opponent.active() && (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() <
+                                       options_.opponent_race_m) {
+        race_refused_ = true;
+        return Fail("the opponent's gripper is at the grasp (a race not to run)");
+      }
+      ++ctx.stats.interceptions_attempted;
+      phase_ = Phase::kApproach;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kLiftFirst:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      phase_ = Phase::kPlan;
+      return Step(ctx);
+    case Phase::kApproach: {
+      Eigen::Vector3d predicted;
+      if (!PredictGrasp(ctx, &predicted)) return Fail("the tracker lost the block");
+      // is_collided() says only that the arm touched something: taken as
+      // the opponent when its arm is near, before the fingers come down.
+      const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
+      if (ctx.obs.collided && t < plan_.t_approach_s() &&
+          ctx.opponent.DistanceTo(p_E) < options_.opponent_contact_m) {
+        ++ctx.stats.collisions;
+        backed_off_ = true;
+        return Fail("collided with the opponent on the approach");
+      }
+      if (std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
+          options_.opponent_abort_m) {
+        backed_off_ = true;
+        return Fail("the opponent's arm came close");
+      }
+      const double deviation = (predicted - planned_grasp_B_).norm();
+      const bool may_replan = t < plan_.t_approach_s() - options_.replan_cutoff_s &&
+                              replans_ < options_.max_replans &&
+                              t - last_plan_s_ >= options_.replan_min_interval_s;
+      if (deviation > options_.replan_tolerance_m && may_replan) {
+        std::string why;
+        ++replans_;
+        if (!Solve(ctx, /*warm=*/true, &why) && deviation > options_.abort_deviation_m) {
+          return Fail(why);
+        }
+      } else if (deviation > options_.abort_deviation_m && t < plan_.t_approach_s()) {
+        return Fail("the prediction moved " + std::to_string(1e3 * deviation) +
+                    " mm with no re-plan left");
+      }
+      if (t < plan_.t_grasp_s()) return SkillStatus::kRunning;
+      arm.set_gripper_mm(options_.squeeze_mm);
+      ++ctx.stats.interceptions_closed;
+      phase_ = Phase::kCoMove;
+      [[fallthrough]];
+    }
+    case Phase::kCoMove: {
+      if (t < plan_.t_end_s()) return SkillStatus::kRunning;
+      bool lifted = false;
+      for (const double pull : kLiftPullsM) {
+        if (arm.MoveLine(t, LiftTarget(arm.model(), arm.ReferenceQ(t), pull),
+                         options_.lift_duration_s)) {
+          lifted = true;
+          break;
+        }
+      }
+      if (!lifted) return Fail("no lift from the grasp");
+      phase_ = Phase::kLift;
+      return SkillStatus::kRunning;
+    }
+    case Phase::kLift:
+      if (!arm.Done(t)) return SkillStatus::kRunning;
+      phase_end_s_ = t + options_.verify_timeout_s;
+      phase_ = Phase::kVerify;
+      [[fallthrough]];
+    case Phase::kVerify: {
+      const RememberedBlock* b = ctx.memory.Find(block_);
+      if (b != nullptr && SeenHeldAbove(*b, phase_end_s_ - options_.verify_timeout_s,
+                                        course::kTurntableTopZM + 0.5 * course::kBlockEdgeM +
+                                            options_.min_lifted_height_m,
+                                        &held_)) {
+        ++ctx.stats.interceptions_succeeded;
+        return SkillStatus::kSucceeded;
+      }
+      if (t >= phase_end_s_) return Fail("the block is not in the gripper after the lift");
+      return SkillStatus::kRunning;
+    }
+  }
+  return Fail("unknown phase");
+}
+
+}  // namespace lynxstack::control

@@ -1,0 +1,75 @@
+#pragma once
+
+// What a policy can tell of the opponent from its observations: where the
+// opponent's arm is (its links as points, in the own base frame, from its
+// observed joint state and the course's base poses), where it is heading
+// (its joints run on at their observed velocities for a moment), whether it
+// plays at all, and how fast it takes turntable blocks.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "lynxstack/control/belief/block_memory.h"
+#include "lynxstack/core/arm_io.h"
+#include "lynxstack/core/lynx_model.h"
+
+namespace lynxstack::control {
+
+struct OpponentOptions {
+  double lookahead_s = 0.3;        // joints extrapolated this far at their velocities
+  double active_after_rad = 0.05;  // moved this far from its start: it plays
+  // Before it has taken any, a playing opponent is expected to take a
+  // turntable block every this many seconds (the seed policy alone takes
+  // one every 4.5 to 7 s, docs/RESULTS.md).
+  double prior_take_interval_s = 5.0;
+};
+
+class OpponentView {
+ public:
+  OpponentView(const LynxModel& model, Team own_team, const OpponentOptions& options = {});
+
+  void Update(const Observation& o, const BlockMemory& memory);
+
+  // Whether it plays: it has moved (a playing opponent moves within the
+  // first ticks; one that never moves takes no blocks).
+  bool active() const { return active_; }
+  // Points along the opponent's links (shoulder to gripper), own base frame,
+  // now and extrapolated by lookahead_s.
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  // The least distance from p_B to any of those points.
+  double DistanceTo(const Eigen::Vector3d& p_B) const;
+  // The least horizontal distance from p_B to the opponent's wrist and
+  // gripper (now or where heading) while they are lower than max_z_m and not
+  // leaving (rising, or moving away from p_B): where it is coming down for a
+  // block. +infinity otherwise.
+  double ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const;
+  // The opponent's gripper centre now, own base frame.
+  const Eigen::Vector3d& gripper_B() const { return gripper_B_; }
+  // Whether the block is at its fingers (its last sample within 40 mm of
+  // the gripper's centre now: the seed policy's grip holds a block 30 mm
+  // from it, seen 50 ms late on camera): taken, or about to be, however low
+  // it still is.
+  bool Holds(const RememberedBlock& b) const;
+  // Turntable blocks it has taken so far (seen in its gripper or its goal).
+  int dynamic_taken() const { return int(taken_.size()); }
+  // Its expected rate of taking turntable blocks (1/s): zero while it has
+  // not moved.
+  double take_rate_per_s(double t_s) const;
+
+ private:
+  LynxModel model_;
+  OpponentOptions options_;
+  Eigen::Isometry3d X_B_opponent_base_;
+  Eigen::Isometry3d X_W_own_base_;
+  Team opponent_;
+  bool started_ = false;
+  JointVector q_start_ = JointVector::Zero();
+  bool active_ = false;
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<Eigen::Vector3d> hand_points_;  // wrist centre to gripper, now and ahead
+  Eigen::Vector3d gripper_ahead_B_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gripper_B_ = Eigen::Vector3d::Zero();
+  std::vector<std::string> taken_;
+};
+
+}  // namespace lynxstack::control

@@ -1,0 +1,62 @@
+#pragma once
+
+// Two hostile opponents, for the fault-injection trials (docs/HARDENING.md):
+// neither scores; each makes the other arm's match harder, as teams of the
+// 2020 course did.
+//
+//   SweeperPolicy  sweeps the turntable: its gripper, open, at block height,
+//                  crosses the table along a chord through the axis and back,
+//                  again and again, knocking off or scattering what rides it.
+//   RammerPolicy   keeps colliding: it drives its gripper at the other arm's
+//                  gripper (computed from the other arm's measured joints),
+//                  or as far towards it as it reaches.
+//
+// Both move their set-point towards an inverse-kinematics target at most
+// kMaxJointSpeedRadPerS per joint, as a careful controller would, so that
+// their hostility is in where they go, not in commands the guard refuses.
+
+#include "lynxstack/control/policies/policy.h"
+#include "lynxstack/core/lynx_model.h"
+
+namespace lynxstack::control {
+
+class HostilePolicy : public Policy {
+ public:
+  static constexpr double kMaxJointSpeedRadPerS = 1.5;
+
+  explicit HostilePolicy(Team team);
+  JointCommand Step(const Observation& o) final;
+  const PolicyStatistics& statistics() const final { return stats_; }
+
+ protected:
+  // Where the gripper should go now (world frame), gripper pointing down.
+  virtual Eigen::Vector3d Target_W(const Observation& o) = 0;
+  const LynxModel& model() const { return model_; }
+  Team team() const { return team_; }
+
+ private:
+  Team team_;
+  LynxModel model_;
+  JointVector q_ref_ = JointVector::Zero();
+  PolicyStatistics stats_;
+};
+
+class SweeperPolicy final : public HostilePolicy {
+ public:
+  explicit SweeperPolicy(Team team) : HostilePolicy(team) {}
+  PolicyKind kind() const override { return PolicyKind::kSweeper; }
+
+ protected:
+  Eigen::Vector3d Target_W(const Observation& o) override;
+};
+
+class RammerPolicy final : public HostilePolicy {
+ public:
+  explicit RammerPolicy(Team team) : HostilePolicy(team) {}
+  PolicyKind kind() const override { return PolicyKind::kRammer; }
+
+ protected:
+  Eigen::Vector3d Target_W(const Observation& o) override;
+};
+
+}  // namespace lynxstack::control

@@ -1,0 +1,109 @@
+#pragma once
+
+// Taking a block off the turning table: the tracker's prediction of the
+// block (turntable_prediction.h), Ipopt's interception plan from the arm's
+// reference state (ocp/interception.h: approach to a hover point moving
+// with the block, descent onto it, co-moving while the fingers close), warm
+// re-plans while approaching when the prediction of the grasp moves by more
+// than a tolerance, then a lift straight up (pulled towards the base when
+// straight up has no inverse kinematics). Success is judged from the
+// sensing: after the lift the block is seen between the fingers, above the
+// table.
+//
+// Re-plans happen on events, not every tick, within a budget: each costs
+// milliseconds of Ipopt and shifts the grasp a little later.
+
+#include <string>
+#include <vector>
+
+#include "lynxstack/control/skills/skill.h"
+#include "lynxstack/ocp/interception.h"
+
+namespace lynxstack::control {
+
+struct InterceptOptions {
+  double replan_tolerance_m = 0.002;  // the predicted grasp moved this far
+  double replan_min_interval_s = 0.1;
+  int max_replans = 8;
+  double replan_cutoff_s = 0.05;     // no re-plan later than this before the descent
+  double abort_deviation_m = 0.008;  // a prediction this far off with no new plan: give up
+  double squeeze_mm = -15.0;
+  double open_mm = 30.0;
+  double lift_height_m = 0.05;
+  double lift_duration_s = 0.3;
+  double verify_timeout_s = 0.3;
+  double min_lifted_height_m = 0.02;  // above the table's blocks' centres
+  // The opponent's arm (OpponentView, now or where its joints are heading):
+  // no plan whose grasp is this close to it, and an approach it comes this
+  // close to (the gripper or the grasp) is abandoned, as is one that touched
+  // anything (is_collided): the report's 3.1.5.
+  double opponent_clearance_m = 0.10;  // OpponentView::ReachDistanceTo, below
+  double opponent_reach_z_m = 0.16;
+  double opponent_abort_m = 0.06;
+  double opponent_contact_m = 0.15;  // is_collided() with the opponent this near
+  // A race not to run: no approach starts while the opponent's gripper is
+  // this close (horizontally) to the planned grasp. Measured at the start
+  // of 238 approaches against the seed policy (tuning seeds 1-30, exact
+  // sensing, both colours): with its gripper within 5 cm of the grasp 5 %
+  // were lifted, 5 to 8 cm 42 %, beyond 8 cm 94 %.
+  double opponent_race_m = 0.08;
+  // A gripper lower than this goes up to it before the cold plan.
+  double lift_first_z_m = 0.11;
+};
+
+// An approach planned as one quintic cannot climb over the table from low
+// beside it (ocp/interception.h): a gripper lower than min_z_m is first
+// moved straight up to 1 cm above it (or up and towards the base). True if
+// that move was started.
+bool LiftAboveFirst(ArmMotion& arm, double t_s, double min_z_m, double duration_s);
+
+class InterceptSkill : public Skill {
+ public:
+  // `planner` is the policy's (one per process: MUMPS). face_mask: the
+  // faces preferred (InterceptionPlanner::Plan); any face if none of them
+  // has a plan.
+  InterceptSkill(std::string block, ocp::InterceptionPlanner& planner, unsigned face_mask,
+                 const InterceptOptions& options = {});
+  const char* name() const override { return "intercept"; }
+  SkillStatus Step(SkillContext& ctx) override;
+  std::string target() const override { return block_; }
+  const HeldBlock& held() const { return held_; }
+  int replans() const { return replans_; }
+  // Whether it gave up for the opponent or a collision (then retreat).
+  bool backed_off() const { return backed_off_; }
+  // Whether it did not start: the opponent's gripper at the grasp.
+  bool race_refused() const { return race_refused_; }
+  // The planned grasp time (zero before a plan) and the block's predicted
+  // centre then (base frame), for overlays.
+  double t_grasp_s() const { return plan_.t_grasp_s(); }
+  std::optional<Eigen::Vector3d> planned_grasp_B() const override;
+
+ private:
+  enum class Phase { kPlan, kLiftFirst, kApproach, kCoMove, kLift, kVerify };
+  // The lift's end from the co-moving grasp's end, pulled towards the base.
+  Eigen::Isometry3d LiftTarget(const LynxModel& model, const JointVector& q_end,
+                               double pull_m) const;
+  // Whether a straight lift (any pull) has IK from where the plan ends.
+  bool LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const;
+  // Plans (cold or warm) from the arm's reference at t; records the time.
+  bool Solve(SkillContext& ctx, bool warm, std::string* why);
+  // The prediction of the block's centre at the plan's grasp time, base frame.
+  bool PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const;
+
+  std::string block_;
+  ocp::InterceptionPlanner& planner_;
+  unsigned face_mask_;
+  InterceptOptions options_;
+  Phase phase_ = Phase::kPlan;
+  ocp::InterceptionPlan plan_;
+  Eigen::Vector3d planned_grasp_B_ = Eigen::Vector3d::Zero();
+  double last_plan_s_ = -1e9;
+  int replans_ = 0;
+  bool backed_off_ = false;
+  bool race_refused_ = false;
+  bool lifted_first_ = false;
+  double phase_end_s_ = 0.0;
+  HeldBlock held_;
+};
+
+}  // namespace lynxstack::control

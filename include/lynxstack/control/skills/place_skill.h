@@ -1,0 +1,73 @@
+#pragma once
+
+// Placing a held block on the tower (the seed report's 1.4, with the centre
+// taken from the measured top block, its 3.1.1): to a point above the
+// target, straight down until the block's bottom is a hair above the top it
+// lands on, open, straight up. The gripper's pose is the one that puts the
+// block's centre (where the grip actually holds it, HeldBlock::X_EC) on the
+// target. Success is judged from the sensing: after the release the block
+// is seen in the goal, where it was put.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "lynxstack/control/motion/clearance.h"
+#include "lynxstack/control/skills/skill.h"
+
+namespace lynxstack::control {
+
+struct PlaceOptions {
+  double approach_height_m = 0.03;  // the block's centre above the target
+  double descend_duration_s = 0.25;
+  double release_gap_m = 0.001;  // the block's bottom above the top it lands on
+  double open_mm = 30.0;
+  double release_duration_s = 0.15;
+  double retreat_height_m = 0.04;
+  double stacking_back_off_m = 0.04;  // the stacking grip's retreat, towards the base
+  double retreat_duration_s = 0.2;
+  double verify_timeout_s = 0.3;
+  double placed_tolerance_m = 0.006;  // seen within this of the target
+  double retarget_m = 0.0005;         // the descent follows the held block's offset past this
+  double max_retarget_m = 0.003;      // ... by at most this much
+  // Where the block must be seen after the release: the own goal (on the
+  // tower), or a static platform (set down there for later).
+  BlockPlace expected_place = BlockPlace::kOwnGoal;
+  double clearance_margin_m = 0.01;
+  MotionLimits limits;
+};
+
+class PlaceSkill : public Skill {
+ public:
+  // p_B_target: where the block's centre goes (base frame); R_BE_place the
+  // gripper's rotation there, or the stacking grip (placement.h:
+  // GripperPoseForBlock); obstacles to keep clear of on the way.
+  PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
+             const Eigen::Matrix3d& R_BE_place, bool stacking_grip, std::vector<Column> obstacles,
+             const PlaceOptions& options = {});
+  const char* name() const override { return "place"; }
+  SkillStatus Step(SkillContext& ctx) override;
+  // The gripper pose that puts the block at the target.
+  Eigen::Isometry3d GripperTarget() const;
+  // Whether the block was released (it is no longer held, whatever the outcome).
+  bool released() const { return released_; }
+  const Eigen::Vector3d& p_B_target() const { return p_B_target_; }
+  std::string target() const override { return held_.name; }
+  BlockPlace expected_place() const { return options_.expected_place; }
+
+ private:
+  enum class Phase { kStart, kTransfer, kDescend, kRelease, kRetreat, kVerify };
+  HeldBlock held_;
+  Eigen::Vector3d p_B_target_;
+  Eigen::Matrix3d R_BE_place_;
+  bool stacking_grip_;
+  std::vector<Column> obstacles_;
+  PlaceOptions options_;
+  Phase phase_ = Phase::kStart;
+  double phase_end_s_ = 0.0;
+  double release_time_s_ = 0.0;
+  Eigen::Isometry3d descent_target_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d first_descent_target_ = Eigen::Isometry3d::Identity();
+  bool released_ = false;
+};
+
+}  // namespace lynxstack::control
