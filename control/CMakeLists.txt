@@ -26,6 +26,7 @@ lynxstack_add_module(NAME control
     motion/grasp_geometry.cc
     motion/command_guard.cc
     skills/statistics.cc
+    skills/skill.cc
     skills/placement.cc
     skills/pick_skill.cc
     skills/place_skill.cc
@@ -39,7 +40,12 @@ lynxstack_add_module(NAME control
     policies/skill_policy.cc
     policies/match_plan.cc
     policies/parking.cc
+    policies/pick_clearance.cc
+    policies/tower_builder.cc
+    policies/rebuild.cc
+    policies/race.cc
     policies/optimal_policy.cc
+    policies/optimal_decisions.cc
     policies/seed_policy.cc
     policies/hostile_policies.cc
   PUBLIC lynxstack::core lynxstack::estimators lynxstack::ocp)

@@ -14,6 +14,8 @@
 #   self     optimal vs optimal, camera sensing
 #   script   the example team script (examples/team_final/final.py) vs seed,
 #            lockstep clock, Debian's python3
+#   sweeper  optimal vs the sweeper (races, abandoned approaches, back-offs)
+#   rammer   optimal vs the rammer (collisions, failed plans, retreats)
 # A replay holds every body's pose at every tick, the controllers' beliefs,
 # every skill with its outcome and the final score; no wall time. compare
 # exits 0 when every replay of one directory has a byte-identical twin in
@@ -46,9 +48,11 @@ play() {
     [exact]="--red optimal --blue seed --sensing exact"
     [self]="--red optimal --blue optimal --sensing camera"
     [script]="--red script:$script --blue seed --sensing camera --clock lockstep --python /usr/bin/python3"
+    [sweeper]="--red optimal --blue sweeper --sensing camera"
+    [rammer]="--red optimal --blue rammer --sensing camera"
   )
   local name seed
-  for name in camera exact self script; do
+  for name in camera exact self script sweeper rammer; do
     for ((seed = first; seed <= last; ++seed)); do
       # shellcheck disable=SC2086  # the settings are words
       "$exe" match ${settings[$name]} --seed "$seed" --replay "$out/$name-$seed.jsonl" >/dev/null

@@ -157,9 +157,9 @@ std::unique_ptr<Skill> SeedPolicy::Decide(SkillContext& ctx) {
 }
 
 void SeedPolicy::Finished(Skill& skill, SkillStatus status, SkillContext& ctx) {
-  const bool pick = dynamic_cast<SeedStaticPick*>(&skill) != nullptr ||
-                    dynamic_cast<SeedDynamicPick*>(&skill) != nullptr;
-  if (pick) {
+  // Decide stacks the block it holds and picks one otherwise: what just
+  // ended was a pick unless a block was held.
+  if (!holding_) {
     if (status == SkillStatus::kSucceeded) {
       holding_ = true;
       held_block_ = skill.target();

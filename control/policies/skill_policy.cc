@@ -98,7 +98,7 @@ JointCommand SkillPolicy::Step(const Observation& o) {
     if (status == SkillStatus::kRunning) break;
     if (status == SkillStatus::kFailed) ++stats_.skill_failures;
     stats_.skills.push_back({skill_start_s_, o.t_s, skill_->name(), skill_->target(),
-                             status == SkillStatus::kSucceeded, skill_->failure()});
+                             status == SkillStatus::kSucceeded, skill_->failure_detail()});
     Finished(*skill_, status, ctx);
     skill_.reset();
   }

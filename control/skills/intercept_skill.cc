@@ -70,11 +70,12 @@ bool InterceptSkill::PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B)
   return true;
 }
 
-bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
+bool InterceptSkill::Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std::string* why) {
   const double t = ctx.obs.t_s;
   const estimators::TurntableEstimate& e = ctx.tracker.estimate();
   const estimators::BlockTrack* track = e.Find(block_);
   if (!ctx.tracker.has_estimate() || track == nullptr) {
+    *kind = SkillFailure::kBlockUnseen;
     *why = "the tracker has no estimate of the block";
     return false;
   }
@@ -106,10 +107,12 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, std::string* why) {
       r.ok());
   last_plan_s_ = t;
   if (!r.ok()) {
+    *kind = SkillFailure::kNoPlan;
     *why = std::string("interception plan: ") + ocp::ToString(r.status) + " (" + r.message + ")";
     return false;
   }
   if (no_lift) {
+    *kind = SkillFailure::kNoPlan;
     *why = "interception plan: no lift from where it ends";
     return false;
   }
@@ -130,6 +133,7 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
   ArmMotion& arm = ctx.arm;
   switch (phase_) {
     case Phase::kPlan: {
+      SkillFailure kind = SkillFailure::kNone;
       std::string why;
       arm.set_gripper_mm(options_.open_mm);
       planner_.Reset();
@@ -150,19 +154,19 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       {
         const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
         if (ctx.opponent.DistanceTo(p_E) < options_.opponent_abort_m) {
-          backed_off_ = true;
-          return Fail("the opponent's arm is at the gripper");
+          return Fail(SkillFailure::kBackedOff, "the opponent's arm is at the gripper");
         }
       }
-      if (!Solve(ctx, /*warm=*/false, &why)) return Fail(why);
+      if (!Solve(ctx, /*warm=*/false, &kind, &why)) return Fail(kind, why);
       if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
           options_.opponent_clearance_m) {
-        return Fail("the opponent's hand is coming down at the grasp");
+        return Fail(SkillFailure::kOpponentAhead,
+                    "the opponent's hand is coming down at the grasp");
       }
       if (ctx.opponent.active() && (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() <
                                        options_.opponent_race_m) {
-        race_refused_ = true;
-        return Fail("the opponent's gripper is at the grasp (a race not to run)");
+        return Fail(SkillFailure::kRaceRefused,
+                    "the opponent's gripper is at the grasp (a race not to run)");
       }
       ++ctx.stats.interceptions_attempted;
       phase_ = Phase::kApproach;
@@ -174,34 +178,35 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       return Step(ctx);
     case Phase::kApproach: {
       Eigen::Vector3d predicted;
-      if (!PredictGrasp(ctx, &predicted)) return Fail("the tracker lost the block");
+      if (!PredictGrasp(ctx, &predicted))
+        return Fail(SkillFailure::kBlockUnseen, "the tracker lost the block");
       // is_collided() says only that the arm touched something: taken as
       // the opponent when its arm is near, before the fingers come down.
       const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
       if (ctx.obs.collided && t < plan_.t_approach_s() &&
           ctx.opponent.DistanceTo(p_E) < options_.opponent_contact_m) {
         ++ctx.stats.collisions;
-        backed_off_ = true;
-        return Fail("collided with the opponent on the approach");
+        return Fail(SkillFailure::kBackedOff, "collided with the opponent on the approach");
       }
       if (std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
           options_.opponent_abort_m) {
-        backed_off_ = true;
-        return Fail("the opponent's arm came close");
+        return Fail(SkillFailure::kBackedOff, "the opponent's arm came close");
       }
       const double deviation = (predicted - planned_grasp_B_).norm();
       const bool may_replan = t < plan_.t_approach_s() - options_.replan_cutoff_s &&
                               replans_ < options_.max_replans &&
                               t - last_plan_s_ >= options_.replan_min_interval_s;
       if (deviation > options_.replan_tolerance_m && may_replan) {
+        SkillFailure kind = SkillFailure::kNone;
         std::string why;
         ++replans_;
-        if (!Solve(ctx, /*warm=*/true, &why) && deviation > options_.abort_deviation_m) {
-          return Fail(why);
+        if (!Solve(ctx, /*warm=*/true, &kind, &why) && deviation > options_.abort_deviation_m) {
+          return Fail(kind, why);
         }
       } else if (deviation > options_.abort_deviation_m && t < plan_.t_approach_s()) {
-        return Fail("the prediction moved " + std::to_string(1e3 * deviation) +
-                    " mm with no re-plan left");
+        return Fail(
+            SkillFailure::kBlockMoved,
+            "the prediction moved " + std::to_string(1e3 * deviation) + " mm with no re-plan left");
       }
       if (t < plan_.t_grasp_s()) return SkillStatus::kRunning;
       arm.set_gripper_mm(options_.squeeze_mm);
@@ -219,7 +224,7 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
           break;
         }
       }
-      if (!lifted) return Fail("no lift from the grasp");
+      if (!lifted) return Fail(SkillFailure::kNoMove, "no lift from the grasp");
       phase_ = Phase::kLift;
       return SkillStatus::kRunning;
     }
@@ -235,13 +240,15 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
                                             options_.min_lifted_height_m,
                                         &held_)) {
         ++ctx.stats.interceptions_succeeded;
+        taken_ = true;
         return SkillStatus::kSucceeded;
       }
-      if (t >= phase_end_s_) return Fail("the block is not in the gripper after the lift");
+      if (t >= phase_end_s_)
+        return Fail(SkillFailure::kNotHeld, "the block is not in the gripper after the lift");
       return SkillStatus::kRunning;
     }
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 }  // namespace lynxstack::control

@@ -26,11 +26,12 @@ NudgeSkill::NudgeSkill(Nudge nudge, ocp::InterceptionPlanner& planner,
                        const NudgeSkillOptions& options)
     : nudge_(std::move(nudge)), planner_(planner), options_(options) {}
 
-bool NudgeSkill::Plan(SkillContext& ctx, std::string* why) {
+bool NudgeSkill::Plan(SkillContext& ctx, SkillFailure* kind, std::string* why) {
   const double t = ctx.obs.t_s;
   const estimators::TurntableEstimate& e = ctx.tracker.estimate();
   const estimators::BlockTrack* track = e.Find(nudge_.block);
   if (!ctx.tracker.has_estimate() || track == nullptr) {
+    *kind = SkillFailure::kBlockUnseen;
     *why = "the tracker has no estimate of the block";
     return false;
   }
@@ -62,6 +63,7 @@ bool NudgeSkill::Plan(SkillContext& ctx, std::string* why) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
       plan.ok());
   if (!plan.ok()) {
+    *kind = SkillFailure::kNoPlan;
     *why = std::string("nudge plan: ") + ocp::ToString(plan.status) + " (" + plan.message + ")";
     return false;
   }
@@ -105,6 +107,7 @@ bool NudgeSkill::Plan(SkillContext& ctx, std::string* why) {
       if (!sol.has_solution() || sol.orientation_error_rad > options_.max_orientation_error_rad ||
           (sol.solutions.front() - knots.back()).cwiseAbs().maxCoeff() >
               options_.max_knot_step_rad) {
+        *kind = SkillFailure::kOutOfReach;
         *why = "nudge: no inverse kinematics along the push";
         return false;
       }
@@ -145,10 +148,11 @@ SkillStatus NudgeSkill::Step(SkillContext& ctx) {
       if (b != nullptr && ctx.opponent.active() &&
           (ctx.opponent.gripper_B() - b->X_BC.translation()).head<2>().norm() <
               options_.opponent_race_m) {
-        return Fail("the opponent's gripper is at the block");
+        return Fail(SkillFailure::kOpponentAhead, "the opponent's gripper is at the block");
       }
+      SkillFailure kind = SkillFailure::kNone;
       std::string why;
-      if (!Plan(ctx, &why)) return Fail(why);
+      if (!Plan(ctx, &kind, &why)) return Fail(kind, why);
       ++ctx.stats.nudges_attempted;
       phase_ = Phase::kPush;
       return SkillStatus::kRunning;
@@ -162,8 +166,7 @@ SkillStatus NudgeSkill::Step(SkillContext& ctx) {
         const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
         if (std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(p_push_B_)) <
             options_.opponent_abort_m) {
-          backed_off_ = true;
-          return Fail("the opponent's arm came close");
+          return Fail(SkillFailure::kBackedOff, "the opponent's arm came close");
         }
       }
       if (t < t_end_s_) return SkillStatus::kRunning;
@@ -176,18 +179,21 @@ SkillStatus NudgeSkill::Step(SkillContext& ctx) {
         const Eigen::Vector3d p = b->latest.X_WB.translation();
         const double moved = (p - block_W_.Position(b->latest.capture_time_s)).head<2>().norm();
         if (moved < 0.5 * nudge_.distance_m) {
-          return Fail("the block moved " + std::to_string(1e3 * moved) + " mm of " +
-                      std::to_string(1e3 * nudge_.distance_m));
+          return Fail(SkillFailure::kBlockMoved, "the block moved " + std::to_string(1e3 * moved) +
+                                                     " mm of " +
+                                                     std::to_string(1e3 * nudge_.distance_m));
         }
-        if (b->place != BlockPlace::kTurntable) return Fail("the block left the table");
+        if (b->place != BlockPlace::kTurntable)
+          return Fail(SkillFailure::kBlockMoved, "the block left the table");
         ++ctx.stats.nudges_succeeded;
         return SkillStatus::kSucceeded;
       }
-      if (t >= t_end_s_ + options_.verify_timeout_s) return Fail("the block is not seen");
+      if (t >= t_end_s_ + options_.verify_timeout_s)
+        return Fail(SkillFailure::kBlockUnseen, "the block is not seen");
       return SkillStatus::kRunning;
     }
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 }  // namespace lynxstack::control

@@ -12,23 +12,11 @@
 
 namespace lynxstack::control {
 
-const char* ToString(SkillStatus status) {
-  switch (status) {
-    case SkillStatus::kRunning:
-      return "running";
-    case SkillStatus::kSucceeded:
-      return "succeeded";
-    case SkillStatus::kFailed:
-      return "failed";
-  }
-  return "unknown";
-}
-
 SkillStatus PlatformPickSkill::Step(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   ArmMotion& arm = ctx.arm;
   const RememberedBlock* b = ctx.memory.Find(held_.name);
-  if (b == nullptr) return Fail("the block was never seen");
+  if (b == nullptr) return Fail(SkillFailure::kBlockUnseen, "the block was never seen");
   if (!started_) {
     started_ = true;
     ++ctx.stats.picks_attempted;
@@ -48,7 +36,8 @@ SkillStatus PlatformPickSkill::Step(SkillContext& ctx) {
       if (t < phase_end_s_) return SkillStatus::kRunning;
       Eigen::Isometry3d X_lift = grasp_pose();
       X_lift.translation().z() += pick_.lift_height_m;
-      if (!arm.MoveLine(t, X_lift, pick_.lift_duration_s)) return Fail("no straight lift");
+      if (!arm.MoveLine(t, X_lift, pick_.lift_duration_s))
+        return Fail(SkillFailure::kNoMove, "no straight lift");
       phase_ = Phase::kLift;
       return SkillStatus::kRunning;
     }
@@ -61,12 +50,14 @@ SkillStatus PlatformPickSkill::Step(SkillContext& ctx) {
       if (SeenHeldAbove(*b, phase_end_s_ - pick_.verify_timeout_s,
                         block_z_before_ + 0.5 * pick_.lift_height_m, &held_)) {
         ++ctx.stats.picks_succeeded;
+        taken_ = true;
         return SkillStatus::kSucceeded;
       }
-      if (t >= phase_end_s_) return Fail("the block is not in the gripper after the lift");
+      if (t >= phase_end_s_)
+        return Fail(SkillFailure::kNotHeld, "the block is not in the gripper after the lift");
       return SkillStatus::kRunning;
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 TopPickSkill::TopPickSkill(std::string block, const Eigen::Isometry3d& X_BE_grasp,
@@ -85,8 +76,9 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
       // From a static platform, or off the own goal (a rebuild).
       if (b.place != BlockPlace::kOwnStaticA && b.place != BlockPlace::kOwnStaticB &&
           b.place != BlockPlace::kOwnGoal) {
-        return Fail(std::string("the block is not at rest on the own side (") + ToString(b.place) +
-                    ")");
+        return Fail(
+            SkillFailure::kBlockMoved,
+            std::string("the block is not at rest on the own side (") + ToString(b.place) + ")");
       }
       start_place_ = b.place;
       Eigen::Isometry3d X_hover = X_BE_grasp_;
@@ -94,7 +86,8 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
       IkOptions ik;
       ik.q_reference = q_grasp_;
       const IkResult hover = SolveIk(arm.model(), X_hover, ik);
-      if (!hover.exact()) return Fail("the hover point above the grasp is out of reach");
+      if (!hover.exact())
+        return Fail(SkillFailure::kOutOfReach, "the hover point above the grasp is out of reach");
       if (arm.MoveClear(t, hover.solutions.front(), obstacles_, pick().clearance_margin_m,
                         pick().limits) >= 0) {
         phase_ = Phase::kHover;
@@ -108,7 +101,7 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
       // the hover is clear of the columns, so is the line.
       if (PathClearance(arm.model(), JointPath::Hold(t, hover.solutions.front()), t, t,
                         obstacles_) < pick().clearance_margin_m) {
-        return Fail("no clear move to the hover point");
+        return Fail(SkillFailure::kNoMove, "no clear move to the hover point");
       }
       double top = -std::numeric_limits<double>::infinity();
       for (const Column& c : obstacles_) top = std::max(top, c.top_z_m);
@@ -120,14 +113,15 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
       X_high_.translation().z() += std::max(0.0, top + 2 * pick().clearance_margin_m - lowest);
       const IkResult high = SolveIk(arm.model(), X_high_, ik);
       if (X_high_.translation().z() <= X_hover.translation().z()) {
-        return Fail("no clear move to the hover point");
+        return Fail(SkillFailure::kNoMove, "no clear move to the hover point");
       }
       if (!high.exact()) {
-        return Fail("no clear move to the hover point (and above it out of reach)");
+        return Fail(SkillFailure::kNoMove,
+                    "no clear move to the hover point (and above it out of reach)");
       }
       if (arm.MoveClear(t, high.solutions.front(), obstacles_, pick().clearance_margin_m,
                         pick().limits) < 0) {
-        return Fail("no clear move to the hover point, nor to above it");
+        return Fail(SkillFailure::kNoMove, "no clear move to the hover point, nor to above it");
       }
       X_hover_ = X_hover;
       phase_ = Phase::kAbove;
@@ -139,25 +133,26 @@ SkillStatus TopPickSkill::Approach(SkillContext& ctx, const RememberedBlock& b) 
       const double drop = X_high_.translation().z() - X_hover_.translation().z();
       if (!arm.MoveLine(t, X_hover_,
                         pick().descend_duration_s * std::max(1.0, drop / pick().hover_height_m))) {
-        return Fail("no straight way down to the hover point");
+        return Fail(SkillFailure::kNoMove, "no straight way down to the hover point");
       }
       phase_ = Phase::kHover;
       return SkillStatus::kRunning;
     }
     case Phase::kHover:
       if (b.place != start_place_) {
-        return Fail(std::string("the block left its platform (now ") + ToString(b.place) + ")");
+        return Fail(SkillFailure::kBlockMoved,
+                    std::string("the block left its platform (now ") + ToString(b.place) + ")");
       }
       if (!arm.Done(t)) return SkillStatus::kRunning;
       if (!arm.MoveLine(t, X_BE_grasp_, pick().descend_duration_s)) {
-        return Fail("no straight descent onto the grasp");
+        return Fail(SkillFailure::kNoMove, "no straight descent onto the grasp");
       }
       phase_ = Phase::kDescend;
       return SkillStatus::kRunning;
     case Phase::kDescend:
       return arm.Done(t) ? SkillStatus::kSucceeded : SkillStatus::kRunning;
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 bool InSidePickSweep(const LynxModel& model, const Eigen::Vector3d& p_B_target,
@@ -195,11 +190,11 @@ SkillStatus SidePickSkill::Approach(SkillContext& ctx, const RememberedBlock&) {
       ik.q_reference = arm.ReferenceQ(t);
       const IkResult above = SolveIk(arm.model(), X_above, ik);
       if (!above.exact() || !SolveIk(arm.model(), X_BE_grasp_, ik).exact()) {
-        return Fail("the side grasp or its way-points are out of reach");
+        return Fail(SkillFailure::kOutOfReach, "the side grasp or its way-points are out of reach");
       }
       if (arm.MoveClear(t, above.solutions.front(), obstacles_, pick().clearance_margin_m,
                         pick().limits) < 0) {
-        return Fail("no clear move to the side approach");
+        return Fail(SkillFailure::kNoMove, "no clear move to the side approach");
       }
       phase_ = Phase::kAbove;
       return SkillStatus::kRunning;
@@ -207,20 +202,20 @@ SkillStatus SidePickSkill::Approach(SkillContext& ctx, const RememberedBlock&) {
     case Phase::kAbove:
       if (!arm.Done(t)) return SkillStatus::kRunning;
       if (!arm.MoveLine(t, X_BE_standoff_, pick().descend_duration_s)) {
-        return Fail("no way down to the side approach");
+        return Fail(SkillFailure::kNoMove, "no way down to the side approach");
       }
       phase_ = Phase::kDown;
       return SkillStatus::kRunning;
     case Phase::kDown:
       if (!arm.Done(t)) return SkillStatus::kRunning;
       if (!arm.MoveLine(t, X_BE_grasp_, options_.move_in_duration_s))
-        return Fail("no straight way in");
+        return Fail(SkillFailure::kNoMove, "no straight way in");
       phase_ = Phase::kIn;
       return SkillStatus::kRunning;
     case Phase::kIn:
       return arm.Done(t) ? SkillStatus::kSucceeded : SkillStatus::kRunning;
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 }  // namespace lynxstack::control

@@ -28,7 +28,7 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   ArmMotion& arm = ctx.arm;
   const RememberedBlock* b = ctx.memory.Find(held_.name);
-  if (b == nullptr) return Fail("the block was never seen");
+  if (b == nullptr) return Fail(SkillFailure::kBlockUnseen, "the block was never seen");
   switch (phase_) {
     case Phase::kStart: {
       ++ctx.stats.places_attempted;
@@ -37,24 +37,25 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       IkOptions ik;
       ik.q_reference = arm.ReferenceQ(t);
       const IkResult above = SolveIk(arm.model(), X_above, ik);
-      if (!above.exact()) return Fail("the point above the target is out of reach");
+      if (!above.exact())
+        return Fail(SkillFailure::kOutOfReach, "the point above the target is out of reach");
       phase_end_s_ = arm.MoveClear(t, above.solutions.front(), obstacles_,
                                    options_.clearance_margin_m, options_.limits, &held_.X_EC);
-      if (phase_end_s_ < 0) return Fail("no clear move above the target");
+      if (phase_end_s_ < 0) return Fail(SkillFailure::kNoMove, "no clear move above the target");
       phase_ = Phase::kTransfer;
       return SkillStatus::kRunning;
     }
     case Phase::kTransfer:
       if (b->place != BlockPlace::kHeld) {
         ++ctx.stats.drops;
-        return Fail("dropped on the way to the tower");
+        return Fail(SkillFailure::kNotHeld, "dropped on the way to the tower");
       }
       // The grip's offset, averaged over the samples while carried.
       if (b->samples_in_mean_E > 0) held_.X_EC.translation() = b->p_E_mean;
       if (!arm.Done(t)) return SkillStatus::kRunning;
       descent_target_ = first_descent_target_ = GripperTarget();
       if (!arm.MoveLine(t, descent_target_, options_.descend_duration_s)) {
-        return Fail("no straight descent onto the target");
+        return Fail(SkillFailure::kNoMove, "no straight descent onto the target");
       }
       phase_ = Phase::kDescend;
       return SkillStatus::kRunning;
@@ -105,7 +106,7 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
           }
         }
       }
-      return Fail("no straight retreat");
+      return Fail(SkillFailure::kNoMove, "no straight retreat");
     }
     case Phase::kRetreat:
       if (!arm.Done(t)) return SkillStatus::kRunning;
@@ -125,7 +126,8 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
         return SkillStatus::kSucceeded;
       }
       if (t >= phase_end_s_) {
-        return Fail(p_B ? "the block is not where it was put (" + std::to_string(1e3 * off) +
+        return Fail(SkillFailure::kMisplaced,
+                    p_B ? "the block is not where it was put (" + std::to_string(1e3 * off) +
                               " mm off, " + ToString(b->place) + ")"
                         : std::string("the block did not come to rest where it was put (") +
                               ToString(b->place) + ")");
@@ -133,7 +135,7 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       return SkillStatus::kRunning;
     }
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 }  // namespace lynxstack::control

@@ -62,7 +62,7 @@ SeedStaticPick::SeedStaticPick(std::string block, const Eigen::Isometry3d& X_BE_
 SkillStatus SeedStaticPick::Step(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   const RememberedBlock* b = ctx.memory.Find(block_);
-  if (b == nullptr) return Fail("the block was never seen");
+  if (b == nullptr) return Fail(SkillFailure::kBlockUnseen, "the block was never seen");
   const double in_phase = t - phase_start_s_;
   const auto next = [&](Phase p) {
     phase_ = p;
@@ -74,7 +74,8 @@ SkillStatus SeedStaticPick::Step(SkillContext& ctx) {
       block_z_before_ = b->X_BC.translation().z();
       const auto hover =
           Ik(ctx.arm.model(), Raised(X_BE_grasp_, options_.static_hover_m), q_grasp_);
-      if (!hover) return Fail("the hover point above the block is out of reach");
+      if (!hover)
+        return Fail(SkillFailure::kOutOfReach, "the hover point above the block is out of reach");
       q_hover_ = *hover;
       ctx.arm.set_gripper_mm(options_.open_mm);
       Interpolate(ctx.arm, t, ctx.obs.own.q, q_hover_, options_.free_speed_rad_per_s);
@@ -110,10 +111,10 @@ SkillStatus SeedStaticPick::Step(SkillContext& ctx) {
         ++ctx.stats.picks_succeeded;
         return SkillStatus::kSucceeded;
       }
-      if (in_phase > 0.2) return Fail("the block did not come up");
+      if (in_phase > 0.2) return Fail(SkillFailure::kNotHeld, "the block did not come up");
       return SkillStatus::kRunning;
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 SeedDynamicPick::SeedDynamicPick(std::string block, std::function<double()> rate,
@@ -170,26 +171,27 @@ SkillStatus SeedDynamicPick::Step(SkillContext& ctx) {
       [[fallthrough]];
     case Phase::kHover: {
       if (!PredictedGrasp(ctx, &X_grasp, &q_grasp))
-        return Fail("no reachable top grasp of the block");
+        return Fail(SkillFailure::kOutOfReach, "no reachable top grasp of the block");
       const auto hover = Ik(ctx.arm.model(), Raised(X_grasp, options_.dynamic_hover_m), q_grasp);
-      if (!hover) return Fail("the hover point above the block is out of reach");
+      if (!hover)
+        return Fail(SkillFailure::kOutOfReach, "the hover point above the block is out of reach");
       Command(ctx.arm, t, *hover);
       if (Reached(ctx.obs, *hover, options_.reached_rad))
         next(Phase::kDescend);
       else if (in_phase > options_.command_timeout_s)
-        return Fail("never reached the hover point");
+        return Fail(SkillFailure::kNoMove, "never reached the hover point");
       return SkillStatus::kRunning;
     }
     case Phase::kDescend:
       if (!PredictedGrasp(ctx, &X_grasp, &q_grasp))
-        return Fail("no reachable top grasp of the block");
+        return Fail(SkillFailure::kOutOfReach, "no reachable top grasp of the block");
       Command(ctx.arm, t, q_grasp);
       if (Reached(ctx.obs, q_grasp, options_.grasp_reached_rad)) {
         ctx.arm.set_gripper_mm(options_.close_mm);
         ++ctx.stats.interceptions_closed;
         next(Phase::kClose);
       } else if (in_phase > options_.command_timeout_s) {
-        return Fail("never reached the grasp");
+        return Fail(SkillFailure::kNoMove, "never reached the grasp");
       }
       return SkillStatus::kRunning;
     case Phase::kClose:
@@ -199,7 +201,7 @@ SkillStatus SeedDynamicPick::Step(SkillContext& ctx) {
       {
         const Eigen::Isometry3d X = EndEffectorPose(ctx.arm.model(), ctx.obs.own.q);
         const auto up = Ik(ctx.arm.model(), Raised(X, options_.dynamic_lift_m), ctx.obs.own.q);
-        if (!up) return Fail("no raise from the grasp");
+        if (!up) return Fail(SkillFailure::kNoMove, "no raise from the grasp");
         q_raise_ = *up;
       }
       Command(ctx.arm, t, q_raise_);
@@ -219,11 +221,11 @@ SkillStatus SeedDynamicPick::Step(SkillContext& ctx) {
         ++ctx.stats.interceptions_succeeded;
         return SkillStatus::kSucceeded;
       }
-      if (in_phase > 0.2) return Fail("the block did not come up");
+      if (in_phase > 0.2) return Fail(SkillFailure::kNotHeld, "the block did not come up");
       return SkillStatus::kRunning;
     }
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 SeedStack::SeedStack(std::string block, const SeedSkillOptions& options)
@@ -267,7 +269,8 @@ SkillStatus SeedStack::Step(SkillContext& ctx) {
       const auto travel =
           Ik(ctx.arm.model(), Raised(X, empty ? options_.first_travel_m : options_.stack_travel_m),
              q_now);
-      if (!release || !above || !travel) return Fail("the stack is out of reach");
+      if (!release || !above || !travel)
+        return Fail(SkillFailure::kOutOfReach, "the stack is out of reach");
       q_release_ = *release;
       q_above_ = *above;
       q_travel_ = *travel;
@@ -309,7 +312,7 @@ SkillStatus SeedStack::Step(SkillContext& ctx) {
       ++ctx.stats.places_succeeded;
       return SkillStatus::kSucceeded;
   }
-  return Fail("unknown phase");
+  return Fail(SkillFailure::kUnknownPhase, "unknown phase");
 }
 
 }  // namespace lynxstack::control

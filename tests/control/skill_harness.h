@@ -33,7 +33,9 @@ class HarnessPolicy final : public SkillPolicy {
   PolicyKind kind() const override { return PolicyKind::kOptimal; }
   bool done() const { return int(statuses_.size()) >= count_; }
   const std::vector<SkillStatus>& statuses() const { return statuses_; }
+  // Why each failed: the detail (empty for a success) and the kind.
   const std::vector<std::string>& failures() const { return failures_; }
+  const std::vector<SkillFailure>& failure_kinds() const { return failure_kinds_; }
 
  private:
   std::unique_ptr<Skill> Decide(SkillContext& ctx) override {
@@ -42,11 +44,10 @@ class HarnessPolicy final : public SkillPolicy {
   }
   void Finished(Skill& skill, SkillStatus status, SkillContext&) override {
     statuses_.push_back(status);
-    failures_.push_back(skill.failure());
+    failures_.push_back(skill.failure_detail());
+    failure_kinds_.push_back(skill.failure());
     held_.reset();
-    if (status != SkillStatus::kSucceeded) return;
-    if (auto* p = dynamic_cast<PlatformPickSkill*>(&skill)) held_ = p->held();
-    if (auto* i = dynamic_cast<InterceptSkill*>(&skill)) held_ = i->held();
+    if (skill.taken() != nullptr) held_ = *skill.taken();
   }
 
   NextSkill next_;
@@ -54,6 +55,7 @@ class HarnessPolicy final : public SkillPolicy {
   std::optional<HeldBlock> held_;
   std::vector<SkillStatus> statuses_;
   std::vector<std::string> failures_;
+  std::vector<SkillFailure> failure_kinds_;
 };
 
 // Steps the world with red driven by `policy` (blue holds still) until the

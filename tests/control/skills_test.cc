@@ -255,6 +255,7 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
       EXPECT_EQ(policy.statuses()[0], SkillStatus::kFailed);
       EXPECT_NE(policy.failures()[0].find("a race not to run"), std::string::npos)
           << policy.failures()[0];
+      EXPECT_EQ(policy.failure_kinds()[0], SkillFailure::kRaceRefused);
       EXPECT_EQ(policy.statistics().interceptions_attempted, 0);
       EXPECT_GT(nearest_to_axis_m, 0.15);  // the table's rim is 0.1 m out
     } else {
@@ -415,7 +416,7 @@ class SweepThrough final : public Skill {
       IkOptions ik;
       ik.q_reference = ctx.arm.ReferenceQ(ctx.obs.t_s);
       const IkResult r = SolveIk(ctx.arm.model(), X_BE_, ik);
-      if (!r.has_solution()) return Fail("out of reach");
+      if (!r.has_solution()) return Fail(SkillFailure::kOutOfReach, "out of reach");
       ctx.arm.MoveTo(ctx.obs.t_s, r.solutions.front());
     }
     return ctx.arm.Done(ctx.obs.t_s + 1.0) ? SkillStatus::kSucceeded : SkillStatus::kRunning;
@@ -479,6 +480,7 @@ TEST(TopPickSkill, DetectsABlockThatSlipsFromAGripTooWeakToLiftIt) {
   ASSERT_EQ(policy.statuses().size(), 1u);
   EXPECT_EQ(policy.statuses()[0], SkillStatus::kFailed);
   EXPECT_EQ(policy.failures()[0], "the block is not in the gripper after the lift");
+  EXPECT_EQ(policy.failure_kinds()[0], SkillFailure::kNotHeld);
   EXPECT_FALSE(HeldAbove(world, "cube_static2", 0.03));
 }
 

@@ -67,12 +67,9 @@ class InterceptSkill : public Skill {
   const char* name() const override { return "intercept"; }
   SkillStatus Step(SkillContext& ctx) override;
   std::string target() const override { return block_; }
-  const HeldBlock& held() const { return held_; }
+  // The block as it was seen held after the lift, once it succeeded.
+  const HeldBlock* taken() const override { return taken_ ? &held_ : nullptr; }
   int replans() const { return replans_; }
-  // Whether it gave up for the opponent or a collision (then retreat).
-  bool backed_off() const { return backed_off_; }
-  // Whether it did not start: the opponent's gripper at the grasp.
-  bool race_refused() const { return race_refused_; }
   // The planned grasp time (zero before a plan) and the block's predicted
   // centre then (base frame), for overlays.
   double t_grasp_s() const { return plan_.t_grasp_s(); }
@@ -86,7 +83,7 @@ class InterceptSkill : public Skill {
   // Whether a straight lift (any pull) has IK from where the plan ends.
   bool LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const;
   // Plans (cold or warm) from the arm's reference at t; records the time.
-  bool Solve(SkillContext& ctx, bool warm, std::string* why);
+  bool Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std::string* why);
   // The prediction of the block's centre at the plan's grasp time, base frame.
   bool PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const;
 
@@ -99,8 +96,7 @@ class InterceptSkill : public Skill {
   Eigen::Vector3d planned_grasp_B_ = Eigen::Vector3d::Zero();
   double last_plan_s_ = -1e9;
   int replans_ = 0;
-  bool backed_off_ = false;
-  bool race_refused_ = false;
+  bool taken_ = false;
   bool lifted_first_ = false;
   double phase_end_s_ = 0.0;
   HeldBlock held_;

@@ -47,20 +47,17 @@ class NudgeSkill : public Skill {
   const char* name() const override { return "nudge"; }
   SkillStatus Step(SkillContext& ctx) override;
   std::string target() const override { return nudge_.block; }
-  // Whether it gave up for the opponent (then retreat).
-  bool backed_off() const { return backed_off_; }
 
  private:
   enum class Phase { kPlan, kLiftFirst, kPush, kVerify };
   // Plans the approach and appends the push; false (and why) if either fails.
-  bool Plan(SkillContext& ctx, std::string* why);
+  bool Plan(SkillContext& ctx, SkillFailure* kind, std::string* why);
 
   Nudge nudge_;
   ocp::InterceptionPlanner& planner_;
   NudgeSkillOptions options_;
   Phase phase_ = Phase::kPlan;
   bool lifted_first_ = false;
-  bool backed_off_ = false;
   double t_push_s_ = 0.0;  // the push starts (the plan's co-moving end)
   double t_end_s_ = 0.0;
   Eigen::Vector3d p_push_B_ = Eigen::Vector3d::Zero();  // where the push starts

@@ -35,7 +35,8 @@ struct PickOptions {
 class PlatformPickSkill : public Skill {
  public:
   SkillStatus Step(SkillContext& ctx) final;
-  const HeldBlock& held() const { return held_; }
+  // The block as it was seen held after the lift, once the pick succeeded.
+  const HeldBlock* taken() const override { return taken_ ? &held_ : nullptr; }
   const std::string& block() const { return held_.name; }
   std::string target() const override { return held_.name; }
 
@@ -57,6 +58,7 @@ class PlatformPickSkill : public Skill {
   double phase_end_s_ = 0.0;
   double block_z_before_ = 0.0;
   HeldBlock held_;
+  bool taken_ = false;
 };
 
 class TopPickSkill : public PlatformPickSkill {

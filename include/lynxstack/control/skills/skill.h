@@ -4,7 +4,9 @@
 // turning one, place on the tower, ...): a small state machine that the
 // policy steps once per control tick. It moves the arm through ArmMotion and
 // says, from observations only, whether it is still running, succeeded or
-// failed (with a reason). A failed skill leads to a re-decision.
+// failed, and why: a kind the policy decides by (SkillFailure) and a detail
+// in words, with its numbers, that the statistics and replays record. A
+// failed skill leads to a re-decision.
 
 #include <Eigen/Core>
 #include <optional>
@@ -23,6 +25,25 @@ namespace lynxstack::control {
 enum class SkillStatus { kRunning, kSucceeded, kFailed };
 
 const char* ToString(SkillStatus status);
+
+// Why a skill failed.
+enum class SkillFailure {
+  kNone,           // it has not failed
+  kBlockUnseen,    // the block was never seen, or the tracker lost it
+  kBlockMoved,     // the block is not where the skill needs it (off its platform, its
+                   // prediction moved)
+  kOutOfReach,     // a pose the skill needs has no inverse kinematics
+  kNoMove,         // no clear or straight move to where it goes
+  kNoPlan,         // the planner found no trajectory (interception, nudge)
+  kOpponentAhead,  // the opponent's hand is where the skill would go: given up
+  kRaceRefused,    // the opponent's gripper is at the grasp: a race not to run
+  kBackedOff,      // the opponent's arm came close, or touched: abandoned, backing off
+  kNotHeld,        // the block is not in the gripper (after a lift, on the way)
+  kMisplaced,      // the block is not where it was put
+  kUnknownPhase,   // the state machine reached no phase it knows (a bug)
+};
+
+const char* ToString(SkillFailure failure);
 
 // What a skill sees and drives during one tick.
 struct SkillContext {
@@ -45,17 +66,27 @@ class Skill {
   // The grasp point the skill plans to close on (base frame), for replays'
   // overlays; nullopt for skills that do not plan one, or before a plan.
   virtual std::optional<Eigen::Vector3d> planned_grasp_B() const { return std::nullopt; }
-  // Why the skill failed (empty while running or after success).
-  const std::string& failure() const { return failure_; }
+  // The block the skill took, once it succeeded at taking one (a pick, an
+  // interception); nullptr otherwise.
+  virtual const HeldBlock* taken() const { return nullptr; }
+  // Whether it let go of the block it carried (a place, also one that
+  // failed after opening the gripper).
+  virtual bool released() const { return false; }
+  // Why the skill failed: kNone while running or after success, and the
+  // detail (empty then).
+  SkillFailure failure() const { return failure_; }
+  const std::string& failure_detail() const { return failure_detail_; }
 
  protected:
-  SkillStatus Fail(std::string why) {
-    failure_ = std::move(why);
+  SkillStatus Fail(SkillFailure kind, std::string detail) {
+    failure_ = kind;
+    failure_detail_ = std::move(detail);
     return SkillStatus::kFailed;
   }
 
  private:
-  std::string failure_;
+  SkillFailure failure_ = SkillFailure::kNone;
+  std::string failure_detail_;
 };
 
 }  // namespace lynxstack::control
