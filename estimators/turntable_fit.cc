@@ -94,33 +94,27 @@ std::string TurntableFitResult::BriefReport() const {
 
 namespace {
 
-TurntableFitResult Fit(const std::vector<BlockSample>& samples,
-                       const TurntableFitOptions& options) {
-  TurntableFitResult result;
-  std::string why;
-  if (!options.IsValid(&why)) {
-    result.message = "invalid options: " + why;
-    return result;
-  }
-  // Group by block, in order of first appearance; sort each by time.
-  std::vector<BlockData> blocks;
+// Groups the samples by block, in order of first appearance, each sorted
+// by time; false (and why) on a sample that is not finite.
+bool GroupByBlock(const std::vector<BlockSample>& samples, std::vector<BlockData>* blocks,
+                  std::string* why) {
   std::map<std::string, std::size_t> index;
   for (const BlockSample& s : samples) {
     if (!std::isfinite(s.capture_time_s) || !s.X_WB.matrix().allFinite()) {
-      result.message = "sample of '" + s.name + "' is not finite";
-      return result;
+      *why = "sample of '" + s.name + "' is not finite";
+      return false;
     }
-    auto [it, inserted] = index.try_emplace(s.name, blocks.size());
+    auto [it, inserted] = index.try_emplace(s.name, blocks->size());
     if (inserted) {
-      blocks.emplace_back();
-      blocks.back().name = s.name;
+      blocks->emplace_back();
+      blocks->back().name = s.name;
     }
-    BlockData& b = blocks[it->second];
+    BlockData& b = (*blocks)[it->second];
     b.t.push_back(s.capture_time_s);
     b.p.push_back(s.X_WB.translation());
     b.yaw.push_back(CubeYaw(s.X_WB.linear()));
   }
-  for (BlockData& b : blocks) {
+  for (BlockData& b : *blocks) {
     std::vector<std::size_t> order(b.t.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
@@ -138,23 +132,67 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
     b.report.name = b.name;
     b.report.samples = int(b.t.size());
   }
+  return true;
+}
 
-  // (1) Which blocks move.
-  std::vector<BlockData*> moving;
-  for (BlockData& b : blocks) {
-    if (int(b.t.size()) < options.min_samples_per_block) continue;
-    b.report.on_table = IsOnTable(b.t, b.p, b.yaw, options);
-    if (b.report.on_table) moving.push_back(&b);
+// The rate from the blocks' yaws: the median of local yaw rates over
+// ~0.3 s baselines, all blocks (robust to a block that stops turning,
+// picked up part-way).
+double RateFromYaws(const std::vector<BlockData*>& moving) {
+  std::vector<double> rates;
+  for (const BlockData* b : moving) {
+    const std::vector<double> u = UnwrapQuarterTurns(b->yaw);
+    const double baseline = std::min(0.3, 0.5 * (b->t.back() - b->t.front()));
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < b->t.size(); ++k) {
+      j = std::max(j, k + 1);
+      while (j < b->t.size() && b->t[j] - b->t[k] < baseline) ++j;
+      if (j >= b->t.size()) break;
+      rates.push_back((u[j] - u[k]) / (b->t[j] - b->t[k]));
+    }
   }
-  if (moving.empty()) {
-    result.status = blocks.empty() ? FitStatus::kTooFewSamples : FitStatus::kNoMovingBlocks;
-    result.message =
-        blocks.empty() ? "no samples" : "no block moves: nothing in the log is on a turning table";
-    for (BlockData& b : blocks) result.blocks.push_back(b.report);
-    return result;
-  }
+  return Median(rates);
+}
 
-  // (2) Closed-form start.
+// The rate without yaws. v = omega z x (m - c): |v| / |m - c| would need c;
+// the chords' turning does not: the heading of successive chords advances
+// at omega.
+double RateFromChords(const std::vector<BlockData*>& moving) {
+  std::vector<double> rates;
+  for (const BlockData* b : moving) {
+    const std::vector<Chord> c = Chords(*b);
+    std::vector<double> t, heading;
+    double prev = 0.0;
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      double h = std::atan2(c[k].velocity.y(), c[k].velocity.x());
+      if (k > 0) h = prev + std::remainder(h - prev, 2 * M_PI);
+      prev = h;
+      heading.push_back(h);
+      t.push_back(double(k));
+    }
+    if (c.size() >= 3) {
+      // Successive chords start one sample apart: the mean sample period.
+      const double period = (b->t.back() - b->t.front()) / double(b->t.size() - 1);
+      rates.push_back(Slope(t, heading) / period);
+    }
+  }
+  return Median(rates);
+}
+
+// What Ceres solves for: the table's (omega, cx, cy, z) and each moving
+// block's (radius, phase, yaw), about t_ref.
+struct FitParameters {
+  double t_ref = 0.0;
+  double global[4] = {0.0, 0.0, 0.0, 0.0};
+  std::vector<std::array<double, 3>> blocks;
+};
+
+// The closed-form start: omega from the yaw rates (or the chords), the
+// centre from the chords' normals (c = m + (z x v) / omega, the median of
+// each coordinate), radii, phases and yaws by medians and circular means.
+FitParameters ClosedFormStart(const std::vector<BlockData*>& moving,
+                              const TurntableFitOptions& options) {
+  FitParameters x;
   double t_sum = 0.0;
   int n = 0;
   for (const BlockData* b : moving) {
@@ -163,57 +201,17 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
       ++n;
     }
   }
-  const double t_ref = t_sum / n;
-  double omega = 0.0;
+  x.t_ref = t_sum / n;
   std::vector<Chord> chords;
   for (const BlockData* b : moving) {
     const std::vector<Chord> c = Chords(*b);
     chords.insert(chords.end(), c.begin(), c.end());
   }
-  if (options.use_yaw) {
-    // The median of local yaw rates over ~0.3 s baselines, all blocks: robust
-    // to a block that stops turning (picked up) part-way.
-    std::vector<double> rates;
-    for (const BlockData* b : moving) {
-      const std::vector<double> u = UnwrapQuarterTurns(b->yaw);
-      const double baseline = std::min(0.3, 0.5 * (b->t.back() - b->t.front()));
-      std::size_t j = 0;
-      for (std::size_t k = 0; k < b->t.size(); ++k) {
-        j = std::max(j, k + 1);
-        while (j < b->t.size() && b->t[j] - b->t[k] < baseline) ++j;
-        if (j >= b->t.size()) break;
-        rates.push_back((u[j] - u[k]) / (b->t[j] - b->t[k]));
-      }
-    }
-    omega = Median(rates);
-  } else {
-    // v = omega z x (m - c): |v| / |m - c| would need c; use the chords'
-    // turning instead: the heading of successive chords advances at omega.
-    std::vector<double> rates;
-    for (const BlockData* b : moving) {
-      const std::vector<Chord> c = Chords(*b);
-      std::vector<double> t, heading;
-      double prev = 0.0;
-      for (std::size_t k = 0; k < c.size(); ++k) {
-        double h = std::atan2(c[k].velocity.y(), c[k].velocity.x());
-        if (k > 0) h = prev + std::remainder(h - prev, 2 * M_PI);
-        prev = h;
-        heading.push_back(h);
-        t.push_back(double(k));
-      }
-      if (c.size() >= 3) {
-        // Successive chords start one sample apart: the mean sample period.
-        const double period = (b->t.back() - b->t.front()) / double(b->t.size() - 1);
-        rates.push_back(Slope(t, heading) / period);
-      }
-    }
-    omega = Median(rates);
-  }
+  const double omega = options.use_yaw ? RateFromYaws(moving) : RateFromChords(moving);
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   if (options.fixed_center_m) {
     center = *options.fixed_center_m;
   } else if (std::abs(omega) > 1e-3 && !chords.empty()) {
-    // c = m + (z x v) / omega for each chord; the median of each coordinate.
     std::vector<double> cx, cy;
     for (const Chord& c : chords) {
       cx.push_back(c.mid.x() - c.velocity.y() / omega);
@@ -225,86 +223,94 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
   for (const BlockData* b : moving) {
     for (const auto& p : b->p) zs.push_back(p.z());
   }
-  double global[4] = {omega, center.x(), center.y(), Median(zs)};
-  std::vector<std::array<double, 3>> block_params(moving.size());
+  x.global[0] = omega;
+  x.global[1] = center.x();
+  x.global[2] = center.y();
+  x.global[3] = Median(zs);
+  x.blocks.resize(moving.size());
   for (std::size_t i = 0; i < moving.size(); ++i) {
     const BlockData& b = *moving[i];
     std::vector<double> radii, phases, yaws;
     for (std::size_t k = 0; k < b.t.size(); ++k) {
       const Eigen::Vector2d d = b.p[k].head<2>() - center;
       radii.push_back(d.norm());
-      phases.push_back(std::atan2(d.y(), d.x()) - omega * (b.t[k] - t_ref));
-      yaws.push_back(b.yaw[k] - omega * (b.t[k] - t_ref));
+      phases.push_back(std::atan2(d.y(), d.x()) - omega * (b.t[k] - x.t_ref));
+      yaws.push_back(b.yaw[k] - omega * (b.t[k] - x.t_ref));
     }
-    block_params[i] = {Median(radii), CircularMean(phases, 1.0), CircularMean(yaws, 4.0)};
+    x.blocks[i] = {Median(radii), CircularMean(phases, 1.0), CircularMean(yaws, 4.0)};
   }
+  return x;
+}
 
-  // Builds and solves the problem on the samples in use.
+struct Solved {
+  bool ok;
+  int iterations;
+  std::string message;
+};
+
+// Builds `problem` on the samples in use (Cauchy-robust or plain) and
+// solves it, x in place.
+Solved SolveOnSamplesInUse(const std::vector<BlockData*>& moving,
+                           const TurntableFitOptions& options, bool robust, FitParameters* x,
+                           ceres::Problem* problem) {
   const double inv_sigma_p = 1.0 / options.position_sigma_m;
   const double inv_sigma_yaw = 1.0 / options.yaw_sigma_rad;
-  struct Solved {
-    bool ok;
-    int iterations;
-    std::string message;
-  };
-  const auto solve = [&](bool robust, ceres::Problem* problem_out) -> Solved {
-    ceres::Problem& problem = *problem_out;
-    for (std::size_t i = 0; i < moving.size(); ++i) {
-      const BlockData& b = *moving[i];
-      for (std::size_t k = 0; k < b.t.size(); ++k) {
-        if (!b.use[k]) continue;
-        const double dt = b.t[k] - t_ref;
-        problem.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<PositionCost, 3, 4, 3>(
-                new PositionCost(dt, b.p[k], inv_sigma_p)),
-            robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, global,
-            block_params[i].data());
-        if (options.use_yaw) {
-          problem.AddResidualBlock(
-              new ceres::AutoDiffCostFunction<YawCost, 1, 4, 3>(
-                  new YawCost(dt, b.yaw[k], inv_sigma_yaw)),
-              robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, global,
-              block_params[i].data());
-        }
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const BlockData& b = *moving[i];
+    for (std::size_t k = 0; k < b.t.size(); ++k) {
+      if (!b.use[k]) continue;
+      const double dt = b.t[k] - x->t_ref;
+      problem->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<PositionCost, 3, 4, 3>(
+              new PositionCost(dt, b.p[k], inv_sigma_p)),
+          robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, x->global,
+          x->blocks[i].data());
+      if (options.use_yaw) {
+        problem->AddResidualBlock(
+            new ceres::AutoDiffCostFunction<YawCost, 1, 4, 3>(
+                new YawCost(dt, b.yaw[k], inv_sigma_yaw)),
+            robust ? new ceres::CauchyLoss(options.robust_scale_sigma) : nullptr, x->global,
+            x->blocks[i].data());
       }
-    }
-    if (options.fixed_center_m) problem.SetManifold(global, new ceres::SubsetManifold(4, {1, 2}));
-    if (!options.use_yaw) {
-      for (auto& bp : block_params) {
-        if (problem.HasParameterBlock(bp.data()))
-          problem.SetManifold(bp.data(), new ceres::SubsetManifold(3, {2}));
-      }
-    }
-    ceres::Solver::Options so;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = options.max_iterations;
-    so.logging_type = ceres::SILENT;
-    so.num_threads = 1;
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    return {summary.IsSolutionUsable(), int(summary.iterations.size()), summary.BriefReport()};
-  };
-
-  // (3) Robust solve.
-  {
-    ceres::Problem problem;
-    const Solved s = solve(true, &problem);
-    result.iterations += s.iterations;
-    if (!s.ok) {
-      result.status = FitStatus::kSolverFailed;
-      result.message = "robust solve failed: " + s.message;
-      return result;
     }
   }
-  // (4) Outliers, and blocks that left the table.
+  if (options.fixed_center_m) problem->SetManifold(x->global, new ceres::SubsetManifold(4, {1, 2}));
+  if (!options.use_yaw) {
+    for (auto& bp : x->blocks) {
+      if (problem->HasParameterBlock(bp.data()))
+        problem->SetManifold(bp.data(), new ceres::SubsetManifold(3, {2}));
+    }
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.logging_type = ceres::SILENT;
+  so.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, problem, &summary);
+  return {summary.IsSolutionUsable(), int(summary.iterations.size()), summary.BriefReport()};
+}
+
+TurntableEstimate EstimateOf(const FitParameters& x) {
   TurntableEstimate est;
-  est.omega_rad_per_s = global[0];
-  est.center_m = {global[1], global[2]};
-  est.height_m = global[3];
-  est.t_ref_s = t_ref;
+  est.omega_rad_per_s = x.global[0];
+  est.center_m = {x.global[1], x.global[2]};
+  est.height_m = x.global[3];
+  est.t_ref_s = x.t_ref;
+  return est;
+}
+
+// Samples beyond outlier_threshold_sigma are outliers, and a block whose
+// samples are all outliers from some time on left the table then (a lifted
+// block is more than 5 sigma off within a frame or two): both out of use.
+void MarkOutliers(const FitParameters& x, const TurntableFitOptions& options,
+                  const std::vector<BlockData*>& moving) {
+  const TurntableEstimate est = EstimateOf(x);
+  const double inv_sigma_p = 1.0 / options.position_sigma_m;
+  const double inv_sigma_yaw = 1.0 / options.yaw_sigma_rad;
   for (std::size_t i = 0; i < moving.size(); ++i) {
     BlockData& b = *moving[i];
-    const BlockTrack track{b.name, block_params[i][0], block_params[i][1], block_params[i][2]};
+    const BlockTrack track{b.name, x.blocks[i][0], x.blocks[i][1], x.blocks[i][2]};
     std::vector<bool> outlier(b.t.size());
     for (std::size_t k = 0; k < b.t.size(); ++k) {
       const double ep = (est.Position(track, b.t[k]) - b.p[k]).norm() * inv_sigma_p;
@@ -314,8 +320,6 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
               : 0.0;
       outlier[k] = ep > options.outlier_threshold_sigma || ey > options.outlier_threshold_sigma;
     }
-    // Left the table: the samples are outliers for good from some k on (a
-    // lifted block is more than 5 sigma off within a frame or two).
     const std::size_t m = b.t.size();
     std::size_t leave = m;
     while (leave > 0 && outlier[leave - 1]) --leave;
@@ -329,42 +333,22 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
       b.report.left_at_s = b.t[leave];
     }
   }
+}
 
-  int kept = 0, total = 0;
-  for (const BlockData* b : moving) {
-    for (const bool u : b->use) {
-      kept += u ? 1 : 0;
-      ++total;
-    }
-  }
-  if (kept < 2 * options.min_samples_per_block || kept < total / 2) {
-    result.status = FitStatus::kSolverFailed;
-    result.message = "the samples do not fit a turning table: " + std::to_string(total - kept) +
-                     " of " + std::to_string(total) + " are outliers";
-    result.outliers = total - kept;
-    result.samples_used = kept;
-    for (BlockData& b : blocks) result.blocks.push_back(b.report);
-    return result;
-  }
-
-  // (5) Least squares on the rest, and its covariance.
-  ceres::Problem problem;
-  const Solved s = solve(false, &problem);
-  result.iterations += s.iterations;
-  if (!s.ok) {
-    result.status = FitStatus::kSolverFailed;
-    result.message = "final solve failed: " + s.message;
-    return result;
-  }
-  est.omega_rad_per_s = global[0];
-  est.center_m = {global[1], global[2]};
-  est.height_m = global[3];
+// The final estimate's tracks (each block's parameters normalised: a
+// positive radius, the phase in (-pi, pi], the yaw in [0, pi/2)), the
+// residuals' statistics, and each block's report, into result.
+void Residuals(const FitParameters& x, const TurntableFitOptions& options,
+               const std::vector<BlockData*>& moving, TurntableFitResult* result) {
+  TurntableEstimate est = EstimateOf(x);
+  const double inv_sigma_p = 1.0 / options.position_sigma_m;
+  const double inv_sigma_yaw = 1.0 / options.yaw_sigma_rad;
   double sum_p2 = 0.0, sum_y2 = 0.0, chi2 = 0.0;
   int used = 0, outliers = 0;
   for (std::size_t i = 0; i < moving.size(); ++i) {
     BlockData& b = *moving[i];
-    BlockTrack track{b.name, block_params[i][0], block_params[i][1], 0.0};
-    track.yaw_rad = std::fmod(block_params[i][2], M_PI / 2);
+    BlockTrack track{b.name, x.blocks[i][0], x.blocks[i][1], 0.0};
+    track.yaw_rad = std::fmod(x.blocks[i][2], M_PI / 2);
     if (track.yaw_rad < 0) track.yaw_rad += M_PI / 2;
     if (track.radius_m < 0) {  // the same circle, phase turned by pi
       track.radius_m = -track.radius_m;
@@ -391,51 +375,129 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
   const int residuals = used * (options.use_yaw ? 4 : 3);
   const int params =
       4 - (options.fixed_center_m ? 2 : 0) + int(est.tracks.size()) * (options.use_yaw ? 3 : 2);
-  result.reduced_chi_square = residuals > params ? chi2 / double(residuals - params) : 0.0;
-  result.position_residual_rms_m = used > 0 ? std::sqrt(sum_p2 / used) : 0.0;
-  result.yaw_residual_rms_rad = used > 0 && options.use_yaw ? std::sqrt(sum_y2 / used) : 0.0;
-  result.samples_used = used;
-  result.outliers = outliers;
-  result.estimate = est;
-  if (used < 2 * options.min_samples_per_block) {
-    result.status = FitStatus::kTooFewSamples;
-    result.message =
-        "only " + std::to_string(used) + " samples on the table after rejecting outliers";
-  }
+  result->reduced_chi_square = residuals > params ? chi2 / double(residuals - params) : 0.0;
+  result->position_residual_rms_m = used > 0 ? std::sqrt(sum_p2 / used) : 0.0;
+  result->yaw_residual_rms_rad = used > 0 && options.use_yaw ? std::sqrt(sum_y2 / used) : 0.0;
+  result->samples_used = used;
+  result->outliers = outliers;
+  result->estimate = est;
+}
 
+// The parameters' covariance (DENSE_SVD, a pseudo-inverse: directions the
+// data does not see are dropped), scaled by the reduced chi-square when
+// the sigmas are not trusted, into result and the blocks' reports.
+void Covariance(FitParameters* x, const TurntableFitOptions& options,
+                const std::vector<BlockData*>& moving, ceres::Problem* problem,
+                TurntableFitResult* result) {
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = -1;  // pseudo-inverse: drop directions the data does not see
+  co.null_space_rank = -1;
   ceres::Covariance covariance(co);
   // Only blocks still in the problem (a block can lose all its samples).
-  std::vector<std::pair<const double*, const double*>> pairs = {{global, global}};
-  for (auto& bp : block_params) {
-    if (problem.HasParameterBlock(bp.data())) pairs.push_back({bp.data(), bp.data()});
+  std::vector<std::pair<const double*, const double*>> pairs = {{x->global, x->global}};
+  for (auto& bp : x->blocks) {
+    if (problem->HasParameterBlock(bp.data())) pairs.push_back({bp.data(), bp.data()});
   }
   const double scale =
-      options.scale_covariance_by_residuals ? std::max(result.reduced_chi_square, 1e-12) : 1.0;
-  if (covariance.Compute(pairs, &problem)) {
+      options.scale_covariance_by_residuals ? std::max(result->reduced_chi_square, 1e-12) : 1.0;
+  if (covariance.Compute(pairs, problem)) {
     double g[16];
-    covariance.GetCovarianceBlock(global, global, g);
-    result.global_covariance = Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(g) * scale;
+    covariance.GetCovarianceBlock(x->global, x->global, g);
+    result->global_covariance = Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(g) * scale;
     for (std::size_t i = 0; i < moving.size(); ++i) {
-      if (!problem.HasParameterBlock(block_params[i].data())) continue;
+      if (!problem->HasParameterBlock(x->blocks[i].data())) continue;
       double c[9];
-      covariance.GetCovarianceBlock(block_params[i].data(), block_params[i].data(), c);
+      covariance.GetCovarianceBlock(x->blocks[i].data(), x->blocks[i].data(), c);
       moving[i]->report.radius_std_m = std::sqrt(std::max(0.0, c[0] * scale));
     }
   } else {
-    result.warnings.push_back("covariance could not be computed");
+    result->warnings.push_back("covariance could not be computed");
   }
-  result.omega_std_rad_per_s = std::sqrt(std::max(0.0, result.global_covariance(0, 0)));
-  result.center_std_m = {std::sqrt(std::max(0.0, result.global_covariance(1, 1))),
-                         std::sqrt(std::max(0.0, result.global_covariance(2, 2)))};
-  result.height_std_m = std::sqrt(std::max(0.0, result.global_covariance(3, 3)));
-  for (BlockData& b : blocks) result.blocks.push_back(b.report);
-  if (result.status == FitStatus::kTooFewSamples) return result;
+  result->omega_std_rad_per_s = std::sqrt(std::max(0.0, result->global_covariance(0, 0)));
+  result->center_std_m = {std::sqrt(std::max(0.0, result->global_covariance(1, 1))),
+                          std::sqrt(std::max(0.0, result->global_covariance(2, 2)))};
+  result->height_std_m = std::sqrt(std::max(0.0, result->global_covariance(3, 3)));
+}
 
+// The steps of turntable_fit.h, in order.
+TurntableFitResult Fit(const std::vector<BlockSample>& samples,
+                       const TurntableFitOptions& options) {
+  TurntableFitResult result;
+  std::string why;
+  if (!options.IsValid(&why)) {
+    result.message = "invalid options: " + why;
+    return result;
+  }
+  std::vector<BlockData> blocks;
+  if (!GroupByBlock(samples, &blocks, &result.message)) return result;
+  const auto report_blocks = [&] {
+    for (BlockData& b : blocks) result.blocks.push_back(b.report);
+  };
+  // (1) Which blocks move.
+  std::vector<BlockData*> moving;
+  for (BlockData& b : blocks) {
+    if (int(b.t.size()) < options.min_samples_per_block) continue;
+    b.report.on_table = IsOnTable(b.t, b.p, b.yaw, options);
+    if (b.report.on_table) moving.push_back(&b);
+  }
+  if (moving.empty()) {
+    result.status = blocks.empty() ? FitStatus::kTooFewSamples : FitStatus::kNoMovingBlocks;
+    result.message =
+        blocks.empty() ? "no samples" : "no block moves: nothing in the log is on a turning table";
+    report_blocks();
+    return result;
+  }
+  // (2) The closed-form start; (3) the robust solve.
+  FitParameters x = ClosedFormStart(moving, options);
+  {
+    ceres::Problem problem;
+    const Solved s = SolveOnSamplesInUse(moving, options, /*robust=*/true, &x, &problem);
+    result.iterations += s.iterations;
+    if (!s.ok) {
+      result.status = FitStatus::kSolverFailed;
+      result.message = "robust solve failed: " + s.message;
+      return result;
+    }
+  }
+  // (4) Outliers, and blocks that left the table.
+  MarkOutliers(x, options, moving);
+  int kept = 0, total = 0;
+  for (const BlockData* b : moving) {
+    for (const bool u : b->use) {
+      kept += u ? 1 : 0;
+      ++total;
+    }
+  }
+  if (kept < 2 * options.min_samples_per_block || kept < total / 2) {
+    result.status = FitStatus::kSolverFailed;
+    result.message = "the samples do not fit a turning table: " + std::to_string(total - kept) +
+                     " of " + std::to_string(total) + " are outliers";
+    result.outliers = total - kept;
+    result.samples_used = kept;
+    report_blocks();
+    return result;
+  }
+  // (5) Least squares on the rest, and its covariance.
+  ceres::Problem problem;
+  const Solved s = SolveOnSamplesInUse(moving, options, /*robust=*/false, &x, &problem);
+  result.iterations += s.iterations;
+  if (!s.ok) {
+    result.status = FitStatus::kSolverFailed;
+    result.message = "final solve failed: " + s.message;
+    return result;
+  }
+  Residuals(x, options, moving, &result);
+  if (result.samples_used < 2 * options.min_samples_per_block) {
+    result.status = FitStatus::kTooFewSamples;
+    result.message = "only " + std::to_string(result.samples_used) +
+                     " samples on the table after rejecting outliers";
+  }
+  Covariance(&x, options, moving, &problem, &result);
+  report_blocks();
+  if (result.status == FitStatus::kTooFewSamples) return result;
   const double omega_std = result.omega_std_rad_per_s;
-  if (!(omega_std <= options.max_relative_omega_std * std::abs(est.omega_rad_per_s) + 0.005)) {
+  const double omega = result.estimate.omega_rad_per_s;
+  if (!(omega_std <= options.max_relative_omega_std * std::abs(omega) + 0.005)) {
     double span = 0.0;
     for (const BlockData* b : moving) span = std::max(span, b->t.back() - b->t.front());
     result.status = FitStatus::kNotIdentifiable;
@@ -443,7 +505,7 @@ TurntableFitResult Fit(const std::vector<BlockSample>& samples,
     std::snprintf(m, sizeof m,
                   "the arc is too short to identify the rate: %.3f rad over %.2f s "
                   "(omega = %.4f +/- %.4f rad/s)",
-                  std::abs(est.omega_rad_per_s) * span, span, est.omega_rad_per_s, omega_std);
+                  std::abs(omega) * span, span, omega, omega_std);
     result.message = m;
     return result;
   }

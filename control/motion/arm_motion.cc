@@ -47,6 +47,46 @@ double ArmMotion::MoveTo(double t_s, const JointVector& q1, const MotionLimits& 
   return t_s + T;
 }
 
+namespace {
+
+// q's gripper position with rotation R, raised until its lowest point is
+// at z_safe, and by at least `rise` (an end already above the column it is
+// near is then left, or reached, from above, not from the side); pulled
+// towards the base when that is out of reach (the far edge of the
+// workspace): by 0, then 3, then 6 cm.
+bool Raised(const LynxModel& model, const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
+            double rise, const Eigen::Isometry3d* X_EC_held, JointVector* out) {
+  const auto raised_at = [&](double pull) {
+    Eigen::Isometry3d X = EndEffectorPose(model, q);
+    X.linear() = R;
+    const Eigen::Vector3d radial(X.translation().x(), X.translation().y(), 0.0);
+    X.translation() -= pull * radial.normalized();
+    double lowest0 = X.translation().z();
+    for (const Eigen::Vector3d& p : GripperPoints(model, q, X_EC_held))
+      lowest0 = std::min(lowest0, p.z());
+    const double z_goal = std::max(z_safe, lowest0 + rise);
+    IkOptions ik;
+    ik.q_reference = q;
+    for (int pass = 0; pass < 3; ++pass) {
+      const IkResult r = SolveIk(model, X, ik);
+      if (!r.exact()) return false;
+      *out = r.solutions.front();
+      double lowest = X.translation().z();
+      for (const Eigen::Vector3d& p : GripperPoints(model, *out, X_EC_held))
+        lowest = std::min(lowest, p.z());
+      if (lowest >= z_goal - 1e-4) return true;
+      X.translation().z() += z_goal - lowest;
+    }
+    return false;
+  };
+  for (const double pull : {0.0, 0.03, 0.06}) {
+    if (raised_at(pull)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector<Column>& columns,
                             double margin_m, const MotionLimits& limits,
                             const Eigen::Isometry3d* X_EC_held) {
@@ -71,43 +111,6 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
     double& top = (c.center_B - p_start).norm() < (c.center_B - p_end).norm() ? top_start : top_end;
     top = std::max(top, c.top_z_m);
   }
-  // q's gripper position with rotation R, raised until its lowest point is
-  // at z_safe, and by at least `rise` (an end already above the column it
-  // is near is then left, or reached, from above, not from the side);
-  // pulled towards the base when that is out of reach (the far edge of the
-  // workspace).
-  double rise = 0.0;
-  const auto raised_at = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
-                             double pull, JointVector* out) {
-    Eigen::Isometry3d X = EndEffectorPose(model_, q);
-    X.linear() = R;
-    const Eigen::Vector3d radial(X.translation().x(), X.translation().y(), 0.0);
-    X.translation() -= pull * radial.normalized();
-    double lowest0 = X.translation().z();
-    for (const Eigen::Vector3d& p : GripperPoints(model_, q, X_EC_held))
-      lowest0 = std::min(lowest0, p.z());
-    z_safe = std::max(z_safe, lowest0 + rise);
-    IkOptions ik;
-    ik.q_reference = q;
-    for (int pass = 0; pass < 3; ++pass) {
-      const IkResult r = SolveIk(model_, X, ik);
-      if (!r.exact()) return false;
-      *out = r.solutions.front();
-      double lowest = X.translation().z();
-      for (const Eigen::Vector3d& p : GripperPoints(model_, *out, X_EC_held))
-        lowest = std::min(lowest, p.z());
-      if (lowest >= z_safe - 1e-4) return true;
-      X.translation().z() += z_safe - lowest;
-    }
-    return false;
-  };
-  const auto raised = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
-                          JointVector* out) {
-    for (const double pull : {0.0, 0.03, 0.06}) {
-      if (raised_at(q, R, z_safe, pull, out)) return true;
-    }
-    return false;
-  };
   const Eigen::Matrix3d R0 = EndEffectorPose(model_, q0).linear();
   const Eigen::Matrix3d R1 = EndEffectorPose(model_, q1).linear();
   const auto leg = [&](const JointVector& from, const JointVector& to) {
@@ -125,7 +128,11 @@ double ArmMotion::MoveClear(double t_s, const JointVector& q1, const std::vector
     const bool both = attempt % 2 == 1;
     const double extra = margin_m + 0.01 * (1 + int(both));
     const Eigen::Matrix3d& Ra = attempt % 4 < 2 ? R0 : R1;
-    rise = attempt < 4 ? 0.03 : attempt < 8 ? 0.07 : 0.12;
+    const double rise = attempt < 4 ? 0.03 : attempt < 8 ? 0.07 : 0.12;
+    const auto raised = [&](const JointVector& q, const Eigen::Matrix3d& R, double z_safe,
+                            JointVector* out) {
+      return Raised(model_, q, R, z_safe, rise, X_EC_held, out);
+    };
     JointVector a = q0, b = q1;
     if (!both) {
       if (top_start >= 0.0 && !raised(q0, Ra, top_start + extra, &a)) continue;

@@ -14,25 +14,18 @@
 
 namespace lynxstack::control {
 
-std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::Isometry3d& X_EC,
-                                           const BlockMemory& memory, const std::string& block,
-                                           const JointVector& q_reference,
-                                           const PlaceOptions& place,
-                                           const std::vector<Eigen::Vector3d>& avoid_B,
-                                           double inside_edge_m) {
-  constexpr double kFreeRadiusM = 0.035;
-  constexpr double kStepM = 0.01;
-  constexpr double kAvoidRadiusM = 0.02;
-  // The block and inside_edge_m inside the plate's edge.
-  const double half = 0.5 * (course::kPlatformSizeM - course::kBlockEdgeM) - inside_edge_m;
-  std::optional<ParkingChoice> best;
-  double best_cost = std::numeric_limits<double>::infinity();
-  IkOptions ik;
-  ik.q_reference = q_reference;
-  // The own statics that may have to be taken from the side (no top grasp
-  // reaches them, as OptimalPolicy judges, or none would 1 cm further out:
-  // the judgement flips on a few millimetres of sensed position at the edge
-  // of the wrist's reach): their side picks' sweeps are kept free.
+namespace {
+
+constexpr double kFreeRadiusM = 0.035;
+constexpr double kStepM = 0.01;
+constexpr double kAvoidRadiusM = 0.02;
+
+// The own statics that may have to be taken from the side (no top grasp
+// reaches them, as OptimalPolicy judges, or none would 1 cm further out:
+// the judgement flips on a few millimetres of sensed position at the edge
+// of the wrist's reach): their side picks' sweeps are kept free.
+std::vector<Eigen::Vector3d> SidePicksB(const LynxModel& model, const BlockMemory& memory,
+                                        const JointVector& q_reference) {
   std::vector<Eigen::Vector3d> side_picks_B;
   CubeGraspOptions top_only;
   top_only.include_side_grasps = false;
@@ -47,70 +40,100 @@ std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::
         b.p_B_mean + 0.01 * Eigen::Vector3d(b.p_B_mean.x(), b.p_B_mean.y(), 0).normalized();
     if (FeasibleCubeGrasps(model, X_BC, top_only).empty()) side_picks_B.push_back(b.p_B_mean);
   }
+  return side_picks_B;
+}
+
+// Whether the spot p is free: no block seen within kFreeRadiusM, none of
+// avoid_B within kAvoidRadiusM, and out of every side pick's sweep (the open
+// fingers would land on a block there and push it in).
+bool SpotFree(const LynxModel& model, const BlockMemory& memory, const std::string& block,
+              const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& avoid_B,
+              const std::vector<Eigen::Vector3d>& side_picks_B) {
+  bool free = true;
+  for (const RememberedBlock& b : memory.blocks()) {
+    if (b.name == block || b.place == BlockPlace::kGone || b.place == BlockPlace::kHeld) continue;
+    if ((b.p_B_mean - p).head<2>().norm() < kFreeRadiusM &&
+        std::abs(b.p_B_mean.z() - p.z()) < 0.03) {
+      free = false;
+    }
+  }
+  for (const Eigen::Vector3d& a : avoid_B) free = free && (a - p).head<2>().norm() >= kAvoidRadiusM;
+  for (const Eigen::Vector3d& target : side_picks_B)
+    free = free && !InSidePickSweep(model, target, p);
+  return free;
+}
+
+// The put-downs at the free spot p on the platform centred at c, each grip
+// tried: the best so far kept in *best (its cost in *best_cost). White up
+// or down is turned to a side by the stacking grip; on a side it stays
+// there gripper down, at any of eight yaws (which set where the white face
+// points, so whether the grasp that takes it again reaches).
+void TryPutDowns(const LynxModel& model, const Eigen::Isometry3d& X_EC, const Eigen::Vector3d& p,
+                 const Eigen::Vector3d& c, PlatformKind kind, const PlaceOptions& place,
+                 const JointVector& q_reference, std::optional<ParkingChoice>* best,
+                 double* best_cost) {
+  IkOptions ik;
+  ik.q_reference = q_reference;
+  for (int g = 0; g <= 8; ++g) {
+    const bool stacking = g == 8;
+    const Eigen::Matrix3d R = stacking ? StackingGripRotation(p) : TopGraspRotation(g * M_PI / 4);
+    const Eigen::Isometry3d X_put =
+        GripperPoseForBlock(X_EC, p + place.release_gap_m * Eigen::Vector3d::UnitZ(), R, stacking);
+    const IkResult at = SolveIk(model, X_put, ik);
+    if (!at.exact()) continue;
+    Eigen::Isometry3d X_above = X_put;
+    X_above.translation().z() += place.approach_height_m;
+    if (!SolveIk(model, X_above, ik).exact()) continue;
+    // The palm and pads clear of the plate (2 mm).
+    bool clear = true;
+    for (const Eigen::Vector3d& q : GripperPoints(model, at.solutions.front())) {
+      const Eigen::Vector2d d = (q - c).head<2>();
+      if (std::abs(d.x()) < 0.5 * course::kPlatformSizeM + 0.002 &&
+          std::abs(d.y()) < 0.5 * course::kPlatformSizeM + 0.002 && q.z() < c.z() + 0.002) {
+        clear = false;
+      }
+    }
+    if (!clear) continue;
+    const Eigen::Matrix3d R_BC = X_put.linear() * X_EC.linear();
+    const double white = WhiteFaceHeading(R_BC);
+    bool repick = false;
+    if (std::isfinite(white)) {
+      const Eigen::Isometry3d X_grasp =
+          MakePose(TopGraspRotation(TopGraspYawForWhiteOnTop(white)), p);
+      Eigen::Isometry3d X_hover = X_grasp, X_lift = X_grasp;
+      X_hover.translation().z() += PickOptions{}.hover_height_m;
+      X_lift.translation().z() += PickOptions{}.lift_height_m;
+      repick = SolveIk(model, X_grasp, ik).exact() && SolveIk(model, X_hover, ik).exact() &&
+               SolveIk(model, X_lift, ik).exact();
+    }
+    const double cost = (repick ? 0.0 : 100.0) + (at.solutions.front() - q_reference).norm();
+    if (cost < *best_cost) {
+      *best_cost = cost;
+      *best = ParkingChoice{p, kind, X_put.linear(), stacking, repick};
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<ParkingChoice> ChooseParking(const LynxModel& model, const Eigen::Isometry3d& X_EC,
+                                           const BlockMemory& memory, const std::string& block,
+                                           const JointVector& q_reference,
+                                           const PlaceOptions& place,
+                                           const std::vector<Eigen::Vector3d>& avoid_B,
+                                           double inside_edge_m) {
+  // The block and inside_edge_m inside the plate's edge.
+  const double half = 0.5 * (course::kPlatformSizeM - course::kBlockEdgeM) - inside_edge_m;
+  std::optional<ParkingChoice> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  const std::vector<Eigen::Vector3d> side_picks_B = SidePicksB(model, memory, q_reference);
   for (const PlatformKind kind : {PlatformKind::kStaticB, PlatformKind::kStaticA}) {
     const Eigen::Vector3d c = memory.X_BW() * FindPlatform(kind, memory.team()).top_center_W;
     for (double dx = -half; dx <= half + 1e-9; dx += kStepM) {
       for (double dy = -half; dy <= half + 1e-9; dy += kStepM) {
         const Eigen::Vector3d p = c + Eigen::Vector3d(dx, dy, 0.5 * course::kBlockEdgeM);
-        bool free = true;
-        for (const RememberedBlock& b : memory.blocks()) {
-          if (b.name == block || b.place == BlockPlace::kGone || b.place == BlockPlace::kHeld)
-            continue;
-          if ((b.p_B_mean - p).head<2>().norm() < kFreeRadiusM &&
-              std::abs(b.p_B_mean.z() - p.z()) < 0.03) {
-            free = false;
-          }
-        }
-        for (const Eigen::Vector3d& a : avoid_B)
-          free = free && (a - p).head<2>().norm() >= kAvoidRadiusM;
-        // Nor where a side pick of an own static would come down on it (the
-        // open fingers land on a block there and push it in).
-        for (const Eigen::Vector3d& target : side_picks_B)
-          free = free && !InSidePickSweep(model, target, p);
-        if (!free) continue;
-        // White up or down is turned to a side by the stacking grip; on a
-        // side it stays there gripper down, at any of eight yaws (which set
-        // where the white face points, so whether the grasp that takes it
-        // again reaches).
-        for (int g = 0; g <= 8; ++g) {
-          const bool stacking = g == 8;
-          const Eigen::Matrix3d R =
-              stacking ? StackingGripRotation(p) : TopGraspRotation(g * M_PI / 4);
-          const Eigen::Isometry3d X_put = GripperPoseForBlock(
-              X_EC, p + place.release_gap_m * Eigen::Vector3d::UnitZ(), R, stacking);
-          const IkResult at = SolveIk(model, X_put, ik);
-          if (!at.exact()) continue;
-          Eigen::Isometry3d X_above = X_put;
-          X_above.translation().z() += place.approach_height_m;
-          if (!SolveIk(model, X_above, ik).exact()) continue;
-          // The palm and pads clear of the plate (2 mm).
-          bool clear = true;
-          for (const Eigen::Vector3d& q : GripperPoints(model, at.solutions.front())) {
-            const Eigen::Vector2d d = (q - c).head<2>();
-            if (std::abs(d.x()) < 0.5 * course::kPlatformSizeM + 0.002 &&
-                std::abs(d.y()) < 0.5 * course::kPlatformSizeM + 0.002 && q.z() < c.z() + 0.002) {
-              clear = false;
-            }
-          }
-          if (!clear) continue;
-          const Eigen::Matrix3d R_BC = X_put.linear() * X_EC.linear();
-          const double white = WhiteFaceHeading(R_BC);
-          bool repick = false;
-          if (std::isfinite(white)) {
-            const Eigen::Isometry3d X_grasp =
-                MakePose(TopGraspRotation(TopGraspYawForWhiteOnTop(white)), p);
-            Eigen::Isometry3d X_hover = X_grasp, X_lift = X_grasp;
-            X_hover.translation().z() += PickOptions{}.hover_height_m;
-            X_lift.translation().z() += PickOptions{}.lift_height_m;
-            repick = SolveIk(model, X_grasp, ik).exact() && SolveIk(model, X_hover, ik).exact() &&
-                     SolveIk(model, X_lift, ik).exact();
-          }
-          const double cost = (repick ? 0.0 : 100.0) + (at.solutions.front() - q_reference).norm();
-          if (cost < best_cost) {
-            best_cost = cost;
-            best = ParkingChoice{p, kind, X_put.linear(), stacking, repick};
-          }
-        }
+        if (!SpotFree(model, memory, block, p, avoid_B, side_picks_B)) continue;
+        TryPutDowns(model, X_EC, p, c, kind, place, q_reference, &best, &best_cost);
       }
     }
   }

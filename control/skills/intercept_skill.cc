@@ -128,92 +128,101 @@ std::optional<Eigen::Vector3d> InterceptSkill::planned_grasp_B() const {
   return std::nullopt;
 }
 
+SkillStatus InterceptSkill::StepPlan(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  SkillFailure kind = SkillFailure::kNone;
+  std::string why;
+  arm.set_gripper_mm(options_.open_mm);
+  planner_.Reset();
+  // The approach is one quintic: from low over or beside the table it
+  // cannot climb over it (ocp/interception.h), and Ipopt spends its
+  // iterations finding that out. A low start goes up first (straight up,
+  // or up and towards the base), once.
+  if (!lifted_first_) {
+    lifted_first_ = true;
+    if (LiftAboveFirst(arm, t, options_.lift_first_z_m, options_.lift_duration_s)) {
+      phase_ = Phase::kLiftFirst;
+      return SkillStatus::kRunning;
+    }
+  }
+  // An approach the opponent's arm is already at would be abandoned at
+  // its first tick: not worth a cold plan (against an arm that keeps
+  // coming, most such plans fail, each a cold solve).
+  {
+    const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
+    if (ctx.opponent.DistanceTo(p_E) < options_.opponent_abort_m) {
+      return Fail(SkillFailure::kBackedOff, "the opponent's arm is at the gripper");
+    }
+  }
+  if (!Solve(ctx, /*warm=*/false, &kind, &why)) return Fail(kind, why);
+  if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
+      options_.opponent_clearance_m) {
+    return Fail(SkillFailure::kOpponentAhead, "the opponent's hand is coming down at the grasp");
+  }
+  if (ctx.opponent.active() &&
+      (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() < options_.opponent_race_m) {
+    return Fail(SkillFailure::kRaceRefused,
+                "the opponent's gripper is at the grasp (a race not to run)");
+  }
+  ++ctx.stats.interceptions_attempted;
+  phase_ = Phase::kApproach;
+  return SkillStatus::kRunning;
+}
+
+SkillStatus InterceptSkill::StepApproach(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  Eigen::Vector3d predicted;
+  if (!PredictGrasp(ctx, &predicted))
+    return Fail(SkillFailure::kBlockUnseen, "the tracker lost the block");
+  // is_collided() says only that the arm touched something: taken as
+  // the opponent when its arm is near, before the fingers come down.
+  const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
+  if (ctx.obs.collided && t < plan_.t_approach_s() &&
+      ctx.opponent.DistanceTo(p_E) < options_.opponent_contact_m) {
+    ++ctx.stats.collisions;
+    return Fail(SkillFailure::kBackedOff, "collided with the opponent on the approach");
+  }
+  if (std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
+      options_.opponent_abort_m) {
+    return Fail(SkillFailure::kBackedOff, "the opponent's arm came close");
+  }
+  const double deviation = (predicted - planned_grasp_B_).norm();
+  const bool may_replan = t < plan_.t_approach_s() - options_.replan_cutoff_s &&
+                          replans_ < options_.max_replans &&
+                          t - last_plan_s_ >= options_.replan_min_interval_s;
+  if (deviation > options_.replan_tolerance_m && may_replan) {
+    SkillFailure kind = SkillFailure::kNone;
+    std::string why;
+    ++replans_;
+    if (!Solve(ctx, /*warm=*/true, &kind, &why) && deviation > options_.abort_deviation_m) {
+      return Fail(kind, why);
+    }
+  } else if (deviation > options_.abort_deviation_m && t < plan_.t_approach_s()) {
+    return Fail(
+        SkillFailure::kBlockMoved,
+        "the prediction moved " + std::to_string(1e3 * deviation) + " mm with no re-plan left");
+  }
+  if (t < plan_.t_grasp_s()) return SkillStatus::kRunning;
+  arm.set_gripper_mm(options_.squeeze_mm);
+  ++ctx.stats.interceptions_closed;
+  phase_ = Phase::kCoMove;
+  return Step(ctx);  // co-moving from this tick
+}
+
 SkillStatus InterceptSkill::Step(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   ArmMotion& arm = ctx.arm;
   switch (phase_) {
-    case Phase::kPlan: {
-      SkillFailure kind = SkillFailure::kNone;
-      std::string why;
-      arm.set_gripper_mm(options_.open_mm);
-      planner_.Reset();
-      // The approach is one quintic: from low over or beside the table it
-      // cannot climb over it (ocp/interception.h), and Ipopt spends its
-      // iterations finding that out. A low start goes up first (straight up,
-      // or up and towards the base), once.
-      if (!lifted_first_) {
-        lifted_first_ = true;
-        if (LiftAboveFirst(arm, t, options_.lift_first_z_m, options_.lift_duration_s)) {
-          phase_ = Phase::kLiftFirst;
-          return SkillStatus::kRunning;
-        }
-      }
-      // An approach the opponent's arm is already at would be abandoned at
-      // its first tick: not worth a cold plan (against the rammer, 60 of 74
-      // plans of tuning seed 7 failed, 166 ms each at the median).
-      {
-        const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
-        if (ctx.opponent.DistanceTo(p_E) < options_.opponent_abort_m) {
-          return Fail(SkillFailure::kBackedOff, "the opponent's arm is at the gripper");
-        }
-      }
-      if (!Solve(ctx, /*warm=*/false, &kind, &why)) return Fail(kind, why);
-      if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
-          options_.opponent_clearance_m) {
-        return Fail(SkillFailure::kOpponentAhead,
-                    "the opponent's hand is coming down at the grasp");
-      }
-      if (ctx.opponent.active() && (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() <
-                                       options_.opponent_race_m) {
-        return Fail(SkillFailure::kRaceRefused,
-                    "the opponent's gripper is at the grasp (a race not to run)");
-      }
-      ++ctx.stats.interceptions_attempted;
-      phase_ = Phase::kApproach;
-      return SkillStatus::kRunning;
-    }
+    case Phase::kPlan:
+      return StepPlan(ctx);
     case Phase::kLiftFirst:
       if (!arm.Done(t)) return SkillStatus::kRunning;
       phase_ = Phase::kPlan;
       return Step(ctx);
-    case Phase::kApproach: {
-      Eigen::Vector3d predicted;
-      if (!PredictGrasp(ctx, &predicted))
-        return Fail(SkillFailure::kBlockUnseen, "the tracker lost the block");
-      // is_collided() says only that the arm touched something: taken as
-      // the opponent when its arm is near, before the fingers come down.
-      const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
-      if (ctx.obs.collided && t < plan_.t_approach_s() &&
-          ctx.opponent.DistanceTo(p_E) < options_.opponent_contact_m) {
-        ++ctx.stats.collisions;
-        return Fail(SkillFailure::kBackedOff, "collided with the opponent on the approach");
-      }
-      if (std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
-          options_.opponent_abort_m) {
-        return Fail(SkillFailure::kBackedOff, "the opponent's arm came close");
-      }
-      const double deviation = (predicted - planned_grasp_B_).norm();
-      const bool may_replan = t < plan_.t_approach_s() - options_.replan_cutoff_s &&
-                              replans_ < options_.max_replans &&
-                              t - last_plan_s_ >= options_.replan_min_interval_s;
-      if (deviation > options_.replan_tolerance_m && may_replan) {
-        SkillFailure kind = SkillFailure::kNone;
-        std::string why;
-        ++replans_;
-        if (!Solve(ctx, /*warm=*/true, &kind, &why) && deviation > options_.abort_deviation_m) {
-          return Fail(kind, why);
-        }
-      } else if (deviation > options_.abort_deviation_m && t < plan_.t_approach_s()) {
-        return Fail(
-            SkillFailure::kBlockMoved,
-            "the prediction moved " + std::to_string(1e3 * deviation) + " mm with no re-plan left");
-      }
-      if (t < plan_.t_grasp_s()) return SkillStatus::kRunning;
-      arm.set_gripper_mm(options_.squeeze_mm);
-      ++ctx.stats.interceptions_closed;
-      phase_ = Phase::kCoMove;
-      [[fallthrough]];
-    }
+    case Phase::kApproach:
+      return StepApproach(ctx);
     case Phase::kCoMove: {
       if (t < plan_.t_end_s()) return SkillStatus::kRunning;
       bool lifted = false;

@@ -26,6 +26,73 @@ NudgeSkill::NudgeSkill(Nudge nudge, ocp::InterceptionPlanner& planner,
                        const NudgeSkillOptions& options)
     : nudge_(std::move(nudge)), planner_(planner), options_(options) {}
 
+bool NudgeSkill::FollowWithPush(SkillContext& ctx, const ocp::InterceptionPlan& approach,
+                                const ocp::TurntableBlockMotion& start_B, SkillFailure* kind,
+                                std::string* why) {
+  const LynxModel& model = ctx.arm.model();
+  // The push, the back-off and the lift as offsets in the table's frame:
+  // s along the push direction, z up, over consecutive spans.
+  struct Span {
+    double duration_s, s0, s1, z0, z1;
+  };
+  const double travel = options_.nudge.standoff_m + nudge_.distance_m;
+  const double back = travel - options_.back_off_m;
+  const Span spans[] = {
+      {std::max(options_.min_push_duration_s, travel / options_.push_speed_m_per_s), 0.0, travel,
+       0.0, 0.0},
+      {options_.back_off_duration_s, travel, back, 0.0, 0.0},
+      {options_.lift_duration_s, back, back, 0.0, options_.lift_m}};
+  const double t_push = approach.t_end_s();
+  JointVector q_end, qd_end;
+  approach.Sample(t_push, &q_end, &qd_end);
+  const Eigen::Matrix3d R_end = EndEffectorPose(model, q_end).linear();
+  const double omega = start_B.YawRate(t_push);
+
+  std::vector<double> times = {t_push};
+  std::vector<JointVector> knots = {q_end};
+  double t_span = t_push;
+  IkOptions ik;
+  for (const Span& span : spans) {
+    const int n = std::max(1, int(std::ceil(span.duration_s / options_.knot_dt_s)));
+    for (int k = 1; k <= n; ++k) {
+      const double tk = t_span + span.duration_s * double(k) / n;
+      const double b = Blend(double(k) / n);
+      const double yaw = start_B.Yaw(tk);
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = Eigen::AngleAxisd(omega * (tk - t_push), Eigen::Vector3d::UnitZ()) * R_end;
+      X.translation() =
+          start_B.Position(tk) +
+          (span.s0 + b * (span.s1 - span.s0)) * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0) +
+          (span.z0 + b * (span.z1 - span.z0)) * Eigen::Vector3d::UnitZ();
+      ik.q_reference = knots.back();
+      const IkResult sol = SolveIk(model, X, ik);
+      if (!sol.has_solution() || sol.orientation_error_rad > options_.max_orientation_error_rad ||
+          (sol.solutions.front() - knots.back()).cwiseAbs().maxCoeff() >
+              options_.max_knot_step_rad) {
+        *kind = SkillFailure::kOutOfReach;
+        *why = "nudge: no inverse kinematics along the push";
+        return false;
+      }
+      knots.push_back(sol.solutions.front());
+      times.push_back(tk);
+    }
+    t_span += span.duration_s;
+  }
+  JointPath path = JointPath::FromPlan(approach);
+  for (std::size_t k = 1; k < knots.size(); ++k) {
+    const JointVector v =
+        k + 1 == knots.size()
+            ? JointVector::Zero()
+            : JointVector((knots[k + 1] - knots[k - 1]) / (times[k + 1] - times[k - 1]));
+    path.Append(knots[k], v, times[k] - times[k - 1]);
+  }
+  ctx.arm.Follow(path);
+  t_push_s_ = t_push;
+  t_end_s_ = times.back();
+  p_push_B_ = start_B.Position(t_push);
+  return true;
+}
+
 bool NudgeSkill::Plan(SkillContext& ctx, SkillFailure* kind, std::string* why) {
   const double t = ctx.obs.t_s;
   const estimators::TurntableEstimate& e = ctx.tracker.estimate();
@@ -68,67 +135,7 @@ bool NudgeSkill::Plan(SkillContext& ctx, SkillFailure* kind, std::string* why) {
     return false;
   }
 
-  // The push, the back-off and the lift as offsets in the table's frame:
-  // s along the push direction, z up, over consecutive spans.
-  struct Span {
-    double duration_s, s0, s1, z0, z1;
-  };
-  const double travel = options_.nudge.standoff_m + nudge_.distance_m;
-  const double back = travel - options_.back_off_m;
-  const Span spans[] = {
-      {std::max(options_.min_push_duration_s, travel / options_.push_speed_m_per_s), 0.0, travel,
-       0.0, 0.0},
-      {options_.back_off_duration_s, travel, back, 0.0, 0.0},
-      {options_.lift_duration_s, back, back, 0.0, options_.lift_m}};
-  const double t_push = plan.plan.t_end_s();
-  JointVector q_end, qd_end;
-  plan.plan.Sample(t_push, &q_end, &qd_end);
-  const Eigen::Matrix3d R_end = EndEffectorPose(model, q_end).linear();
-  const double omega = start_B.YawRate(t_push);
-
-  std::vector<double> times = {t_push};
-  std::vector<JointVector> knots = {q_end};
-  double t_span = t_push;
-  IkOptions ik;
-  for (const Span& span : spans) {
-    const int n = std::max(1, int(std::ceil(span.duration_s / options_.knot_dt_s)));
-    for (int k = 1; k <= n; ++k) {
-      const double tk = t_span + span.duration_s * double(k) / n;
-      const double b = Blend(double(k) / n);
-      const double yaw = start_B.Yaw(tk);
-      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.linear() = Eigen::AngleAxisd(omega * (tk - t_push), Eigen::Vector3d::UnitZ()) * R_end;
-      X.translation() =
-          start_B.Position(tk) +
-          (span.s0 + b * (span.s1 - span.s0)) * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0) +
-          (span.z0 + b * (span.z1 - span.z0)) * Eigen::Vector3d::UnitZ();
-      ik.q_reference = knots.back();
-      const IkResult sol = SolveIk(model, X, ik);
-      if (!sol.has_solution() || sol.orientation_error_rad > options_.max_orientation_error_rad ||
-          (sol.solutions.front() - knots.back()).cwiseAbs().maxCoeff() >
-              options_.max_knot_step_rad) {
-        *kind = SkillFailure::kOutOfReach;
-        *why = "nudge: no inverse kinematics along the push";
-        return false;
-      }
-      knots.push_back(sol.solutions.front());
-      times.push_back(tk);
-    }
-    t_span += span.duration_s;
-  }
-  JointPath path = JointPath::FromPlan(plan.plan);
-  for (std::size_t k = 1; k < knots.size(); ++k) {
-    const JointVector v =
-        k + 1 == knots.size()
-            ? JointVector::Zero()
-            : JointVector((knots[k + 1] - knots[k - 1]) / (times[k + 1] - times[k - 1]));
-    path.Append(knots[k], v, times[k] - times[k - 1]);
-  }
-  ctx.arm.Follow(path);
-  t_push_s_ = t_push;
-  t_end_s_ = times.back();
-  p_push_B_ = start_B.Position(t_push);
-  return true;
+  return FollowWithPush(ctx, plan.plan, start_B, kind, why);
 }
 
 SkillStatus NudgeSkill::Step(SkillContext& ctx) {

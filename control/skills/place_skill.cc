@@ -24,6 +24,62 @@ Eigen::Isometry3d PlaceSkill::GripperTarget() const {
                              R_BE_place_, stacking_grip_);
 }
 
+SkillStatus PlaceSkill::Descend(SkillContext& ctx, const RememberedBlock& b) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  // The block still settles between the pads after the grasp (they
+  // centre it as their squeezes equalise): follow it down to the end,
+  // by a few millimetres at most (more is not settling: the block
+  // touched something and slid in the grip, or the sensing is off).
+  if (b.place == BlockPlace::kHeld && b.samples_in_mean_E > 0) {
+    const Eigen::Vector3d p_EC_before = held_.X_EC.translation();
+    held_.X_EC.translation() = b.p_E_mean;
+    const Eigen::Isometry3d target = GripperTarget();
+    const double remaining = arm.t_end_s() - t;
+    if ((target.translation() - first_descent_target_.translation()).norm() >
+        options_.max_retarget_m) {
+      held_.X_EC.translation() = p_EC_before;
+    } else if ((target.translation() - descent_target_.translation()).norm() >
+                   options_.retarget_m &&
+               remaining > 0.06 && arm.MoveLine(t, target, remaining)) {
+      descent_target_ = target;
+    }
+  }
+  if (!arm.Done(t)) return SkillStatus::kRunning;
+  arm.set_gripper_mm(options_.open_mm);
+  released_ = true;
+  release_time_s_ = t;
+  phase_end_s_ = t + options_.release_duration_s;
+  phase_ = Phase::kRelease;
+  return SkillStatus::kRunning;
+}
+
+SkillStatus PlaceSkill::Release(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  if (t < phase_end_s_) return SkillStatus::kRunning;
+  // Straight up; near the edge of the workspace (gripper down over the
+  // first layer) less high, or up and towards the base. The stacking
+  // grip also backs off along -z_E, so that the fingers are clear of the
+  // tower's column before the wrist turns them down.
+  const Eigen::Isometry3d X = GripperTarget();
+  const Eigen::Vector3d towards_base =
+      -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0.0).normalized();
+  const double back = stacking_grip_ ? options_.stacking_back_off_m : 0.0;
+  for (const double up : {1.0, 0.75, 0.5}) {
+    for (const double pull : {back, back + 0.02}) {
+      Eigen::Isometry3d X_up = X;
+      X_up.translation() +=
+          up * options_.retreat_height_m * Eigen::Vector3d::UnitZ() + pull * towards_base;
+      if (arm.MoveLine(t, X_up, options_.retreat_duration_s)) {
+        phase_ = Phase::kRetreat;
+        return SkillStatus::kRunning;
+      }
+    }
+  }
+  return Fail(SkillFailure::kNoMove, "no straight retreat");
+}
+
 SkillStatus PlaceSkill::Step(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   ArmMotion& arm = ctx.arm;
@@ -60,54 +116,9 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       phase_ = Phase::kDescend;
       return SkillStatus::kRunning;
     case Phase::kDescend:
-      // The block still settles between the pads after the grasp (they
-      // centre it as their squeezes equalise): follow it down to the end,
-      // by a few millimetres at most (more is not settling: the block
-      // touched something and slid in the grip, or the sensing is off).
-      if (b->place == BlockPlace::kHeld && b->samples_in_mean_E > 0) {
-        const Eigen::Vector3d p_EC_before = held_.X_EC.translation();
-        held_.X_EC.translation() = b->p_E_mean;
-        const Eigen::Isometry3d target = GripperTarget();
-        const double remaining = arm.t_end_s() - t;
-        if ((target.translation() - first_descent_target_.translation()).norm() >
-            options_.max_retarget_m) {
-          held_.X_EC.translation() = p_EC_before;
-        } else if ((target.translation() - descent_target_.translation()).norm() >
-                       options_.retarget_m &&
-                   remaining > 0.06 && arm.MoveLine(t, target, remaining)) {
-          descent_target_ = target;
-        }
-      }
-      if (!arm.Done(t)) return SkillStatus::kRunning;
-      arm.set_gripper_mm(options_.open_mm);
-      released_ = true;
-      release_time_s_ = t;
-      phase_end_s_ = t + options_.release_duration_s;
-      phase_ = Phase::kRelease;
-      return SkillStatus::kRunning;
-    case Phase::kRelease: {
-      if (t < phase_end_s_) return SkillStatus::kRunning;
-      // Straight up; near the edge of the workspace (gripper down over the
-      // first layer) less high, or up and towards the base. The stacking
-      // grip also backs off along -z_E, so that the fingers are clear of the
-      // tower's column before the wrist turns them down.
-      const Eigen::Isometry3d X = GripperTarget();
-      const Eigen::Vector3d towards_base =
-          -Eigen::Vector3d(X.translation().x(), X.translation().y(), 0.0).normalized();
-      const double back = stacking_grip_ ? options_.stacking_back_off_m : 0.0;
-      for (const double up : {1.0, 0.75, 0.5}) {
-        for (const double pull : {back, back + 0.02}) {
-          Eigen::Isometry3d X_up = X;
-          X_up.translation() +=
-              up * options_.retreat_height_m * Eigen::Vector3d::UnitZ() + pull * towards_base;
-          if (arm.MoveLine(t, X_up, options_.retreat_duration_s)) {
-            phase_ = Phase::kRetreat;
-            return SkillStatus::kRunning;
-          }
-        }
-      }
-      return Fail(SkillFailure::kNoMove, "no straight retreat");
-    }
+      return Descend(ctx, *b);
+    case Phase::kRelease:
+      return Release(ctx);
     case Phase::kRetreat:
       if (!arm.Done(t)) return SkillStatus::kRunning;
       // Noisier sensing needs more samples to see where the block came to

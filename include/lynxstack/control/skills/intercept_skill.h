@@ -84,6 +84,10 @@ class InterceptSkill : public Skill {
   bool LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const;
   // Plans (cold or warm) from the arm's reference at t; records the time.
   bool Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std::string* why);
+  // The phases with most to do: the first plan (or a lift first), and the
+  // approach, re-planned as the prediction moves, until the fingers close.
+  SkillStatus StepPlan(SkillContext& ctx);
+  SkillStatus StepApproach(SkillContext& ctx);
   // The prediction of the block's centre at the plan's grasp time, base frame.
   bool PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const;
 

@@ -52,6 +52,11 @@ class NudgeSkill : public Skill {
   enum class Phase { kPlan, kLiftFirst, kPush, kVerify };
   // Plans the approach and appends the push; false (and why) if either fails.
   bool Plan(SkillContext& ctx, SkillFailure* kind, std::string* why);
+  // The approach, then the push, the back-off and the lift along the table
+  // (knots by inverse kinematics), as the arm's path.
+  bool FollowWithPush(SkillContext& ctx, const ocp::InterceptionPlan& approach,
+                      const ocp::TurntableBlockMotion& start_B, SkillFailure* kind,
+                      std::string* why);
 
   Nudge nudge_;
   ocp::InterceptionPlanner& planner_;

@@ -56,6 +56,11 @@ class PlaceSkill : public Skill {
 
  private:
   enum class Phase { kStart, kTransfer, kDescend, kRelease, kRetreat, kVerify };
+  // Down onto the target, following the block as it settles in the grip;
+  // then open.
+  SkillStatus Descend(SkillContext& ctx, const RememberedBlock& b);
+  // Once open: the way up and away.
+  SkillStatus Release(SkillContext& ctx);
   HeldBlock held_;
   Eigen::Vector3d p_B_target_;
   Eigen::Matrix3d R_BE_place_;
