@@ -59,7 +59,7 @@ include(cmake/LynxstackModule.cmake)
 # The layers, each above everything it includes (docs/ARCHITECTURE.md;
 # tests/layers checks it): the ground, the simulator beside the estimators
 # and the planners, the controller, a team's script, the match, trials,
-# and on top the command and the Python package.
+# the entry points (api), and on top the command and the Python package.
 add_subdirectory(src)
 add_subdirectory(sim)
 add_subdirectory(estimators)
@@ -68,6 +68,7 @@ add_subdirectory(control)
 add_subdirectory(team)
 add_subdirectory(match)
 add_subdirectory(trials)
+add_subdirectory(api)
 add_subdirectory(app)
 add_subdirectory(python)
 

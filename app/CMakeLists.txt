@@ -28,7 +28,6 @@ add_library(lynxstack_commands STATIC
   sim_command.cc
   script_flags.cc
   match_command.cc
-  match_json.cc
   bench_match.cc
   trials_command.cc
   replay_command.cc
@@ -37,13 +36,12 @@ add_library(lynxstack_commands STATIC
   calibrate_command.cc
   synthlog_command.cc
   bench_command.cc
-  json_output.cc
   score_report.cc
 )
 target_include_directories(lynxstack_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lynxstack_commands
   PUBLIC lynxstack::core lynxstack::sim lynxstack::estimators lynxstack::ocp lynxstack::control
-         lynxstack::team lynxstack::match lynxstack::trials CLI11::CLI11 nlohmann_json::nlohmann_json
+         lynxstack::team lynxstack::match lynxstack::trials lynxstack::api CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE lynxstack_warnings)
 
 add_executable(lynxstack main.cc)

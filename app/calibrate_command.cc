@@ -9,7 +9,7 @@
 #include <string>
 
 #include "command.h"
-#include "json_output.h"
+#include "lynxstack/api/calibrate.h"
 #include "lynxstack/estimators/sensing_log.h"
 #include "lynxstack/estimators/turntable_fit.h"
 
@@ -65,17 +65,16 @@ void RegisterCalibrateCommand(CLI::App& app, Action& action) {
                 "take the sigmas as the true noise; by default the covariance is scaled by the "
                 "reduced chi-square, so a wrong sigma does not give a wrong uncertainty");
   cmd->callback([&action, flags] {
-    const double scale = flags->units == "mm" ? 1e-3 : 1.0;
-    estimators::TurntableFitOptions options;
-    options.position_sigma_m = flags->sigma_pos;
-    options.yaw_sigma_rad = flags->sigma_yaw_deg * M_PI / 180.0;
-    options.use_yaw = !flags->no_yaw;
-    options.scale_covariance_by_residuals = !flags->trust_sigmas;
-    if (!flags->fix_center.empty()) {
-      options.fixed_center_m = ParsePair(flags->fix_center, "--fix-center") * scale;
-    }
-    std::string why;
-    if (!options.IsValid(&why)) throw BadInput("calibrate: " + why);
+    api::CalibrateSettings settings;
+    settings.units = flags->units;
+    if (!flags->fix_center.empty())
+      settings.fix_center = ParsePair(flags->fix_center, "--fix-center");
+    settings.sigma_pos_m = flags->sigma_pos;
+    settings.sigma_yaw_deg = flags->sigma_yaw_deg;
+    settings.no_yaw = flags->no_yaw;
+    settings.trust_sigmas = flags->trust_sigmas;
+    const estimators::TurntableFitOptions options = api::FitOptions(settings);
+    const double scale = api::LengthScale(flags->units);
     action = [flags, scale, options] {
       estimators::SensingLog log;
       try {
@@ -86,44 +85,7 @@ void RegisterCalibrateCommand(CLI::App& app, Action& action) {
       for (const std::string& w : log.warnings) std::cerr << "lynxstack: warning: " << w << "\n";
       const estimators::TurntableFitResult fit = estimators::FitTurntable(log.samples, options);
       if (flags->json) {
-        nlohmann::ordered_json out;
-        out["status"] = estimators::ToString(fit.status);
-        if (!fit.ok()) out["message"] = fit.message;
-        out["omega"] = fit.estimate.omega_rad_per_s;
-        out["omega_std"] = fit.omega_std_rad_per_s;
-        out["center"] = {fit.estimate.center_m.x(), fit.estimate.center_m.y()};
-        out["center_std"] = {fit.center_std_m.x(), fit.center_std_m.y()};
-        out["center_fixed"] = options.fixed_center_m.has_value();
-        out["height"] = fit.estimate.height_m;
-        out["t_ref"] = fit.estimate.t_ref_s;
-        nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
-        for (const auto& b : fit.blocks) {
-          nlohmann::ordered_json j = {{"name", b.name}, {"on_table", b.on_table}};
-          if (b.on_table) {
-            j["radius"] = b.radius_m;
-            j["radius_std"] = b.radius_std_m;
-            j["phase"] = b.phase_rad;
-            j["yaw"] = b.yaw_rad;
-          }
-          j["samples"] = b.samples_used;
-          j["samples_in_log"] = b.samples;
-          j["outliers"] = b.outliers;
-          j["left_table"] = b.left_table;
-          if (b.left_table) j["left_at"] = b.left_at_s;
-          blocks.push_back(j);
-        }
-        out["blocks"] = blocks;
-        out["residual_rms"] = fit.position_residual_rms_m;
-        out["yaw_residual_rms"] = fit.yaw_residual_rms_rad;
-        out["reduced_chi_square"] = fit.reduced_chi_square;
-        out["samples_used"] = fit.samples_used;
-        out["outliers"] = fit.outliers;
-        nlohmann::ordered_json warnings = nlohmann::ordered_json::array();
-        for (const auto& w : log.warnings) warnings.push_back(w);
-        for (const auto& w : fit.warnings) warnings.push_back(w);
-        out["warnings"] = warnings;
-        if (!log.comments.empty()) out["log_comments"] = log.comments;
-        std::cout << out.dump(2) << "\n";
+        std::cout << api::FitToJson(fit, options, log.warnings, log.comments).dump(2) << "\n";
       } else if (fit.ok()) {
         char line[256];
         std::snprintf(line, sizeof line, "omega   %.6f +/- %.6f rad/s\n",

@@ -3,7 +3,8 @@
 // The contract between main() and the subcommands.
 
 #include <functional>
-#include <stdexcept>
+
+#include "lynxstack/api/bad_request.h"
 
 namespace CLI {
 class App;
@@ -12,10 +13,7 @@ class App;
 namespace lynxstack::app {
 
 // Bad usage or bad input (a file, a value): exit code 2.
-class BadInput : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using BadInput = api::BadRequest;
 
 // Exit codes of every subcommand.
 inline constexpr int kExitOk = 0;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "command.h"
-#include "json_output.h"
+#include "lynxstack/api/json.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
@@ -28,7 +28,7 @@ void RegisterKinCommand(CLI::App& app, Action& action) {
     for (int i = 0; i < kNumArmJoints; ++i) qv[i] = (*q)[i];
     if (!qv.allFinite()) throw BadInput("kin fk: joint positions must be finite");
     action = [qv] {
-      std::cout << PoseToJson(EndEffectorPose(LynxModel::Al5d(), qv)).dump() << "\n";
+      std::cout << api::PoseToJson(EndEffectorPose(LynxModel::Al5d(), qv)).dump() << "\n";
       return kExitOk;
     };
   });
@@ -59,7 +59,7 @@ void RegisterKinCommand(CLI::App& app, Action& action) {
       }
       nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
       for (const JointVector& q_sol : result.solutions) {
-        solutions.push_back(ToJson(Eigen::VectorXd(q_sol)));
+        solutions.push_back(api::ToJson(Eigen::VectorXd(q_sol)));
       }
       // "exact" says whether the orientation was matched; with no solution the
       // question is still answered for the (unreachable) position.

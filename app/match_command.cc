@@ -13,10 +13,11 @@
 #include <vector>
 
 #include "command.h"
-#include "json_output.h"
+#include "lynxstack/api/json.h"
+#include "lynxstack/api/match_json.h"
+#include "lynxstack/api/match_request.h"
 #include "lynxstack/match/match.h"
 #include "lynxstack/trials/trial_settings.h"
-#include "match_json.h"
 #include "score_report.h"
 #include "script_flags.h"
 
@@ -39,9 +40,9 @@ void PrintTeam(const char* label, const match::TeamResult& team, std::ostream& o
                 s.places_succeeded, s.places_attempted, s.drops, s.towers_toppled, s.towers_started,
                 s.regrasps, s.goal_picks, s.nudges_succeeded, s.nudges_attempted, s.collisions,
                 s.skill_failures, s.safe_holds, team.guard.held(), s.planner_solve_ms.size(),
-                s.planner_failures, Quantile(s.planner_solve_ms, 0.5),
-                Quantile(s.planner_solve_ms, 0.9), Quantile(s.planner_solve_ms, 1.0),
-                s.estimator_updates, Quantile(s.estimator_update_ms, 0.5));
+                s.planner_failures, api::Quantile(s.planner_solve_ms, 0.5),
+                api::Quantile(s.planner_solve_ms, 0.9), api::Quantile(s.planner_solve_ms, 1.0),
+                s.estimator_updates, api::Quantile(s.estimator_update_ms, 0.5));
   out << line;
   if (team.script) {
     const team::ScriptReport& r = *team.script;
@@ -63,35 +64,30 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
                          "Play one simulated 60 s match between two policies; print the referee's "
                          "scoreboard and each team's statistics");
   struct Flags {
-    std::string red = "optimal";
-    std::string blue = "seed";
-    std::uint64_t seed = 1;
-    double duration_s = 60.0;
-    std::string sensing = "camera";
-    std::string replay;
-    std::string fault = "none";
+    api::MatchRequest request;
     bool json = false;
     bool verbose = false;
-    ScriptFlags script;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("--red", flags->red,
+  cmd->add_option("--red", flags->request.red,
                   "red's policy: optimal, seed, none, sweeper, rammer, script:PATH (a team's "
                   "Python script, docs/TEAM_SCRIPTS.md) or external (a script you start by hand)")
       ->capture_default_str();
-  cmd->add_option("--blue", flags->blue, "blue's policy, as --red")->capture_default_str();
-  AddScriptFlags(cmd, &flags->script, "realtime");
-  cmd->add_option("--seed", flags->seed, "world seed (blocks and sensing)")->capture_default_str();
-  cmd->add_option("--duration", flags->duration_s, "match length (s of simulated time)")
+  cmd->add_option("--blue", flags->request.blue, "blue's policy, as --red")->capture_default_str();
+  AddScriptFlags(cmd, &flags->request.script, "realtime");
+  cmd->add_option("--seed", flags->request.seed, "world seed (blocks and sensing)")
+      ->capture_default_str();
+  cmd->add_option("--duration", flags->request.duration_s, "match length (s of simulated time)")
       ->check(CLI::Range(0.02, 3600.0))
       ->capture_default_str();
-  cmd->add_option("--sensing", flags->sensing,
+  cmd->add_option("--sensing", flags->request.sensing,
                   "exact: the course's exact poses at 50 Hz; camera: 30 Hz, 50 ms latency, "
                   "1 mm and 1 degree noise, 2 % dropouts")
       ->check(CLI::IsMember({"exact", "camera"}))
       ->capture_default_str();
-  cmd->add_option("--replay", flags->replay, "write a replay (JSON Lines, docs/REPLAY_FORMAT.md)");
-  cmd->add_option("--fault", flags->fault,
+  cmd->add_option("--replay", flags->request.replay,
+                  "write a replay (JSON Lines, docs/REPLAY_FORMAT.md)");
+  cmd->add_option("--fault", flags->request.fault,
                   "a fault to play through, as lynxstack trials --fault (docs/HARDENING.md): none, "
                   "dropouts, latency, noise, rate-step, knock; sweeper and rammer are blue")
       ->capture_default_str();
@@ -100,44 +96,16 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
                 "also list every skill each policy ran, and copy a script's output to stderr "
                 "as it comes");
   cmd->callback([&action, flags, cmd] {
-    match::MatchOptions options;
-    options.seed = flags->seed;
-    options.duration_s = flags->duration_s;
-    options.sensing =
-        flags->sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
-    options.replay_path = flags->replay;
-    options.clock = ClockOf(flags->script);
-    ParseTeamPolicy("match: --red", flags->red, Team::kRed,
-                    ScriptLogBase(flags->replay, flags->red), flags->script, &options.red,
-                    &options.red_options);
-    ParseTeamPolicy("match: --blue", flags->blue, Team::kBlue,
-                    ScriptLogBase(flags->replay, flags->blue), flags->script, &options.blue,
-                    &options.blue_options);
-    options.red_options.script.echo = options.blue_options.script.echo = flags->verbose;
-    trials::Fault fault;
-    if (!trials::ParseFault(flags->fault, &fault)) {
-      throw BadInput(
-          "match: --fault: not none, dropouts, latency, noise, rate-step, knock, "
-          "sweeper or rammer: '" +
-          flags->fault + "'");
-    }
-    if (fault == trials::Fault::kSweeper || fault == trials::Fault::kRammer) {
-      if (cmd->count("--blue") > 0) {
-        throw BadInput("match: --fault " + flags->fault + " is blue's policy; drop --blue");
-      }
-      options.blue = fault == trials::Fault::kSweeper ? control::PolicyKind::kSweeper
-                                                      : control::PolicyKind::kRammer;
-      flags->blue = control::ToString(options.blue);
-    }
-    trials::ApplyFault(fault, trials::kRateStepInMatchS, &options.sensing, &options.turntable,
-                       &options.knock);
-    std::string why;
-    if (!options.IsValid(&why)) throw BadInput("match: " + why);
+    flags->request.blue_given = cmd->count("--blue") > 0;
+    flags->request.echo = flags->verbose;
+    // (blue as played: a fault's policy when the fault is blue's.)
+    const match::MatchOptions options = api::MatchOptionsFor(flags->request, &flags->request.blue);
     action = [flags, options] {
       const match::MatchResult r = match::PlayMatch(options);
       if (flags->json) {
-        std::cout << MatchResultToJson(r, {flags->seed, flags->duration_s, options.sensing.name,
-                                           flags->fault, options.clock})
+        std::cout << api::MatchResultToJson(
+                         r, {flags->request.seed, flags->request.duration_s, options.sensing.name,
+                             flags->request.fault, options.clock})
                          .dump(2)
                   << "\n";
       } else {
@@ -145,8 +113,8 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
         std::snprintf(
             line, sizeof line,
             "seed %llu: red %s against blue %s, %.0f s, sensing %s; %.2f s of wall time\n\n",
-            static_cast<unsigned long long>(flags->seed), flags->red.c_str(), flags->blue.c_str(),
-            r.sim_time_s, options.sensing.name.c_str(), r.wall_time_s);
+            static_cast<unsigned long long>(flags->request.seed), flags->request.red.c_str(),
+            flags->request.blue.c_str(), r.sim_time_s, options.sensing.name.c_str(), r.wall_time_s);
         std::cout << line;
         PrintScoreReport(r.score, std::cout);
         std::cout << "\n";
@@ -163,7 +131,8 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
             }
           }
         }
-        if (!flags->replay.empty()) std::cout << "\nreplay written to " << flags->replay << "\n";
+        if (!flags->request.replay.empty())
+          std::cout << "\nreplay written to " << flags->request.replay << "\n";
       }
       return kExitOk;
     };

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "command.h"
-#include "json_output.h"
+#include "lynxstack/api/json.h"
 #include "lynxstack/core/referee.h"
 #include "lynxstack/core/state_file.h"
 #include "score_report.h"
@@ -43,7 +43,7 @@ void RegisterScoreCommand(CLI::App& app, Action& action) {
       options.rule = flags->rule == "supported" ? ScoringRule::kSupported : ScoringRule::kCode;
       const MatchScore match = ScoreMatch(blocks, options);
       if (flags->json) {
-        std::cout << MatchScoreToJson(match).dump(2) << "\n";
+        std::cout << api::MatchScoreToJson(match).dump(2) << "\n";
       } else {
         PrintScoreReport(match, std::cout);
       }

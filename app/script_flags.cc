@@ -1,32 +1,9 @@
 #include "script_flags.h"
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-
-#include "command.h"
-#include "lynxstack/team/script_process.h"
 
 namespace lynxstack::app {
-namespace {
-
-// How long an external script (started by hand, perhaps stopped at a
-// breakpoint) is waited for, at least.
-constexpr double kExternalTimeoutS = 600.0;
-
-// The path without the extension of its file name ("a/b.c" -> "a/b").
-std::string WithoutExtension(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  const std::size_t dot = path.rfind('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) ||
-      dot == (slash == std::string::npos ? 0 : slash + 1)) {
-    return path;
-  }
-  return path.substr(0, dot);
-}
-
-}  // namespace
-
-void AddScriptFlags(CLI::App* cmd, ScriptFlags* flags, const std::string& default_clock) {
+void AddScriptFlags(CLI::App* cmd, api::ScriptSettings* flags, const std::string& default_clock) {
   flags->clock = default_clock;
   cmd->add_option("--clock", flags->clock,
                   "a script team's clock: lockstep (match time advances while every script "
@@ -42,46 +19,6 @@ void AddScriptFlags(CLI::App* cmd, ScriptFlags* flags, const std::string& defaul
                   "hung (lockstep)")
       ->check(CLI::Range(0.05, 600.0))
       ->capture_default_str();
-}
-
-team::Clock ClockOf(const ScriptFlags& flags) {
-  team::Clock clock = team::Clock::kLockstep;
-  team::ParseClock(flags.clock, &clock);
-  return clock;
-}
-
-std::string ScriptLogBase(const std::string& replay_path, const std::string& policy_text) {
-  if (!replay_path.empty()) return WithoutExtension(replay_path);
-  if (policy_text == "external") return "external";
-  const std::string path = policy_text.substr(policy_text.find(':') + 1);
-  const std::size_t slash = path.rfind('/');
-  return WithoutExtension(slash == std::string::npos ? path : path.substr(slash + 1));
-}
-
-void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team,
-                     const std::string& log_base, const ScriptFlags& flags,
-                     control::PolicyKind* kind, match::PolicyOptions* options) {
-  std::string path, why;
-  team::ScriptConfig& s = options->script;
-  if (text == "external") {  // a script started by hand, waited for as long as a person needs
-    *kind = control::PolicyKind::kScript;
-    s.external = true;
-    s.clock = ClockOf(flags);
-    s.reply_timeout_s = s.connect_timeout_s = std::max(flags.timeout_s, kExternalTimeoutS);
-    s.log_path = log_base + (team == Team::kRed ? ".red.log" : ".blue.log");
-    return;
-  }
-  if (!match::ParsePolicyName(text, kind, &path, &why)) throw BadInput(flag + ": " + why);
-  if (*kind != control::PolicyKind::kScript) return;
-  s.path = path;
-  s.python = flags.python;
-  s.clock = ClockOf(flags);
-  s.reply_timeout_s = flags.timeout_s;
-  s.connect_timeout_s = flags.timeout_s;
-  s.log_path = log_base + (team == Team::kRed ? ".red.log" : ".blue.log");
-  if (team::ResolveExecutable(flags.python).empty()) {
-    throw BadInput("--python: no executable '" + flags.python + "'");
-  }
 }
 
 }  // namespace lynxstack::app

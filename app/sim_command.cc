@@ -11,7 +11,7 @@
 #include <string>
 
 #include "command.h"
-#include "json_output.h"
+#include "lynxstack/api/json.h"
 #include "lynxstack/core/state_file.h"
 #include "lynxstack/sim/course_sim.h"
 #include "lynxstack/sim/recorders.h"
@@ -84,7 +84,7 @@ void RegisterSimCommand(CLI::App& app, Action& action) {
         out["sensing"] = config.sensing.name;
         out["final_state"] =
             nlohmann::ordered_json::parse(StateToJson(world.TrueBlockStates(), LengthUnit::kMetre));
-        out["score"] = MatchScoreToJson(score);
+        out["score"] = api::MatchScoreToJson(score);
         std::cout << out.dump(2) << "\n";
       } else {
         char line[160];

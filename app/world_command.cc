@@ -8,7 +8,7 @@
 #include <string>
 
 #include "command.h"
-#include "json_output.h"
+#include "lynxstack/api/json.h"
 #include "lynxstack/core/block_randomizer.h"
 #include "lynxstack/core/cube_grasps.h"
 #include "lynxstack/core/referee.h"
@@ -52,7 +52,7 @@ void RegisterWorldCommand(CLI::App& app, Action& action) {
       if (flags->json) {
         nlohmann::ordered_json out = nlohmann::ordered_json::parse(StateToJson(blocks, unit));
         out["seed"] = flags->seed;
-        if (flags->score) out["score"] = MatchScoreToJson(match);
+        if (flags->score) out["score"] = api::MatchScoreToJson(match);
         std::cout << out.dump(2) << "\n";
         return kExitOk;
       }

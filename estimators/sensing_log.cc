@@ -4,6 +4,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -31,19 +32,54 @@ std::vector<std::string> Split(const std::string& line) {
 
 }  // namespace
 
+SensingLogRows::SensingLogRows(std::string source, double length_scale)
+    : source_(std::move(source)), length_scale_(length_scale) {}
+
+void SensingLogRows::Add(int row, double t, const std::string& name, const Eigen::Vector3d& p,
+                         const Eigen::Vector4d& q_wxyz) {
+  const auto fail = [this](int n, const std::string& what) -> SensingLogError {
+    return SensingLogError(source_ + ":" + std::to_string(n) + ": " + what);
+  };
+  Eigen::Quaterniond q(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]);
+  const double norm = q.norm();
+  if (std::abs(norm - 1.0) > 1e-3) {
+    char m[96];
+    std::snprintf(m, sizeof m, "quaternion is not a unit quaternion (norm %.6g)", norm);
+    throw fail(row, m);
+  }
+  q.normalize();
+  const auto it = last_.find(name);
+  if (it != last_.end()) {
+    if (t < it->second.t) {
+      char m[160];
+      std::snprintf(m, sizeof m, "time goes backwards for %s: t = %.9g after t = %.9g on line %d",
+                    name.c_str(), t, it->second.t, it->second.row);
+      throw fail(row, m);
+    }
+    if (t == it->second.t) {
+      log_.warnings.push_back(source_ + ":" + std::to_string(row) + ": duplicate of line " +
+                              std::to_string(it->second.row) + " (" + name +
+                              " at the same time); ignored");
+      return;
+    }
+  }
+  last_[name] = {t, row};
+  BlockSample s;
+  s.name = name;
+  s.capture_time_s = t;
+  s.X_WB.linear() = q.toRotationMatrix();
+  s.X_WB.translation() = p * length_scale_;
+  log_.samples.push_back(s);
+}
+
 SensingLog ParseSensingLog(const std::string& text, const std::string& source,
                            double length_scale) {
-  SensingLog log;
   std::istringstream in(text);
   std::string line;
   int line_number = 0;
   std::array<int, 9> column_of{};  // column index of each of kColumns
   bool have_header = false;
-  struct Last {
-    double t;
-    int line;
-  };
-  std::map<std::string, Last> last;
+  SensingLogRows rows(source, length_scale);
   const auto fail = [&source](int n, const std::string& what) -> SensingLogError {
     return SensingLogError(source + ":" + std::to_string(n) + ": " + what);
   };
@@ -55,7 +91,7 @@ SensingLog ParseSensingLog(const std::string& text, const std::string& source,
       const std::string body = Trim(trimmed.substr(1));
       const std::size_t eq = body.find('=');
       if (eq != std::string::npos && body.find(' ') > eq) {
-        log.comments[body.substr(0, eq)] = body.substr(eq + 1);
+        rows.log().comments[body.substr(0, eq)] = body.substr(eq + 1);
       }
       continue;
     }
@@ -107,43 +143,14 @@ SensingLog ParseSensingLog(const std::string& text, const std::string& source,
     }
     const std::string& name = fields[std::size_t(column_of[1])];
     if (name.empty()) throw fail(line_number, "field 'name': empty");
-    Eigen::Quaterniond q(v[5], v[6], v[7], v[8]);
-    const double norm = q.norm();
-    if (std::abs(norm - 1.0) > 1e-3) {
-      char m[96];
-      std::snprintf(m, sizeof m, "quaternion is not a unit quaternion (norm %.6g)", norm);
-      throw fail(line_number, m);
-    }
-    q.normalize();
-    const double t = v[0];
-    const auto it = last.find(name);
-    if (it != last.end()) {
-      if (t < it->second.t) {
-        char m[160];
-        std::snprintf(m, sizeof m, "time goes backwards for %s: t = %.9g after t = %.9g on line %d",
-                      name.c_str(), t, it->second.t, it->second.line);
-        throw fail(line_number, m);
-      }
-      if (t == it->second.t) {
-        log.warnings.push_back(source + ":" + std::to_string(line_number) + ": duplicate of line " +
-                               std::to_string(it->second.line) + " (" + name +
-                               " at the same time); ignored");
-        continue;
-      }
-    }
-    last[name] = {t, line_number};
-    BlockSample s;
-    s.name = name;
-    s.capture_time_s = t;
-    s.X_WB.linear() = q.toRotationMatrix();
-    s.X_WB.translation() = Eigen::Vector3d(v[2], v[3], v[4]) * length_scale;
-    log.samples.push_back(s);
+    rows.Add(line_number, v[0], name, Eigen::Vector3d(v[2], v[3], v[4]),
+             Eigen::Vector4d(v[5], v[6], v[7], v[8]));
   }
   if (!have_header) {
     throw SensingLogError(source + ":" + std::to_string(std::max(line_number, 1)) +
                           ": empty log: no header line 't,name,x,y,z,qw,qx,qy,qz'");
   }
-  return log;
+  return rows.Take();
 }
 
 SensingLog ReadSensingLog(const std::string& path, double length_scale) {

@@ -1,10 +1,12 @@
-# The `lynxstack` Python module (pybind11, Debian's pybind11-dev 2.10) over
-# the library: built into build/python/lynxstack/ (PYTHONPATH=build/python
-# imports it), installed where Debian's python3 finds it. The compiled part
-# (_lynxstack) returns what the command-line tool prints, through the same
-# functions (app/json_output.h); lynxstack/__init__.py gives it its Python
-# face (numpy arrays, dicts, exceptions). Debian's python3, not the first on
-# PATH: the module is built against its headers and ABI.
+# The `lynxstack` Python package (pybind11, Debian's pybind11-dev 2.10) over
+# the library: bindings/ is its compiled part (_lynxstack), which calls the
+# library's entry points (api/) as the command does and returns their
+# results as Python objects; lynxstack/ its Python face (numpy arrays,
+# paths, docstrings); tests/ its tests. Built into build/python/lynxstack/
+# (PYTHONPATH=build/python imports it); `pip install .` (pyproject.toml,
+# setup.py) builds this target and installs the package; `cmake --install`
+# puts it where Debian's python3 finds it. Debian's python3, not the first
+# on PATH: the module is built against its headers and ABI.
 option(LYNXSTACK_BUILD_PYTHON "Build the lynxstack Python module" ON)
 if(NOT LYNXSTACK_BUILD_PYTHON)
   return()
@@ -42,22 +44,29 @@ endif()
 
 set(LYNXSTACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/lynxstack)
 # NO_EXTRAS: no link-time optimisation (GCC 12 and -O2 only: docs/ARCHITECTURE.md).
-pybind11_add_module(lynxstack_python MODULE NO_EXTRAS module.cc simulator.cc)
+pybind11_add_module(lynxstack_python MODULE NO_EXTRAS
+  bindings/module.cc bindings/simulator.cc bindings/calls.cc)
 set_target_properties(lynxstack_python PROPERTIES
   OUTPUT_NAME _lynxstack
   LIBRARY_OUTPUT_DIRECTORY ${LYNXSTACK_PYTHON_DIR})
-target_link_libraries(lynxstack_python PRIVATE lynxstack_commands lynxstack_warnings)
+target_link_libraries(lynxstack_python PRIVATE lynxstack::api lynxstack_warnings)
 if(LYNXSTACK_ASAN_RUNTIME)  # the module records the sanitizers' runtimes it needs
   target_link_options(lynxstack_python PRIVATE -fsanitize=address,undefined)
 endif()
 
 # The pure-Python part, copied beside it at build time (edits propagate).
-add_custom_command(
-  OUTPUT ${LYNXSTACK_PYTHON_DIR}/__init__.py
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/lynxstack/__init__.py
-          ${LYNXSTACK_PYTHON_DIR}/__init__.py
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lynxstack/__init__.py)
-add_custom_target(lynxstack_python_files ALL DEPENDS ${LYNXSTACK_PYTHON_DIR}/__init__.py)
+set(LYNXSTACK_PYTHON_SOURCES __init__.py _geometry.py _matches.py _calibrate.py _replay.py
+                             _simulator.py)
+set(_copies "")
+foreach(_file ${LYNXSTACK_PYTHON_SOURCES})
+  add_custom_command(
+    OUTPUT ${LYNXSTACK_PYTHON_DIR}/${_file}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/lynxstack/${_file}
+            ${LYNXSTACK_PYTHON_DIR}/${_file}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lynxstack/${_file})
+  list(APPEND _copies ${LYNXSTACK_PYTHON_DIR}/${_file})
+endforeach()
+add_custom_target(lynxstack_python_files ALL DEPENDS ${_copies})
 add_dependencies(lynxstack_python lynxstack_python_files)
 
 # Where Debian's python3 looks for packages under the install prefix
@@ -70,4 +79,5 @@ endif()
 set(LYNXSTACK_PYTHON_INSTALL_DIR ${_site} CACHE STRING
     "where the lynxstack module is installed, relative to the prefix")
 install(TARGETS lynxstack_python LIBRARY DESTINATION ${LYNXSTACK_PYTHON_INSTALL_DIR}/lynxstack)
-install(FILES lynxstack/__init__.py DESTINATION ${LYNXSTACK_PYTHON_INSTALL_DIR}/lynxstack)
+list(TRANSFORM LYNXSTACK_PYTHON_SOURCES PREPEND lynxstack/)
+install(FILES ${LYNXSTACK_PYTHON_SOURCES} DESTINATION ${LYNXSTACK_PYTHON_INSTALL_DIR}/lynxstack)

@@ -31,7 +31,8 @@ add_subdirectory(viewer)
 add_subdirectory(install_consumer)
 add_subdirectory(fuzz)
 add_subdirectory(hardening)
-add_subdirectory(python)
+add_subdirectory(${PROJECT_SOURCE_DIR}/python/tests ${CMAKE_BINARY_DIR}/python/tests)
+add_subdirectory(layers)
 
 # The sources as clang-format makes them (.clang-format: Google, 100
 # columns); scripts/check_format.sh --fix formats them.

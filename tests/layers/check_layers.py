@@ -33,6 +33,7 @@ LAYERS = [
     ["team"],                       # a team's script as a policy
     ["match"],                      # where the simulator meets the policies
     ["trials"],                     # batches in worker processes
+    ["api"],                        # the entry points by name, their results as JSON
     ["app", "python"],              # the command; the Python package
     ["bench"],                      # benchmarks of all of it
 ]
@@ -220,8 +221,9 @@ def self_test():
         "include/lynxstack/ocp/p.h": '#include "lynxstack/core/a.h"\n',
         "ocp/p.cc": '#include "lynxstack/ocp/p.h"\n#include "q.h"\n',
         "ocp/q.h": "",
-        "include/lynxstack/control/c.h": '#include "lynxstack/ocp/p.h"\n',
-        "control/c.cc": '#include "lynxstack/control/c.h"\n',
+        "include/lynxstack/control/skills/c.h": '#include "lynxstack/ocp/p.h"\n',
+        "control/skills/c.cc": '#include "lynxstack/control/skills/c.h"\n',
+        "include/lynxstack/control/policies/d.h": '#include "lynxstack/control/skills/c.h"\n',
     }
     cases = {
         "a higher layer": {"src/a.cc": '#include "lynxstack/ocp/p.h"\n'},
@@ -236,7 +238,11 @@ def self_test():
                     "ocp/u.cc": '#include "lynxstack/ocp/t.h"\n',
                     "include/lynxstack/ocp/u.h": ""},
         "in no layer": {"widgets/w.cc": ""},
-        "no file of the source folders": {"control/c.cc": '#include "missing.h"\n'},
+        "no file of the source folders": {"control/skills/c.cc": '#include "missing.h"\n'},
+        # Inside the controller: a skill may not know a policy.
+        "a higher layer of control": {
+            "control/skills/c.cc": '#include "lynxstack/control/policies/d.h"\n'},
+        "belongs in one of them": {"control/e.cc": ""},
     }
     failures = []
     if check(tree(good)):

@@ -10,6 +10,7 @@
 // "FILE:LINE: what is wrong"; a problem the fit can live with (a duplicated
 // row) is a warning and the row is dropped.
 
+#include <Eigen/Core>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,32 @@ struct SensingLog {
   std::vector<BlockSample> samples;             // in file order, positions in m
   std::map<std::string, std::string> comments;  // "# key=value" lines
   std::vector<std::string> warnings;            // "FILE:LINE: ..."
+};
+
+// A sensing log built row by row with the reader's checks: what
+// ParseSensingLog does with each row of a file, and what a log from arrays
+// does with each sample (the Python package's calibrate). A row is (t,
+// name, position in the log's unit, quaternion w, x, y, z): the quaternion
+// must be unit within 1e-3 (it is normalised); a block's times must not go
+// backwards (SensingLogError "SOURCE:ROW: what is wrong"); a repeat of a
+// block's last time is a warning, and dropped.
+class SensingLogRows {
+ public:
+  SensingLogRows(std::string source, double length_scale);
+  void Add(int row, double t, const std::string& name, const Eigen::Vector3d& p,
+           const Eigen::Vector4d& q_wxyz);
+  SensingLog& log() { return log_; }
+  SensingLog Take() { return std::move(log_); }
+
+ private:
+  struct Last {
+    double t;
+    int row;
+  };
+  std::string source_;
+  double length_scale_;
+  std::map<std::string, Last> last_;
+  SensingLog log_;
 };
 
 // `length_scale` converts the file's positions to metres (1 for m, 1e-3 for

@@ -12,12 +12,12 @@
 #include <optional>
 #include <string>
 
-#include "command.h"
-#include "json_output.h"
+#include "calls.h"
+#include "lynxstack/api/json.h"
+#include "lynxstack/api/match_json.h"
+#include "lynxstack/api/team_policy.h"
 #include "lynxstack/match/match_session.h"
 #include "lynxstack/trials/trial_settings.h"
-#include "match_json.h"
-#include "script_flags.h"
 
 namespace lynxstack::python {
 namespace {
@@ -114,7 +114,7 @@ class Simulator {
                             "'");
     }
     m.sensing = sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
-    app::ScriptFlags script;
+    api::ScriptSettings script;
     script.python = python;
     const auto team_policy = [&](const std::string& name, Team team, control::PolicyKind* kind,
                                  match::PolicyOptions* options) {
@@ -123,9 +123,9 @@ class Simulator {
         return;
       }
       try {
-        app::ParseTeamPolicy(std::string("Simulator: ") + ToString(team), name, team,
-                             app::ScriptLogBase("", name), script, kind, options);
-      } catch (const app::BadInput& e) {
+        api::ParseTeamPolicy(std::string("Simulator: ") + ToString(team), name, team,
+                             api::ScriptLogBase("", name), script, kind, options);
+      } catch (const api::BadRequest& e) {
         throw py::value_error(std::string(e.what()) + " (or 'commanded': your commands)");
       }
     };
@@ -142,7 +142,7 @@ class Simulator {
     std::string why;
     if (!m.IsValid(&why)) throw py::value_error("Simulator: " + why);
     o.replay_in_memory = record_replay;
-    session_ = std::make_unique<match::MatchSession>(o);
+    session_ = WithSolvers([&] { return std::make_unique<match::MatchSession>(o); });
     sensing_name_ = m.sensing.name;
     duration_s_ = duration_s;
   }
@@ -151,7 +151,10 @@ class Simulator {
   bool over() const { return session_->over(); }
 
   py::dict Observation(const std::string& team) {
-    return ObservationDict(session_->observation(TeamNamed(team)));
+    const Team t = TeamNamed(team);
+    const lynxstack::Observation o =
+        WithSolvers([&] { return lynxstack::Observation(session_->observation(t)); });
+    return ObservationDict(o);
   }
 
   void Step(const py::object& red, const py::object& blue) {
@@ -159,17 +162,22 @@ class Simulator {
     std::optional<JointCommand> r, b;
     if (!red.is_none()) r = CommandOf("red", red);
     if (!blue.is_none()) b = CommandOf("blue", blue);
-    // The GIL is held through the tick (under a millisecond): no other
-    // thread can reach this simulator's state meanwhile.
+    // The tick runs under the solvers' lock, the GIL released: another
+    // thread's match or Simulator waits for it, not for the interpreter.
+    // (Python's own objects are not touched meanwhile; a second thread
+    // stepping this same Simulator waits for the lock too.)
     std::string why;
-    if (!session_->Step(r, b, &why)) throw py::value_error("Simulator.step: " + why);
+    const bool stepped = WithSolvers([&] { return session_->Step(r, b, &why); });
+    if (!stepped) throw py::value_error("Simulator.step: " + why);
   }
 
-  std::string ScoreJson() const { return app::MatchScoreToJson(session_->Score()).dump(2); }
+  py::object Score() const {
+    return ToPython(api::MatchScoreToJson(WithSolvers([&] { return session_->Score(); })));
+  }
 
   void Replay(const std::string& path) const {
     try {
-      session_->SaveReplay(path);
+      WithSolvers([&] { session_->SaveReplay(path); });
     } catch (const std::logic_error&) {
       throw py::value_error(
           "Simulator.replay: this simulator keeps no replay (record_replay=False)");
@@ -178,11 +186,20 @@ class Simulator {
     }
   }
 
-  std::string ResultJson() {
+  py::object Result() {
     finished_ = true;
-    return app::MatchResultToJson(session_->Finish(), {seed_, duration_s_, sensing_name_, fault_,
-                                                       team::Clock::kLockstep})
-        .dump(2);
+    const match::MatchResult result = WithSolvers([&] { return session_->Finish(); });
+    return ToPython(api::MatchResultToJson(
+        result, {seed_, duration_s_, sensing_name_, fault_, team::Clock::kLockstep}));
+  }
+
+  // Its policies' planners and a script's process go with it, under the
+  // solvers' lock (an Ipopt application is freed).
+  ~Simulator() {
+    if (_Py_IsFinalizing()) return;  // the interpreter's exit: no thread is left to wait for
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(SolverMutex());
+    session_.reset();
   }
 
  private:
@@ -205,9 +222,9 @@ void BindSimulator(py::module_& m) {
       .def_property_readonly("over", &Simulator::over)
       .def("observation", &Simulator::Observation, py::arg("team"))
       .def("step", &Simulator::Step, py::arg("red"), py::arg("blue"))
-      .def("score_json", &Simulator::ScoreJson)
+      .def("score", &Simulator::Score)
       .def("replay", &Simulator::Replay, py::arg("path"))
-      .def("result_json", &Simulator::ResultJson);
+      .def("result", &Simulator::Result);
 }
 
 }  // namespace lynxstack::python

@@ -18,6 +18,15 @@ import lynxstack
 BIN = os.environ["LYNXSTACK_BIN"]
 
 
+def test_the_package_is_the_one_under_test():
+    # Installed in a venv (Python.InstalledPackage), or from the build tree.
+    where = os.environ.get("LYNXSTACK_EXPECT_INSTALLED")
+    if where:
+        assert lynxstack.__file__.startswith(where), lynxstack.__file__
+    else:
+        assert os.path.join("build", "python") in lynxstack.__file__ or "PYTHONPATH" in os.environ
+
+
 def cli(*args):
     out = subprocess.run([BIN, *map(str, args)], check=True, capture_output=True, text=True)
     return out.stdout
@@ -155,7 +164,7 @@ def test_trials_are_the_commands(tmp_path):
     for mine, theirs in zip(rows, cli_rows):
         assert mine.keys() == theirs.keys()
         for k in mine.keys() - TRIAL_TIMING_COLUMNS:
-            assert mine[k] == lynxstack._csv_value(theirs[k]), k
+            assert mine[k] == lynxstack._matches._csv_value(theirs[k]), k
     if frame is not None:  # pandas is there: the same rows, as columns
         assert list(frame["score"]) == [r["score"] for r in rows]
 

@@ -1,7 +1,7 @@
 #pragma once
 
-// `lynxstack match --json`: a match's result as JSON, for the command and
-// the Python module (which must print the same).
+// A match's result as JSON: what `lynxstack match --json` prints and
+// lynxstack.match() returns.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -10,13 +10,7 @@
 
 #include "lynxstack/match/match.h"
 
-namespace lynxstack::app {
-
-// The q-quantile of v by linear interpolation (0 if empty).
-double Quantile(std::vector<double> v, double q);
-
-// The sum of v (0 if empty).
-double Total(const std::vector<double>& v);
+namespace lynxstack::api {
 
 // Solves of one kind: {"solves", "failures", "median_ms", "p90_ms",
 // "p99_ms", "max_ms", "total_ms"} (match --json's planner.by_kind, bench
@@ -36,4 +30,4 @@ struct MatchJsonSettings {
 nlohmann::ordered_json MatchResultToJson(const match::MatchResult& r,
                                          const MatchJsonSettings& settings);
 
-}  // namespace lynxstack::app
+}  // namespace lynxstack::api

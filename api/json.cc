@@ -1,6 +1,9 @@
-#include "json_output.h"
+#include "lynxstack/api/json.h"
 
-namespace lynxstack::app {
+#include <algorithm>
+#include <numeric>
+
+namespace lynxstack::api {
 
 using json = nlohmann::ordered_json;
 
@@ -63,4 +66,15 @@ json MatchScoreToJson(const MatchScore& match) {
   return out;
 }
 
-}  // namespace lynxstack::app
+double Total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * double(v.size() - 1);
+  const std::size_t i = std::size_t(pos);
+  const double w = pos - double(i);
+  return i + 1 < v.size() ? (1 - w) * v[i] + w * v[i + 1] : v[i];
+}
+
+}  // namespace lynxstack::api

@@ -1,11 +1,8 @@
-#include "match_json.h"
+#include "lynxstack/api/match_json.h"
 
-#include <algorithm>
-#include <numeric>
+#include "lynxstack/api/json.h"
 
-namespace lynxstack::app {
-
-double Total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+namespace lynxstack::api {
 
 nlohmann::ordered_json SolvesToJson(const control::SolveStatistics& k) {
   return {{"solves", k.ms.size()},
@@ -102,15 +99,6 @@ nlohmann::ordered_json TeamToJson(const match::TeamResult& team, const TeamScore
 
 }  // namespace
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * double(v.size() - 1);
-  const std::size_t i = std::size_t(pos);
-  const double w = pos - double(i);
-  return i + 1 < v.size() ? (1 - w) * v[i] + w * v[i + 1] : v[i];
-}
-
 nlohmann::ordered_json MatchResultToJson(const match::MatchResult& r,
                                          const MatchJsonSettings& settings) {
   nlohmann::ordered_json out;
@@ -130,4 +118,4 @@ nlohmann::ordered_json MatchResultToJson(const match::MatchResult& r,
   return out;
 }
 
-}  // namespace lynxstack::app
+}  // namespace lynxstack::api

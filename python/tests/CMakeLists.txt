@@ -1,6 +1,8 @@
-# The lynxstack Python module against the command-line tool on the same
-# inputs, its Simulator with a controller written in Python, and its errors
-# (pytest on Debian's python3).
+# The lynxstack Python package against the command-line tool on the same
+# inputs, its Simulator with a controller written in Python, its errors,
+# calls from several threads (pytest on Debian's python3): from the build
+# tree (Python.*), and installed in a venv by pip (Python.InstalledPackage,
+# the same tests and a wheel; not in the sanitizer tree).
 if(NOT TARGET lynxstack_python)
   return()
 endif()
@@ -13,7 +15,7 @@ if(LYNXSTACK_ASAN_RUNTIME)
   list(APPEND _environment "LD_PRELOAD=${LYNXSTACK_ASAN_RUNTIME}" "PYTHONMALLOC=malloc"
        "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
 endif()
-foreach(_suite Module Simulator)
+foreach(_suite Module Simulator Threads)
   string(TOLOWER ${_suite} _file)
   add_test(NAME Python.${_suite}
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
@@ -22,3 +24,10 @@ foreach(_suite Module Simulator)
     ENVIRONMENT "${_environment}"
     TIMEOUT 600)
 endforeach()
+
+if(NOT LYNXSTACK_ASAN_RUNTIME)
+  add_test(NAME Python.InstalledPackage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_package_test.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR} $<TARGET_FILE:lynxstack>)
+  set_tests_properties(Python.InstalledPackage PROPERTIES TIMEOUT 900)
+endif()

@@ -1,0 +1,117 @@
+"""Matches, series of matches and batches of trials."""
+import csv as _csv
+import os as _os
+import tempfile as _tempfile
+
+from . import _lynxstack
+
+
+def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fault=None,
+          replay=None, clock=None, python="python3", script_timeout=5.0):
+    """One simulated match, as `lynxstack match ... --json`: the same dict for
+    the same arguments (the same seed, the same match, bit for bit).
+
+    red, blue: the teams' policies: "optimal", "seed", "none", "sweeper",
+        "rammer", "script:PATH" (a team's Python script, docs/TEAM_SCRIPTS.md)
+        or "external"; blue defaults to "seed" (or to the fault's policy
+        for fault="sweeper" / "rammer", which take blue's place).
+    seed: the world's seed (blocks and sensing).
+    duration: the match's length, s of match time, in [0.02, 3600].
+    sensing: "camera" (30 Hz, 50 ms latency, 1 mm and 1 degree noise, 2 %
+        dropouts) or "exact" (the course's exact poses at 50 Hz).
+    fault: None, "dropouts", "latency", "noise", "rate-step", "knock",
+        "sweeper" or "rammer" (docs/HARDENING.md).
+    replay: a path to write the replay to (JSON Lines, docs/REPLAY_FORMAT.md).
+    clock: a script team's clock, "realtime" (the default) or "lockstep".
+    python: the interpreter a script team runs on; script_timeout: the wall
+        time (s) a script may keep the match waiting for its next request.
+
+    Returns {"seed", "duration_s", "sensing", "fault", "red": {...},
+    "blue": {...}, "winner", "tiebreak", "wall_time_s", "clock"}: each team's
+    policy, score, blocks and statistics (docs/PYTHON.md)."""
+    return _lynxstack.match(red, blue, int(seed), float(duration), sensing,
+                            "none" if fault is None else fault,
+                            "" if replay is None else _os.fspath(replay), clock, python,
+                            float(script_timeout))
+
+
+def bench_match(red="optimal", blue="seed", first=1, last=50, duration=60.0, sensing="camera",
+                blocks="all", per_match=True, vs_idle=False, tracker_solve_every=3, clock=None,
+                python="python3", script_timeout=5.0):
+    """Matches over the seeds first..last (inclusive), as `lynxstack bench
+    match ... --json [--per-match]`: the same dict, each quantity over the
+    matches with its spread ({"mean", "std", "min", "median", "max"}), every
+    failure mode counted, and each match's row when per_match.
+
+    red, blue, duration (s), sensing, clock, python and script_timeout (s)
+    as for match(); blocks: which blocks red may take, "all", "static" or
+    "dynamic" (the seed report's tests 1 and 2); vs_idle: also play each
+    seed with both arms idle right after it, for the wall time the
+    controllers cost beside the physics; tracker_solve_every: the optimal
+    policies' turntable trackers re-solve on every N-th update."""
+    return _lynxstack.bench_match(red, blue, int(first), int(last), float(duration), sensing,
+                                  blocks, bool(per_match), bool(vs_idle), int(tracker_solve_every),
+                                  clock, python, float(script_timeout))
+
+
+def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sensing=None,
+           fault="none", jobs=None, time_limit=300.0, out=None, shard=None, clock="lockstep",
+           python="python3", script_timeout=5.0):
+    """A batch of seeded trials, as `lynxstack trials ... --out DIR --json`:
+    each trial in a worker process (`jobs` at once, default one per core),
+    trial i on seed `seed` + i; progress on stderr.
+
+    test: "static", "dynamic", "untimed", "match" (the seed report's four)
+        or "intercept" (the interception sweep); trials: how many.
+    policy, opponent: red's and blue's policies (opponent None: the test's
+        default); sensing None: the test's default; fault as for match();
+        time_limit: the wall time (s) a trial may take before it is killed
+        and recorded as timed out; shard "K/N": only the K-th of N slices;
+        clock, python and script_timeout (s) as for match() (the clock
+        lockstep by default). docs/TRIALS.md says more.
+    out: the directory for trials.csv, summary.json and settings.json (a
+        temporary one, removed after, by default).
+
+    Returns the command's summary (the dict --json prints) with
+      "rows": a dict per trial, trials.csv's columns (numbers as numbers,
+              empty fields as None),
+      "frame": the rows as a pandas DataFrame (when pandas is installed).
+    Ctrl-C stops the batch: its workers are killed, KeyboardInterrupt is
+    raised, and `out` keeps nothing of it but what was written before."""
+
+    def run(directory):
+        summary = _lynxstack.trials(test, int(trials), int(seed), policy,
+                                    "" if opponent is None else opponent,
+                                    "" if sensing is None else sensing, fault,
+                                    0 if jobs is None else int(jobs), float(time_limit), directory,
+                                    "" if shard is None else shard, clock, python,
+                                    float(script_timeout))
+        with open(_os.path.join(directory, "trials.csv"), newline="") as f:
+            summary["rows"] = [{k: _csv_value(v) for k, v in row.items()}
+                               for row in _csv.DictReader(f)]
+        return summary
+
+    if out is None:
+        with _tempfile.TemporaryDirectory() as d:
+            summary = run(d)
+    else:
+        summary = run(_os.fspath(out))
+    try:
+        import pandas
+    except ImportError:
+        return summary
+    summary["frame"] = pandas.DataFrame(summary["rows"])
+    return summary
+
+
+def _csv_value(text):
+    """A trials.csv field as Python reads it: int, float, None if empty,
+    else the text."""
+    if text == "":
+        return None
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text

@@ -1,0 +1,85 @@
+"""A match one control tick at a time, for a controller in Python."""
+import os as _os
+
+from . import _lynxstack
+
+
+class Simulator:
+    """A match one control tick (20 ms, the course's 50 Hz) at a time, for a
+    controller written in Python.
+
+        sim = lynxstack.Simulator(seed=3, red="commanded", blue="seed")
+        while not sim.over:
+            o = sim.observation("red")       # what red's controller sees now
+            sim.step(red=my_controller(o))   # 6 numbers: q1..q5 (rad), gripper (mm)
+        print(sim.score()["red"]["score"]); sim.replay("mine.jsonl")
+
+    red, blue: "commanded" (the commands you pass to step()) or a built-in
+    policy ("optimal", "seed", "none", "sweeper", "rammer", "script:PATH"),
+    which then drives that arm. seed, duration (s), sensing ("camera" or
+    "exact") and fault (none, dropouts, latency, noise, rate-step, knock) as
+    for match(). Deterministic: the same settings and commands give the same
+    match, bit for bit; with two built-in policies, stepped to the end, it
+    is match()'s. record_replay keeps the replay in memory for replay();
+    python is the interpreter a script team runs on.
+
+    Several Simulators may run in several threads; each tick takes the
+    solvers' lock (as match() does), so ticks of different threads run one
+    after another.
+
+    Each tick both teams observe the same instant, then both commands apply
+    over the next 20 ms, through the course's PID controllers and the same
+    command guard as every policy's (joint limits; a gripper in [-15, 30]
+    mm)."""
+
+    def __init__(self, seed=1, red="commanded", blue="seed", duration=60.0, sensing="camera",
+                 fault="none", record_replay=True, python="python3"):
+        self._sim = _lynxstack.Simulator(int(seed), float(duration), sensing, red, blue,
+                                         "none" if fault is None else fault, bool(record_replay),
+                                         python)
+
+    @property
+    def t(self):
+        """The match clock (s): 0 at the start, the duration at the end."""
+        return self._sim.t
+
+    @property
+    def over(self):
+        """Whether the match clock has reached the duration."""
+        return self._sim.over
+
+    def observation(self, team):
+        """What `team` ("red" or "blue") observes at this tick: a dict with
+          "t": the match clock (s), "team",
+          "q", "qd": its joints (5, rad) and their rates (rad/s),
+          "gripper_mm", "gripper_rate_mm_per_s": its gripper (30 open),
+          "opponent": the other arm's q, qd, gripper_mm, gripper_rate_mm_per_s,
+          "blocks": the block poses sensed since its previous tick, each
+                    {"name", "t": capture time (s), "pose": 4 x 4, world, m},
+          "collided": whether its arm touched anything in the last 0.3 s.
+        Asking twice in a tick gives the same observation."""
+        return self._sim.observation(team)
+
+    def step(self, red=None, blue=None):
+        """One control period (20 ms). Each commanded team needs a command:
+        six numbers (q1..q5 set-points in rad, the gripper in mm, 30 open,
+        lower closes) or a dict {"q": 5 values, "gripper_mm": g, "qd": 5
+        values (optional velocity feed-forward, rad/s)}. A team its policy
+        drives takes none. ValueError for a missing, extra, wrongly shaped
+        or non-finite command, or after the end."""
+        self._sim.step(red, blue)
+
+    def score(self):
+        """The course referee's result for the world now (as score())."""
+        return self._sim.score()
+
+    def replay(self, path):
+        """Writes the replay of the match so far to `path` (JSON Lines,
+        docs/REPLAY_FORMAT.md; `lynxstack replay` makes its page), finished
+        as if the match ended now; the match can go on."""
+        self._sim.replay(_os.fspath(path))
+
+    def result(self):
+        """The match's result as match() gives it (a commanded team's policy
+        is "commanded", with no statistics). Ends the match: no step() after."""
+        return self._sim.result()
