@@ -236,9 +236,8 @@ void TurntableTracker::RollBackTo(double t_s) {
     stats_.rate_held_from_s = held.newest_t_s;
   }
   // The snapshots after it saw the departing block: a later roll-back must
-  // not land on one (seed 1 against seed: one block dragged the rate to
-  // 0.468 before its drop, and the last block's drop a second later held
-  // that).
+  // not land on one (a block dragging the rate before its drop would be
+  // held again by the next block's drop).
   history_.erase(it.base(), history_.end());
 }
 

@@ -43,6 +43,7 @@ sim::SimConfig WorldConfig(const MatchOptions& options) {
   config.turntable = options.turntable;
   config.knock = options.knock;
   config.match_duration_s = options.duration_s;
+  config.initial_blocks = options.initial_blocks;
   return config;
 }
 
@@ -186,6 +187,9 @@ bool MatchSession::Step(const std::optional<JointCommand>& red,
 
 MatchScore MatchSession::Score() const { return impl_->world.Score(); }
 const sim::CourseSim& MatchSession::world() const { return impl_->world; }
+const control::Policy& MatchSession::policy(Team team) const {
+  return team == Team::kRed ? *impl_->red : *impl_->blue;
+}
 const std::vector<team::ScriptPolicy*>& MatchSession::scripts() const { return impl_->scripts; }
 
 void MatchSession::SaveReplay(const std::string& path) const {

@@ -10,6 +10,7 @@
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/match/match.h"
 #include "lynxstack/match/match_series.h"
+#include "lynxstack/match/match_session.h"
 #include "lynxstack/sim/course_sim.h"
 
 namespace lynxstack::trials {
@@ -121,38 +122,35 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
   r.radius_m = c.radius_m;
   r.phase_rad = c.phase_rad;
 
-  sim::SimConfig config;
-  config.seed = seed;
-  config.sensing = MakeSensing(c.sensing);
-  config.match_duration_s = s.intercept_time_s;
-  ApplyFault(s.fault, kRateStepInInterceptS, &config.sensing, &config.turntable, &config.knock);
-  config.turntable.rate_rad_per_s = c.rate_rad_per_s;
+  match::MatchOptions m;
+  m.seed = seed;
+  m.sensing = MakeSensing(c.sensing);
+  m.duration_s = s.intercept_time_s;
+  ApplyFault(s.fault, kRateStepInInterceptS, &m.sensing, &m.turntable, &m.knock);
+  m.turntable.rate_rad_per_s = c.rate_rad_per_s;
   if (s.fault == Fault::kRateStep) {
     // From the case's rate to 1.6 times it (as 0.5 -> 0.8).
-    config.turntable.step_rate_rad_per_s = 1.6 * c.rate_rad_per_s;
+    m.turntable.step_rate_rad_per_s = 1.6 * c.rate_rad_per_s;
   }
   const std::string block = "cube_dynamic1";
-  config.initial_blocks = {
+  m.initial_blocks = {
       {block, MakePose(RotZ(c.yaw_rad),
                        Eigen::Vector3d(c.radius_m * std::cos(c.phase_rad),
                                        c.radius_m * std::sin(c.phase_rad),
                                        course::kTurntableTopZM + 0.5 * course::kBlockEdgeM))}};
-  sim::CourseSim world(config);
-  match::PolicyOptions options;
-  options.blocks = control::BlockSet::kDynamicOnly;
-  const std::unique_ptr<control::Policy> red = match::MakePolicy(s.policy, Team::kRed, options);
-  const std::unique_ptr<control::Policy> blue = match::MakePolicy(s.Opponent(), Team::kBlue);
-  control::CommandGuard red_guard(LynxModel::Al5d()), blue_guard(LynxModel::Al5d());
+  m.red = s.policy;
+  m.blue = s.Opponent();
+  m.red_options.blocks = control::BlockSet::kDynamicOnly;
+  // Played until red lifts the block (or the time is up).
+  match::MatchSession session({m, false});
+  const control::Policy& red = session.policy(Team::kRed);
   std::optional<control::RateBelief> belief;
-  while (!world.match_over() && red->statistics().interceptions_succeeded == 0) {
-    const Observation o_red = world.Observe(Team::kRed);
-    const Observation o_blue = world.Observe(Team::kBlue);
-    world.SetCommand(Team::kRed, red_guard.Apply(red->Step(o_red)));
-    world.SetCommand(Team::kBlue, blue_guard.Apply(blue->Step(o_blue)));
-    world.Step();
+  std::string why;
+  while (!session.over() && red.statistics().interceptions_succeeded == 0) {
+    session.Step(std::nullopt, std::nullopt, &why);
     if (!r.time_to_grasp_s) {
-      belief = red->turntable_rate();
-      for (const sim::SimEvent& e : world.events()) {
+      belief = red.turntable_rate();
+      for (const sim::SimEvent& e : session.world().events()) {
         if (e.kind == sim::SimEventKind::kGrasp && e.arm == "red" && e.block == block) {
           r.time_to_grasp_s = e.t_s;
           break;
@@ -160,8 +158,9 @@ TrialRow InterceptTrial(const TrialSettings& s, int index) {
       }
     }
   }
-  const control::PolicyStatistics& st = red->statistics();
-  FillStatistics(st, red_guard.statistics(), &r);
+  const match::MatchResult result = session.Finish();
+  const control::PolicyStatistics& st = result.red.stats;
+  FillStatistics(st, result.red.guard, &r);
   r.lifted = st.interceptions_succeeded > 0;
   r.replans = std::max(0, int(st.planner_solve_ms.size()) - 1);
   // An estimate without information on the rate has an infinite standard

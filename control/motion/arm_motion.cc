@@ -207,9 +207,8 @@ JointCommand ArmMotion::Command(const Observation& o) {
   const double dt = std::max(1e-3, o.t_s - last_t_s_);
   last_t_s_ = o.t_s;
   // The set-point is held over the coming period: aim at its middle.
-  constexpr double kPeriodS = 0.02;
   JointVector q, qd, qdd;
-  path_.Sample(o.t_s + 0.5 * kPeriodS, &q, &qd, &qdd);
+  path_.Sample(o.t_s + 0.5 * kControlPeriodS, &q, &qd, &qdd);
   JointCommand c;
   c.q_ref = servo_.SetPoint(q, qd, qdd, o.own.q, dt);
   c.gripper_mm = gripper_mm_;

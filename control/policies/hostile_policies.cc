@@ -13,7 +13,6 @@ namespace {
 // below it, so at the top of the blocks (20 mm) plus 5 mm their tips pass
 // 5 mm over the table and hit the blocks' upper three quarters.
 constexpr double kSweepZM = course::kTurntableTopZM + course::kBlockEdgeM + 0.005;
-constexpr double kControlPeriodS = 0.02;
 constexpr double kLegS = 2.0;
 
 }  // namespace

@@ -67,7 +67,7 @@ OptimalPolicy::Job OptimalPolicy::DecidePickForTower(SkillContext& ctx, bool par
     Eigen::Isometry3d X_BC = b.X_BC;
     X_BC.translation() = b.p_B_mean;
     // Top grasps whose lift ends within reach (at the edge of the reach a
-    // grasp can be, its lift not: tuning seed 11 tried one 6 times).
+    // grasp can be, its lift not).
     std::vector<CubeGrasp> grasps = FeasibleCubeGrasps(model(), X_BC, go);
     grasps.erase(std::remove_if(grasps.begin(), grasps.end(),
                                 [&](const CubeGrasp& g) {

@@ -14,8 +14,6 @@
 namespace lynxstack::control {
 namespace {
 
-constexpr double kTickS = 0.02;
-
 // command(): the set-point q from now on.
 void Command(ArmMotion& arm, double t, const JointVector& q) { arm.Follow(JointPath::Hold(t, q)); }
 
@@ -25,10 +23,10 @@ void Command(ArmMotion& arm, double t, const JointVector& q) { arm.Follow(JointP
 // speed 0.625 rad/s (80 way-points a radian at 50 Hz).
 void Interpolate(ArmMotion& arm, double t, const JointVector& q_measured, const JointVector& q,
                  double speed) {
-  const double way_points_per_rad = 1.0 / (speed * kTickS);
+  const double way_points_per_rad = 1.0 / (speed * kControlPeriodS);
   const int n =
       std::max(int(std::ceil(way_points_per_rad * (q - q_measured).cwiseAbs().maxCoeff())), 2);
-  const double T = (n - 1) * kTickS;
+  const double T = (n - 1) * kControlPeriodS;
   const JointVector v = (q - q_measured) / T;
   JointPath p = JointPath::StartingAt(t, q_measured, v);
   p.Append(q, v, T);

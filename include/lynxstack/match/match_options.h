@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "lynxstack/match/policy_factory.h"
 #include "lynxstack/sim/sim_config.h"
@@ -23,6 +24,9 @@ struct MatchOptions {
   // knock (sim_config.h); by default the course's 0.5 rad/s and none.
   sim::TurntableConfig turntable;
   sim::KnockConfig knock;
+  // The blocks' start; empty: the course's, randomised by the seed (a trial
+  // of one interception sets its one block).
+  std::vector<BlockState> initial_blocks;
   std::string replay_path;  // empty: no replay
   // The clock a script team plays on (script_policy.h); a match of built-in
   // policies is the same on both, lockstep running it as fast as it goes.

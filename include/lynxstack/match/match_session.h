@@ -61,6 +61,8 @@ class MatchSession {
   // The referee's score of the world now.
   MatchScore Score() const;
   const sim::CourseSim& world() const;
+  // The team's policy, as it stands (its statistics, its belief).
+  const control::Policy& policy(Team team) const;
   // The teams' scripts, for a realtime clock's ServeScriptsUntil.
   const std::vector<team::ScriptPolicy*>& scripts() const;
 
