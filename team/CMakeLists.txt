@@ -1,6 +1,6 @@
 # lynxstack::team: a team's Python script as a match policy
 # (docs/TEAM_SCRIPTS.md), the protocol both ways: its requests and their
-# parser, the line channel it talks over, its process, the Python stand-ins
+# parser, the replies, the line channel it talks over, its process, the Python stand-ins
 # it imports (compiled in, cmake/EmbedStandins.cmake), and its Policy.
 set(LYNXSTACK_STANDINS
   ${CMAKE_CURRENT_SOURCE_DIR}/python/lynxstack_launch.py
@@ -26,9 +26,9 @@ lynxstack_add_module(NAME team
     script_process.cc
     standins.cc
     ${CMAKE_CURRENT_BINARY_DIR}/standins_files.cc
+    reply.cc
     script_policy.cc
-  PUBLIC lynxstack::control
-  PRIVATE nlohmann_json::nlohmann_json)
+  PUBLIC lynxstack::control nlohmann_json::nlohmann_json)
 # It declares the File struct standins.cc also declares: not in one unity batch.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/standins_files.cc
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

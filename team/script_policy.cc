@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/team/reply.h"
 
 namespace lynxstack::team {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using Json = ReplyJson;
 
 // Malformed requests logged one by one; beyond, only counted.
 constexpr int kMaxMalformedLogged = 20;
@@ -24,16 +24,6 @@ constexpr double kExitGraceS = 0.5, kTermGraceS = 0.5;
 
 WallClock::time_point After(WallClock::time_point t, double s) {
   return t + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(s));
-}
-
-double Round3(double v) { return std::round(v * 1000.0) / 1000.0; }
-
-Json VectorJson(const CourseVector& v) { return Json(std::vector<double>(v.begin(), v.end())); }
-
-Json MatrixJson(const Eigen::Matrix4d& m) {
-  Json rows = Json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
 }
 
 const char* Colour(Team t) { return t == Team::kRed ? "red" : "blue"; }
@@ -277,11 +267,11 @@ bool ScriptPolicy::Admit(const Request& r) {
 
 void ScriptPolicy::Answer(const Request& r) {
   const double t = ReplyTime();
-  Json reply = {{"ok", true}, {"t", t}};
+  Json reply = OkReply(t);
   const auto refuse = [&](const std::string& error) {
     process_.Log("lynxstack: " + TimeText(t) + ": " + std::string(ToString(r.op)) +
                  " refused: " + error);
-    Reply(Json{{"ok", false}, {"t", t}, {"error", error}}.dump());
+    Reply(RefusalReply(t, error).dump());
   };
   const bool arm_op = r.op != Op::kHello && r.op != Op::kArm && r.op != Op::kTime &&
                       r.op != Op::kSleep && r.op != Op::kError;
@@ -307,41 +297,17 @@ void ScriptPolicy::Answer(const Request& r) {
       break;
     case Op::kGetState:
     case Op::kGetOpponentState: {
-      Json pos = Json::array(), vel = Json::array();
-      if (tick_) {
-        const auto [q, qd] = CourseRounded(r.op == Op::kGetState ? tick_->own : tick_->opponent);
-        pos = VectorJson(q);
-        vel = VectorJson(qd);
-      }
-      reply["pos"] = pos;
-      reply["vel"] = vel;
+      std::optional<std::pair<CourseVector, CourseVector>> state;
+      if (tick_) state = CourseRounded(r.op == Op::kGetState ? tick_->own : tick_->opponent);
+      AddArmState(state ? &*state : nullptr, &reply);
       break;
     }
-    case Op::kGetObjectState: {
-      const CourseObjectState s = objects_.State();
-      Json poses = Json::array(), twists = Json::array();
-      for (std::size_t i = 0; i < s.names.size(); ++i) {
-        poses.push_back(MatrixJson(s.poses_mm[i]));
-        twists.push_back(std::vector<double>(s.twists[i].data(), s.twists[i].data() + 6));
-      }
-      reply["names"] = s.names;
-      reply["poses"] = poses;
-      reply["twists"] = twists;
+    case Op::kGetObjectState:
+      AddObjectState(objects_.State(), &reply);
       break;
-    }
-    case Op::kGetPoses: {
-      Json poses = Json::array();
-      if (tick_) {
-        const LynxFramePoses frames = ForwardKinematicsAllFrames(LynxModel::Al5d(), tick_->own.q);
-        for (const Eigen::Isometry3d& X_BF : frames.X_BF) {
-          Eigen::Matrix4d T = (X_WBase(team_) * X_BF).matrix();
-          T.topRightCorner<3, 1>() *= 1e3;
-          poses.push_back(MatrixJson(T.unaryExpr([](double v) { return Round3(v); })));
-        }
-      }
-      reply["poses"] = poses;
+    case Op::kGetPoses:
+      AddFramePoses(team_, tick_ ? &tick_->own.q : nullptr, &reply);
       break;
-    }
     case Op::kIsCollided:
       reply["collided"] = tick_ && tick_->collided;
       break;
