@@ -35,7 +35,7 @@ TEST(SimToTracker, TracksTheSimulatedTurntableFromCameraObservations) {
   // The static blocks never enter the model; the five dynamic ones do.
   EXPECT_EQ(tracker.estimate().tracks.size(), 5u);
   // Within 3 of its own sigma plus the simulator's friction creep (about
-  // 4e-4 rad/s at most in yaw, docs/ARCHITECTURE.md).
+  // 4e-4 rad/s at most in yaw).
   EXPECT_LT(worst_after_warmup, 3 * tracker.omega_std_rad_per_s() + 5e-3);
   EXPECT_NEAR(tracker.estimate().omega_rad_per_s, 0.5, 3 * tracker.omega_std_rad_per_s() + 4e-4);
   // The prediction of a block half a second ahead lands on the simulator's

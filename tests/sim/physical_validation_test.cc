@@ -438,7 +438,7 @@ TEST(PhysicalValidation, FingertipGripWithOneMillimetreOfOverlapIsCarried) {
 // carries the arm, and its I-term is clamped at 1 N m (docs/COURSE.md), so it settles
 // short by the part of the gravity torque the clamp leaves to P:
 // e = (tau_g - 1 N m) / 50. Measured values are recorded as test properties
-// and quoted in docs/ARCHITECTURE.md.
+// and quoted in docs/notes/architecture-history.md.
 struct StepResponse {
   double rise_10_90_s = -1.0;
   double overshoot = 0.0;     // fraction of the step
