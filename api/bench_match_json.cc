@@ -147,7 +147,8 @@ nlohmann::ordered_json TeamJson(const std::vector<match::MatchSummary>& m, bool 
       {"total", StatJson(Over(m, [&](auto& x) { return T(x).controller_s; }))},
       {"estimator",
        StatJson(Over(m, [&](auto& x) { return total_s(T(x).stats.estimator_update_ms); }))},
-      {"planners", StatJson(Over(m, [&](auto& x) { return total_s(T(x).stats.planner_solve_ms); }))},
+      {"planners",
+       StatJson(Over(m, [&](auto& x) { return total_s(T(x).stats.planner_solve_ms); }))},
       {"decisions", StatJson(Over(m, [&](auto& x) {
          const auto& st = T(x).stats;
          return st.step_ms.empty() ? 0.0

@@ -5,8 +5,6 @@
 #include "lynxstack/trials/trial_settings.h"
 
 namespace lynxstack::api {
-namespace {
-
 void CheckDuration(const std::string& command, double duration_s) {
   if (!(duration_s >= 0.02 && duration_s <= 3600.0)) {
     throw BadRequest(command + ": --duration: " + std::to_string(duration_s) +
@@ -19,8 +17,6 @@ sim::SensingConfig SensingNamed(const std::string& command, const std::string& n
   if (name == "exact") return sim::SensingConfig::Exact();
   throw BadRequest(command + ": --sensing: not exact or camera: '" + name + "'");
 }
-
-}  // namespace
 
 match::MatchOptions MatchOptionsFor(const MatchRequest& r, std::string* blue_name) {
   CheckDuration("match", r.duration_s);
@@ -35,7 +31,7 @@ match::MatchOptions MatchOptionsFor(const MatchRequest& r, std::string* blue_nam
   ParseTeamPolicy("match: --blue", r.blue, Team::kBlue, ScriptLogBase(r.replay, r.blue), r.script,
                   &options.blue, &options.blue_options);
   options.red_options.script.echo = options.blue_options.script.echo = r.echo;
-  *blue_name = r.blue;
+  if (blue_name != nullptr) *blue_name = r.blue;
   trials::Fault fault;
   if (!trials::ParseFault(r.fault, &fault)) {
     throw BadRequest(
@@ -44,10 +40,11 @@ match::MatchOptions MatchOptionsFor(const MatchRequest& r, std::string* blue_nam
         r.fault + "'");
   }
   if (fault == trials::Fault::kSweeper || fault == trials::Fault::kRammer) {
-    if (r.blue_given) throw BadRequest("match: --fault " + r.fault + " is blue's policy; drop --blue");
+    if (r.blue_given)
+      throw BadRequest("match: --fault " + r.fault + " is blue's policy; drop --blue");
     options.blue = fault == trials::Fault::kSweeper ? control::PolicyKind::kSweeper
                                                     : control::PolicyKind::kRammer;
-    *blue_name = control::ToString(options.blue);
+    if (blue_name != nullptr) *blue_name = control::ToString(options.blue);
   }
   trials::ApplyFault(fault, trials::kRateStepInMatchS, &options.sensing, &options.turntable,
                      &options.knock);
@@ -60,8 +57,8 @@ match::MatchOptions BenchMatchOptions(const BenchMatchRequest& r) {
   if (r.last < r.first) throw BadRequest("bench match: --last must not be before --first");
   CheckDuration("bench match", r.duration_s);
   if (r.tracker_solve_every < 1 || r.tracker_solve_every > 100) {
-    throw BadRequest("bench match: --tracker-solve-every: " + std::to_string(r.tracker_solve_every) +
-                     " is not in [1, 100]");
+    throw BadRequest("bench match: --tracker-solve-every: " +
+                     std::to_string(r.tracker_solve_every) + " is not in [1, 100]");
   }
   match::MatchOptions o;
   o.clock = ClockOf(r.script);

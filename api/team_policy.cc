@@ -38,6 +38,16 @@ std::string ScriptLogBase(const std::string& replay_path, const std::string& pol
   return WithoutExtension(slash == std::string::npos ? path : path.substr(slash + 1));
 }
 
+void CheckScriptSettings(const ScriptSettings& s) {
+  if (s.clock != "lockstep" && s.clock != "realtime") {
+    throw BadRequest("--clock: not lockstep or realtime: '" + s.clock + "'");
+  }
+  if (!(s.timeout_s >= 0.05 && s.timeout_s <= 600.0)) {
+    throw BadRequest("--script-timeout: " + std::to_string(s.timeout_s) +
+                     " s is not in [0.05, 600]");
+  }
+}
+
 void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team,
                      const std::string& log_base, const ScriptSettings& flags,
                      control::PolicyKind* kind, match::PolicyOptions* options) {

@@ -59,8 +59,8 @@ void WriteJson(const fs::path& path, const nlohmann::ordered_json& j) {
 TrialSettings ParseSettings(const TrialsRequest& f) {
   TrialSettings s;
   if (!trials::ParseTrialTest(f.test, &s.test)) {
-    throw BadRequest("trials: --test: not static, dynamic, untimed, match or intercept: '" + f.test +
-                   "'");
+    throw BadRequest("trials: --test: not static, dynamic, untimed, match or intercept: '" +
+                     f.test + "'");
   }
   s.trials = f.trials;
   s.first_seed = f.seed;
@@ -69,7 +69,7 @@ TrialSettings ParseSettings(const TrialsRequest& f) {
   if (!match::ParsePolicyName(f.policy, &s.policy, &s.policy_script, &why) ||
       s.policy == control::PolicyKind::kNone) {
     throw BadRequest("trials: --policy: not optimal, seed or script:PATH: '" + f.policy + "'" +
-                   (why.empty() ? "" : " (" + why + ")"));
+                     (why.empty() ? "" : " (" + why + ")"));
   }
   if (!f.opponent.empty()) {
     control::PolicyKind k;
@@ -125,12 +125,11 @@ TrialsBatch CheckTrialsRequest(const TrialsRequest& f) {
   ParseShard(f.shard, &b.k, &b.n);
   if (b.n > b.settings.trials) {
     throw BadRequest("trials: --shard: " + std::to_string(b.n) + " shards of " +
-                   std::to_string(b.settings.trials) + " trials leave some empty");
+                     std::to_string(b.settings.trials) + " trials leave some empty");
   }
   if (f.jobs < 0) throw BadRequest("trials: --jobs: not >= 0: " + std::to_string(f.jobs));
   return b;
 }
-
 
 TrialsResult WriteTrials(const std::vector<TrialRow>& rows, const std::string& test,
                          const nlohmann::ordered_json& settings, const std::string& out_dir) {
@@ -190,7 +189,8 @@ TrialsResult RunTrials(const TrialsRequest& f, const TrialsBatch& b, std::FILE* 
         progress.Done(++done);
       });
   progress.Finish();
-  return WriteTrials(rows, trials::ToString(s.test), SettingsJsonOf(f, s, k, n, range), out.string());
+  return WriteTrials(rows, trials::ToString(s.test), SettingsJsonOf(f, s, k, n, range),
+                     out.string());
 }
 
 }  // namespace lynxstack::api

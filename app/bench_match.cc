@@ -132,9 +132,6 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       const std::vector<match::MatchSummary> m =
           match::PlayMatches(options, f->request.first, f->request.last, f->request.vs_idle);
       nlohmann::ordered_json j = api::BenchMatchToJson(m, f->request);
-      const auto ratio = [](const match::MatchSummary& x) {
-        return x.wall_time_s / *x.idle_wall_time_s;
-      };
       if (f->json) {
         std::cout << j.dump(2) << "\n";
         return kExitOk;
@@ -159,13 +156,18 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
       PrintTeam("red", j["red_team"], std::cout);
       if (f->request.blue != "none") PrintTeam("blue", j["blue_team"], std::cout);
       if (f->request.per_match) {
-        for (const auto& x : m) {
+        for (const auto& x : j["per_match"]) {
           std::printf("  seed %3llu: red %3d (%d blocks%s) blue %3d (%d blocks%s) %s, %.2f s\n",
-                      static_cast<unsigned long long>(x.seed), x.red.score, x.red.blocks,
-                      x.red.tower_standing ? "" : ", fell", x.blue.score, x.blue.blocks,
-                      x.blue.tower_standing ? "" : ", fell", ToString(x.winner), x.wall_time_s);
-          if (f->request.vs_idle)
-            std::printf("           idle %.2f s: x %.2f\n", *x.idle_wall_time_s, ratio(x));
+                      x["seed"].get<unsigned long long>(), x["red_score"].get<int>(),
+                      x["red_blocks"].get<int>(),
+                      x["red_tower_standing"].get<bool>() ? "" : ", fell",
+                      x["blue_score"].get<int>(), x["blue_blocks"].get<int>(),
+                      x["blue_tower_standing"].get<bool>() ? "" : ", fell",
+                      x["winner"].get<std::string>().c_str(), x["wall_time_s"].get<double>());
+          if (f->request.vs_idle) {
+            std::printf("           idle %.2f s: x %.2f\n", x["idle_wall_time_s"].get<double>(),
+                        x["wall_time_over_idle"].get<double>());
+          }
         }
       }
       return kExitOk;

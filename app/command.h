@@ -19,9 +19,6 @@ using BadInput = api::BadRequest;
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
-// Stopped on request (core/stop_request.h: Ctrl-C in the Python module), as
-// a shell reports a process that SIGINT ended.
-inline constexpr int kExitStopped = 130;
 
 // A subcommand registers itself on the parent app and stores the action to
 // run once parsing has succeeded. Every flag's value is checked while
@@ -35,12 +32,10 @@ using Action = std::function<int()>;
 // and what the command-line fuzz target parses.
 void RegisterCommands(CLI::App& app, Action& action);
 
-// `lynxstack ARGV...`: parses, then runs the command's action through
-// `run` (the Python module releases the GIL there; by default it is called
-// as it is), and returns the exit code. Help and --version go to
-// std::cout, every failure to std::cerr as one line "lynxstack: ...".
-// Exceptions end here.
-int RunCommandLine(int argc, char** argv, const std::function<int(const Action&)>& run = nullptr);
+// `lynxstack ARGV...`: parses, then runs the command's action, and returns
+// the exit code. Help and --version go to std::cout, every failure to
+// std::cerr as one line "lynxstack: ...". Exceptions end here.
+int RunCommandLine(int argc, char** argv);
 
 void RegisterKinCommand(CLI::App& app, Action& action);
 void RegisterScoreCommand(CLI::App& app, Action& action);

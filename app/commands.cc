@@ -3,7 +3,6 @@
 #include <string>
 
 #include "command.h"
-#include "lynxstack/core/stop_request.h"
 #include "lynxstack/core/version.h"
 
 namespace lynxstack::app {
@@ -22,7 +21,7 @@ void RegisterCommands(CLI::App& app, Action& action) {
   RegisterBenchCommand(app, action);
 }
 
-int RunCommandLine(int argc, char** argv, const std::function<int(const Action&)>& run) {
+int RunCommandLine(int argc, char** argv) {
   CLI::App app{
       "lynxstack: optimisation-driven control of a Lynx AL5D that picks blocks "
       "off a turning table and stacks them (MEAM 520 competition).",
@@ -49,13 +48,10 @@ int RunCommandLine(int argc, char** argv, const std::function<int(const Action&)
   if (!action) return kExitBadInput;
 
   try {
-    return run ? run(action) : action();
+    return action();
   } catch (const BadInput& e) {
     std::cerr << "lynxstack: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const Stopped& e) {
-    std::cerr << "lynxstack: " << e.what() << "\n";
-    return kExitStopped;
   } catch (const std::exception& e) {
     std::cerr << "lynxstack: error: " << e.what() << "\n";
     return kExitFailure;

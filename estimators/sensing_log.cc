@@ -35,11 +35,13 @@ std::vector<std::string> Split(const std::string& line) {
 SensingLogRows::SensingLogRows(std::string source, double length_scale)
     : source_(std::move(source)), length_scale_(length_scale) {}
 
-void SensingLogRows::Add(int row, double t, const std::string& name, const Eigen::Vector3d& p,
+void SensingLogRows::Add(int row, double t, const std::string& name_given, const Eigen::Vector3d& p,
                          const Eigen::Vector4d& q_wxyz) {
   const auto fail = [this](int n, const std::string& what) -> SensingLogError {
     return SensingLogError(source_ + ":" + std::to_string(n) + ": " + what);
   };
+  const std::string name = Trim(name_given);
+  if (name.empty()) throw fail(row, "field 'name': empty");
   Eigen::Quaterniond q(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]);
   const double norm = q.norm();
   if (std::abs(norm - 1.0) > 1e-3) {
@@ -141,10 +143,8 @@ SensingLog ParseSensingLog(const std::string& text, const std::string& source,
       }
       v[k] = x;
     }
-    const std::string& name = fields[std::size_t(column_of[1])];
-    if (name.empty()) throw fail(line_number, "field 'name': empty");
-    rows.Add(line_number, v[0], name, Eigen::Vector3d(v[2], v[3], v[4]),
-             Eigen::Vector4d(v[5], v[6], v[7], v[8]));
+    rows.Add(line_number, v[0], fields[std::size_t(column_of[1])],
+             Eigen::Vector3d(v[2], v[3], v[4]), Eigen::Vector4d(v[5], v[6], v[7], v[8]));
   }
   if (!have_header) {
     throw SensingLogError(source + ":" + std::to_string(std::max(line_number, 1)) +

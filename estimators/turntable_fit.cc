@@ -11,7 +11,6 @@
 #include <memory>
 #include <numeric>
 
-#include "lynxstack/core/field_check.h"
 #include "on_table.h"
 #include "sample_stats.h"
 #include "turntable_costs.h"

@@ -94,7 +94,7 @@ struct MatchSession::Impl {
       return p;
     }
     if (kind == PolicyKind::kScript) {
-      auto p = std::make_unique<team::ScriptPolicy>(team, o.script);
+      std::unique_ptr<team::ScriptPolicy> p = MakeScriptPolicy(team, o);
       script[k] = p.get();
       scripts.push_back(p.get());
       return p;

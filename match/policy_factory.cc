@@ -61,11 +61,15 @@ std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptio
     case PolicyKind::kRammer:
       return std::make_unique<control::RammerPolicy>(team);
     case PolicyKind::kScript:
-      return std::make_unique<team::ScriptPolicy>(team, options.script);
+      return MakeScriptPolicy(team, options);
     case PolicyKind::kCommanded:
       throw std::invalid_argument("MakePolicy: a commanded team's commands come from its session");
   }
   return std::make_unique<control::NonePolicy>();
+}
+
+std::unique_ptr<team::ScriptPolicy> MakeScriptPolicy(Team team, const PolicyOptions& options) {
+  return std::make_unique<team::ScriptPolicy>(team, options.script);
 }
 
 }  // namespace lynxstack::match

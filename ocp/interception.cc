@@ -10,7 +10,6 @@
 #include "finger_clearance.h"
 #include "interception_nlp.h"
 #include "ipopt_runner.h"
-#include "lynxstack/core/field_check.h"
 #include "lynxstack/core/forward_kinematics.h"
 
 namespace lynxstack::ocp {

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "ipopt_runner.h"
-#include "lynxstack/core/field_check.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "point_to_point_nlp.h"

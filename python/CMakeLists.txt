@@ -16,7 +16,7 @@ endif()
 # rest; python3 is not, so ASan's runtime must be loaded first, by
 # LD_PRELOAD, and libstdc++ with it (ASan looks up the real __cxa_throw
 # when it starts: with libstdc++ dlopen'ed later, the first exception
-# thrown aborts in its interceptor). tests/python preloads
+# thrown aborts in its interceptor). python/tests preloads
 # LYNXSTACK_ASAN_RUNTIME, both libraries.
 if(CMAKE_CXX_FLAGS MATCHES "fuzzer")
   message(STATUS "lynxstack: no Python module in a fuzzing build")

@@ -19,7 +19,7 @@ fi
 
 # The project's own sources: the module directories, not build trees or
 # uncommitted experiments.
-mapfile -t files < <(find app bench control estimators include match ocp python sim src team tests trials \
+mapfile -t files < <(find api app bench control estimators include match ocp python sim src team tests trials \
   -type f \( -name '*.cc' -o -name '*.h' \) | LC_ALL=C sort)
 
 if [ "${1:-}" = "--fix" ]; then

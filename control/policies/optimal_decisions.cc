@@ -206,7 +206,7 @@ OptimalPolicy::Job OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     InterceptOptions io;
     io.squeeze_mm = options_.squeeze_mm;
     io.open_mm = options_.intercept_open_mm;
-    io.opponent_race_m = options_.opponent_race_m;
+    io.opponent_race_m = options_.race.opponent_race_m;
     return {std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io),
             Task::kIntercept};
   }
@@ -218,7 +218,7 @@ OptimalPolicy::Job OptimalPolicy::DecideIntercept(SkillContext& ctx) {
                     untracked, options_.nudge.nudge);
     if (nudge) {
       NudgeSkillOptions o = options_.nudge;
-      o.opponent_race_m = options_.opponent_race_m;
+      o.opponent_race_m = options_.race.opponent_race_m;
       return {std::make_unique<NudgeSkill>(*nudge, *planner_, o), Task::kNudge};
     }
   }

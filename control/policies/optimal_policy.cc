@@ -19,13 +19,6 @@ ocp::InterceptionOptions PlannerOptions(const OptimalPolicyOptions& options) {
   return o;
 }
 
-TowerBuilderOptions TowerOptions(const OptimalPolicyOptions& options) {
-  TowerBuilderOptions o;
-  o.new_tower_when_unstable = options.new_tower_when_unstable;
-  o.min_stack_margin_m = options.min_stack_margin_m;
-  return o;
-}
-
 // Among a fallen tower's blocks the fingers come down open only as far as
 // on a turning block, 5 mm each side: fully open they reach 28 mm out and
 // would need neighbours 44 mm away.
@@ -36,24 +29,15 @@ PickOptions GoalPickOptions(const OptimalPolicyOptions& options) {
   return po;
 }
 
-RaceOptions RaceOptionsOf(const OptimalPolicyOptions& options) {
-  RaceOptions o;
-  o.park_when_contested = options.park_when_contested;
-  o.opponent_clearance_m = options.opponent_clearance_m;
-  o.opponent_reach_z_m = options.opponent_reach_z_m;
-  o.opponent_race_m = options.opponent_race_m;
-  return o;
-}
-
 }  // namespace
 
 OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
     : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true, options.tracker),
       options_(options),
       planner_(std::make_unique<ocp::InterceptionPlanner>(model(), PlannerOptions(options))),
-      tower_(model(), team, place_options_, TowerOptions(options)),
+      tower_(model(), team, place_options_, options.tower),
       rebuild_(model(), options.rebuild_from_goal, GoalPickOptions(options)),
-      race_(RaceOptionsOf(options)) {}
+      race_(options.race) {}
 
 OptimalPolicy::~OptimalPolicy() = default;
 

@@ -57,7 +57,7 @@ void SeedPolicy::RecordYaws(const SkillContext& ctx) {
 
 void SeedPolicy::Observed(const SkillContext& ctx) { RecordYaws(ctx); }
 
-double SeedPolicy::ObservedRate(const std::string& block, double) const {
+double SeedPolicy::ObservedRate(const std::string& block) const {
   const auto it = yaws_.find(block);
   if (it == yaws_.end() || it->second.size() < 2) return 0.0;
   const std::vector<YawSample>& v = it->second;
@@ -104,7 +104,7 @@ std::unique_ptr<Skill> SeedPolicy::Decide(SkillContext& ctx) {
   const auto go_dynamic = [&]() -> std::unique_ptr<Skill> {
     const std::string name = dynamic->name;
     return std::make_unique<SeedDynamicPick>(
-        name, [this, name, &ctx] { return ObservedRate(name, ctx.obs.t_s); }, options_);
+        name, [this, name] { return ObservedRate(name); }, options_);
   };
   if (dynamic != nullptr && dynamic_rank <= 2) return go_dynamic();
 

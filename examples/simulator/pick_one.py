@@ -6,7 +6,7 @@ the module's ik and the course's geometry, one 20 ms tick at a time.
     PYTHONPATH=build/python /usr/bin/python3 examples/simulator/pick_one.py [SEED]
 
 writes pick_one.jsonl (`build/bin/lynxstack replay pick_one.jsonl` makes its
-page). tests/python/test_simulator.py plays it.
+page). python/tests/test_simulator.py plays it.
 """
 import numpy as np
 import lynxstack

@@ -1,6 +1,8 @@
 #include "calls.h"
 
+#include <chrono>
 #include <cmath>
+#include <mutex>
 
 namespace lynxstack::python {
 
@@ -35,18 +37,37 @@ py::object ToPython(const nlohmann::ordered_json& j) {
   }
 }
 
-std::mutex& SolverMutex() {
-  static std::mutex mutex;
+namespace {
+
+std::timed_mutex& SolverMutex() {
+  static std::timed_mutex mutex;
   return mutex;
 }
 
-StopOnSigint::StopOnSigint() {
+}  // namespace
+
+SolverLock::SolverLock(bool interruptible) {
+  for (;;) {
+    {
+      py::gil_scoped_release release;
+      if (SolverMutex().try_lock_for(std::chrono::milliseconds(50))) return;
+    }
+    // Not yet: Python's signals may end the wait (PyErr_CheckSignals acts
+    // on the main thread only, where Python handles them).
+    if (interruptible && PyErr_CheckSignals() != 0) throw py::error_already_set();
+  }
+}
+
+SolverLock::~SolverLock() { SolverMutex().unlock(); }
+
+bool StopOnSigint::Applies() {
   const py::module_ threading = py::module_::import("threading");
   const py::module_ signal = py::module_::import("signal");
-  // Only in place of Python's own Ctrl-C (KeyboardInterrupt): a SIGINT
-  // ignored, or handled by the program, stays as it is.
-  active_ = threading.attr("current_thread")().is(threading.attr("main_thread")()) &&
-            signal.attr("getsignal")(signal.attr("SIGINT")).is(signal.attr("default_int_handler"));
+  return threading.attr("current_thread")().is(threading.attr("main_thread")()) &&
+         signal.attr("getsignal")(signal.attr("SIGINT")).is(signal.attr("default_int_handler"));
+}
+
+StopOnSigint::StopOnSigint(bool active) : active_(active) {
   if (!active_) return;
   ClearStopRequest();
   struct sigaction on_sigint {};

@@ -1,8 +1,8 @@
 // _lynxstack: the compiled part of the `lynxstack` Python package. Each
 // function calls the library as the command does (api/: the same requests,
 // checks and results) and returns the command's JSON result as Python
-// objects; lynxstack/__init__.py gives them their Python face (numpy
-// arrays, paths, docstrings). Bad input raises ValueError with the
+// objects; the package's Python modules (lynxstack/_*.py) give them their
+// Python face (numpy arrays, paths, docstrings). Bad input raises ValueError with the
 // command's one-line message; nothing here aborts the interpreter. Calls
 // from several threads run one at a time (calls.h: the solvers' lock).
 
@@ -121,14 +121,8 @@ py::dict Course() {
 api::ScriptSettings ScriptSettingsOf(const std::optional<std::string>& clock,
                                      const std::string& default_clock, const std::string& python,
                                      double script_timeout_s) {
-  api::ScriptSettings s{clock.value_or(default_clock), python, script_timeout_s};
-  if (s.clock != "lockstep" && s.clock != "realtime") {
-    throw api::BadRequest("--clock: not lockstep or realtime: '" + s.clock + "'");
-  }
-  if (!(script_timeout_s >= 0.05 && script_timeout_s <= 600.0)) {
-    throw api::BadRequest("--script-timeout: " + std::to_string(script_timeout_s) +
-                          " s is not in [0.05, 600]");
-  }
+  const api::ScriptSettings s{clock.value_or(default_clock), python, script_timeout_s};
+  api::CheckScriptSettings(s);
   return s;
 }
 
@@ -147,8 +141,7 @@ py::object Match(const std::string& red, const std::optional<std::string>& blue,
   r.fault = fault;
   r.replay = replay;
   r.script = ScriptSettingsOf(clock, "realtime", python, script_timeout_s);
-  std::string blue_name;
-  const match::MatchOptions options = api::MatchOptionsFor(r, &blue_name);
+  const match::MatchOptions options = api::MatchOptionsFor(r);
   const match::MatchResult result = Interruptible([&] { return match::PlayMatch(options); });
   return ToPython(api::MatchResultToJson(
       result, {r.seed, r.duration_s, options.sensing.name, r.fault, options.clock}));

@@ -147,8 +147,12 @@ class Simulator {
     duration_s_ = duration_s;
   }
 
-  double t() const { return session_->time_s(); }
-  bool over() const { return session_->over(); }
+  double t() const {
+    return WithSolvers([&] { return session_->time_s(); });
+  }
+  bool over() const {
+    return WithSolvers([&] { return session_->over(); });
+  }
 
   py::dict Observation(const std::string& team) {
     const Team t = TeamNamed(team);
@@ -196,9 +200,14 @@ class Simulator {
   // Its policies' planners and a script's process go with it, under the
   // solvers' lock (an Ipopt application is freed).
   ~Simulator() {
-    if (_Py_IsFinalizing()) return;  // the interpreter's exit: no thread is left to wait for
+#if PY_VERSION_HEX >= 0x030D0000
+    const bool finalizing = Py_IsFinalizing();
+#else
+    const bool finalizing = _Py_IsFinalizing();
+#endif
+    if (finalizing) return;  // the interpreter's exit: no thread is left to wait for
+    SolverLock lock(/*interruptible=*/false);
     py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(SolverMutex());
     session_.reset();
   }
 

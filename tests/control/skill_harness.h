@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,13 @@
 #include "lynxstack/control/skills/intercept_skill.h"
 #include "lynxstack/control/skills/pick_skill.h"
 #include "lynxstack/sim/course_sim.h"
+
+namespace lynxstack::control {
+
+// gtest prints a failure kind by its name.
+inline void PrintTo(SkillFailure failure, std::ostream* os) { *os << ToString(failure); }
+
+}  // namespace lynxstack::control
 
 namespace lynxstack::control::test {
 

@@ -324,7 +324,7 @@ SecondTowerRun RunBesideAStaircase(int straight, bool new_tower_when_unstable) {
                             goal + Eigen::Vector3d(x, 0.0, 0.5 * kEdge + k * kEdge))});
   }
   OptimalPolicyOptions options;
-  options.new_tower_when_unstable = new_tower_when_unstable;
+  options.tower.new_tower_when_unstable = new_tower_when_unstable;
   return PlaceOneStatic(config, options,
                         std::vector<std::string>(names.begin(), names.begin() + n));
 }

@@ -46,9 +46,11 @@ def functions(text):
                 continue
             line = line.split("*/", 1)[1]
             in_block_comment = False
+        # Inline comments (f(ctx, /*warm=*/true) {) go; the code around stays.
+        line = re.sub(r"/\*.*?\*/", " ", line)
         if "/*" in line:
-            line, rest = line.split("/*", 1)
-            in_block_comment = "*/" not in rest
+            line = line.split("/*", 1)[0]
+            in_block_comment = True
         at_scope = depth == len(scopes) and body is None
         if at_scope and head_start is None and line.strip() and not line.strip().startswith("#"):
             head_start = i
@@ -126,12 +128,16 @@ def self_test():
         "  const char* s = \"{\";",
         "  return h(x) + y;",
         "}",
+        "bool k(bool b) {",                 # 18: 4 lines, a brace after an inline comment
+        "  if (k(/*b=*/true)) {",
+        "  }",
+        "}",
         "const int kTable[] = {1, 2, 3};",  # not a function
         "enum class E { kA, kB };",         # not a function
         "}  // namespace a",
     ])
     found = [(line, length) for line, length, _ in functions(text)]
-    expected = [(4, 3), (10, 8)]
+    expected = [(4, 3), (10, 8), (18, 4)]
     if found != expected:
         print(f"check_sizes self-test: found {found}, expected {expected}", file=sys.stderr)
         return 1

@@ -30,9 +30,15 @@ struct MatchRequest {
   ScriptSettings script{"realtime"};
 };
 
-// The options the match plays; *blue_name is blue's policy as played (a
-// fault's, when the fault is blue's policy).
-match::MatchOptions MatchOptionsFor(const MatchRequest& request, std::string* blue_name);
+// The options the match plays; *blue_name, if given, blue's policy as
+// played (a fault's, when the fault is blue's policy).
+match::MatchOptions MatchOptionsFor(const MatchRequest& request, std::string* blue_name = nullptr);
+
+// The checks of the settings every request shares, each naming the
+// command's flag (`command`: "match", "bench match", ...): the match's
+// length, the sensing preset by name, a script team's settings.
+void CheckDuration(const std::string& command, double duration_s);
+sim::SensingConfig SensingNamed(const std::string& command, const std::string& name);
 
 // `lynxstack bench match`'s flags; lynxstack.bench_match()'s arguments.
 struct BenchMatchRequest {

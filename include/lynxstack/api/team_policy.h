@@ -22,6 +22,11 @@ struct ScriptSettings {
 // The clock named in `settings` (lockstep unless it names realtime).
 team::Clock ClockOf(const ScriptSettings& settings);
 
+// BadRequest naming the command's flag for a clock that is not lockstep or
+// realtime, or a timeout out of [0.05, 600] s (what the command's parser
+// checks, for callers without it).
+void CheckScriptSettings(const ScriptSettings& settings);
+
 // Parses a team's policy name (`flag` names it in the error) into *kind
 // and, for "script:PATH" or "external", options->script, its log at
 // `log_base`.COLOUR.log. Throws BadRequest with one line if it is not one.

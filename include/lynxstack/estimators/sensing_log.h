@@ -34,10 +34,12 @@ struct SensingLog {
 // A sensing log built row by row with the reader's checks: what
 // ParseSensingLog does with each row of a file, and what a log from arrays
 // does with each sample (the Python package's calibrate). A row is (t,
-// name, position in the log's unit, quaternion w, x, y, z): the quaternion
-// must be unit within 1e-3 (it is normalised); a block's times must not go
-// backwards (SensingLogError "SOURCE:ROW: what is wrong"); a repeat of a
-// block's last time is a warning, and dropped.
+// name, position in the log's unit, quaternion w, x, y, z): the name is
+// trimmed and must not be empty; the quaternion must be unit within 1e-3
+// (it is normalised); a block's times must not go backwards
+// (SensingLogError "SOURCE:ROW: what is wrong"); a repeat of a block's last
+// time is a warning, and dropped. (The numbers' own checks, finite and
+// well formed, are the caller's: the file reader's, or the arrays'.)
 class SensingLogRows {
  public:
   SensingLogRows(std::string source, double length_scale);

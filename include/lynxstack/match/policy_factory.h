@@ -10,6 +10,10 @@
 #include "lynxstack/control/policies/policy.h"
 #include "lynxstack/team/script_config.h"
 
+namespace lynxstack::team {
+class ScriptPolicy;
+}
+
 namespace lynxstack::match {
 
 using control::BlockSet;
@@ -30,8 +34,12 @@ struct PolicyOptions {
 bool ParsePolicyName(const std::string& text, PolicyKind* kind, std::string* script_path,
                      std::string* why);
 
-// A built-in policy, or a script's (its process starts here). Throws
+// A built-in policy, or a script's (MakeScriptPolicy). Throws
 // std::invalid_argument for kCommanded (a MatchSession's own).
 std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptions& options = {});
+
+// A script team's policy, by its own type (a match serves its requests and
+// reads its report); its process starts here.
+std::unique_ptr<team::ScriptPolicy> MakeScriptPolicy(Team team, const PolicyOptions& options);
 
 }  // namespace lynxstack::match

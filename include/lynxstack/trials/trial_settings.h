@@ -52,7 +52,7 @@ sim::SensingConfig MakeSensing(SensingPreset sensing);
 //              approach: the grasp comes at 2 s typically)
 //   knock      at 15 s the block riding the turntable farthest out is struck
 //              off it (SimConfig::knock)
-//   sweeper    the opponent sweeps the turntable (fault_opponents.h)
+//   sweeper    the opponent sweeps the turntable (hostile_policies.h)
 //   rammer     the opponent keeps driving into red's arm
 // The sensing faults change whichever sensing the trial has; the two
 // opponents replace the opponent (--opponent may not be given with them).

@@ -4,6 +4,8 @@
 // how it treats the other arm, and which of its behaviours are on.
 
 #include "lynxstack/control/policies/policy.h"
+#include "lynxstack/control/policies/race.h"
+#include "lynxstack/control/policies/tower_builder.h"
 #include "lynxstack/control/skills/nudge_skill.h"
 #include "lynxstack/estimators/turntable_tracker.h"
 
@@ -19,26 +21,18 @@ struct OptimalPolicyOptions {
   // the block, so the pads' outsides are 8 mm closer in than fully open and
   // clear more neighbours.
   double intercept_open_mm = 18.0;
-  // The decision's model of the match (match_plan.h): its length, the
-  // measured times of a static and a dynamic cycle (pick and place), and how
-  // far from the opponent's arm a turntable block must be to be chosen.
+  // The decision's model of the match (match_plan.h): its length and the
+  // measured times of a static and a dynamic cycle (pick and place).
   double match_duration_s = 60.0;
   double static_cycle_s = 2.8;
   double dynamic_cycle_s = 3.8;
-  // A turntable block is left alone while the opponent's hand is coming
-  // down (below opponent_reach_z_m) within this of it, horizontally.
-  double opponent_clearance_m = 0.10;
-  double opponent_reach_z_m = 0.16;
-  // ... and while the opponent's gripper is within this of it horizontally
-  // (InterceptOptions::opponent_race_m, which says what it was measured on).
-  double opponent_race_m = 0.08;
+  // The race for the turntable (race.h): which blocks the opponent is at,
+  // whether taken ones are parked while it races.
+  RaceOptions race;
   double race_retry_s = 0.5;                 // a block refused so is tried again after this
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;             // the first decision waits this long
-  // While the opponent races for the turntable's blocks, set the ones taken
-  // down on the own platforms (parking.h) and stack them when it is empty.
-  bool park_when_contested = true;
-  double race_wait_s = 1.0;  // waiting for a turntable block before a static cycle
+  double race_wait_s = 1.0;                  // waiting for a turntable block before a static cycle
   // Regrasps for white faces when the clock allows: a set-down and a pick
   // take about this long; the rest of the work must still fit with margin.
   bool regrasp_for_white = true;
@@ -51,13 +45,8 @@ struct OptimalPolicyOptions {
   // the table this high, at most this long into the match.
   double ready_height_m = 0.12;
   double tracker_wait_s = 3.0;
-  // The next tower (tower.h's sites) once the stack's margin with the next
-  // block on it (StackMarginM) would fall below this. Measured by placing a
-  // block on staircases of three blocks, alone or on four straight ones
-  // (8 placements each): at 1.8 mm of margin 1 and 8 of 8 toppled, at 2.7
-  // and 3.5 mm 1 and 0 or 1 of 8 (what any place on a staircase risks).
-  bool new_tower_when_unstable = true;
-  double min_stack_margin_m = 0.002;
+  // When to begin the next tower (tower_builder.h).
+  TowerBuilderOptions tower;
   // A block in the own goal that is on no standing stack (a fallen tower's,
   // a place that missed) is taken again and put on the tower, once nothing
   // is left on the platforms: a rebuild.

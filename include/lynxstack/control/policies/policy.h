@@ -19,7 +19,7 @@ enum class PolicyKind {
   kNone,     // holds the start pose (still an obstacle)
   kSeed,     // the seed report's strategy (seed_policy.h)
   kOptimal,  // lynxstack's (optimal_policy.h)
-  // Hostile opponents that never score (fault_opponents.h).
+  // Hostile opponents that never score (hostile_policies.h).
   kSweeper,  // sweeps the turntable
   kRammer,   // keeps driving into the other arm
   kScript,   // a team's Python script (script_policy.h; named "script:PATH")

@@ -15,7 +15,8 @@ struct RaceOptions {
   bool park_when_contested = true;
   // A turntable block is left alone while the opponent's hand is coming
   // down (below opponent_reach_z_m) within opponent_clearance_m of it,
-  // horizontally, and while its gripper is within opponent_race_m of it.
+  // horizontally, and while its gripper is within opponent_race_m of it
+  // (InterceptOptions::opponent_race_m, which says why).
   double opponent_clearance_m = 0.10;
   double opponent_reach_z_m = 0.16;
   double opponent_race_m = 0.08;

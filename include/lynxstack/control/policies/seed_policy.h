@@ -64,7 +64,7 @@ class SeedPolicy final : public SkillPolicy {
   std::unique_ptr<Skill> Decide(SkillContext& ctx) override;
   void Finished(Skill& skill, SkillStatus status, SkillContext& ctx) override;
   // The rate (rad/s) of a block's turning, from its yaw over the baseline.
-  double ObservedRate(const std::string& block, double t_s) const;
+  double ObservedRate(const std::string& block) const;
   void RecordYaws(const SkillContext& ctx);
 
   SeedPolicyOptions options_;

@@ -24,7 +24,10 @@ namespace lynxstack::control {
 
 struct TowerBuilderOptions {
   // Move to the next site once the stack's margin with the next block on it
-  // (StackMarginM) would fall below min_stack_margin_m.
+  // (StackMarginM) would fall below min_stack_margin_m. Placing a block on
+  // staircases of three blocks, alone or on four straight ones, toppled
+  // them nearly always at 1.8 mm of margin, rarely at 2.7 and 3.5 mm (what
+  // any place on a staircase risks).
   bool new_tower_when_unstable = true;
   double min_stack_margin_m = 0.002;
 };

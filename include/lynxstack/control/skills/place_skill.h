@@ -50,9 +50,7 @@ class PlaceSkill : public Skill {
   Eigen::Isometry3d GripperTarget() const;
   // Whether the block was released (it is no longer held, whatever the outcome).
   bool released() const override { return released_; }
-  const Eigen::Vector3d& p_B_target() const { return p_B_target_; }
   std::string target() const override { return held_.name; }
-  BlockPlace expected_place() const { return options_.expected_place; }
 
  private:
   enum class Phase { kStart, kTransfer, kDescend, kRelease, kRetreat, kVerify };
