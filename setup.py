@@ -8,6 +8,7 @@ only, which configures and builds the whole project again in a tree of its
 own; this reuses the tree the README's set-up built, offline.
 
 The metadata is in pyproject.toml."""
+import importlib.util
 import os
 import shutil
 import subprocess
@@ -17,6 +18,20 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
+
+# The module is built for Debian's /usr/bin/python3 (its headers and ABI,
+# with Debian's numpy): pip must run in a venv made from it. Another
+# interpreter first on PATH (pyenv, conda) lacks numpy and wheel offline, or
+# is another version: say so in one line.
+DEBIAN_PYTHON = "/usr/bin/python3"
+_debian = subprocess.run([DEBIAN_PYTHON, "-c", "import sys; print(*sys.version_info[:2])"],
+                         capture_output=True, text=True).stdout.split()
+_missing = [m for m in ("numpy", "wheel") if importlib.util.find_spec(m) is None]
+if _missing or _debian != [str(sys.version_info[0]), str(sys.version_info[1])]:
+    sys.exit(f"setup.py: lynxstack builds for Debian's {DEBIAN_PYTHON} and its numpy; "
+             f"{sys.executable} (Python {sys.version.split()[0]}) "
+             f"{'lacks ' + ', '.join(_missing) if _missing else 'is another version'}: "
+             f"make the venv with {DEBIAN_PYTHON} -m venv --system-site-packages V")
 
 
 class CMakeExtension(Extension):
