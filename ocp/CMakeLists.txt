@@ -9,6 +9,7 @@ lynxstack_add_module(NAME ocp
   SOURCES
     quintic_segment.cc
     planning.cc
+    arm_occupancy.cc
     trajectory_nlp.cc
     ipopt_runner.cc
     interception_problem.cc

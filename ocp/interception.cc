@@ -18,6 +18,13 @@ using internal::InterceptionNlp;
 using internal::kNumVariables;
 using internal::kT;
 
+namespace {
+// Half the window an approach's duration keeps about its start's when
+// another arm is forecast (below); the cold starts' durations are 0.2 to
+// 0.5 s apart.
+constexpr double kDurationWindowS = 0.25;
+}  // namespace
+
 struct InterceptionPlanner::Impl {
   LynxModel model;
   InterceptionOptions options;
@@ -34,7 +41,8 @@ struct InterceptionPlanner::Impl {
 
   InterceptionResult Solve(const JointVector& q0, const JointVector& qd0, double t0,
                            const BlockMotion& block, const std::vector<const BlockMotion*>& others,
-                           bool warm, unsigned face_mask = kAllFaces) {
+                           const ArmOccupancy* other_arm, bool warm,
+                           unsigned face_mask = kAllFaces) {
     InterceptionResult result;
     std::string why;
     if (!options.IsValid(&why)) {
@@ -69,6 +77,10 @@ struct InterceptionPlanner::Impl {
         return result;
       }
     }
+    if (other_arm != nullptr && !other_arm->IsValid(&why)) {
+      result.message = "the other arm's occupancy: " + why;
+      return result;
+    }
     if (!runner.initialised()) {
       result.status = InterceptionStatus::kSolverError;
       result.message = "Ipopt failed to initialise";
@@ -92,7 +104,7 @@ struct InterceptionPlanner::Impl {
       } else {
         start.x.resize(kNumVariables);
         if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &start.x, &face,
-                                      attempt, face_mask)) {
+                                      attempt, face_mask, other_arm, qd0)) {
           if (attempt > 0) break;  // keep the failed run's status
           result.status = InterceptionStatus::kNoStart;
           result.message =
@@ -107,9 +119,22 @@ struct InterceptionPlanner::Impl {
       const internal::SampleGrid grid =
           use_warm ? last_grid
                    : internal::SampleGrid::Uniform(2, options.trajectory.samples_per_segment);
+      // With another arm, the approach's duration stays in a window about
+      // the start's: the arm's occupancy splits the durations into windows
+      // (before it passes, after it), and the soonest-interception
+      // objective would pull a solve from one window through the other
+      // arm into the next, where Ipopt ends locally infeasible.
+      InterceptionOptions windowed = options;
+      if (other_arm != nullptr && !other_arm->empty()) {
+        windowed.min_approach_duration_s =
+            std::max(options.min_approach_duration_s, start.x[kT] - kDurationWindowS);
+        windowed.max_approach_duration_s =
+            std::min(options.max_approach_duration_s, start.x[kT] + kDurationWindowS);
+      }
       const auto make =
           [&](const internal::SampleGrid& g) -> std::unique_ptr<internal::TrajectoryNlp> {
-        return std::make_unique<InterceptionNlp>(model, options, q0, qd0, t0, block, face, g);
+        return std::make_unique<InterceptionNlp>(model, windowed, q0, qd0, t0, block, face, g,
+                                                 other_arm);
       };
       const int iterations_so_far = run.iterations;
       run = runner.SolveRefined(
@@ -142,6 +167,23 @@ struct InterceptionPlanner::Impl {
         }
       }
     }
+    // The other arm's occupancy is kept between the samples too: checked on
+    // the whole plan, co-moving included, at 5 ms (the samples keep the
+    // clearance; here the plan may use it all, not more).
+    if (run.ok() && other_arm != nullptr && !other_arm->empty()) {
+      const double t_miss = internal::FirstOccupancyContact(
+          model, other_arm, result.plan.t0_s, result.plan.t_end_s(),
+          [&](double t, JointVector* q) {
+            JointVector qd;
+            result.plan.Sample(t, q, &qd);
+          });
+      if (std::isfinite(t_miss)) {
+        result.status = InterceptionStatus::kInfeasible;
+        result.message = "the plan would come within its radii of the other arm's forecast at t = " +
+                         std::to_string(t_miss);
+        return result;
+      }
+    }
     if (run.ok()) {
       has_last = true;
       last_t0 = t0;
@@ -160,18 +202,19 @@ InterceptionPlanner::~InterceptionPlanner() = default;
 InterceptionResult InterceptionPlanner::Plan(const JointVector& q0, const JointVector& qd0,
                                              double t0_s, const BlockMotion& block,
                                              const std::vector<const BlockMotion*>& others,
-                                             unsigned face_mask) {
+                                             unsigned face_mask, const ArmOccupancy* other_arm) {
   const auto start = std::chrono::steady_clock::now();
-  InterceptionResult r = impl_->Solve(q0, qd0, t0_s, block, others, false, face_mask);
+  InterceptionResult r = impl_->Solve(q0, qd0, t0_s, block, others, other_arm, false, face_mask);
   r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
 InterceptionResult InterceptionPlanner::Replan(const JointVector& q0, const JointVector& qd0,
                                                double t0_s, const BlockMotion& block,
-                                               const std::vector<const BlockMotion*>& others) {
+                                               const std::vector<const BlockMotion*>& others,
+                                               const ArmOccupancy* other_arm) {
   const auto start = std::chrono::steady_clock::now();
-  InterceptionResult r = impl_->Solve(q0, qd0, t0_s, block, others, true);
+  InterceptionResult r = impl_->Solve(q0, qd0, t0_s, block, others, other_arm, true);
   r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

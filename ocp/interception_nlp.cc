@@ -22,7 +22,8 @@ constexpr SegmentColumns kColumns[2] = {{-1, -1, 0, 5, kT}, {0, 5, 10, 15, -1}};
 
 InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptions& options,
                                  const JointVector& q0, const JointVector& qd0, double t0_s,
-                                 const BlockMotion& block, int face_index, const SampleGrid& grid)
+                                 const BlockMotion& block, int face_index, const SampleGrid& grid,
+                                 const ArmOccupancy* other_arm)
     : model_(model),
       options_(options),
       q0_(q0),
@@ -30,10 +31,12 @@ InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptio
       t0_(t0_s),
       block_(block),
       face_(face_index),
-      grid_(grid) {
+      grid_(grid),
+      other_arm_(other_arm != nullptr && !other_arm->empty() ? other_arm : nullptr),
+      clearance_rows_(other_arm_ ? kClearancePoints : 0) {
   m_ = 20 + 1 + 5;
-  m_ += (15 + kKeepOutPoints) * int(grid_.segments[0].size());
-  m_ += 17 * int(grid_.segments[1].size());
+  m_ += (15 + kKeepOutPoints + clearance_rows_) * int(grid_.segments[0].size());
+  m_ += (17 + clearance_rows_) * int(grid_.segments[1].size());
 }
 
 void InterceptionNlp::VariableBounds(Eigen::VectorXd* lower, Eigen::VectorXd* upper) const {
@@ -60,6 +63,10 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
       } else {
         CorridorBounds(r, lower, upper);
         r += 2;
+      }
+      for (int j = 0; j < clearance_rows_; ++j, ++r) {
+        (*lower)[r] = options_.trajectory.other_arm_clearance_m;
+        (*upper)[r] = kNoBound;
       }
     }
   }
@@ -154,7 +161,7 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
   dt[kT] = 1.0;
   for (int seg = 0; seg < 2; ++seg) {
     const QuinticSegment& s = seg == 0 ? plan.approach : plan.descent;
-    const int block_rows = 15 + (seg == 0 ? kKeepOutPoints : 2);
+    const int block_rows = 15 + (seg == 0 ? kKeepOutPoints : 2) + clearance_rows_;
     for (const double sk : seg == 0 ? grid_.segments[0] : grid_.segments[1]) {
       if (!AnyRowNeeded(needed_rows, r, block_rows)) {
         r += block_rows;
@@ -197,6 +204,17 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         CorridorRows(e, de, options_.corridor_radius_m, g->data() + r, jacobian ? &rows2 : nullptr);
         if (jacobian) Jfull.middleRows<2>(r) = rows2;
         r += 2;
+      }
+      if (other_arm_) {
+        // At t = t0 + s T on the approach, t_a + s tau_d on the descent.
+        const double t = seg == 0 ? t0_ + sk * x[kT] : t_a + sk * tau_d;
+        Eigen::Matrix<double, 1, kNumVariables> dt_dx = dt;
+        if (seg == 0) dt_dx[kT] = sk;
+        Eigen::Matrix<double, kClearancePoints, kNumVariables> rows5;
+        OccupancyRows(Kinematics(model_, p.q.value), t, *other_arm_, g->data() + r,
+                      jacobian ? &Q : nullptr, &dt_dx, jacobian ? &rows5 : nullptr);
+        if (jacobian) Jfull.middleRows<kClearancePoints>(r) = rows5;
+        r += kClearancePoints;
       }
     }
   }
@@ -260,6 +278,10 @@ std::vector<std::pair<int, int>> InterceptionNlp::JacobianStructure() const {
       if (seg == 1) {
         for (int j = 0; j < 2; ++j, ++r) add_range(r, 0, kNumVariables);
       }
+      for (int j = 0; j < clearance_rows_; ++j, ++r) {
+        add_range(r, 0, seg == 0 ? 10 : 20);
+        add(r, {kT});
+      }
     }
   }
   add_range(r, 10, 20);
@@ -301,10 +323,10 @@ std::vector<RowKey> InterceptionNlp::RowKeys() const {
   std::vector<RowKey> keys;
   for (int j = 0; j < 20; ++j) keys.emplace_back(0, 0.0, j);
   for (const double sk : grid_.segments[0]) {
-    for (int j = 0; j < 15 + kKeepOutPoints; ++j) keys.emplace_back(1, sk, j);
+    for (int j = 0; j < 15 + kKeepOutPoints + clearance_rows_; ++j) keys.emplace_back(1, sk, j);
   }
   for (const double sk : grid_.segments[1]) {
-    for (int j = 0; j < 17; ++j) keys.emplace_back(2, sk, j);
+    for (int j = 0; j < 17 + clearance_rows_; ++j) keys.emplace_back(2, sk, j);
   }
   for (int j = 0; j < 6; ++j) keys.emplace_back(3, 0.0, j);
   return keys;
@@ -338,6 +360,10 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
         const Kinematics kin(model_, p.q.value);
         const Eigen::Vector3d e = kin.p_E - block_.Position(t_a + sk * options_.descent_duration_s);
         bad = !CorridorHolds(e, options_.corridor_radius_m);
+      }
+      if (!bad && other_arm_) {
+        const double t = seg == 0 ? t0_ + sk * x[kT] : t_a + sk * options_.descent_duration_s;
+        bad = !OccupancyHolds(Kinematics(model_, p.q.value), t, *other_arm_, options_.trajectory);
       }
       if (bad) out.segments[std::size_t(seg)].push_back(sk);
     }
@@ -373,15 +399,34 @@ Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
                     const JointVector& q0, double t0, const BlockMotion& block,
                     const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
-                    int skip, unsigned face_mask) {
+                    int skip, unsigned face_mask, const ArmOccupancy* other_arm,
+                    const JointVector& qd0) {
   x0->resize(kNumVariables);  // (a no-op when the caller sized it)
   IkOptions ik;
   ik.q_reference = q0;
   const JointVector vmax = model.velocity_limits();
+  // Whether the guess's trajectory keeps the radii from the other arm.
+  const auto clear = [&](const Eigen::VectorXd& x) {
+    if (other_arm == nullptr || other_arm->empty()) return true;
+    InterceptionPlan plan;
+    plan.t0_s = t0;
+    plan.approach = {q0, qd0, x.segment<5>(0), x.segment<5>(5), x[kT]};
+    plan.descent = {x.segment<5>(0), x.segment<5>(5), x.segment<5>(10), x.segment<5>(15),
+                    options.descent_duration_s};
+    plan.co_move_duration_s = options.co_move_duration_s;
+    return !std::isfinite(FirstOccupancyContact(model, other_arm, t0, plan.t_end_s(),
+                                                [&plan](double t, JointVector* q) {
+                                                  JointVector qd;
+                                                  plan.Sample(t, q, &qd);
+                                                }));
+  };
+  Eigen::VectorXd fallback;
+  int fallback_face = 0;
   for (const double T : {0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 2.5}) {
     if (T < options.min_approach_duration_s || T > options.max_approach_duration_s) continue;
     const double ta = t0 + T, tg = ta + options.descent_duration_s;
     double best = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd x(kNumVariables);
     for (int k = 0; k < 4; ++k) {
       if ((face_mask & (1u << k)) == 0) continue;
       // The open fingers must come down clear of the neighbours.
@@ -401,15 +446,28 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
       if (((qa - q0).cwiseAbs().cwiseQuotient(vmax)).maxCoeff() > 0.7 * T) continue;
       const double cost = (qa - q0).norm();
       if (cost >= best) continue;
+      x.segment<5>(0) = qa;
+      x.segment<5>(5) = MatchingVelocity(model, qa, block.Velocity(ta), block.YawRate(ta));
+      x.segment<5>(10) = qg;
+      x.segment<5>(15) = MatchingVelocity(model, qg, block.Velocity(tg), block.YawRate(tg));
+      x[kT] = T;
+      if (fallback.size() == 0) {
+        fallback = x;
+        fallback_face = k;
+      }
+      if (!clear(x)) continue;
       best = cost;
       *face = k;
-      x0->segment<5>(0) = qa;
-      x0->segment<5>(5) = MatchingVelocity(model, qa, block.Velocity(ta), block.YawRate(ta));
-      x0->segment<5>(10) = qg;
-      x0->segment<5>(15) = MatchingVelocity(model, qg, block.Velocity(tg), block.YawRate(tg));
-      (*x0)[kT] = T;
+      *x0 = x;
     }
     if (std::isfinite(best) && skip-- == 0) return true;
+  }
+  // No guess clear of the other arm: the first plausible one (Ipopt may
+  // still find the way), once.
+  if (fallback.size() == kNumVariables && skip == 0 && other_arm != nullptr) {
+    *x0 = fallback;
+    *face = fallback_face;
+    return true;
   }
   return false;
 }

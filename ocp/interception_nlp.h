@@ -16,13 +16,15 @@
 namespace lynxstack::ocp::internal {
 
 // Segments: 0 the approach, 1 the descent.
-// Keep-out rows per approach sample: the gripper, the wrist centre, the elbow.
+// Keep-out rows per approach sample: the gripper, the wrist centre, the
+// elbow; then, with another arm's occupancy, kClearancePoints rows on every
+// sample of both segments.
 inline constexpr int kKeepOutPoints = 3;
 class InterceptionNlp final : public TrajectoryNlp {
  public:
   InterceptionNlp(const LynxModel& model, const InterceptionOptions& options, const JointVector& q0,
                   const JointVector& qd0, double t0_s, const BlockMotion& block, int face_index,
-                  const SampleGrid& grid);
+                  const SampleGrid& grid, const ArmOccupancy* other_arm = nullptr);
 
   int num_constraints() const override { return m_; }
   int num_equalities() const override { return 20; }
@@ -69,6 +71,10 @@ class InterceptionNlp final : public TrajectoryNlp {
   const BlockMotion& block_;
   int face_;
   SampleGrid grid_;
+  // Another arm's forecast, and the clearance rows it adds to every sample
+  // of both segments (kClearancePoints, or none without one).
+  const ArmOccupancy* other_arm_;
+  int clearance_rows_ = 0;
   int m_ = 0;
 };
 
@@ -79,10 +85,16 @@ class InterceptionNlp final : public TrajectoryNlp {
 // open fingers clear the `others` at the grasp (finger_clearance.h). The
 // first duration with a plausible grasp, or with skip > 0 the one after
 // `skip` such durations (for a retry). Only the faces whose bit is set in
-// face_mask (bit k: face k) are tried. False if none.
+// face_mask (bit k: face k) are tried. With another arm's occupancy, a
+// guess whose trajectory (from (q0, qd0)) comes within the ClearancePoints'
+// radii of it is passed over while a later duration has one that does not:
+// the way round it is mostly in time (wait, or go sooner), and Ipopt finds
+// it from a start on the right side. False if none.
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
                     const JointVector& q0, double t0, const BlockMotion& block,
                     const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
-                    int skip = 0, unsigned face_mask = kAllFaces);
+                    int skip = 0, unsigned face_mask = kAllFaces,
+                    const ArmOccupancy* other_arm = nullptr,
+                    const JointVector& qd0 = JointVector::Zero());
 
 }  // namespace lynxstack::ocp::internal

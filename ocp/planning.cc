@@ -38,6 +38,7 @@ bool TrajectorySettings::IsValid(std::string* why) const {
       .AtLeast("limit_margin", limit_margin, 0.0)
       .Below("limit_margin", limit_margin, 0.5)
       .AtLeast("effort_weight", effort_weight, 0.0)
+      .AtLeast("other_arm_clearance_m", other_arm_clearance_m, 0.0)
       .AtLeast("print_level", print_level, 0)
       .AtMost("print_level", print_level, 12);
   return check.ok();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lynxstack::ocp::internal {
 
@@ -214,6 +215,60 @@ void GripperDownEqualities(const Kinematics& k, double psi, double* g,
     (*dg_dq)(0, i) = Jw.col(i).cross(k.z_E).dot(k.e_r) + (i == 0 ? k.z_E.dot(k.n) : 0.0);
     (*dg_dq)(1, i) = Jw.col(i).cross(k.x_E).dot(m);
   }
+}
+
+std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k) {
+  // The hand's radius: the open fingers' half span (23 mm and the pads'
+  // 5 mm); the links' their boxes' half thickness (sim/lynx_multibody.cc)
+  // rounded up.
+  constexpr double kHandRadiusM = 0.03, kLinkRadiusM = 0.02;
+  const Eigen::Matrix<double, 3, 5> J_E = k.J.topRows<3>(), J_4 = k.PointJacobian(4),
+                                    J_2 = k.PointJacobian(2);
+  const Eigen::Vector3d o2 = k.frames.X_BF[2].translation();
+  return {{{k.p_E, J_E, kHandRadiusM},
+           {0.5 * (k.p_E + k.o4), 0.5 * (J_E + J_4), kHandRadiusM},
+           {k.o4, J_4, kLinkRadiusM},
+           {0.5 * (k.o4 + o2), 0.5 * (J_4 + J_2), kLinkRadiusM},
+           {o2, J_2, kLinkRadiusM}}};
+}
+
+void OccupancyRows(const Kinematics& k, double t_s, const ArmOccupancy& occupancy, double* g,
+                   const Mat5x* Q, const Eigen::Matrix<double, 1, kNumVariables>* dt_dx,
+                   Eigen::Matrix<double, kClearancePoints, kNumVariables>* rows) {
+  const std::array<ClearancePoint, kClearancePoints> points = ClearancePoints(k);
+  for (int i = 0; i < kClearancePoints; ++i) {
+    const ClearancePoint& c = points[std::size_t(i)];
+    Eigen::Vector3d d_dp;
+    double d_dt = 0.0;
+    g[i] = SoftClearance(occupancy, c.p, t_s, &d_dp, &d_dt) - c.radius_m;
+    if (rows == nullptr) continue;
+    rows->row(i) = d_dp.transpose() * c.dp_dq * (*Q) + d_dt * (*dt_dx);
+  }
+}
+
+bool OccupancyHolds(const Kinematics& k, double t_s, const ArmOccupancy& occupancy,
+                    const TrajectorySettings& settings) {
+  double g[kClearancePoints];
+  OccupancyRows(k, t_s, occupancy, g);
+  return *std::min_element(g, g + kClearancePoints) >= 0.5 * settings.other_arm_clearance_m;
+}
+
+double FirstOccupancyContact(const LynxModel& model, const ArmOccupancy* occupancy,
+                             double t_begin_s, double t_end_s,
+                             const std::function<void(double, JointVector*)>& sample) {
+  if (occupancy == nullptr || occupancy->empty()) return std::numeric_limits<double>::infinity();
+  const int n = int(std::ceil((t_end_s - t_begin_s) / 0.005));
+  for (int k = 0; k <= n; ++k) {
+    const double t = std::min(t_end_s, t_begin_s + 0.005 * k);
+    JointVector q;
+    sample(t, &q);
+    for (const ClearancePoint& c : ClearancePoints(Kinematics(model, q))) {
+      for (int j = 0; j < occupancy->capsule_count(); ++j) {
+        if (CapsuleDistance(occupancy->At(j, t), Capsule{}, c.p) < c.radius_m) return t;
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
 }
 
 }  // namespace lynxstack::ocp::internal

@@ -9,12 +9,14 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <tuple>
 #include <utility>
 #include <vector>
 
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/arm_occupancy.h"
 #include "lynxstack/ocp/planning.h"
 #include "lynxstack/ocp/quintic_segment.h"
 
@@ -147,6 +149,39 @@ bool CorridorHolds(const Eigen::Vector3d& e, double radius_m);
 // limits, T in [t_min, t_max].
 void StateVariableBounds(const LynxModel& model, double t_min, double t_max, Eigen::VectorXd* lower,
                          Eigen::VectorXd* upper);
+
+// The own arm's points kept clear of another arm's forecast occupancy
+// (arm_occupancy.h): the gripper centre, the hand's middle, the wrist
+// centre, the forearm's middle and the elbow, each with its radius (the
+// open fingers' half span at the hand, the links' half thickness). Points
+// fixed on a link move with the interpolation of its ends' Jacobians.
+inline constexpr int kClearancePoints = 5;
+struct ClearancePoint {
+  Eigen::Vector3d p;
+  Eigen::Matrix<double, 3, 5> dp_dq;
+  double radius_m;
+};
+std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k);
+
+// The clearance rows of one sample at time t: SoftClearance(p_i, t) minus
+// point i's radius (bounds [settings' other_arm_clearance_m, inf]) into
+// g[0 .. kClearancePoints), and, if rows is not null, their derivatives
+// with respect to x, from dq/dx = Q and dt/dx = dt_dx.
+void OccupancyRows(const Kinematics& k, double t_s, const ArmOccupancy& occupancy, double* g,
+                   const Mat5x* Q = nullptr, const Eigen::Matrix<double, 1, kNumVariables>* dt_dx =
+                                                 nullptr,
+                   Eigen::Matrix<double, kClearancePoints, kNumVariables>* rows = nullptr);
+// The check pass's test: every point keeps at least half the clearance.
+bool OccupancyHolds(const Kinematics& k, double t_s, const ArmOccupancy& occupancy,
+                    const TrajectorySettings& settings);
+
+// The first time in [t_begin, t_end], on a 5 ms grid, at which the
+// trajectory (sample(t, &q)) brings a ClearancePoint within its radius of
+// the occupancy's capsules (the exact least distance, not the soft one);
+// +infinity if none does.
+double FirstOccupancyContact(const LynxModel& model, const ArmOccupancy* occupancy,
+                             double t_begin_s, double t_end_s,
+                             const std::function<void(double, JointVector*)>& sample);
 
 // Adds the effort term of the objective for one segment: weight * the
 // integral of |qdd|^2, by the rectangle rule on the check grid's K points

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/arm_occupancy.h"
 #include "lynxstack/ocp/interception_problem.h"
 
 namespace lynxstack::ocp {
@@ -27,16 +28,22 @@ class InterceptionPlanner {
   // blocks near it (predictions, same frame); the fingers come down on a
   // face whose open fingers clear them by 2 mm (kNoStart if no face does),
   // and a plan that would touch one is kInfeasible. Only the faces in
-  // face_mask are tried (kNoStart if none of them has a start). Never throws.
+  // face_mask are tried (kNoStart if none of them has a start). With
+  // other_arm, every sample keeps the own arm's points the settings'
+  // other_arm_clearance_m from its forecast occupancy at the sample's time
+  // (arm_occupancy.h), and a plan that comes within the points' radii of it
+  // anywhere (checked at 5 ms) is kInfeasible. Never throws.
   InterceptionResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
                           const BlockMotion& block,
                           const std::vector<const BlockMotion*>& others = {},
-                          unsigned face_mask = kAllFaces);
+                          unsigned face_mask = kAllFaces,
+                          const ArmOccupancy* other_arm = nullptr);
   // A warm re-solve from the last plan (shifted to the new t0) when there is
   // one, else a cold solve.
   InterceptionResult Replan(const JointVector& q0, const JointVector& qd0, double t0_s,
                             const BlockMotion& block,
-                            const std::vector<const BlockMotion*>& others = {});
+                            const std::vector<const BlockMotion*>& others = {},
+                            const ArmOccupancy* other_arm = nullptr);
   void Reset();
 
  private:

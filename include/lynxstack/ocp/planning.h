@@ -54,6 +54,11 @@ struct TrajectorySettings {
   int samples_per_segment = 4;
   int check_samples_per_segment = 32;
   int max_refinements = 4;
+  // Another arm's forecast occupancy (arm_occupancy.h), when a plan is
+  // given one: every sampled point of the own arm (trajectory_nlp.h's
+  // ClearancePoints, with their radii) stays this far from its capsules'
+  // surfaces at the sample's time.
+  double other_arm_clearance_m = 0.01;
   double effort_weight = 1e-3;  // objective: duration + weight * integral of |qdd|^2
   int max_iterations = 100;     // per Ipopt solve
   double tolerance = 1e-6;

@@ -1,0 +1,70 @@
+#pragma once
+
+// What another arm is forecast to occupy while a plan runs: a set of
+// capsules (a segment and a radius, in the planning arm's base frame) at
+// times t_k = t0 + k dt, k = 0 .. N - 1, linear in time between them, the
+// first before t0 and the last after t_{N-1}. Each capsule j is the same
+// link of the same hypothesis at every time, so it moves continuously; its
+// radius is the link's half-thickness plus the forecast's uncertainty then.
+//
+// The planners keep every sampled point of their own arm (occupancy_rows.h)
+// a clearance away from the capsules' surfaces at the sample's time: the
+// soft minimum below, whose derivatives with respect to the point and to
+// time are exact.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace lynxstack::ocp {
+
+struct Capsule {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+};
+
+class ArmOccupancy {
+ public:
+  ArmOccupancy() = default;
+  // steps[k][j]: capsule j at t0 + k dt; every step holds the same number of
+  // capsules. An empty occupancy (no steps) constrains nothing.
+  ArmOccupancy(double t0_s, double dt_s, std::vector<std::vector<Capsule>> steps);
+
+  bool empty() const { return steps_.empty() || steps_.front().empty(); }
+  int capsule_count() const { return empty() ? 0 : int(steps_.front().size()); }
+  int step_count() const { return int(steps_.size()); }
+  double t0_s() const { return t0_s_; }
+  double dt_s() const { return dt_s_; }
+  double t_end_s() const { return t0_s_ + dt_s_ * (step_count() - 1); }
+  const std::vector<Capsule>& step(int k) const { return steps_[std::size_t(k)]; }
+  // Whether the times, radii and end points are finite and dt > 0, every
+  // step the same size (why says what is not).
+  bool IsValid(std::string* why) const;
+
+  // Capsule j at time t and, if rate is not null, the rates of its end
+  // points and radius (per second; zero outside [t0, t_end]).
+  Capsule At(int j, double t_s, Capsule* rate = nullptr) const;
+
+ private:
+  double t0_s_ = 0.0;
+  double dt_s_ = 0.1;
+  std::vector<std::vector<Capsule>> steps_;
+};
+
+// The distance from p to the capsule's surface (negative inside), and its
+// derivatives with respect to p and, from the capsule's rates, to time.
+double CapsuleDistance(const Capsule& c, const Capsule& rate, const Eigen::Vector3d& p,
+                       Eigen::Vector3d* d_dp = nullptr, double* d_dt = nullptr);
+
+// A smooth lower bound of the least CapsuleDistance over the occupancy's
+// capsules at t: -log(sum_j exp(-beta d_j)) / beta, within log(n) / beta
+// below the least (n capsules) and equal to it when one is much nearer than
+// the others; with its exact derivatives with respect to p and t.
+// +infinity with zero derivatives for an empty occupancy.
+inline constexpr double kSoftMinSharpnessPerM = 400.0;
+double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, double t_s,
+                     Eigen::Vector3d* d_dp = nullptr, double* d_dt = nullptr,
+                     double beta_per_m = kSoftMinSharpnessPerM);
+
+}  // namespace lynxstack::ocp

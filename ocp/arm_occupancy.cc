@@ -1,0 +1,94 @@
+#include "lynxstack/ocp/arm_occupancy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lynxstack::ocp {
+
+ArmOccupancy::ArmOccupancy(double t0_s, double dt_s, std::vector<std::vector<Capsule>> steps)
+    : t0_s_(t0_s), dt_s_(dt_s), steps_(std::move(steps)) {}
+
+bool ArmOccupancy::IsValid(std::string* why) const {
+  const auto fail = [why](const std::string& s) {
+    if (why) *why = s;
+    return false;
+  };
+  if (!std::isfinite(t0_s_) || !std::isfinite(dt_s_) || dt_s_ <= 0.0)
+    return fail("the occupancy's t0 and dt must be finite, dt > 0");
+  for (std::size_t k = 0; k < steps_.size(); ++k) {
+    if (steps_[k].size() != steps_.front().size())
+      return fail("occupancy step " + std::to_string(k) + " has another number of capsules");
+    for (const Capsule& c : steps_[k]) {
+      if (!c.a.allFinite() || !c.b.allFinite() || !std::isfinite(c.radius_m) || c.radius_m < 0)
+        return fail("occupancy step " + std::to_string(k) + " has a capsule not finite");
+    }
+  }
+  return true;
+}
+
+Capsule ArmOccupancy::At(int j, double t_s, Capsule* rate) const {
+  const std::size_t jj = std::size_t(j);
+  if (rate) *rate = Capsule{};
+  const double u = (t_s - t0_s_) / dt_s_;
+  if (u <= 0.0 || steps_.size() == 1) return steps_.front()[jj];
+  const int last = step_count() - 1;
+  if (u >= last) return steps_.back()[jj];
+  const int k = std::min(int(std::floor(u)), last - 1);
+  const double w = u - k;
+  const Capsule& c0 = steps_[std::size_t(k)][jj];
+  const Capsule& c1 = steps_[std::size_t(k + 1)][jj];
+  if (rate) {
+    rate->a = (c1.a - c0.a) / dt_s_;
+    rate->b = (c1.b - c0.b) / dt_s_;
+    rate->radius_m = (c1.radius_m - c0.radius_m) / dt_s_;
+  }
+  return {(1 - w) * c0.a + w * c1.a, (1 - w) * c0.b + w * c1.b,
+          (1 - w) * c0.radius_m + w * c1.radius_m};
+}
+
+double CapsuleDistance(const Capsule& c, const Capsule& rate, const Eigen::Vector3d& p,
+                       Eigen::Vector3d* d_dp, double* d_dt) {
+  // The nearest point of the axis, c(u) = a + u (b - a), u clamped to [0, 1].
+  const Eigen::Vector3d ab = c.b - c.a;
+  const double L2 = ab.squaredNorm();
+  const double u = L2 > 1e-18 ? std::clamp((p - c.a).dot(ab) / L2, 0.0, 1.0) : 0.0;
+  const Eigen::Vector3d e = p - (c.a + u * ab);
+  const double n = std::max(e.norm(), 1e-12);
+  const Eigen::Vector3d unit = e / n;
+  // Envelope: d|e|/d(anything) at the nearest point is unit . d(p - c(u))
+  // with u held (an interior u's change moves c along the axis, orthogonal
+  // to e; a clamped u does not change).
+  if (d_dp) *d_dp = unit;
+  if (d_dt) *d_dt = -unit.dot((1 - u) * rate.a + u * rate.b) - rate.radius_m;
+  return n - c.radius_m;
+}
+
+double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, double t_s,
+                     Eigen::Vector3d* d_dp, double* d_dt, double beta_per_m) {
+  if (d_dp) d_dp->setZero();
+  if (d_dt) *d_dt = 0.0;
+  if (occupancy.empty()) return std::numeric_limits<double>::infinity();
+  const int n = occupancy.capsule_count();
+  const std::size_t size = std::size_t(n);
+  // d_j and their derivatives; then the log-sum-exp about the least d.
+  double d_min = std::numeric_limits<double>::infinity();
+  std::vector<double> d(size), dt(size);
+  std::vector<Eigen::Vector3d> dp(size);
+  for (int j = 0; j < n; ++j) {
+    Capsule rate;
+    const Capsule c = occupancy.At(j, t_s, &rate);
+    d[std::size_t(j)] = CapsuleDistance(c, rate, p, &dp[std::size_t(j)], &dt[std::size_t(j)]);
+    d_min = std::min(d_min, d[std::size_t(j)]);
+  }
+  double sum = 0.0;
+  for (int j = 0; j < n; ++j) sum += std::exp(-beta_per_m * (d[std::size_t(j)] - d_min));
+  for (int j = 0; j < n; ++j) {
+    const double w = std::exp(-beta_per_m * (d[std::size_t(j)] - d_min)) / sum;
+    if (d_dp) *d_dp += w * dp[std::size_t(j)];
+    if (d_dt) *d_dt += w * dt[std::size_t(j)];
+  }
+  return d_min - std::log(sum) / beta_per_m;
+}
+
+}  // namespace lynxstack::ocp

@@ -1,0 +1,240 @@
+// Another arm's forecast occupancy in the planners: the capsules' distance
+// and the soft minimum against finite differences, the NLP's clearance rows
+// exact, and a plan that keeps its clearance from a capsule crossing its
+// path where the plan without it goes through.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "interception_nlp.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/random_stream.h"
+#include "lynxstack/ocp/arm_occupancy.h"
+#include "lynxstack/ocp/interception.h"
+#include "trajectory_checks.h"
+
+namespace lynxstack::ocp {
+namespace {
+
+Eigen::Vector3d RandomVector(RandomStream& r, double half) {
+  return Eigen::Vector3d(r.Uniform(-half, half), r.Uniform(-half, half), r.Uniform(-half, half));
+}
+
+// A capsule moving at constant rates over [0, 1] s: two steps.
+ArmOccupancy Moving(const Capsule& c0, const Capsule& rate) {
+  Capsule c1 = c0;
+  c1.a += rate.a;
+  c1.b += rate.b;
+  c1.radius_m += rate.radius_m;
+  return ArmOccupancy(0.0, 1.0, {{c0}, {c1}});
+}
+
+// d/dp and d/dt of the distance to a moving capsule against central
+// differences (h = 1e-6 m or s) at 2000 seeded cases, points at least 1 mm
+// off the axis (the distance is C1 there: its gradient, the unit vector
+// from the nearest axis point, is continuous, the clamped ends included).
+TEST(ArmOccupancy, CapsuleDistanceDerivativesMatchFiniteDifferences) {
+  RandomStream r(31);
+  int checked = 0;
+  for (int n = 0; n < 2000; ++n) {
+    Capsule c{RandomVector(r, 0.2), RandomVector(r, 0.2), r.Uniform(0.0, 0.05)};
+    Capsule rate{RandomVector(r, 0.5), RandomVector(r, 0.5), r.Uniform(-0.01, 0.01)};
+    const Eigen::Vector3d p = RandomVector(r, 0.3);
+    const ArmOccupancy occ = Moving(c, rate);
+    const double t = r.Uniform(0.1, 0.9);
+    Capsule ct, rt;
+    ct = occ.At(0, t, &rt);
+    Eigen::Vector3d d_dp;
+    double d_dt;
+    const double d = CapsuleDistance(ct, rt, p, &d_dp, &d_dt);
+    if (d + ct.radius_m < 1e-3) continue;
+    const double h = 1e-6;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(i);
+      const double fd = (CapsuleDistance(ct, rt, p + e) - CapsuleDistance(ct, rt, p - e)) / (2 * h);
+      EXPECT_NEAR(d_dp[i], fd, 1e-5);
+    }
+    const double fd_t =
+        (CapsuleDistance(occ.At(0, t + h), {}, p) - CapsuleDistance(occ.At(0, t - h), {}, p)) /
+        (2 * h);
+    EXPECT_NEAR(d_dt, fd_t, 1e-5);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1900);
+}
+
+// The soft minimum is a lower bound of the least distance within
+// log(n) / beta, and its derivatives are exact (seeded sets of 1 to 12
+// capsules, 1000 cases).
+TEST(ArmOccupancy, SoftClearanceBoundsTheLeastDistanceAndIsExact) {
+  RandomStream r(32);
+  for (int n = 0; n < 1000; ++n) {
+    const int count = 1 + int(r.UniformIndex(12));
+    std::vector<Capsule> s0, s1;
+    for (int j = 0; j < count; ++j) {
+      Capsule c{RandomVector(r, 0.2), RandomVector(r, 0.2), r.Uniform(0.0, 0.03)};
+      s0.push_back(c);
+      c.a += RandomVector(r, 0.3);
+      c.b += RandomVector(r, 0.3);
+      s1.push_back(c);
+    }
+    const ArmOccupancy occ(0.0, 1.0, {s0, s1});
+    const Eigen::Vector3d p = RandomVector(r, 0.3);
+    const double t = r.Uniform(0.1, 0.9);
+    double least = std::numeric_limits<double>::infinity();
+    bool near_axis = false;
+    for (int j = 0; j < count; ++j) {
+      const Capsule c = occ.At(j, t);
+      const double d = CapsuleDistance(c, {}, p);
+      least = std::min(least, d);
+      near_axis = near_axis || d + c.radius_m < 1e-3;
+    }
+    Eigen::Vector3d d_dp;
+    double d_dt;
+    const double soft = SoftClearance(occ, p, t, &d_dp, &d_dt);
+    EXPECT_LE(soft, least + 1e-12);
+    EXPECT_GE(soft, least - std::log(double(count)) / kSoftMinSharpnessPerM - 1e-12);
+    if (near_axis) continue;
+    const double h = 1e-7;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(i);
+      EXPECT_NEAR(d_dp[i], (SoftClearance(occ, p + e, t) - SoftClearance(occ, p - e, t)) / (2 * h),
+                  1e-4);
+    }
+    EXPECT_NEAR(d_dt, (SoftClearance(occ, p, t + h) - SoftClearance(occ, p, t - h)) / (2 * h),
+                1e-4);
+  }
+}
+
+TEST(ArmOccupancy, InterpolatesBetweenStepsAndHoldsOutside) {
+  const Capsule c0{{0, 0, 0}, {1, 0, 0}, 0.01}, c1{{0, 1, 0}, {1, 1, 0}, 0.03};
+  const ArmOccupancy occ(2.0, 0.5, {{c0}, {c1}});
+  Capsule rate;
+  const Capsule mid = occ.At(0, 2.25, &rate);
+  EXPECT_NEAR(mid.a.y(), 0.5, 1e-12);
+  EXPECT_NEAR(mid.radius_m, 0.02, 1e-12);
+  EXPECT_NEAR(rate.b.y(), 2.0, 1e-12);
+  EXPECT_NEAR(rate.radius_m, 0.04, 1e-12);
+  EXPECT_EQ(occ.At(0, 1.0, &rate).a.y(), 0.0);
+  EXPECT_EQ(rate.a.norm(), 0.0);
+  EXPECT_EQ(occ.At(0, 9.0, &rate).a.y(), 1.0);
+  EXPECT_EQ(rate.a.norm(), 0.0);
+  std::string why;
+  EXPECT_TRUE(occ.IsValid(&why)) << why;
+  EXPECT_FALSE(ArmOccupancy(0.0, 0.0, {{c0}}).IsValid(&why));
+  EXPECT_FALSE(ArmOccupancy(0.0, 0.1, {{c0}, {c0, c1}}).IsValid(&why));
+  EXPECT_NE(why.find("step 1"), std::string::npos) << why;
+}
+
+TurntableBlockMotion TableBlock(double phase) {
+  TurntableMotion m;
+  m.center_m = Eigen::Vector2d(0.2, 0.2);
+  m.omega_rad_per_s = 0.5;
+  m.radius_m = 0.06;
+  m.phase_at_ref_rad = phase;
+  m.yaw_at_ref_rad = 0.3;
+  m.height_m = 0.06;
+  return TurntableBlockMotion(m);
+}
+
+// An upright bar 6 cm long, 2 cm in radius, that crosses the gripper's
+// path: at t_cross it is centred where the plan without it has the gripper
+// then, moving across the table at 0.3 m/s (an arm's forearm at 1.5 rad/s).
+ArmOccupancy CrossingBar(const Eigen::Vector3d& p, double t_cross) {
+  const Eigen::Vector3d across = Eigen::Vector3d(1.0, -1.0, 0.0).normalized(),
+                        along(0.0, 0.0, 1.0);
+  std::vector<std::vector<Capsule>> steps;
+  for (int k = 0; k <= 30; ++k) {
+    const double t = 0.1 * k;
+    const Eigen::Vector3d centre = p + 0.3 * (t - t_cross) * across;
+    steps.push_back({{centre - 0.03 * along, centre + 0.03 * along, 0.02}});
+  }
+  return ArmOccupancy(0.0, 0.1, steps);
+}
+
+// The least clearance (distance less both radii) of the plan's
+// ClearancePoints to the occupancy, every 1 ms from t0 to the plan's end.
+double LeastClearance(const LynxModel& model, const InterceptionPlan& plan,
+                      const ArmOccupancy& occ) {
+  double least = std::numeric_limits<double>::infinity();
+  for (double t = plan.t0_s; t <= plan.t_end_s(); t += 1e-3) {
+    JointVector q, qd;
+    plan.Sample(t, &q, &qd);
+    for (const auto& c : internal::ClearancePoints(internal::Kinematics(model, q))) {
+      for (int j = 0; j < occ.capsule_count(); ++j)
+        least = std::min(least, CapsuleDistance(occ.At(j, t), {}, c.p) - c.radius_m);
+    }
+  }
+  return least;
+}
+
+// The clearance rows' derivatives (and the rest) against central
+// differences, with a bar near the arm's path: linear in time over the
+// horizon (two steps), so differences in T cross no step.
+TEST(InterceptionNlp, ClearanceRowsAreExact) {
+  const LynxModel model = LynxModel::Al5d();
+  const InterceptionOptions options;
+  const TurntableBlockMotion block = TableBlock(-2.4);
+  JointVector q0 = JointVector::Zero(), qd0 = JointVector::Zero();
+  qd0[0] = 0.2;
+  const Capsule c0{{0.15, 0.05, 0.15}, {0.25, 0.1, 0.2}, 0.02};
+  Capsule c1 = c0;
+  c1.a += Eigen::Vector3d(0.05, 0.1, -0.05);
+  c1.b += Eigen::Vector3d(-0.05, 0.1, 0.0);
+  const ArmOccupancy occ(-1.0, 5.0, {{c0}, {c1}});
+  internal::SampleGrid grid = internal::SampleGrid::Uniform(2, 4);
+  grid = grid.Merged({{{0.1, 0.6, 0.93}, {0.3, 0.71}}});
+  const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1, grid, &occ);
+  EXPECT_EQ(nlp.num_constraints(),
+            internal::InterceptionNlp(model, options, q0, qd0, 0.0, block, 1, grid)
+                    .num_constraints() +
+                internal::kClearancePoints * grid.points());
+  test::ExpectExactDerivatives(nlp, 17, 50, 0.4, 2.0);
+  test::ExpectMaskedRowsMatch(nlp, 17, 10, 0.4, 2.0);
+}
+
+// A plan keeps its clearance, at 1 ms, from a bar crossing the path that
+// the plan without it runs into.
+TEST(InterceptionPlanner, KeepsClearOfACapsuleCrossingItsPath) {
+  const LynxModel model = LynxModel::Al5d();
+  const InterceptionOptions options;
+  InterceptionPlanner planner(model, options);
+  const TurntableBlockMotion block = TableBlock(-2.4);
+  const JointVector q0 = JointVector::Zero(), qd0 = JointVector::Zero();
+  const InterceptionResult free = planner.Plan(q0, qd0, 0.0, block);
+  ASSERT_TRUE(free.ok()) << free.BriefReport();
+  const double t_cross = 0.5 * free.plan.t_approach_s();
+  JointVector q, qd;
+  free.plan.Sample(t_cross, &q, &qd);
+  const ArmOccupancy bar = CrossingBar(EndEffectorPose(model, q).translation(), t_cross);
+  EXPECT_LT(LeastClearance(model, free.plan, bar), -0.02);
+  planner.Reset();
+  const InterceptionResult r = planner.Plan(q0, qd0, 0.0, block, {}, kAllFaces, &bar);
+  ASSERT_TRUE(r.ok()) << r.BriefReport();
+  // The samples keep other_arm_clearance_m (10 mm) and the check pass at
+  // least half of it at its 32 points a segment; the soft minimum is below
+  // the least distance. Between the check points at 1 ms: 4 mm of it.
+  EXPECT_GE(LeastClearance(model, r.plan, bar), 0.4 * options.trajectory.other_arm_clearance_m);
+  // A warm re-plan keeps it too.
+  const InterceptionResult warm = planner.Replan(q0, qd0, 0.02, block, {}, &bar);
+  ASSERT_TRUE(warm.ok()) << warm.BriefReport();
+  EXPECT_GE(LeastClearance(model, warm.plan, bar), 0.4 * options.trajectory.other_arm_clearance_m);
+}
+
+// An occupancy that is not finite is refused with a status, not solved.
+TEST(InterceptionPlanner, RefusesAnOccupancyNotFinite) {
+  const LynxModel model = LynxModel::Al5d();
+  InterceptionPlanner planner(model);
+  Capsule c{{0, 0, 0}, {std::nan(""), 0, 0}, 0.02};
+  const ArmOccupancy bad(0.0, 0.1, {{c}});
+  const InterceptionResult r = planner.Plan(JointVector::Zero(), JointVector::Zero(), 0.0,
+                                            TableBlock(-2.4), {}, kAllFaces, &bad);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+  EXPECT_NE(r.message.find("occupancy"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace lynxstack::ocp
