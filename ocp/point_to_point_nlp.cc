@@ -11,15 +11,37 @@
 namespace lynxstack::ocp::internal {
 namespace {
 
-constexpr int kRowsPerSample = 17;  // 15 joint rows, 2 geometric
+constexpr int kJointAndGeometricRows = 17;  // 15 joint rows, 2 geometric
 
 }  // namespace
 
 PointToPointNlp::PointToPointNlp(const LynxModel& model, const PointToPointOptions& options,
-                                 const PointToPointEnds& ends, const SampleGrid& grid)
-    : model_(model), options_(options), ends_(ends), grid_(grid) {
+                                 const PointToPointEnds& ends, const SampleGrid& grid,
+                                 const ArmOccupancy* other_arm)
+    : model_(model),
+      options_(options),
+      ends_(ends),
+      grid_(grid),
+      other_arm_(other_arm != nullptr && !other_arm->empty() ? other_arm : nullptr),
+      rows_per_sample_(kJointAndGeometricRows + (other_arm_ ? kClearancePoints : 0)) {
   grid_.segments.resize(3);
-  m_ = 10 + kRowsPerSample * grid_.points();
+  m_ = 10 + rows_per_sample_ * grid_.points();
+}
+
+double PointToPointNlp::SampleTime(int seg, double s, const Eigen::VectorXd& x,
+                                   double* dt_dT) const {
+  const double t_transfer = ends_.t0_s + ends_.tau_lift_s;
+  switch (seg) {
+    case 0:
+      *dt_dT = 0.0;
+      return ends_.t0_s + s * ends_.tau_lift_s;
+    case 1:
+      *dt_dT = s;
+      return t_transfer + s * x[kT];
+    default:
+      *dt_dT = 1.0;
+      return t_transfer + x[kT] + s * ends_.tau_descent_s;
+  }
 }
 
 SegmentColumns PointToPointNlp::Columns(int segment) {
@@ -56,7 +78,11 @@ void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
       } else {  // within the corridor, not below its bottom
         CorridorBounds(r + 15, lower, upper);
       }
-      r += kRowsPerSample;
+      for (int j = kJointAndGeometricRows; j < rows_per_sample_; ++j) {
+        (*lower)[r + j] = options_.trajectory.other_arm_clearance_m;
+        (*upper)[r + j] = kNoBound;
+      }
+      r += rows_per_sample_;
     }
   }
 }
@@ -111,8 +137,8 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
     const QuinticSegment& s = seg == 0 ? plan.lift : seg == 1 ? plan.transfer : plan.descent;
     const SegmentColumns c = Columns(seg);
     for (const double sk : grid_.segments[std::size_t(seg)]) {
-      if (!AnyRowNeeded(needed_rows, r, kRowsPerSample)) {
-        r += kRowsPerSample;
+      if (!AnyRowNeeded(needed_rows, r, rows_per_sample_)) {
+        r += rows_per_sample_;
         continue;
       }
       const SegmentPoint p = s.At(sk);
@@ -140,7 +166,16 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
                      jacobian ? &rows2 : nullptr);
         if (jacobian) jacobian->middleRows<2>(r + 15) = rows2;
       }
-      r += kRowsPerSample;
+      if (other_arm_) {
+        Eigen::Matrix<double, 1, kNumVariables> dt_dx =
+            Eigen::Matrix<double, 1, kNumVariables>::Zero();
+        const double t = SampleTime(seg, sk, x, &dt_dx[kT]);
+        Eigen::Matrix<double, kClearancePoints, kNumVariables> rows5;
+        OccupancyRows(k, t, *other_arm_, g->data() + r + kJointAndGeometricRows,
+                      jacobian ? &Q : nullptr, &dt_dx, jacobian ? &rows5 : nullptr);
+        if (jacobian) jacobian->middleRows<kClearancePoints>(r + kJointAndGeometricRows) = rows5;
+      }
+      r += rows_per_sample_;
     }
   }
 }
@@ -178,6 +213,14 @@ std::vector<std::pair<int, int>> PointToPointNlp::JacobianStructure() const {
       for (int j = 0; j < 2; ++j, ++r) {
         for (const int col : all) nz.emplace_back(r, col);
       }
+      // The clearance rows: the configuration's columns and, through the
+      // sample's time, T (the transfer's and the descent's).
+      std::vector<int> timed = all;
+      if (seg == 2) timed.push_back(kT);
+      std::sort(timed.begin(), timed.end());
+      for (int j = kJointAndGeometricRows; j < rows_per_sample_; ++j, ++r) {
+        for (const int col : timed) nz.emplace_back(r, col);
+      }
     }
   }
   return nz;
@@ -188,7 +231,7 @@ std::vector<RowKey> PointToPointNlp::RowKeys() const {
   for (int j = 0; j < 10; ++j) keys.emplace_back(0, 0.0, j);
   for (int seg = 0; seg < 3; ++seg) {
     for (const double sk : grid_.segments[std::size_t(seg)]) {
-      for (int j = 0; j < kRowsPerSample; ++j) keys.emplace_back(1 + seg, sk, j);
+      for (int j = 0; j < rows_per_sample_; ++j) keys.emplace_back(1 + seg, sk, j);
     }
   }
   return keys;
@@ -219,6 +262,9 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
           const Eigen::Vector3d e = kin.p_E - (seg == 0 ? ends_.p_start : ends_.p_target);
           bad = !CorridorHolds(e, options_.corridor_radius_m);
         }
+        double unused;
+        if (!bad && other_arm_)
+          bad = !OccupancyHolds(kin, SampleTime(seg, sk, x, &unused), *other_arm_, ts);
       }
       if (bad) out.segments[std::size_t(seg)].push_back(sk);
     }

@@ -26,8 +26,11 @@ struct PointToPointEnds {
 
 class PointToPointNlp final : public TrajectoryNlp {
  public:
+  // other_arm: another arm's forecast occupancy; with one, every sample
+  // of the three segments has kClearancePoints rows more (trajectory_nlp.h).
   PointToPointNlp(const LynxModel& model, const PointToPointOptions& options,
-                  const PointToPointEnds& ends, const SampleGrid& grid);
+                  const PointToPointEnds& ends, const SampleGrid& grid,
+                  const ArmOccupancy* other_arm = nullptr);
 
   int num_constraints() const override { return m_; }
   int num_equalities() const override { return 10; }
@@ -45,11 +48,15 @@ class PointToPointNlp final : public TrajectoryNlp {
  private:
   // Segment 0, 1 or 2's columns in x.
   static SegmentColumns Columns(int segment);
+  // The time of segment seg's point s, and its derivative with respect to T.
+  double SampleTime(int seg, double s, const Eigen::VectorXd& x, double* dt_dT) const;
 
   LynxModel model_;
   PointToPointOptions options_;
   PointToPointEnds ends_;
   SampleGrid grid_;
+  const ArmOccupancy* other_arm_;
+  int rows_per_sample_;  // 15 joint rows, 2 geometric, the clearance rows
   int m_ = 0;
 };
 

@@ -10,10 +10,13 @@
 #include <limits>
 
 #include "interception_nlp.h"
+#include "planning_examples.h"
+#include "point_to_point_nlp.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/random_stream.h"
 #include "lynxstack/ocp/arm_occupancy.h"
 #include "lynxstack/ocp/interception.h"
+#include "lynxstack/ocp/point_to_point.h"
 #include "trajectory_checks.h"
 
 namespace lynxstack::ocp {
@@ -143,9 +146,10 @@ TurntableBlockMotion TableBlock(double phase) {
 // An upright bar 6 cm long, 2 cm in radius, that crosses the gripper's
 // path: at t_cross it is centred where the plan without it has the gripper
 // then, moving across the table at 0.3 m/s (an arm's forearm at 1.5 rad/s).
-ArmOccupancy CrossingBar(const Eigen::Vector3d& p, double t_cross) {
-  const Eigen::Vector3d across = Eigen::Vector3d(1.0, -1.0, 0.0).normalized(),
-                        along(0.0, 0.0, 1.0);
+ArmOccupancy CrossingBar(const Eigen::Vector3d& p, double t_cross,
+                         const Eigen::Vector3d& across = Eigen::Vector3d(1.0, -1.0, 0.0)
+                                                             .normalized()) {
+  const Eigen::Vector3d along(0.0, 0.0, 1.0);
   std::vector<std::vector<Capsule>> steps;
   for (int k = 0; k <= 30; ++k) {
     const double t = 0.1 * k;
@@ -222,6 +226,97 @@ TEST(InterceptionPlanner, KeepsClearOfACapsuleCrossingItsPath) {
   const InterceptionResult warm = planner.Replan(q0, qd0, 0.02, block, {}, &bar);
   ASSERT_TRUE(warm.ok()) << warm.BriefReport();
   EXPECT_GE(LeastClearance(model, warm.plan, bar), 0.4 * options.trajectory.other_arm_clearance_m);
+}
+
+// The least clearance of a point-to-point plan, as LeastClearance.
+double LeastClearance(const LynxModel& model, const PointToPointPlan& plan,
+                      const ArmOccupancy& occ) {
+  double least = std::numeric_limits<double>::infinity();
+  for (double t = plan.t0_s; t <= plan.t_end_s(); t += 1e-3) {
+    JointVector q, qd;
+    plan.Sample(t, &q, &qd);
+    for (const auto& c : internal::ClearancePoints(internal::Kinematics(model, q))) {
+      for (int j = 0; j < occ.capsule_count(); ++j)
+        least = std::min(least, CapsuleDistance(occ.At(j, t), {}, c.p) - c.radius_m);
+    }
+  }
+  return least;
+}
+
+// The point-to-point NLP's clearance rows against central differences
+// (the scene of point_to_point_test.cc's derivative check, a moving bar
+// over the static plates).
+TEST(PointToPointNlp, ClearanceRowsAreExact) {
+  using examples::At;
+  using examples::Down;
+  using examples::OnPlate;
+  const LynxModel model = LynxModel::Al5d();
+  const PointToPointOptions options;
+  internal::PointToPointEnds ends;
+  ends.q0 = At(Down(OnPlate(PlatformKind::kStaticA), 0.3));
+  ends.qd0 << 0.1, 0.0, -0.2, 0.0, 0.3;
+  ends.q_g = At(Down(OnPlate(PlatformKind::kStaticB), -0.4));
+  ends.p_start = EndEffectorPose(model, ends.q0).translation();
+  ends.p_target = EndEffectorPose(model, ends.q_g).translation();
+  ends.yaw_start = 0.3;
+  ends.yaw_target = -0.4;
+  ends.z_lift = 0.09;
+  ends.z_hover = 0.09;
+  ends.tau_lift_s = 0.4;
+  ends.tau_descent_s = 0.5;
+  const Eigen::Vector3d mid = 0.5 * (ends.p_start + ends.p_target) + Eigen::Vector3d(0, 0, 0.1);
+  const Capsule c0{mid - Eigen::Vector3d(0.05, 0, 0), mid + Eigen::Vector3d(0, 0.05, 0), 0.02};
+  Capsule c1 = c0;
+  c1.a += Eigen::Vector3d(0.1, -0.05, -0.05);
+  c1.b += Eigen::Vector3d(0.0, 0.1, -0.08);
+  const ArmOccupancy occ(-1.0, 6.0, {{c0}, {c1}});
+  internal::SampleGrid grid = internal::SampleGrid::Uniform(3, 4);
+  grid = grid.Merged({{{0.1}, {0.33, 0.9}, {0.6}}});
+  const internal::PointToPointNlp nlp(model, options, ends, grid, &occ);
+  EXPECT_EQ(nlp.num_constraints(), internal::PointToPointNlp(model, options, ends, grid)
+                                           .num_constraints() +
+                                       internal::kClearancePoints * grid.points());
+  test::ExpectExactDerivatives(nlp, 23, 50, 0.3, 2.0);
+  test::ExpectMaskedRowsMatch(nlp, 23, 10, 0.3, 2.0);
+}
+
+// Every course move (planning_examples.h) with a bar crossing the
+// transfer (square to it, from either side) where the plan without it has
+// the gripper halfway through: the free plan runs into the bar; a plan
+// with it keeps its clearance at 1 ms whenever it is ok, and is ok for
+// every move with the bar from one side. (From the other, on the low move
+// between the static plates, the bar passes the start as the arm lifts,
+// 0.155 s in: the lift and the descent are vertical, of fixed durations,
+// so no plan of this shape keeps clear, and the planner says so.)
+TEST(PointToPointPlanner, KeepsClearOfACapsuleCrossingItsPath) {
+  const LynxModel model = LynxModel::Al5d();
+  for (const double side : {1.0, -1.0}) {
+    for (const examples::Move& move : examples::CourseMoves()) {
+      SCOPED_TRACE(std::string(move.what) + (side > 0 ? ", from the left" : ", from the right"));
+      PointToPointOptions options;
+      options.clearance_z_m = move.clearance_z_m;
+      options.approach_height_m = move.approach_height_m;
+      PointToPointPlanner planner(model, options);
+      const JointVector q0 = examples::At(move.from), qd0 = JointVector::Zero();
+      const PointToPointResult free = planner.Plan(q0, qd0, 0.0, move.to);
+      ASSERT_TRUE(free.ok()) << free.BriefReport();
+      const double t_cross =
+          free.plan.t0_s + free.plan.lift.duration_s + 0.5 * free.plan.transfer.duration_s;
+      JointVector q, qd;
+      free.plan.Sample(t_cross, &q, &qd);
+      const Eigen::Vector3d v = (GeometricJacobian(model, q) * qd).head<3>();
+      const Eigen::Vector3d square = side * Eigen::Vector3d(-v.y(), v.x(), 0.0).normalized();
+      const ArmOccupancy bar =
+          CrossingBar(EndEffectorPose(model, q).translation(), t_cross, square);
+      EXPECT_LT(LeastClearance(model, free.plan, bar), -0.02);
+      const PointToPointResult r = planner.Plan(q0, qd0, 0.0, move.to, &bar);
+      if (side < 0) ASSERT_TRUE(r.ok()) << r.BriefReport();
+      if (r.ok()) {
+        EXPECT_GE(LeastClearance(model, r.plan, bar),
+                  0.4 * options.trajectory.other_arm_clearance_m);
+      }
+    }
+  }
 }
 
 // An occupancy that is not finite is refused with a status, not solved.

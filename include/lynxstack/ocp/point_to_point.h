@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/arm_occupancy.h"
 #include "lynxstack/ocp/point_to_point_problem.h"
 
 namespace lynxstack::ocp {
@@ -25,9 +26,13 @@ class PointToPointPlanner {
   // degrees; its x axis's heading is the fingers' yaw). Never throws:
   // kInvalidInput for a non-finite state or a start or target not gripper
   // down, kNoStart when the target, its hover point or the lift point has
-  // no exact inverse kinematics.
+  // no exact inverse kinematics. With other_arm, the samples keep the own
+  // arm's points the settings' other_arm_clearance_m from its forecast
+  // occupancy at their times, and a plan that comes within the points'
+  // radii of it (checked at 5 ms) is kInfeasible (interception.h).
   PointToPointResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
-                          const Eigen::Isometry3d& X_BE_target);
+                          const Eigen::Isometry3d& X_BE_target,
+                          const ArmOccupancy* other_arm = nullptr);
 
  private:
   struct Impl;
