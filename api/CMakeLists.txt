@@ -12,4 +12,5 @@ lynxstack_add_module(NAME api
     bench_match_json.cc
     calibrate.cc
     trials_batch.cc
+    forecast_bench.cc
   PUBLIC lynxstack::trials lynxstack::estimators nlohmann_json::nlohmann_json)

@@ -29,6 +29,7 @@ add_library(lynxstack_commands STATIC
   script_flags.cc
   match_command.cc
   bench_match.cc
+  bench_forecast.cc
   trials_command.cc
   replay_command.cc
   replay_html.cc

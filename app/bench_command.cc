@@ -47,6 +47,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks run from the command line");
   bench->require_subcommand(1);
   RegisterBenchMatchCommand(*bench, action);
+  RegisterBenchForecastCommand(*bench, action);
   CLI::App* cmd = bench->add_subcommand(
       "ocp",
       "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "

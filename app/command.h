@@ -49,5 +49,6 @@ void RegisterTrialsCommand(CLI::App& app, Action& action);
 void RegisterReplayCommand(CLI::App& app, Action& action);
 // Under `bench`.
 void RegisterBenchMatchCommand(CLI::App& bench, Action& action);
+void RegisterBenchForecastCommand(CLI::App& bench, Action& action);
 
 }  // namespace lynxstack::app

@@ -16,6 +16,8 @@ lynxstack_add_module(NAME control
     belief/arm_history.cc
     belief/block_memory.cc
     belief/opponent.cc
+    belief/arm_forecast.cc
+    belief/forecast_evaluation.cc
     belief/turntable_prediction.cc
     belief/tower.cc
     motion/joint_path.cc

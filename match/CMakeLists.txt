@@ -9,5 +9,6 @@ lynxstack_add_module(NAME match
     match_session.cc
     match.cc
     match_series.cc
+    other_arm_record.cc
   PUBLIC lynxstack::sim lynxstack::control lynxstack::team
   PRIVATE nlohmann_json::nlohmann_json)

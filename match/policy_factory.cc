@@ -20,7 +20,7 @@ bool ParsePolicyName(const std::string& text, PolicyKind* kind, std::string* scr
   const std::string prefix = "script:";
   if (text.rfind(prefix, 0) != 0) {
     if (ParsePolicyKind(text, kind)) return true;
-    *why = "'" + text + "' is not optimal, seed, none, sweeper, rammer or script:PATH";
+    *why = "'" + text + "' is not optimal, seed, none, sweeper, rammer, parker, swinger, hoverer or script:PATH";
     return false;
   }
   const std::string path = text.substr(prefix.size());
@@ -60,6 +60,12 @@ std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptio
       return std::make_unique<control::SweeperPolicy>(team);
     case PolicyKind::kRammer:
       return std::make_unique<control::RammerPolicy>(team);
+    case PolicyKind::kParker:
+      return std::make_unique<control::ParkerPolicy>(team);
+    case PolicyKind::kSwinger:
+      return std::make_unique<control::SwingerPolicy>(team);
+    case PolicyKind::kHoverer:
+      return std::make_unique<control::HovererPolicy>(team);
     case PolicyKind::kScript:
       return MakeScriptPolicy(team, options);
     case PolicyKind::kCommanded:

@@ -75,4 +75,26 @@ Eigen::Vector3d RammerPolicy::Target_W(const Observation& o) {
   return their_W;
 }
 
+Eigen::Vector3d ParkerPolicy::Target_W(const Observation&) {
+  return Eigen::Vector3d(0.0, 0.0, kAboveBlocksZM);  // the table's axis
+}
+
+Eigen::Vector3d SwingerPolicy::Target_W(const Observation& o) {
+  // The sweeper's chord, out to the blocks' outer edge, as a sine.
+  const Eigen::Vector3d across = Eigen::Vector3d(1, -1, 0).normalized();
+  const double s = std::sin(2.0 * M_PI * o.t_s / kSwingPeriodS);
+  Eigen::Vector3d p = s * (course::kTurntableRadiusM - 0.01) * across;
+  p.z() = kAboveBlocksZM;
+  return p;
+}
+
+Eigen::Vector3d HovererPolicy::Target_W(const Observation& o) {
+  // Spot k: a fixed sequence of points within 80 mm of the axis (a
+  // golden-angle spiral, so that consecutive spots are far apart).
+  const int k = int(std::floor(o.t_s / kHoverDwellS));
+  const double angle = 2.399963229728653 * k;  // the golden angle
+  const double r = 0.02 + 0.06 * std::fmod(0.618033988749895 * (k + 1), 1.0);
+  return Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), kAboveBlocksZM);
+}
+
 }  // namespace lynxstack::control

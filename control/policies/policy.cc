@@ -14,6 +14,12 @@ const char* ToString(PolicyKind kind) {
       return "sweeper";
     case PolicyKind::kRammer:
       return "rammer";
+    case PolicyKind::kParker:
+      return "parker";
+    case PolicyKind::kSwinger:
+      return "swinger";
+    case PolicyKind::kHoverer:
+      return "hoverer";
     case PolicyKind::kScript:
       return "script";
     case PolicyKind::kCommanded:
@@ -24,7 +30,8 @@ const char* ToString(PolicyKind kind) {
 
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
   for (PolicyKind k : {PolicyKind::kNone, PolicyKind::kSeed, PolicyKind::kOptimal,
-                       PolicyKind::kSweeper, PolicyKind::kRammer}) {
+                       PolicyKind::kSweeper, PolicyKind::kRammer, PolicyKind::kParker,
+                       PolicyKind::kSwinger, PolicyKind::kHoverer}) {
     if (text == ToString(k)) {
       *kind = k;
       return true;

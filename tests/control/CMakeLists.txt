@@ -7,6 +7,7 @@ add_executable(control_tests
   match_plan_test.cc
   nudge_test.cc
   opponent_test.cc
+  arm_forecast_test.cc
   parking_test.cc
   rebuild_test.cc
   skill_policy_test.cc

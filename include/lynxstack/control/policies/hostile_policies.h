@@ -1,8 +1,8 @@
 #pragma once
 
-// Two hostile opponents, for the fault-injection trials (docs/HARDENING.md):
-// neither scores; each makes the other arm's match harder, as teams of the
-// 2020 course did.
+// Hostile opponents: none scores; each makes the other arm's match harder,
+// as teams of the 2020 course did. Two for the fault-injection trials
+// (docs/HARDENING.md):
 //
 //   SweeperPolicy  sweeps the turntable: its gripper, open, at block height,
 //                  crosses the table along a chord through the axis and back,
@@ -10,6 +10,16 @@
 //   RammerPolicy   keeps colliding: it drives its gripper at the other arm's
 //                  gripper (computed from the other arm's measured joints),
 //                  or as far towards it as it reaches.
+//
+// and three that stay above the blocks, never reaching down (their open
+// finger tips 20 mm above the blocks' tops, touching none), in the other
+// arm's way only (the forecast's cases, docs/RESULTS.md):
+//
+//   ParkerPolicy   parks its gripper over the table's centre and stays;
+//   SwingerPolicy  swings it slowly along the sweeper's chord, a sine of
+//                  period kSwingPeriodS;
+//   HovererPolicy  moves it to a new spot over the table every kHoverDwellS,
+//                  spots drawn from a fixed sequence (the same each match).
 //
 // Both move their set-point towards an inverse-kinematics target at most
 // kMaxJointSpeedRadPerS per joint, as a careful controller would, so that
@@ -54,6 +64,39 @@ class RammerPolicy final : public HostilePolicy {
  public:
   explicit RammerPolicy(Team team) : HostilePolicy(team) {}
   PolicyKind kind() const override { return PolicyKind::kRammer; }
+
+ protected:
+  Eigen::Vector3d Target_W(const Observation& o) override;
+};
+
+// Above the blocks: the gripper centre's height for finger tips (5 mm past
+// it) 20 mm above the blocks' tops on the table.
+inline constexpr double kAboveBlocksZM = course::kTurntableTopZM + course::kBlockEdgeM + 0.025;
+
+class ParkerPolicy final : public HostilePolicy {
+ public:
+  explicit ParkerPolicy(Team team) : HostilePolicy(team) {}
+  PolicyKind kind() const override { return PolicyKind::kParker; }
+
+ protected:
+  Eigen::Vector3d Target_W(const Observation& o) override;
+};
+
+class SwingerPolicy final : public HostilePolicy {
+ public:
+  static constexpr double kSwingPeriodS = 6.0;
+  explicit SwingerPolicy(Team team) : HostilePolicy(team) {}
+  PolicyKind kind() const override { return PolicyKind::kSwinger; }
+
+ protected:
+  Eigen::Vector3d Target_W(const Observation& o) override;
+};
+
+class HovererPolicy final : public HostilePolicy {
+ public:
+  static constexpr double kHoverDwellS = 2.5;
+  explicit HovererPolicy(Team team) : HostilePolicy(team) {}
+  PolicyKind kind() const override { return PolicyKind::kHoverer; }
 
  protected:
   Eigen::Vector3d Target_W(const Observation& o) override;

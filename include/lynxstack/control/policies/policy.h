@@ -22,6 +22,11 @@ enum class PolicyKind {
   // Hostile opponents that never score (hostile_policies.h).
   kSweeper,  // sweeps the turntable
   kRammer,   // keeps driving into the other arm
+  // Opponents above the blocks that never reach down or touch one: the
+  // other arm's forecast's test cases (hostile_policies.h).
+  kParker,   // parks its open gripper over the table's centre
+  kSwinger,  // swings it slowly across the table
+  kHoverer,  // moves it from spot to spot over the table
   kScript,   // a team's Python script (script_policy.h; named "script:PATH")
   // Commands handed in from outside the library, one per tick (a
   // MatchSession's Step: the Python module's Simulator). MakePolicy makes
@@ -30,7 +35,8 @@ enum class PolicyKind {
 };
 
 const char* ToString(PolicyKind kind);
-// "none", "seed", "optimal", "sweeper", "rammer"; false for anything else
+// "none", "seed", "optimal", "sweeper", "rammer", "parker", "swinger",
+// "hoverer"; false for anything else
 // ("script" included: a script is named by ParsePolicyName; "commanded" is
 // not a policy to name).
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind);

@@ -1,0 +1,338 @@
+#include "lynxstack/control/belief/arm_forecast.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lynxstack/core/field_check.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/core/inverse_kinematics.h"
+
+namespace lynxstack::control {
+
+const char* ToString(ArmHypothesis h) {
+  switch (h) {
+    case ArmHypothesis::kStill:
+      return "still";
+    case ArmHypothesis::kBrake:
+      return "brake";
+    case ArmHypothesis::kPeriodic:
+      return "periodic";
+    case ArmHypothesis::kGoal:
+      return "goal";
+  }
+  return "?";
+}
+
+bool ArmForecastOptions::IsValid(std::string* why) const {
+  FieldCheck check(why);
+  check.Greater("horizon_s", horizon_s, 0.0)
+      .Greater("step_s", step_s, 0.0)
+      .Greater("prediction_interval_s", prediction_interval_s, 0.0)
+      .Greater("score_window_s", score_window_s, 0.0)
+      .Greater("weight_scale_m", weight_scale_m, 0.0)
+      .AtLeast("min_weight", min_weight, 0.0)
+      .AtMost("min_weight", min_weight, 1.0)
+      .Greater("brake_rad_per_s2", brake_rad_per_s2, 0.0)
+      .Greater("min_period_s", min_period_s, 0.0)
+      .AtLeast("max_period_s", max_period_s, min_period_s)
+      .Greater("period_window_s", period_window_s, 0.0)
+      .AtLeast("history_s", history_s, max_period_s + period_window_s)
+      .AtLeast("link_radius_m", link_radius_m, 0.0)
+      .AtLeast("hand_radius_m", hand_radius_m, 0.0)
+      .AtLeast("max_spread_m", max_spread_m, 0.0);
+  return check.ok();
+}
+
+ArmForecast::ArmForecast(const LynxModel& model, Team own, const ArmForecastOptions& options)
+    : model_(model), options_(options) {
+  const Team other = own == Team::kRed ? Team::kBlue : Team::kRed;
+  X_B_other_ = X_WBase(own).inverse() * X_WBase(other);
+}
+
+namespace {
+
+// The gripper-down configuration over p (the other arm's base frame),
+// nearest q_ref, heading radially as a top grasp does: false if none.
+bool GripperDownOver(const LynxModel& model, const Eigen::Vector3d& p, const JointVector& q_ref,
+                     JointVector* q) {
+  const double heading = std::atan2(p.y(), p.x());
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(2) = -Eigen::Vector3d::UnitZ();
+  X.linear().col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+  X.linear().col(1) = X.linear().col(2).cross(X.linear().col(0));
+  X.translation() = p;
+  IkOptions ik;
+  ik.q_reference = q_ref;
+  const IkResult r = SolveIk(model, X, ik);
+  if (!r.exact()) return false;
+  *q = r.solutions.front();
+  return true;
+}
+
+}  // namespace
+
+std::array<Eigen::Vector3d, 3> ArmForecast::ScoredPoints(const JointVector& q) const {
+  const LynxFramePoses f = ForwardKinematicsAllFrames(model_, q);
+  return {X_B_other_ * f.X_BF[2].translation(), X_B_other_ * f.X_BF[4].translation(),
+          X_B_other_ * f.X_BF[kNumArmJoints].translation()};
+}
+
+std::array<ocp::Capsule, 3> ArmForecast::Links(const JointVector& q) const {
+  const LynxFramePoses f = ForwardKinematicsAllFrames(model_, q);
+  const Eigen::Vector3d o1 = X_B_other_ * f.X_BF[1].translation(),
+                        o2 = X_B_other_ * f.X_BF[2].translation(),
+                        o4 = X_B_other_ * f.X_BF[4].translation(),
+                        pE = X_B_other_ * f.X_BF[kNumArmJoints].translation();
+  // The hand to 5 mm past the gripper centre: the finger tips.
+  const Eigen::Vector3d tips = pE + 0.005 * (pE - o4).normalized();
+  return {ocp::Capsule{o1, o2, options_.link_radius_m}, ocp::Capsule{o2, o4, options_.link_radius_m},
+          ocp::Capsule{o4, tips, options_.hand_radius_m}};
+}
+
+JointVector ArmForecast::History(double t_s) const {
+  if (t_s <= history_.front().t_s) return history_.front().q;
+  // Samples are a tick apart: find by bisection.
+  auto it = std::lower_bound(history_.begin(), history_.end(), t_s,
+                             [](const Sample& s, double t) { return s.t_s < t; });
+  if (it == history_.end()) return history_.back().q;
+  if (it == history_.begin()) return it->q;
+  const Sample& b = *it;
+  const Sample& a = *(it - 1);
+  const double w = b.t_s > a.t_s ? (t_s - a.t_s) / (b.t_s - a.t_s) : 1.0;
+  return (1 - w) * a.q + w * b.q;
+}
+
+JointVector ArmForecast::Predict(ArmHypothesis h, double tau_s) const {
+  if (history_.empty()) return JointVector::Zero();
+  const Sample& now = history_.back();
+  const JointVector& q = now.q;
+  const double tau = std::max(0.0, tau_s);
+  JointVector out = q;
+  switch (h) {
+    case ArmHypothesis::kStill:
+      break;
+    case ArmHypothesis::kBrake: {
+      const JointVector v =
+          now.qd.cwiseMax(-model_.velocity_limits()).cwiseMin(model_.velocity_limits());
+      const double a = options_.brake_rad_per_s2;
+      for (int i = 0; i < kNumArmJoints; ++i) {
+        const double s = std::min(tau, std::abs(v[i]) / a);
+        out[i] += v[i] * s - 0.5 * a * (v[i] > 0 ? 1.0 : -1.0) * s * s;
+      }
+      break;
+    }
+    case ArmHypothesis::kPeriodic: {
+      if (period_s_ <= 0.0) break;
+      const double k = std::max(1.0, std::ceil(tau / period_s_ - 1e-9));
+      out = History(now.t_s + tau - k * period_s_);
+      break;
+    }
+    case ArmHypothesis::kGoal: {
+      if (!has_goal_) break;
+      const JointVector d = q_goal_ - q;
+      const double dist = d.norm();
+      if (dist < 1e-9) break;
+      // Along the line to the goal at the speed it goes towards it now
+      // (no less than the minimum, no faster than its limits allow).
+      double speed = std::max(options_.goal_min_speed_rad_per_s, now.qd.dot(d) / dist);
+      const JointVector dir = d / dist;
+      for (int i = 0; i < kNumArmJoints; ++i) {
+        if (std::abs(dir[i]) > 1e-9)
+          speed = std::min(speed, model_.velocity_limits()[i] / std::abs(dir[i]));
+      }
+      out = q + std::min(dist, speed * tau) * dir;
+      break;
+    }
+  }
+  return out.cwiseMax(model_.lower_limits()).cwiseMin(model_.upper_limits());
+}
+
+void ArmForecast::Update(double t_s, const ArmState& other,
+                         const std::vector<Eigen::Vector3d>& goals_B) {
+  if (!std::isfinite(t_s) || !other.q.allFinite() || !other.qd.allFinite()) return;
+  if (!history_.empty() && t_s <= history_.back().t_s) return;
+  history_.push_back({t_s, other.q, other.qd});
+  while (history_.size() > 2 && history_.front().t_s < t_s - options_.history_s)
+    history_.pop_front();
+  Score();
+  if (t_s - last_period_fit_s_ >= options_.period_refit_interval_s - 1e-9) {
+    last_period_fit_s_ = t_s;
+    FitPeriod();
+  }
+  if (t_s - last_prediction_s_ >= options_.prediction_interval_s - 1e-9) {
+    last_prediction_s_ = t_s;
+    ChooseGoal(goals_B);
+    for (int h = 0; h < kNumArmHypotheses; ++h) {
+      for (int k = 0; k < int(kScoredHorizonsS.size()); ++k) {
+        const double tau = kScoredHorizonsS[std::size_t(k)];
+        pending_.push_back(
+            {t_s + tau, h, k, ScoredPoints(Predict(ArmHypothesis(h), tau))});
+      }
+    }
+  }
+  Reweigh();
+}
+
+void ArmForecast::Score() {
+  const Sample& now = history_.back();
+  const std::array<Eigen::Vector3d, 3> actual = ScoredPoints(now.q);
+  // Due within half a tick: predictions are made on ticks, a horizon after.
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (it->t_due_s > now.t_s + 0.5 * kControlPeriodS) {
+      ++it;
+      continue;
+    }
+    double e = 0.0;
+    for (int j = 0; j < 3; ++j) e = std::max(e, (it->points_B[std::size_t(j)] - actual[std::size_t(j)]).norm());
+    errors_[std::size_t(it->hypothesis)][std::size_t(it->horizon)].push_back({now.t_s, e});
+    it = pending_.erase(it);
+  }
+  for (auto& per_h : errors_) {
+    for (auto& d : per_h) {
+      while (!d.empty() && d.front().t_s < now.t_s - options_.score_window_s) d.pop_front();
+    }
+  }
+}
+
+double ArmForecast::Error(ArmHypothesis h, double tau_s) const {
+  const auto& per_h = errors_[std::size_t(int(h))];
+  // (tau, error) knots: the origin, then each scored horizon measured.
+  double t_prev = 0.0, e_prev = 0.0;
+  for (int k = 0; k < int(kScoredHorizonsS.size()); ++k) {
+    const double tk = kScoredHorizonsS[std::size_t(k)];
+    const auto& d = per_h[std::size_t(k)];
+    double ek;
+    if (d.empty()) {
+      ek = options_.prior_error_m_per_s * tk;
+    } else {
+      ek = 0.0;
+      for (const Resolved& r : d) ek += r.error_m;
+      ek /= double(d.size());
+    }
+    if (tau_s <= tk) return e_prev + (ek - e_prev) * (tau_s - t_prev) / (tk - t_prev);
+    t_prev = tk;
+    e_prev = ek;
+  }
+  return e_prev;  // beyond the last scored horizon: its error
+}
+
+void ArmForecast::Reweigh() {
+  std::array<double, kNumArmHypotheses> score;
+  double best = std::numeric_limits<double>::infinity();
+  for (int h = 0; h < kNumArmHypotheses; ++h) {
+    score[std::size_t(h)] =
+        0.5 * (Error(ArmHypothesis(h), 0.5) + Error(ArmHypothesis(h), 1.0));
+    best = std::min(best, score[std::size_t(h)]);
+  }
+  // A hypothesis that cannot predict (no period, no goal) weighs nothing.
+  const bool usable[kNumArmHypotheses] = {true, true, period_s_ > 0.0, has_goal_};
+  double sum = 0.0;
+  for (int h = 0; h < kNumArmHypotheses; ++h) {
+    weights_[std::size_t(h)] =
+        usable[h] ? std::exp(-(score[std::size_t(h)] - best) / options_.weight_scale_m) : 0.0;
+    sum += weights_[std::size_t(h)];
+  }
+  for (double& w : weights_) w /= sum;
+}
+
+ArmHypothesis ArmForecast::most_likely() const {
+  return ArmHypothesis(int(std::max_element(weights_.begin(), weights_.end()) - weights_.begin()));
+}
+
+void ArmForecast::FitPeriod() {
+  // The history resampled at the tick, oldest first; then over its last
+  // window of n samples, the normalised difference between it and itself
+  // a lag of L ticks earlier, at every lag in the search range.
+  period_s_ = 0.0;
+  const double t_now = history_.back().t_s, dt = kControlPeriodS;
+  const int total = int(std::floor((t_now - history_.front().t_s) / dt)) + 1;
+  const int n = int(std::round(options_.period_window_s / dt));
+  const int min_lag = int(std::round(options_.min_period_s / dt));
+  const int max_lag = std::min(int(std::round(options_.max_period_s / dt)), total - n);
+  if (max_lag < min_lag + 2) return;
+  std::vector<JointVector> q(static_cast<std::size_t>(total));
+  for (int i = 0; i < total; ++i) q[std::size_t(i)] = History(t_now - (total - 1 - i) * dt);
+  const int w0 = total - n;  // the window's first sample
+  JointVector mean = JointVector::Zero(), var = JointVector::Zero();
+  for (int i = w0; i < total; ++i) mean += q[std::size_t(i)];
+  mean /= n;
+  for (int i = w0; i < total; ++i) var += (q[std::size_t(i)] - mean).cwiseAbs2();
+  var /= n;
+  if (var.cwiseSqrt().sum() < options_.min_period_motion_rad) return;
+  std::vector<double> residuals;
+  for (int L = min_lag; L <= max_lag; ++L) {
+    double c = 0.0;
+    for (int i = w0; i < total; ++i) c += (q[std::size_t(i)] - q[std::size_t(i - L)]).squaredNorm();
+    residuals.push_back(c / n / (2.0 * var.sum()));
+  }
+  // The shortest lag at a local minimum within 20 % (and 0.01) of the
+  // least: a period's multiples fit as well.
+  const double least = *std::min_element(residuals.begin(), residuals.end());
+  if (least > options_.max_period_residual) return;
+  for (std::size_t k = 1; k + 1 < residuals.size(); ++k) {
+    const double a = residuals[k - 1], b = residuals[k], c = residuals[k + 1];
+    if (b > a || b > c || b > least * 1.2 + 0.01) continue;
+    // A parabola through the minimum and its neighbours.
+    const double den = a - 2 * b + c;
+    const double shift = den > 1e-12 ? 0.5 * (a - c) / den : 0.0;
+    period_s_ = (min_lag + double(k) + shift) * dt;
+    return;
+  }
+}
+
+void ArmForecast::ChooseGoal(const std::vector<Eigen::Vector3d>& goals_B) {
+  has_goal_ = false;
+  const Sample& now = history_.back();
+  const double speed = now.qd.norm();
+  double best = -std::numeric_limits<double>::infinity();
+  const Eigen::Isometry3d X_other_B = X_B_other_.inverse();
+  for (const Eigen::Vector3d& g_B : goals_B) {
+    if (!g_B.allFinite()) continue;
+    JointVector q;
+    const Eigen::Vector3d p = X_other_B * g_B + options_.goal_hover_m * Eigen::Vector3d::UnitZ();
+    if (!GripperDownOver(model_, p, now.q, &q)) continue;
+    const JointVector d = q - now.q;
+    // Moving: the goal its velocity points at most; still: the nearest.
+    const double score = speed > 0.1 && d.norm() > 1e-6 ? now.qd.dot(d) / (speed * d.norm())
+                                                        : -d.norm();
+    if (score > best) {
+      best = score;
+      q_goal_ = q;
+      has_goal_ = true;
+    }
+  }
+}
+
+ocp::ArmOccupancy ArmForecast::Occupancy() const {
+  if (history_.empty()) return {};
+  const ArmHypothesis top = most_likely();
+  std::vector<ArmHypothesis> kept;
+  for (int h = 0; h < kNumArmHypotheses; ++h) {
+    if (ArmHypothesis(h) == top || weights_[std::size_t(h)] >= options_.min_weight)
+      kept.push_back(ArmHypothesis(h));
+  }
+  const int steps = int(std::round(options_.horizon_s / options_.step_s)) + 1;
+  std::vector<std::vector<ocp::Capsule>> out(static_cast<std::size_t>(steps));
+  for (int k = 0; k < steps; ++k) {
+    const double tau = k * options_.step_s;
+    for (const ArmHypothesis h : kept) {
+      const double spread = std::min(options_.max_spread_m, Error(h, tau));
+      for (ocp::Capsule c : Links(Predict(h, tau))) {
+        c.radius_m += spread;
+        out[std::size_t(k)].push_back(c);
+      }
+    }
+  }
+  return ocp::ArmOccupancy(t_s(), options_.step_s, std::move(out));
+}
+
+double ArmForecast::EarliestReachS(const Eigen::Vector3d& p_B) const {
+  if (history_.empty()) return std::numeric_limits<double>::infinity();
+  JointVector q;
+  if (!GripperDownOver(model_, X_B_other_.inverse() * p_B, history_.back().q, &q))
+    return std::numeric_limits<double>::infinity();
+  return (q - history_.back().q).cwiseAbs().cwiseQuotient(model_.velocity_limits()).maxCoeff();
+}
+
+}  // namespace lynxstack::control

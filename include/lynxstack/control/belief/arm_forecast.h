@@ -1,0 +1,154 @@
+#pragma once
+
+// A forecast of the other arm: from its observed joint history, where its
+// links will be over the next seconds, as capsules per time step whose
+// radii grow with the forecast's measured error (ocp::ArmOccupancy, what
+// the planners keep clear of).
+//
+// Four hypotheses, each a prediction of its joints q(t + tau):
+//   kStill     it holds where it is;
+//   kBrake     it moves on at its velocity, braking at brake_rad_per_s2
+//              per joint (within its velocity limits) until it stops;
+//   kPeriodic  it repeats: q(t + tau) = q(t + tau - k P), P the period
+//              fitted to its history (the least normalised difference
+//              between the history and itself P earlier), k the fewest
+//              periods back that are in the history;
+//   kGoal      it heads for a goal: of the candidates given (blocks, the
+//              own gripper), the one its joint velocity points at most
+//              (gripper down over it), at its present speed or more, until
+//              it is there.
+// Every prediction_interval_s each hypothesis's prediction of the link
+// points (elbow, wrist centre, gripper) at the scored horizons is kept;
+// when its time comes it is compared with what was observed. A
+// hypothesis's error at a horizon is the mean of the largest point error
+// over the predictions resolved in the last score_window_s; its weight is
+// exp(-error / weight_scale_m), normalised (the mean of its 0.5 s and 1 s
+// errors). The occupancy holds the links of every hypothesis weighing at
+// least min_weight (the heaviest always), each capsule's radius the link's
+// half-thickness plus that hypothesis's error at that horizon
+// (interpolated; a prior growth before any is measured).
+
+#include <Eigen/Geometry>
+#include <array>
+#include <deque>
+#include <vector>
+
+#include "lynxstack/core/arm_io.h"
+#include "lynxstack/core/course_world.h"
+#include "lynxstack/core/lynx_model.h"
+#include "lynxstack/ocp/arm_occupancy.h"
+
+namespace lynxstack::control {
+
+enum class ArmHypothesis { kStill, kBrake, kPeriodic, kGoal };
+inline constexpr int kNumArmHypotheses = 4;
+const char* ToString(ArmHypothesis h);
+
+struct ArmForecastOptions {
+  double horizon_s = 2.0;  // the occupancy's span
+  double step_s = 0.1;     // and its time step
+  double history_s = 11.0;
+  double prediction_interval_s = 0.1;
+  double score_window_s = 2.0;
+  double weight_scale_m = 0.02;
+  double min_weight = 0.1;
+  // Braking: the course's arm decelerates its big joints at up to 20 rad/s^2
+  // (ocp's TrajectorySettings); an opponent's controller brakes gentler.
+  double brake_rad_per_s2 = 4.0;
+  // The period's search range, and the window it is fitted on: a history
+  // of at least P + the window is needed. A fit is kept if the normalised
+  // difference (mean |q(t) - q(t - P)|^2 over twice the window's variance)
+  // is below max_period_residual and the joints moved (their summed
+  // standard deviation over the window) at least min_period_motion_rad.
+  double min_period_s = 0.8;
+  double max_period_s = 7.0;
+  double period_window_s = 3.0;
+  double max_period_residual = 0.05;
+  double min_period_motion_rad = 0.1;
+  double period_refit_interval_s = 0.5;
+  // Heading for a goal at no less than this joint-space speed (rad/s).
+  double goal_min_speed_rad_per_s = 0.5;
+  double goal_hover_m = 0.03;  // the gripper stops this far above the goal
+  // Capsule half-thicknesses (the simulator's link boxes, rounded up; the
+  // hand's the open fingers' half span) and the error's prior growth.
+  double link_radius_m = 0.02;
+  double hand_radius_m = 0.03;
+  double prior_error_m_per_s = 0.1;
+  double max_spread_m = 0.12;
+
+  bool IsValid(std::string* why) const;
+};
+
+class ArmForecast {
+ public:
+  // own: the team whose base frame the forecast is in (the planner's);
+  // the forecast arm is the other team's.
+  ArmForecast(const LynxModel& model, Team own, const ArmForecastOptions& options = {});
+
+  // The other arm's state at t (its observed joints), and the goals it may
+  // head for (own base frame). Non-finite states are skipped.
+  void Update(double t_s, const ArmState& other, const std::vector<Eigen::Vector3d>& goals_B);
+
+  bool has_state() const { return !history_.empty(); }
+  double t_s() const { return history_.empty() ? 0.0 : history_.back().t_s; }
+  // Each hypothesis's joints at t + tau (tau >= 0) from the latest state;
+  // kPeriodic without a period and kGoal without a goal are kStill's.
+  JointVector Predict(ArmHypothesis h, double tau_s) const;
+  // Normalised weights, by ArmHypothesis.
+  const std::array<double, kNumArmHypotheses>& weights() const { return weights_; }
+  ArmHypothesis most_likely() const;
+  // The fitted period (0 without one).
+  double period_s() const { return period_s_; }
+  // A hypothesis's measured mean error (m) at a horizon, interpolated
+  // between the scored horizons (0 at tau = 0); the prior growth where
+  // nothing is measured yet.
+  double Error(ArmHypothesis h, double tau_s) const;
+  // The forecast occupancy from the latest update over the horizon.
+  ocp::ArmOccupancy Occupancy() const;
+  // The other arm's links at q, as capsules of the link radii (own base).
+  std::array<ocp::Capsule, 3> Links(const JointVector& q) const;
+  // The points its predictions are scored on at q: elbow, wrist centre,
+  // gripper centre (own base).
+  std::array<Eigen::Vector3d, 3> ScoredPoints(const JointVector& q) const;
+  // The soonest the other arm's gripper can be over p_B (gripper down, its
+  // joints at their velocity limits from where they are): +infinity if no
+  // gripper-down pose reaches it.
+  double EarliestReachS(const Eigen::Vector3d& p_B) const;
+
+  static constexpr std::array<double, 3> kScoredHorizonsS = {0.5, 1.0, 2.0};
+
+ private:
+  struct Sample {
+    double t_s;
+    JointVector q, qd;
+  };
+  struct Pending {
+    double t_due_s;
+    int hypothesis, horizon;
+    std::array<Eigen::Vector3d, 3> points_B;
+  };
+  struct Resolved {
+    double t_s;
+    double error_m;
+  };
+  JointVector History(double t_s) const;
+  void FitPeriod();
+  void ChooseGoal(const std::vector<Eigen::Vector3d>& goals_B);
+  void Score();
+  void Reweigh();
+
+  LynxModel model_;
+  ArmForecastOptions options_;
+  Eigen::Isometry3d X_B_other_;  // the other arm's base in the own base frame
+  std::deque<Sample> history_;
+  double period_s_ = 0.0;
+  double last_period_fit_s_ = -1e9;
+  bool has_goal_ = false;
+  JointVector q_goal_ = JointVector::Zero();
+  double last_prediction_s_ = -1e9;
+  std::deque<Pending> pending_;
+  std::array<std::array<std::deque<Resolved>, 3>, kNumArmHypotheses> errors_;
+  std::array<double, kNumArmHypotheses> weights_ = {0.4, 0.4, 0.0, 0.2};
+};
+
+}  // namespace lynxstack::control

@@ -1,0 +1,207 @@
+// The other arm's forecast: on synthetic histories (held still, braking, a
+// sine, heading for a goal) and on recorded matches against every built-in
+// opponent (seeded): the hypotheses it weighs up, the period it fits, its
+// error against horizon within stated bounds, and occupancy that holds the
+// arm.
+
+#include "lynxstack/control/belief/arm_forecast.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include <algorithm>
+#include "lynxstack/control/belief/forecast_evaluation.h"
+#include "lynxstack/core/forward_kinematics.h"
+#include "lynxstack/match/other_arm_record.h"
+
+namespace lynxstack::control {
+namespace {
+
+const LynxModel kModel = LynxModel::Al5d();
+
+// The q-quantile, nearest rank.
+double Quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::size_t(std::lround(q * double(v.size() - 1)))];
+}
+
+// The other (blue) arm's state at t, red's forecast fed at every tick to t_end.
+template <typename F>
+ArmForecast Fed(F state_at, double t_end, const std::vector<Eigen::Vector3d>& goals = {}) {
+  ArmForecast f(kModel, Team::kRed);
+  for (int k = 0; k * kControlPeriodS <= t_end + 1e-9; ++k) {
+    const double t = k * kControlPeriodS;
+    f.Update(t, state_at(t), goals);
+  }
+  return f;
+}
+
+JointVector Pose() { return (JointVector() << 0.3, -0.2, 0.4, 0.1, 0.0).finished(); }
+
+// A held-still arm is forecast still: the still (and braking, the same at
+// rest) hypotheses weigh all, the occupancy is its links where they are,
+// the radii the links' own (no error measured).
+TEST(ArmForecast, AHeldStillArmIsForecastStill) {
+  const JointVector q = Pose();
+  const ArmForecast f = Fed(
+      [&q](double) {
+        ArmState s;
+        s.q = q;
+        return s;
+      },
+      4.0, {Eigen::Vector3d(0.25, 0.1, 0.06)});
+  EXPECT_GT(f.weights()[0] + f.weights()[1], 0.999);
+  EXPECT_EQ(f.period_s(), 0.0);
+  const ocp::ArmOccupancy occ = f.Occupancy();
+  ASSERT_GT(occ.step_count(), 10);
+  EXPECT_NEAR(occ.t_end_s() - occ.t0_s(), 2.0, 1e-9);
+  const std::array<ocp::Capsule, 3> links = f.Links(q);
+  for (int k = 0; k < occ.step_count(); ++k) {
+    for (int j = 0; j < occ.capsule_count(); ++j) {
+      const ocp::Capsule& c = occ.step(k)[std::size_t(j)];
+      const ocp::Capsule& l = links[std::size_t(j % 3)];
+      EXPECT_LT((c.a - l.a).norm() + (c.b - l.b).norm(), 1e-12);
+      EXPECT_NEAR(c.radius_m, l.radius_m, 1e-12);
+    }
+  }
+}
+
+// Running on at a constant velocity and then stopping: the braking
+// hypothesis predicts the stop, within the limits.
+TEST(ArmForecast, BrakingStopsWithinTheDeceleration) {
+  ArmForecastOptions o;
+  ArmForecast f(kModel, Team::kRed, o);
+  ArmState s;
+  s.q = Pose();
+  s.qd << 0.8, 0.0, -0.4, 0.0, 0.0;
+  f.Update(0.0, s, {});
+  const JointVector stop = f.Predict(ArmHypothesis::kBrake, 5.0);
+  // v^2 / (2 a) along each joint's velocity.
+  EXPECT_NEAR(stop[0] - s.q[0], 0.8 * 0.8 / (2 * o.brake_rad_per_s2), 1e-12);
+  EXPECT_NEAR(stop[2] - s.q[2], -0.4 * 0.4 / (2 * o.brake_rad_per_s2), 1e-12);
+  EXPECT_EQ(f.Predict(ArmHypothesis::kBrake, 5.0), f.Predict(ArmHypothesis::kBrake, 1.0));
+  EXPECT_EQ(f.Predict(ArmHypothesis::kStill, 1.0), s.q);
+}
+
+// A sine of each period in the search range: the period is fitted within
+// 1 %, the periodic hypothesis weighs most, and its prediction 2 s ahead
+// is within 5 mm.
+TEST(ArmForecast, ThePeriodicHypothesisRecoversASinesPeriod) {
+  for (const double period : {1.0, 2.5, 4.0, 6.0}) {
+    SCOPED_TRACE(period);
+    const auto at = [period](double t) {
+      ArmState s;
+      const double w = 2 * M_PI / period;
+      s.q = Pose();
+      s.q[0] += 0.4 * std::sin(w * t);
+      s.q[2] += 0.2 * std::sin(w * t + 1.0);
+      s.qd[0] = 0.4 * w * std::cos(w * t);
+      s.qd[2] = 0.2 * w * std::cos(w * t + 1.0);
+      return s;
+    };
+    const double t_end = 11.0;
+    const ArmForecast f = Fed(at, t_end);
+    EXPECT_NEAR(f.period_s(), period, 0.01 * period);
+    EXPECT_EQ(f.most_likely(), ArmHypothesis::kPeriodic);
+    const auto predicted = f.ScoredPoints(f.Predict(ArmHypothesis::kPeriodic, 2.0));
+    const auto actual = f.ScoredPoints(at(t_end + 2.0).q);
+    for (std::size_t j = 0; j < 3; ++j) EXPECT_LT((predicted[j] - actual[j]).norm(), 0.005);
+  }
+}
+
+// Heading for a goal: of two candidates, the one its velocity points at;
+// the prediction ends there, gripper down over it.
+TEST(ArmForecast, TheGoalHypothesisHeadsForTheGoalItsVelocityPointsAt) {
+  const Eigen::Isometry3d X_RB = X_WBase(Team::kRed).inverse() * X_WBase(Team::kBlue);
+  // Two blocks by blue's base (red's base frame), and a start between them.
+  const Eigen::Vector3d left = X_RB * Eigen::Vector3d(0.22, 0.08, 0.03),
+                        right = X_RB * Eigen::Vector3d(0.22, -0.08, 0.03);
+  ArmState s;
+  s.q << 0.0, 0.2, -0.4, 0.2, 0.0;
+  s.qd << 0.5, 0.0, 0.0, 0.0, 0.0;  // turning towards +y of blue's base
+  ArmForecast f(kModel, Team::kRed);
+  f.Update(0.0, s, {right, left});
+  const JointVector q_end = f.Predict(ArmHypothesis::kGoal, 10.0);
+  const Eigen::Vector3d p = X_RB * EndEffectorPose(kModel, q_end).translation();
+  EXPECT_LT((p - (left + Eigen::Vector3d(0, 0, 0.03))).norm(), 1e-6);
+  // No faster than its velocity limits.
+  const JointVector q_01 = f.Predict(ArmHypothesis::kGoal, 0.1);
+  EXPECT_TRUE(((q_01 - s.q).cwiseAbs() - 0.1 * kModel.velocity_limits()).maxCoeff() <= 1e-12);
+}
+
+TEST(ArmForecast, EarliestReachIsAtTheVelocityLimits) {
+  ArmForecast f(kModel, Team::kRed);
+  ArmState s;
+  s.q = Pose();
+  f.Update(0.0, s, {});
+  const Eigen::Vector3d gripper =
+      X_WBase(Team::kRed).inverse() * X_WBase(Team::kBlue) * EndEffectorPose(kModel, s.q).translation();
+  EXPECT_TRUE(std::isinf(f.EarliestReachS(Eigen::Vector3d(5.0, 5.0, 0.0))));
+  EXPECT_GE(f.EarliestReachS(gripper + Eigen::Vector3d(0, 0, 0.05)), 0.0);
+  EXPECT_GT(f.EarliestReachS(Eigen::Vector3d(0.2, 0.2, 0.06)), 0.1);
+}
+
+TEST(ArmForecast, SkipsStatesNotFiniteAndTimesNotIncreasing) {
+  ArmForecast f(kModel, Team::kRed);
+  ArmState s;
+  s.q = Pose();
+  f.Update(0.0, s, {});
+  ArmState bad = s;
+  bad.q[1] = std::nan("");
+  f.Update(0.02, bad, {});
+  f.Update(-1.0, s, {});
+  EXPECT_EQ(f.t_s(), 0.0);
+  EXPECT_TRUE(f.Occupancy().IsValid(nullptr));
+}
+
+// Recorded matches, red optimal against each opponent, seed 1 (60 s,
+// camera sensing): the forecast's median and 90th-percentile errors (the
+// largest of elbow, wrist and gripper) at 0.5, 1 and 2 s under bounds set
+// about twice what seeds 1-3 measured (docs/BENCHMARKS.md gives seeds over
+// a range), never worse than holding still by more than 10 mm at the
+// median; the periodic opponents' periods within 5 %.
+struct Bound {
+  double median_mm[3], p90_mm[3];
+  double period_s;  // 0: none expected
+};
+
+TEST(ArmForecast, ErrorAgainstHorizonOnRecordedOpponents) {
+  const std::map<std::string, Bound> bounds = {
+      {"parker", {{1, 1, 1}, {1, 1, 1}, 0.0}},
+      {"sweeper", {{5, 5, 5}, {120, 250, 450}, 4.0}},
+      {"swinger", {{5, 5, 5}, {60, 100, 160}, 6.0}},
+      {"hoverer", {{10, 45, 160}, {150, 180, 200}, 0.0}},
+      {"rammer", {{30, 45, 60}, {120, 160, 200}, 0.0}},
+      {"seed", {{20, 45, 150}, {250, 440, 690}, 0.0}},
+      {"optimal", {{5, 5, 5}, {300, 550, 700}, 0.0}},
+  };
+  for (const auto& [name, b] : bounds) {
+    SCOPED_TRACE(name);
+    match::MatchOptions options;
+    options.seed = 1;
+    options.red = PolicyKind::kOptimal;
+    ASSERT_TRUE(ParsePolicyKind(name, &options.blue));
+    const std::vector<ForecastTick> ticks = match::RecordOtherArm(options, Team::kRed);
+    const std::vector<HorizonErrors> e = EvaluateForecast(kModel, Team::kRed, ticks);
+    ASSERT_EQ(e.size(), 3u);
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GT(e[std::size_t(k)].forecast_m.size(), 500u);
+      const double median = 1e3 * Quantile(e[std::size_t(k)].forecast_m, 0.5);
+      const double p90 = 1e3 * Quantile(e[std::size_t(k)].forecast_m, 0.9);
+      EXPECT_LE(median, b.median_mm[k]) << "at " << e[std::size_t(k)].horizon_s << " s";
+      EXPECT_LE(p90, b.p90_mm[k]) << "at " << e[std::size_t(k)].horizon_s << " s";
+      EXPECT_LE(median, 1e3 * Quantile(e[std::size_t(k)].still_m, 0.5) + 10.0);
+    }
+    ArmForecast f(kModel, Team::kRed);
+    for (const ForecastTick& t : ticks) f.Update(t.t_s, t.other, t.goals_B);
+    if (b.period_s > 0) {
+      EXPECT_NEAR(f.period_s(), b.period_s, 0.05 * b.period_s);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lynxstack::control
