@@ -42,7 +42,8 @@ nlohmann::ordered_json BenchForecast(const ForecastBenchRequest& request) {
     for (std::uint64_t seed = request.first; seed <= request.last; ++seed) {
       options.seed = seed;
       const std::vector<control::ForecastTick> ticks = match::RecordOtherArm(options, Team::kRed);
-      const std::vector<control::HorizonErrors> e = control::EvaluateForecast(model, Team::kRed, ticks);
+      const std::vector<control::HorizonErrors> e =
+          control::EvaluateForecast(model, Team::kRed, ticks);
       if (all.empty()) {
         all = e;
       } else {
@@ -63,14 +64,14 @@ nlohmann::ordered_json BenchForecast(const ForecastBenchRequest& request) {
     nlohmann::ordered_json o = {{"opponent", opponent}, {"period_s", periods}};
     o["horizons"] = nlohmann::ordered_json::array();
     for (const control::HorizonErrors& h : all) {
-      o["horizons"].push_back({{"horizon_s", h.horizon_s},
-                               {"predictions", h.forecast_m.size()},
-                               {"forecast_m", Spread(h.forecast_m)},
-                               {"still_m", Spread(h.still_m)},
-                               {"constant_velocity_m", Spread(h.constant_velocity_m)},
-                               {"covered", h.forecast_m.empty()
-                                               ? 0.0
-                                               : double(h.covered) / double(h.forecast_m.size())}});
+      o["horizons"].push_back(
+          {{"horizon_s", h.horizon_s},
+           {"predictions", h.forecast_m.size()},
+           {"forecast_m", Spread(h.forecast_m)},
+           {"still_m", Spread(h.still_m)},
+           {"constant_velocity_m", Spread(h.constant_velocity_m)},
+           {"covered",
+            h.forecast_m.empty() ? 0.0 : double(h.covered) / double(h.forecast_m.size())}});
     }
     out["opponents"].push_back(o);
   }

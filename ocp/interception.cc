@@ -20,9 +20,9 @@ using internal::kT;
 
 namespace {
 // Half the window an approach's duration keeps about its start's when
-// another arm is forecast (below); the cold starts' durations are 0.2 to
-// 0.5 s apart.
-constexpr double kDurationWindowS = 0.25;
+// another arm is forecast (below): the cold starts' durations are then
+// 0.1 s apart, a clear grasp window among them.
+constexpr double kDurationWindowS = 0.15;
 }  // namespace
 
 struct InterceptionPlanner::Impl {
@@ -94,7 +94,13 @@ struct InterceptionPlanner::Impl {
     // start with cold_start_max_iterations; a warm re-plan that fails (or
     // spends replan_max_iterations) returns its status (the caller keeps
     // the last good plan).
-    for (int attempt = 0; attempt <= (use_warm ? 0 : options.cold_start_retries); ++attempt) {
+    // With another arm, one retry at most: its starts are screened for a
+    // clear window already, and a start that fails among its rows costs
+    // the most (restoration phases of up to 40 iterations).
+    const int retries = other_arm != nullptr && !other_arm->empty()
+                            ? std::min(options.cold_start_retries, 1)
+                            : options.cold_start_retries;
+    for (int attempt = 0; attempt <= (use_warm ? 0 : retries); ++attempt) {
       internal::PrimalDual start;
       if (use_warm) {
         // Shift in time: the approach point keeps its absolute time.
@@ -103,14 +109,18 @@ struct InterceptionPlanner::Impl {
         face = last_face;
       } else {
         start.x.resize(kNumVariables);
+        bool blocked = false;
         if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &start.x, &face,
-                                      attempt, face_mask, other_arm, qd0)) {
+                                      attempt, face_mask, other_arm, &blocked, qd0)) {
           if (attempt > 0) break;  // keep the failed run's status
-          result.status = InterceptionStatus::kNoStart;
+          result.status =
+              blocked ? InterceptionStatus::kBlockedByOtherArm : InterceptionStatus::kNoStart;
           result.message =
-              others.empty() ? "no top grasp of the block is reachable within the horizon"
-                             : "no top grasp of the block is reachable within the horizon with the "
-                               "open fingers clear of the other blocks";
+              std::string("no top grasp of the block is reachable within the horizon") +
+              (others.empty() ? "" : " with the open fingers clear of the other blocks") +
+              (other_arm != nullptr && !other_arm->empty()
+                   ? " in a window clear of the other arm's forecast"
+                   : "");
           return result;
         }
       }
@@ -172,15 +182,16 @@ struct InterceptionPlanner::Impl {
     // clearance; here the plan may use it all, not more).
     if (run.ok() && other_arm != nullptr && !other_arm->empty()) {
       const double t_miss = internal::FirstOccupancyContact(
-          model, other_arm, result.plan.t0_s, result.plan.t_end_s(),
+          model, options.approach_gripper_mm, other_arm, result.plan.t0_s, result.plan.t_end_s(),
           [&](double t, JointVector* q) {
             JointVector qd;
             result.plan.Sample(t, q, &qd);
           });
       if (std::isfinite(t_miss)) {
-        result.status = InterceptionStatus::kInfeasible;
-        result.message = "the plan would come within its radii of the other arm's forecast at t = " +
-                         std::to_string(t_miss);
+        result.status = InterceptionStatus::kBlockedByOtherArm;
+        result.message =
+            "the plan would come within its radii of the other arm's forecast at t = " +
+            std::to_string(t_miss);
         return result;
       }
     }

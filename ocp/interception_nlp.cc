@@ -33,7 +33,11 @@ InterceptionNlp::InterceptionNlp(const LynxModel& model, const InterceptionOptio
       face_(face_index),
       grid_(grid),
       other_arm_(other_arm != nullptr && !other_arm->empty() ? other_arm : nullptr),
-      clearance_rows_(other_arm_ ? kClearancePoints : 0) {
+      clearance_rows_(other_arm_ ? kClearancePoints : 0),
+      pad_x_m_(PadOffsetM(model.gripper, options.approach_gripper_mm)),
+      clearance_bound_m_(
+          other_arm_ ? ClearanceBound(model, pad_x_m_, q0, t0_s, *other_arm_, options.trajectory)
+                     : 0.0) {
   m_ = 20 + 1 + 5;
   m_ += (15 + kKeepOutPoints + clearance_rows_) * int(grid_.segments[0].size());
   m_ += (17 + clearance_rows_) * int(grid_.segments[1].size());
@@ -65,7 +69,7 @@ void InterceptionNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
         r += 2;
       }
       for (int j = 0; j < clearance_rows_; ++j, ++r) {
-        (*lower)[r] = options_.trajectory.other_arm_clearance_m;
+        (*lower)[r] = clearance_bound_m_;
         (*upper)[r] = kNoBound;
       }
     }
@@ -211,7 +215,7 @@ void InterceptionNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
         Eigen::Matrix<double, 1, kNumVariables> dt_dx = dt;
         if (seg == 0) dt_dx[kT] = sk;
         Eigen::Matrix<double, kClearancePoints, kNumVariables> rows5;
-        OccupancyRows(Kinematics(model_, p.q.value), t, *other_arm_, g->data() + r,
+        OccupancyRows(Kinematics(model_, p.q.value), pad_x_m_, t, *other_arm_, g->data() + r,
                       jacobian ? &Q : nullptr, &dt_dx, jacobian ? &rows5 : nullptr);
         if (jacobian) Jfull.middleRows<kClearancePoints>(r) = rows5;
         r += kClearancePoints;
@@ -363,7 +367,8 @@ SampleGrid InterceptionNlp::Violations(const Eigen::VectorXd& x) const {
       }
       if (!bad && other_arm_) {
         const double t = seg == 0 ? t0_ + sk * x[kT] : t_a + sk * options_.descent_duration_s;
-        bad = !OccupancyHolds(Kinematics(model_, p.q.value), t, *other_arm_, options_.trajectory);
+        bad = !OccupancyHolds(Kinematics(model_, p.q.value), pad_x_m_, t, *other_arm_,
+                              0.5 * clearance_bound_m_);
       }
       if (bad) out.segments[std::size_t(seg)].push_back(sk);
     }
@@ -394,36 +399,56 @@ Eigen::Isometry3d TopPose(const Eigen::Vector3d& p, double yaw) {
 
 }  // namespace
 
+namespace {
+
+// A starting point at approach duration T: the best face's x (nearest q0),
+// or false if no face has one.
+struct GuessAt {
+  double T;
+  int face;
+  Eigen::VectorXd x;
+};
+
+}  // namespace
+
 // Tries approach durations in turn: at each, the top grasps of the block's
 // predicted poses at t_a (raised) and t_g, face by face, nearest to q0.
+// With another arm, on a finer grid of durations, only faces whose grasp
+// window (the approach point, the grasp, the co-moving end and the lift's
+// end, each at its time) keeps the own arm's radii from its occupancy.
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
                     const JointVector& q0, double t0, const BlockMotion& block,
                     const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
                     int skip, unsigned face_mask, const ArmOccupancy* other_arm,
-                    const JointVector& qd0) {
+                    bool* blocked_by_other_arm, const JointVector& qd0) {
+  if (blocked_by_other_arm) *blocked_by_other_arm = false;
   x0->resize(kNumVariables);  // (a no-op when the caller sized it)
   IkOptions ik;
   ik.q_reference = q0;
   const JointVector vmax = model.velocity_limits();
-  // Whether the guess's trajectory keeps the radii from the other arm.
-  const auto clear = [&](const Eigen::VectorXd& x) {
-    if (other_arm == nullptr || other_arm->empty()) return true;
-    InterceptionPlan plan;
-    plan.t0_s = t0;
-    plan.approach = {q0, qd0, x.segment<5>(0), x.segment<5>(5), x[kT]};
-    plan.descent = {x.segment<5>(0), x.segment<5>(5), x.segment<5>(10), x.segment<5>(15),
-                    options.descent_duration_s};
-    plan.co_move_duration_s = options.co_move_duration_s;
-    return !std::isfinite(FirstOccupancyContact(model, other_arm, t0, plan.t_end_s(),
-                                                [&plan](double t, JointVector* q) {
-                                                  JointVector qd;
-                                                  plan.Sample(t, q, &qd);
-                                                }));
+  const bool screen = other_arm != nullptr && !other_arm->empty();
+  // Whether the grasp window of x keeps the radii from the other arm.
+  const auto window_clear = [&](const Eigen::VectorXd& x, const Eigen::Isometry3d& X_grasp) {
+    if (!screen) return true;
+    const double ta = t0 + x[kT], tg = ta + options.descent_duration_s;
+    const double tc = tg + options.co_move_duration_s;
+    // The clearance the NLP's rows keep (its samples there at least).
+    const double g = options.approach_gripper_mm, c = options.trajectory.other_arm_clearance_m;
+    const JointVector qc = x.segment<5>(10) + options.co_move_duration_s * x.segment<5>(15);
+    if (ArmClearanceM(model, *other_arm, x.segment<5>(0), ta, g) < c ||
+        ArmClearanceM(model, *other_arm, x.segment<5>(10), tg, g) < c ||
+        ArmClearanceM(model, *other_arm, qc, tc, g) < c) {
+      return false;
+    }
+    // The lift: 5 cm up from where the co-moving ends, 0.3 s later.
+    Eigen::Isometry3d X_up = X_grasp;
+    X_up.translation() = EndEffectorPose(model, qc).translation() + Eigen::Vector3d(0, 0, 0.05);
+    IkOptions up_ik;
+    up_ik.q_reference = qc;
+    const IkResult up = SolveIk(model, X_up, up_ik);
+    return !up.exact() || ArmClearanceM(model, *other_arm, up.solutions.front(), tc + 0.3, g) >= c;
   };
-  Eigen::VectorXd fallback;
-  int fallback_face = 0;
-  for (const double T : {0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 2.5}) {
-    if (T < options.min_approach_duration_s || T > options.max_approach_duration_s) continue;
+  const auto best_at = [&](double T, GuessAt* out) {
     const double ta = t0 + T, tg = ta + options.descent_duration_s;
     double best = std::numeric_limits<double>::infinity();
     Eigen::VectorXd x(kNumVariables);
@@ -437,9 +462,9 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
       }
       const Eigen::Vector3d pa =
           block.Position(ta) + options.approach_height_m * Eigen::Vector3d::UnitZ();
+      const Eigen::Isometry3d X_grasp = TopPose(block.Position(tg), block.Yaw(tg) + k * M_PI / 2);
       const IkResult a = SolveIk(model, TopPose(pa, block.Yaw(ta) + k * M_PI / 2), ik);
-      const IkResult g =
-          SolveIk(model, TopPose(block.Position(tg), block.Yaw(tg) + k * M_PI / 2), ik);
+      const IkResult g = SolveIk(model, X_grasp, ik);
       if (!a.exact() || !g.exact()) continue;
       const JointVector qa = a.solutions.front(), qg = g.solutions.front();
       // Plausible within T at 70 % of the velocity limits.
@@ -451,22 +476,62 @@ bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
       x.segment<5>(10) = qg;
       x.segment<5>(15) = MatchingVelocity(model, qg, block.Velocity(tg), block.YawRate(tg));
       x[kT] = T;
-      if (fallback.size() == 0) {
-        fallback = x;
-        fallback_face = k;
+      if (!window_clear(x, X_grasp)) {
+        if (blocked_by_other_arm) *blocked_by_other_arm = true;
+        continue;
       }
-      if (!clear(x)) continue;
       best = cost;
-      *face = k;
-      *x0 = x;
+      *out = {T, k, x};
     }
-    if (std::isfinite(best) && skip-- == 0) return true;
+    return std::isfinite(best);
+  };
+  // Without another arm: the durations below, the first with a guess (or
+  // the one after `skip` such).
+  if (!screen) {
+    for (const double T : {0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 2.5}) {
+      if (T < options.min_approach_duration_s || T > options.max_approach_duration_s) continue;
+      GuessAt guess;
+      if (!best_at(T, &guess) || skip-- > 0) continue;
+      *x0 = guess.x;
+      *face = guess.face;
+      return true;
+    }
+    return false;
   }
-  // No guess clear of the other arm: the first plausible one (Ipopt may
-  // still find the way), once.
-  if (fallback.size() == kNumVariables && skip == 0 && other_arm != nullptr) {
-    *x0 = fallback;
-    *face = fallback_face;
+  // With one: every 0.1 s; those whose whole guessed trajectory (at 20 ms)
+  // also keeps clear first, then the others (Ipopt may bend the approach
+  // round the other arm); a retry's start at least 0.3 s from the ones
+  // tried before it.
+  std::vector<GuessAt> clear_path, rest;
+  for (double T = 0.5; T <= 2.5 + 1e-9; T += 0.1) {
+    if (T < options.min_approach_duration_s || T > options.max_approach_duration_s) continue;
+    GuessAt guess;
+    if (!best_at(T, &guess)) continue;
+    InterceptionPlan plan;
+    plan.t0_s = t0;
+    plan.approach = {q0, qd0, guess.x.segment<5>(0), guess.x.segment<5>(5), T};
+    plan.descent = {guess.x.segment<5>(0), guess.x.segment<5>(5), guess.x.segment<5>(10),
+                    guess.x.segment<5>(15), options.descent_duration_s};
+    plan.co_move_duration_s = options.co_move_duration_s;
+    bool path_clear = true;
+    for (double t = t0; t <= plan.t_approach_s() && path_clear; t += 0.02) {
+      JointVector q, qd;
+      plan.Sample(t, &q, &qd);
+      path_clear = ArmClearanceM(model, *other_arm, q, t, options.approach_gripper_mm) >= 0.0;
+    }
+    (path_clear ? clear_path : rest).push_back(guess);
+  }
+  clear_path.insert(clear_path.end(), rest.begin(), rest.end());
+  std::vector<double> tried;
+  for (const GuessAt& g : clear_path) {
+    if (std::any_of(tried.begin(), tried.end(),
+                    [&g](double T) { return std::abs(T - g.T) < 0.3 - 1e-9; })) {
+      continue;
+    }
+    tried.push_back(g.T);
+    if (skip-- > 0) continue;
+    *x0 = g.x;
+    *face = g.face;
     return true;
   }
   return false;

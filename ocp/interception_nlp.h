@@ -75,6 +75,8 @@ class InterceptionNlp final : public TrajectoryNlp {
   // of both segments (kClearancePoints, or none without one).
   const ArmOccupancy* other_arm_;
   int clearance_rows_ = 0;
+  double pad_x_m_;            // the own pads' offset (PadOffsetM)
+  double clearance_bound_m_;  // the rows' lower bound (ClearanceBound)
   int m_ = 0;
 };
 
@@ -85,16 +87,19 @@ class InterceptionNlp final : public TrajectoryNlp {
 // open fingers clear the `others` at the grasp (finger_clearance.h). The
 // first duration with a plausible grasp, or with skip > 0 the one after
 // `skip` such durations (for a retry). Only the faces whose bit is set in
-// face_mask (bit k: face k) are tried. With another arm's occupancy, a
-// guess whose trajectory (from (q0, qd0)) comes within the ClearancePoints'
-// radii of it is passed over while a later duration has one that does not:
-// the way round it is mostly in time (wait, or go sooner), and Ipopt finds
-// it from a start on the right side. False if none.
+// face_mask (bit k: face k) are tried. With another arm's occupancy, the
+// durations are every 0.1 s, a face counts only if its grasp window (the
+// approach point, the grasp, the co-moving end and 5 cm up 0.3 s later,
+// each at its time) keeps the own arm's radii from it, and a retry starts
+// 0.3 s past the last duration that had one: a grasp is planned only into a
+// window the forecast leaves clear. False if none (*blocked_by_other_arm,
+// if given, true when some duration had a plausible grasp whose window the
+// forecast did not leave clear).
 bool ColdStartGuess(const LynxModel& model, const InterceptionOptions& options,
                     const JointVector& q0, double t0, const BlockMotion& block,
                     const std::vector<const BlockMotion*>& others, Eigen::VectorXd* x0, int* face,
                     int skip = 0, unsigned face_mask = kAllFaces,
-                    const ArmOccupancy* other_arm = nullptr,
+                    const ArmOccupancy* other_arm = nullptr, bool* blocked_by_other_arm = nullptr,
                     const JointVector& qd0 = JointVector::Zero());
 
 }  // namespace lynxstack::ocp::internal

@@ -15,6 +15,8 @@ const char* ToString(PlanStatus status) {
       return "acceptable";
     case PlanStatus::kNoStart:
       return "no_start";
+    case PlanStatus::kBlockedByOtherArm:
+      return "blocked_by_other_arm";
     case PlanStatus::kInfeasible:
       return "infeasible";
     case PlanStatus::kIterationLimit:

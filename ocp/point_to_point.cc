@@ -33,11 +33,12 @@ struct PointToPointPlanner::Impl {
   // Whether the plan keeps the own arm's points' radii from the other arm
   // (checked at 5 ms, trajectory_nlp.h); true without one.
   bool Clear(const PointToPointPlan& plan, const ArmOccupancy* other_arm) const {
-    return !std::isfinite(internal::FirstOccupancyContact(
-        model, other_arm, plan.t0_s, plan.t_end_s(), [&plan](double t, JointVector* q) {
-          JointVector qd;
-          plan.Sample(t, q, &qd);
-        }));
+    return !std::isfinite(internal::FirstOccupancyContact(model, model.gripper.command_max_mm,
+                                                          other_arm, plan.t0_s, plan.t_end_s(),
+                                                          [&plan](double t, JointVector* q) {
+                                                            JointVector qd;
+                                                            plan.Sample(t, q, &qd);
+                                                          }));
   }
 
   PointToPointResult Plan(const JointVector& q0, const JointVector& qd0, double t0,
@@ -127,7 +128,7 @@ struct PointToPointPlanner::Impl {
           internal::PointToPointNlp(model, windowed, ends, run.grid).ToPlan(run.solution.x);
     }
     if (run.ok() && !Clear(result.plan, other_arm)) {
-      result.status = PlanStatus::kInfeasible;
+      result.status = PlanStatus::kBlockedByOtherArm;
       result.message = "the plan would come within its radii of the other arm's forecast";
     }
     return result;

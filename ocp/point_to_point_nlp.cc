@@ -23,7 +23,11 @@ PointToPointNlp::PointToPointNlp(const LynxModel& model, const PointToPointOptio
       ends_(ends),
       grid_(grid),
       other_arm_(other_arm != nullptr && !other_arm->empty() ? other_arm : nullptr),
-      rows_per_sample_(kJointAndGeometricRows + (other_arm_ ? kClearancePoints : 0)) {
+      rows_per_sample_(kJointAndGeometricRows + (other_arm_ ? kClearancePoints : 0)),
+      pad_x_m_(PadOffsetM(model.gripper, model.gripper.command_max_mm)),
+      clearance_bound_m_(other_arm_ ? ClearanceBound(model, pad_x_m_, ends.q0, ends.t0_s,
+                                                     *other_arm_, options.trajectory)
+                                    : 0.0) {
   grid_.segments.resize(3);
   m_ = 10 + rows_per_sample_ * grid_.points();
 }
@@ -79,7 +83,7 @@ void PointToPointNlp::ConstraintBounds(Eigen::VectorXd* lower, Eigen::VectorXd* 
         CorridorBounds(r + 15, lower, upper);
       }
       for (int j = kJointAndGeometricRows; j < rows_per_sample_; ++j) {
-        (*lower)[r + j] = options_.trajectory.other_arm_clearance_m;
+        (*lower)[r + j] = clearance_bound_m_;
         (*upper)[r + j] = kNoBound;
       }
       r += rows_per_sample_;
@@ -171,7 +175,7 @@ void PointToPointNlp::Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* g,
             Eigen::Matrix<double, 1, kNumVariables>::Zero();
         const double t = SampleTime(seg, sk, x, &dt_dx[kT]);
         Eigen::Matrix<double, kClearancePoints, kNumVariables> rows5;
-        OccupancyRows(k, t, *other_arm_, g->data() + r + kJointAndGeometricRows,
+        OccupancyRows(k, pad_x_m_, t, *other_arm_, g->data() + r + kJointAndGeometricRows,
                       jacobian ? &Q : nullptr, &dt_dx, jacobian ? &rows5 : nullptr);
         if (jacobian) jacobian->middleRows<kClearancePoints>(r + kJointAndGeometricRows) = rows5;
       }
@@ -264,7 +268,8 @@ SampleGrid PointToPointNlp::Violations(const Eigen::VectorXd& x) const {
         }
         double unused;
         if (!bad && other_arm_)
-          bad = !OccupancyHolds(kin, SampleTime(seg, sk, x, &unused), *other_arm_, ts);
+          bad = !OccupancyHolds(kin, pad_x_m_, SampleTime(seg, sk, x, &unused), *other_arm_,
+                                0.5 * clearance_bound_m_);
       }
       if (bad) out.segments[std::size_t(seg)].push_back(sk);
     }

@@ -56,7 +56,9 @@ class PointToPointNlp final : public TrajectoryNlp {
   PointToPointEnds ends_;
   SampleGrid grid_;
   const ArmOccupancy* other_arm_;
-  int rows_per_sample_;  // 15 joint rows, 2 geometric, the clearance rows
+  int rows_per_sample_;       // 15 joint rows, 2 geometric, the clearance rows
+  double pad_x_m_;            // the own pads' offset (PadOffsetM), fully open
+  double clearance_bound_m_;  // the clearance rows' lower bound (ClearanceBound)
   int m_ = 0;
 };
 

@@ -217,25 +217,45 @@ void GripperDownEqualities(const Kinematics& k, double psi, double* g,
   }
 }
 
-std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k) {
-  // The hand's radius: the open fingers' half span (23 mm and the pads'
-  // 5 mm); the links' their boxes' half thickness (sim/lynx_multibody.cc)
-  // rounded up.
-  constexpr double kHandRadiusM = 0.03, kLinkRadiusM = 0.02;
-  const Eigen::Matrix<double, 3, 5> J_E = k.J.topRows<3>(), J_4 = k.PointJacobian(4),
-                                    J_2 = k.PointJacobian(2);
-  const Eigen::Vector3d o2 = k.frames.X_BF[2].translation();
-  return {{{k.p_E, J_E, kHandRadiusM},
-           {0.5 * (k.p_E + k.o4), 0.5 * (J_E + J_4), kHandRadiusM},
-           {k.o4, J_4, kLinkRadiusM},
-           {0.5 * (k.o4 + o2), 0.5 * (J_4 + J_2), kLinkRadiusM},
-           {o2, J_2, kLinkRadiusM}}};
+double PadOffsetM(const GripperModel& gripper, double gripper_mm) {
+  return std::clamp(gripper.HalfOpeningM(gripper_mm), 0.0, gripper.open_half_width_m) +
+         0.5 * gripper.finger_thickness_m;
 }
 
-void OccupancyRows(const Kinematics& k, double t_s, const ArmOccupancy& occupancy, double* g,
-                   const Mat5x* Q, const Eigen::Matrix<double, 1, kNumVariables>* dt_dx,
+std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k, double pad_x_m) {
+  // In E (z_E the approach axis, x_E across the fingers): the pads' centres
+  // at x = +/-pad_x (25.5 mm fully open), spanning z_E from +5 to -35 mm,
+  // 16 mm wide along y_E, 5 mm thick: two spheres of 12 mm each, at -5 and
+  // -25 mm. The palm, 60 x 24 x 10 mm at z_E = -37 mm: two spheres of
+  // 16 mm at x = +/-15 mm. The links' spheres 20 mm (their boxes' half
+  // thickness, rounded up).
+  const double kPadX = pad_x_m;
+  constexpr double kPadRadius = 0.012, kPalmRadius = 0.016, kLinkRadius = 0.02;
+  const Eigen::Matrix3d& R = k.frames.X_BF[kNumArmJoints].linear();
+  const Eigen::Matrix<double, 3, 5> J_v = k.J.topRows<3>(), J_w = k.J.bottomRows<3>();
+  const auto in_E = [&](const Eigen::Vector3d& o, double radius) {
+    const Eigen::Vector3d r = R * o;
+    Eigen::Matrix<double, 3, 5> J;
+    for (int i = 0; i < 5; ++i) J.col(i) = J_v.col(i) + J_w.col(i).cross(r);
+    return ClearancePoint{k.p_E + r, J, radius};
+  };
+  const Eigen::Matrix<double, 3, 5> J_4 = k.PointJacobian(4), J_2 = k.PointJacobian(2);
+  const Eigen::Vector3d o2 = k.frames.X_BF[2].translation();
+  return {in_E({kPadX, 0, -0.005}, kPadRadius),
+          in_E({kPadX, 0, -0.025}, kPadRadius),
+          in_E({-kPadX, 0, -0.005}, kPadRadius),
+          in_E({-kPadX, 0, -0.025}, kPadRadius),
+          in_E({0.015, 0, -0.037}, kPalmRadius),
+          in_E({-0.015, 0, -0.037}, kPalmRadius),
+          {k.o4, J_4, kLinkRadius},
+          {0.5 * (k.o4 + o2), 0.5 * (J_4 + J_2), kLinkRadius},
+          {o2, J_2, kLinkRadius}};
+}
+
+void OccupancyRows(const Kinematics& k, double pad_x_m, double t_s, const ArmOccupancy& occupancy,
+                   double* g, const Mat5x* Q, const Eigen::Matrix<double, 1, kNumVariables>* dt_dx,
                    Eigen::Matrix<double, kClearancePoints, kNumVariables>* rows) {
-  const std::array<ClearancePoint, kClearancePoints> points = ClearancePoints(k);
+  const std::array<ClearancePoint, kClearancePoints> points = ClearancePoints(k, pad_x_m);
   for (int i = 0; i < kClearancePoints; ++i) {
     const ClearancePoint& c = points[std::size_t(i)];
     Eigen::Vector3d d_dp;
@@ -246,29 +266,65 @@ void OccupancyRows(const Kinematics& k, double t_s, const ArmOccupancy& occupanc
   }
 }
 
-bool OccupancyHolds(const Kinematics& k, double t_s, const ArmOccupancy& occupancy,
-                    const TrajectorySettings& settings) {
+bool OccupancyHolds(const Kinematics& k, double pad_x_m, double t_s, const ArmOccupancy& occupancy,
+                    double bound_m) {
   double g[kClearancePoints];
-  OccupancyRows(k, t_s, occupancy, g);
-  return *std::min_element(g, g + kClearancePoints) >= 0.5 * settings.other_arm_clearance_m;
+  OccupancyRows(k, pad_x_m, t_s, occupancy, g);
+  return *std::min_element(g, g + kClearancePoints) >= bound_m;
 }
 
-double FirstOccupancyContact(const LynxModel& model, const ArmOccupancy* occupancy,
-                             double t_begin_s, double t_end_s,
+double ClearanceBound(const LynxModel& model, double pad_x_m, const JointVector& q0, double t0_s,
+                      const ArmOccupancy& occupancy, const TrajectorySettings& settings) {
+  double g[kClearancePoints];
+  OccupancyRows(Kinematics(model, q0), pad_x_m, t0_s, occupancy, g);
+  return std::min(settings.other_arm_clearance_m,
+                  *std::min_element(g, g + kClearancePoints) - 0.002);
+}
+
+double FirstOccupancyContact(const LynxModel& model, double gripper_mm,
+                             const ArmOccupancy* occupancy, double t_begin_s, double t_end_s,
                              const std::function<void(double, JointVector*)>& sample) {
-  if (occupancy == nullptr || occupancy->empty()) return std::numeric_limits<double>::infinity();
+  if (occupancy == nullptr) return std::numeric_limits<double>::infinity();
+  return FirstArmContactS(
+      model, *occupancy, t_begin_s, t_end_s,
+      [&sample](double t) {
+        JointVector q;
+        sample(t, &q);
+        return q;
+      },
+      0.0, gripper_mm);
+}
+
+}  // namespace lynxstack::ocp::internal
+
+namespace lynxstack::ocp {
+
+double ArmClearanceM(const LynxModel& model, const ArmOccupancy& occupancy, const JointVector& q,
+                     double t_s, double gripper_mm) {
+  double least = std::numeric_limits<double>::infinity();
+  const double pad_x = internal::PadOffsetM(model.gripper, gripper_mm);
+  for (const internal::ClearancePoint& c :
+       internal::ClearancePoints(internal::Kinematics(model, q), pad_x)) {
+    for (int j = 0; j < occupancy.capsule_count(); ++j)
+      least = std::min(least, CapsuleDistance(occupancy.At(j, t_s), {}, c.p) - c.radius_m);
+  }
+  return least;
+}
+
+double FirstArmContactS(const LynxModel& model, const ArmOccupancy& occupancy, double t_begin_s,
+                        double t_end_s, const std::function<JointVector(double)>& q_at,
+                        double margin_m, double gripper_mm) {
+  if (occupancy.empty()) return std::numeric_limits<double>::infinity();
+  // A start nearer than the margin: the bar is 2 mm nearer than it (as the
+  // planners' rows, ClearanceBound).
+  const double bar = std::min(
+      margin_m, ArmClearanceM(model, occupancy, q_at(t_begin_s), t_begin_s, gripper_mm) - 0.002);
   const int n = int(std::ceil((t_end_s - t_begin_s) / 0.005));
   for (int k = 0; k <= n; ++k) {
     const double t = std::min(t_end_s, t_begin_s + 0.005 * k);
-    JointVector q;
-    sample(t, &q);
-    for (const ClearancePoint& c : ClearancePoints(Kinematics(model, q))) {
-      for (int j = 0; j < occupancy->capsule_count(); ++j) {
-        if (CapsuleDistance(occupancy->At(j, t), Capsule{}, c.p) < c.radius_m) return t;
-      }
-    }
+    if (ArmClearanceM(model, occupancy, q_at(t), t, gripper_mm) < bar) return t;
   }
   return std::numeric_limits<double>::infinity();
 }
 
-}  // namespace lynxstack::ocp::internal
+}  // namespace lynxstack::ocp

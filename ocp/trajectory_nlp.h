@@ -151,36 +151,48 @@ void StateVariableBounds(const LynxModel& model, double t_min, double t_max, Eig
                          Eigen::VectorXd* upper);
 
 // The own arm's points kept clear of another arm's forecast occupancy
-// (arm_occupancy.h): the gripper centre, the hand's middle, the wrist
-// centre, the forearm's middle and the elbow, each with its radius (the
-// open fingers' half span at the hand, the links' half thickness). Points
-// fixed on a link move with the interpolation of its ends' Jacobians.
-inline constexpr int kClearancePoints = 5;
+// (arm_occupancy.h), each with a radius: each finger's pad (fully open) as
+// two points along it, the palm's two ends, the wrist centre, the
+// forearm's middle and the elbow (the simulator's boxes,
+// sim/lynx_multibody.cc, each point's sphere covering its part of them).
+// Points fixed in the gripper frame E move with J_v - [R_BE o]x J_w, points
+// on a link with the interpolation of its ends' Jacobians.
+inline constexpr int kClearancePoints = 9;
 struct ClearancePoint {
   Eigen::Vector3d p;
   Eigen::Matrix<double, 3, 5> dp_dq;
   double radius_m;
 };
-std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k);
+// pad_x_m: the pads' centres from the gripper axis (PadOffsetM).
+std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k, double pad_x_m);
+double PadOffsetM(const GripperModel& gripper, double gripper_mm);
 
 // The clearance rows of one sample at time t: SoftClearance(p_i, t) minus
 // point i's radius (bounds [settings' other_arm_clearance_m, inf]) into
 // g[0 .. kClearancePoints), and, if rows is not null, their derivatives
 // with respect to x, from dq/dx = Q and dt/dx = dt_dx.
-void OccupancyRows(const Kinematics& k, double t_s, const ArmOccupancy& occupancy, double* g,
-                   const Mat5x* Q = nullptr, const Eigen::Matrix<double, 1, kNumVariables>* dt_dx =
-                                                 nullptr,
+void OccupancyRows(const Kinematics& k, double pad_x_m, double t_s, const ArmOccupancy& occupancy,
+                   double* g, const Mat5x* Q = nullptr,
+                   const Eigen::Matrix<double, 1, kNumVariables>* dt_dx = nullptr,
                    Eigen::Matrix<double, kClearancePoints, kNumVariables>* rows = nullptr);
-// The check pass's test: every point keeps at least half the clearance.
-bool OccupancyHolds(const Kinematics& k, double t_s, const ArmOccupancy& occupancy,
-                    const TrajectorySettings& settings);
+// The check pass's test: every point keeps at least the bound.
+bool OccupancyHolds(const Kinematics& k, double pad_x_m, double t_s, const ArmOccupancy& occupancy,
+                    double bound_m);
+
+// The clearance bound of a plan's rows from a start (q0 at t0): the
+// settings' other_arm_clearance_m, or 2 mm less than the start's own soft
+// clearance when it starts nearer (the plan cannot begin farther away than
+// it is: as SampledLimits::Including, for the start in the margin); and
+// half of that in the check pass.
+double ClearanceBound(const LynxModel& model, double pad_x_m, const JointVector& q0, double t0_s,
+                      const ArmOccupancy& occupancy, const TrajectorySettings& settings);
 
 // The first time in [t_begin, t_end], on a 5 ms grid, at which the
 // trajectory (sample(t, &q)) brings a ClearancePoint within its radius of
 // the occupancy's capsules (the exact least distance, not the soft one);
 // +infinity if none does.
-double FirstOccupancyContact(const LynxModel& model, const ArmOccupancy* occupancy,
-                             double t_begin_s, double t_end_s,
+double FirstOccupancyContact(const LynxModel& model, double gripper_mm,
+                             const ArmOccupancy* occupancy, double t_begin_s, double t_end_s,
                              const std::function<void(double, JointVector*)>& sample);
 
 // Adds the effort term of the objective for one segment: weight * the

@@ -39,7 +39,9 @@ bool ArmForecastOptions::IsValid(std::string* why) const {
       .Greater("period_window_s", period_window_s, 0.0)
       .AtLeast("history_s", history_s, max_period_s + period_window_s)
       .AtLeast("link_radius_m", link_radius_m, 0.0)
-      .AtLeast("hand_radius_m", hand_radius_m, 0.0)
+      .AtLeast("wrist_radius_m", wrist_radius_m, 0.0)
+      .AtLeast("palm_radius_m", palm_radius_m, 0.0)
+      .AtLeast("pad_radius_m", pad_radius_m, 0.0)
       .AtLeast("max_spread_m", max_spread_m, 0.0);
   return check.ok();
 }
@@ -78,16 +80,26 @@ std::array<Eigen::Vector3d, 3> ArmForecast::ScoredPoints(const JointVector& q) c
           X_B_other_ * f.X_BF[kNumArmJoints].translation()};
 }
 
-std::array<ocp::Capsule, 3> ArmForecast::Links(const JointVector& q) const {
+std::array<ocp::Capsule, ArmForecast::kLinkCapsules> ArmForecast::Links(const JointVector& q,
+                                                                        double g_mm) const {
   const LynxFramePoses f = ForwardKinematicsAllFrames(model_, q);
+  const Eigen::Isometry3d X_BE = X_B_other_ * f.X_BF[kNumArmJoints];
   const Eigen::Vector3d o1 = X_B_other_ * f.X_BF[1].translation(),
                         o2 = X_B_other_ * f.X_BF[2].translation(),
-                        o4 = X_B_other_ * f.X_BF[4].translation(),
-                        pE = X_B_other_ * f.X_BF[kNumArmJoints].translation();
-  // The hand to 5 mm past the gripper centre: the finger tips.
-  const Eigen::Vector3d tips = pE + 0.005 * (pE - o4).normalized();
-  return {ocp::Capsule{o1, o2, options_.link_radius_m}, ocp::Capsule{o2, o4, options_.link_radius_m},
-          ocp::Capsule{o4, tips, options_.hand_radius_m}};
+                        o4 = X_B_other_ * f.X_BF[4].translation();
+  // In E: the palm at z_E = -37 mm, 60 mm across x_E; the pads at
+  // x_E = +/-(half opening + 2.5 mm), from z_E = -35 to +5 mm.
+  const auto E = [&X_BE](double x, double z) { return X_BE * Eigen::Vector3d(x, 0.0, z); };
+  const double pad_x =
+      std::clamp(model_.gripper.HalfOpeningM(g_mm), 0.0, model_.gripper.open_half_width_m) +
+      0.5 * model_.gripper.finger_thickness_m;
+  const double r_link = options_.link_radius_m;
+  return {ocp::Capsule{o1, o2, r_link},
+          ocp::Capsule{o2, o4, r_link},
+          ocp::Capsule{o4, E(0.0, -0.037), options_.wrist_radius_m},
+          ocp::Capsule{E(-0.03, -0.037), E(0.03, -0.037), options_.palm_radius_m},
+          ocp::Capsule{E(pad_x, -0.035), E(pad_x, 0.005), options_.pad_radius_m},
+          ocp::Capsule{E(-pad_x, -0.035), E(-pad_x, 0.005), options_.pad_radius_m}};
 }
 
 JointVector ArmForecast::History(double t_s) const {
@@ -152,7 +164,7 @@ void ArmForecast::Update(double t_s, const ArmState& other,
                          const std::vector<Eigen::Vector3d>& goals_B) {
   if (!std::isfinite(t_s) || !other.q.allFinite() || !other.qd.allFinite()) return;
   if (!history_.empty() && t_s <= history_.back().t_s) return;
-  history_.push_back({t_s, other.q, other.qd});
+  history_.push_back({t_s, other.q, other.qd, other.gripper_mm});
   while (history_.size() > 2 && history_.front().t_s < t_s - options_.history_s)
     history_.pop_front();
   Score();
@@ -166,8 +178,7 @@ void ArmForecast::Update(double t_s, const ArmState& other,
     for (int h = 0; h < kNumArmHypotheses; ++h) {
       for (int k = 0; k < int(kScoredHorizonsS.size()); ++k) {
         const double tau = kScoredHorizonsS[std::size_t(k)];
-        pending_.push_back(
-            {t_s + tau, h, k, ScoredPoints(Predict(ArmHypothesis(h), tau))});
+        pending_.push_back({t_s + tau, h, k, ScoredPoints(Predict(ArmHypothesis(h), tau))});
       }
     }
   }
@@ -184,7 +195,8 @@ void ArmForecast::Score() {
       continue;
     }
     double e = 0.0;
-    for (int j = 0; j < 3; ++j) e = std::max(e, (it->points_B[std::size_t(j)] - actual[std::size_t(j)]).norm());
+    for (int j = 0; j < 3; ++j)
+      e = std::max(e, (it->points_B[std::size_t(j)] - actual[std::size_t(j)]).norm());
     errors_[std::size_t(it->hypothesis)][std::size_t(it->horizon)].push_back({now.t_s, e});
     it = pending_.erase(it);
   }
@@ -221,8 +233,7 @@ void ArmForecast::Reweigh() {
   std::array<double, kNumArmHypotheses> score;
   double best = std::numeric_limits<double>::infinity();
   for (int h = 0; h < kNumArmHypotheses; ++h) {
-    score[std::size_t(h)] =
-        0.5 * (Error(ArmHypothesis(h), 0.5) + Error(ArmHypothesis(h), 1.0));
+    score[std::size_t(h)] = 0.5 * (Error(ArmHypothesis(h), 0.5) + Error(ArmHypothesis(h), 1.0));
     best = std::min(best, score[std::size_t(h)]);
   }
   // A hypothesis that cannot predict (no period, no goal) weighs nothing.
@@ -285,6 +296,8 @@ void ArmForecast::ChooseGoal(const std::vector<Eigen::Vector3d>& goals_B) {
   has_goal_ = false;
   const Sample& now = history_.back();
   const double speed = now.qd.norm();
+  // An arm at rest heads for nothing it shows: the still hypothesis's.
+  if (speed < options_.goal_min_moving_rad_per_s) return;
   double best = -std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d X_other_B = X_B_other_.inverse();
   for (const Eigen::Vector3d& g_B : goals_B) {
@@ -293,9 +306,8 @@ void ArmForecast::ChooseGoal(const std::vector<Eigen::Vector3d>& goals_B) {
     const Eigen::Vector3d p = X_other_B * g_B + options_.goal_hover_m * Eigen::Vector3d::UnitZ();
     if (!GripperDownOver(model_, p, now.q, &q)) continue;
     const JointVector d = q - now.q;
-    // Moving: the goal its velocity points at most; still: the nearest.
-    const double score = speed > 0.1 && d.norm() > 1e-6 ? now.qd.dot(d) / (speed * d.norm())
-                                                        : -d.norm();
+    // The goal its velocity points at most.
+    const double score = d.norm() > 1e-6 ? now.qd.dot(d) / (speed * d.norm()) : 1.0;
     if (score > best) {
       best = score;
       q_goal_ = q;
@@ -318,7 +330,7 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
     const double tau = k * options_.step_s;
     for (const ArmHypothesis h : kept) {
       const double spread = std::min(options_.max_spread_m, Error(h, tau));
-      for (ocp::Capsule c : Links(Predict(h, tau))) {
+      for (ocp::Capsule c : Links(Predict(h, tau), history_.back().gripper_mm)) {
         c.radius_m += spread;
         out[std::size_t(k)].push_back(c);
       }

@@ -6,7 +6,8 @@
 namespace lynxstack::control {
 namespace {
 
-double LargestError(const std::array<Eigen::Vector3d, 3>& a, const std::array<Eigen::Vector3d, 3>& b) {
+double LargestError(const std::array<Eigen::Vector3d, 3>& a,
+                    const std::array<Eigen::Vector3d, 3>& b) {
   double e = 0.0;
   for (std::size_t j = 0; j < 3; ++j) e = std::max(e, (a[j] - b[j]).norm());
   return e;
@@ -34,8 +35,8 @@ std::vector<HorizonErrors> EvaluateForecast(const LynxModel& model, Team own,
       if (j >= ticks.size()) continue;
       const auto actual = forecast.ScoredPoints(ticks[j].other.q);
       const double tau = ticks[j].t_s - tick.t_s;
-      h.forecast_m.push_back(
-          LargestError(forecast.ScoredPoints(forecast.Predict(forecast.most_likely(), tau)), actual));
+      h.forecast_m.push_back(LargestError(
+          forecast.ScoredPoints(forecast.Predict(forecast.most_likely(), tau)), actual));
       h.still_m.push_back(LargestError(forecast.ScoredPoints(tick.other.q), actual));
       h.constant_velocity_m.push_back(LargestError(
           forecast.ScoredPoints((tick.other.q + tau * tick.other.qd).cwiseMax(lo).cwiseMin(hi)),

@@ -10,7 +10,8 @@ namespace lynxstack::control {
 OpponentView::OpponentView(const LynxModel& model, Team own_team, const OpponentOptions& options)
     : model_(model),
       options_(options),
-      opponent_(own_team == Team::kRed ? Team::kBlue : Team::kRed) {
+      opponent_(own_team == Team::kRed ? Team::kBlue : Team::kRed),
+      forecast_(model, own_team, options.forecast_options) {
   X_W_own_base_ = X_WBase(own_team);
   X_B_opponent_base_ = X_W_own_base_.inverse() * X_WBase(opponent_);
 }
@@ -42,6 +43,13 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
     }
   }
   gripper_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q).translation();
+  {
+    const Eigen::Vector3d g_W = X_W_own_base_ * gripper_B_;
+    if (g_W.head<2>().norm() < course::kTurntableRadiusM + 0.02 &&
+        g_W.z() < course::kTurntableTopZM + course::kBlockEdgeM + 0.012) {
+      last_reached_down_s_ = o.t_s;
+    }
+  }
   gripper_ahead_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q_ahead).translation();
   // Turntable blocks in its gripper or its goal are its.
   const Eigen::Isometry3d X_W_opponent_base = X_WBase(opponent_);
@@ -58,6 +66,29 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
         (p_W - X_W_opponent_base * EndEffectorPose(model_, q).translation()).norm() < 0.015 &&
         p_W.z() > course::kTurntableTopZM + course::kBlockEdgeM;
     if (in_goal || in_gripper) taken_.push_back(b.name);
+  }
+  if (options_.forecast) UpdateForecast(o, memory);
+}
+
+void OpponentView::UpdateForecast(const Observation& o, const BlockMemory& memory) {
+  std::vector<Eigen::Vector3d> goals_B;
+  for (const RememberedBlock& b : memory.blocks()) goals_B.push_back(b.X_BC.translation());
+  goals_B.push_back(EndEffectorPose(model_, o.own.q).translation());
+  forecast_.Update(o.t_s, o.opponent, goals_B);
+  if (!forecast_.has_state()) return;
+  if (occupancy_made_ && o.t_s - occupancy_.t0_s() < options_.occupancy_interval_s - 1e-9) return;
+  occupancy_made_ = true;
+  has_occupancy_ = false;
+  occupancy_ = forecast_.Occupancy();
+  const Eigen::Vector3d centre_B =
+      X_W_own_base_.inverse() * Eigen::Vector3d(0.0, 0.0, course::kTurntableTopZM + 0.1);
+  for (int k = 0; k < occupancy_.step_count() && !has_occupancy_; ++k) {
+    for (const ocp::Capsule& c : occupancy_.step(k)) {
+      if (ocp::CapsuleDistance(c, {}, centre_B) < options_.occupancy_reach_m) {
+        has_occupancy_ = true;
+        break;
+      }
+    }
   }
 }
 

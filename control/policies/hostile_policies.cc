@@ -75,11 +75,21 @@ Eigen::Vector3d RammerPolicy::Target_W(const Observation& o) {
   return their_W;
 }
 
-Eigen::Vector3d ParkerPolicy::Target_W(const Observation&) {
+Eigen::Vector3d AboveBlocksPolicy::Target_W(const Observation& o) {
+  // The integral of the measured height's error, 5 % of it a tick (a time
+  // constant of 0.4 s), within 3 cm.
+  const double z = (X_WBase(team()) * EndEffectorPose(model(), o.own.q).translation()).z();
+  z_correction_m_ = std::clamp(z_correction_m_ + 0.05 * (kAboveBlocksZM - z), -0.03, 0.03);
+  Eigen::Vector3d p = Spot_W(o);
+  p.z() += z_correction_m_;
+  return p;
+}
+
+Eigen::Vector3d ParkerPolicy::Spot_W(const Observation&) {
   return Eigen::Vector3d(0.0, 0.0, kAboveBlocksZM);  // the table's axis
 }
 
-Eigen::Vector3d SwingerPolicy::Target_W(const Observation& o) {
+Eigen::Vector3d SwingerPolicy::Spot_W(const Observation& o) {
   // The sweeper's chord, out to the blocks' outer edge, as a sine.
   const Eigen::Vector3d across = Eigen::Vector3d(1, -1, 0).normalized();
   const double s = std::sin(2.0 * M_PI * o.t_s / kSwingPeriodS);
@@ -88,7 +98,7 @@ Eigen::Vector3d SwingerPolicy::Target_W(const Observation& o) {
   return p;
 }
 
-Eigen::Vector3d HovererPolicy::Target_W(const Observation& o) {
+Eigen::Vector3d HovererPolicy::Spot_W(const Observation& o) {
   // Spot k: a fixed sequence of points within 80 mm of the axis (a
   // golden-angle spiral, so that consecutive spots are far apart).
   const int k = int(std::floor(o.t_s / kHoverDwellS));

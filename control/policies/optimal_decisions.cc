@@ -207,6 +207,7 @@ OptimalPolicy::Job OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     io.squeeze_mm = options_.squeeze_mm;
     io.open_mm = options_.intercept_open_mm;
     io.opponent_race_m = options_.race.opponent_race_m;
+    if (race_.On(ctx)) io.race_refused_within_m = options_.race.opponent_race_m;
     return {std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io),
             Task::kIntercept};
   }

@@ -32,7 +32,7 @@ PickOptions GoalPickOptions(const OptimalPolicyOptions& options) {
 }  // namespace
 
 OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
-    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true, options.tracker),
+    : SkillPolicy(team, ServoOptions{}, /*use_tracker=*/true, options.tracker, options.opponent),
       options_(options),
       planner_(std::make_unique<ocp::InterceptionPlanner>(model(), PlannerOptions(options))),
       tower_(model(), team, place_options_, options.tower),
@@ -194,7 +194,8 @@ void OptimalPolicy::InterceptEnded(const Skill& skill, SkillStatus status, Skill
     return;
   }
   const double t = ctx.obs.t_s;
-  // A race refused is no failure of the block: soon again. A block whose
+  // A race refused, or the other arm in the way (its forecast leaving no
+  // clear plan now), is no failure of the block: soon again. A block whose
   // plans keep failing is tried ever less often, 3, 6, then 12 s after (a
   // block an opponent knocks about can fail most of its plans, each a
   // cold solve).
@@ -202,9 +203,10 @@ void OptimalPolicy::InterceptEnded(const Skill& skill, SkillStatus status, Skill
   int& in_a_row = plan_failures_in_a_row_[skill.target()];
   in_a_row = plan_failed ? in_a_row + 1 : 0;
   const double wait_s = kRetryAfterS * double(1 << std::min(2, std::max(0, in_a_row - 1)));
-  retries_.Failed(skill.target(), skill.failure() == SkillFailure::kRaceRefused
-                                      ? t - kRetryAfterS + options_.race_retry_s
-                                      : t + wait_s - kRetryAfterS);
+  const bool soon_again = skill.failure() == SkillFailure::kRaceRefused ||
+                          skill.failure() == SkillFailure::kOtherArmInTheWay;
+  retries_.Failed(skill.target(), soon_again ? t - kRetryAfterS + options_.race_retry_s
+                                             : t + wait_s - kRetryAfterS);
   ctx.arm.set_gripper_mm(30.0);
   retreat_ = skill.failure() == SkillFailure::kBackedOff;
 }

@@ -10,6 +10,8 @@ const char* ToString(PolicyKind kind) {
       return "seed";
     case PolicyKind::kOptimal:
       return "optimal";
+    case PolicyKind::kOptimalForecast:
+      return "optimal-forecast";
     case PolicyKind::kSweeper:
       return "sweeper";
     case PolicyKind::kRammer:
@@ -30,8 +32,8 @@ const char* ToString(PolicyKind kind) {
 
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
   for (PolicyKind k : {PolicyKind::kNone, PolicyKind::kSeed, PolicyKind::kOptimal,
-                       PolicyKind::kSweeper, PolicyKind::kRammer, PolicyKind::kParker,
-                       PolicyKind::kSwinger, PolicyKind::kHoverer}) {
+                       PolicyKind::kOptimalForecast, PolicyKind::kSweeper, PolicyKind::kRammer,
+                       PolicyKind::kParker, PolicyKind::kSwinger, PolicyKind::kHoverer}) {
     if (text == ToString(k)) {
       *kind = k;
       return true;

@@ -8,12 +8,12 @@
 namespace lynxstack::control {
 
 SkillPolicy::SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker,
-                         const estimators::TrackerOptions& tracker)
+                         const estimators::TrackerOptions& tracker, const OpponentOptions& opponent)
     : team_(team),
       model_(LynxModel::Al5d()),
       arm_(model_, servo),
       memory_(team),
-      opponent_(model_, team),
+      opponent_(model_, team, opponent),
       use_tracker_(use_tracker),
       tracker_(tracker) {}
 

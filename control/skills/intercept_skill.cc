@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "lynxstack/control/belief/turntable_prediction.h"
@@ -62,6 +63,39 @@ bool InterceptSkill::LiftReachable(const LynxModel& model,
   return false;
 }
 
+double InterceptSkill::FirstContactS(const SkillContext& ctx, const ocp::InterceptionPlan& plan,
+                                     double t_s, double t_until_s) const {
+  const ocp::ArmOccupancy* occupancy = ctx.opponent.occupancy();
+  if (occupancy == nullptr) return std::numeric_limits<double>::infinity();
+  const LynxModel& model = ctx.arm.model();
+  const double t_plan = ocp::FirstArmContactS(
+      model, *occupancy, std::max(t_s, plan.t0_s), std::min(plan.t_end_s(), t_until_s),
+      [&plan](double t) {
+        JointVector q, qd;
+        plan.Sample(t, &q, &qd);
+        return q;
+      },
+      0.0, options_.open_mm);
+  if (std::isfinite(t_plan) || t_until_s <= plan.t_end_s()) return t_plan;
+  // The lift, straight up (joints linear to its end: within millimetres of
+  // the straight line over 5 cm).
+  JointVector q_end, qd_end;
+  plan.Sample(plan.t_end_s(), &q_end, &qd_end);
+  IkOptions ik;
+  ik.q_reference = q_end;
+  const IkResult up = SolveIk(model, LiftTarget(model, q_end, 0.0), ik);
+  if (!up.exact()) return std::numeric_limits<double>::infinity();
+  const JointVector q_up = up.solutions.front();
+  const double t0 = plan.t_end_s(), T = options_.lift_duration_s;
+  // The fingers squeezed on the block: the pads no wider than it.
+  return ocp::FirstArmContactS(
+      model, *occupancy, t0, std::min(t0 + T, t_until_s),
+      [&](double t) -> JointVector {
+        return q_end + (q_up - q_end) * std::clamp((t - t0) / T, 0.0, 1.0);
+      },
+      0.0, options_.open_mm);
+}
+
 bool InterceptSkill::PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const {
   const estimators::TurntableEstimate& e = ctx.tracker.estimate();
   const estimators::BlockTrack* track = e.Find(block_);
@@ -93,12 +127,14 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std
   // A plan must end where the lift reaches (at the far side of the table
   // the wrist can end co-moving at a joint limit with no lift from there:
   // the fingers would let the block go on the table).
-  ocp::InterceptionResult r = warm ? planner_.Replan(q0, qd0, t, motion, others)
-                                   : planner_.Plan(q0, qd0, t, motion, others, face_mask_);
+  const ocp::ArmOccupancy* other_arm = ctx.opponent.occupancy();
+  ocp::InterceptionResult r =
+      warm ? planner_.Replan(q0, qd0, t, motion, others, other_arm)
+           : planner_.Plan(q0, qd0, t, motion, others, face_mask_, other_arm);
   bool no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   // The preferred faces (the white face's) may all be blocked: any face then.
   if (!warm && (!r.ok() || no_lift) && face_mask_ != ocp::kAllFaces) {
-    r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces);
+    r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces, other_arm);
     no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   }
   RecordSolve(
@@ -107,13 +143,19 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std
       r.ok());
   last_plan_s_ = t;
   if (!r.ok()) {
-    *kind = SkillFailure::kNoPlan;
+    *kind = r.status == ocp::PlanStatus::kBlockedByOtherArm ? SkillFailure::kOtherArmInTheWay
+                                                            : SkillFailure::kNoPlan;
     *why = std::string("interception plan: ") + ocp::ToString(r.status) + " (" + r.message + ")";
     return false;
   }
   if (no_lift) {
     *kind = SkillFailure::kNoPlan;
     *why = "interception plan: no lift from where it ends";
+    return false;
+  }
+  if (std::isfinite(FirstContactS(ctx, r.plan, t))) {
+    *kind = SkillFailure::kOtherArmInTheWay;
+    *why = "interception plan: the lift would meet the other arm's forecast";
     return false;
   }
   plan_ = r.plan;
@@ -146,25 +188,28 @@ SkillStatus InterceptSkill::StepPlan(SkillContext& ctx) {
       return SkillStatus::kRunning;
     }
   }
-  // An approach the opponent's arm is already at would be abandoned at
-  // its first tick: not worth a cold plan (against an arm that keeps
-  // coming, most such plans fail, each a cold solve).
-  {
+  const bool forecasting = ctx.opponent.forecasting();
+  // Without the forecast: an approach the opponent's arm is already at
+  // would be abandoned at its first tick, not worth a cold plan (against
+  // an arm that keeps coming, most such plans fail, each a cold solve).
+  if (!forecasting) {
     const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
     if (ctx.opponent.DistanceTo(p_E) < options_.opponent_abort_m) {
       return Fail(SkillFailure::kBackedOff, "the opponent's arm is at the gripper");
     }
   }
   if (!Solve(ctx, /*warm=*/false, &kind, &why)) return Fail(kind, why);
-  if (ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
-      options_.opponent_clearance_m) {
+  if (!forecasting && ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
+                          options_.opponent_clearance_m) {
     return Fail(SkillFailure::kOpponentAhead, "the opponent's hand is coming down at the grasp");
   }
-  if (ctx.opponent.active() &&
-      (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() < options_.opponent_race_m) {
+  const double race_m = forecasting ? options_.race_refused_within_m : options_.opponent_race_m;
+  if (race_m > 0.0 && ctx.opponent.active() &&
+      (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() < race_m) {
     return Fail(SkillFailure::kRaceRefused,
                 "the opponent's gripper is at the grasp (a race not to run)");
   }
+  last_forecast_check_s_ = t;
   ++ctx.stats.interceptions_attempted;
   phase_ = Phase::kApproach;
   return SkillStatus::kRunning;
@@ -184,9 +229,25 @@ SkillStatus InterceptSkill::StepApproach(SkillContext& ctx) {
     ++ctx.stats.collisions;
     return Fail(SkillFailure::kBackedOff, "collided with the opponent on the approach");
   }
-  if (std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
-      options_.opponent_abort_m) {
+  if (!ctx.opponent.forecasting() &&
+      std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
+          options_.opponent_abort_m) {
     return Fail(SkillFailure::kBackedOff, "the opponent's arm came close");
+  }
+  // The rest of the plan against the fresh forecast: re-planned around the
+  // other arm if it would meet it, abandoned if that cannot keep clear.
+  if (ctx.opponent.forecasting() &&
+      t - last_forecast_check_s_ >= options_.forecast_check_s - 1e-9) {
+    last_forecast_check_s_ = t;
+    if (std::isfinite(FirstContactS(ctx, plan_, t, t + options_.forecast_check_ahead_s))) {
+      SkillFailure kind = SkillFailure::kNone;
+      std::string why;
+      ++replans_;
+      if (t >= plan_.t_approach_s() || !Solve(ctx, /*warm=*/true, &kind, &why)) {
+        return Fail(SkillFailure::kBackedOff,
+                    "the re-planned approach cannot keep clear of the other arm's forecast");
+      }
+    }
   }
   const double deviation = (predicted - planned_grasp_B_).norm();
   const bool may_replan = t < plan_.t_approach_s() - options_.replan_cutoff_s &&

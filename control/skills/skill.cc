@@ -34,6 +34,8 @@ const char* ToString(SkillFailure failure) {
       return "race_refused";
     case SkillFailure::kBackedOff:
       return "backed_off";
+    case SkillFailure::kOtherArmInTheWay:
+      return "other_arm_in_the_way";
     case SkillFailure::kNotHeld:
       return "not_held";
     case SkillFailure::kMisplaced:

@@ -11,8 +11,9 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
     """One simulated match, as `lynxstack match ... --json`: the same dict for
     the same arguments (the same seed, the same match, bit for bit).
 
-    red, blue: the teams' policies: "optimal", "seed", "none", "sweeper",
-        "rammer", "script:PATH" (a team's Python script, docs/TEAM_SCRIPTS.md)
+    red, blue: the teams' policies: "optimal", "optimal-forecast", "seed",
+        "none", "sweeper", "rammer", "parker", "swinger", "hoverer",
+        "script:PATH" (a team's Python script, docs/TEAM_SCRIPTS.md)
         or "external"; blue defaults to "seed" (or to the fault's policy
         for fault="sweeper" / "rammer", which take blue's place).
     seed: the world's seed (blocks and sensing).

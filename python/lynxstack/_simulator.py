@@ -15,7 +15,8 @@ class Simulator:
         print(sim.score()["red"]["score"]); sim.replay("mine.jsonl")
 
     red, blue: "commanded" (the commands you pass to step()) or a built-in
-    policy ("optimal", "seed", "none", "sweeper", "rammer", "script:PATH"),
+    policy ("optimal", "optimal-forecast", "seed", "none", "sweeper", "rammer",
+    "parker", "swinger", "hoverer", "script:PATH"),
     which then drives that arm. seed, duration (s), sensing ("camera" or
     "exact") and fault (none, dropouts, latency, noise, rate-step, knock) as
     for match(). Deterministic: the same settings and commands give the same

@@ -373,7 +373,10 @@ TEST(Cli, MatchBadScriptFlagsAreNamed) {
       {"match --red script:/nonexistent/final.py", "match: --red: script: cannot read"},
       {"match --blue script:", "match: --blue: script: names no file"},
       {"match --red script:/tmp", "cannot read '/tmp'"},
-      {"match --red bogus", "'bogus' is not optimal, seed, none, sweeper, rammer, parker, swinger, hoverer or script:PATH"},
+      {"match --red bogus",
+       "'bogus' is not optimal, optimal-forecast, seed, none, sweeper, rammer, parker, swinger, "
+       "hoverer or "
+       "script:PATH"},
       {"match --red script:/etc/hostname --python /nonexistent/python3",
        "--python: no executable '/nonexistent/python3'"},
       {"match --clock fast", "--clock"},

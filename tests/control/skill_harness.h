@@ -34,8 +34,8 @@ using NextSkill = std::function<std::unique_ptr<Skill>(SkillContext&, int k,
 class HarnessPolicy final : public SkillPolicy {
  public:
   // Runs `count` skills.
-  HarnessPolicy(NextSkill next, int count, bool use_tracker)
-      : SkillPolicy(Team::kRed, ServoOptions{}, use_tracker),
+  HarnessPolicy(NextSkill next, int count, bool use_tracker, const OpponentOptions& opponent = {})
+      : SkillPolicy(Team::kRed, ServoOptions{}, use_tracker, {}, opponent),
         next_(std::move(next)),
         count_(count) {}
   PolicyKind kind() const override { return PolicyKind::kOptimal; }

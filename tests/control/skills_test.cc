@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "lynxstack/control/belief/tower.h"
+#include "lynxstack/control/policies/hostile_policies.h"
 #include "lynxstack/control/policies/parking.h"
 #include "lynxstack/control/skills/place_skill.h"
 #include "lynxstack/control/skills/placement.h"
@@ -261,6 +262,65 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
     } else {
       EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded) << policy.failures()[0];
       EXPECT_EQ(policy.statistics().interceptions_attempted, 1);
+      EXPECT_TRUE(HeldAbove(world, "cube_dynamic1", 0.085));
+    }
+  }
+}
+
+// The other arm in the way, in space and time: red forecasts blue
+// (OpponentOptions::forecast) and plans around its occupancy. Blue
+//   at its start pose, red's block 6 cm out on the turning table: the
+//   interception lifts it;
+//   parked over the table's axis, its open finger tips 20 mm above the
+//   blocks (the parker), red's block at the axis, under blue's hand: no
+//   plan is started (other_arm_in_the_way, no approach counted), and no
+//   contact. (The parker with blocks out on the table is a match's scene,
+//   tests/match: the policy's retries wait for the windows.)
+TEST(InterceptSkill, PlansRoundTheOtherArmsForecast) {
+  const LynxModel model = LynxModel::Al5d();
+  enum class Case { kBlueAtStart, kBlockUnderBlue };
+  for (const Case c : {Case::kBlueAtStart, Case::kBlockUnderBlue}) {
+    SCOPED_TRACE(c == Case::kBlueAtStart ? "blue at its start" : "the block under blue's hand");
+    sim::SimConfig config;
+    config.sensing = sim::SensingConfig::Exact();
+    const double phase = -M_PI / 2 - 0.6, r = c == Case::kBlockUnderBlue ? 0.0 : 0.06;
+    config.initial_blocks = {
+        {"cube_dynamic1", Pose(r * std::cos(phase), r * std::sin(phase), 0.06, 0, 0, 0.2)}};
+    sim::CourseSim world(config);
+    ParkerPolicy parker(Team::kBlue);
+    JointCommand still;
+    still.q_ref = world.TrueArmState(Team::kBlue).q;
+    ocp::InterceptionOptions io;
+    io.approach_gripper_mm = 18.0;
+    ocp::InterceptionPlanner planner(model, io);
+    OpponentOptions forecast;
+    forecast.forecast = true;
+    HarnessPolicy policy(
+        [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+          // Blue has had 2 s to get there; the tracker its first second.
+          if (ctx.obs.t_s < 2.0 || !ctx.tracker.has_estimate()) return nullptr;
+          InterceptOptions o;
+          o.open_mm = 18.0;
+          return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
+        },
+        1, /*use_tracker=*/true, forecast);
+    while (!policy.done() && world.time_s() < 10.0) {
+      const Observation o = world.Observe(Team::kRed);
+      const Observation ob = world.Observe(Team::kBlue);
+      world.SetCommand(Team::kRed, policy.Step(o));
+      world.SetCommand(Team::kBlue, c == Case::kBlueAtStart ? still : parker.Step(ob));
+      world.Step();
+    }
+    int contacts = 0;
+    for (const sim::SimEvent& e : world.events())
+      contacts += e.kind == sim::SimEventKind::kArmContact;
+    EXPECT_EQ(contacts, 0);
+    ASSERT_EQ(policy.statuses().size(), 1u);
+    if (c == Case::kBlockUnderBlue) {
+      EXPECT_EQ(policy.failure_kinds()[0], SkillFailure::kOtherArmInTheWay) << policy.failures()[0];
+      EXPECT_EQ(policy.statistics().interceptions_attempted, 0);
+    } else {
+      EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded) << policy.failures()[0];
       EXPECT_TRUE(HeldAbove(world, "cube_dynamic1", 0.085));
     }
   }

@@ -203,6 +203,23 @@ TEST(Match, OptimalRacesTheSeedPolicyForTheTableFromTheStart) {
   EXPECT_GE(r.score.red.score - r.score.blue.score, 40);
 }
 
+// An arm parked over the table's centre, its open finger tips 20 mm over
+// the blocks, touching none (the parker): red (optimal-forecast) forecasts
+// it still, plans
+// every grasp into a window its occupancy leaves clear, and lifts at least
+// three turntable blocks in 60 s without touching it (seed 1, camera).
+// The optimal policy's proximity veto starts no approach at all against
+// such an arm: 22 points, the four statics.
+TEST(Match, OptimalTakesTurntableBlocksPastAParkedArmWithoutTouchingIt) {
+  const MatchResult r =
+      Play(1, PolicyKind::kOptimalForecast, PolicyKind::kParker, sim::SensingConfig::Camera());
+  int contacts = 0;
+  for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
+  EXPECT_EQ(contacts, 0);
+  EXPECT_GE(r.red.stats.interceptions_succeeded, 3);
+  EXPECT_GE(r.score.red.num_dynamic, 3);
+}
+
 // Against the rammer (it drives its gripper at the other's): whatever it
 // does to the turntable, the statics, beyond its reach, are stacked (four
 // of them: 20 points at least), plans it makes futile are not repeated

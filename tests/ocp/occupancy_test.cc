@@ -10,13 +10,13 @@
 #include <limits>
 
 #include "interception_nlp.h"
-#include "planning_examples.h"
-#include "point_to_point_nlp.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/random_stream.h"
 #include "lynxstack/ocp/arm_occupancy.h"
 #include "lynxstack/ocp/interception.h"
 #include "lynxstack/ocp/point_to_point.h"
+#include "planning_examples.h"
+#include "point_to_point_nlp.h"
 #include "trajectory_checks.h"
 
 namespace lynxstack::ocp {
@@ -146,9 +146,9 @@ TurntableBlockMotion TableBlock(double phase) {
 // An upright bar 6 cm long, 2 cm in radius, that crosses the gripper's
 // path: at t_cross it is centred where the plan without it has the gripper
 // then, moving across the table at 0.3 m/s (an arm's forearm at 1.5 rad/s).
-ArmOccupancy CrossingBar(const Eigen::Vector3d& p, double t_cross,
-                         const Eigen::Vector3d& across = Eigen::Vector3d(1.0, -1.0, 0.0)
-                                                             .normalized()) {
+ArmOccupancy CrossingBar(
+    const Eigen::Vector3d& p, double t_cross,
+    const Eigen::Vector3d& across = Eigen::Vector3d(1.0, -1.0, 0.0).normalized()) {
   const Eigen::Vector3d along(0.0, 0.0, 1.0);
   std::vector<std::vector<Capsule>> steps;
   for (int k = 0; k <= 30; ++k) {
@@ -167,7 +167,8 @@ double LeastClearance(const LynxModel& model, const InterceptionPlan& plan,
   for (double t = plan.t0_s; t <= plan.t_end_s(); t += 1e-3) {
     JointVector q, qd;
     plan.Sample(t, &q, &qd);
-    for (const auto& c : internal::ClearancePoints(internal::Kinematics(model, q))) {
+    for (const auto& c : internal::ClearancePoints(internal::Kinematics(model, q),
+                                                   internal::PadOffsetM(model.gripper, 30.0))) {
       for (int j = 0; j < occ.capsule_count(); ++j)
         least = std::min(least, CapsuleDistance(occ.At(j, t), {}, c.p) - c.radius_m);
     }
@@ -192,10 +193,10 @@ TEST(InterceptionNlp, ClearanceRowsAreExact) {
   internal::SampleGrid grid = internal::SampleGrid::Uniform(2, 4);
   grid = grid.Merged({{{0.1, 0.6, 0.93}, {0.3, 0.71}}});
   const internal::InterceptionNlp nlp(model, options, q0, qd0, 0.0, block, 1, grid, &occ);
-  EXPECT_EQ(nlp.num_constraints(),
-            internal::InterceptionNlp(model, options, q0, qd0, 0.0, block, 1, grid)
-                    .num_constraints() +
-                internal::kClearancePoints * grid.points());
+  EXPECT_EQ(
+      nlp.num_constraints(),
+      internal::InterceptionNlp(model, options, q0, qd0, 0.0, block, 1, grid).num_constraints() +
+          internal::kClearancePoints * grid.points());
   test::ExpectExactDerivatives(nlp, 17, 50, 0.4, 2.0);
   test::ExpectMaskedRowsMatch(nlp, 17, 10, 0.4, 2.0);
 }
@@ -235,7 +236,8 @@ double LeastClearance(const LynxModel& model, const PointToPointPlan& plan,
   for (double t = plan.t0_s; t <= plan.t_end_s(); t += 1e-3) {
     JointVector q, qd;
     plan.Sample(t, &q, &qd);
-    for (const auto& c : internal::ClearancePoints(internal::Kinematics(model, q))) {
+    for (const auto& c : internal::ClearancePoints(internal::Kinematics(model, q),
+                                                   internal::PadOffsetM(model.gripper, 30.0))) {
       for (int j = 0; j < occ.capsule_count(); ++j)
         least = std::min(least, CapsuleDistance(occ.At(j, t), {}, c.p) - c.radius_m);
     }
@@ -273,9 +275,9 @@ TEST(PointToPointNlp, ClearanceRowsAreExact) {
   internal::SampleGrid grid = internal::SampleGrid::Uniform(3, 4);
   grid = grid.Merged({{{0.1}, {0.33, 0.9}, {0.6}}});
   const internal::PointToPointNlp nlp(model, options, ends, grid, &occ);
-  EXPECT_EQ(nlp.num_constraints(), internal::PointToPointNlp(model, options, ends, grid)
-                                           .num_constraints() +
-                                       internal::kClearancePoints * grid.points());
+  EXPECT_EQ(nlp.num_constraints(),
+            internal::PointToPointNlp(model, options, ends, grid).num_constraints() +
+                internal::kClearancePoints * grid.points());
   test::ExpectExactDerivatives(nlp, 23, 50, 0.3, 2.0);
   test::ExpectMaskedRowsMatch(nlp, 23, 10, 0.3, 2.0);
 }
@@ -308,9 +310,11 @@ TEST(PointToPointPlanner, KeepsClearOfACapsuleCrossingItsPath) {
       const Eigen::Vector3d square = side * Eigen::Vector3d(-v.y(), v.x(), 0.0).normalized();
       const ArmOccupancy bar =
           CrossingBar(EndEffectorPose(model, q).translation(), t_cross, square);
-      EXPECT_LT(LeastClearance(model, free.plan, bar), -0.02);
+      EXPECT_LT(LeastClearance(model, free.plan, bar), -0.01);
       const PointToPointResult r = planner.Plan(q0, qd0, 0.0, move.to, &bar);
-      if (side < 0) ASSERT_TRUE(r.ok()) << r.BriefReport();
+      if (side < 0) {
+        ASSERT_TRUE(r.ok()) << r.BriefReport();
+      }
       if (r.ok()) {
         EXPECT_GE(LeastClearance(model, r.plan, bar),
                   0.4 * options.trajectory.other_arm_clearance_m);

@@ -17,8 +17,8 @@
 namespace lynxstack::api {
 
 struct ForecastBenchRequest {
-  std::vector<std::string> opponents = {"none",   "seed",    "optimal", "sweeper",
-                                        "rammer", "parker",  "swinger", "hoverer"};
+  std::vector<std::string> opponents = {"none",   "seed",   "optimal", "sweeper",
+                                        "rammer", "parker", "swinger", "hoverer"};
   std::string red = "optimal";
   std::uint64_t first = 1, last = 5;
   double duration_s = 60.0;

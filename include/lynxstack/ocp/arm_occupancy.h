@@ -13,8 +13,11 @@
 // time are exact.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "lynxstack/core/lynx_model.h"
 
 namespace lynxstack::ocp {
 
@@ -62,9 +65,26 @@ double CapsuleDistance(const Capsule& c, const Capsule& rate, const Eigen::Vecto
 // below the least (n capsules) and equal to it when one is much nearer than
 // the others; with its exact derivatives with respect to p and t.
 // +infinity with zero derivatives for an empty occupancy.
-inline constexpr double kSoftMinSharpnessPerM = 400.0;
+inline constexpr double kSoftMinSharpnessPerM = 1000.0;
 double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, double t_s,
                      Eigen::Vector3d* d_dp = nullptr, double* d_dt = nullptr,
                      double beta_per_m = kSoftMinSharpnessPerM);
+
+// The first time in [t_begin, t_end], every 5 ms, at which the own arm's
+// trajectory (q_at(t)) brings one of the points the planners keep clear
+// (the gripper centre, the hand's middle, the wrist centre, the forearm's
+// middle, the elbow; the pads as the fingers open gripper_mm, the
+// course's command units) within its radius plus margin_m of the
+// occupancy's capsules; +infinity if none does (or the occupancy is empty).
+// A trajectory that starts nearer than that is held to 2 mm nearer than
+// its start instead (it cannot begin farther away than it is).
+double FirstArmContactS(const LynxModel& model, const ArmOccupancy& occupancy, double t_begin_s,
+                        double t_end_s, const std::function<JointVector(double)>& q_at,
+                        double margin_m = 0.0, double gripper_mm = 30.0);
+
+// The least distance (less the points' radii) between the own arm at q and
+// the occupancy's capsules at t: negative when they overlap.
+double ArmClearanceM(const LynxModel& model, const ArmOccupancy& occupancy, const JointVector& q,
+                     double t_s, double gripper_mm = 30.0);
 
 }  // namespace lynxstack::ocp

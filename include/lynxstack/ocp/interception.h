@@ -32,12 +32,13 @@ class InterceptionPlanner {
   // other_arm, every sample keeps the own arm's points the settings'
   // other_arm_clearance_m from its forecast occupancy at the sample's time
   // (arm_occupancy.h), and a plan that comes within the points' radii of it
-  // anywhere (checked at 5 ms) is kInfeasible. Never throws.
+  // anywhere (checked at 5 ms) is kBlockedByOtherArm, as is a block none
+  // of whose reachable grasps has a window clear of it (ColdStartGuess in
+  // interception_nlp.h). Never throws.
   InterceptionResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
                           const BlockMotion& block,
                           const std::vector<const BlockMotion*>& others = {},
-                          unsigned face_mask = kAllFaces,
-                          const ArmOccupancy* other_arm = nullptr);
+                          unsigned face_mask = kAllFaces, const ArmOccupancy* other_arm = nullptr);
   // A warm re-solve from the last plan (shifted to the new t0) when there is
   // one, else a cold solve.
   InterceptionResult Replan(const JointVector& q0, const JointVector& qd0, double t0_s,

@@ -14,6 +14,9 @@ enum class PlanStatus {
   kSolved,
   kAcceptable,  // Ipopt's "solved to acceptable level"
   kNoStart,     // no reachable starting guess (the target out of reach)
+  // Reachable, but the other arm's forecast occupancy leaves no start (or
+  // no plan) clear of it: worth trying again once it has moved.
+  kBlockedByOtherArm,
   kInfeasible,
   kIterationLimit,  // Ipopt's iteration limit, or the check pass still failing after
                     // max_refinements
@@ -58,7 +61,7 @@ struct TrajectorySettings {
   // given one: every sampled point of the own arm (trajectory_nlp.h's
   // ClearancePoints, with their radii) stays this far from its capsules'
   // surfaces at the sample's time.
-  double other_arm_clearance_m = 0.01;
+  double other_arm_clearance_m = 0.006;
   double effort_weight = 1e-3;  // objective: duration + weight * integral of |qdd|^2
   int max_iterations = 100;     // per Ipopt solve
   double tolerance = 1e-6;

@@ -29,7 +29,7 @@ class PointToPointPlanner {
   // no exact inverse kinematics. With other_arm, the samples keep the own
   // arm's points the settings' other_arm_clearance_m from its forecast
   // occupancy at their times, and a plan that comes within the points'
-  // radii of it (checked at 5 ms) is kInfeasible (interception.h).
+  // radii of it (checked at 5 ms) is kBlockedByOtherArm (interception.h).
   PointToPointResult Plan(const JointVector& q0, const JointVector& qd0, double t0_s,
                           const Eigen::Isometry3d& X_BE_target,
                           const ArmOccupancy* other_arm = nullptr);

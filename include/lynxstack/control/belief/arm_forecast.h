@@ -16,7 +16,7 @@
 //   kGoal      it heads for a goal: of the candidates given (blocks, the
 //              own gripper), the one its joint velocity points at most
 //              (gripper down over it), at its present speed or more, until
-//              it is there.
+//              it is there; an arm at rest heads for none.
 // Every prediction_interval_s each hypothesis's prediction of the link
 // points (elbow, wrist centre, gripper) at the scored horizons is kept;
 // when its time comes it is compared with what was observed. A
@@ -45,7 +45,7 @@ inline constexpr int kNumArmHypotheses = 4;
 const char* ToString(ArmHypothesis h);
 
 struct ArmForecastOptions {
-  double horizon_s = 2.0;  // the occupancy's span
+  double horizon_s = 3.0;  // the occupancy's span
   double step_s = 0.1;     // and its time step
   double history_s = 11.0;
   double prediction_interval_s = 0.1;
@@ -66,15 +66,20 @@ struct ArmForecastOptions {
   double max_period_residual = 0.05;
   double min_period_motion_rad = 0.1;
   double period_refit_interval_s = 0.5;
-  // Heading for a goal at no less than this joint-space speed (rad/s).
+  // Heading for a goal at no less than this joint-space speed (rad/s),
+  // once it moves at goal_min_moving_rad_per_s (at rest it heads for none).
   double goal_min_speed_rad_per_s = 0.5;
+  double goal_min_moving_rad_per_s = 0.1;
   double goal_hover_m = 0.03;  // the gripper stops this far above the goal
-  // Capsule half-thicknesses (the simulator's link boxes, rounded up; the
-  // hand's the open fingers' half span) and the error's prior growth.
+  // Capsule radii about the segments (the simulator's boxes,
+  // sim/lynx_multibody.cc: each box's half thickness rounded up; a pad's
+  // its half diagonal) and the error's prior growth.
   double link_radius_m = 0.02;
-  double hand_radius_m = 0.03;
-  double prior_error_m_per_s = 0.1;
-  double max_spread_m = 0.12;
+  double wrist_radius_m = 0.015;
+  double palm_radius_m = 0.012;
+  double pad_radius_m = 0.009;
+  double prior_error_m_per_s = 0.05;
+  double max_spread_m = 0.05;
 
   bool IsValid(std::string* why) const;
 };
@@ -105,8 +110,11 @@ class ArmForecast {
   double Error(ArmHypothesis h, double tau_s) const;
   // The forecast occupancy from the latest update over the horizon.
   ocp::ArmOccupancy Occupancy() const;
-  // The other arm's links at q, as capsules of the link radii (own base).
-  std::array<ocp::Capsule, 3> Links(const JointVector& q) const;
+  // The other arm's links at q with its fingers g_mm open (the course's
+  // command units), as capsules (own base): the upper arm, the forearm,
+  // the wrist to the palm, the palm across, each finger's pad.
+  static constexpr int kLinkCapsules = 6;
+  std::array<ocp::Capsule, kLinkCapsules> Links(const JointVector& q, double g_mm = 30.0) const;
   // The points its predictions are scored on at q: elbow, wrist centre,
   // gripper centre (own base).
   std::array<Eigen::Vector3d, 3> ScoredPoints(const JointVector& q) const;
@@ -121,6 +129,7 @@ class ArmForecast {
   struct Sample {
     double t_s;
     JointVector q, qd;
+    double gripper_mm;
   };
   struct Pending {
     double t_due_s;

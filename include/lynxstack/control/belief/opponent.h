@@ -7,8 +7,10 @@
 // plays at all, and how fast it takes turntable blocks.
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
+#include "lynxstack/control/belief/arm_forecast.h"
 #include "lynxstack/control/belief/block_memory.h"
 #include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/lynx_model.h"
@@ -22,6 +24,17 @@ struct OpponentOptions {
   // turntable block every this many seconds (the seed policy alone takes
   // one every 4.5 to 7 s, docs/RESULTS.md).
   double prior_take_interval_s = 5.0;
+  // Whether to forecast the opponent's arm (arm_forecast.h), with the
+  // blocks and the own gripper as the goals it may head for; its occupancy
+  // is made anew every occupancy_interval_s (its steps are timed: a plan
+  // reads the steps of its own times) and given to the planners only
+  // while some capsule of it comes within occupancy_reach_m of the table's
+  // centre (0.1 m up): an arm away from the table (at its start pose, 0.2
+  // m off) costs them nothing.
+  bool forecast = false;
+  ArmForecastOptions forecast_options;
+  double occupancy_reach_m = 0.15;
+  double occupancy_interval_s = 0.1;
 };
 
 class OpponentView {
@@ -50,13 +63,26 @@ class OpponentView {
   // from it, seen 50 ms late on camera): taken, or about to be, however low
   // it still is.
   bool Holds(const RememberedBlock& b) const;
+  // When its gripper last came down to the turntable's blocks (its centre
+  // lower than 12 mm above their tops, over the table): it plays for them.
+  // -infinity if never.
+  double last_reached_down_s() const { return last_reached_down_s_; }
   // Turntable blocks it has taken so far (seen in its gripper or its goal).
   int dynamic_taken() const { return int(taken_.size()); }
   // Its expected rate of taking turntable blocks (1/s): zero while it has
   // not moved.
   double take_rate_per_s(double t_s) const;
 
+  // The forecast (OpponentOptions::forecast; never updated without it).
+  bool forecasting() const { return options_.forecast; }
+  const ArmForecast& forecast() const { return forecast_; }
+  // Its occupancy from this tick, if forecasting and it reaches the table
+  // (OpponentOptions::occupancy_reach_m); nullptr otherwise.
+  const ocp::ArmOccupancy* occupancy() const { return has_occupancy_ ? &occupancy_ : nullptr; }
+
  private:
+  void UpdateForecast(const Observation& o, const BlockMemory& memory);
+
   LynxModel model_;
   OpponentOptions options_;
   Eigen::Isometry3d X_B_opponent_base_;
@@ -65,11 +91,16 @@ class OpponentView {
   bool started_ = false;
   JointVector q_start_ = JointVector::Zero();
   bool active_ = false;
+  double last_reached_down_s_ = -std::numeric_limits<double>::infinity();
   std::vector<Eigen::Vector3d> points_;
   std::vector<Eigen::Vector3d> hand_points_;  // wrist centre to gripper, now and ahead
   Eigen::Vector3d gripper_ahead_B_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gripper_B_ = Eigen::Vector3d::Zero();
   std::vector<std::string> taken_;
+  ArmForecast forecast_;
+  ocp::ArmOccupancy occupancy_;
+  bool has_occupancy_ = false;
+  bool occupancy_made_ = false;
 };
 
 }  // namespace lynxstack::control

@@ -70,36 +70,52 @@ class RammerPolicy final : public HostilePolicy {
 };
 
 // Above the blocks: the gripper centre's height for finger tips (5 mm past
-// it) 20 mm above the blocks' tops on the table.
+// it) 20 mm above the blocks' tops on the table. The arm sags under its
+// set-points (the course's PID has no gravity term: 11 mm here), so these
+// policies hold the measured height there: their target's height is
+// corrected by the integral of the measured error.
 inline constexpr double kAboveBlocksZM = course::kTurntableTopZM + course::kBlockEdgeM + 0.025;
 
-class ParkerPolicy final : public HostilePolicy {
+class AboveBlocksPolicy : public HostilePolicy {
  public:
-  explicit ParkerPolicy(Team team) : HostilePolicy(team) {}
+  explicit AboveBlocksPolicy(Team team) : HostilePolicy(team) {}
+
+ protected:
+  Eigen::Vector3d Target_W(const Observation& o) final;
+  // Where the gripper should be (world frame, at kAboveBlocksZM).
+  virtual Eigen::Vector3d Spot_W(const Observation& o) = 0;
+
+ private:
+  double z_correction_m_ = 0.0;
+};
+
+class ParkerPolicy final : public AboveBlocksPolicy {
+ public:
+  explicit ParkerPolicy(Team team) : AboveBlocksPolicy(team) {}
   PolicyKind kind() const override { return PolicyKind::kParker; }
 
  protected:
-  Eigen::Vector3d Target_W(const Observation& o) override;
+  Eigen::Vector3d Spot_W(const Observation& o) override;
 };
 
-class SwingerPolicy final : public HostilePolicy {
+class SwingerPolicy final : public AboveBlocksPolicy {
  public:
   static constexpr double kSwingPeriodS = 6.0;
-  explicit SwingerPolicy(Team team) : HostilePolicy(team) {}
+  explicit SwingerPolicy(Team team) : AboveBlocksPolicy(team) {}
   PolicyKind kind() const override { return PolicyKind::kSwinger; }
 
  protected:
-  Eigen::Vector3d Target_W(const Observation& o) override;
+  Eigen::Vector3d Spot_W(const Observation& o) override;
 };
 
-class HovererPolicy final : public HostilePolicy {
+class HovererPolicy final : public AboveBlocksPolicy {
  public:
   static constexpr double kHoverDwellS = 2.5;
-  explicit HovererPolicy(Team team) : HostilePolicy(team) {}
+  explicit HovererPolicy(Team team) : AboveBlocksPolicy(team) {}
   PolicyKind kind() const override { return PolicyKind::kHoverer; }
 
  protected:
-  Eigen::Vector3d Target_W(const Observation& o) override;
+  Eigen::Vector3d Spot_W(const Observation& o) override;
 };
 
 }  // namespace lynxstack::control

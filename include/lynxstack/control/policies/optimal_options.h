@@ -3,6 +3,7 @@
 // The optimal policy's settings (optimal_policy.h): its model of the match,
 // how it treats the other arm, and which of its behaviours are on.
 
+#include "lynxstack/control/belief/opponent.h"
 #include "lynxstack/control/policies/policy.h"
 #include "lynxstack/control/policies/race.h"
 #include "lynxstack/control/policies/tower_builder.h"
@@ -29,6 +30,11 @@ struct OptimalPolicyOptions {
   // The race for the turntable (race.h): which blocks the opponent is at,
   // whether taken ones are parked while it races.
   RaceOptions race;
+  // The other arm as the policy sees it (opponent.h). With forecast on
+  // (the "optimal-forecast" policy; issue 36, not yet the default: see
+  // docs/RESULTS.md) its arm is forecast (arm_forecast.h), the planners
+  // keep clear of its occupancy and the proximity veto is off.
+  OpponentOptions opponent;
   double race_retry_s = 0.5;                 // a block refused so is tried again after this
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;             // the first decision waits this long

@@ -38,7 +38,9 @@ class OptimalPolicy final : public SkillPolicy {
  public:
   explicit OptimalPolicy(Team team, const OptimalPolicyOptions& options = {});
   ~OptimalPolicy() override;
-  PolicyKind kind() const override { return PolicyKind::kOptimal; }
+  PolicyKind kind() const override {
+    return options_.opponent.forecast ? PolicyKind::kOptimalForecast : PolicyKind::kOptimal;
+  }
 
  private:
   // What a skill was decided for: what Finished does when it ends.

@@ -29,7 +29,7 @@ class SkillPolicy : public Policy {
 
  protected:
   SkillPolicy(Team team, const ServoOptions& servo, bool use_tracker,
-              const estimators::TrackerOptions& tracker = {});
+              const estimators::TrackerOptions& tracker = {}, const OpponentOptions& opponent = {});
 
   // Called every tick before the skill steps (the seed policy reads the
   // blocks' turning from it).

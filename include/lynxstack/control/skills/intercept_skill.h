@@ -13,6 +13,7 @@
 // Re-plans happen on events, not every tick, within a budget: each costs
 // milliseconds of Ipopt and shifts the grasp a little later.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,20 +34,34 @@ struct InterceptOptions {
   double lift_duration_s = 0.3;
   double verify_timeout_s = 0.3;
   double min_lifted_height_m = 0.02;  // above the table's blocks' centres
-  // The opponent's arm (OpponentView, now or where its joints are heading):
-  // no plan whose grasp is this close to it, and an approach it comes this
-  // close to (the gripper or the grasp) is abandoned, as is one that touched
-  // anything (is_collided): the report's 3.1.5.
+  // The other arm, without its forecast (OpponentView::forecasting false):
+  // its joints run on 0.3 s at their velocities (OpponentView); no plan
+  // whose grasp is this close to it, and an approach it comes this close
+  // to (the gripper or the grasp) is abandoned, as is one that touched
+  // anything (is_collided, opponent_contact_m): the report's 3.1.5.
   double opponent_clearance_m = 0.10;  // OpponentView::ReachDistanceTo, below
   double opponent_reach_z_m = 0.16;
   double opponent_abort_m = 0.06;
-  double opponent_contact_m = 0.15;  // is_collided() with the opponent this near
   // A race not to run: no approach starts while the opponent's gripper is
   // this close (horizontally) to the planned grasp. Measured at the start
   // of 238 approaches against the seed policy (tuning seeds 1-30, exact
   // sensing, both colours): with its gripper within 5 cm of the grasp 5 %
-  // were lifted, 5 to 8 cm 42 %, beyond 8 cm 94 %.
+  // were lifted, 5 to 8 cm 42 %, beyond 8 cm 94 %. With the forecast, only
+  // while the other arm races for the table's blocks (race_refused_within_m,
+  // which the policy sets then, race.h).
   double opponent_race_m = 0.08;
+  // With the forecast: the plans keep clear of its occupancy
+  // (OpponentView::occupancy, arm_forecast.h), the lift from the grasp
+  // included; every forecast_check_s of the approach the next
+  // forecast_check_ahead_s of the plan (where the forecast is sharpest; the
+  // later part is checked as it comes) are checked against the fresh
+  // forecast and re-planned around it if they would come within the arm's
+  // radii, and the approach is abandoned if the re-plan cannot keep clear. One that touched
+  // anything (is_collided) with the other arm this near is abandoned too: the report's 3.1.5.
+  double forecast_check_s = 0.1;
+  double forecast_check_ahead_s = 0.6;
+  double opponent_contact_m = 0.15;
+  double race_refused_within_m = 0.0;
   // A gripper lower than this goes up to it before the cold plan.
   double lift_first_z_m = 0.11;
 };
@@ -82,6 +97,11 @@ class InterceptSkill : public Skill {
                                double pull_m) const;
   // Whether a straight lift (any pull) has IK from where the plan ends.
   bool LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const;
+  // The first time before t_until the plan from t, and the straight lift
+  // after it, comes within the own arm's radii of the other arm's forecast
+  // occupancy (+infinity if never, or with none).
+  double FirstContactS(const SkillContext& ctx, const ocp::InterceptionPlan& plan, double t_s,
+                       double t_until_s = std::numeric_limits<double>::infinity()) const;
   // Plans (cold or warm) from the arm's reference at t; records the time.
   bool Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std::string* why);
   // The phases with most to do: the first plan (or a lift first), and the
@@ -99,6 +119,7 @@ class InterceptSkill : public Skill {
   ocp::InterceptionPlan plan_;
   Eigen::Vector3d planned_grasp_B_ = Eigen::Vector3d::Zero();
   double last_plan_s_ = -1e9;
+  double last_forecast_check_s_ = -1e9;
   int replans_ = 0;
   bool taken_ = false;
   bool lifted_first_ = false;

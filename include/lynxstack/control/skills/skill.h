@@ -28,19 +28,20 @@ const char* ToString(SkillStatus status);
 
 // Why a skill failed.
 enum class SkillFailure {
-  kNone,           // it has not failed
-  kBlockUnseen,    // the block was never seen, or the tracker lost it
-  kBlockMoved,     // the block is not where the skill needs it (off its platform, its
-                   // prediction moved)
-  kOutOfReach,     // a pose the skill needs has no inverse kinematics
-  kNoMove,         // no clear or straight move to where it goes
-  kNoPlan,         // the planner found no trajectory (interception, nudge)
-  kOpponentAhead,  // the opponent's hand is where the skill would go: given up
-  kRaceRefused,    // the opponent's gripper is at the grasp: a race not to run
-  kBackedOff,      // the opponent's arm came close, or touched: abandoned, backing off
-  kNotHeld,        // the block is not in the gripper (after a lift, on the way)
-  kMisplaced,      // the block is not where it was put
-  kUnknownPhase,   // the state machine reached no phase it knows (a bug)
+  kNone,              // it has not failed
+  kBlockUnseen,       // the block was never seen, or the tracker lost it
+  kBlockMoved,        // the block is not where the skill needs it (off its platform, its
+                      // prediction moved)
+  kOutOfReach,        // a pose the skill needs has no inverse kinematics
+  kNoMove,            // no clear or straight move to where it goes
+  kNoPlan,            // the planner found no trajectory (interception, nudge)
+  kOpponentAhead,     // the opponent's hand is where the skill would go: given up
+  kRaceRefused,       // the opponent's gripper is at the grasp: a race not to run
+  kBackedOff,         // the opponent's arm came close, or touched: abandoned, backing off
+  kOtherArmInTheWay,  // the other arm's forecast leaves no clear plan now: wait
+  kNotHeld,           // the block is not in the gripper (after a lift, on the way)
+  kMisplaced,         // the block is not where it was put
+  kUnknownPhase,      // the state machine reached no phase it knows (a bug)
 };
 
 const char* ToString(SkillFailure failure);
