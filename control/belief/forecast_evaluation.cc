@@ -41,8 +41,11 @@ std::vector<HorizonErrors> EvaluateForecast(const LynxModel& model, Team own,
       h.constant_velocity_m.push_back(LargestError(
           forecast.ScoredPoints((tick.other.q + tau * tick.other.qd).cwiseMax(lo).cwiseMin(hi)),
           actual));
+      // Covered: the elbow, the wrist centre and the palm's centre, where
+      // they were then, each inside a capsule of the occupancy then.
+      const auto links = forecast.Links(ticks[j].other.q, ticks[j].other.gripper_mm);
       bool all_in = true;
-      for (const Eigen::Vector3d& p : actual) {
+      for (const Eigen::Vector3d& p : {links[1].a, links[2].a, links[2].b}) {
         bool in = false;
         for (int c = 0; c < occupancy.capsule_count() && !in; ++c)
           in = ocp::CapsuleDistance(occupancy.At(c, ticks[j].t_s), {}, p) <= 0.0;

@@ -5,7 +5,9 @@
 // points (elbow, wrist centre, gripper) at each horizon against where they
 // were then, the largest of the three errors; beside it, what holding
 // still and running on at constant joint velocity predict, and how often
-// the occupancy's capsules at that horizon held all three observed points.
+// the occupancy's capsules at that horizon held the observed elbow, wrist
+// centre and palm centre (the gripper centre lies between the pads, in no
+// capsule).
 
 #include <Eigen/Core>
 #include <vector>
@@ -27,7 +29,7 @@ struct HorizonErrors {
   std::vector<double> forecast_m;           // one per prediction time
   std::vector<double> still_m;              // q held
   std::vector<double> constant_velocity_m;  // q + tau qd, within the limits
-  int covered = 0;                          // occupancy held all three points
+  int covered = 0;  // the occupancy held the elbow, the wrist centre and the palm centre
 };
 
 // Horizons 0.5, 1 and 2 s (ArmForecast::kScoredHorizonsS); predictions
