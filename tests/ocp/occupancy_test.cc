@@ -159,10 +159,11 @@ ArmOccupancy CrossingBar(
   return ArmOccupancy(0.0, 0.1, steps);
 }
 
-// The least clearance (distance less both radii) of the plan's
-// ClearancePoints to the occupancy, every 1 ms from t0 to the plan's end.
-double LeastClearance(const LynxModel& model, const InterceptionPlan& plan,
-                      const ArmOccupancy& occ) {
+// The least clearance (distance less both radii) of a plan's
+// ClearancePoints to the occupancy, every 1 ms from t0 to the plan's end
+// (an interception's or a point-to-point move's).
+template <typename Plan>
+double LeastClearance(const LynxModel& model, const Plan& plan, const ArmOccupancy& occ) {
   double least = std::numeric_limits<double>::infinity();
   for (double t = plan.t0_s; t <= plan.t_end_s(); t += 1e-3) {
     JointVector q, qd;
@@ -227,22 +228,6 @@ TEST(InterceptionPlanner, KeepsClearOfACapsuleCrossingItsPath) {
   const InterceptionResult warm = planner.Replan(q0, qd0, 0.02, block, {}, &bar);
   ASSERT_TRUE(warm.ok()) << warm.BriefReport();
   EXPECT_GE(LeastClearance(model, warm.plan, bar), 0.4 * options.trajectory.other_arm_clearance_m);
-}
-
-// The least clearance of a point-to-point plan, as LeastClearance.
-double LeastClearance(const LynxModel& model, const PointToPointPlan& plan,
-                      const ArmOccupancy& occ) {
-  double least = std::numeric_limits<double>::infinity();
-  for (double t = plan.t0_s; t <= plan.t_end_s(); t += 1e-3) {
-    JointVector q, qd;
-    plan.Sample(t, &q, &qd);
-    for (const auto& c : internal::ClearancePoints(internal::Kinematics(model, q),
-                                                   internal::PadOffsetM(model.gripper, 30.0))) {
-      for (int j = 0; j < occ.capsule_count(); ++j)
-        least = std::min(least, CapsuleDistance(occ.At(j, t), {}, c.p) - c.radius_m);
-    }
-  }
-  return least;
 }
 
 // The point-to-point NLP's clearance rows against central differences
