@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "lynxstack/core/field_check.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -48,6 +50,8 @@ bool ArmForecastOptions::IsValid(std::string* why) const {
 
 ArmForecast::ArmForecast(const LynxModel& model, Team own, const ArmForecastOptions& options)
     : model_(model), options_(options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("ArmForecastOptions: " + why);
   const Team other = own == Team::kRed ? Team::kBlue : Team::kRed;
   X_B_other_ = X_WBase(own).inverse() * X_WBase(other);
 }

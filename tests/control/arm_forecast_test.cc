@@ -144,6 +144,13 @@ TEST(ArmForecast, EarliestReachIsAtTheVelocityLimits) {
   EXPECT_GT(f.EarliestReachS(Eigen::Vector3d(0.2, 0.2, 0.06)), 0.1);
 }
 
+TEST(ArmForecast, RefusesOptionsThatAreNotValid) {
+  ArmForecastOptions o;
+  o.max_period_s = 9.0;  // with a 3 s window, more than the 11 s of history
+  EXPECT_THROW(ArmForecast(kModel, Team::kRed, o), std::invalid_argument);
+  EXPECT_NO_THROW(ArmForecast(kModel, Team::kRed));
+}
+
 TEST(ArmForecast, SkipsStatesNotFiniteAndTimesNotIncreasing) {
   ArmForecast f(kModel, Team::kRed);
   ArmState s;

@@ -234,23 +234,9 @@ TEST(InterceptionPlanner, KeepsClearOfACapsuleCrossingItsPath) {
 // (the scene of point_to_point_test.cc's derivative check, a moving bar
 // over the static plates).
 TEST(PointToPointNlp, ClearanceRowsAreExact) {
-  using examples::At;
-  using examples::Down;
-  using examples::OnPlate;
   const LynxModel model = LynxModel::Al5d();
   const PointToPointOptions options;
-  internal::PointToPointEnds ends;
-  ends.q0 = At(Down(OnPlate(PlatformKind::kStaticA), 0.3));
-  ends.qd0 << 0.1, 0.0, -0.2, 0.0, 0.3;
-  ends.q_g = At(Down(OnPlate(PlatformKind::kStaticB), -0.4));
-  ends.p_start = EndEffectorPose(model, ends.q0).translation();
-  ends.p_target = EndEffectorPose(model, ends.q_g).translation();
-  ends.yaw_start = 0.3;
-  ends.yaw_target = -0.4;
-  ends.z_lift = 0.09;
-  ends.z_hover = 0.09;
-  ends.tau_lift_s = 0.4;
-  ends.tau_descent_s = 0.5;
+  const internal::PointToPointEnds ends = examples::DerivativeCheckEnds();
   const Eigen::Vector3d mid = 0.5 * (ends.p_start + ends.p_target) + Eigen::Vector3d(0, 0, 0.1);
   const Capsule c0{mid - Eigen::Vector3d(0.05, 0, 0), mid + Eigen::Vector3d(0, 0.05, 0), 0.02};
   Capsule c1 = c0;

@@ -12,11 +12,13 @@
 
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/geometry.h"
 #include "lynxstack/core/inverse_kinematics.h"
 #include "lynxstack/core/lynx_model.h"
 #include "lynxstack/core/turntable_motion.h"
 #include "lynxstack/ocp/planning.h"
+#include "point_to_point_nlp.h"
 
 namespace lynxstack::ocp::examples {
 
@@ -44,6 +46,26 @@ struct Move {
   double approach_height_m = 0.04;
   int tower_layers = 0;  // blocks already on the goal below the target
 };
+
+// The ends of the point-to-point NLP's derivative checks: static A to
+// static B, a start moving, the vertical segments' heights and durations
+// given (not derived, so that every segment is exercised).
+inline internal::PointToPointEnds DerivativeCheckEnds() {
+  const LynxModel model = LynxModel::Al5d();
+  internal::PointToPointEnds ends;
+  ends.q0 = At(Down(OnPlate(PlatformKind::kStaticA), 0.3));
+  ends.qd0 << 0.1, 0.0, -0.2, 0.0, 0.3;
+  ends.q_g = At(Down(OnPlate(PlatformKind::kStaticB), -0.4));
+  ends.p_start = EndEffectorPose(model, ends.q0).translation();
+  ends.p_target = EndEffectorPose(model, ends.q_g).translation();
+  ends.yaw_start = 0.3;
+  ends.yaw_target = -0.4;
+  ends.z_lift = 0.09;
+  ends.z_hover = 0.09;
+  ends.tau_lift_s = 0.4;
+  ends.tau_descent_s = 0.5;
+  return ends;
+}
 
 // The moves of a match: to a static pick, a carry to the goal, onto a
 // one-block tower, low to low between the static platforms.

@@ -87,7 +87,8 @@ struct ArmForecastOptions {
 class ArmForecast {
  public:
   // own: the team whose base frame the forecast is in (the planner's);
-  // the forecast arm is the other team's.
+  // the forecast arm is the other team's. Throws std::invalid_argument for
+  // options that are not valid (IsValid's reason).
   ArmForecast(const LynxModel& model, Team own, const ArmForecastOptions& options = {});
 
   // The other arm's state at t (its observed joints), and the goals it may
