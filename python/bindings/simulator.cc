@@ -8,14 +8,19 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "calls.h"
 #include "lynxstack/api/json.h"
 #include "lynxstack/api/match_json.h"
 #include "lynxstack/api/team_policy.h"
+#include "lynxstack/control/belief/arm_forecast.h"
+#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/match/match_session.h"
 #include "lynxstack/trials/trial_settings.h"
 
@@ -95,11 +100,82 @@ JointCommand CommandOf(const std::string& team, const py::handle& c) {
   return out;
 }
 
+// A team's forecast of the other arm (control::ArmForecast), fed each tick
+// what that team observes: the other arm's joints, and as the goals it may
+// head for the latest sensed position of every block and the team's own
+// gripper, as the optimal-forecast policy feeds its own (OpponentView).
+class ObservedForecast {
+ public:
+  explicit ObservedForecast(Team own)
+      : own_(own), model_(LynxModel::Al5d()), forecast_(model_, own) {}
+
+  void Update(const lynxstack::Observation& o) {
+    const Eigen::Isometry3d X_BW = X_WBase(own_).inverse();
+    for (const BlockSample& b : o.blocks) latest_B_[b.name] = X_BW * b.X_WB.translation();
+    std::vector<Eigen::Vector3d> goals_B;
+    for (const auto& [name, p_B] : latest_B_) goals_B.push_back(p_B);
+    goals_B.push_back(EndEffectorPose(model_, o.own.q).translation());
+    forecast_.Update(o.t_s, o.opponent, goals_B);
+  }
+
+  // The forecast as Python sees it: world frame, SI units.
+  py::dict ToDict() const {
+    const control::ArmForecast& f = forecast_;
+    py::dict d;
+    d["t"] = f.t_s();
+    d["most_likely"] = control::ToString(f.most_likely());
+    d["period_s"] = f.period_s() > 0.0 ? py::object(py::float_(f.period_s())) : py::none();
+    const ocp::ArmOccupancy occupancy = f.Occupancy();
+    const int steps = occupancy.step_count();
+    py::dict weights, errors, joints;
+    for (int h = 0; h < control::kNumArmHypotheses; ++h) {
+      const auto hypothesis = control::ArmHypothesis(h);
+      const char* name = control::ToString(hypothesis);
+      weights[name] = f.weights()[std::size_t(h)];
+      Eigen::Vector3d e;
+      for (int k = 0; k < 3; ++k)
+        e[k] = f.Error(hypothesis, control::ArmForecast::kScoredHorizonsS[std::size_t(k)]);
+      errors[name] = e;
+      Eigen::MatrixXd q(steps, kNumArmJoints);
+      for (int k = 0; k < steps; ++k)
+        q.row(k) = f.Predict(hypothesis, k * occupancy.dt_s()).transpose();
+      joints[name] = q;
+    }
+    d["weights"] = weights;
+    d["error_m"] = errors;
+    d["error_horizons_s"] = std::vector<double>(control::ArmForecast::kScoredHorizonsS.begin(),
+                                                control::ArmForecast::kScoredHorizonsS.end());
+    Eigen::VectorXd times(steps);
+    py::list capsules;
+    const Eigen::Isometry3d& X_WB = X_WBase(own_);
+    for (int k = 0; k < steps; ++k) {
+      times[k] = occupancy.t0_s() + k * occupancy.dt_s();
+      const std::vector<ocp::Capsule>& step = occupancy.step(k);
+      Eigen::MatrixXd c(Eigen::Index(step.size()), 7);
+      for (std::size_t i = 0; i < step.size(); ++i) {
+        c.row(Eigen::Index(i)) << (X_WB * step[i].a).transpose(), (X_WB * step[i].b).transpose(),
+            step[i].radius_m;
+      }
+      capsules.append(c);
+    }
+    d["times"] = times;
+    d["q"] = joints;
+    d["capsules"] = capsules;
+    return d;
+  }
+
+ private:
+  Team own_;
+  LynxModel model_;
+  control::ArmForecast forecast_;
+  std::map<std::string, Eigen::Vector3d> latest_B_;
+};
+
 class Simulator {
  public:
   Simulator(std::uint64_t seed, double duration_s, const std::string& sensing,
             const std::string& red, const std::string& blue, const std::string& fault,
-            bool record_replay, const std::string& python)
+            bool record_replay, const std::string& python, bool forecast)
       : seed_(seed), fault_(fault) {
     match::SessionOptions o;
     match::MatchOptions& m = o.match;
@@ -145,6 +221,11 @@ class Simulator {
     session_ = WithSolvers([&] { return std::make_unique<match::MatchSession>(o); });
     sensing_name_ = m.sensing.name;
     duration_s_ = duration_s;
+    if (forecast) {
+      forecasts_[0].emplace(Team::kRed);
+      forecasts_[1].emplace(Team::kBlue);
+      UpdateForecasts();
+    }
   }
 
   double t() const {
@@ -173,6 +254,20 @@ class Simulator {
     std::string why;
     const bool stepped = WithSolvers([&] { return session_->Step(r, b, &why); });
     if (!stepped) throw py::value_error("Simulator.step: " + why);
+    UpdateForecasts();
+  }
+
+  py::dict Forecast(const std::string& team) const {
+    const Team t = TeamNamed(team);
+    const std::optional<ObservedForecast>& f = forecasts_[t == Team::kRed ? 0 : 1];
+    if (!f) {
+      throw py::value_error(
+          "Simulator.forecast: this simulator keeps no forecast (Simulator(..., forecast=True))");
+    }
+    // A copy taken under the lock (a tick of another thread may be updating
+    // it), turned into Python objects with the GIL held.
+    const ObservedForecast copy = WithSolvers([&] { return *f; });
+    return copy.ToDict();
   }
 
   py::object Score() const {
@@ -197,6 +292,14 @@ class Simulator {
         result, {seed_, duration_s_, sensing_name_, fault_, team::Clock::kLockstep}));
   }
 
+  void UpdateForecasts() {
+    for (const Team t : {Team::kRed, Team::kBlue}) {
+      std::optional<ObservedForecast>& f = forecasts_[t == Team::kRed ? 0 : 1];
+      if (!f) continue;
+      WithSolvers([&] { f->Update(lynxstack::Observation(session_->observation(t))); });
+    }
+  }
+
   // Its policies' planners and a script's process go with it, under the
   // solvers' lock (an Ipopt application is freed).
   ~Simulator() {
@@ -217,6 +320,7 @@ class Simulator {
   std::string fault_, sensing_name_;
   bool finished_ = false;
   std::unique_ptr<match::MatchSession> session_;
+  std::array<std::optional<ObservedForecast>, 2> forecasts_;  // red's, blue's
 };
 
 }  // namespace
@@ -224,15 +328,17 @@ class Simulator {
 void BindSimulator(py::module_& m) {
   py::class_<Simulator>(m, "Simulator")
       .def(py::init<std::uint64_t, double, const std::string&, const std::string&,
-                    const std::string&, const std::string&, bool, const std::string&>(),
+                    const std::string&, const std::string&, bool, const std::string&, bool>(),
            py::arg("seed"), py::arg("duration"), py::arg("sensing"), py::arg("red"),
-           py::arg("blue"), py::arg("fault"), py::arg("record_replay"), py::arg("python"))
+           py::arg("blue"), py::arg("fault"), py::arg("record_replay"), py::arg("python"),
+           py::arg("forecast"))
       .def_property_readonly("t", &Simulator::t)
       .def_property_readonly("over", &Simulator::over)
       .def("observation", &Simulator::Observation, py::arg("team"))
       .def("step", &Simulator::Step, py::arg("red"), py::arg("blue"))
       .def("score", &Simulator::Score)
       .def("replay", &Simulator::Replay, py::arg("path"))
+      .def("forecast", &Simulator::Forecast, py::arg("team"))
       .def("result", &Simulator::Result);
 }
 

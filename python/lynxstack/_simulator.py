@@ -22,7 +22,8 @@ class Simulator:
     for match(). Deterministic: the same settings and commands give the same
     match, bit for bit; with two built-in policies, stepped to the end, it
     is match()'s. record_replay keeps the replay in memory for replay();
-    python is the interpreter a script team runs on.
+    python is the interpreter a script team runs on. forecast keeps each
+    team's forecast of the other arm, for forecast().
 
     Several Simulators may run in several threads; each tick takes the
     solvers' lock (as match() does), so ticks of different threads run one
@@ -34,10 +35,10 @@ class Simulator:
     mm)."""
 
     def __init__(self, seed=1, red="commanded", blue="seed", duration=60.0, sensing="camera",
-                 fault="none", record_replay=True, python="python3"):
+                 fault="none", record_replay=True, python="python3", forecast=False):
         self._sim = _lynxstack.Simulator(int(seed), float(duration), sensing, red, blue,
                                          "none" if fault is None else fault, bool(record_replay),
-                                         python)
+                                         python, bool(forecast))
 
     @property
     def t(self):
@@ -69,6 +70,30 @@ class Simulator:
         drives takes none. ValueError for a missing, extra, wrongly shaped
         or non-finite command, or after the end."""
         self._sim.step(red, blue)
+
+    def forecast(self, team):
+        """`team`'s forecast ("red" or "blue") of the other arm at this tick,
+        made from what `team` has observed (the other arm's joints; the
+        latest sensed blocks and its own gripper as the goals the other arm
+        may head for): the forecast the optimal-forecast policy plans with
+        (docs/ARCHITECTURE.md). A dict:
+          "t": the time of the latest state it holds (s),
+          "weights": {"still", "brake", "periodic", "goal"}: each
+                     hypothesis's weight (they sum to 1),
+          "most_likely": the heaviest hypothesis's name,
+          "period_s": the fitted period of a repeating arm (s), or None,
+          "error_m": per hypothesis, its measured mean error (m) at the
+                     horizons "error_horizons_s" (0.5, 1, 2 s),
+          "times": the occupancy's step times (s, absolute: t, t + 0.1, ..
+                   t + 3),
+          "q": per hypothesis, the other arm's predicted joints at those
+               times (steps x 5, rad),
+          "capsules": per step, the occupancy (N x 7: the segment's ends a,
+                      b in the world frame (m), and its radius (m), grown
+                      by the hypothesis's error): the links of every
+                      hypothesis weighing at least 0.1.
+        ValueError unless the Simulator was made with forecast=True."""
+        return self._sim.forecast(team)
 
     def score(self):
         """The course referee's result for the world now (as score())."""

@@ -180,3 +180,63 @@ def test_bad_commands_and_settings_raise():
     no_replay = lynxstack.Simulator(seed=1, duration=0.1, record_replay=False)
     with pytest.raises(ValueError, match="keeps no replay"):
         no_replay.replay("x.jsonl")
+
+
+def hold_until(sim, t_s):
+    """Steps red, commanded, holding its start pose, until t_s."""
+    q = list(sim.observation("red")["q"]) + [30.0]
+    while sim.t < t_s - 1e-9:
+        sim.step(red=q)
+
+
+def test_the_forecast_of_a_parked_arm_holds_it_where_it_is_in_the_world_frame():
+    sim = lynxstack.Simulator(seed=5, red="commanded", blue="parker", duration=12, forecast=True)
+    hold_until(sim, 10.0)
+    f = sim.forecast("red")
+    assert f["t"] == pytest.approx(sim.t)
+    # At rest: still or braking from no speed, which say the same.
+    assert f["weights"]["still"] + f["weights"]["brake"] > 0.9
+    assert f["period_s"] is None
+    q_now = sim.observation("red")["opponent"]["q"]
+    for q in f["q"]["still"]:
+        np.testing.assert_allclose(q, q_now, atol=1e-12)
+    assert len(f["times"]) == len(f["capsules"]) == 31
+    assert f["times"][0] == pytest.approx(f["t"]) and f["times"][-1] == pytest.approx(f["t"] + 3)
+    # The world frame: the parked gripper is over the table's axis, its
+    # centre 95 mm up (finger tips 20 mm over the blocks), between its
+    # pads' capsules (its half opening, 30 mm, and a pad's half thickness
+    # from each). In red's base frame it would be 0.28 m from there.
+    centre = np.array([0.0, 0.0, 0.095])
+
+    def distance_to_axis(c):
+        a, b = c[:3], c[3:6]
+        s = np.clip(np.dot(centre - a, b - a) / np.dot(b - a, b - a), 0.0, 1.0)
+        return np.linalg.norm(centre - (a + s * (b - a)))
+
+    nearest = min(distance_to_axis(c) for c in f["capsules"][0])
+    assert 0.02 < nearest < 0.045
+
+
+def test_the_forecast_of_a_swinging_arm_fits_its_period_and_predicts_it():
+    # The period is fitted once the history holds one and the 3 s window
+    # (from 9 s), and its predictions scored over 2 s after.
+    sim = lynxstack.Simulator(seed=6, red="commanded", blue="swinger", duration=16, forecast=True)
+    hold_until(sim, 13.5)
+    f = sim.forecast("red")
+    assert f["most_likely"] == "periodic" and f["weights"]["periodic"] > 0.5
+    assert f["period_s"] == pytest.approx(6.0, rel=0.05)  # SwingerPolicy's sine
+    # What it says the arm does in the next 2 s is what the arm does: each
+    # joint within 0.02 rad (the swing spans 0.5 rad of the base joint).
+    predicted = f["q"]["periodic"]
+    for k in (5, 10, 20):
+        hold_until(sim, f["times"][k])
+        np.testing.assert_allclose(sim.observation("red")["opponent"]["q"], predicted[k], atol=0.02)
+    assert f["error_m"]["periodic"][1] < 0.01 < f["error_m"]["still"][1]
+
+
+def test_the_forecast_is_kept_only_when_asked_for():
+    sim = lynxstack.Simulator(seed=1, red="commanded", blue="none", duration=1)
+    with pytest.raises(ValueError, match="keeps no forecast"):
+        sim.forecast("red")
+    with pytest.raises(ValueError, match="team must be 'red' or 'blue'"):
+        lynxstack.Simulator(seed=1, duration=1, forecast=True).forecast("green")
