@@ -13,6 +13,7 @@
 
 #include "command.h"
 #include "lynxstack/ocp/interception_benchmark.h"
+#include "lynxstack/ocp/other_arm_benchmark.h"
 #include "lynxstack/ocp/point_to_point.h"
 
 namespace lynxstack::app {
@@ -41,6 +42,13 @@ nlohmann::ordered_json ToJson(const ocp::PointToPointSolverStats& s) {
   return j;
 }
 
+nlohmann::ordered_json ToJson(const ocp::OtherArmSolverStats& s) {
+  return {{"attempted", s.attempted},       {"solved_alone", s.solved_alone},
+          {"solved_with", s.solved_with},   {"blocked", s.blocked},
+          {"alone_ms", ToJson(s.alone_ms)}, {"with_ms", ToJson(s.with_ms)},
+          {"ratio", ToJson(s.ratio)}};
+}
+
 }  // namespace
 
 void RegisterBenchCommand(CLI::App& app, Action& action) {
@@ -53,7 +61,9 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
       "Interception problems: lynxstack's Ipopt planner (cold, and warm 20 ms later with "
       "a perturbed prediction) against NLopt's SLSQP on the same NLP from the same start; "
       "then as many point-to-point moves between the course's places: Ipopt alone, the "
-      "planner's default (the closed form, Ipopt when it fails) and SLSQP");
+      "planner's default (the closed form, Ipopt when it fails) and SLSQP; then both "
+      "planners on the same draws alone and keeping clear of a forecast-like occupancy "
+      "of the other arm, side by side");
   struct Flags {
     int problems = 200;
     std::uint64_t seed = 1;
@@ -85,6 +95,8 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
       p2p_settings.hessian = options.trajectory.hessian;
       const ocp::PointToPointBenchmarkResult p2p =
           ocp::RunPointToPointBenchmark(f->problems, f->seed, p2p_settings);
+      const ocp::OtherArmBenchmarkResult other =
+          ocp::RunOtherArmBenchmark(f->problems, f->seed, options, p2p_settings);
       if (!f->solves_csv.empty()) {
         std::ofstream out(f->solves_csv);
         if (!out) throw std::runtime_error(f->solves_csv + ": cannot be written");
@@ -120,6 +132,11 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
                                {"duration_ratio", ToJson(p2p.duration_ratio)},
                                {"duration_ratio_max", p2p.duration_ratio.max},
                                {"objective_ratio", ToJson(p2p.objective_ratio)}};
+        j["other_arm"] = {{"problems", other.problems},
+                          {"capsules_per_step", other.capsules_per_step},
+                          {"steps", other.steps},
+                          {"interception", ToJson(other.interception)},
+                          {"point_to_point", ToJson(other.point_to_point)}};
         std::cout << j.dump(2) << "\n";
       } else {
         std::printf("%d problems, %d with a reachable start, %d feasible (solved by either)\n",
@@ -163,6 +180,20 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
             "objective median %.3f, p90 %.3f\n",
             p2p.duration_ratio.median, p2p.duration_ratio.p90, p2p.duration_ratio.max,
             p2p.objective_ratio.median, p2p.objective_ratio.p90);
+        std::printf(
+            "\nthe other arm's occupancy (%d capsules x %d steps), cold solves side by side: "
+            "%d problems\n",
+            other.capsules_per_step, other.steps, other.problems);
+        std::printf("%-15s %9s %8s %8s %8s %22s %22s\n", "planner", "attempted", "alone", "with",
+                    "blocked", "ms alone (med/p90)", "ms with (med/p90)");
+        for (const auto& [name, s] : {std::pair{"interception", other.interception},
+                                      std::pair{"point-to-point", other.point_to_point}}) {
+          std::printf("%-15s %9d %8d %8d %8d %11.2f %10.2f %11.2f %10.2f\n", name, s.attempted,
+                      s.solved_alone, s.solved_with, s.blocked, s.alone_ms.median, s.alone_ms.p90,
+                      s.with_ms.median, s.with_ms.p90);
+          std::printf("%-15s with / alone, paired: median %.2f, p90 %.2f, max %.2f\n", "",
+                      s.ratio.median, s.ratio.p90, s.ratio.max);
+        }
       }
       return kExitOk;
     };

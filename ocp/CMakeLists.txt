@@ -21,6 +21,7 @@ lynxstack_add_module(NAME ocp
     point_to_point.cc
     slsqp_interception.cc
     interception_benchmark.cc
+    other_arm_benchmark.cc
   PUBLIC lynxstack::core
   PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT
   INSTALL_LINK PkgConfig::IPOPT PkgConfig::NLOPT)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lynxstack/core/forward_kinematics.h"
+
 namespace lynxstack::ocp {
 
 ArmOccupancy::ArmOccupancy(double t0_s, double dt_s, std::vector<std::vector<Capsule>> steps)
@@ -89,6 +91,29 @@ double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, do
     if (d_dt) *d_dt += w * dt[std::size_t(j)];
   }
   return d_min - std::log(sum) / beta_per_m;
+}
+
+std::array<Capsule, kLinkCapsules> LynxLinkCapsules(const LynxModel& model,
+                                                    const Eigen::Isometry3d& X_B_arm,
+                                                    const JointVector& q, double g_mm,
+                                                    const LinkRadii& radii) {
+  const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
+  const Eigen::Isometry3d X_BE = X_B_arm * f.X_BF[kNumArmJoints];
+  const Eigen::Vector3d o1 = X_B_arm * f.X_BF[1].translation(),
+                        o2 = X_B_arm * f.X_BF[2].translation(),
+                        o4 = X_B_arm * f.X_BF[4].translation();
+  // In E: the palm at z_E = -37 mm, 60 mm across x_E; the pads at
+  // x_E = +/-(half opening + 2.5 mm), from z_E = -35 to +5 mm.
+  const auto E = [&X_BE](double x, double z) { return X_BE * Eigen::Vector3d(x, 0.0, z); };
+  const double pad_x =
+      std::clamp(model.gripper.HalfOpeningM(g_mm), 0.0, model.gripper.open_half_width_m) +
+      0.5 * model.gripper.finger_thickness_m;
+  return {Capsule{o1, o2, radii.link_m},
+          Capsule{o2, o4, radii.link_m},
+          Capsule{o4, E(0.0, -0.037), radii.wrist_m},
+          Capsule{E(-0.03, -0.037), E(0.03, -0.037), radii.palm_m},
+          Capsule{E(pad_x, -0.035), E(pad_x, 0.005), radii.pad_m},
+          Capsule{E(-pad_x, -0.035), E(-pad_x, 0.005), radii.pad_m}};
 }
 
 }  // namespace lynxstack::ocp

@@ -25,7 +25,9 @@ double Ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::ti
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-Quantiles Of(std::vector<double> v) {
+}  // namespace
+
+Quantiles QuantilesOf(std::vector<double> v) {
   Quantiles q;
   if (v.empty()) return q;
   std::sort(v.begin(), v.end());
@@ -39,7 +41,7 @@ Quantiles Of(std::vector<double> v) {
 
 // Where a match leaves red's arm: at rest, hovering over its static
 // platforms or its goal, or over the turntable, gripper down.
-JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
+JointVector BenchmarkStartConfiguration(const LynxModel& model, RandomStream& rng) {
   const int kind = int(rng.UniformIndex(4));
   if (kind == 0) return JointVector::Zero();
   // Base-frame hover points (red's layout: static A (300, -50), static B
@@ -59,7 +61,7 @@ JointVector StartConfiguration(const LynxModel& model, RandomStream& rng) {
 // 2 goal: a block's centre, up to 3 cm off the plate's centre; 3 over the
 // turntable at 9 to 12 cm), any yaw, reachable exactly; false after 20
 // tries.
-bool RandomPlace(const LynxModel& model, int place, RandomStream& rng, Eigen::Isometry3d* X) {
+bool BenchmarkPlace(const LynxModel& model, int place, RandomStream& rng, Eigen::Isometry3d* X) {
   const Eigen::Vector3d centres[] = {
       {0.30, -0.05, 0.01}, {0.20, -0.175, 0.03}, {0.10, -0.30, 0.05}, {0.20, 0.10, 0.09}};
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -71,6 +73,19 @@ bool RandomPlace(const LynxModel& model, int place, RandomStream& rng, Eigen::Is
   }
   return false;
 }
+
+TurntableMotion BenchmarkBlockMotion(RandomStream& rng) {
+  TurntableMotion motion;
+  motion.omega_rad_per_s = rng.Uniform(0.3, 1.0);
+  motion.radius_m = rng.Uniform(0.01, 0.085);
+  motion.phase_at_ref_rad = rng.Uniform(-M_PI, M_PI);
+  motion.yaw_at_ref_rad = rng.Uniform(0.0, M_PI / 2);
+  motion.center_m = Eigen::Vector2d(0.2, 0.2);
+  motion.height_m = 0.06;
+  return motion;
+}
+
+namespace {
 
 // One point-to-point solver's samples over the benchmark's problems.
 class SolverSamples {
@@ -114,11 +129,11 @@ class SolverSamples {
     s.attempted = attempted_;
     s.succeeded = int(ms_.size());
     s.success_rate = feasible ? double(s.succeeded) / feasible : 0.0;
-    s.cold_ms = Of(ms_);
+    s.cold_ms = QuantilesOf(ms_);
     s.cold_samples_ms = ms_;
-    s.iterations = Of(iterations_);
+    s.iterations = QuantilesOf(iterations_);
     s.refined_fraction = s.succeeded ? double(refined_) / s.succeeded : 0.0;
-    s.duration_s = Of(durations_);
+    s.duration_s = QuantilesOf(durations_);
     s.least_clearance_m = s.succeeded ? lowest_ : 0.0;
     s.widest_corridor_m = widest_;
     s.closed_form = closed_form_;
@@ -152,7 +167,7 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
     const int from = int(rng.UniformIndex(4));
     const int to = (from + 1 + int(rng.UniformIndex(3))) % 4;  // another place
     Eigen::Isometry3d X_from, X_to;
-    if (!RandomPlace(model, from, rng, &X_from) || !RandomPlace(model, to, rng, &X_to)) {
+    if (!BenchmarkPlace(model, from, rng, &X_from) || !BenchmarkPlace(model, to, rng, &X_to)) {
       ++out.no_start;
       continue;
     }
@@ -209,8 +224,8 @@ PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t
   out.ipopt = ipopt.Stats(out.feasible);
   out.closed_form = closed_form.Stats(out.feasible);
   out.slsqp = slsqp.Stats(out.feasible);
-  out.duration_ratio = Of(ratios);
-  out.objective_ratio = Of(objective_ratios);
+  out.duration_ratio = QuantilesOf(ratios);
+  out.objective_ratio = QuantilesOf(objective_ratios);
   return out;
 }
 
@@ -225,19 +240,11 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
   int refined = 0, slsqp_refined = 0;
   for (int k = 0; k < problems; ++k) {
     ++out.problems;
-    const double omega = rng.Uniform(0.3, 1.0);
-    const double radius = rng.Uniform(0.01, 0.085);
-    const double phase = rng.Uniform(-M_PI, M_PI);
-    const double yaw = rng.Uniform(0.0, M_PI / 2);
-    TurntableMotion motion;
-    motion.center_m = Eigen::Vector2d(0.2, 0.2);
-    motion.omega_rad_per_s = omega;
-    motion.radius_m = radius;
-    motion.phase_at_ref_rad = phase;
-    motion.yaw_at_ref_rad = yaw;
-    motion.height_m = 0.06;
+    const TurntableMotion motion = BenchmarkBlockMotion(rng);
+    const double omega = motion.omega_rad_per_s, radius = motion.radius_m,
+                 phase = motion.phase_at_ref_rad;
     const TurntableBlockMotion block(motion);
-    const JointVector q0 = StartConfiguration(model, rng);
+    const JointVector q0 = BenchmarkStartConfiguration(model, rng);
     const JointVector qd0 = JointVector::Zero();
     // The perturbation a re-estimate brings 20 ms later.
     const double d_omega = 0.005 * omega * rng.Gaussian();
@@ -297,18 +304,18 @@ InterceptionBenchmarkResult RunInterceptionBenchmark(int problems, std::uint64_t
   }
   out.ipopt.success_rate = out.feasible ? double(out.ipopt.succeeded) / out.feasible : 0.0;
   out.slsqp.success_rate = out.feasible ? double(out.slsqp.succeeded) / out.feasible : 0.0;
-  out.ipopt.cold_ms = Of(ipopt_cold);
-  out.ipopt.warm_ms = Of(ipopt_warm);
+  out.ipopt.cold_ms = QuantilesOf(ipopt_cold);
+  out.ipopt.warm_ms = QuantilesOf(ipopt_warm);
   out.ipopt.cold_samples_ms = ipopt_cold;
   out.ipopt.warm_samples_ms = ipopt_warm;
-  out.ipopt.iterations = Of(ipopt_iters);
-  out.ipopt.warm_iterations = Of(ipopt_warm_iters);
+  out.ipopt.iterations = QuantilesOf(ipopt_iters);
+  out.ipopt.warm_iterations = QuantilesOf(ipopt_warm_iters);
   out.ipopt.refined_fraction = out.ipopt.succeeded ? double(refined) / out.ipopt.succeeded : 0.0;
   out.slsqp.refined_fraction =
       out.slsqp.attempted ? double(slsqp_refined) / out.slsqp.attempted : 0.0;
-  out.slsqp.cold_ms = Of(slsqp_cold);
+  out.slsqp.cold_ms = QuantilesOf(slsqp_cold);
   out.slsqp.cold_samples_ms = slsqp_cold;
-  out.slsqp.iterations = Of(slsqp_evals);
+  out.slsqp.iterations = QuantilesOf(slsqp_evals);
   return out;
 }
 

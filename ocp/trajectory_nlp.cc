@@ -222,34 +222,84 @@ double PadOffsetM(const GripperModel& gripper, double gripper_mm) {
          0.5 * gripper.finger_thickness_m;
 }
 
-std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k, double pad_x_m) {
-  // In E (z_E the approach axis, x_E across the fingers): the pads' centres
-  // at x = +/-pad_x (25.5 mm fully open), spanning z_E from +5 to -35 mm,
-  // 16 mm wide along y_E, 5 mm thick: two spheres of 12 mm each, at -5 and
-  // -25 mm. The palm, 60 x 24 x 10 mm at z_E = -37 mm: two spheres of
-  // 16 mm at x = +/-15 mm. The links' spheres 20 mm (their boxes' half
-  // thickness, rounded up).
-  const double kPadX = pad_x_m;
+namespace {
+
+// Where each clearance point is: in E at an offset (z_E the approach axis,
+// x_E across the fingers), or at DH frame 4's origin (the wrist centre),
+// midway from it to frame 2's (the forearm's middle), or at frame 2's (the
+// elbow). The pads' centres at x = +/-pad_x (25.5 mm fully open), spanning
+// z_E from +5 to -35 mm, 16 mm wide along y_E, 5 mm thick: two spheres of
+// 12 mm each, at -5 and -25 mm. The palm, 60 x 24 x 10 mm at z_E = -37 mm:
+// two spheres of 16 mm at x = +/-15 mm. The links' spheres 20 mm (their
+// boxes' half thickness, rounded up).
+enum class PointAt { kE, kWrist, kForearm, kElbow };
+struct PointPlace {
+  PointAt at;
+  Eigen::Vector3d o_E;
+  double radius_m;
+};
+std::array<PointPlace, kClearancePoints> PointPlaces(double pad_x_m) {
   constexpr double kPadRadius = 0.012, kPalmRadius = 0.016, kLinkRadius = 0.02;
+  const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+  return {PointPlace{PointAt::kE, {pad_x_m, 0, -0.005}, kPadRadius},
+          {PointAt::kE, {pad_x_m, 0, -0.025}, kPadRadius},
+          {PointAt::kE, {-pad_x_m, 0, -0.005}, kPadRadius},
+          {PointAt::kE, {-pad_x_m, 0, -0.025}, kPadRadius},
+          {PointAt::kE, {0.015, 0, -0.037}, kPalmRadius},
+          {PointAt::kE, {-0.015, 0, -0.037}, kPalmRadius},
+          {PointAt::kWrist, none, kLinkRadius},
+          {PointAt::kForearm, none, kLinkRadius},
+          {PointAt::kElbow, none, kLinkRadius}};
+}
+
+}  // namespace
+
+std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k, double pad_x_m) {
   const Eigen::Matrix3d& R = k.frames.X_BF[kNumArmJoints].linear();
   const Eigen::Matrix<double, 3, 5> J_v = k.J.topRows<3>(), J_w = k.J.bottomRows<3>();
-  const auto in_E = [&](const Eigen::Vector3d& o, double radius) {
-    const Eigen::Vector3d r = R * o;
-    Eigen::Matrix<double, 3, 5> J;
-    for (int i = 0; i < 5; ++i) J.col(i) = J_v.col(i) + J_w.col(i).cross(r);
-    return ClearancePoint{k.p_E + r, J, radius};
-  };
   const Eigen::Matrix<double, 3, 5> J_4 = k.PointJacobian(4), J_2 = k.PointJacobian(2);
   const Eigen::Vector3d o2 = k.frames.X_BF[2].translation();
-  return {in_E({kPadX, 0, -0.005}, kPadRadius),
-          in_E({kPadX, 0, -0.025}, kPadRadius),
-          in_E({-kPadX, 0, -0.005}, kPadRadius),
-          in_E({-kPadX, 0, -0.025}, kPadRadius),
-          in_E({0.015, 0, -0.037}, kPalmRadius),
-          in_E({-0.015, 0, -0.037}, kPalmRadius),
-          {k.o4, J_4, kLinkRadius},
-          {0.5 * (k.o4 + o2), 0.5 * (J_4 + J_2), kLinkRadius},
-          {o2, J_2, kLinkRadius}};
+  std::array<ClearancePoint, kClearancePoints> out;
+  const std::array<PointPlace, kClearancePoints> places = PointPlaces(pad_x_m);
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    const PointPlace& place = places[i];
+    switch (place.at) {
+      case PointAt::kE: {
+        const Eigen::Vector3d r = R * place.o_E;
+        Eigen::Matrix<double, 3, 5> J;
+        for (int c = 0; c < 5; ++c) J.col(c) = J_v.col(c) + J_w.col(c).cross(r);
+        out[i] = {k.p_E + r, J, place.radius_m};
+        break;
+      }
+      case PointAt::kWrist:
+        out[i] = {k.o4, J_4, place.radius_m};
+        break;
+      case PointAt::kForearm:
+        out[i] = {0.5 * (k.o4 + o2), 0.5 * (J_4 + J_2), place.radius_m};
+        break;
+      case PointAt::kElbow:
+        out[i] = {o2, J_2, place.radius_m};
+        break;
+    }
+  }
+  return out;
+}
+
+std::array<ClearanceSphere, kClearancePoints> ClearanceSpheres(const LynxFramePoses& frames,
+                                                               double pad_x_m) {
+  const Eigen::Isometry3d& X_BE = frames.X_BF[kNumArmJoints];
+  const Eigen::Vector3d o4 = frames.X_BF[4].translation(), o2 = frames.X_BF[2].translation();
+  std::array<ClearanceSphere, kClearancePoints> out;
+  const std::array<PointPlace, kClearancePoints> places = PointPlaces(pad_x_m);
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    const PointPlace& place = places[i];
+    const Eigen::Vector3d p = place.at == PointAt::kE         ? Eigen::Vector3d(X_BE * place.o_E)
+                              : place.at == PointAt::kWrist   ? o4
+                              : place.at == PointAt::kForearm ? Eigen::Vector3d(0.5 * (o4 + o2))
+                                                              : o2;
+    out[i] = {p, place.radius_m};
+  }
+  return out;
 }
 
 void OccupancyRows(const Kinematics& k, double pad_x_m, double t_s, const ArmOccupancy& occupancy,
@@ -301,12 +351,16 @@ namespace lynxstack::ocp {
 
 double ArmClearanceM(const LynxModel& model, const ArmOccupancy& occupancy, const JointVector& q,
                      double t_s, double gripper_mm) {
+  // Positions only; each capsule at t once.
+  std::vector<Capsule> capsules(std::size_t(occupancy.capsule_count()));
+  for (int j = 0; j < occupancy.capsule_count(); ++j)
+    capsules[std::size_t(j)] = occupancy.At(j, t_s);
   double least = std::numeric_limits<double>::infinity();
   const double pad_x = internal::PadOffsetM(model.gripper, gripper_mm);
-  for (const internal::ClearancePoint& c :
-       internal::ClearancePoints(internal::Kinematics(model, q), pad_x)) {
-    for (int j = 0; j < occupancy.capsule_count(); ++j)
-      least = std::min(least, CapsuleDistance(occupancy.At(j, t_s), {}, c.p) - c.radius_m);
+  for (const internal::ClearanceSphere& c :
+       internal::ClearanceSpheres(ForwardKinematicsAllFrames(model, q), pad_x)) {
+    for (const Capsule& capsule : capsules)
+      least = std::min(least, CapsuleDistance(capsule, {}, c.p) - c.radius_m);
   }
   return least;
 }

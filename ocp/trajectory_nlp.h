@@ -165,6 +165,14 @@ struct ClearancePoint {
 };
 // pad_x_m: the pads' centres from the gripper axis (PadOffsetM).
 std::array<ClearancePoint, kClearancePoints> ClearancePoints(const Kinematics& k, double pad_x_m);
+// The same points' centres and radii alone, from the frames (the check's:
+// no Jacobian).
+struct ClearanceSphere {
+  Eigen::Vector3d p;
+  double radius_m;
+};
+std::array<ClearanceSphere, kClearancePoints> ClearanceSpheres(const LynxFramePoses& frames,
+                                                               double pad_x_m);
 double PadOffsetM(const GripperModel& gripper, double gripper_mm);
 
 // The clearance rows of one sample at time t: SoftClearance(p_i, t) minus

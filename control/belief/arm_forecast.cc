@@ -86,24 +86,9 @@ std::array<Eigen::Vector3d, 3> ArmForecast::ScoredPoints(const JointVector& q) c
 
 std::array<ocp::Capsule, ArmForecast::kLinkCapsules> ArmForecast::Links(const JointVector& q,
                                                                         double g_mm) const {
-  const LynxFramePoses f = ForwardKinematicsAllFrames(model_, q);
-  const Eigen::Isometry3d X_BE = X_B_other_ * f.X_BF[kNumArmJoints];
-  const Eigen::Vector3d o1 = X_B_other_ * f.X_BF[1].translation(),
-                        o2 = X_B_other_ * f.X_BF[2].translation(),
-                        o4 = X_B_other_ * f.X_BF[4].translation();
-  // In E: the palm at z_E = -37 mm, 60 mm across x_E; the pads at
-  // x_E = +/-(half opening + 2.5 mm), from z_E = -35 to +5 mm.
-  const auto E = [&X_BE](double x, double z) { return X_BE * Eigen::Vector3d(x, 0.0, z); };
-  const double pad_x =
-      std::clamp(model_.gripper.HalfOpeningM(g_mm), 0.0, model_.gripper.open_half_width_m) +
-      0.5 * model_.gripper.finger_thickness_m;
-  const double r_link = options_.link_radius_m;
-  return {ocp::Capsule{o1, o2, r_link},
-          ocp::Capsule{o2, o4, r_link},
-          ocp::Capsule{o4, E(0.0, -0.037), options_.wrist_radius_m},
-          ocp::Capsule{E(-0.03, -0.037), E(0.03, -0.037), options_.palm_radius_m},
-          ocp::Capsule{E(pad_x, -0.035), E(pad_x, 0.005), options_.pad_radius_m},
-          ocp::Capsule{E(-pad_x, -0.035), E(-pad_x, 0.005), options_.pad_radius_m}};
+  return ocp::LynxLinkCapsules(model_, X_B_other_, q, g_mm,
+                               {options_.link_radius_m, options_.wrist_radius_m,
+                                options_.palm_radius_m, options_.pad_radius_m});
 }
 
 JointVector ArmForecast::History(double t_s) const {

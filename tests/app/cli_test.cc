@@ -321,6 +321,19 @@ TEST(Cli, BenchOcpPrintsEverySolver) {
   EXPECT_GE(p2p["closed_form_first"]["closed_form"].get<int>(), 1);
   EXPECT_GE(p2p["objective_ratio"]["median"].get<double>(), 1.0 - 1e-6);
   EXPECT_TRUE(p2p["duration_ratio"].contains("median"));
+  // The other arm's: the same problems, each planner alone and with it.
+  const auto& other = j["other_arm"];
+  EXPECT_EQ(other["problems"], 4);
+  EXPECT_EQ(other["capsules_per_step"], 12);
+  EXPECT_EQ(other["steps"], 31);
+  for (const char* planner : {"interception", "point_to_point"}) {
+    const auto& s = other[planner];
+    EXPECT_LE(s["attempted"].get<int>(), 4) << planner;
+    EXPECT_LE(s["solved_alone"].get<int>(), s["attempted"].get<int>()) << planner;
+    EXPECT_LE(s["solved_with"].get<int>() + s["blocked"].get<int>(), s["attempted"].get<int>())
+        << planner;
+    EXPECT_TRUE(s["ratio"].contains("median")) << planner;
+  }
   EXPECT_EQ(RunCli("bench ocp --problems 0").exit_code, 2);
   EXPECT_EQ(RunCli("bench ocp --problems 2 --hessian newton").exit_code, 2);
 }

@@ -14,6 +14,7 @@
 #include "lynxstack/core/random_stream.h"
 #include "lynxstack/ocp/arm_occupancy.h"
 #include "lynxstack/ocp/interception.h"
+#include "lynxstack/ocp/other_arm_benchmark.h"
 #include "lynxstack/ocp/point_to_point.h"
 #include "planning_examples.h"
 #include "point_to_point_nlp.h"
@@ -132,6 +133,36 @@ TEST(ArmOccupancy, InterpolatesBetweenStepsAndHoldsOutside) {
   EXPECT_NE(why.find("step 1"), std::string::npos) << why;
 }
 
+// The check's points (positions alone, from the frames) are the NLP's, and
+// the check's clearance is the least over them and the capsules at t, at
+// 1000 seeded configurations and openings.
+TEST(ArmOccupancy, TheChecksClearanceIsTheRowsPointsLeastDistance) {
+  const LynxModel model = LynxModel::Al5d();
+  RandomStream r(11);
+  const ArmOccupancy occ(
+      0.0, 0.5,
+      {{{{0.1, 0.1, 0.1}, {0.3, 0.2, 0.1}, 0.02}, {{0.2, 0, 0}, {0.2, 0, 0.2}, 0.03}},
+       {{{0.2, 0.1, 0.0}, {0.3, 0.3, 0.2}, 0.04}, {{0.1, 0, 0}, {0.3, 0, 0.2}, 0.01}}});
+  for (int i = 0; i < 1000; ++i) {
+    JointVector q;
+    for (int j = 0; j < kNumArmJoints; ++j)
+      q[j] = r.Uniform(model.lower_limits()[j], model.upper_limits()[j]);
+    const double g_mm = r.Uniform(-15.0, 30.0), t = r.Uniform(-0.2, 0.7);
+    const double pad_x = internal::PadOffsetM(model.gripper, g_mm);
+    const auto points = internal::ClearancePoints(internal::Kinematics(model, q), pad_x);
+    const auto spheres = internal::ClearanceSpheres(ForwardKinematicsAllFrames(model, q), pad_x);
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      EXPECT_LT((points[k].p - spheres[k].p).norm(), 1e-15);
+      EXPECT_EQ(points[k].radius_m, spheres[k].radius_m);
+      for (int j = 0; j < occ.capsule_count(); ++j)
+        least =
+            std::min(least, CapsuleDistance(occ.At(j, t), {}, points[k].p) - points[k].radius_m);
+    }
+    EXPECT_NEAR(ArmClearanceM(model, occ, q, t, g_mm), least, 1e-15);
+  }
+}
+
 TurntableBlockMotion TableBlock(double phase) {
   TurntableMotion m;
   m.center_m = Eigen::Vector2d(0.2, 0.2);
@@ -200,6 +231,42 @@ TEST(InterceptionNlp, ClearanceRowsAreExact) {
           internal::kClearancePoints * grid.points());
   test::ExpectExactDerivatives(nlp, 17, 50, 0.4, 2.0);
   test::ExpectMaskedRowsMatch(nlp, 17, 10, 0.4, 2.0);
+}
+
+// The benchmark's other arm (bench ocp): 12 capsules (two hypotheses'
+// links) over 3 s, radii growing; every plan solved with it, interception
+// and move, keeps out of it at 1 ms (or, from a start nearer, no nearer
+// than 3 mm closer than it), over 40 draws.
+TEST(OtherArmBenchmark, PlansSolvedWithTheOtherArmKeepOutOfIt) {
+  const LynxModel model = LynxModel::Al5d();
+  InterceptionPlanner intercept(model);
+  PointToPointPlanner move(model);
+  RandomStream rng(7);
+  int solved = 0;
+  for (int k = 0; k < 40; ++k) {
+    const ArmOccupancy other = BenchmarkOtherArm(model, 0.0, rng);
+    ASSERT_EQ(other.capsule_count(), 12);
+    ASSERT_EQ(other.step_count(), 31);
+    EXPECT_NEAR(other.step(30)[0].radius_m - other.step(0)[0].radius_m, 0.05, 1e-12);
+    const TurntableBlockMotion block(BenchmarkBlockMotion(rng));
+    const JointVector q0 = BenchmarkStartConfiguration(model, rng);
+    const double start = ArmClearanceM(model, other, q0, 0.0);
+    intercept.Reset();
+    const InterceptionResult r =
+        intercept.Plan(q0, JointVector::Zero(), 0.0, block, {}, kAllFaces, &other);
+    if (r.ok()) {
+      ++solved;
+      EXPECT_GE(LeastClearance(model, r.plan, other), std::min(0.0, start - 0.003)) << k;
+    }
+    Eigen::Isometry3d X_to;
+    if (!BenchmarkPlace(model, int(rng.UniformIndex(4)), rng, &X_to)) continue;
+    const PointToPointResult m = move.Plan(q0, JointVector::Zero(), 0.0, X_to, &other);
+    if (m.ok()) {
+      ++solved;
+      EXPECT_GE(LeastClearance(model, m.plan, other), std::min(0.0, start - 0.003)) << k;
+    }
+  }
+  EXPECT_GE(solved, 20);
 }
 
 // A plan keeps its clearance, at 1 ms, from a bar crossing the path that

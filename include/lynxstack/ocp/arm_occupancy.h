@@ -12,7 +12,8 @@
 // soft minimum below, whose derivatives with respect to the point and to
 // time are exact.
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -81,6 +82,24 @@ double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, do
 double FirstArmContactS(const LynxModel& model, const ArmOccupancy& occupancy, double t_begin_s,
                         double t_end_s, const std::function<JointVector(double)>& q_at,
                         double margin_m = 0.0, double gripper_mm = 30.0);
+
+// A Lynx arm's links at q as capsules, in the frame its base is at
+// X_B_arm in: the upper arm, the forearm, the wrist to the palm, the palm
+// across, each finger's pad, the fingers g_mm open (the course's command
+// units). Their radii about the segments: the simulator's boxes
+// (sim/lynx_multibody.cc), each box's half thickness rounded up, a pad's
+// its half diagonal. What a forecast's occupancy is made of.
+struct LinkRadii {
+  double link_m = 0.02;
+  double wrist_m = 0.015;
+  double palm_m = 0.012;
+  double pad_m = 0.009;
+};
+inline constexpr int kLinkCapsules = 6;
+std::array<Capsule, kLinkCapsules> LynxLinkCapsules(const LynxModel& model,
+                                                    const Eigen::Isometry3d& X_B_arm,
+                                                    const JointVector& q, double g_mm = 30.0,
+                                                    const LinkRadii& radii = {});
 
 // The least distance (less the points' radii) between the own arm at q and
 // the occupancy's capsules at t: negative when they overlap.

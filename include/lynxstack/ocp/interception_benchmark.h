@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "lynxstack/core/random_stream.h"
 #include "lynxstack/ocp/interception.h"
 #include "lynxstack/ocp/planning.h"
 
@@ -69,6 +70,22 @@ struct PointToPointBenchmarkResult {
   // objective (the NLP's, on its own final grid) over Ipopt's.
   Quantiles duration_ratio, objective_ratio;
 };
+
+// The benchmarks' seeded problems (other_arm_benchmark.h draws the same):
+// where a match leaves red's arm (at rest, or gripper down over its static
+// platforms, its goal or the turntable), red's base frame;
+JointVector BenchmarkStartConfiguration(const LynxModel& model, RandomStream& rng);
+// a gripper-down pose over one of red's places (0 static A, 1 static B, 2
+// goal: a block's centre up to 3 cm off the plate's centre; 3 over the
+// turntable at 9 to 12 cm), any yaw, reachable exactly; false after 20
+// tries;
+bool BenchmarkPlace(const LynxModel& model, int place, RandomStream& rng, Eigen::Isometry3d* X);
+// a turntable block's motion (0.3 to 1 rad/s, 1 to 8.5 cm out, any phase
+// and yaw).
+TurntableMotion BenchmarkBlockMotion(RandomStream& rng);
+// The median, p90, p99 and max of v (the sample at floor(p (n - 1)) of the
+// sorted v); zeros for an empty v.
+Quantiles QuantilesOf(std::vector<double> v);
 
 PointToPointBenchmarkResult RunPointToPointBenchmark(int problems, std::uint64_t seed,
                                                      const TrajectorySettings& settings = {});

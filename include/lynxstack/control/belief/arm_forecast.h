@@ -71,9 +71,8 @@ struct ArmForecastOptions {
   double goal_min_speed_rad_per_s = 0.5;
   double goal_min_moving_rad_per_s = 0.1;
   double goal_hover_m = 0.03;  // the gripper stops this far above the goal
-  // Capsule radii about the segments (the simulator's boxes,
-  // sim/lynx_multibody.cc: each box's half thickness rounded up; a pad's
-  // its half diagonal) and the error's prior growth.
+  // Capsule radii about the segments (ocp::LinkRadii's) and the error's
+  // prior growth.
   double link_radius_m = 0.02;
   double wrist_radius_m = 0.015;
   double palm_radius_m = 0.012;
@@ -114,7 +113,7 @@ class ArmForecast {
   // The other arm's links at q with its fingers g_mm open (the course's
   // command units), as capsules (own base): the upper arm, the forearm,
   // the wrist to the palm, the palm across, each finger's pad.
-  static constexpr int kLinkCapsules = 6;
+  static constexpr int kLinkCapsules = ocp::kLinkCapsules;
   std::array<ocp::Capsule, kLinkCapsules> Links(const JointVector& q, double g_mm = 30.0) const;
   // The points its predictions are scored on at q: elbow, wrist centre,
   // gripper centre (own base).
