@@ -43,10 +43,15 @@ nlohmann::ordered_json ToJson(const ocp::PointToPointSolverStats& s) {
 }
 
 nlohmann::ordered_json ToJson(const ocp::OtherArmSolverStats& s) {
-  return {{"attempted", s.attempted},       {"solved_alone", s.solved_alone},
-          {"solved_with", s.solved_with},   {"blocked", s.blocked},
-          {"alone_ms", ToJson(s.alone_ms)}, {"with_ms", ToJson(s.with_ms)},
-          {"ratio", ToJson(s.ratio)}};
+  return {{"attempted", s.attempted},
+          {"solved_alone", s.solved_alone},
+          {"solved_with", s.solved_with},
+          {"blocked", s.blocked},
+          {"alone_ms", ToJson(s.alone_ms)},
+          {"with_ms", ToJson(s.with_ms)},
+          {"ratio", ToJson(s.ratio)},
+          {"alone_iterations", ToJson(s.alone_iterations)},
+          {"with_iterations", ToJson(s.with_iterations)}};
 }
 
 }  // namespace
@@ -191,8 +196,11 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
           std::printf("%-15s %9d %8d %8d %8d %11.2f %10.2f %11.2f %10.2f\n", name, s.attempted,
                       s.solved_alone, s.solved_with, s.blocked, s.alone_ms.median, s.alone_ms.p90,
                       s.with_ms.median, s.with_ms.p90);
-          std::printf("%-15s with / alone, paired: median %.2f, p90 %.2f, max %.2f\n", "",
-                      s.ratio.median, s.ratio.p90, s.ratio.max);
+          std::printf(
+              "%-15s with / alone, paired: median %.2f, p90 %.2f, max %.2f; Ipopt iterations "
+              "alone median %.0f, p90 %.0f, with %.0f, %.0f\n",
+              "", s.ratio.median, s.ratio.p90, s.ratio.max, s.alone_iterations.median,
+              s.alone_iterations.p90, s.with_iterations.median, s.with_iterations.p90);
         }
       }
       return kExitOk;

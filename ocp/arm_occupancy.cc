@@ -66,31 +66,57 @@ double CapsuleDistance(const Capsule& c, const Capsule& rate, const Eigen::Vecto
   return n - c.radius_m;
 }
 
-double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, double t_s,
-                     Eigen::Vector3d* d_dp, double* d_dt, double beta_per_m) {
+void ArmOccupancy::AllAt(double t_s, std::vector<Capsule>* capsules,
+                         std::vector<Capsule>* rates) const {
+  const std::size_t n = std::size_t(capsule_count());
+  capsules->resize(n);
+  rates->resize(n);
+  for (std::size_t j = 0; j < n; ++j) (*capsules)[j] = At(int(j), t_s, &(*rates)[j]);
+}
+
+double SoftClearance(const std::vector<Capsule>& capsules, const std::vector<Capsule>& rates,
+                     const Eigen::Vector3d& p, Eigen::Vector3d* d_dp, double* d_dt,
+                     double beta_per_m) {
   if (d_dp) d_dp->setZero();
   if (d_dt) *d_dt = 0.0;
-  if (occupancy.empty()) return std::numeric_limits<double>::infinity();
-  const int n = occupancy.capsule_count();
-  const std::size_t size = std::size_t(n);
+  if (capsules.empty()) return std::numeric_limits<double>::infinity();
   // d_j and their derivatives; then the log-sum-exp about the least d.
+  // (Buffers kept per thread: this runs for every point of every sample.)
+  const std::size_t n = capsules.size();
+  thread_local std::vector<double> d, dt, e;
+  thread_local std::vector<Eigen::Vector3d> dp;
+  d.resize(n);
+  dt.resize(n);
+  e.resize(n);
+  dp.resize(n);
   double d_min = std::numeric_limits<double>::infinity();
-  std::vector<double> d(size), dt(size);
-  std::vector<Eigen::Vector3d> dp(size);
-  for (int j = 0; j < n; ++j) {
-    Capsule rate;
-    const Capsule c = occupancy.At(j, t_s, &rate);
-    d[std::size_t(j)] = CapsuleDistance(c, rate, p, &dp[std::size_t(j)], &dt[std::size_t(j)]);
-    d_min = std::min(d_min, d[std::size_t(j)]);
+  for (std::size_t j = 0; j < n; ++j) {
+    d[j] = CapsuleDistance(capsules[j], rates[j], p, &dp[j], &dt[j]);
+    d_min = std::min(d_min, d[j]);
   }
   double sum = 0.0;
-  for (int j = 0; j < n; ++j) sum += std::exp(-beta_per_m * (d[std::size_t(j)] - d_min));
-  for (int j = 0; j < n; ++j) {
-    const double w = std::exp(-beta_per_m * (d[std::size_t(j)] - d_min)) / sum;
-    if (d_dp) *d_dp += w * dp[std::size_t(j)];
-    if (d_dt) *d_dt += w * dt[std::size_t(j)];
+  for (std::size_t j = 0; j < n; ++j) {
+    e[j] = std::exp(-beta_per_m * (d[j] - d_min));
+    sum += e[j];
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const double w = e[j] / sum;
+    if (d_dp) *d_dp += w * dp[j];
+    if (d_dt) *d_dt += w * dt[j];
   }
   return d_min - std::log(sum) / beta_per_m;
+}
+
+double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, double t_s,
+                     Eigen::Vector3d* d_dp, double* d_dt, double beta_per_m) {
+  if (occupancy.empty()) {
+    if (d_dp) d_dp->setZero();
+    if (d_dt) *d_dt = 0.0;
+    return std::numeric_limits<double>::infinity();
+  }
+  std::vector<Capsule> capsules, rates;
+  occupancy.AllAt(t_s, &capsules, &rates);
+  return SoftClearance(capsules, rates, p, d_dp, d_dt, beta_per_m);
 }
 
 std::array<Capsule, kLinkCapsules> LynxLinkCapsules(const LynxModel& model,

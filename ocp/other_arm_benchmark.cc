@@ -41,18 +41,22 @@ class Paired {
     alone_.push_back(alone_ms);
     with_.push_back(with_ms);
     ratio_.push_back(with_ms / alone_ms);
+    alone_iterations_.push_back(alone.iterations);
+    with_iterations_.push_back(with.iterations);
   }
   OtherArmSolverStats Stats() const {
     OtherArmSolverStats s = s_;
     s.alone_ms = QuantilesOf(alone_);
     s.with_ms = QuantilesOf(with_);
     s.ratio = QuantilesOf(ratio_);
+    s.alone_iterations = QuantilesOf(alone_iterations_);
+    s.with_iterations = QuantilesOf(with_iterations_);
     return s;
   }
 
  private:
   OtherArmSolverStats s_;
-  std::vector<double> alone_, with_, ratio_;
+  std::vector<double> alone_, with_, ratio_, alone_iterations_, with_iterations_;
 };
 
 // Times f() (steady clock, ms) into *ms and returns its result.

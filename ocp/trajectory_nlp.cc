@@ -306,11 +306,13 @@ void OccupancyRows(const Kinematics& k, double pad_x_m, double t_s, const ArmOcc
                    double* g, const Mat5x* Q, const Eigen::Matrix<double, 1, kNumVariables>* dt_dx,
                    Eigen::Matrix<double, kClearancePoints, kNumVariables>* rows) {
   const std::array<ClearancePoint, kClearancePoints> points = ClearancePoints(k, pad_x_m);
+  thread_local std::vector<Capsule> capsules, rates;
+  occupancy.AllAt(t_s, &capsules, &rates);
   for (int i = 0; i < kClearancePoints; ++i) {
     const ClearancePoint& c = points[std::size_t(i)];
     Eigen::Vector3d d_dp;
     double d_dt = 0.0;
-    g[i] = SoftClearance(occupancy, c.p, t_s, &d_dp, &d_dt) - c.radius_m;
+    g[i] = SoftClearance(capsules, rates, c.p, &d_dp, &d_dt) - c.radius_m;
     if (rows == nullptr) continue;
     rows->row(i) = d_dp.transpose() * c.dp_dq * (*Q) + d_dt * (*dt_dx);
   }
@@ -352,9 +354,8 @@ namespace lynxstack::ocp {
 double ArmClearanceM(const LynxModel& model, const ArmOccupancy& occupancy, const JointVector& q,
                      double t_s, double gripper_mm) {
   // Positions only; each capsule at t once.
-  std::vector<Capsule> capsules(std::size_t(occupancy.capsule_count()));
-  for (int j = 0; j < occupancy.capsule_count(); ++j)
-    capsules[std::size_t(j)] = occupancy.At(j, t_s);
+  thread_local std::vector<Capsule> capsules, rates;
+  occupancy.AllAt(t_s, &capsules, &rates);
   double least = std::numeric_limits<double>::infinity();
   const double pad_x = internal::PadOffsetM(model.gripper, gripper_mm);
   for (const internal::ClearanceSphere& c :

@@ -49,6 +49,8 @@ class ArmOccupancy {
   // Capsule j at time t and, if rate is not null, the rates of its end
   // points and radius (per second; zero outside [t0, t_end]).
   Capsule At(int j, double t_s, Capsule* rate = nullptr) const;
+  // Every capsule at t, and their rates.
+  void AllAt(double t_s, std::vector<Capsule>* capsules, std::vector<Capsule>* rates) const;
 
  private:
   double t0_s_ = 0.0;
@@ -70,6 +72,11 @@ inline constexpr double kSoftMinSharpnessPerM = 1000.0;
 double SoftClearance(const ArmOccupancy& occupancy, const Eigen::Vector3d& p, double t_s,
                      Eigen::Vector3d* d_dp = nullptr, double* d_dt = nullptr,
                      double beta_per_m = kSoftMinSharpnessPerM);
+// The same over capsules already taken at t (ArmOccupancy::AllAt), for
+// many points at one time.
+double SoftClearance(const std::vector<Capsule>& capsules, const std::vector<Capsule>& rates,
+                     const Eigen::Vector3d& p, Eigen::Vector3d* d_dp = nullptr,
+                     double* d_dt = nullptr, double beta_per_m = kSoftMinSharpnessPerM);
 
 // The first time in [t_begin, t_end], every 5 ms, at which the own arm's
 // trajectory (q_at(t)) brings one of the points the planners keep clear

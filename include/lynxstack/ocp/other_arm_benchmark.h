@@ -25,6 +25,7 @@ struct OtherArmSolverStats {
   // Over the problems solved both ways: each one's time alone and with it,
   // and the paired ratio (with / alone).
   Quantiles alone_ms, with_ms, ratio;
+  Quantiles alone_iterations, with_iterations;  // Ipopt's, summed over starts
 };
 
 struct OtherArmBenchmarkResult {
