@@ -82,7 +82,26 @@ OptimalPolicy::Job OptimalPolicy::DecideJob(SkillContext& ctx) {
     race_.ResetWait();
     return DecidePick(ctx, /*parked_in_race=*/true);
   }
+  // Nothing to do, and the other arm forecast to come where the own arm
+  // waits (a failed interception's hand left down at the blocks is struck
+  // by a sweeper on every pass): out of its way, up and back.
+  if (InTheOtherArmsWay(ctx)) return {std::make_unique<RetreatSkill>()};
   return {};
+}
+
+bool OptimalPolicy::InTheOtherArmsWay(const SkillContext& ctx) const {
+  const ocp::ArmOccupancy* occupancy = ctx.opponent.occupancy();
+  if (occupancy == nullptr) return false;
+  const JointVector q = ctx.arm.ReferenceQ(ctx.obs.t_s);
+  for (int k = 0; k < occupancy->step_count(); ++k) {
+    const double t_k = occupancy->t0_s() + k * occupancy->dt_s();
+    if (t_k < ctx.obs.t_s - 1e-9) continue;
+    if (ocp::ArmClearanceM(model(), *occupancy, q, t_k, ctx.arm.gripper_mm()) <
+        options_.idle_clearance_m) {
+      return true;
+    }
+  }
+  return false;
 }
 
 OptimalPolicy::Job OptimalPolicy::DecideHolding(SkillContext& ctx) {

@@ -220,6 +220,21 @@ TEST(Match, OptimalTakesTurntableBlocksPastAParkedArmWithoutTouchingIt) {
   EXPECT_GE(r.score.red.num_dynamic, 3);
 }
 
+// Against the sweeper (its open fingers cross the table at the blocks'
+// height every 2 s): an interception that fails with the hand down at the
+// table leaves the arm there, idle once the sweeper has cleared the
+// table's blocks, and the sweeper strikes it on every pass: 36 contacts in
+// seed 103 before an idle arm the forecast comes near was backed off, up
+// and away (optimal-forecast; 0 since, 5 in seeds 101-110 against 100).
+TEST(Match, OptimalForecastKeepsAnIdleArmOutOfTheSweepersPath) {
+  const MatchResult r =
+      Play(103, PolicyKind::kOptimalForecast, PolicyKind::kSweeper, sim::SensingConfig::Camera());
+  int contacts = 0;
+  for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
+  EXPECT_LE(contacts, 2);
+  EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
+}
+
 // Against the rammer (it drives its gripper at the other's): whatever it
 // does to the turntable, the statics, beyond its reach, are stacked (four
 // of them: 20 points at least), plans it makes futile are not repeated

@@ -39,6 +39,7 @@ struct OptimalPolicyOptions {
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;             // the first decision waits this long
   double race_wait_s = 1.0;                  // waiting for a turntable block before a static cycle
+  double idle_clearance_m = 0.03;            // an arm waiting nearer the other's forecast backs off
   // Regrasps for white faces when the clock allows: a set-down and a pick
   // take about this long; the rest of the work must still fit with margin.
   bool regrasp_for_white = true;

@@ -67,6 +67,9 @@ class OptimalPolicy final : public SkillPolicy {
 
   // optimal_policy.cc: the flow of a decision.
   Job DecideJob(SkillContext& ctx);
+  // Whether the other arm's forecast occupancy (when it reaches the table)
+  // comes within idle_clearance_m of the own arm held where it is.
+  bool InTheOtherArmsWay(const SkillContext& ctx) const;
   // With a block in hand: set it down in a race or for a regrasp, else
   // place it on the tower.
   Job DecideHolding(SkillContext& ctx);
