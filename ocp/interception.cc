@@ -31,6 +31,7 @@ struct InterceptionPlanner::Impl {
   internal::IpoptRunner runner;
   // The last solution, for warm starts.
   bool has_last = false;
+  bool last_free = false;  // solved without another arm's rows
   double last_t0 = 0.0;
   int last_face = 0;
   internal::SampleGrid last_grid;
@@ -39,10 +40,72 @@ struct InterceptionPlanner::Impl {
   Impl(const LynxModel& m, const InterceptionOptions& o)
       : model(m), options(o), runner(o.trajectory) {}
 
+  // With another arm's occupancy, the plan without its rows first when its
+  // soonest grasp window is clear anyway (the cold start the rows would
+  // take is the one without them), or when re-planning such a plan: if it
+  // keeps the clearance (checked at 5 ms, the rows' whole
+  // other_arm_clearance_m), it is the constrained problem's optimum too,
+  // found without the rows (cheaper; Ipopt fails among them where there is
+  // nothing to avoid). Otherwise the plan with them, from the state before
+  // (no warm start from a plan that runs into the other arm).
   InterceptionResult Solve(const JointVector& q0, const JointVector& qd0, double t0,
                            const BlockMotion& block, const std::vector<const BlockMotion*>& others,
                            const ArmOccupancy* other_arm, bool warm,
                            unsigned face_mask = kAllFaces) {
+    const bool occupied = other_arm != nullptr && !other_arm->empty();
+    if (!occupied || !other_arm->IsValid(nullptr) ||
+        !FreeFirst(q0, qd0, t0, block, others, *other_arm, warm, face_mask)) {
+      return SolveOnce(q0, qd0, t0, block, others, other_arm, warm, face_mask);
+    }
+    const bool had_last = has_last, had_free = last_free;
+    const double had_t0 = last_t0;
+    const int had_face = last_face;
+    const internal::SampleGrid had_grid = last_grid;
+    const internal::PrimalDual had = last;
+    InterceptionResult free = SolveOnce(q0, qd0, t0, block, others, nullptr, warm, face_mask);
+    if (free.ok() && !std::isfinite(FirstArmContactS(
+                         model, *other_arm, free.plan.t0_s, free.plan.t_end_s(),
+                         [&free](double t) {
+                           JointVector q, qd;
+                           free.plan.Sample(t, &q, &qd);
+                           return q;
+                         },
+                         options.trajectory.other_arm_clearance_m, options.approach_gripper_mm))) {
+      return free;
+    }
+    has_last = had_last;
+    last_free = had_free;
+    last_t0 = had_t0;
+    last_face = had_face;
+    last_grid = had_grid;
+    last = had;
+    InterceptionResult r =
+        SolveOnce(q0, qd0, t0, block, others, other_arm, warm && !had_free, face_mask);
+    r.iterations += free.iterations;
+    return r;
+  }
+
+  // Whether to try the plan without the rows first (above).
+  bool FreeFirst(const JointVector& q0, const JointVector& qd0, double t0, const BlockMotion& block,
+                 const std::vector<const BlockMotion*>& others, const ArmOccupancy& other_arm,
+                 bool warm, unsigned face_mask) const {
+    if (warm && has_last) return last_free;
+    Eigen::VectorXd x_free(kNumVariables), x_clear(kNumVariables);
+    int face_free = 0, face_clear = 0;
+    bool blocked = false;
+    if (!internal::ColdStartGuess(model, options, q0, t0, block, others, &x_free, &face_free, 0,
+                                  face_mask, nullptr, nullptr, qd0) ||
+        !internal::ColdStartGuess(model, options, q0, t0, block, others, &x_clear, &face_clear, 0,
+                                  face_mask, &other_arm, &blocked, qd0)) {
+      return false;
+    }
+    return face_free == face_clear && x_free == x_clear;
+  }
+
+  InterceptionResult SolveOnce(const JointVector& q0, const JointVector& qd0, double t0,
+                               const BlockMotion& block,
+                               const std::vector<const BlockMotion*>& others,
+                               const ArmOccupancy* other_arm, bool warm, unsigned face_mask) {
     InterceptionResult result;
     std::string why;
     if (!options.IsValid(&why)) {
@@ -197,6 +260,7 @@ struct InterceptionPlanner::Impl {
     }
     if (run.ok()) {
       has_last = true;
+      last_free = other_arm == nullptr || other_arm->empty();
       last_t0 = t0;
       last_face = face;
       last_grid = run.grid;
