@@ -140,6 +140,7 @@ void RegisterBenchCommand(CLI::App& app, Action& action) {
         j["other_arm"] = {{"problems", other.problems},
                           {"capsules_per_step", other.capsules_per_step},
                           {"steps", other.steps},
+                          {"no_other_arm", other.no_other_arm},
                           {"interception", ToJson(other.interception)},
                           {"point_to_point", ToJson(other.point_to_point)}};
         std::cout << j.dump(2) << "\n";

@@ -42,12 +42,14 @@ struct InterceptionPlanner::Impl {
 
   // With another arm's occupancy, the plan without its rows first when its
   // soonest grasp window is clear anyway (the cold start the rows would
-  // take is the one without them), or when re-planning such a plan: if it
-  // keeps the clearance (checked at 5 ms, the rows' whole
-  // other_arm_clearance_m), it is the constrained problem's optimum too,
-  // found without the rows (cheaper; Ipopt fails among them where there is
-  // nothing to avoid). Otherwise the plan with them, from the state before
-  // (no warm start from a plan that runs into the other arm).
+  // take is the one without them), or when re-planning such a plan: it is
+  // kept if it passes the exact check at 5 ms with the rows' whole
+  // other_arm_clearance_m (stricter than the check a plan with the rows
+  // passes; cheaper, and Ipopt fails among rows where there is nothing to
+  // avoid). Otherwise the plan with them, from the state before the free
+  // try; a re-plan whose last plan was free is then planned cold, over
+  // every face (measured so: docs/notes/issue-36.md, 2026-12-24; a warm
+  // re-plan from the last good plan instead lost a tuning game).
   InterceptionResult Solve(const JointVector& q0, const JointVector& qd0, double t0,
                            const BlockMotion& block, const std::vector<const BlockMotion*>& others,
                            const ArmOccupancy* other_arm, bool warm,
@@ -82,6 +84,7 @@ struct InterceptionPlanner::Impl {
     InterceptionResult r =
         SolveOnce(q0, qd0, t0, block, others, other_arm, warm && !had_free, face_mask);
     r.iterations += free.iterations;
+    r.cold_starts += free.cold_starts;
     return r;
   }
 

@@ -110,8 +110,12 @@ OtherArmBenchmarkResult RunOtherArmBenchmark(int problems, std::uint64_t seed,
   for (int k = 0; k < problems; ++k) {
     ++out.problems;
     const ArmOccupancy other = BenchmarkOtherArm(model, 0.0, rng);
-    out.capsules_per_step = other.capsule_count();
-    out.steps = other.step_count();
+    if (other.empty()) {
+      ++out.no_other_arm;
+    } else {
+      out.capsules_per_step = other.capsule_count();
+      out.steps = other.step_count();
+    }
     // Interception from a start a match leaves red's arm in.
     const TurntableBlockMotion block(BenchmarkBlockMotion(rng));
     const JointVector q0 = BenchmarkStartConfiguration(model, rng);

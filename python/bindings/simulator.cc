@@ -102,8 +102,9 @@ JointCommand CommandOf(const std::string& team, const py::handle& c) {
 
 // A team's forecast of the other arm (control::ArmForecast), fed each tick
 // what that team observes: the other arm's joints, and as the goals it may
-// head for the latest sensed position of every block and the team's own
-// gripper, as the optimal-forecast policy feeds its own (OpponentView).
+// head for the latest sensed position of every block seen (never dropped)
+// and the team's own gripper: as the optimal-forecast policy feeds its own
+// (OpponentView), but from the raw samples, not BlockMemory's.
 class ObservedForecast {
  public:
   explicit ObservedForecast(Team own)
@@ -224,7 +225,7 @@ class Simulator {
     if (forecast) {
       forecasts_[0].emplace(Team::kRed);
       forecasts_[1].emplace(Team::kBlue);
-      UpdateForecasts();
+      WithSolvers([&] { UpdateForecasts(); });
     }
   }
 
@@ -252,9 +253,14 @@ class Simulator {
     // (Python's own objects are not touched meanwhile; a second thread
     // stepping this same Simulator waits for the lock too.)
     std::string why;
-    const bool stepped = WithSolvers([&] { return session_->Step(r, b, &why); });
+    // (The forecasts are fed the new tick's observations under the same
+    // lock: a forecast read from another thread is never a tick behind.)
+    const bool stepped = WithSolvers([&] {
+      if (!session_->Step(r, b, &why)) return false;
+      UpdateForecasts();
+      return true;
+    });
     if (!stepped) throw py::value_error("Simulator.step: " + why);
-    UpdateForecasts();
   }
 
   py::dict Forecast(const std::string& team) const {
@@ -292,11 +298,11 @@ class Simulator {
         result, {seed_, duration_s_, sensing_name_, fault_, team::Clock::kLockstep}));
   }
 
+  // (Under the solvers' lock.)
   void UpdateForecasts() {
     for (const Team t : {Team::kRed, Team::kBlue}) {
       std::optional<ObservedForecast>& f = forecasts_[t == Team::kRed ? 0 : 1];
-      if (!f) continue;
-      WithSolvers([&] { f->Update(lynxstack::Observation(session_->observation(t))); });
+      if (f) f->Update(lynxstack::Observation(session_->observation(t)));
     }
   }
 

@@ -326,6 +326,7 @@ TEST(Cli, BenchOcpPrintsEverySolver) {
   EXPECT_EQ(other["problems"], 4);
   EXPECT_EQ(other["capsules_per_step"], 12);
   EXPECT_EQ(other["steps"], 31);
+  EXPECT_EQ(other["no_other_arm"], 0);
   for (const char* planner : {"interception", "point_to_point"}) {
     const auto& s = other[planner];
     EXPECT_LE(s["attempted"].get<int>(), 4) << planner;

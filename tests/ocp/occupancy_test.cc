@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "interception_nlp.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -152,7 +154,27 @@ TEST(ArmOccupancy, TheChecksClearanceIsTheRowsPointsLeastDistance) {
     const auto points = internal::ClearancePoints(internal::Kinematics(model, q), pad_x);
     const auto spheres = internal::ClearanceSpheres(ForwardKinematicsAllFrames(model, q), pad_x);
     double least = std::numeric_limits<double>::infinity();
+    // The points themselves (the table both read, written out): in E the
+    // pads' centres at x = +/-pad_x, z = -5 and -25 mm, the palm's at x =
+    // +/-15 mm, z = -37 mm; the wrist centre, the forearm's middle, the
+    // elbow (DH frames 4 and 2).
+    const LynxFramePoses f = ForwardKinematicsAllFrames(model, q);
+    const Eigen::Isometry3d& X_BE = f.X_BF[kNumArmJoints];
+    const Eigen::Vector3d o4 = f.X_BF[4].translation(), o2 = f.X_BF[2].translation();
+    const std::array<std::pair<Eigen::Vector3d, double>, internal::kClearancePoints> golden = {{
+        {X_BE * Eigen::Vector3d(pad_x, 0, -0.005), 0.012},
+        {X_BE * Eigen::Vector3d(pad_x, 0, -0.025), 0.012},
+        {X_BE * Eigen::Vector3d(-pad_x, 0, -0.005), 0.012},
+        {X_BE * Eigen::Vector3d(-pad_x, 0, -0.025), 0.012},
+        {X_BE * Eigen::Vector3d(0.015, 0, -0.037), 0.016},
+        {X_BE * Eigen::Vector3d(-0.015, 0, -0.037), 0.016},
+        {o4, 0.02},
+        {0.5 * (o4 + o2), 0.02},
+        {o2, 0.02},
+    }};
     for (std::size_t k = 0; k < points.size(); ++k) {
+      EXPECT_LT((points[k].p - golden[k].first).norm(), 1e-12) << k;
+      EXPECT_EQ(points[k].radius_m, golden[k].second) << k;
       EXPECT_LT((points[k].p - spheres[k].p).norm(), 1e-15);
       EXPECT_EQ(points[k].radius_m, spheres[k].radius_m);
       for (int j = 0; j < occ.capsule_count(); ++j)

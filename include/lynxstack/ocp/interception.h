@@ -40,7 +40,9 @@ class InterceptionPlanner {
                           const std::vector<const BlockMotion*>& others = {},
                           unsigned face_mask = kAllFaces, const ArmOccupancy* other_arm = nullptr);
   // A warm re-solve from the last plan (shifted to the new t0) when there is
-  // one, else a cold solve.
+  // one, else a cold solve. With other_arm, after a last plan that needed
+  // no rows: that plan's warm re-solve without them if it keeps clear, else
+  // a cold solve with them over every face (interception.cc).
   InterceptionResult Replan(const JointVector& q0, const JointVector& qd0, double t0_s,
                             const BlockMotion& block,
                             const std::vector<const BlockMotion*>& others = {},

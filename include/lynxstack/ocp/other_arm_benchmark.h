@@ -1,9 +1,10 @@
 #pragma once
 
 // What keeping clear of the other arm costs the planners (`lynxstack bench
-// ocp`): the interception and point-to-point benchmarks' problems (the same
-// draws), each solved cold twice in one run, side by side in alternating
-// order: alone, and with a forecast-like occupancy of blue's arm (two
+// ocp`): problems drawn as the interception and point-to-point benchmarks
+// draw theirs (the same distributions, from a stream that also draws the
+// other arm), each solved cold twice in one run, side by side in
+// alternating order: alone, and with a forecast-like occupancy of blue's arm (two
 // hypotheses, as the forecast usually keeps: the arm still where it is, and
 // moving on at 1 rad/s towards another spot; its gripper down over the
 // table or near it, within twice its radius of the axis, finger tips 20
@@ -30,7 +31,8 @@ struct OtherArmSolverStats {
 
 struct OtherArmBenchmarkResult {
   int problems = 0;
-  int capsules_per_step = 0, steps = 0;
+  int capsules_per_step = 0, steps = 0;  // of the draws' occupancies
+  int no_other_arm = 0;                  // draws with no occupancy (20 tries failed)
   OtherArmSolverStats interception;
   OtherArmSolverStats point_to_point;  // the planner's default (closed form first)
 };
