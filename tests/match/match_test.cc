@@ -30,6 +30,13 @@ MatchResult Play(std::uint64_t seed, PolicyKind red, PolicyKind blue, sim::Sensi
   return PlayMatch(o);
 }
 
+// The simulator's arm-to-arm contacts in the match (each start of one).
+int ArmContacts(const MatchResult& r) {
+  int contacts = 0;
+  for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
+  return contacts;
+}
+
 TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
   const MatchResult r =
       Play(101, PolicyKind::kOptimal, PolicyKind::kNone, sim::SensingConfig::Camera());
@@ -156,9 +163,7 @@ TEST(Match, OptimalAgainstItselfNeitherCollidesNorDeadlocks) {
   for (const std::uint64_t seed : {2, 3}) {
     const MatchResult r =
         Play(seed, PolicyKind::kOptimal, PolicyKind::kOptimal, sim::SensingConfig::Exact());
-    int contacts = 0;
-    for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
-    EXPECT_LE(contacts, 1) << "seed " << seed;
+    EXPECT_LE(ArmContacts(r), 1) << "seed " << seed;
     EXPECT_EQ(r.score.red.num_dynamic + r.score.blue.num_dynamic, 5) << "seed " << seed;
     EXPECT_LT(r.red.stats.longest_stall_s, 5.0) << "seed " << seed;
     EXPECT_LT(r.blue.stats.longest_stall_s, 5.0) << "seed " << seed;
@@ -213,9 +218,7 @@ TEST(Match, OptimalRacesTheSeedPolicyForTheTableFromTheStart) {
 TEST(Match, OptimalTakesTurntableBlocksPastAParkedArmWithoutTouchingIt) {
   const MatchResult r =
       Play(1, PolicyKind::kOptimalForecast, PolicyKind::kParker, sim::SensingConfig::Camera());
-  int contacts = 0;
-  for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
-  EXPECT_EQ(contacts, 0);
+  EXPECT_EQ(ArmContacts(r), 0);
   EXPECT_GE(r.red.stats.interceptions_succeeded, 3);
   EXPECT_GE(r.score.red.num_dynamic, 3);
 }
@@ -229,9 +232,7 @@ TEST(Match, OptimalTakesTurntableBlocksPastAParkedArmWithoutTouchingIt) {
 TEST(Match, OptimalForecastKeepsAnIdleArmOutOfTheSweepersPath) {
   const MatchResult r =
       Play(103, PolicyKind::kOptimalForecast, PolicyKind::kSweeper, sim::SensingConfig::Camera());
-  int contacts = 0;
-  for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
-  EXPECT_LE(contacts, 2);
+  EXPECT_LE(ArmContacts(r), 2);
   EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
 }
 
