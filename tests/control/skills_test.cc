@@ -40,6 +40,19 @@ bool HeldAbove(const sim::CourseSim& world, const std::string& name, double min_
          b->X_WB.translation().z() > min_z;
 }
 
+// The decision of the interception scenes: from t_after_s on, with the
+// tracker's estimate, one interception of cube_dynamic1, the fingers open
+// 18 mm (the planner's approach opening).
+test::NextSkill InterceptAfter(ocp::InterceptionPlanner& planner, double t_after_s) {
+  return [&planner, t_after_s](SkillContext& ctx, int,
+                               const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+    if (ctx.obs.t_s < t_after_s || !ctx.tracker.has_estimate()) return nullptr;
+    InterceptOptions o;
+    o.open_mm = 18.0;
+    return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
+  };
+}
+
 // A top pick of `name` as the optimal policy makes it: the grasp nearest the
 // arm's configuration, at the block's averaged pose.
 std::unique_ptr<Skill> TopPickOf(SkillContext& ctx, const std::string& name) {
@@ -165,15 +178,8 @@ TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
       ocp::InterceptionOptions io;
       io.approach_gripper_mm = 18.0;
       ocp::InterceptionPlanner planner(LynxModel::Al5d(), io);
-      HarnessPolicy policy(
-          [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
-            // The tracker's rate within 1 % after a second of sensing.
-            if (ctx.obs.t_s < 1.0 || !ctx.tracker.has_estimate()) return nullptr;
-            InterceptOptions o;
-            o.open_mm = 18.0;
-            return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
-          },
-          1, /*use_tracker=*/true);
+      // The tracker's rate within 1 % after a second of sensing.
+      HarnessPolicy policy(InterceptAfter(planner, 1.0), 1, /*use_tracker=*/true);
       RunSkills(world, policy, 8.0);
       ASSERT_EQ(policy.statuses().size(), 1u) << "r " << r << " rate " << rate;
       EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded)
@@ -223,15 +229,8 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
     ocp::InterceptionOptions io;
     io.approach_gripper_mm = 18.0;
     ocp::InterceptionPlanner planner(model, io);
-    HarnessPolicy policy(
-        [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
-          // Blue has had 2 s to get there; the tracker its first second.
-          if (ctx.obs.t_s < 2.0 || !ctx.tracker.has_estimate()) return nullptr;
-          InterceptOptions o;
-          o.open_mm = 18.0;
-          return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
-        },
-        1, /*use_tracker=*/true);
+    // Blue has had 2 s to get there; the tracker its first second.
+    HarnessPolicy policy(InterceptAfter(planner, 2.0), 1, /*use_tracker=*/true);
     double nearest_to_axis_m = 1.0;
     while (!policy.done() && world.time_s() < 10.0) {
       const Observation o = world.Observe(Team::kRed);
@@ -295,15 +294,8 @@ TEST(InterceptSkill, PlansRoundTheOtherArmsForecast) {
     ocp::InterceptionPlanner planner(model, io);
     OpponentOptions forecast;
     forecast.forecast = true;
-    HarnessPolicy policy(
-        [&](SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
-          // Blue has had 2 s to get there; the tracker its first second.
-          if (ctx.obs.t_s < 2.0 || !ctx.tracker.has_estimate()) return nullptr;
-          InterceptOptions o;
-          o.open_mm = 18.0;
-          return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
-        },
-        1, /*use_tracker=*/true, forecast);
+    // Blue has had 2 s to get there; the tracker its first second.
+    HarnessPolicy policy(InterceptAfter(planner, 2.0), 1, /*use_tracker=*/true, forecast);
     while (!policy.done() && world.time_s() < 10.0) {
       const Observation o = world.Observe(Team::kRed);
       const Observation ob = world.Observe(Team::kBlue);
