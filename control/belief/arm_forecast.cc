@@ -44,7 +44,8 @@ bool ArmForecastOptions::IsValid(std::string* why) const {
       .AtLeast("wrist_radius_m", wrist_radius_m, 0.0)
       .AtLeast("palm_radius_m", palm_radius_m, 0.0)
       .AtLeast("pad_radius_m", pad_radius_m, 0.0)
-      .AtLeast("max_spread_m", max_spread_m, 0.0);
+      .AtLeast("max_spread_m", max_spread_m, 0.0)
+      .AtLeast("max_spread_rate_m_per_s", max_spread_rate_m_per_s, 0.0);
   return check.ok();
 }
 
@@ -318,7 +319,8 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
   for (int k = 0; k < steps; ++k) {
     const double tau = k * options_.step_s;
     for (const ArmHypothesis h : kept) {
-      const double spread = std::min(options_.max_spread_m, Error(h, tau));
+      const double spread =
+          std::min({options_.max_spread_m, options_.max_spread_rate_m_per_s * tau, Error(h, tau)});
       for (ocp::Capsule c : Links(Predict(h, tau), history_.back().gripper_mm)) {
         c.radius_m += spread;
         out[std::size_t(k)].push_back(c);

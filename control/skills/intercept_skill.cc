@@ -235,15 +235,18 @@ SkillStatus InterceptSkill::StepApproach(SkillContext& ctx) {
     return Fail(SkillFailure::kBackedOff, "the opponent's arm came close");
   }
   // The rest of the plan against the fresh forecast: re-planned around the
-  // other arm if it would meet it, abandoned if that cannot keep clear.
+  // other arm if it would meet it; abandoned if that cannot keep clear and
+  // the meeting is near.
   if (ctx.opponent.forecasting() &&
       t - last_forecast_check_s_ >= options_.forecast_check_s - 1e-9) {
     last_forecast_check_s_ = t;
-    if (std::isfinite(FirstContactS(ctx, plan_, t, t + options_.forecast_check_ahead_s))) {
+    const double t_meet = FirstContactS(ctx, plan_, t, t + options_.forecast_check_ahead_s);
+    if (std::isfinite(t_meet)) {
       SkillFailure kind = SkillFailure::kNone;
       std::string why;
       ++replans_;
-      if (t >= plan_.t_approach_s() || !Solve(ctx, /*warm=*/true, &kind, &why)) {
+      const bool kept_clear = t < plan_.t_approach_s() && Solve(ctx, /*warm=*/true, &kind, &why);
+      if (!kept_clear && t_meet < t + options_.forecast_abandon_within_s) {
         return Fail(SkillFailure::kBackedOff,
                     "the re-planned approach cannot keep clear of the other arm's forecast");
       }

@@ -26,7 +26,15 @@
 // errors). The occupancy holds the links of every hypothesis weighing at
 // least min_weight (the heaviest always), each capsule's radius the link's
 // half-thickness plus that hypothesis's error at that horizon
-// (interpolated; a prior growth before any is measured).
+// (interpolated; a prior growth before any is measured), at most
+// max_spread_rate_m_per_s x tau and max_spread_m. The error is a mean
+// over the score window: of an arm that rests and moves in turn (the
+// seed policy's cycle) it is the moves' error at every moment, and a
+// near-term margin that large blocks the table whenever that arm is
+// over it. Near term the forecast is re-made every tick and a plan
+// re-checked on it (InterceptSkill's forecast check), so the margin
+// there grows from zero; the far term, where plans pick their grasp
+// windows, keeps the whole error (measured: docs/notes/issue-36.md).
 
 #include <Eigen/Geometry>
 #include <array>
@@ -79,6 +87,7 @@ struct ArmForecastOptions {
   double pad_radius_m = 0.009;
   double prior_error_m_per_s = 0.05;
   double max_spread_m = 0.05;
+  double max_spread_rate_m_per_s = 0.04;
 
   bool IsValid(std::string* why) const;
 };

@@ -56,10 +56,15 @@ struct InterceptOptions {
   // forecast_check_ahead_s of the plan (where the forecast is sharpest; the
   // later part is checked as it comes) are checked against the fresh
   // forecast and re-planned around it if they would come within the arm's
-  // radii, and the approach is abandoned if the re-plan cannot keep clear. One that touched
-  // anything (is_collided) with the other arm this near is abandoned too: the report's 3.1.5.
+  // radii. If the re-plan cannot keep clear, the approach goes on as
+  // planned while the meeting is more than forecast_abandon_within_s away
+  // (checked again at the next forecast_check_s, on a fresher forecast:
+  // an arm forecast to come often stops or turns first) and is abandoned
+  // once it is nearer. One that touched anything (is_collided) with the
+  // other arm this near is abandoned too: the report's 3.1.5.
   double forecast_check_s = 0.1;
   double forecast_check_ahead_s = 0.6;
+  double forecast_abandon_within_s = 0.3;
   double opponent_contact_m = 0.15;
   double race_refused_within_m = 0.0;
   // A gripper lower than this goes up to it before the cold plan.
