@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -67,6 +68,55 @@ TEST(ArmForecast, AHeldStillArmIsForecastStill) {
       EXPECT_NEAR(c.radius_m, l.radius_m, 1e-12);
     }
   }
+}
+
+// An arm that rests and moves in turn (still for 0.8 to 1.7 s, no period,
+// then 0.5 s at 2 rad/s on its base, out and back by turns), as the seed
+// policy's does: every hypothesis misses its moves by centimetres, so the
+// measured error passes the 5 cm cap. The occupancy's margin over a link's
+// own radius is still at most max_spread_rate x tau near term (the
+// forecast is re-made every tick there) and reaches the cap beyond it: 5
+// cm at 1.25 s and later.
+TEST(ArmForecast, TheMarginGrowsNoFasterThanTheSpreadRate) {
+  const std::array<double, 8> rests_s = {0.8, 1.3, 1.0, 1.7, 0.9, 1.4, 1.1, 1.6};
+  const auto at = [&rests_s](double t) {
+    ArmState s;
+    s.q = Pose();
+    double t_move = 0.0, base = 0.0, dir = 1.0;
+    for (std::size_t i = 0;; ++i) {
+      t_move += rests_s[i % rests_s.size()];
+      if (t < t_move) break;
+      if (t < t_move + 0.5) {
+        s.q[0] += base + dir * 2.0 * (t - t_move);
+        s.qd[0] = dir * 2.0;
+        return s;
+      }
+      base += dir * 1.0;
+      dir = -dir;
+      t_move += 0.5;
+    }
+    s.q[0] += base;
+    return s;
+  };
+  const ArmForecastOptions o;
+  // At 12.7 s: at rest, 1 s after its last move.
+  const ArmForecast f = Fed(at, 12.7);
+  ASSERT_GT(f.Error(f.most_likely(), 1.0), o.max_spread_m);
+  const ocp::ArmOccupancy occ = f.Occupancy();
+  const auto links = f.Links(f.Predict(ArmHypothesis::kStill, 0.0));
+  double far_margin = 1.0;
+  for (int k = 0; k < occ.step_count(); ++k) {
+    const double tau = k * occ.dt_s();
+    for (int j = 0; j < occ.capsule_count(); ++j) {
+      const double margin = occ.step(k)[std::size_t(j)].radius_m -
+                            links[std::size_t(j % ArmForecast::kLinkCapsules)].radius_m;
+      EXPECT_LE(margin, std::min(o.max_spread_m, o.max_spread_rate_m_per_s * tau) + 1e-12)
+          << "step " << k;
+      if (tau >= o.max_spread_m / o.max_spread_rate_m_per_s - 1e-9)
+        far_margin = std::min(far_margin, margin);
+    }
+  }
+  EXPECT_NEAR(far_margin, o.max_spread_m, 1e-12);
 }
 
 // Running on at a constant velocity and then stopping: the braking
