@@ -236,7 +236,9 @@ SkillStatus InterceptSkill::StepApproach(SkillContext& ctx) {
   }
   // The rest of the plan against the fresh forecast: re-planned around the
   // other arm if it would meet it; abandoned if that cannot keep clear and
-  // the meeting is near.
+  // the meeting is near. The forecast's re-plans are not counted against
+  // max_replans (the block's own: an approach going on past a meeting
+  // forecast would spend them every check).
   if (ctx.opponent.forecasting() &&
       t - last_forecast_check_s_ >= options_.forecast_check_s - 1e-9) {
     last_forecast_check_s_ = t;
@@ -244,7 +246,6 @@ SkillStatus InterceptSkill::StepApproach(SkillContext& ctx) {
     if (std::isfinite(t_meet)) {
       SkillFailure kind = SkillFailure::kNone;
       std::string why;
-      ++replans_;
       const bool kept_clear = t < plan_.t_approach_s() && Solve(ctx, /*warm=*/true, &kind, &why);
       if (!kept_clear && t_meet < t + options_.forecast_abandon_within_s) {
         return Fail(SkillFailure::kBackedOff,

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "lynxstack/control/belief/forecast_evaluation.h"
 #include "lynxstack/core/forward_kinematics.h"
@@ -70,13 +71,14 @@ TEST(ArmForecast, AHeldStillArmIsForecastStill) {
   }
 }
 
-// An arm that rests and moves in turn (still for 0.8 to 1.7 s, no period,
-// then 0.5 s at 2 rad/s on its base, out and back by turns), as the seed
-// policy's does: every hypothesis misses its moves by centimetres, so the
-// measured error passes the 5 cm cap. The occupancy's margin over a link's
-// own radius is still at most max_spread_rate x tau near term (the
-// forecast is re-made every tick there) and reaches the cap beyond it: 5
-// cm at 1.25 s and later.
+// An arm that rests and moves in turn (still for 0.8 to 1.7 s, then 0.5 s
+// at 2 rad/s on its base, out and back by turns), as the seed policy's
+// does: every hypothesis misses its moves by centimetres, so the measured
+// error passes the 5 cm cap. Each capsule's margin over its link's own
+// radius is min(cap, max_spread_rate x tau, its hypothesis's error at tau)
+// (the occupancy holds the kept hypotheses' links in their order); and the
+// rate is what binds near term, the cap far term (from 1.3 s: the first
+// step past 5 cm / 4 cm/s).
 TEST(ArmForecast, TheMarginGrowsNoFasterThanTheSpreadRate) {
   const std::array<double, 8> rests_s = {0.8, 1.3, 1.0, 1.7, 0.9, 1.4, 1.1, 1.6};
   const auto at = [&rests_s](double t) {
@@ -99,24 +101,38 @@ TEST(ArmForecast, TheMarginGrowsNoFasterThanTheSpreadRate) {
     return s;
   };
   const ArmForecastOptions o;
-  // At 12.7 s: at rest, 1 s after its last move.
+  // At 12.7 s: at rest, 1 s after its last move (no period fitted then:
+  // the periodic hypothesis is not among the kept).
   const ArmForecast f = Fed(at, 12.7);
-  ASSERT_GT(f.Error(f.most_likely(), 1.0), o.max_spread_m);
+  ASSERT_EQ(f.period_s(), 0.0);
+  std::vector<ArmHypothesis> kept;
+  for (int h = 0; h < kNumArmHypotheses; ++h) {
+    if (ArmHypothesis(h) == f.most_likely() || f.weights()[std::size_t(h)] >= o.min_weight)
+      kept.push_back(ArmHypothesis(h));
+  }
   const ocp::ArmOccupancy occ = f.Occupancy();
+  ASSERT_EQ(occ.capsule_count(), int(kept.size()) * ArmForecast::kLinkCapsules);
   const auto links = f.Links(f.Predict(ArmHypothesis::kStill, 0.0));
-  double far_margin = 1.0;
+  int rate_bound = 0, cap_bound = 0;
   for (int k = 0; k < occ.step_count(); ++k) {
     const double tau = k * occ.dt_s();
     for (int j = 0; j < occ.capsule_count(); ++j) {
+      const ArmHypothesis h = kept[std::size_t(j / ArmForecast::kLinkCapsules)];
       const double margin = occ.step(k)[std::size_t(j)].radius_m -
                             links[std::size_t(j % ArmForecast::kLinkCapsules)].radius_m;
-      EXPECT_LE(margin, std::min(o.max_spread_m, o.max_spread_rate_m_per_s * tau) + 1e-12)
-          << "step " << k;
-      if (tau >= o.max_spread_m / o.max_spread_rate_m_per_s - 1e-9)
-        far_margin = std::min(far_margin, margin);
+      const double rate_m = o.max_spread_rate_m_per_s * tau, error_m = f.Error(h, tau);
+      EXPECT_NEAR(margin, std::min({o.max_spread_m, rate_m, error_m}), 1e-12) << "step " << k;
+      if (tau > 0.0 && rate_m < std::min(o.max_spread_m, error_m)) ++rate_bound;
+      if (tau > 1.25 && error_m > o.max_spread_m) {
+        ++cap_bound;
+        EXPECT_NEAR(margin, o.max_spread_m, 1e-12) << "step " << k;
+      }
     }
   }
-  EXPECT_NEAR(far_margin, o.max_spread_m, 1e-12);
+  // The rate binds at every kept hypothesis's near-term steps, the cap at
+  // its far ones.
+  EXPECT_GE(rate_bound, int(kept.size()) * 5);
+  EXPECT_GE(cap_bound, int(kept.size()) * 10);
 }
 
 // Running on at a constant velocity and then stopping: the braking

@@ -33,8 +33,9 @@
 // near-term margin that large blocks the table whenever that arm is
 // over it. Near term the forecast is re-made every tick and a plan
 // re-checked on it (InterceptSkill's forecast check), so the margin
-// there grows from zero; the far term, where plans pick their grasp
-// windows, keeps the whole error (measured: docs/notes/issue-36.md).
+// there is held to the rate (2 cm at 0.5 s); from 1.25 s on, where plans
+// pick their grasp windows, it is the error up to the cap as before
+// (measured: docs/notes/issue-36.md).
 
 #include <Eigen/Geometry>
 #include <array>

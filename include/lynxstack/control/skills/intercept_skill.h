@@ -60,8 +60,12 @@ struct InterceptOptions {
   // planned while the meeting is more than forecast_abandon_within_s away
   // (checked again at the next forecast_check_s, on a fresher forecast:
   // an arm forecast to come often stops or turns first) and is abandoned
-  // once it is nearer. One that touched anything (is_collided) with the
-  // other arm this near is abandoned too: the report's 3.1.5.
+  // once it is nearer. Once the fingers close (co-moving, then the lift)
+  // the forecast is not checked again: a meeting still over 0.3 s off at
+  // the last check is gone into. (Abandoning then too was measured: 118.9
+  // -> 107.0 a game against `seed` on exact, tuning seeds, no contact
+  // either way; docs/notes/issue-36.md.) One that touched anything
+  // (is_collided) with the other arm this near is abandoned too: the report's 3.1.5.
   double forecast_check_s = 0.1;
   double forecast_check_ahead_s = 0.6;
   double forecast_abandon_within_s = 0.3;
@@ -125,7 +129,7 @@ class InterceptSkill : public Skill {
   Eigen::Vector3d planned_grasp_B_ = Eigen::Vector3d::Zero();
   double last_plan_s_ = -1e9;
   double last_forecast_check_s_ = -1e9;
-  int replans_ = 0;
+  int replans_ = 0;  // the block's re-plans (the forecast's are not counted)
   bool taken_ = false;
   bool lifted_first_ = false;
   double phase_end_s_ = 0.0;
