@@ -58,7 +58,7 @@ nlohmann::ordered_json BenchForecast(const ForecastBenchRequest& request) {
         }
       }
       control::ArmForecast f(model, Team::kRed);
-      for (const auto& t : ticks) f.Update(t.t_s, t.other, t.goals_B);
+      for (const auto& t : ticks) f.Update(t.t_s, t.other, t.goals_B, t.own_gripper_B);
       periods.push_back(f.period_s());
     }
     nlohmann::ordered_json o = {{"opponent", opponent}, {"period_s", periods}};

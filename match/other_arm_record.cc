@@ -34,7 +34,8 @@ std::vector<control::ForecastTick> RecordOtherArm(const MatchOptions& options, T
   std::string why;
   while (!session.over()) {
     const Observation& o = session.observation(own);
-    ticks.push_back({o.t_s, o.opponent, OtherArmGoals(o, &seen)});
+    ticks.push_back({o.t_s, o.opponent, OtherArmGoals(o, &seen),
+                     EndEffectorPose(LynxModel::Al5d(), o.own.q).translation()});
     if (!session.Step(std::nullopt, std::nullopt, &why)) break;
   }
   session.Finish();

@@ -22,6 +22,8 @@ const char* ToString(ArmHypothesis h) {
       return "periodic";
     case ArmHypothesis::kGoal:
       return "goal";
+    case ArmHypothesis::kPursuit:
+      return "pursuit";
   }
   return "?";
 }
@@ -45,7 +47,11 @@ bool ArmForecastOptions::IsValid(std::string* why) const {
       .AtLeast("palm_radius_m", palm_radius_m, 0.0)
       .AtLeast("pad_radius_m", pad_radius_m, 0.0)
       .AtLeast("max_spread_m", max_spread_m, 0.0)
-      .AtLeast("max_spread_rate_m_per_s", max_spread_rate_m_per_s, 0.0);
+      .AtLeast("max_spread_rate_m_per_s", max_spread_rate_m_per_s, 0.0)
+      .Greater("pursuit_step_s", pursuit_step_s, 0.0)
+      .AtLeast("pursuit_min_gain_m", pursuit_min_gain_m, 0.0)
+      .AtLeast("pursuit_min_own_motion_m", pursuit_min_own_motion_m, 0.0)
+      .AtLeast("pursuit_min_evidence_s", pursuit_min_evidence_s, 0.0);
   return check.ok();
 }
 
@@ -55,6 +61,7 @@ ArmForecast::ArmForecast(const LynxModel& model, Team own, const ArmForecastOpti
   if (!options.IsValid(&why)) throw std::invalid_argument("ArmForecastOptions: " + why);
   const Team other = own == Team::kRed ? Team::kBlue : Team::kRed;
   X_B_other_ = X_WBase(own).inverse() * X_WBase(other);
+  reach_radius_m_ = GripperDownReachM(model_);
 }
 
 namespace {
@@ -77,7 +84,46 @@ bool GripperDownOver(const LynxModel& model, const Eigen::Vector3d& p, const Joi
   return true;
 }
 
+// The gripper-down pose over p, or, if none reaches it, over the point as
+// far towards p (horizontally, from the base axis) as one reaches: a
+// chaser's aim. False if not even a fifth of the way is reachable.
+bool GripperDownToward(const LynxModel& model, const Eigen::Vector3d& p, const JointVector& q_ref,
+                       JointVector* q) {
+  if (GripperDownOver(model, p, q_ref, q)) return true;
+  const auto at = [&](double s, JointVector* out) {
+    return GripperDownOver(model, Eigen::Vector3d(s * p.x(), s * p.y(), p.z()), q_ref, out);
+  };
+  double lo = 0.2, hi = 1.0;
+  if (!at(lo, q)) return false;
+  for (int i = 0; i < 8; ++i) {  // to 0.3 % of the distance
+    const double mid = 0.5 * (lo + hi);
+    JointVector q_mid;
+    if (at(mid, &q_mid)) {
+      lo = mid;
+      *q = q_mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return true;
+}
+
 }  // namespace
+
+double GripperDownReachM(const LynxModel& model) {
+  double reach = 0.0;
+  for (double z = 0.04; z <= 0.30 + 1e-9; z += 0.01) {
+    double lo = 0.0, hi = 1.0;  // m from the base axis
+    JointVector q;
+    for (int i = 0; i < 20; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (GripperDownOver(model, Eigen::Vector3d(mid, 0.0, z), JointVector::Zero(), &q) ? lo : hi) =
+          mid;
+    }
+    reach = std::max(reach, lo);
+  }
+  return reach;
+}
 
 std::array<Eigen::Vector3d, 3> ArmForecast::ScoredPoints(const JointVector& q) const {
   const LynxFramePoses f = ForwardKinematicsAllFrames(model_, q);
@@ -146,17 +192,33 @@ JointVector ArmForecast::Predict(ArmHypothesis h, double tau_s) const {
       out = q + std::min(dist, speed * tau) * dir;
       break;
     }
+    case ArmHypothesis::kPursuit: {
+      // The own gripper held: each joint runs to the aim at its limit.
+      if (aims_.empty() || !aims_.back().ok) break;
+      const JointVector step = model_.velocity_limits() * tau;
+      out = q + (aims_.back().q - q).cwiseMax(-step).cwiseMin(step);
+      break;
+    }
   }
   return out.cwiseMax(model_.lower_limits()).cwiseMin(model_.upper_limits());
 }
 
 void ArmForecast::Update(double t_s, const ArmState& other,
-                         const std::vector<Eigen::Vector3d>& goals_B) {
+                         const std::vector<Eigen::Vector3d>& goals_B,
+                         const std::optional<Eigen::Vector3d>& own_gripper_B) {
   if (!std::isfinite(t_s) || !other.q.allFinite() || !other.qd.allFinite()) return;
   if (!history_.empty() && t_s <= history_.back().t_s) return;
   history_.push_back({t_s, other.q, other.qd, other.gripper_mm});
   while (history_.size() > 2 && history_.front().t_s < t_s - options_.history_s)
     history_.pop_front();
+  if (own_gripper_B.has_value() && own_gripper_B->allFinite()) {
+    own_track_.push_back({t_s, *own_gripper_B});
+  } else {
+    own_track_.clear();  // a gap: the hindsight score needs an unbroken track
+    aims_.clear();
+  }
+  while (!own_track_.empty() && own_track_.front().t_s < t_s - options_.history_s)
+    own_track_.pop_front();
   Score();
   if (t_s - last_period_fit_s_ >= options_.period_refit_interval_s - 1e-9) {
     last_period_fit_s_ = t_s;
@@ -165,7 +227,16 @@ void ArmForecast::Update(double t_s, const ArmState& other,
   if (t_s - last_prediction_s_ >= options_.prediction_interval_s - 1e-9) {
     last_prediction_s_ = t_s;
     ChooseGoal(goals_B);
+    if (!own_track_.empty()) {
+      Aim aim{t_s, false, other.q};
+      aim.ok =
+          GripperDownToward(model_, X_B_other_.inverse() * own_track_.back().p_B, other.q, &aim.q);
+      aims_.push_back(aim);
+      while (!aims_.empty() && aims_.front().t_s < t_s - options_.history_s) aims_.pop_front();
+      ScorePursuit();
+    }
     for (int h = 0; h < kNumArmHypotheses; ++h) {
+      if (ArmHypothesis(h) == ArmHypothesis::kPursuit) continue;  // scored in hindsight
       for (int k = 0; k < int(kScoredHorizonsS.size()); ++k) {
         const double tau = kScoredHorizonsS[std::size_t(k)];
         pending_.push_back({t_s + tau, h, k, ScoredPoints(Predict(ArmHypothesis(h), tau))});
@@ -197,6 +268,49 @@ void ArmForecast::Score() {
   }
 }
 
+void ArmForecast::ScorePursuit() {
+  // From the other arm's state a horizon ago, the chaser run on the aims
+  // taken since (each held for its step), against where the arm is now.
+  const Sample& now = history_.back();
+  const std::array<Eigen::Vector3d, 3> actual = ScoredPoints(now.q);
+  for (int k = 0; k < int(kScoredHorizonsS.size()); ++k) {
+    const double t0 = now.t_s - kScoredHorizonsS[std::size_t(k)];
+    if (t0 < history_.front().t_s - 1e-9 || t0 < aims_.front().t_s - 1e-9) continue;
+    JointVector q = History(t0);
+    auto aim = aims_.begin();
+    for (double s = t0; s < now.t_s - 1e-9;) {
+      while (aim + 1 != aims_.end() && (aim + 1)->t_s <= s + 1e-9) ++aim;
+      const double h = std::min(options_.pursuit_step_s, now.t_s - s);
+      if (aim->t_s <= s + 1e-9 && aim->ok) {
+        const JointVector step = model_.velocity_limits() * h;
+        q += (aim->q - q).cwiseMax(-step).cwiseMin(step);
+      }
+      s += h;
+    }
+    const std::array<Eigen::Vector3d, 3> predicted = ScoredPoints(q);
+    double e = 0.0;
+    for (int j = 0; j < 3; ++j)
+      e = std::max(e, (predicted[std::size_t(j)] - actual[std::size_t(j)]).norm());
+    errors_[std::size_t(int(ArmHypothesis::kPursuit))][std::size_t(k)].push_back({now.t_s, e});
+  }
+}
+
+int ArmForecast::OwnGripperMotion() const {
+  // Within the last second: 0 if the own gripper did not move (by
+  // pursuit_min_own_motion_m), 2 if it moved and stayed within the other
+  // arm's reach, 1 if it moved otherwise.
+  if (own_track_.empty()) return 0;
+  const Eigen::Vector3d& p = own_track_.back().p_B;
+  const Eigen::Isometry3d X_other_B = X_B_other_.inverse();
+  bool moved = false, in_reach = true;
+  for (auto it = own_track_.rbegin(); it != own_track_.rend(); ++it) {
+    if (it->t_s < own_track_.back().t_s - 1.0) break;
+    in_reach = in_reach && (X_other_B * it->p_B).head<2>().norm() <= reach_radius_m_;
+    moved = moved || (it->p_B - p).norm() >= options_.pursuit_min_own_motion_m;
+  }
+  return moved ? (in_reach ? 2 : 1) : 0;
+}
+
 double ArmForecast::Error(ArmHypothesis h, double tau_s) const {
   const auto& per_h = errors_[std::size_t(int(h))];
   // (tau, error) knots: the origin, then each scored horizon measured.
@@ -222,12 +336,45 @@ double ArmForecast::Error(ArmHypothesis h, double tau_s) const {
 void ArmForecast::Reweigh() {
   std::array<double, kNumArmHypotheses> score;
   double best = std::numeric_limits<double>::infinity();
-  for (int h = 0; h < kNumArmHypotheses; ++h) {
+  for (int h = 0; h < kNumArmHypotheses; ++h)
     score[std::size_t(h)] = 0.5 * (Error(ArmHypothesis(h), 0.5) + Error(ArmHypothesis(h), 1.0));
-    best = std::min(best, score[std::size_t(h)]);
+  // The chaser is believed once it has predicted best of all, by
+  // pursuit_min_gain_m, for pursuit_min_evidence_s in all while the own
+  // gripper moved (a chaser shows itself by following), and disbelieved
+  // (the evidence cleared) once it predicted that much worse than holding
+  // still while the own gripper moved within the arm's reach (it did not
+  // follow). Scored in hindsight, the chaser knows the own gripper's track
+  // as no forward hypothesis can, and an arm that heads for the table
+  // when the own gripper does looks like one for a moment: hence the
+  // margin over every other hypothesis, and the time.
+  {
+    const auto& e = errors_[std::size_t(int(ArmHypothesis::kPursuit))];
+    const int p = int(ArmHypothesis::kPursuit);
+    const double still = score[std::size_t(int(ArmHypothesis::kStill))];
+    const int motion = OwnGripperMotion();
+    const double dt =
+        history_.size() > 1 ? history_.back().t_s - history_[history_.size() - 2].t_s : 0.0;
+    if (!e[0].empty() && !e[1].empty() && motion > 0) {
+      bool best_of_all = true;
+      for (int h = 0; h < kNumArmHypotheses && best_of_all; ++h) {
+        const bool counts = h != p && (h != int(ArmHypothesis::kPeriodic) || period_s_ > 0.0) &&
+                            (h != int(ArmHypothesis::kGoal) || has_goal_);
+        if (counts && score[std::size_t(h)] < score[std::size_t(p)] + options_.pursuit_min_gain_m)
+          best_of_all = false;
+      }
+      if (best_of_all) chase_evidence_s_ += dt;
+      if (motion == 2 && score[std::size_t(p)] >= still + options_.pursuit_min_gain_m)
+        chase_evidence_s_ = 0.0;
+    }
   }
-  // A hypothesis that cannot predict (no period, no goal) weighs nothing.
-  const bool usable[kNumArmHypotheses] = {true, true, period_s_ > 0.0, has_goal_};
+  // A hypothesis that cannot predict (no period, no goal, no chase shown)
+  // weighs nothing.
+  const bool usable[kNumArmHypotheses] = {true, true, period_s_ > 0.0, has_goal_, pursuit_usable()};
+  // (The best of the first four whether usable or not, and the chaser's
+  // when usable: a common factor, which the normalisation removes.)
+  for (int h = 0; h < kNumArmHypotheses; ++h)
+    if (h != int(ArmHypothesis::kPursuit) || usable[h])
+      best = std::min(best, score[std::size_t(h)]);
   double sum = 0.0;
   for (int h = 0; h < kNumArmHypotheses; ++h) {
     weights_[std::size_t(h)] =
@@ -314,6 +461,13 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
     if (ArmHypothesis(h) == top || weights_[std::size_t(h)] >= options_.min_weight)
       kept.push_back(ArmHypothesis(h));
   }
+  // A believed chaser's reach, whatever its weight now (at rest it weighs
+  // what holding still does): its base axis, from below the floor to above
+  // any gripper-down pose, out to its reach and its pad.
+  const bool chased = pursuit_usable();
+  const ocp::Capsule reach{X_B_other_ * Eigen::Vector3d(0, 0, -0.5),
+                           X_B_other_ * Eigen::Vector3d(0, 0, 0.6),
+                           reach_radius_m_ + options_.pad_radius_m};
   const int steps = int(std::round(options_.horizon_s / options_.step_s)) + 1;
   std::vector<std::vector<ocp::Capsule>> out(static_cast<std::size_t>(steps));
   for (int k = 0; k < steps; ++k) {
@@ -326,6 +480,7 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
         out[std::size_t(k)].push_back(c);
       }
     }
+    if (chased) out[std::size_t(k)].push_back(reach);
   }
   return ocp::ArmOccupancy(t_s(), options_.step_s, std::move(out));
 }

@@ -24,7 +24,7 @@ std::vector<HorizonErrors> EvaluateForecast(const LynxModel& model, Team own,
   double last_s = -1e9;
   for (std::size_t i = 0; i < ticks.size(); ++i) {
     const ForecastTick& tick = ticks[i];
-    forecast.Update(tick.t_s, tick.other, tick.goals_B);
+    forecast.Update(tick.t_s, tick.other, tick.goals_B, tick.own_gripper_B);
     if (tick.t_s < warmup_s || tick.t_s - last_s < options.prediction_interval_s - 1e-9) continue;
     last_s = tick.t_s;
     const ocp::ArmOccupancy occupancy = forecast.Occupancy();

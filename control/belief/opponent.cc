@@ -73,8 +73,9 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
 void OpponentView::UpdateForecast(const Observation& o, const BlockMemory& memory) {
   std::vector<Eigen::Vector3d> goals_B;
   for (const RememberedBlock& b : memory.blocks()) goals_B.push_back(b.X_BC.translation());
-  goals_B.push_back(EndEffectorPose(model_, o.own.q).translation());
-  forecast_.Update(o.t_s, o.opponent, goals_B);
+  const Eigen::Vector3d own_gripper_B = EndEffectorPose(model_, o.own.q).translation();
+  goals_B.push_back(own_gripper_B);
+  forecast_.Update(o.t_s, o.opponent, goals_B, own_gripper_B);
   if (!forecast_.has_state()) return;
   if (occupancy_made_ && o.t_s - occupancy_.t0_s() < options_.occupancy_interval_s - 1e-9) return;
   occupancy_made_ = true;

@@ -115,8 +115,9 @@ class ObservedForecast {
     for (const BlockSample& b : o.blocks) latest_B_[b.name] = X_BW * b.X_WB.translation();
     std::vector<Eigen::Vector3d> goals_B;
     for (const auto& [name, p_B] : latest_B_) goals_B.push_back(p_B);
-    goals_B.push_back(EndEffectorPose(model_, o.own.q).translation());
-    forecast_.Update(o.t_s, o.opponent, goals_B);
+    const Eigen::Vector3d own_gripper_B = EndEffectorPose(model_, o.own.q).translation();
+    goals_B.push_back(own_gripper_B);
+    forecast_.Update(o.t_s, o.opponent, goals_B, own_gripper_B);
   }
 
   // The forecast as Python sees it: world frame, SI units.
@@ -125,6 +126,7 @@ class ObservedForecast {
     py::dict d;
     d["t"] = f.t_s();
     d["most_likely"] = control::ToString(f.most_likely());
+    d["chased"] = f.pursuit_usable();
     d["period_s"] = f.period_s() > 0.0 ? py::object(py::float_(f.period_s())) : py::none();
     const ocp::ArmOccupancy occupancy = f.Occupancy();
     const int steps = occupancy.step_count();

@@ -78,8 +78,13 @@ class Simulator:
         may head for): the forecast the optimal-forecast policy plans with
         (docs/ARCHITECTURE.md). A dict:
           "t": the time of the latest state it holds (s),
-          "weights": {"still", "brake", "periodic", "goal"}: each
-                     hypothesis's weight (they sum to 1),
+          "weights": {"still", "brake", "periodic", "goal", "pursuit"}:
+                     each hypothesis's weight (they sum to 1; "pursuit",
+                     the other arm chasing this team's gripper, weighs
+                     nothing until it has been seen to chase),
+          "chased": whether the other arm is believed to chase this
+                    team's gripper (then the capsules include its whole
+                    reach, a vertical capsule about its base axis),
           "most_likely": the heaviest hypothesis's name,
           "period_s": the fitted period of a repeating arm (s), or None,
           "error_m": per hypothesis, its measured mean error (m) at the
@@ -91,7 +96,8 @@ class Simulator:
           "capsules": per step, the occupancy (N x 7: the segment's ends a,
                       b in the world frame (m), and its radius (m), grown
                       by the hypothesis's error): the links of every
-                      hypothesis weighing at least 0.1.
+                      hypothesis weighing at least 0.1, and the reach
+                      when "chased".
         ValueError unless the Simulator was made with forecast=True."""
         return self._sim.forecast(team)
 

@@ -234,6 +234,45 @@ def test_the_forecast_of_a_swinging_arm_fits_its_period_and_predicts_it():
     assert f["error_m"]["periodic"][1] < 0.01 < f["error_m"]["still"][1]
 
 
+def circle_red_gripper_over_the_table(sim, t_s):
+    """Steps red, commanded, its gripper (pointing down) circling 5 cm
+    about a point 2.8 cm from the table's axis towards red's base, 10 cm
+    up, once every 4 s (all within red's reach), until t_s."""
+    q = np.zeros(5)
+    while sim.t < t_s - 1e-9:
+        a = 2 * np.pi * sim.t / 4
+        p_W = np.array([-0.02 + 0.05 * np.cos(a), -0.02 + 0.05 * np.sin(a), 0.10])
+        p_B = p_W - np.array([-0.2, -0.2, 0.0])
+        heading = np.arctan2(p_B[1], p_B[0])
+        T = np.eye(4)
+        T[:3, 0] = [np.cos(heading), np.sin(heading), 0.0]
+        T[:3, 2] = [0.0, 0.0, -1.0]
+        T[:3, 1] = np.cross(T[:3, 2], T[:3, 0])
+        T[:3, 3] = p_B
+        solutions, exact = lynxstack.ik(T, q)
+        assert exact and len(solutions) > 0
+        q = solutions[0]
+        sim.step(red=list(q) + [30.0])
+
+
+def test_the_forecast_believes_a_rammer_chases_and_a_swinger_does_not():
+    # The rammer's gripper follows red's; the swinger's swings as it would
+    # alone.
+    for blue, chased in (("rammer", True), ("swinger", False)):
+        sim = lynxstack.Simulator(seed=3, red="commanded", blue=blue, duration=8, forecast=True)
+        circle_red_gripper_over_the_table(sim, 7.0)
+        f = sim.forecast("red")
+        assert f["chased"] == chased, blue
+        if chased:
+            assert f["weights"]["pursuit"] > 0.0
+            # Its reach, about blue's base axis (0.2, 0.2) in the world.
+            reach = [c for c in f["capsules"][0]
+                     if np.allclose(c[0:2], [0.2, 0.2]) and np.allclose(c[3:5], [0.2, 0.2])]
+            assert len(reach) == 1 and 0.33 < reach[0][6] < 0.35
+        else:
+            assert f["weights"]["pursuit"] == 0.0
+
+
 def test_the_forecast_is_kept_only_when_asked_for():
     sim = lynxstack.Simulator(seed=1, red="commanded", blue="none", duration=1)
     with pytest.raises(ValueError, match="keeps no forecast"):

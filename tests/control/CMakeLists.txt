@@ -8,6 +8,7 @@ add_executable(control_tests
   nudge_test.cc
   opponent_test.cc
   arm_forecast_test.cc
+  arm_forecast_pursuit_test.cc
   parking_test.cc
   rebuild_test.cc
   skill_policy_test.cc

@@ -235,7 +235,8 @@ TEST(ArmForecast, SkipsStatesNotFiniteAndTimesNotIncreasing) {
 // largest of elbow, wrist and gripper) at 0.5, 1 and 2 s under bounds set
 // about twice what seeds 1-3 measured (docs/BENCHMARKS.md gives seeds over
 // a range), never worse than holding still by more than 10 mm at the
-// median; the periodic opponents' periods within 5 %.
+// median; the periodic opponents' periods within 5 %; the rammer, and it
+// only, believed a chaser.
 struct Bound {
   double median_mm[3], p90_mm[3];
   double period_s;  // 0: none expected
@@ -269,7 +270,17 @@ TEST(ArmForecast, ErrorAgainstHorizonOnRecordedOpponents) {
       EXPECT_LE(median, 1e3 * Quantile(e[std::size_t(k)].still_m, 0.5) + 15.0);
     }
     ArmForecast f(kModel, Team::kRed);
-    for (const ForecastTick& t : ticks) f.Update(t.t_s, t.other, t.goals_B);
+    std::size_t chased = 0;
+    for (const ForecastTick& t : ticks) {
+      f.Update(t.t_s, t.other, t.goals_B, t.own_gripper_B);
+      chased += f.pursuit_usable();
+    }
+    // The rammer is believed a chaser most of the match; nothing else ever.
+    if (name == "rammer") {
+      EXPECT_GT(chased, ticks.size() / 2);
+    } else {
+      EXPECT_EQ(chased, 0u);
+    }
     if (b.period_s > 0) {
       EXPECT_NEAR(f.period_s(), b.period_s, 0.05 * b.period_s);
     }

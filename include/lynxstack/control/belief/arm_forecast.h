@@ -5,7 +5,7 @@
 // radii grow with the forecast's measured error (ocp::ArmOccupancy, what
 // the planners keep clear of).
 //
-// Four hypotheses, each a prediction of its joints q(t + tau):
+// Five hypotheses, each a prediction of its joints q(t + tau):
 //   kStill     it holds where it is;
 //   kBrake     it moves on at its velocity, braking at brake_rad_per_s2
 //              per joint (within its velocity limits) until it stops;
@@ -16,14 +16,32 @@
 //   kGoal      it heads for a goal: of the candidates given (blocks, the
 //              own gripper), the one its joint velocity points at most
 //              (gripper down over it), at its present speed or more, until
-//              it is there; an arm at rest heads for none.
+//              it is there; an arm at rest heads for none;
+//   kPursuit   it chases the own gripper: each pursuit_step_s its joints
+//              step, at most their velocity limits, towards the gripper-down
+//              pose over the own gripper (or as far towards it as one
+//              reaches). It is scored in hindsight, on the own gripper's
+//              recorded track (what the other arm saw); forward, the own
+//              gripper is taken to hold where it is, since the forecast is
+//              made before the own plan. It is usable once it has predicted
+//              best of all by pursuit_min_gain_m for pursuit_min_evidence_s
+//              in all while the own gripper moved, until it predicts that
+//              much worse than kStill while the own gripper moves within
+//              the arm's reach (it did not follow; beyond its reach a
+//              chaser stops wherever its own rule says, which no model
+//              knows). While it is usable, whatever its weight, the
+//              occupancy holds the arm's whole gripper-down reach (a
+//              vertical capsule about its base axis): a chaser comes to
+//              wherever the own gripper goes within it, so no plan may go
+//              there.
 // Every prediction_interval_s each hypothesis's prediction of the link
 // points (elbow, wrist centre, gripper) at the scored horizons is kept;
 // when its time comes it is compared with what was observed. A
 // hypothesis's error at a horizon is the mean of the largest point error
 // over the predictions resolved in the last score_window_s; its weight is
 // exp(-error / weight_scale_m), normalised (the mean of its 0.5 s and 1 s
-// errors). The occupancy holds the links of every hypothesis weighing at
+// errors). Every hypothesis but kPursuit is scored on predictions made
+// as it would be used (forward). The occupancy holds the links of every hypothesis weighing at
 // least min_weight (the heaviest always), each capsule's radius the link's
 // half-thickness plus that hypothesis's error at that horizon
 // (interpolated; a prior growth before any is measured), at most
@@ -40,6 +58,8 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <deque>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "lynxstack/core/arm_io.h"
@@ -49,8 +69,8 @@
 
 namespace lynxstack::control {
 
-enum class ArmHypothesis { kStill, kBrake, kPeriodic, kGoal };
-inline constexpr int kNumArmHypotheses = 4;
+enum class ArmHypothesis { kStill, kBrake, kPeriodic, kGoal, kPursuit };
+inline constexpr int kNumArmHypotheses = 5;
 const char* ToString(ArmHypothesis h);
 
 struct ArmForecastOptions {
@@ -80,6 +100,12 @@ struct ArmForecastOptions {
   double goal_min_speed_rad_per_s = 0.5;
   double goal_min_moving_rad_per_s = 0.1;
   double goal_hover_m = 0.03;  // the gripper stops this far above the goal
+  // The chaser: its step (the hindsight score's too), and when it is
+  // believed (above).
+  double pursuit_step_s = 0.1;
+  double pursuit_min_gain_m = 0.02;
+  double pursuit_min_evidence_s = 2.0;
+  double pursuit_min_own_motion_m = 0.03;
   // Capsule radii about the segments (ocp::LinkRadii's) and the error's
   // prior growth.
   double link_radius_m = 0.02;
@@ -93,6 +119,11 @@ struct ArmForecastOptions {
   bool IsValid(std::string* why) const;
 };
 
+// The farthest a gripper-down pose of the arm (its joints within their
+// limits) reaches from its base axis, at heights 0.04 to 0.30 m over its
+// base: a chaser's reach.
+double GripperDownReachM(const LynxModel& model);
+
 class ArmForecast {
  public:
   // own: the team whose base frame the forecast is in (the planner's);
@@ -100,14 +131,17 @@ class ArmForecast {
   // options that are not valid (IsValid's reason).
   ArmForecast(const LynxModel& model, Team own, const ArmForecastOptions& options = {});
 
-  // The other arm's state at t (its observed joints), and the goals it may
-  // head for (own base frame). Non-finite states are skipped.
-  void Update(double t_s, const ArmState& other, const std::vector<Eigen::Vector3d>& goals_B);
+  // The other arm's state at t (its observed joints), the goals it may
+  // head for, and the own gripper's centre (own base frame; without it,
+  // kPursuit is never usable). Non-finite states are skipped.
+  void Update(double t_s, const ArmState& other, const std::vector<Eigen::Vector3d>& goals_B,
+              const std::optional<Eigen::Vector3d>& own_gripper_B = std::nullopt);
 
   bool has_state() const { return !history_.empty(); }
   double t_s() const { return history_.empty() ? 0.0 : history_.back().t_s; }
   // Each hypothesis's joints at t + tau (tau >= 0) from the latest state;
-  // kPeriodic without a period and kGoal without a goal are kStill's.
+  // kPeriodic without a period, kGoal without a goal and kPursuit without
+  // the own gripper in reach of a pose are kStill's.
   JointVector Predict(ArmHypothesis h, double tau_s) const;
   // Normalised weights, by ArmHypothesis.
   const std::array<double, kNumArmHypotheses>& weights() const { return weights_; }
@@ -132,6 +166,12 @@ class ArmForecast {
   // joints at their velocity limits from where they are): +infinity if no
   // gripper-down pose reaches it.
   double EarliestReachS(const Eigen::Vector3d& p_B) const;
+  // The farthest its gripper-down pose reaches from its base axis at the
+  // heights of the table's blocks and above (0.04 to 0.30 m): the radius
+  // of the reach capsule, less the pad's radius.
+  double reach_radius_m() const { return reach_radius_m_; }
+  // Whether kPursuit is usable now (above).
+  bool pursuit_usable() const { return chase_evidence_s_ >= options_.pursuit_min_evidence_s; }
 
   static constexpr std::array<double, 3> kScoredHorizonsS = {0.5, 1.0, 2.0};
 
@@ -154,7 +194,9 @@ class ArmForecast {
   void FitPeriod();
   void ChooseGoal(const std::vector<Eigen::Vector3d>& goals_B);
   void Score();
+  void ScorePursuit();
   void Reweigh();
+  int OwnGripperMotion() const;
 
   LynxModel model_;
   ArmForecastOptions options_;
@@ -167,7 +209,22 @@ class ArmForecast {
   double last_prediction_s_ = -1e9;
   std::deque<Pending> pending_;
   std::array<std::array<std::deque<Resolved>, 3>, kNumArmHypotheses> errors_;
-  std::array<double, kNumArmHypotheses> weights_ = {0.4, 0.4, 0.0, 0.2};
+  std::array<double, kNumArmHypotheses> weights_ = {0.4, 0.4, 0.0, 0.2, 0.0};
+  // The chaser's aim (its gripper-down pose towards the own gripper) at
+  // each prediction time, and the own gripper's track.
+  struct Aim {
+    double t_s;
+    bool ok;
+    JointVector q;
+  };
+  std::deque<Aim> aims_;
+  struct OwnSample {
+    double t_s;
+    Eigen::Vector3d p_B;
+  };
+  std::deque<OwnSample> own_track_;
+  double chase_evidence_s_ = 0.0;
+  double reach_radius_m_ = 0.0;
 };
 
 }  // namespace lynxstack::control

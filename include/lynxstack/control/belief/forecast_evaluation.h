@@ -10,18 +10,20 @@
 // capsule).
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "lynxstack/control/belief/arm_forecast.h"
 
 namespace lynxstack::control {
 
-// One control tick as the own team saw it: the other arm's state and the
-// goals it may head for (own base frame).
+// One control tick as the own team saw it: the other arm's state, the
+// goals it may head for and the own gripper's centre (own base frame).
 struct ForecastTick {
   double t_s = 0.0;
   ArmState other;
   std::vector<Eigen::Vector3d> goals_B;
+  std::optional<Eigen::Vector3d> own_gripper_B;
 };
 
 struct HorizonErrors {
