@@ -250,6 +250,21 @@ TEST(Match, OptimalAgainstTheRammerStacksItsStaticsWithoutStalling) {
   EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
 }
 
+// Against the rammer with the forecast: the rammer is seen to chase red's
+// gripper within the match's first seconds, and from then its whole reach
+// (all the table but a cap its blocks seldom pass) is in the occupancy, so
+// no approach starts and it is never run into: no contact (before the
+// chaser hypothesis, 10.75 a match on seeds 20001-20020; in this seed 3,
+// and 17 approaches started), the statics stacked, and no stall.
+TEST(Match, OptimalForecastNeverRunsIntoTheRammer) {
+  const MatchResult r =
+      Play(1, PolicyKind::kOptimalForecast, PolicyKind::kRammer, sim::SensingConfig::Camera());
+  EXPECT_EQ(ArmContacts(r), 0);
+  EXPECT_EQ(r.red.stats.interceptions_attempted, 0);
+  EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
+  EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
+}
+
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
   const MatchResult a =
       Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
