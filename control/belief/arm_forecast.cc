@@ -51,7 +51,7 @@ bool ArmForecastOptions::IsValid(std::string* why) const {
       .Greater("pursuit_step_s", pursuit_step_s, 0.0)
       .AtLeast("pursuit_min_gain_m", pursuit_min_gain_m, 0.0)
       .AtLeast("pursuit_min_own_motion_m", pursuit_min_own_motion_m, 0.0)
-      .AtLeast("pursuit_min_evidence_s", pursuit_min_evidence_s, 0.0);
+      .Greater("pursuit_min_evidence_s", pursuit_min_evidence_s, 0.0);
   return check.ok();
 }
 
@@ -214,8 +214,12 @@ void ArmForecast::Update(double t_s, const ArmState& other,
   if (own_gripper_B.has_value() && own_gripper_B->allFinite()) {
     own_track_.push_back({t_s, *own_gripper_B});
   } else {
-    own_track_.clear();  // a gap: the hindsight score needs an unbroken track
+    // A gap: the hindsight score needs an unbroken track, and what it
+    // showed before is forgotten with it.
+    own_track_.clear();
     aims_.clear();
+    for (auto& d : errors_[std::size_t(int(ArmHypothesis::kPursuit))]) d.clear();
+    chase_evidence_s_ = 0.0;
   }
   while (!own_track_.empty() && own_track_.front().t_s < t_s - options_.history_s)
     own_track_.pop_front();
@@ -458,6 +462,7 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
   const ArmHypothesis top = most_likely();
   std::vector<ArmHypothesis> kept;
   for (int h = 0; h < kNumArmHypotheses; ++h) {
+    if (ArmHypothesis(h) == ArmHypothesis::kPursuit && !pursuit_usable()) continue;
     if (ArmHypothesis(h) == top || weights_[std::size_t(h)] >= options_.min_weight)
       kept.push_back(ArmHypothesis(h));
   }

@@ -79,8 +79,9 @@ TEST(ArmForecastPursuit, AnArmThatChasesTheOwnGripperIsBelievedAChaser) {
                          [&](double t, const ArmForecast& g) {
                            if (believed_at < 0 && g.pursuit_usable()) believed_at = t;
                          });
-  // The evidence takes its 2 s of following, after a second of history.
-  EXPECT_GE(believed_at, 2.0);
+  // The evidence takes its 2 s of following, after the first 1 s score
+  // (a second of history): not before 2.98 s.
+  EXPECT_GE(believed_at, 2.9);
   EXPECT_LE(believed_at, 5.0);
   EXPECT_TRUE(f.pursuit_usable());
   EXPECT_GT(f.weights()[std::size_t(int(ArmHypothesis::kPursuit))], 0.5);
@@ -99,6 +100,11 @@ TEST(ArmForecastPursuit, AnArmThatChasesTheOwnGripperIsBelievedAChaser) {
     }
     EXPECT_EQ(found, 1) << "step " << k;
   }
+  // An update without the own gripper forgets it.
+  ArmState blue;
+  blue.q = f.Predict(ArmHypothesis::kStill, 0.0);
+  f.Update(f.t_s() + kControlPeriodS, blue, {});
+  EXPECT_FALSE(f.pursuit_usable());
 }
 
 TEST(ArmForecastPursuit, AnArmOnATrackOfItsOwnIsNeverBelievedAChaser) {
@@ -123,6 +129,8 @@ TEST(ArmForecastPursuit, AnArmOnATrackOfItsOwnIsNeverBelievedAChaser) {
   EXPECT_EQ(f.weights()[std::size_t(int(ArmHypothesis::kPursuit))], 0.0);
 }
 
+// The rule, open loop: red's gripper keeps circling within blue's reach
+// (in a match the reach in the occupancy keeps it out, arm_forecast.h).
 TEST(ArmForecastPursuit, AChaserThatStopsFollowingIsDisbelieved) {
   RammerPolicy rammer(Team::kBlue);
   ArmForecast f(kArm, Team::kRed);
@@ -143,11 +151,12 @@ TEST(ArmForecastPursuit, AChaserThatStopsFollowingIsDisbelieved) {
 }
 
 // The reach against the arm's geometry: gripper down, the wrist centre is
-// d5 above the gripper, so at height z the two links reach
+// d5 above the gripper, so at height z the two links stretched out reach
 // sqrt((a2 + a3)^2 - (z + d5 - d1)^2) from the shoulder's axis, most at
-// the lowest height (0.04 m, above d1 - d5): the reach is no more than
-// that and is reached (1 mm inside) there, and no height reaches 1 mm
-// beyond it.
+// the lowest height (0.04 m, above d1 - d5): 0.3319 m. The reach is no
+// more than that; the shoulder's limit (q2 <= 1.4 rad) keeps the links
+// from quite stretching out there (0.7 mm short), so it is within 2 mm of
+// it, reached (1 mm inside) there, and no height reaches 1 mm beyond it.
 TEST(ArmForecastPursuit, TheReachIsTheArmsGripperDownReach) {
   const double reach = GripperDownReachM(kArm);
   const double a2 = kArm.upper_arm_length_m(), a3 = kArm.forearm_length_m(),

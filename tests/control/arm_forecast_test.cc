@@ -234,7 +234,7 @@ TEST(ArmForecast, SkipsStatesNotFiniteAndTimesNotIncreasing) {
 // camera sensing): the forecast's median and 90th-percentile errors (the
 // largest of elbow, wrist and gripper) at 0.5, 1 and 2 s under bounds set
 // about twice what seeds 1-3 measured (docs/BENCHMARKS.md gives seeds over
-// a range), never worse than holding still by more than 10 mm at the
+// a range), never worse than holding still by more than 15 mm at the
 // median; the periodic opponents' periods within 5 %; the rammer, and it
 // only, believed a chaser.
 struct Bound {

@@ -29,11 +29,15 @@
 //              much worse than kStill while the own gripper moves within
 //              the arm's reach (it did not follow; beyond its reach a
 //              chaser stops wherever its own rule says, which no model
-//              knows). While it is usable, whatever its weight, the
-//              occupancy holds the arm's whole gripper-down reach (a
-//              vertical capsule about its base axis): a chaser comes to
-//              wherever the own gripper goes within it, so no plan may go
-//              there.
+//              knows), or the own gripper's track has a gap. While it is
+//              usable, whatever its weight, the occupancy holds the arm's
+//              whole gripper-down reach (a vertical capsule about its base
+//              axis): a chaser comes to wherever the own gripper goes
+//              within it, so no plan may go there. That also keeps the own
+//              gripper from where the belief could be dropped: in a match,
+//              once believed, a chaser stays believed (a false belief
+//              would cost the table for the rest of the match; none was
+//              seen, docs/notes/issue-36.md).
 // Every prediction_interval_s each hypothesis's prediction of the link
 // points (elbow, wrist centre, gripper) at the scored horizons is kept;
 // when its time comes it is compared with what was observed. A
@@ -132,8 +136,9 @@ class ArmForecast {
   ArmForecast(const LynxModel& model, Team own, const ArmForecastOptions& options = {});
 
   // The other arm's state at t (its observed joints), the goals it may
-  // head for, and the own gripper's centre (own base frame; without it,
-  // kPursuit is never usable). Non-finite states are skipped.
+  // head for, and the own gripper's centre (own base frame; an update
+  // without it forgets what kPursuit showed). Non-finite states are
+  // skipped.
   void Update(double t_s, const ArmState& other, const std::vector<Eigen::Vector3d>& goals_B,
               const std::optional<Eigen::Vector3d>& own_gripper_B = std::nullopt);
 
@@ -141,7 +146,8 @@ class ArmForecast {
   double t_s() const { return history_.empty() ? 0.0 : history_.back().t_s; }
   // Each hypothesis's joints at t + tau (tau >= 0) from the latest state;
   // kPeriodic without a period, kGoal without a goal and kPursuit without
-  // the own gripper in reach of a pose are kStill's.
+  // an aim (no own gripper yet, or not a fifth of the way to it
+  // reachable) are kStill's.
   JointVector Predict(ArmHypothesis h, double tau_s) const;
   // Normalised weights, by ArmHypothesis.
   const std::array<double, kNumArmHypotheses>& weights() const { return weights_; }
