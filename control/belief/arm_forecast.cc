@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "lynxstack/control/belief/gripper_down.h"
 #include "lynxstack/core/field_check.h"
 #include "lynxstack/core/forward_kinematics.h"
-#include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
 
@@ -62,67 +62,6 @@ ArmForecast::ArmForecast(const LynxModel& model, Team own, const ArmForecastOpti
   const Team other = own == Team::kRed ? Team::kBlue : Team::kRed;
   X_B_other_ = X_WBase(own).inverse() * X_WBase(other);
   reach_radius_m_ = GripperDownReachM(model_);
-}
-
-namespace {
-
-// The gripper-down configuration over p (the other arm's base frame),
-// nearest q_ref, heading radially as a top grasp does: false if none.
-bool GripperDownOver(const LynxModel& model, const Eigen::Vector3d& p, const JointVector& q_ref,
-                     JointVector* q) {
-  const double heading = std::atan2(p.y(), p.x());
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear().col(2) = -Eigen::Vector3d::UnitZ();
-  X.linear().col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
-  X.linear().col(1) = X.linear().col(2).cross(X.linear().col(0));
-  X.translation() = p;
-  IkOptions ik;
-  ik.q_reference = q_ref;
-  const IkResult r = SolveIk(model, X, ik);
-  if (!r.exact()) return false;
-  *q = r.solutions.front();
-  return true;
-}
-
-// The gripper-down pose over p, or, if none reaches it, over the point as
-// far towards p (horizontally, from the base axis) as one reaches: a
-// chaser's aim. False if not even a fifth of the way is reachable.
-bool GripperDownToward(const LynxModel& model, const Eigen::Vector3d& p, const JointVector& q_ref,
-                       JointVector* q) {
-  if (GripperDownOver(model, p, q_ref, q)) return true;
-  const auto at = [&](double s, JointVector* out) {
-    return GripperDownOver(model, Eigen::Vector3d(s * p.x(), s * p.y(), p.z()), q_ref, out);
-  };
-  double lo = 0.2, hi = 1.0;
-  if (!at(lo, q)) return false;
-  for (int i = 0; i < 8; ++i) {  // to 0.3 % of the distance
-    const double mid = 0.5 * (lo + hi);
-    JointVector q_mid;
-    if (at(mid, &q_mid)) {
-      lo = mid;
-      *q = q_mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
-double GripperDownReachM(const LynxModel& model) {
-  double reach = 0.0;
-  for (double z = 0.04; z <= 0.30 + 1e-9; z += 0.01) {
-    double lo = 0.0, hi = 1.0;  // m from the base axis
-    JointVector q;
-    for (int i = 0; i < 20; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (GripperDownOver(model, Eigen::Vector3d(mid, 0.0, z), JointVector::Zero(), &q) ? lo : hi) =
-          mid;
-    }
-    reach = std::max(reach, lo);
-  }
-  return reach;
 }
 
 std::array<Eigen::Vector3d, 3> ArmForecast::ScoredPoints(const JointVector& q) const {

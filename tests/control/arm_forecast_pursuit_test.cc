@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lynxstack/control/belief/arm_forecast.h"
+#include "lynxstack/control/belief/gripper_down.h"
 #include "lynxstack/control/policies/hostile_policies.h"
 #include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/inverse_kinematics.h"

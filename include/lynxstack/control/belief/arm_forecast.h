@@ -123,11 +123,6 @@ struct ArmForecastOptions {
   bool IsValid(std::string* why) const;
 };
 
-// The farthest a gripper-down pose of the arm (its joints within their
-// limits) reaches from its base axis, at heights 0.04 to 0.30 m over its
-// base: a chaser's reach.
-double GripperDownReachM(const LynxModel& model);
-
 class ArmForecast {
  public:
   // own: the team whose base frame the forecast is in (the planner's);
