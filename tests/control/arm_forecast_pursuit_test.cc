@@ -14,27 +14,17 @@
 #include "lynxstack/control/belief/gripper_down.h"
 #include "lynxstack/control/policies/hostile_policies.h"
 #include "lynxstack/core/forward_kinematics.h"
-#include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
 namespace {
 
 const LynxModel kArm = LynxModel::Al5d();
 
-// The gripper-down joints of `team`'s arm over p_W (heading radially), nearest
-// q_ref; q_ref itself if none reaches it.
+// The gripper-down joints of `team`'s arm over p_W (gripper_down.h),
+// nearest q_ref; q_ref itself if none reaches it.
 JointVector GripperDownJoints(Team team, const Eigen::Vector3d& p_W, const JointVector& q_ref) {
-  const Eigen::Vector3d p = X_WBase(team).inverse() * p_W;
-  const double heading = std::atan2(p.y(), p.x());
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear().col(2) = -Eigen::Vector3d::UnitZ();
-  X.linear().col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
-  X.linear().col(1) = X.linear().col(2).cross(X.linear().col(0));
-  X.translation() = p;
-  IkOptions options;
-  options.q_reference = q_ref;
-  const IkResult r = SolveIk(kArm, X, options);
-  return r.exact() ? r.solutions.front() : q_ref;
+  JointVector q = q_ref;
+  return GripperDownOver(kArm, X_WBase(team).inverse() * p_W, q_ref, &q) ? q : q_ref;
 }
 
 // Red's gripper circles over the table (world frame): 5 cm about a point
