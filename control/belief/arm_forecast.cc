@@ -405,9 +405,10 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
     if (ArmHypothesis(h) == top || weights_[std::size_t(h)] >= options_.min_weight)
       kept.push_back(ArmHypothesis(h));
   }
-  // A believed chaser's reach, whatever its weight now (at rest it weighs
-  // what holding still does): its base axis, from below the floor to above
-  // any gripper-down pose, out to its reach and its pad.
+  // A believed chaser's reach, whatever its weight now (resting at the edge
+  // of its reach, where it stops short of the model's aim, it can weigh
+  // under min_weight): its base axis, from below the floor to above any
+  // gripper-down pose, out to its reach and its pad.
   const bool chased = pursuit_usable();
   const ocp::Capsule reach{X_B_other_ * Eigen::Vector3d(0, 0, -0.5),
                            X_B_other_ * Eigen::Vector3d(0, 0, 0.6),
