@@ -32,6 +32,7 @@ lynxstack_add_module(NAME control
     skills/skill.cc
     skills/placement.cc
     skills/pick_skill.cc
+    skills/around_other_arm.cc
     skills/place_skill.cc
     skills/intercept_skill.cc
     skills/nudge.cc

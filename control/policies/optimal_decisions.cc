@@ -147,7 +147,7 @@ OptimalPolicy::Job OptimalPolicy::DecidePlace(SkillContext& ctx) {
   }
   return {std::make_unique<PlaceSkill>(*holding_, tower_.view().next_B, place->R_BE,
                                        place->stacking_grip, Obstacles(ctx.memory, holding_->name),
-                                       tower_.place_options()),
+                                       tower_.place_options(), carry_planner_.get()),
           Task::kPlace};
 }
 
@@ -162,9 +162,10 @@ OptimalPolicy::Job OptimalPolicy::DecidePark(SkillContext& ctx, bool white_side_
   PlaceOptions po = place_options_;
   po.expected_place =
       spot->platform == PlatformKind::kStaticA ? BlockPlace::kOwnStaticA : BlockPlace::kOwnStaticB;
-  return {std::make_unique<PlaceSkill>(*holding_, spot->p_B, spot->R_BE, spot->stacking_grip,
-                                       Obstacles(ctx.memory, holding_->name), po),
-          Task::kPark, spot->p_B};
+  return {
+      std::make_unique<PlaceSkill>(*holding_, spot->p_B, spot->R_BE, spot->stacking_grip,
+                                   Obstacles(ctx.memory, holding_->name), po, carry_planner_.get()),
+      Task::kPark, spot->p_B};
 }
 
 OptimalPolicy::Job OptimalPolicy::DecideIntercept(SkillContext& ctx) {

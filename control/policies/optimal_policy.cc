@@ -4,6 +4,7 @@
 #include "lynxstack/control/policies/optimal_policy.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "lynxstack/control/policies/match_plan.h"
 #include "lynxstack/control/skills/retreat_skill.h"
@@ -29,6 +30,16 @@ PickOptions GoalPickOptions(const OptimalPolicyOptions& options) {
   return po;
 }
 
+// A carry planned round the other arm ends at the point above its target,
+// as the closed form's does: straight down onto it within 2 mm (the
+// default 5 mm corridor brought a held block's corner within 8 mm of a
+// tower's top where the closed form keeps 10).
+ocp::PointToPointOptions CarryPlannerOptions() {
+  ocp::PointToPointOptions o;
+  o.corridor_radius_m = 0.002;
+  return o;
+}
+
 }  // namespace
 
 OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
@@ -37,7 +48,11 @@ OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
       planner_(std::make_unique<ocp::InterceptionPlanner>(model(), PlannerOptions(options))),
       tower_(model(), team, place_options_, options.tower),
       rebuild_(model(), options.rebuild_from_goal, GoalPickOptions(options)),
-      race_(options.race) {}
+      race_(options.race) {
+  if (options.opponent.forecast) {
+    carry_planner_ = std::make_unique<ocp::PointToPointPlanner>(model(), CarryPlannerOptions());
+  }
+}
 
 OptimalPolicy::~OptimalPolicy() = default;
 
@@ -58,6 +73,7 @@ OptimalPolicy::Job OptimalPolicy::DecideJob(SkillContext& ctx) {
   if (holding_) return DecideHolding(ctx);
   // Whether the opponent plays shows in its first ticks: watch them first.
   if (ctx.obs.t_s < options_.opponent_watch_s && options_.blocks == BlockSet::kAll) return {};
+  if (WatchingTheOtherArm(ctx)) return {};
   Job pick = DecidePick(ctx);
   int dynamics = 0;
   for (const RememberedBlock& b : ctx.memory.blocks()) {
@@ -87,6 +103,25 @@ OptimalPolicy::Job OptimalPolicy::DecideJob(SkillContext& ctx) {
   // by a sweeper on every pass): out of its way, up and back.
   if (InTheOtherArmsWay(ctx)) return {std::make_unique<RetreatSkill>()};
   return {};
+}
+
+bool OptimalPolicy::PlaysForTheTable(const SkillContext& ctx) const {
+  if (!ctx.opponent.forecasting()) return ctx.opponent.active();
+  return ctx.opponent.dynamic_taken() > 0 || std::isfinite(ctx.opponent.last_reached_down_s());
+}
+
+bool OptimalPolicy::WatchingTheOtherArm(const SkillContext& ctx) const {
+  // Before the first skill: an arm that has not yet come down to the
+  // table's blocks may be racing for them (the seed policy's does within
+  // about a second) or may never (an arm above them, or one that does not
+  // move): the first choice, statics or the table, waits to see, while it
+  // moves at most opponent_intent_watch_s, and until opponent_active_watch_s
+  // for it to move at all.
+  const double t = ctx.obs.t_s;
+  return ctx.opponent.forecasting() && options_.blocks == BlockSet::kAll && !holding_ &&
+         ctx.stats.skills.empty() && !PlaysForTheTable(ctx) &&
+         t < (ctx.opponent.active() ? options_.opponent_intent_watch_s
+                                    : options_.opponent_active_watch_s);
 }
 
 bool OptimalPolicy::InTheOtherArmsWay(const SkillContext& ctx) const {
@@ -146,8 +181,11 @@ OptimalPolicy::Job OptimalPolicy::DecideStaticsOrTurntable(SkillContext& ctx, Jo
   in.time_left_s = options_.match_duration_s - ctx.obs.t_s;
   in.static_cycle_s = options_.static_cycle_s;
   in.dynamic_cycle_s = options_.dynamic_cycle_s;
-  in.opponent_take_rate_per_s = ctx.opponent.take_rate_per_s(ctx.obs.t_s);
-  in.opponent_value_per_dynamic = ctx.opponent.active() ? options_.opponent_value_per_dynamic : 0.0;
+  // With the forecast, an arm that only moves above the blocks takes none:
+  // it races only once it has come down to them (or taken one).
+  const bool racer = PlaysForTheTable(ctx);
+  in.opponent_take_rate_per_s = racer ? ctx.opponent.take_rate_per_s(ctx.obs.t_s) : 0.0;
+  in.opponent_value_per_dynamic = racer ? options_.opponent_value_per_dynamic : 0.0;
   if (ChooseOrder(in).statics_first == 0) {
     if (Job intercept = DecideIntercept(ctx)) {
       race_.ResetWait();

@@ -3,6 +3,7 @@
 #include <optional>
 #include <utility>
 
+#include "lynxstack/control/skills/around_other_arm.h"
 #include "lynxstack/control/skills/placement.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
@@ -10,13 +11,15 @@ namespace lynxstack::control {
 
 PlaceSkill::PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
                        const Eigen::Matrix3d& R_BE_place, bool stacking_grip,
-                       std::vector<Column> obstacles, const PlaceOptions& options)
+                       std::vector<Column> obstacles, const PlaceOptions& options,
+                       ocp::PointToPointPlanner* around_other_arm)
     : held_(held),
       p_B_target_(p_B_target),
       R_BE_place_(R_BE_place),
       stacking_grip_(stacking_grip),
       obstacles_(std::move(obstacles)),
-      options_(options) {}
+      options_(options),
+      around_other_arm_(around_other_arm) {}
 
 Eigen::Isometry3d PlaceSkill::GripperTarget() const {
   return GripperPoseForBlock(held_.X_EC,
@@ -80,6 +83,19 @@ SkillStatus PlaceSkill::Release(SkillContext& ctx) {
   return Fail(SkillFailure::kNoMove, "no straight retreat");
 }
 
+void PlaceSkill::CarryAroundOtherArm(SkillContext& ctx) {
+  if (around_other_arm_ == nullptr) return;
+  const double t = ctx.obs.t_s;
+  last_other_arm_check_s_ = t;
+  AroundOtherArm around;
+  around.planner = around_other_arm_;
+  around.occupancy = ctx.opponent.occupancy();
+  around.columns = obstacles_;
+  around.margin_m = options_.clearance_margin_m;
+  around.X_EC_held = &held_.X_EC;
+  GoRoundOtherArm(ctx.arm, t, X_above_, around);
+}
+
 SkillStatus PlaceSkill::Step(SkillContext& ctx) {
   const double t = ctx.obs.t_s;
   ArmMotion& arm = ctx.arm;
@@ -98,6 +114,8 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       phase_end_s_ = arm.MoveClear(t, above.solutions.front(), obstacles_,
                                    options_.clearance_margin_m, options_.limits, &held_.X_EC);
       if (phase_end_s_ < 0) return Fail(SkillFailure::kNoMove, "no clear move above the target");
+      X_above_ = X_above;
+      CarryAroundOtherArm(ctx);
       phase_ = Phase::kTransfer;
       return SkillStatus::kRunning;
     }
@@ -108,7 +126,11 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       }
       // The grip's offset, averaged over the samples while carried.
       if (b->samples_in_mean_E > 0) held_.X_EC.translation() = b->p_E_mean;
-      if (!arm.Done(t)) return SkillStatus::kRunning;
+      if (!arm.Done(t)) {
+        if (t - last_other_arm_check_s_ >= options_.other_arm_check_s - 1e-9)
+          CarryAroundOtherArm(ctx);
+        return SkillStatus::kRunning;
+      }
       descent_target_ = first_descent_target_ = GripperTarget();
       if (!arm.MoveLine(t, descent_target_, options_.descend_duration_s)) {
         return Fail(SkillFailure::kNoMove, "no straight descent onto the target");

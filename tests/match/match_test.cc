@@ -265,6 +265,34 @@ TEST(Match, OptimalForecastNeverRunsIntoTheRammer) {
   EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
 }
 
+// optimal-forecast's first choice waits to see whether the other arm plays
+// for the turntable (WatchingTheOtherArm, optimal_policy.h): the seed
+// policy's gripper comes down to the blocks 0.74 s into this seed, and red
+// races it for them then (its first skill an interception); the parker's
+// dips to them on its way in (0.52 s), and red then starts on its statics;
+// an arm that never moves is waited for 0.3 s.
+TEST(Match, OptimalForecastWaitsToSeeWhetherTheOtherArmRaces) {
+  const auto first_skill = [](PolicyKind blue) {
+    MatchOptions o;
+    o.seed = 115;
+    o.red = PolicyKind::kOptimalForecast;
+    o.blue = blue;
+    o.duration_s = 4.0;
+    const MatchResult r = PlayMatch(o);
+    EXPECT_FALSE(r.red.stats.skills.empty());
+    return r.red.stats.skills.empty() ? control::SkillRecord{} : r.red.stats.skills.front();
+  };
+  const control::SkillRecord seed = first_skill(PolicyKind::kSeed);
+  EXPECT_EQ(seed.skill, "intercept");
+  EXPECT_NEAR(seed.t_start_s, 0.74, 0.021);
+  const control::SkillRecord parker = first_skill(PolicyKind::kParker);
+  EXPECT_EQ(parker.skill, "top_pick");
+  EXPECT_NEAR(parker.t_start_s, 0.52, 0.021);
+  const control::SkillRecord none = first_skill(PolicyKind::kNone);
+  EXPECT_EQ(none.skill, "top_pick");
+  EXPECT_NEAR(none.t_start_s, 0.3, 0.021);
+}
+
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
   const MatchResult a =
       Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());

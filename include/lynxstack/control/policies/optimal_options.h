@@ -38,8 +38,13 @@ struct OptimalPolicyOptions {
   double race_retry_s = 0.5;                 // a block refused so is tried again after this
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;             // the first decision waits this long
-  double race_wait_s = 1.0;                  // waiting for a turntable block before a static cycle
-  double idle_clearance_m = 0.03;            // an arm waiting nearer the other's forecast backs off
+  // With the forecast: and, until the other arm has come down to the
+  // table's blocks, at most this long while it moves, or this long for it
+  // to move at all (optimal_policy.cc, WatchingTheOtherArm).
+  double opponent_intent_watch_s = 1.5;
+  double opponent_active_watch_s = 0.3;
+  double race_wait_s = 1.0;        // waiting for a turntable block before a static cycle
+  double idle_clearance_m = 0.03;  // an arm waiting nearer the other's forecast backs off
   // Regrasps for white faces when the clock allows: a set-down and a pick
   // take about this long; the rest of the work must still fit with margin.
   bool regrasp_for_white = true;

@@ -31,6 +31,7 @@
 #include "lynxstack/control/skills/nudge.h"
 #include "lynxstack/control/skills/place_skill.h"
 #include "lynxstack/ocp/interception.h"
+#include "lynxstack/ocp/point_to_point.h"
 
 namespace lynxstack::control {
 
@@ -104,9 +105,18 @@ class OptimalPolicy final : public SkillPolicy {
   // stacking grip (kAllFaces if none can).
   unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
 
+  // Whether the other arm plays for the turntable's blocks: without the
+  // forecast, whenever it moves; with it, once it has come down to them or
+  // taken one.
+  bool PlaysForTheTable(const SkillContext& ctx) const;
+  // Whether the first decision still waits to see whether it does.
+  bool WatchingTheOtherArm(const SkillContext& ctx) const;
+
   OptimalPolicyOptions options_;
   PlaceOptions place_options_;
   std::unique_ptr<ocp::InterceptionPlanner> planner_;
+  // With the forecast on: carries planned round the other arm (place_skill.h).
+  std::unique_ptr<ocp::PointToPointPlanner> carry_planner_;
   TowerBuilder tower_;
   Rebuild rebuild_;
   Race race_;

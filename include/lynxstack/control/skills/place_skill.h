@@ -13,6 +13,7 @@
 
 #include "lynxstack/control/motion/clearance.h"
 #include "lynxstack/control/skills/skill.h"
+#include "lynxstack/ocp/point_to_point.h"
 
 namespace lynxstack::control {
 
@@ -34,16 +35,23 @@ struct PlaceOptions {
   BlockPlace expected_place = BlockPlace::kOwnGoal;
   double clearance_margin_m = 0.01;
   MotionLimits limits;
+  // With a point-to-point planner (the constructor's) and the other arm's
+  // forecast: a carry that would meet it is planned round it
+  // (around_other_arm.h), at its start and again every this often.
+  double other_arm_check_s = 0.1;
 };
 
 class PlaceSkill : public Skill {
  public:
   // p_B_target: where the block's centre goes (base frame); R_BE_place the
   // gripper's rotation there, or the stacking grip (placement.h:
-  // GripperPoseForBlock); obstacles to keep clear of on the way.
+  // GripperPoseForBlock); obstacles to keep clear of on the way;
+  // around_other_arm, if given, plans a carry round the other arm's
+  // forecast (it must outlive the skill).
   PlaceSkill(const HeldBlock& held, const Eigen::Vector3d& p_B_target,
              const Eigen::Matrix3d& R_BE_place, bool stacking_grip, std::vector<Column> obstacles,
-             const PlaceOptions& options = {});
+             const PlaceOptions& options = {},
+             ocp::PointToPointPlanner* around_other_arm = nullptr);
   const char* name() const override { return "place"; }
   SkillStatus Step(SkillContext& ctx) override;
   // The gripper pose that puts the block at the target.
@@ -59,12 +67,18 @@ class PlaceSkill : public Skill {
   SkillStatus Descend(SkillContext& ctx, const RememberedBlock& b);
   // Once open: the way up and away.
   SkillStatus Release(SkillContext& ctx);
+  // The carry to the point above the target, round the other arm if it
+  // would meet its forecast.
+  void CarryAroundOtherArm(SkillContext& ctx);
   HeldBlock held_;
   Eigen::Vector3d p_B_target_;
   Eigen::Matrix3d R_BE_place_;
   bool stacking_grip_;
   std::vector<Column> obstacles_;
   PlaceOptions options_;
+  ocp::PointToPointPlanner* around_other_arm_;
+  Eigen::Isometry3d X_above_ = Eigen::Isometry3d::Identity();
+  double last_other_arm_check_s_ = -1e9;
   Phase phase_ = Phase::kStart;
   double phase_end_s_ = 0.0;
   double release_time_s_ = 0.0;
