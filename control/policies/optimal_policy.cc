@@ -33,7 +33,9 @@ PickOptions GoalPickOptions(const OptimalPolicyOptions& options) {
 // A carry planned round the other arm ends at the point above its target,
 // as the closed form's does: straight down onto it within 2 mm (the
 // default 5 mm corridor brought a held block's corner within 8 mm of a
-// tower's top where the closed form keeps 10).
+// tower's top where the closed form keeps 10). The corridor holds the lift
+// too: from a carry under way sideways (above 0.25 m/s or so) no plan
+// keeps within it, so mid-carry re-plans mostly fail.
 ocp::PointToPointOptions CarryPlannerOptions() {
   ocp::PointToPointOptions o;
   o.corridor_radius_m = 0.002;

@@ -25,8 +25,10 @@ double GoRoundOtherArm(ArmMotion& arm, double t_s, const Eigen::Isometry3d& X_BE
       around.planner->Plan(q0, qd0, t_s, X_BE_target, around.occupancy);
   if (!r.ok()) return arm.t_end_s();
   const JointPath path = JointPath::FromPlan(r.plan);
-  // The planner keeps its sample points clear; the occupancy's own check
-  // (every link, as the interception's) and the columns decide.
+  // The planner has checked its plan at 5 ms with the fingers fully open;
+  // checked again with them as they are (the same points, the pads
+  // nearer in), then the columns decide. The held block itself is in the
+  // columns' check, not in the other arm's: neither check holds it.
   const double t_end = r.plan.t_end_s();
   const double meets = ocp::FirstArmContactS(
       arm.model(), *around.occupancy, t_s, t_end,

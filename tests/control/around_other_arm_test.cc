@@ -146,9 +146,9 @@ TEST(AroundOtherArm, AMoveThatMeetsTheForecastIsPlannedRoundItAndEndsAtItsTarget
   EXPECT_EQ(c.arm.t_end_s(), t_end);
   EXPECT_NE(t_end, c.t_end_s);
   EXPECT_FALSE(std::isfinite(MoveMeetsOtherArmS(c.arm, &occ, 0.0)));
-  // Clear at 1 ms (the check's 5 ms samples: the links never touch it), and
-  // at rest at the target: the same gripper pose within a millimetre and
-  // a milliradian.
+  // Clear at 1 ms (ArmClearanceM's points; the planner checks them every
+  // 5 ms), and at rest at the target: the same gripper pose within a
+  // millimetre and a milliradian.
   EXPECT_GE(LeastClearanceM(c, occ, t_end), 0.0);
   const Eigen::Isometry3d X_end = EndEffectorPose(c.model, c.arm.ReferenceQ(t_end + 0.1));
   EXPECT_LT((X_end.translation() - c.X_to.translation()).norm(), 1e-3);
@@ -177,22 +177,30 @@ TEST(AroundOtherArm, WithNoClearPlanTheClosedFormStays) {
   }());
 }
 
-// The columns a skill keeps clear of decide too: a plan round the bar that
-// would pass through a column is not taken.
+// The columns a skill keeps clear of decide too: the same move and bars
+// that are planned round above, with a column 1 m tall round the path's
+// middle (every path from the start to the target passes through it), keep
+// the closed form; without the column they are planned round.
 TEST(AroundOtherArm, APlanThroughAColumnIsNotTaken) {
-  Carry c;
-  const double t_cross = 0.5 * c.t_end_s;
-  const ocp::ArmOccupancy occ = BarAcross(c, t_cross, t_cross + 1.0);
-  ocp::PointToPointPlanner planner(c.model);
-  AroundOtherArm around;
-  around.planner = &planner;
-  around.occupancy = &occ;
-  // A column 1 m tall round the path's midpoint: every path from start to
-  // target passes through it (the closed form's too, which the skill would
-  // not have set; here only the rule is asked).
-  const Eigen::Vector3d mid = c.GripperAt(t_cross);
-  around.columns = {Column{mid.head<2>(), 0.08, 1.0}};
-  EXPECT_EQ(GoRoundOtherArm(c.arm, 0.0, c.X_to, around), c.t_end_s);
+  for (const bool column : {true, false}) {
+    SCOPED_TRACE(column ? "with the column" : "without");
+    Carry c;
+    const double t_cross = 0.5 * c.t_end_s;
+    const ocp::ArmOccupancy occ = BarAcross(c, t_cross, t_cross + 1.0);
+    ASSERT_TRUE(std::isfinite(MoveMeetsOtherArmS(c.arm, &occ, 0.0)));
+    ocp::PointToPointPlanner planner(c.model);
+    ASSERT_TRUE(planner.Plan(c.q_from, JointVector::Zero(), 0.0, c.X_to, &occ).ok());
+    AroundOtherArm around;
+    around.planner = &planner;
+    around.occupancy = &occ;
+    if (column) around.columns = {Column{c.GripperAt(t_cross).head<2>(), 0.08, 1.0}};
+    const double t_end = GoRoundOtherArm(c.arm, 0.0, c.X_to, around);
+    if (column) {
+      EXPECT_EQ(t_end, c.t_end_s);
+    } else {
+      EXPECT_NE(t_end, c.t_end_s);
+    }
+  }
 }
 
 }  // namespace

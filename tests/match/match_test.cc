@@ -268,7 +268,8 @@ TEST(Match, OptimalForecastNeverRunsIntoTheRammer) {
 // optimal-forecast's first choice waits to see whether the other arm plays
 // for the turntable (WatchingTheOtherArm, optimal_policy.h): the seed
 // policy's gripper comes down to the blocks 0.74 s into this seed, and red
-// races it for them then (its first skill an interception); the parker's
+// goes for them then (its first skill an interception, blocked by the
+// forecast; at 0.76 s the match plan chooses a static); the parker's
 // dips to them on its way in (0.52 s), and red then starts on its statics;
 // an arm that never moves is waited for 0.3 s.
 TEST(Match, OptimalForecastWaitsToSeeWhetherTheOtherArmRaces) {

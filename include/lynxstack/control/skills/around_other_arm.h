@@ -9,10 +9,13 @@
 // again, from where the arm is now on its path (position and velocity),
 // with the occupancy as time-indexed keep-outs: it may go round the
 // capsules, or slower so that they pass first. Its plan replaces the move
-// when it keeps clear of the forecast at the 5 ms the planner checks and
-// of the skill's columns as the closed form had to (PathClearance, the
+// when it keeps clear of the forecast at the 5 ms the planner checks (the
+// planners' points on the arm, FirstArmContactS; a held block is not one)
+// and of the skill's columns as the closed form had to (PathClearance, the
 // held block included). Otherwise the closed form stays: a move with no
-// clear plan is no worse than before.
+// clear plan is no worse than before. The planner's lift and descent are
+// vertical (within its corridor) and it starts and ends gripper down: a
+// move under way sideways, or with the wrist turned, finds no plan.
 
 #include <Eigen/Geometry>
 #include <vector>
