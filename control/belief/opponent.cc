@@ -49,6 +49,15 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
         g_W.z() < course::kTurntableTopZM + course::kBlockEdgeM + 0.012) {
       last_reached_down_s_ = o.t_s;
     }
+    for (PlatformKind kind : {PlatformKind::kStaticA, PlatformKind::kStaticB}) {
+      const Eigen::Vector3d& top = FindPlatform(kind, opponent_).top_center_W;
+      const Eigen::Vector2d d = (g_W - top).head<2>();
+      if (std::abs(d.x()) < 0.5 * course::kPlatformSizeM &&
+          std::abs(d.y()) < 0.5 * course::kPlatformSizeM &&
+          g_W.z() < top.z() + course::kBlockEdgeM + 0.012) {
+        reached_own_statics_ = true;
+      }
+    }
   }
   gripper_ahead_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q_ahead).translation();
   // Turntable blocks in its gripper or its goal are its.

@@ -192,6 +192,7 @@ OptimalPolicy::Job OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     }
     candidates.push_back(b);
   }
+  if (GivingWay(ctx, !candidates.empty())) return {};
   // Nothing to go for while the other arm is at the table: yielding to it
   // (a block under its hand may also have been pushed off its track, or
   // have failed a plan a moment ago, and be skipped for that).
@@ -225,6 +226,22 @@ OptimalPolicy::Job OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     }
   }
   return {};
+}
+
+bool OptimalPolicy::GivingWay(const SkillContext& ctx, bool about_to_start) {
+  // Blue's look before it sets off for the table (blue_gives_way_s): while
+  // the other arm, a racer, is off the table (its gripper beyond the
+  // table's edge by 5 cm), where it may set off for it in this same tick.
+  const double t = ctx.obs.t_s;
+  if (about_to_start && team() == Team::kBlue && ctx.opponent.forecasting() && race_.On(ctx)) {
+    const Eigen::Vector3d g_W = ctx.memory.X_BW().inverse() * ctx.opponent.gripper_B();
+    if (g_W.head<2>().norm() > course::kTurntableRadiusM + 0.05) {
+      if (!std::isfinite(look_from_s_)) look_from_s_ = t;
+      if (t - look_from_s_ < options_.blue_gives_way_s - 1e-9) return true;
+    }
+  }
+  look_from_s_ = std::numeric_limits<double>::quiet_NaN();
+  return false;
 }
 
 OptimalPolicy::Job OptimalPolicy::MoveToReady(SkillContext& ctx) {

@@ -109,7 +109,10 @@ OptimalPolicy::Job OptimalPolicy::DecideJob(SkillContext& ctx) {
 
 bool OptimalPolicy::PlaysForTheTable(const SkillContext& ctx) const {
   if (!ctx.opponent.forecasting()) return ctx.opponent.active();
-  return ctx.opponent.dynamic_taken() > 0 || std::isfinite(ctx.opponent.last_reached_down_s());
+  // An arm that takes its statics first plays the game and comes to the
+  // table after (the seed policy's, this one's): it is raced from the start.
+  return ctx.opponent.dynamic_taken() > 0 || std::isfinite(ctx.opponent.last_reached_down_s()) ||
+         ctx.opponent.reached_own_statics();
 }
 
 bool OptimalPolicy::WatchingTheOtherArm(const SkillContext& ctx) const {

@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "lynxstack/control/belief/gripper_down.h"
 #include "lynxstack/core/forward_kinematics.h"
 
 namespace lynxstack::control {
@@ -49,6 +50,57 @@ TEST(OpponentView, HoldsTheBlocksWithin40MmOfItsGripper) {
   }
   EXPECT_GT(held, 400);
   EXPECT_LT(held, 600);
+}
+
+// Where the other arm's gripper comes down: to its own statics (it plays
+// the game, statics first) or to the table's blocks. Its gripper set down
+// by inverse kinematics over each of its static plates and over the
+// table's centre, at heights above a block's top on either side of the
+// 12 mm threshold, for either team looking at the other.
+TEST(OpponentView, SeesTheOtherArmComeDownToItsStaticsOrToTheTable) {
+  const LynxModel model = LynxModel::Al5d();
+  const double block_top_over_plate_m = course::kBlockEdgeM;
+  for (const Team own : {Team::kRed, Team::kBlue}) {
+    const Team other = own == Team::kRed ? Team::kBlue : Team::kRed;
+    const Eigen::Isometry3d X_OW = X_WBase(other).inverse();  // the other arm's base frame
+    struct Place {
+      const char* what;
+      Eigen::Vector3d top_W;  // a block's top there
+      bool statics;
+    };
+    const std::vector<Place> places = {
+        {"its static A",
+         FindPlatform(PlatformKind::kStaticA, other).top_center_W +
+             Eigen::Vector3d(0, 0, block_top_over_plate_m),
+         true},
+        {"its static B",
+         FindPlatform(PlatformKind::kStaticB, other).top_center_W +
+             Eigen::Vector3d(0, 0, block_top_over_plate_m),
+         true},
+        {"the table", Eigen::Vector3d(0.03, -0.02, course::kTurntableTopZM + course::kBlockEdgeM),
+         false},
+    };
+    for (const Place& place : places) {
+      for (const double above_m : {0.004, 0.020}) {
+        JointVector q;
+        ASSERT_TRUE(GripperDownOver(model, X_OW * (place.top_W + Eigen::Vector3d(0, 0, above_m)),
+                                    JointVector::Zero(), &q))
+            << place.what;
+        OpponentView view(model, own);
+        Observation o;
+        o.team = own;
+        o.t_s = 1.5;
+        o.opponent.q = q;
+        view.Update(o, BlockMemory(own));
+        const bool down = above_m < 0.012;
+        EXPECT_EQ(view.reached_own_statics(), down && place.statics)
+            << ToString(own) << " watching, " << place.what << ", " << 1e3 * above_m << " mm";
+        EXPECT_EQ(view.last_reached_down_s(),
+                  down && !place.statics ? 1.5 : -std::numeric_limits<double>::infinity())
+            << ToString(own) << " watching, " << place.what << ", " << 1e3 * above_m << " mm";
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -286,12 +286,55 @@ TEST(Match, OptimalForecastWaitsToSeeWhetherTheOtherArmRaces) {
   const control::SkillRecord seed = first_skill(PolicyKind::kSeed);
   EXPECT_EQ(seed.skill, "intercept");
   EXPECT_NEAR(seed.t_start_s, 0.74, 0.021);
+  // The veto's arm goes for its statics first: once it has come down to
+  // them it plays the game, and red races for the table (it waited to
+  // 1.5 s, then took a static, when only the table's blocks told).
+  const control::SkillRecord statics_first = first_skill(PolicyKind::kOptimal);
+  EXPECT_EQ(statics_first.skill, "intercept");
+  EXPECT_NEAR(statics_first.t_start_s, 0.66, 0.021);
   const control::SkillRecord parker = first_skill(PolicyKind::kParker);
   EXPECT_EQ(parker.skill, "top_pick");
   EXPECT_NEAR(parker.t_start_s, 0.52, 0.021);
   const control::SkillRecord none = first_skill(PolicyKind::kNone);
   EXPECT_EQ(none.skill, "top_pick");
   EXPECT_NEAR(none.t_start_s, 0.3, 0.021);
+}
+
+// Two arms on optimal-forecast's rules from a mirror-symmetric start
+// (seed 107: the statics done at the same tick) set off for the table
+// together, and each gave its approach up on seeing the other come (at
+// 5.24 and again at 6.20 s). Blue gives red the right of way
+// (blue_gives_way_s): red's interception goes on to its lift, and neither
+// arm gives an approach up.
+TEST(Match, OptimalForecastAgainstItselfBlueGivesRedTheTable) {
+  MatchOptions o;
+  o.seed = 107;
+  o.red = PolicyKind::kOptimalForecast;
+  o.blue = PolicyKind::kOptimalForecast;
+  o.sensing = sim::SensingConfig::Exact();
+  o.duration_s = 8.0;
+  const MatchResult r = PlayMatch(o);
+  const auto first_intercept = [](const control::PolicyStatistics& s) {
+    for (const control::SkillRecord& k : s.skills) {
+      if (k.skill == "intercept") return k;
+    }
+    return control::SkillRecord{};
+  };
+  const control::SkillRecord red = first_intercept(r.red.stats);
+  const control::SkillRecord blue = first_intercept(r.blue.stats);
+  EXPECT_EQ(red.skill, "intercept");
+  EXPECT_NEAR(red.t_start_s, 5.24, 0.021);
+  EXPECT_TRUE(red.succeeded) << red.failure;
+  EXPECT_EQ(blue.skill, "intercept");
+  EXPECT_GE(blue.t_start_s, red.t_start_s + 0.3 - 0.021);
+  EXPECT_EQ(r.red.stats.interceptions_succeeded, r.red.stats.interceptions_attempted);
+  for (const control::PolicyStatistics* s : {&r.red.stats, &r.blue.stats}) {
+    for (const control::SkillRecord& k : s->skills) {
+      EXPECT_EQ(k.failure.find("cannot keep clear"), std::string::npos)
+          << k.skill << " at " << k.t_start_s << ": " << k.failure;
+    }
+  }
+  EXPECT_EQ(ArmContacts(r), 0);
 }
 
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {

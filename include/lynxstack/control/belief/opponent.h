@@ -67,6 +67,10 @@ class OpponentView {
   // lower than 12 mm above their tops, over the table): it plays for them.
   // -infinity if never.
   double last_reached_down_s() const { return last_reached_down_s_; }
+  // Whether its gripper has come down to one of its own static plates (its
+  // centre lower than 12 mm above a block's top there): it plays the game,
+  // statics first, and comes to the table after.
+  bool reached_own_statics() const { return reached_own_statics_; }
   // Turntable blocks it has taken so far (seen in its gripper or its goal).
   int dynamic_taken() const { return int(taken_.size()); }
   // Its expected rate of taking turntable blocks (1/s): zero while it has
@@ -92,6 +96,7 @@ class OpponentView {
   JointVector q_start_ = JointVector::Zero();
   bool active_ = false;
   double last_reached_down_s_ = -std::numeric_limits<double>::infinity();
+  bool reached_own_statics_ = false;
   std::vector<Eigen::Vector3d> points_;
   std::vector<Eigen::Vector3d> hand_points_;  // wrist centre to gripper, now and ahead
   Eigen::Vector3d gripper_ahead_B_ = Eigen::Vector3d::Zero();

@@ -43,6 +43,13 @@ struct OptimalPolicyOptions {
   // to move at all (optimal_policy.cc, WatchingTheOtherArm).
   double opponent_intent_watch_s = 1.5;
   double opponent_active_watch_s = 0.3;
+  // With the forecast, in a race: the table's right of way is red's. Two
+  // arms that play by these rules from a mirror-symmetric start set off
+  // for the table in the same tick, and each, seeing the other come, gives
+  // its approach up (optimal_decisions.cc, GivingWay). So blue, about to
+  // start an interception while the other arm is off the table, first
+  // watches it this long: if it sets off, blue's plan sees it coming.
+  double blue_gives_way_s = 0.3;
   double race_wait_s = 1.0;        // waiting for a turntable block before a static cycle
   double idle_clearance_m = 0.03;  // an arm waiting nearer the other's forecast backs off
   // Regrasps for white faces when the clock allows: a set-down and a pick

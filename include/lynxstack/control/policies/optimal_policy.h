@@ -15,6 +15,7 @@
 // (optimal_policy.cc: the flow; optimal_decisions.cc: each choice).
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -90,6 +91,10 @@ class OptimalPolicy final : public SkillPolicy {
   Job DecidePickForTower(SkillContext& ctx, bool parked_in_race, bool* no_placement);
   Job DecidePlace(SkillContext& ctx);
   Job DecideIntercept(SkillContext& ctx);
+  // Whether blue holds this tick before an interception it is about to
+  // start, to see whether the other arm sets off for the table
+  // (OptimalOptions::blue_gives_way_s).
+  bool GivingWay(const SkillContext& ctx, bool about_to_start);
   Job MoveToReady(SkillContext& ctx);
   // A set-down on the own platforms; white_side_only: only where the block
   // can be taken again to go on the tower white face up (a regrasp).
@@ -107,7 +112,7 @@ class OptimalPolicy final : public SkillPolicy {
 
   // Whether the other arm plays for the turntable's blocks: without the
   // forecast, whenever it moves; with it, once it has come down to them or
-  // taken one.
+  // to its own statics, or taken one.
   bool PlaysForTheTable(const SkillContext& ctx) const;
   // Whether the first decision still waits to see whether it does.
   bool WatchingTheOtherArm(const SkillContext& ctx) const;
@@ -133,8 +138,9 @@ class OptimalPolicy final : public SkillPolicy {
   // This tick's DecideIntercept found no block to go for while a turntable
   // block was within the opponent's reach.
   bool yielding_ = false;
-  std::map<std::string, int> drops_of_;                // blocks let go unplaced
-  std::map<std::string, int> plan_failures_in_a_row_;  // interception plans, per block
+  double look_from_s_ = std::numeric_limits<double>::quiet_NaN();  // GivingWay's look began
+  std::map<std::string, int> drops_of_;                            // blocks let go unplaced
+  std::map<std::string, int> plan_failures_in_a_row_;              // interception plans, per block
   std::set<std::string> parked_;     // blocks set down on the own platforms to take again
   std::set<std::string> regrasped_;  // ... for their white faces (once each)
   std::vector<Eigen::Vector3d> failed_parking_B_;  // spots where a set-down failed

@@ -43,8 +43,9 @@ class Race {
   explicit Race(const RaceOptions& options) : options_(options) {}
 
   // Whether a race is on: the opponent plays for the turntable's blocks
-  // (it has taken one, or within the last contest_memory_s came down to
-  // them, OpponentView::last_reached_down_s, or for one, Contested) and
+  // (it has taken one or come down to its own statics, or within the last
+  // contest_memory_s came down to the table's blocks,
+  // OpponentView::last_reached_down_s, or for one, Contested) and
   // the turntable still has blocks (only with park_when_contested). An arm
   // that stands or moves above the blocks races for none.
   bool On(const SkillContext& ctx) const;
