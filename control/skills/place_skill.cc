@@ -1,10 +1,13 @@
 #include "lynxstack/control/skills/place_skill.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <utility>
 
 #include "lynxstack/control/skills/around_other_arm.h"
 #include "lynxstack/control/skills/placement.h"
+#include "lynxstack/core/forward_kinematics.h"
 #include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
@@ -93,7 +96,42 @@ void PlaceSkill::CarryAroundOtherArm(SkillContext& ctx) {
   around.columns = obstacles_;
   around.margin_m = options_.clearance_margin_m;
   around.X_EC_held = &held_.X_EC;
+  if (stacking_grip_) {
+    CarryViaPointOnTheWay(ctx);
+    return;
+  }
   GoRoundOtherArm(ctx.arm, t, X_above_, around);
+}
+
+void PlaceSkill::CarryViaPointOnTheWay(SkillContext& ctx) {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  const ocp::ArmOccupancy* occupancy = ctx.opponent.occupancy();
+  if (via_tried_ || via_) return;
+  via_tried_ = true;
+  if (!std::isfinite(MoveMeetsOtherArmS(arm, occupancy, t))) return;
+  const JointVector q = arm.ReferenceQ(t);
+  Eigen::Isometry3d X_via = EndEffectorPose(arm.model(), q);
+  const Eigen::Vector3d p = X_via.translation();
+  X_via.translation() += options_.via_up_m * Eigen::Vector3d::UnitZ() -
+                         options_.via_back_m * Eigen::Vector3d(p.x(), p.y(), 0.0).normalized();
+  IkOptions ik;
+  ik.q_reference = q;
+  const IkResult r = SolveIk(arm.model(), X_via, ik);
+  if (!r.exact()) return;
+  const JointPath carry = arm.path();
+  const double t_end = arm.MoveTo(t, r.solutions.front(), options_.limits);
+  const bool clear =
+      !std::isfinite(MoveMeetsOtherArmS(arm, occupancy, t)) &&
+      PathClearance(arm.model(), arm.path(), t, t_end, obstacles_, &held_.X_EC) >=
+          std::min(options_.clearance_margin_m, PathClearance(arm.model(), JointPath::Hold(t, q), t,
+                                                              t, obstacles_, &held_.X_EC) -
+                                                    1e-3);
+  if (clear) {
+    via_ = true;
+  } else {
+    arm.Follow(carry);
+  }
 }
 
 SkillStatus PlaceSkill::Step(SkillContext& ctx) {
@@ -102,8 +140,10 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
   const RememberedBlock* b = ctx.memory.Find(held_.name);
   if (b == nullptr) return Fail(SkillFailure::kBlockUnseen, "the block was never seen");
   switch (phase_) {
-    case Phase::kStart: {
+    case Phase::kStart:
       ++ctx.stats.places_attempted;
+      [[fallthrough]];
+    case Phase::kSetOff: {
       Eigen::Isometry3d X_above = GripperTarget();
       X_above.translation().z() += options_.approach_height_m;
       IkOptions ik;
@@ -130,6 +170,11 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
         if (t - last_other_arm_check_s_ >= options_.other_arm_check_s - 1e-9)
           CarryAroundOtherArm(ctx);
         return SkillStatus::kRunning;
+      }
+      if (via_) {  // at the point on the way: the carry from here
+        via_ = false;
+        phase_ = Phase::kSetOff;
+        return Step(ctx);
       }
       descent_target_ = first_descent_target_ = GripperTarget();
       if (!arm.MoveLine(t, descent_target_, options_.descend_duration_s)) {

@@ -337,6 +337,32 @@ TEST(Match, OptimalForecastAgainstItselfBlueGivesRedTheTable) {
   EXPECT_EQ(ArmContacts(r), 0);
 }
 
+// A carry in the stacking grip (the tower tall) cannot be planned round
+// the forecast (the planner starts and ends gripper down): seed 201
+// against the swinger, red's last interception lifts at 56.42 s into the
+// swinger's path, and its closed-form carry to the tower was struck at
+// 56.59 s and the block dropped. The carry now goes back first, gripper
+// down as it is, to a point clear of the forecast (PlaceOptions::via_back_m),
+// and sets off from there: the block is placed and the arms do not touch.
+TEST(Match, OptimalForecastCarriesInTheStackingGripBackOutOfTheSwingersWay) {
+  MatchOptions o;
+  o.seed = 201;
+  o.red = PolicyKind::kOptimalForecast;
+  o.blue = PolicyKind::kSwinger;
+  const MatchResult r = PlayMatch(o);
+  const control::SkillRecord* last_place = nullptr;
+  for (const control::SkillRecord& k : r.red.stats.skills) {
+    if (k.skill == "place" && k.t_start_s > 56.0) last_place = &k;
+  }
+  ASSERT_NE(last_place, nullptr);
+  EXPECT_NEAR(last_place->t_start_s, 56.42, 0.021);
+  EXPECT_EQ(last_place->target, "cube_dynamic5");
+  EXPECT_TRUE(last_place->succeeded) << last_place->failure;
+  for (const sim::SimEvent& e : r.events) {
+    EXPECT_FALSE(e.kind == sim::SimEventKind::kArmContact && e.t_s > 56.0) << "at " << e.t_s;
+  }
+}
+
 TEST(Match, OptimalAgainstSeedBothPlayAndTheSameSeedGivesTheSameMatch) {
   const MatchResult a =
       Play(103, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());

@@ -37,8 +37,15 @@ struct PlaceOptions {
   MotionLimits limits;
   // With a point-to-point planner (the constructor's) and the other arm's
   // forecast: a carry that would meet it is planned round it
-  // (around_other_arm.h), at its start and again every this often.
+  // (around_other_arm.h), at its start and again every this often. The
+  // planner starts and ends gripper down, so a carry in the stacking grip
+  // that would meet the forecast at its start first moves (a closed form,
+  // taken if clear of the forecast and of the columns) to a point on the
+  // way with the grip as it is, via_back_m towards the own base and
+  // via_up_m up, and sets off again from there.
   double other_arm_check_s = 0.1;
+  double via_back_m = 0.08;
+  double via_up_m = 0.03;
 };
 
 class PlaceSkill : public Skill {
@@ -61,7 +68,7 @@ class PlaceSkill : public Skill {
   std::string target() const override { return held_.name; }
 
  private:
-  enum class Phase { kStart, kTransfer, kDescend, kRelease, kRetreat, kVerify };
+  enum class Phase { kStart, kSetOff, kTransfer, kDescend, kRelease, kRetreat, kVerify };
   // Down onto the target, following the block as it settles in the grip;
   // then open.
   SkillStatus Descend(SkillContext& ctx, const RememberedBlock& b);
@@ -70,6 +77,8 @@ class PlaceSkill : public Skill {
   // The carry to the point above the target, round the other arm if it
   // would meet its forecast.
   void CarryAroundOtherArm(SkillContext& ctx);
+  // The stacking grip's: the move to the point on the way, if clear.
+  void CarryViaPointOnTheWay(SkillContext& ctx);
   HeldBlock held_;
   Eigen::Vector3d p_B_target_;
   Eigen::Matrix3d R_BE_place_;
@@ -79,6 +88,8 @@ class PlaceSkill : public Skill {
   ocp::PointToPointPlanner* around_other_arm_;
   Eigen::Isometry3d X_above_ = Eigen::Isometry3d::Identity();
   double last_other_arm_check_s_ = -1e9;
+  bool via_ = false;        // on the way to the point on the way (kTransfer)
+  bool via_tried_ = false;  // once a place
   Phase phase_ = Phase::kStart;
   double phase_end_s_ = 0.0;
   double release_time_s_ = 0.0;
