@@ -1,6 +1,7 @@
 #include "lynxstack/control/belief/opponent.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "lynxstack/core/forward_kinematics.h"

@@ -233,6 +233,9 @@ bool OptimalPolicy::GivingWay(const SkillContext& ctx, bool about_to_start) {
   // the other arm, a racer, is off the table (its gripper beyond the
   // table's edge by 5 cm), where it may set off for it in this same tick.
   const double t = ctx.obs.t_s;
+  // A look broken off (another job in between) begins again.
+  if (t - look_last_s_ > 0.05) look_from_s_ = std::numeric_limits<double>::quiet_NaN();
+  look_last_s_ = t;
   if (about_to_start && team() == Team::kBlue && ctx.opponent.forecasting() && race_.On(ctx)) {
     const Eigen::Vector3d g_W = ctx.memory.X_BW().inverse() * ctx.opponent.gripper_B();
     if (g_W.head<2>().norm() > course::kTurntableRadiusM + 0.05) {

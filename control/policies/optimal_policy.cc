@@ -110,7 +110,7 @@ OptimalPolicy::Job OptimalPolicy::DecideJob(SkillContext& ctx) {
 bool OptimalPolicy::PlaysForTheTable(const SkillContext& ctx) const {
   if (!ctx.opponent.forecasting()) return ctx.opponent.active();
   // An arm that takes its statics first plays the game and comes to the
-  // table after (the seed policy's, this one's): it is raced from the start.
+  // table after (the veto's `optimal`, this one): it is raced from then.
   return ctx.opponent.dynamic_taken() > 0 || std::isfinite(ctx.opponent.last_reached_down_s()) ||
          ctx.opponent.reached_own_statics();
 }

@@ -90,16 +90,16 @@ void PlaceSkill::CarryAroundOtherArm(SkillContext& ctx) {
   if (around_other_arm_ == nullptr) return;
   const double t = ctx.obs.t_s;
   last_other_arm_check_s_ = t;
+  if (stacking_grip_) {
+    CarryViaPointOnTheWay(ctx);
+    return;
+  }
   AroundOtherArm around;
   around.planner = around_other_arm_;
   around.occupancy = ctx.opponent.occupancy();
   around.columns = obstacles_;
   around.margin_m = options_.clearance_margin_m;
   around.X_EC_held = &held_.X_EC;
-  if (stacking_grip_) {
-    CarryViaPointOnTheWay(ctx);
-    return;
-  }
   GoRoundOtherArm(ctx.arm, t, X_above_, around);
 }
 

@@ -341,9 +341,10 @@ TEST(Match, OptimalForecastAgainstItselfBlueGivesRedTheTable) {
 // the forecast (the planner starts and ends gripper down): seed 201
 // against the swinger, red's last interception lifts at 56.42 s into the
 // swinger's path, and its closed-form carry to the tower was struck at
-// 56.59 s and the block dropped. The carry now goes back first, gripper
-// down as it is, to a point clear of the forecast (PlaceOptions::via_back_m),
-// and sets off from there: the block is placed and the arms do not touch.
+// 56.59 s and the block dropped. The carry now goes back first, with the
+// grip as it is (gripper down, from the interception), to a point clear of
+// the forecast (PlaceOptions::via_back_m), and sets off from there: the
+// block is placed and the arms do not touch.
 TEST(Match, OptimalForecastCarriesInTheStackingGripBackOutOfTheSwingersWay) {
   MatchOptions o;
   o.seed = 201;

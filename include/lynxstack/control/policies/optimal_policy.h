@@ -93,7 +93,7 @@ class OptimalPolicy final : public SkillPolicy {
   Job DecideIntercept(SkillContext& ctx);
   // Whether blue holds this tick before an interception it is about to
   // start, to see whether the other arm sets off for the table
-  // (OptimalOptions::blue_gives_way_s).
+  // (OptimalPolicyOptions::blue_gives_way_s).
   bool GivingWay(const SkillContext& ctx, bool about_to_start);
   Job MoveToReady(SkillContext& ctx);
   // A set-down on the own platforms; white_side_only: only where the block
@@ -139,6 +139,7 @@ class OptimalPolicy final : public SkillPolicy {
   // block was within the opponent's reach.
   bool yielding_ = false;
   double look_from_s_ = std::numeric_limits<double>::quiet_NaN();  // GivingWay's look began
+  double look_last_s_ = -1e9;                                      // and was last called
   std::map<std::string, int> drops_of_;                            // blocks let go unplaced
   std::map<std::string, int> plan_failures_in_a_row_;              // interception plans, per block
   std::set<std::string> parked_;     // blocks set down on the own platforms to take again

@@ -42,7 +42,10 @@ struct PlaceOptions {
   // that would meet the forecast at its start first moves (a closed form,
   // taken if clear of the forecast and of the columns) to a point on the
   // way with the grip as it is, via_back_m towards the own base and
-  // via_up_m up, and sets off again from there.
+  // via_up_m up, and sets off again from there. That is its only check: a
+  // carry in the stacking grip is not checked again, from its start or
+  // from the point on the way (no plan round the forecast could replace
+  // it).
   double other_arm_check_s = 0.1;
   double via_back_m = 0.08;
   double via_up_m = 0.03;
