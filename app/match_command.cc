@@ -126,10 +126,10 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
           for (const auto* team : {&r.red, &r.blue}) {
             std::cout << "\n" << (team == &r.red ? "red" : "blue") << " skills:\n";
             for (const control::SkillRecord& k : team->stats.skills) {
-              std::snprintf(line, sizeof line, "  %6.2f-%6.2f %-12s %-14s %s%s\n", k.t_start_s,
-                            k.t_end_s, k.skill.c_str(), k.target.c_str(),
-                            k.succeeded ? "ok" : "FAILED: ", k.failure.c_str());
-              std::cout << line;
+              // (The failure after the fixed-size line: it can be longer.)
+              std::snprintf(line, sizeof line, "  %6.2f-%6.2f %-12s %-14s ", k.t_start_s, k.t_end_s,
+                            k.skill.c_str(), k.target.c_str());
+              std::cout << line << (k.succeeded ? "ok" : "FAILED: " + k.failure) << "\n";
             }
           }
         }

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -371,6 +372,40 @@ TEST(Cli, MatchPlaysAndPrintsTheScoreboardAndStatistics) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("[[ FINAL SCORES ]]"), std::string::npos);
   EXPECT_NE(text.out.find("red  (none): picks 0/0"), std::string::npos) << text.out;
+}
+
+// --verbose lists each skill on a line of its own, its failure whole: a
+// failure longer than the line's buffer (200 characters) ran on into the
+// next skill's line, without its newline. Seed 303 against the swinger:
+// at 14.76 s two interceptions fail at once, each with a reason of more
+// than 150 characters.
+TEST(Cli, MatchVerboseListsEverySkillOnALineOfItsOwn) {
+  const CliResult r =
+      RunCli("match --seed 303 --red optimal-forecast --blue swinger --duration 15 --verbose");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string l;
+  bool in_skills = false;
+  int skills = 0;
+  std::size_t longest = 0;
+  while (std::getline(in, l)) {
+    if (l == "red skills:" || l == "blue skills:") {
+      in_skills = true;
+      continue;
+    }
+    if (!in_skills || l.empty()) continue;
+    double t0 = 0.0, t1 = 0.0;
+    ASSERT_EQ(std::sscanf(l.c_str(), " %lf- %lf", &t0, &t1), 2) << l;
+    EXPECT_LE(t0, t1) << l;
+    // One time range a line: none of another skill's after it.
+    EXPECT_EQ(l.find("- ", l.find("- ") + 2), std::string::npos) << l;
+    const bool ok = l.size() >= 2 && l.compare(l.size() - 2, 2, "ok") == 0;
+    EXPECT_TRUE(ok || l.find("FAILED: ") != std::string::npos) << l;
+    longest = std::max(longest, l.size());
+    ++skills;
+  }
+  EXPECT_GT(skills, 5);
+  EXPECT_GT(longest, 200u);
 }
 
 TEST(Cli, MatchBadFlags) {
