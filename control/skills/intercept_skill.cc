@@ -23,6 +23,7 @@ namespace {
 // Straight up from the co-moving grasp, or up and towards the base when
 // straight up has no IK (the far side of the table).
 constexpr double kLiftPullsM[] = {0.0, 0.02, 0.04};
+constexpr double kClearLiftPullsM[] = {0.0, 0.02, 0.04, 0.06, 0.08};
 
 }  // namespace
 
@@ -94,6 +95,35 @@ double InterceptSkill::FirstContactS(const SkillContext& ctx, const ocp::Interce
         return q_end + (q_up - q_end) * std::clamp((t - t0) / T, 0.0, 1.0);
       },
       0.0, options_.open_mm);
+}
+
+bool InterceptSkill::Lift(SkillContext& ctx) const {
+  const double t = ctx.obs.t_s;
+  ArmMotion& arm = ctx.arm;
+  const JointVector q_grasp = arm.ReferenceQ(t);
+  const auto lift = [&](double pull) {
+    return arm.MoveLine(t, LiftTarget(arm.model(), q_grasp, pull), options_.lift_duration_s);
+  };
+  // With the other arm's forecast: the least pull towards the own base
+  // whose lift, and a hold at its top while the carry sets off
+  // (lift_clear_hold_s), keep clear of it. An interception's lift ends at
+  // the table's blocks, where an arm above them (the swinger's forearm over
+  // the centre) comes down on a wrist held there.
+  const ocp::ArmOccupancy* occupancy = ctx.opponent.occupancy();
+  if (occupancy != nullptr) {
+    for (const double pull : kClearLiftPullsM) {
+      if (!lift(pull)) continue;
+      const double t_end = arm.t_end_s() + options_.lift_clear_hold_s;
+      const double meets = ocp::FirstArmContactS(
+          arm.model(), *occupancy, t, t_end, [&arm](double s) { return arm.ReferenceQ(s); }, 0.0,
+          options_.open_mm);
+      if (!std::isfinite(meets)) return true;
+    }
+  }
+  for (const double pull : kLiftPullsM) {
+    if (lift(pull)) return true;
+  }
+  return false;
 }
 
 bool InterceptSkill::PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B) const {
@@ -290,15 +320,7 @@ SkillStatus InterceptSkill::Step(SkillContext& ctx) {
       return StepApproach(ctx);
     case Phase::kCoMove: {
       if (t < plan_.t_end_s()) return SkillStatus::kRunning;
-      bool lifted = false;
-      for (const double pull : kLiftPullsM) {
-        if (arm.MoveLine(t, LiftTarget(arm.model(), arm.ReferenceQ(t), pull),
-                         options_.lift_duration_s)) {
-          lifted = true;
-          break;
-        }
-      }
-      if (!lifted) return Fail(SkillFailure::kNoMove, "no lift from the grasp");
+      if (!Lift(ctx)) return Fail(SkillFailure::kNoMove, "no lift from the grasp");
       phase_ = Phase::kLift;
       return SkillStatus::kRunning;
     }

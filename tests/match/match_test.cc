@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lynxstack::match {
 namespace {
@@ -334,6 +335,33 @@ TEST(Match, OptimalForecastAgainstItselfBlueGivesRedTheTable) {
           << k.skill << " at " << k.t_start_s << ": " << k.failure;
     }
   }
+  EXPECT_EQ(ArmContacts(r), 0);
+}
+
+// Seed 318, camera sensing, against the swinger: an interception near the
+// table's centre (27.84 s) lifted straight up under the swinger's forearm,
+// which came down on the wrist held at the lift's top as the carry set off
+// (contacts at 29.55, 29.80 and 29.88 s). The lift now keeps clear of the
+// forecast to 0.3 s past its end (InterceptOptions::lift_clear_hold_s),
+// pulled back towards the own base as far as it must: the block is
+// lifted and placed, and the arms do not touch.
+TEST(Match, OptimalForecastLiftsOutFromUnderTheSwingersForearm) {
+  MatchOptions o;
+  o.seed = 318;
+  o.red = PolicyKind::kOptimalForecast;
+  o.blue = PolicyKind::kSwinger;
+  o.sensing = sim::SensingConfig::Camera();
+  o.duration_s = 31.0;
+  const MatchResult r = PlayMatch(o);
+  const control::SkillRecord* lift = nullptr;
+  const control::SkillRecord* place = nullptr;
+  for (const control::SkillRecord& k : r.red.stats.skills) {
+    if (k.skill == "intercept" && k.succeeded && std::abs(k.t_start_s - 27.84) < 0.021) lift = &k;
+    if (lift != nullptr && place == nullptr && &k != lift && k.skill == "place") place = &k;
+  }
+  ASSERT_NE(lift, nullptr);
+  ASSERT_NE(place, nullptr);
+  EXPECT_TRUE(place->succeeded) << place->failure;
   EXPECT_EQ(ArmContacts(r), 0);
 }
 

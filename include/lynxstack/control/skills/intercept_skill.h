@@ -32,6 +32,9 @@ struct InterceptOptions {
   double open_mm = 30.0;
   double lift_height_m = 0.05;
   double lift_duration_s = 0.3;
+  // With the other arm's forecast, the lift keeps clear of it to this long
+  // after its end (InterceptSkill::Lift), pulled back if it must.
+  double lift_clear_hold_s = 0.3;
   double verify_timeout_s = 0.3;
   double min_lifted_height_m = 0.02;  // above the table's blocks' centres
   // The other arm, without its forecast (OpponentView::forecasting false):
@@ -109,6 +112,8 @@ class InterceptSkill : public Skill {
   // The first time before t_until the plan from t, and the straight lift
   // after it, comes within the own arm's radii of the other arm's forecast
   // occupancy (+infinity if never, or with none).
+  // The lift from the grasp (LiftTarget's pulls); false if none reaches.
+  bool Lift(SkillContext& ctx) const;
   double FirstContactS(const SkillContext& ctx, const ocp::InterceptionPlan& plan, double t_s,
                        double t_until_s = std::numeric_limits<double>::infinity()) const;
   // Plans (cold or warm) from the arm's reference at t; records the time.
