@@ -106,11 +106,13 @@ bool InterceptSkill::Lift(SkillContext& ctx) const {
   };
   // With the other arm's forecast: the least pull towards the own base
   // whose lift, and a hold at its top while the carry sets off
-  // (lift_clear_hold_s), keep clear of it. An interception's lift ends at
-  // the table's blocks, where an arm above them (the swinger's forearm over
-  // the centre) comes down on a wrist held there.
+  // (lift_clear_hold_s), keep clear of it; if none, the one that meets it
+  // last. An interception's lift ends at the table's blocks, where an arm
+  // above them (the swinger's forearm over the centre) comes down on a
+  // wrist held there.
   const ocp::ArmOccupancy* occupancy = ctx.opponent.occupancy();
   if (occupancy != nullptr) {
+    double best_pull = -1.0, best_meets = -1.0;
     for (const double pull : kClearLiftPullsM) {
       if (!lift(pull)) continue;
       const double t_end = arm.t_end_s() + options_.lift_clear_hold_s;
@@ -118,7 +120,12 @@ bool InterceptSkill::Lift(SkillContext& ctx) const {
           arm.model(), *occupancy, t, t_end, [&arm](double s) { return arm.ReferenceQ(s); }, 0.0,
           options_.open_mm);
       if (!std::isfinite(meets)) return true;
+      if (meets > best_meets + 1e-9) {
+        best_pull = pull;
+        best_meets = meets;
+      }
     }
+    if (best_pull >= 0.0 && lift(best_pull)) return true;
   }
   for (const double pull : kLiftPullsM) {
     if (lift(pull)) return true;

@@ -338,31 +338,42 @@ TEST(Match, OptimalForecastAgainstItselfBlueGivesRedTheTable) {
   EXPECT_EQ(ArmContacts(r), 0);
 }
 
-// Seed 318, camera sensing, against the swinger: an interception near the
-// table's centre (27.84 s) lifted straight up under the swinger's forearm,
-// which came down on the wrist held at the lift's top as the carry set off
-// (contacts at 29.55, 29.80 and 29.88 s). The lift now keeps clear of the
-// forecast to 0.3 s past its end (InterceptOptions::lift_clear_hold_s),
-// pulled back towards the own base as far as it must: the block is
-// lifted and placed, and the arms do not touch.
+// Camera sensing, against the swinger: an interception near the table's
+// centre lifted straight up under the swinger's forearm, which came down
+// on the wrist held at the lift's top as the carry set off (seed 318: the
+// interception from 27.84 s, contacts at 29.55, 29.80 and 29.88 s; seed
+// 303: from 15.76 s, contacts at 17.52 and 17.85 s). The lift now keeps
+// clear of the forecast to 0.3 s past its end
+// (InterceptOptions::lift_clear_hold_s), pulled back towards the own base
+// as far as it must (318), or, no pull clear, the pull that meets it last
+// (303: 8 cm, the forecast met 0.3 s later than straight up, time for the
+// carry to go round). The block is lifted and placed; the arms do not touch.
 TEST(Match, OptimalForecastLiftsOutFromUnderTheSwingersForearm) {
-  MatchOptions o;
-  o.seed = 318;
-  o.red = PolicyKind::kOptimalForecast;
-  o.blue = PolicyKind::kSwinger;
-  o.sensing = sim::SensingConfig::Camera();
-  o.duration_s = 31.0;
-  const MatchResult r = PlayMatch(o);
-  const control::SkillRecord* lift = nullptr;
-  const control::SkillRecord* place = nullptr;
-  for (const control::SkillRecord& k : r.red.stats.skills) {
-    if (k.skill == "intercept" && k.succeeded && std::abs(k.t_start_s - 27.84) < 0.021) lift = &k;
-    if (lift != nullptr && place == nullptr && &k != lift && k.skill == "place") place = &k;
+  struct Case {
+    std::uint64_t seed;
+    double t_intercept_s;
+    double duration_s;
+  };
+  for (const Case& c : {Case{318, 27.84, 31.0}, Case{303, 15.76, 19.5}}) {
+    MatchOptions o;
+    o.seed = c.seed;
+    o.red = PolicyKind::kOptimalForecast;
+    o.blue = PolicyKind::kSwinger;
+    o.sensing = sim::SensingConfig::Camera();
+    o.duration_s = c.duration_s;
+    const MatchResult r = PlayMatch(o);
+    const control::SkillRecord* lift = nullptr;
+    const control::SkillRecord* place = nullptr;
+    for (const control::SkillRecord& k : r.red.stats.skills) {
+      if (k.skill == "intercept" && k.succeeded && std::abs(k.t_start_s - c.t_intercept_s) < 0.021)
+        lift = &k;
+      if (lift != nullptr && place == nullptr && &k != lift && k.skill == "place") place = &k;
+    }
+    ASSERT_NE(lift, nullptr) << "seed " << c.seed;
+    ASSERT_NE(place, nullptr) << "seed " << c.seed;
+    EXPECT_TRUE(place->succeeded) << "seed " << c.seed << ": " << place->failure;
+    EXPECT_EQ(ArmContacts(r), 0) << "seed " << c.seed;
   }
-  ASSERT_NE(lift, nullptr);
-  ASSERT_NE(place, nullptr);
-  EXPECT_TRUE(place->succeeded) << place->failure;
-  EXPECT_EQ(ArmContacts(r), 0);
 }
 
 // A carry in the stacking grip (the tower tall) cannot be planned round
