@@ -23,6 +23,10 @@ namespace {
 // Straight up from the co-moving grasp, or up and towards the base when
 // straight up has no IK (the far side of the table).
 constexpr double kLiftPullsM[] = {0.0, 0.02, 0.04};
+// With the other arm's forecast, further back if that keeps clear of it:
+// an interception near the table's centre lifts under an arm reaching over
+// it from the other side, and 8 cm back is about a forearm's thickness and
+// its margin (the held block rises 5 cm on every pull, along the line).
 constexpr double kClearLiftPullsM[] = {0.0, 0.02, 0.04, 0.06, 0.08};
 
 }  // namespace
@@ -101,7 +105,11 @@ bool InterceptSkill::Lift(SkillContext& ctx) const {
   const double t = ctx.obs.t_s;
   ArmMotion& arm = ctx.arm;
   const JointVector q_grasp = arm.ReferenceQ(t);
+  // Every try from the co-move's path as it was (a lift set by a try
+  // would start the next at rest).
+  const JointPath co_move = arm.path();
   const auto lift = [&](double pull) {
+    arm.Follow(co_move);
     return arm.MoveLine(t, LiftTarget(arm.model(), q_grasp, pull), options_.lift_duration_s);
   };
   // With the other arm's forecast: the least pull towards the own base
@@ -120,7 +128,7 @@ bool InterceptSkill::Lift(SkillContext& ctx) const {
           arm.model(), *occupancy, t, t_end, [&arm](double s) { return arm.ReferenceQ(s); }, 0.0,
           options_.open_mm);
       if (!std::isfinite(meets)) return true;
-      if (meets > best_meets + 1e-9) {
+      if (meets > best_meets + 1e-9) {  // (a tie: the lesser pull)
         best_pull = pull;
         best_meets = meets;
       }

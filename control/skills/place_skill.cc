@@ -160,8 +160,9 @@ SkillStatus PlaceSkill::Step(SkillContext& ctx) {
       return SkillStatus::kRunning;
     }
     case Phase::kTransfer:
+      // (A drop: the policy counts it, for every place that fails before
+      // letting go.)
       if (b->place != BlockPlace::kHeld) {
-        ++ctx.stats.drops;
         return Fail(SkillFailure::kNotHeld, "dropped on the way to the tower");
       }
       // The grip's offset, averaged over the samples while carried.

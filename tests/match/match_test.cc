@@ -376,6 +376,25 @@ TEST(Match, OptimalForecastLiftsOutFromUnderTheSwingersForearm) {
   }
 }
 
+// A block dropped on the way to the tower is one drop: the place skill
+// counted it, and the policy again as the place ended without letting go
+// (seed 226, camera, against the swinger: struck at 38.5 s, "drops 2").
+TEST(Match, ABlockDroppedOnTheWayIsCountedOnce) {
+  MatchOptions o;
+  o.seed = 226;
+  o.red = PolicyKind::kOptimalForecast;
+  o.blue = PolicyKind::kSwinger;
+  o.sensing = sim::SensingConfig::Camera();
+  o.duration_s = 39.0;
+  const MatchResult r = PlayMatch(o);
+  int dropped = 0;
+  for (const control::SkillRecord& k : r.red.stats.skills) {
+    dropped += k.skill == "place" && k.failure == "dropped on the way to the tower";
+  }
+  EXPECT_EQ(dropped, 1);
+  EXPECT_EQ(r.red.stats.drops, dropped);
+}
+
 // A carry in the stacking grip (the tower tall) cannot be planned round
 // the forecast (the planner starts and ends gripper down): seed 201
 // against the swinger, red's last interception lifts at 56.42 s into the

@@ -109,11 +109,17 @@ class InterceptSkill : public Skill {
                                double pull_m) const;
   // Whether a straight lift (any pull) has IK from where the plan ends.
   bool LiftReachable(const LynxModel& model, const ocp::InterceptionPlan& plan) const;
+  // The lift from the grasp, set on the arm: with the other arm's
+  // occupancy, the least pull (kClearLiftPullsM) whose lift and a hold of
+  // lift_clear_hold_s at its top keep clear of it, or none clear the one
+  // that meets it last; otherwise the least pull that reaches
+  // (kLiftPullsM). False if none reaches.
+  bool Lift(SkillContext& ctx) const;
   // The first time before t_until the plan from t, and the straight lift
   // after it, comes within the own arm's radii of the other arm's forecast
-  // occupancy (+infinity if never, or with none).
-  // The lift from the grasp (LiftTarget's pulls); false if none reaches.
-  bool Lift(SkillContext& ctx) const;
+  // occupancy (+infinity if never, or with none). (Straight, without the
+  // hold: a plan refused for its hold cost more points than the pulled
+  // lift's choice, docs/notes/issue-36.md.)
   double FirstContactS(const SkillContext& ctx, const ocp::InterceptionPlan& plan, double t_s,
                        double t_until_s = std::numeric_limits<double>::infinity()) const;
   // Plans (cold or warm) from the arm's reference at t; records the time.
