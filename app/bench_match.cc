@@ -99,7 +99,7 @@ void RegisterBenchMatchCommand(CLI::App& bench, Action& action) {
   };
   auto f = std::make_shared<Flags>();
   cmd->add_option("--red", f->request.red,
-                  "red's policy: optimal, optimal-forecast, seed, none, sweeper, rammer, parker, "
+                  "red's policy: optimal, seed, none, sweeper, rammer, parker, "
                   "swinger, hoverer or "
                   "script:PATH (its log is "
                   "the last match's)")

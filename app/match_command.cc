@@ -70,7 +70,7 @@ void RegisterMatchCommand(CLI::App& app, Action& action) {
   };
   auto flags = std::make_shared<Flags>();
   cmd->add_option("--red", flags->request.red,
-                  "red's policy: optimal, optimal-forecast, seed, none, sweeper, rammer, parker, "
+                  "red's policy: optimal, seed, none, sweeper, rammer, parker, "
                   "swinger, hoverer, "
                   "script:PATH (a team's "
                   "Python script, docs/TEAM_SCRIPTS.md) or external (a script you start by hand)")

@@ -125,7 +125,7 @@ void RegisterTrialsCommand(CLI::App& app, Action& action) {
                   "docs/TEAM_SCRIPTS.md; its logs in DIR/scripts)")
       ->capture_default_str();
   cmd->add_option("--opponent", f->request.opponent,
-                  "blue's policy: optimal, optimal-forecast, seed, none, sweeper, rammer, parker, "
+                  "blue's policy: optimal, seed, none, sweeper, rammer, parker, "
                   "swinger, hoverer "
                   "or script:PATH (default: "
                   "seed in a match, else none)");

@@ -21,8 +21,8 @@ bool ParsePolicyName(const std::string& text, PolicyKind* kind, std::string* scr
   if (text.rfind(prefix, 0) != 0) {
     if (ParsePolicyKind(text, kind)) return true;
     *why = "'" + text +
-           "' is not optimal, optimal-forecast, seed, none, sweeper, rammer, parker, swinger, "
-           "hoverer or script:PATH";
+           "' is not optimal, seed, none, sweeper, rammer, parker, swinger, hoverer or "
+           "script:PATH";
     return false;
   }
   const std::string path = text.substr(prefix.size());
@@ -52,12 +52,10 @@ std::unique_ptr<Policy> MakePolicy(PolicyKind kind, Team team, const PolicyOptio
       o.blocks = options.blocks;
       return std::make_unique<control::SeedPolicy>(team, o);
     }
-    case PolicyKind::kOptimal:
-    case PolicyKind::kOptimalForecast: {
+    case PolicyKind::kOptimal: {
       control::OptimalPolicyOptions o;
       o.blocks = options.blocks;
       o.tracker.solve_every = options.tracker_solve_every;
-      o.opponent.forecast = kind == PolicyKind::kOptimalForecast;
       return std::make_unique<control::OptimalPolicy>(team, o);
     }
     case PolicyKind::kSweeper:

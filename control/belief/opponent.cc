@@ -26,7 +26,6 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
   }
   if ((q - q_start_).cwiseAbs().maxCoeff() > options_.active_after_rad) active_ = true;
   points_.clear();
-  hand_points_.clear();
   const JointVector q_ahead = (q + options_.lookahead_s * o.opponent.qd)
                                   .cwiseMax(model_.lower_limits())
                                   .cwiseMin(model_.upper_limits());
@@ -37,10 +36,7 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
     for (int k = 0; k + 1 < 4; ++k) {
       const Eigen::Vector3d a = X_B_opponent_base_ * f.X_BF[chain[k]].translation();
       const Eigen::Vector3d b = X_B_opponent_base_ * f.X_BF[chain[k + 1]].translation();
-      for (int s = 0; s <= 4; ++s) {
-        points_.push_back(a + (b - a) * (s / 4.0));
-        if (k == 2) hand_points_.push_back(points_.back());
-      }
+      for (int s = 0; s <= 4; ++s) points_.push_back(a + (b - a) * (s / 4.0));
     }
   }
   gripper_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q).translation();
@@ -60,7 +56,6 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
       }
     }
   }
-  gripper_ahead_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q_ahead).translation();
   // Turntable blocks in its gripper or its goal are its.
   const Eigen::Isometry3d X_W_opponent_base = X_WBase(opponent_);
   const Platform& goal = FindPlatform(PlatformKind::kGoal, opponent_);
@@ -110,18 +105,6 @@ bool OpponentView::Holds(const RememberedBlock& b) const {
 double OpponentView::DistanceTo(const Eigen::Vector3d& p_B) const {
   double d = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : points_) d = std::min(d, (p - p_B).norm());
-  return d;
-}
-
-double OpponentView::ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const {
-  double d = std::numeric_limits<double>::infinity();
-  const bool rising = gripper_ahead_B_.z() > gripper_B_.z() + 0.01;
-  const bool going_away =
-      (gripper_ahead_B_ - p_B).head<2>().norm() > (gripper_B_ - p_B).head<2>().norm() + 0.005;
-  if (rising || going_away) return d;
-  for (const Eigen::Vector3d& p : hand_points_) {
-    if (p.z() < max_z_m) d = std::min(d, (p - p_B).head<2>().norm());
-  }
   return d;
 }
 

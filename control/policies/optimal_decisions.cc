@@ -208,7 +208,6 @@ OptimalPolicy::Job OptimalPolicy::DecideIntercept(SkillContext& ctx) {
     InterceptOptions io;
     io.squeeze_mm = options_.squeeze_mm;
     io.open_mm = options_.intercept_open_mm;
-    io.opponent_race_m = options_.race.opponent_race_m;
     if (race_.On(ctx)) io.race_refused_within_m = options_.race.opponent_race_m;
     return {std::make_unique<InterceptSkill>(b->name, *planner_, WhiteFaceMask(ctx, b->name), io),
             Task::kIntercept};
@@ -236,7 +235,7 @@ bool OptimalPolicy::GivingWay(const SkillContext& ctx, bool about_to_start) {
   // A look broken off (another job in between) begins again.
   if (t - look_last_s_ > 0.05) look_from_s_ = std::numeric_limits<double>::quiet_NaN();
   look_last_s_ = t;
-  if (about_to_start && team() == Team::kBlue && ctx.opponent.forecasting() && race_.On(ctx)) {
+  if (about_to_start && team() == Team::kBlue && race_.On(ctx)) {
     const Eigen::Vector3d g_W = ctx.memory.X_BW().inverse() * ctx.opponent.gripper_B();
     if (g_W.head<2>().norm() > course::kTurntableRadiusM + 0.05) {
       if (!std::isfinite(look_from_s_)) look_from_s_ = t;

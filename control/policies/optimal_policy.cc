@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "lynxstack/control/policies/match_plan.h"
 #include "lynxstack/control/skills/retreat_skill.h"
@@ -51,9 +52,12 @@ OptimalPolicy::OptimalPolicy(Team team, const OptimalPolicyOptions& options)
       tower_(model(), team, place_options_, options.tower),
       rebuild_(model(), options.rebuild_from_goal, GoalPickOptions(options)),
       race_(options.race) {
-  if (options.opponent.forecast) {
-    carry_planner_ = std::make_unique<ocp::PointToPointPlanner>(model(), CarryPlannerOptions());
+  if (!options.opponent.forecast) {
+    throw std::invalid_argument(
+        "OptimalPolicyOptions: opponent.forecast = false: the optimal policy plans round the "
+        "other arm's forecast");
   }
+  carry_planner_ = std::make_unique<ocp::PointToPointPlanner>(model(), CarryPlannerOptions());
 }
 
 OptimalPolicy::~OptimalPolicy() = default;
@@ -108,9 +112,8 @@ OptimalPolicy::Job OptimalPolicy::DecideJob(SkillContext& ctx) {
 }
 
 bool OptimalPolicy::PlaysForTheTable(const SkillContext& ctx) const {
-  if (!ctx.opponent.forecasting()) return ctx.opponent.active();
   // An arm that takes its statics first plays the game and comes to the
-  // table after (the veto's `optimal`, this one): it is raced from then.
+  // table after (this policy, as the other arm): it is raced from then.
   return ctx.opponent.dynamic_taken() > 0 || std::isfinite(ctx.opponent.last_reached_down_s()) ||
          ctx.opponent.reached_own_statics();
 }
@@ -123,8 +126,8 @@ bool OptimalPolicy::WatchingTheOtherArm(const SkillContext& ctx) const {
   // moves at most opponent_intent_watch_s, and until opponent_active_watch_s
   // for it to move at all.
   const double t = ctx.obs.t_s;
-  return ctx.opponent.forecasting() && options_.blocks == BlockSet::kAll && !holding_ &&
-         ctx.stats.skills.empty() && !PlaysForTheTable(ctx) &&
+  return options_.blocks == BlockSet::kAll && !holding_ && ctx.stats.skills.empty() &&
+         !PlaysForTheTable(ctx) &&
          t < (ctx.opponent.active() ? options_.opponent_intent_watch_s
                                     : options_.opponent_active_watch_s);
 }

@@ -10,8 +10,6 @@ const char* ToString(PolicyKind kind) {
       return "seed";
     case PolicyKind::kOptimal:
       return "optimal";
-    case PolicyKind::kOptimalForecast:
-      return "optimal-forecast";
     case PolicyKind::kSweeper:
       return "sweeper";
     case PolicyKind::kRammer:
@@ -31,9 +29,13 @@ const char* ToString(PolicyKind kind) {
 }
 
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind) {
-  for (PolicyKind k : {PolicyKind::kNone, PolicyKind::kSeed, PolicyKind::kOptimal,
-                       PolicyKind::kOptimalForecast, PolicyKind::kSweeper, PolicyKind::kRammer,
-                       PolicyKind::kParker, PolicyKind::kSwinger, PolicyKind::kHoverer}) {
+  if (text == "optimal-forecast") {
+    *kind = PolicyKind::kOptimal;
+    return true;
+  }
+  for (PolicyKind k :
+       {PolicyKind::kNone, PolicyKind::kSeed, PolicyKind::kOptimal, PolicyKind::kSweeper,
+        PolicyKind::kRammer, PolicyKind::kParker, PolicyKind::kSwinger, PolicyKind::kHoverer}) {
     if (text == ToString(k)) {
       *kind = k;
       return true;

@@ -9,9 +9,7 @@ namespace lynxstack::control {
 bool Race::On(const SkillContext& ctx) const {
   if (!options_.park_when_contested || !ctx.opponent.active()) return false;
   const double since_s =
-      !ctx.opponent.forecasting()
-          ? 0.0
-          : ctx.obs.t_s - std::max(last_contested_s_, ctx.opponent.last_reached_down_s());
+      ctx.obs.t_s - std::max(last_contested_s_, ctx.opponent.last_reached_down_s());
   // An arm that has taken a turntable block, or come down to its own
   // statics, plays the game: it races while the table has blocks, as the
   // veto takes any arm that moves to (a race is not forgotten then).
@@ -26,13 +24,6 @@ bool Race::On(const SkillContext& ctx) const {
 }
 
 bool Race::Contested(const SkillContext& ctx, const RememberedBlock& b) {
-  if (!ctx.opponent.forecasting()) {
-    const Eigen::Vector3d& p = b.X_BC.translation();
-    return ctx.opponent.ReachDistanceTo(p, options_.opponent_reach_z_m) <
-               options_.opponent_clearance_m ||
-           (ctx.opponent.active() &&
-            (ctx.opponent.gripper_B() - p).head<2>().norm() < options_.opponent_race_m);
-  }
   const ArmForecast& f = ctx.opponent.forecast();
   if (!f.has_state()) return false;
   // Where the block will be: the tracker's prediction if it tracks it, else

@@ -233,22 +233,8 @@ SkillStatus InterceptSkill::StepPlan(SkillContext& ctx) {
       return SkillStatus::kRunning;
     }
   }
-  const bool forecasting = ctx.opponent.forecasting();
-  // Without the forecast: an approach the opponent's arm is already at
-  // would be abandoned at its first tick, not worth a cold plan (against
-  // an arm that keeps coming, most such plans fail, each a cold solve).
-  if (!forecasting) {
-    const Eigen::Vector3d p_E = EndEffectorPose(arm.model(), ctx.obs.own.q).translation();
-    if (ctx.opponent.DistanceTo(p_E) < options_.opponent_abort_m) {
-      return Fail(SkillFailure::kBackedOff, "the opponent's arm is at the gripper");
-    }
-  }
   if (!Solve(ctx, /*warm=*/false, &kind, &why)) return Fail(kind, why);
-  if (!forecasting && ctx.opponent.ReachDistanceTo(planned_grasp_B_, options_.opponent_reach_z_m) <
-                          options_.opponent_clearance_m) {
-    return Fail(SkillFailure::kOpponentAhead, "the opponent's hand is coming down at the grasp");
-  }
-  const double race_m = forecasting ? options_.race_refused_within_m : options_.opponent_race_m;
+  const double race_m = options_.race_refused_within_m;
   if (race_m > 0.0 && ctx.opponent.active() &&
       (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() < race_m) {
     return Fail(SkillFailure::kRaceRefused,
@@ -273,11 +259,6 @@ SkillStatus InterceptSkill::StepApproach(SkillContext& ctx) {
       ctx.opponent.DistanceTo(p_E) < options_.opponent_contact_m) {
     ++ctx.stats.collisions;
     return Fail(SkillFailure::kBackedOff, "collided with the opponent on the approach");
-  }
-  if (!ctx.opponent.forecasting() &&
-      std::min(ctx.opponent.DistanceTo(p_E), ctx.opponent.DistanceTo(planned_grasp_B_)) <
-          options_.opponent_abort_m) {
-    return Fail(SkillFailure::kBackedOff, "the opponent's arm came close");
   }
   // The rest of the plan against the fresh forecast: re-planned around the
   // other arm if it would meet it; abandoned if that cannot keep clear and

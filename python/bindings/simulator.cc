@@ -103,7 +103,7 @@ JointCommand CommandOf(const std::string& team, const py::handle& c) {
 // A team's forecast of the other arm (control::ArmForecast), fed each tick
 // what that team observes: the other arm's joints, and as the goals it may
 // head for the latest sensed position of every block seen (never dropped)
-// and the team's own gripper: as the optimal-forecast policy feeds its own
+// and the team's own gripper: as the optimal policy feeds its own
 // (OpponentView), but from the raw samples, not BlockMemory's.
 class ObservedForecast {
  public:

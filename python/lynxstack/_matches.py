@@ -11,7 +11,7 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
     """One simulated match, as `lynxstack match ... --json`: the same dict for
     the same arguments (the same seed, the same match, bit for bit).
 
-    red, blue: the teams' policies: "optimal", "optimal-forecast", "seed",
+    red, blue: the teams' policies: "optimal", "seed",
         "none", "sweeper", "rammer", "parker", "swinger", "hoverer",
         "script:PATH" (a team's Python script, docs/TEAM_SCRIPTS.md)
         or "external"; blue defaults to "seed" (or to the fault's policy

@@ -15,7 +15,7 @@ class Simulator:
         print(sim.score()["red"]["score"]); sim.replay("mine.jsonl")
 
     red, blue: "commanded" (the commands you pass to step()) or a built-in
-    policy ("optimal", "optimal-forecast", "seed", "none", "sweeper", "rammer",
+    policy ("optimal", "seed", "none", "sweeper", "rammer",
     "parker", "swinger", "hoverer", "script:PATH"),
     which then drives that arm. seed, duration (s), sensing ("camera" or
     "exact") and fault (none, dropouts, latency, noise, rate-step, knock) as
@@ -75,7 +75,7 @@ class Simulator:
         """`team`'s forecast ("red" or "blue") of the other arm at this tick,
         made from what `team` has observed (the other arm's joints; the
         latest sensed blocks and its own gripper as the goals the other arm
-        may head for): the forecast the optimal-forecast policy plans with
+        may head for): the forecast the optimal policy plans with
         (docs/ARCHITECTURE.md). A dict:
           "t": the time of the latest state it holds (s),
           "weights": {"still", "brake", "periodic", "goal", "pursuit"}:

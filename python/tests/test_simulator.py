@@ -167,7 +167,7 @@ def test_bad_commands_and_settings_raise():
     with pytest.raises(ValueError, match="finished by result"):
         sim.step(red=[0, 0, 0, 0, 0, 30])
     for kwargs, message in [
-        ({"red": "bogus"}, "'bogus' is not optimal, optimal-forecast, seed"),
+        ({"red": "bogus"}, "'bogus' is not optimal, seed"),
         ({"sensing": "lidar"}, "sensing must be 'camera' or 'exact'"),
         ({"fault": "sweeper"}, "the sweeper and the rammer are policies"),
         ({"fault": "gremlins"}, "fault must be none"),

@@ -423,8 +423,7 @@ TEST(Cli, MatchBadScriptFlagsAreNamed) {
       {"match --blue script:", "match: --blue: script: names no file"},
       {"match --red script:/tmp", "cannot read '/tmp'"},
       {"match --red bogus",
-       "'bogus' is not optimal, optimal-forecast, seed, none, sweeper, rammer, parker, swinger, "
-       "hoverer or "
+       "'bogus' is not optimal, seed, none, sweeper, rammer, parker, swinger, hoverer or "
        "script:PATH"},
       {"match --red script:/etc/hostname --python /nonexistent/python3",
        "--python: no executable '/nonexistent/python3'"},

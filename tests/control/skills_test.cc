@@ -43,12 +43,14 @@ bool HeldAbove(const sim::CourseSim& world, const std::string& name, double min_
 // The decision of the interception scenes: from t_after_s on, with the
 // tracker's estimate, one interception of cube_dynamic1, the fingers open
 // 18 mm (the planner's approach opening).
-test::NextSkill InterceptAfter(ocp::InterceptionPlanner& planner, double t_after_s) {
-  return [&planner, t_after_s](SkillContext& ctx, int,
-                               const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+test::NextSkill InterceptAfter(ocp::InterceptionPlanner& planner, double t_after_s,
+                               double race_refused_within_m = 0.0) {
+  return [&planner, t_after_s, race_refused_within_m](
+             SkillContext& ctx, int, const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
     if (ctx.obs.t_s < t_after_s || !ctx.tracker.has_estimate()) return nullptr;
     InterceptOptions o;
     o.open_mm = 18.0;
+    o.race_refused_within_m = race_refused_within_m;
     return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
   };
 }
@@ -193,12 +195,12 @@ TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
 }
 
 // A race given up before it starts: blue's gripper held 20 cm over the
-// table's axis (above the 16 cm under which a hand counts as coming down),
-// red's block 5 cm out, so every grasp point is within the 8 cm of blue's
-// gripper that make a race not worth running
-// (InterceptOptions::opponent_race_m): the plan is made, no approach
-// starts (none counted), and red's gripper never comes over the table.
-// With blue at its start pose the same interception lifts the block.
+// table's axis, red's block 5 cm out, so every grasp point is within the 8
+// cm of blue's gripper that make a race not worth running (the optimal
+// policy's InterceptOptions::race_refused_within_m while a race is on):
+// the plan is made, no approach starts (none counted), and red's gripper
+// never comes over the table. With blue at its start pose the same
+// interception lifts the block.
 TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
   const LynxModel model = LynxModel::Al5d();
   for (const bool blue_over_the_table : {true, false}) {
@@ -230,7 +232,8 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
     io.approach_gripper_mm = 18.0;
     ocp::InterceptionPlanner planner(model, io);
     // Blue has had 2 s to get there; the tracker its first second.
-    HarnessPolicy policy(InterceptAfter(planner, 2.0), 1, /*use_tracker=*/true);
+    HarnessPolicy policy(InterceptAfter(planner, 2.0, /*race_refused_within_m=*/0.08), 1,
+                         /*use_tracker=*/true);
     double nearest_to_axis_m = 1.0;
     while (!policy.done() && world.time_s() < 10.0) {
       const Observation o = world.Observe(Team::kRed);

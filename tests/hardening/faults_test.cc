@@ -89,22 +89,18 @@ TEST(FaultOpponents, TheSweeperScattersTheTurntable) {
   EXPECT_EQ(swept.score.blue.score, 0);
 }
 
-// The rammer hits the optimal policy's arm; the optimal policy backs off and
-// keeps playing (it still scores), and never has a command refused.
+// The rammer hits an arm that plays at the table: the seed policy's, which
+// does not look at the other arm, keeps playing and scores; the rammer's
+// commands are never refused (hostile, but in limits). (The optimal
+// policy's arm it never reaches: match_test.cc,
+// OptimalNeverRunsIntoTheRammerAndStacksItsStatics.)
 TEST(FaultOpponents, TheRammerKeepsColliding) {
-  const match::MatchResult r =
-      Play(control::PolicyKind::kOptimal, control::PolicyKind::kRammer, 30);
+  const match::MatchResult r = Play(control::PolicyKind::kSeed, control::PolicyKind::kRammer, 30);
   int contacts = 0;
   for (const sim::SimEvent& e : r.events) contacts += e.kind == sim::SimEventKind::kArmContact;
-  // (A contact counts once however long it lasts; the rammer leans on. Two
-  // here until the tower's first block went down square to the stacking
-  // grip, which changed red's timing: one since; fewer is red's doing.)
+  // (A contact counts once however long it lasts; the rammer leans on.)
   EXPECT_GE(contacts, 1);
-  EXPECT_GT(r.red.stats.collisions, 0);
   EXPECT_GT(r.score.red.score, 0);
-  // Red waits while the rammer's hand is at every turntable block; it never
-  // idles 5 s for any other reason.
-  EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
   EXPECT_EQ(r.red.guard.held(), 0);
   EXPECT_EQ(r.blue.guard.held(), 0);
 }

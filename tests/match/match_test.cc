@@ -113,28 +113,26 @@ bool StacksAParkedBlockInTheRace(const MatchResult& r) {
   return stacked_in_race;
 }
 
-// Seed 101, camera sensing: red parks turntable blocks it took while the
-// seed's arm works the table, stacks its statics, and is left with no
-// block on the table to race for (the seed's gripper at the last ones). It
-// must not wait for the race to end with its parked blocks off the tower:
-// after race_wait_s it stacks a parked block while the seed is still
-// taking the last one. (Until commit 18db10f it waited. The case was seed
-// 19 as blue, then seed 5 on exact sensing until the race rule of
-// OptimalRunsOnlyTheRacesItWinsAgainstSeed changed that match, then seed
-// 20 on camera until OpponentView::Holds changed that one, then seed 84 on
-// camera until the tracker's solve every third frame changed that one: of
-// seeds 1 to 134, both presets, red, 101, 113 and 134 on camera and 88 and
-// 111 on exact play it out now.)
+// Seed 114, camera sensing: red parks the turntable block it took (at 5.5
+// s) while the seed's arm works the table, stacks its statics, and is left
+// with no block on the table to race for (the forecast blocks the last
+// ones, the seed's gripper at them). It must not wait for the race to end
+// with its parked block off the tower: after race_wait_s it stacks it (at
+// 18.1 s) while the seed is still taking the last one. (Until commit
+// 18db10f it waited. The case was seed 19 as blue, then seeds 5, 20, 84
+// and 101 as the policy changed; with the forecast, of seeds 101 to 134
+// on both presets, red, only 114 on camera plays it out.)
 TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
   const MatchResult r =
-      Play(101, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+      Play(114, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
   EXPECT_TRUE(StacksAParkedBlockInTheRace(r));
   EXPECT_GE(r.score.red.num_dynamic, 1);
   EXPECT_EQ(r.red.stats.safe_holds, 0);
 }
 
 // Races decided before they are run: no approach starts while the seed's
-// gripper is within 8 cm of the grasp (InterceptOptions::opponent_race_m).
+// gripper is within 8 cm of the grasp (RaceOptions::opponent_race_m, set
+// as InterceptOptions::race_refused_within_m while the race is on).
 // Tuning seeds 4, 5, 7, 8 and 9, exact sensing (where the seed's rate is
 // exact and it races for every block): before the rule 23 approaches
 // started and 12 were lifted (52 %: the rest given up as the seed's arm
@@ -218,7 +216,7 @@ TEST(Match, OptimalRacesTheSeedPolicyForTheTableFromTheStart) {
 // such an arm: 22 points, the four statics.
 TEST(Match, OptimalTakesTurntableBlocksPastAParkedArmWithoutTouchingIt) {
   const MatchResult r =
-      Play(1, PolicyKind::kOptimalForecast, PolicyKind::kParker, sim::SensingConfig::Camera());
+      Play(1, PolicyKind::kOptimal, PolicyKind::kParker, sim::SensingConfig::Camera());
   EXPECT_EQ(ArmContacts(r), 0);
   EXPECT_GE(r.red.stats.interceptions_succeeded, 3);
   EXPECT_GE(r.score.red.num_dynamic, 3);
@@ -232,52 +230,55 @@ TEST(Match, OptimalTakesTurntableBlocksPastAParkedArmWithoutTouchingIt) {
 // and away (optimal-forecast; 0 since, 5 in seeds 101-110 against 100).
 TEST(Match, OptimalForecastKeepsAnIdleArmOutOfTheSweepersPath) {
   const MatchResult r =
-      Play(103, PolicyKind::kOptimalForecast, PolicyKind::kSweeper, sim::SensingConfig::Camera());
+      Play(103, PolicyKind::kOptimal, PolicyKind::kSweeper, sim::SensingConfig::Camera());
   EXPECT_LE(ArmContacts(r), 2);
   EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
 }
 
-// Against the rammer (it drives its gripper at the other's): whatever it
-// does to the turntable, the statics, beyond its reach, are stacked (four
-// of them: 20 points at least), plans it makes futile are not repeated
-// without end (it made 430 in 10 matches before plans that keep failing
-// were spaced out; 33 here), and the policy never stalls.
-TEST(Match, OptimalAgainstTheRammerStacksItsStaticsWithoutStalling) {
+// Against the rammer (it drives its gripper at the other's): the rammer is
+// seen to chase red's gripper within the match's first seconds, and from
+// then its whole reach (all the table but a cap its blocks seldom pass) is
+// in the occupancy, so no approach starts and it is never run into: no
+// contact (before the chaser hypothesis, 10.75 a match on seeds
+// 20001-20020; in this seed 3, and 17 approaches started); the statics,
+// beyond its reach, are stacked (20 points at least), and the policy never
+// stalls. Its interceptions are tried again and again (every block every
+// 0.5 s: 418 planner calls in this match), but those the forecast blocks
+// are screened out in the cold start's search for a clear window, before
+// any solve: the rest, which reach Ipopt, are not repeated without end
+// (the proximity veto's policy made 430 solves in 10 matches before plans
+// that keep failing were spaced out, 33 in this one).
+TEST(Match, OptimalNeverRunsIntoTheRammerAndStacksItsStatics) {
   const MatchResult r =
       Play(1, PolicyKind::kOptimal, PolicyKind::kRammer, sim::SensingConfig::Camera());
-  EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
-  EXPECT_GE(r.score.red.score, 20);
-  EXPECT_LE(r.red.stats.planner_solve_ms.size(), 60u);
-  EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
-}
-
-// Against the rammer with the forecast: the rammer is seen to chase red's
-// gripper within the match's first seconds, and from then its whole reach
-// (all the table but a cap its blocks seldom pass) is in the occupancy, so
-// no approach starts and it is never run into: no contact (before the
-// chaser hypothesis, 10.75 a match on seeds 20001-20020; in this seed 3,
-// and 17 approaches started), the statics stacked, and no stall.
-TEST(Match, OptimalForecastNeverRunsIntoTheRammer) {
-  const MatchResult r =
-      Play(1, PolicyKind::kOptimalForecast, PolicyKind::kRammer, sim::SensingConfig::Camera());
   EXPECT_EQ(ArmContacts(r), 0);
   EXPECT_EQ(r.red.stats.interceptions_attempted, 0);
   EXPECT_GE(r.score.red.num_blocks - r.score.red.num_dynamic, 4);
+  EXPECT_GE(r.score.red.score, 20);
   EXPECT_LT(r.red.stats.longest_stall_s, 5.0);
+  std::size_t screened = 0;
+  for (const SkillRecord& k : r.red.stats.skills) {
+    screened += k.failure.find("no top grasp of the block is reachable") != std::string::npos &&
+                k.failure.find("clear of the other arm's forecast") != std::string::npos;
+  }
+  EXPECT_GT(screened, 100u);
+  EXPECT_LE(r.red.stats.planner_solve_ms.size() - screened, 60u);
 }
 
-// optimal-forecast's first choice waits to see whether the other arm plays
-// for the turntable (WatchingTheOtherArm, optimal_policy.h): the seed
+// The optimal policy's first choice waits to see whether the other arm
+// plays for the turntable (WatchingTheOtherArm, optimal_policy.h): the seed
 // policy's gripper comes down to the blocks 0.74 s into this seed, and red
 // goes for them then (its first skill an interception, blocked by the
 // forecast; at 0.76 s the match plan chooses a static); the parker's
 // dips to them on its way in (0.52 s), and red then starts on its statics;
-// an arm that never moves is waited for 0.3 s.
-TEST(Match, OptimalForecastWaitsToSeeWhetherTheOtherArmRaces) {
+// an arm that never moves is waited for 0.3 s. (Against the proximity
+// veto's policy, which went for its statics first, red raced for the
+// table at 0.66 s, once that arm had come down to its statics.)
+TEST(Match, OptimalWaitsToSeeWhetherTheOtherArmRaces) {
   const auto first_skill = [](PolicyKind blue) {
     MatchOptions o;
     o.seed = 115;
-    o.red = PolicyKind::kOptimalForecast;
+    o.red = PolicyKind::kOptimal;
     o.blue = blue;
     o.duration_s = 4.0;
     const MatchResult r = PlayMatch(o);
@@ -287,12 +288,6 @@ TEST(Match, OptimalForecastWaitsToSeeWhetherTheOtherArmRaces) {
   const control::SkillRecord seed = first_skill(PolicyKind::kSeed);
   EXPECT_EQ(seed.skill, "intercept");
   EXPECT_NEAR(seed.t_start_s, 0.74, 0.021);
-  // The veto's arm goes for its statics first: once it has come down to
-  // them it plays the game, and red races for the table (it waited to
-  // 1.5 s, then took a static, when only the table's blocks told).
-  const control::SkillRecord statics_first = first_skill(PolicyKind::kOptimal);
-  EXPECT_EQ(statics_first.skill, "intercept");
-  EXPECT_NEAR(statics_first.t_start_s, 0.66, 0.021);
   const control::SkillRecord parker = first_skill(PolicyKind::kParker);
   EXPECT_EQ(parker.skill, "top_pick");
   EXPECT_NEAR(parker.t_start_s, 0.52, 0.021);
@@ -301,17 +296,17 @@ TEST(Match, OptimalForecastWaitsToSeeWhetherTheOtherArmRaces) {
   EXPECT_NEAR(none.t_start_s, 0.3, 0.021);
 }
 
-// Two arms on optimal-forecast's rules from a mirror-symmetric start
+// Two arms on the optimal policy's rules from a mirror-symmetric start
 // (seed 107: the statics done at the same tick) set off for the table
 // together, and each gave its approach up on seeing the other come (at
 // 5.24 and again at 6.20 s). Blue gives red the right of way
 // (blue_gives_way_s): red's interception goes on to its lift, and neither
 // arm gives an approach up.
-TEST(Match, OptimalForecastAgainstItselfBlueGivesRedTheTable) {
+TEST(Match, OptimalAgainstItselfBlueGivesRedTheTable) {
   MatchOptions o;
   o.seed = 107;
-  o.red = PolicyKind::kOptimalForecast;
-  o.blue = PolicyKind::kOptimalForecast;
+  o.red = PolicyKind::kOptimal;
+  o.blue = PolicyKind::kOptimal;
   o.sensing = sim::SensingConfig::Exact();
   o.duration_s = 8.0;
   const MatchResult r = PlayMatch(o);
@@ -357,7 +352,7 @@ TEST(Match, OptimalForecastLiftsOutFromUnderTheSwingersForearm) {
   for (const Case& c : {Case{318, 27.84, 31.0}, Case{303, 15.76, 19.5}}) {
     MatchOptions o;
     o.seed = c.seed;
-    o.red = PolicyKind::kOptimalForecast;
+    o.red = PolicyKind::kOptimal;
     o.blue = PolicyKind::kSwinger;
     o.sensing = sim::SensingConfig::Camera();
     o.duration_s = c.duration_s;
@@ -382,7 +377,7 @@ TEST(Match, OptimalForecastLiftsOutFromUnderTheSwingersForearm) {
 TEST(Match, ABlockDroppedOnTheWayIsCountedOnce) {
   MatchOptions o;
   o.seed = 226;
-  o.red = PolicyKind::kOptimalForecast;
+  o.red = PolicyKind::kOptimal;
   o.blue = PolicyKind::kSwinger;
   o.sensing = sim::SensingConfig::Camera();
   o.duration_s = 39.0;
@@ -406,7 +401,7 @@ TEST(Match, ABlockDroppedOnTheWayIsCountedOnce) {
 TEST(Match, OptimalForecastCarriesInTheStackingGripBackOutOfTheSwingersWay) {
   MatchOptions o;
   o.seed = 201;
-  o.red = PolicyKind::kOptimalForecast;
+  o.red = PolicyKind::kOptimal;
   o.blue = PolicyKind::kSwinger;
   const MatchResult r = PlayMatch(o);
   const control::SkillRecord* last_place = nullptr;

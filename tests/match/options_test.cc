@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
+#include "lynxstack/control/policies/optimal_policy.h"
 #include "lynxstack/estimators/turntable_tracker.h"
 #include "lynxstack/match/match.h"
 #include "test_utils/options_checks.h"
@@ -23,6 +25,22 @@ TEST(MatchOptions, DefaultsValidAndEachBadFieldNamed) {
 // policy_factory.h keeps the tracker's header out and states its default again.
 TEST(PolicyOptions, TrackerSolveEveryIsTheTrackersDefault) {
   EXPECT_EQ(PolicyOptions{}.tracker_solve_every, estimators::TrackerOptions{}.solve_every);
+}
+
+// The optimal policy plans round the other arm's forecast; without it
+// (the proximity veto it had until 2026-12 is gone) it refuses to play,
+// and "optimal-forecast", its name while it was the veto's alternative,
+// is read as "optimal".
+TEST(PolicyOptions, TheOptimalPolicyRefusesToPlayWithoutTheForecast) {
+  control::OptimalPolicyOptions o;
+  EXPECT_TRUE(o.opponent.forecast);
+  EXPECT_NO_THROW(control::OptimalPolicy(Team::kRed, o));
+  o.opponent.forecast = false;
+  EXPECT_THROW(control::OptimalPolicy(Team::kRed, o), std::invalid_argument);
+  PolicyKind kind = PolicyKind::kNone;
+  EXPECT_TRUE(control::ParsePolicyKind("optimal-forecast", &kind));
+  EXPECT_EQ(kind, PolicyKind::kOptimal);
+  EXPECT_STREQ(control::ToString(kind), "optimal");
 }
 
 }  // namespace

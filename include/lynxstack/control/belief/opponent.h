@@ -37,6 +37,13 @@ struct OpponentOptions {
   double occupancy_interval_s = 0.1;
 };
 
+// The options with the forecast on (the optimal policy's).
+inline OpponentOptions ForecastingOpponent() {
+  OpponentOptions o;
+  o.forecast = true;
+  return o;
+}
+
 class OpponentView {
  public:
   OpponentView(const LynxModel& model, Team own_team, const OpponentOptions& options = {});
@@ -51,11 +58,6 @@ class OpponentView {
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
   // The least distance from p_B to any of those points.
   double DistanceTo(const Eigen::Vector3d& p_B) const;
-  // The least horizontal distance from p_B to the opponent's wrist and
-  // gripper (now or where heading) while they are lower than max_z_m and not
-  // leaving (rising, or moving away from p_B): where it is coming down for a
-  // block. +infinity otherwise.
-  double ReachDistanceTo(const Eigen::Vector3d& p_B, double max_z_m) const;
   // The opponent's gripper centre now, own base frame.
   const Eigen::Vector3d& gripper_B() const { return gripper_B_; }
   // Whether the block is at its fingers (its last sample within 40 mm of
@@ -98,8 +100,6 @@ class OpponentView {
   double last_reached_down_s_ = -std::numeric_limits<double>::infinity();
   bool reached_own_statics_ = false;
   std::vector<Eigen::Vector3d> points_;
-  std::vector<Eigen::Vector3d> hand_points_;  // wrist centre to gripper, now and ahead
-  Eigen::Vector3d gripper_ahead_B_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gripper_B_ = Eigen::Vector3d::Zero();
   std::vector<std::string> taken_;
   ArmForecast forecast_;

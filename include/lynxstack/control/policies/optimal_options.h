@@ -30,11 +30,10 @@ struct OptimalPolicyOptions {
   // The race for the turntable (race.h): which blocks the opponent is at,
   // whether taken ones are parked while it races.
   RaceOptions race;
-  // The other arm as the policy sees it (opponent.h). With forecast on
-  // (the "optimal-forecast" policy; issue 36, not yet the default: see
-  // docs/RESULTS.md) its arm is forecast (arm_forecast.h), the planners
-  // keep clear of its occupancy and the proximity veto is off.
-  OpponentOptions opponent;
+  // The other arm as the policy sees it (opponent.h): its arm is forecast
+  // (arm_forecast.h) and the planners keep clear of its occupancy (forecast
+  // off is refused: OptimalPolicy throws std::invalid_argument).
+  OpponentOptions opponent = ForecastingOpponent();
   double race_retry_s = 0.5;                 // a block refused so is tried again after this
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;             // the first decision waits this long

@@ -40,9 +40,7 @@ class OptimalPolicy final : public SkillPolicy {
  public:
   explicit OptimalPolicy(Team team, const OptimalPolicyOptions& options = {});
   ~OptimalPolicy() override;
-  PolicyKind kind() const override {
-    return options_.opponent.forecast ? PolicyKind::kOptimalForecast : PolicyKind::kOptimal;
-  }
+  PolicyKind kind() const override { return PolicyKind::kOptimal; }
 
  private:
   // What a skill was decided for: what Finished does when it ends.

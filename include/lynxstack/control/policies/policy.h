@@ -19,9 +19,6 @@ enum class PolicyKind {
   kNone,     // holds the start pose (still an obstacle)
   kSeed,     // the seed report's strategy (seed_policy.h)
   kOptimal,  // lynxstack's (optimal_policy.h)
-  // The same, planning round the other arm's forecast instead of its
-  // proximity veto (OptimalPolicyOptions::opponent.forecast).
-  kOptimalForecast,
   // Hostile opponents that never score (hostile_policies.h).
   kSweeper,  // sweeps the turntable
   kRammer,   // keeps driving into the other arm
@@ -38,8 +35,10 @@ enum class PolicyKind {
 };
 
 const char* ToString(PolicyKind kind);
-// "none", "seed", "optimal", "optimal-forecast", "sweeper", "rammer",
-// "parker", "swinger", "hoverer"; false for anything else
+// "none", "seed", "optimal", "sweeper", "rammer", "parker", "swinger",
+// "hoverer", and "optimal-forecast" as "optimal" (its name while it was
+// an alternative to the proximity veto, until 2026-12: trials files and
+// scripts of then name it); false for anything else
 // ("script" included: a script is named by ParsePolicyName; "commanded" is
 // not a policy to name).
 bool ParsePolicyKind(const std::string& text, PolicyKind* kind);

@@ -13,14 +13,7 @@ struct RaceOptions {
   // While the opponent races for the turntable's blocks, the ones taken are
   // set down on the own platforms (parking.h) and stacked when it is empty.
   bool park_when_contested = true;
-  // Without the other arm's forecast (OpponentView::forecasting false): a
-  // turntable block is left alone while the opponent's hand is coming down
-  // (below opponent_reach_z_m) within opponent_clearance_m of it,
-  // horizontally, and while its gripper is within opponent_race_m of it;
-  // a race is on while the opponent plays and the table has blocks.
-  double opponent_clearance_m = 0.10;
-  double opponent_reach_z_m = 0.16;
-  // With it: a turntable block is left alone while the other arm's forecast (its
+  // A turntable block is left alone while the other arm's forecast (its
   // most likely hypothesis, arm_forecast.h) brings its gripper within
   // contest_radius_m of it, horizontally, and lower than contest_height_m
   // above its top (its finger tips, 5 mm past the gripper centre, within

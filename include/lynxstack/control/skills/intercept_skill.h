@@ -37,24 +37,9 @@ struct InterceptOptions {
   double lift_clear_hold_s = 0.3;
   double verify_timeout_s = 0.3;
   double min_lifted_height_m = 0.02;  // above the table's blocks' centres
-  // The other arm, without its forecast (OpponentView::forecasting false):
-  // its joints run on 0.3 s at their velocities (OpponentView); no plan
-  // whose grasp is this close to it, and an approach it comes this close
-  // to (the gripper or the grasp) is abandoned, as is one that touched
-  // anything (is_collided, opponent_contact_m): the report's 3.1.5.
-  double opponent_clearance_m = 0.10;  // OpponentView::ReachDistanceTo, below
-  double opponent_reach_z_m = 0.16;
-  double opponent_abort_m = 0.06;
-  // A race not to run: no approach starts while the opponent's gripper is
-  // this close (horizontally) to the planned grasp. Measured at the start
-  // of 238 approaches against the seed policy (tuning seeds 1-30, exact
-  // sensing, both colours): with its gripper within 5 cm of the grasp 5 %
-  // were lifted, 5 to 8 cm 42 %, beyond 8 cm 94 %. With the forecast, only
-  // while the other arm races for the table's blocks (race_refused_within_m,
-  // which the policy sets then, race.h).
-  double opponent_race_m = 0.08;
-  // With the forecast: the plans keep clear of its occupancy
-  // (OpponentView::occupancy, arm_forecast.h), the lift from the grasp
+  // The other arm: with its forecast (OpponentView::forecasting) the plans
+  // keep clear of its occupancy (OpponentView::occupancy,
+  // arm_forecast.h), the lift from the grasp
   // included; every forecast_check_s of the approach the next
   // forecast_check_ahead_s of the plan (where the forecast is sharpest; the
   // later part is checked as it comes) are checked against the fresh
@@ -68,11 +53,20 @@ struct InterceptOptions {
   // the last check is gone into. (Abandoning then too was measured: 118.9
   // -> 107.0 a game against `seed` on exact, tuning seeds, no contact
   // either way; docs/notes/issue-36.md.) One that touched anything
-  // (is_collided) with the other arm this near is abandoned too: the report's 3.1.5.
+  // (is_collided) with the other arm this near is abandoned too: the
+  // report's 3.1.5. Without the forecast the skill is blind to the other
+  // arm but for a touch and the race below.
   double forecast_check_s = 0.1;
   double forecast_check_ahead_s = 0.6;
   double forecast_abandon_within_s = 0.3;
   double opponent_contact_m = 0.15;
+  // A race not to run: no approach starts while the other arm's gripper is
+  // this close (horizontally) to the planned grasp (0: never refused). The
+  // optimal policy sets it while the other arm races for the table's
+  // blocks (race.h). Measured at the start of 238 approaches against the
+  // seed policy (tuning seeds 1-30, exact sensing, both colours): with its
+  // gripper within 5 cm of the grasp 5 % were lifted, 5 to 8 cm 42 %,
+  // beyond 8 cm 94 %.
   double race_refused_within_m = 0.0;
   // A gripper lower than this goes up to it before the cold plan.
   double lift_first_z_m = 0.11;
