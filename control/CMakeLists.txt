@@ -17,6 +17,7 @@ lynxstack_add_module(NAME control
     belief/block_memory.cc
     belief/opponent.cc
     belief/arm_forecast.cc
+    belief/rest_clock.cc
     belief/gripper_down.cc
     belief/forecast_evaluation.cc
     belief/turntable_prediction.cc

@@ -29,6 +29,8 @@ const char* ToString(ArmHypothesis h) {
 }
 
 bool ArmForecastOptions::IsValid(std::string* why) const {
+  std::string rest_why;
+  const bool rest_ok = rest.IsValid(&rest_why);
   FieldCheck check(why);
   check.Greater("horizon_s", horizon_s, 0.0)
       .Greater("step_s", step_s, 0.0)
@@ -51,16 +53,21 @@ bool ArmForecastOptions::IsValid(std::string* why) const {
       .Greater("pursuit_step_s", pursuit_step_s, 0.0)
       .AtLeast("pursuit_min_gain_m", pursuit_min_gain_m, 0.0)
       .AtLeast("pursuit_min_own_motion_m", pursuit_min_own_motion_m, 0.0)
-      .Greater("pursuit_min_evidence_s", pursuit_min_evidence_s, 0.0);
+      .Greater("pursuit_min_evidence_s", pursuit_min_evidence_s, 0.0)
+      .Greater("rest_score_window_s", rest_score_window_s, 0.0)
+      .AtLeast("rest_region_margin_m", rest_region_margin_m, 0.0)
+      .AtLeast("min_covered_samples", double(min_covered_samples), 1.0)
+      .Nested("rest", rest_ok, rest_why);
   return check.ok();
 }
 
 ArmForecast::ArmForecast(const LynxModel& model, Team own, const ArmForecastOptions& options)
-    : model_(model), options_(options) {
+    : model_(model), options_(options), rest_clock_(options.rest) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("ArmForecastOptions: " + why);
   const Team other = own == Team::kRed ? Team::kBlue : Team::kRed;
   X_B_other_ = X_WBase(own).inverse() * X_WBase(other);
+  p_B_table_axis_ = X_WBase(own).inverse() * Eigen::Vector3d::Zero();
   reach_radius_m_ = GripperDownReachM(model_);
 }
 
@@ -162,6 +169,11 @@ void ArmForecast::Update(double t_s, const ArmState& other,
   }
   while (!own_track_.empty() && own_track_.front().t_s < t_s - options_.history_s)
     own_track_.pop_front();
+  // The region of the rests' moves: its gripper over the turntable.
+  const auto points = ScoredPoints(other.q);
+  rest_clock_.Update(t_s, points,
+                     (points[2] - p_B_table_axis_).head<2>().norm() <
+                         course::kTurntableRadiusM + options_.rest_region_margin_m);
   Score();
   if (t_s - last_period_fit_s_ >= options_.period_refit_interval_s - 1e-9) {
     last_period_fit_s_ = t_s;
@@ -182,7 +194,9 @@ void ArmForecast::Update(double t_s, const ArmState& other,
       if (ArmHypothesis(h) == ArmHypothesis::kPursuit) continue;  // scored in hindsight
       for (int k = 0; k < int(kScoredHorizonsS.size()); ++k) {
         const double tau = kScoredHorizonsS[std::size_t(k)];
-        pending_.push_back({t_s + tau, h, k, ScoredPoints(Predict(ArmHypothesis(h), tau))});
+        const bool covered = t_s + tau <= rest_clock_.expected_end_s();
+        pending_.push_back(
+            {t_s + tau, h, k, covered, ScoredPoints(Predict(ArmHypothesis(h), tau))});
       }
     }
   }
@@ -201,13 +215,20 @@ void ArmForecast::Score() {
     double e = 0.0;
     for (int j = 0; j < 3; ++j)
       e = std::max(e, (it->points_B[std::size_t(j)] - actual[std::size_t(j)]).norm());
-    errors_[std::size_t(it->hypothesis)][std::size_t(it->horizon)].push_back({now.t_s, e});
+    if (it->covered) {
+      covered_errors_[std::size_t(it->hypothesis)].push_back({now.t_s, e});
+    } else {
+      errors_[std::size_t(it->hypothesis)][std::size_t(it->horizon)].push_back({now.t_s, e});
+    }
     it = pending_.erase(it);
   }
   for (auto& per_h : errors_) {
     for (auto& d : per_h) {
       while (!d.empty() && d.front().t_s < now.t_s - options_.score_window_s) d.pop_front();
     }
+  }
+  for (auto& d : covered_errors_) {
+    while (!d.empty() && d.front().t_s < now.t_s - options_.rest_score_window_s) d.pop_front();
   }
 }
 
@@ -254,7 +275,21 @@ int ArmForecast::OwnGripperMotion() const {
   return moved ? (in_reach ? 2 : 1) : 0;
 }
 
+double ArmForecast::rest_remaining_s() const {
+  return history_.empty() ? 0.0 : std::max(0.0, rest_clock_.expected_end_s() - t_s());
+}
+
 double ArmForecast::Error(ArmHypothesis h, double tau_s) const {
+  const auto& covered = covered_errors_[std::size_t(int(h))];
+  if (tau_s < rest_remaining_s() && int(covered.size()) >= options_.min_covered_samples) {
+    double e = 0.0;
+    for (const Resolved& r : covered) e += r.error_m;
+    return e / double(covered.size());
+  }
+  return HorizonError(h, tau_s);
+}
+
+double ArmForecast::HorizonError(ArmHypothesis h, double tau_s) const {
   const auto& per_h = errors_[std::size_t(int(h))];
   // (tau, error) knots: the origin, then each scored horizon measured.
   double t_prev = 0.0, e_prev = 0.0;
@@ -414,12 +449,20 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
                            X_B_other_ * Eigen::Vector3d(0, 0, 0.6),
                            reach_radius_m_ + options_.pad_radius_m};
   const int steps = int(std::round(options_.horizon_s / options_.step_s)) + 1;
+  const double remaining = rest_remaining_s();
+  // (An arm that repeats is forecast by its period: its moves are known.)
+  const bool clocked = std::isfinite(rest_clock_.expected_end_s()) && period_s_ <= 0.0;
   std::vector<std::vector<ocp::Capsule>> out(static_cast<std::size_t>(steps));
   for (int k = 0; k < steps; ++k) {
     const double tau = k * options_.step_s;
     for (const ArmHypothesis h : kept) {
-      const double spread =
+      double spread =
           std::min({options_.max_spread_m, options_.max_spread_rate_m_per_s * tau, Error(h, tau)});
+      // From the rest's expected end: anywhere its moves go, as fast.
+      if (clocked && tau >= remaining) {
+        spread = std::max(spread, std::min(rest_clock_.longest_move_m(),
+                                           rest_clock_.fastest_move_m_per_s() * (tau - remaining)));
+      }
       for (ocp::Capsule c : Links(Predict(h, tau), history_.back().gripper_mm)) {
         c.radius_m += spread;
         out[std::size_t(k)].push_back(c);

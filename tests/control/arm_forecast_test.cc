@@ -32,8 +32,9 @@ double Quantile(std::vector<double> v, double q) {
 
 // The other (blue) arm's state at t, red's forecast fed at every tick to t_end.
 template <typename F>
-ArmForecast Fed(F state_at, double t_end, const std::vector<Eigen::Vector3d>& goals = {}) {
-  ArmForecast f(kModel, Team::kRed);
+ArmForecast Fed(F state_at, double t_end, const std::vector<Eigen::Vector3d>& goals = {},
+                const ArmForecastOptions& options = {}) {
+  ArmForecast f(kModel, Team::kRed, options);
   for (int k = 0; k * kControlPeriodS <= t_end + 1e-9; ++k) {
     const double t = k * kControlPeriodS;
     f.Update(t, state_at(t), goals);
@@ -71,6 +72,29 @@ TEST(ArmForecast, AHeldStillArmIsForecastStill) {
   }
 }
 
+// Still for 0.8 to 1.7 s, then 0.5 s at 2 rad/s on its base, out and back
+// by turns.
+ArmState RestsAndSwings(double t) {
+  static constexpr std::array<double, 8> rests_s = {0.8, 1.3, 1.0, 1.7, 0.9, 1.4, 1.1, 1.6};
+  ArmState s;
+  s.q = Pose();
+  double t_move = 0.0, base = 0.0, dir = 1.0;
+  for (std::size_t i = 0;; ++i) {
+    t_move += rests_s[i % rests_s.size()];
+    if (t < t_move) break;
+    if (t < t_move + 0.5) {
+      s.q[0] += base + dir * 2.0 * (t - t_move);
+      s.qd[0] = dir * 2.0;
+      return s;
+    }
+    base += dir * 1.0;
+    dir = -dir;
+    t_move += 0.5;
+  }
+  s.q[0] += base;
+  return s;
+}
+
 // An arm that rests and moves in turn (still for 0.8 to 1.7 s, then 0.5 s
 // at 2 rad/s on its base, out and back by turns), as the seed policy's
 // does: every hypothesis misses its moves by centimetres, so the measured
@@ -80,30 +104,14 @@ TEST(ArmForecast, AHeldStillArmIsForecastStill) {
 // rate is what binds near term, the cap far term (from 1.3 s: the first
 // step past 5 cm / 4 cm/s).
 TEST(ArmForecast, TheMarginGrowsNoFasterThanTheSpreadRate) {
-  const std::array<double, 8> rests_s = {0.8, 1.3, 1.0, 1.7, 0.9, 1.4, 1.1, 1.6};
-  const auto at = [&rests_s](double t) {
-    ArmState s;
-    s.q = Pose();
-    double t_move = 0.0, base = 0.0, dir = 1.0;
-    for (std::size_t i = 0;; ++i) {
-      t_move += rests_s[i % rests_s.size()];
-      if (t < t_move) break;
-      if (t < t_move + 0.5) {
-        s.q[0] += base + dir * 2.0 * (t - t_move);
-        s.qd[0] = dir * 2.0;
-        return s;
-      }
-      base += dir * 1.0;
-      dir = -dir;
-      t_move += 0.5;
-    }
-    s.q[0] += base;
-    return s;
-  };
-  const ArmForecastOptions o;
+  const auto at = RestsAndSwings;
+  // (No rest counted, so no rest clock: the next test has one.)
+  ArmForecastOptions o;
+  o.rest.min_rest_s = 5.0;
   // At 12.7 s: at rest, 1 s after its last move (no period fitted then:
   // the periodic hypothesis is not among the kept).
-  const ArmForecast f = Fed(at, 12.7);
+  const ArmForecast f = Fed(at, 12.7, {}, o);
+  ASSERT_FALSE(std::isfinite(f.rest_clock().expected_end_s()));
   ASSERT_EQ(f.period_s(), 0.0);
   std::vector<ArmHypothesis> kept;
   for (int h = 0; h < kNumArmHypotheses; ++h) {
@@ -133,6 +141,50 @@ TEST(ArmForecast, TheMarginGrowsNoFasterThanTheSpreadRate) {
   // its far ones.
   EXPECT_GE(rate_bound, int(kept.size()) * 5);
   EXPECT_GE(cap_bound, int(kept.size()) * 10);
+}
+
+// The same arm with its rests counted (the rest clock): at 12.7 s it has
+// rested 1 s, longer than its shortest rest (0.8 s), so it may set off at
+// once: each capsule's margin is the larger of the rule above and how far
+// its moves went at their speed (the longest 1 rad swing of the base at 2
+// rad/s), which binds from the first step and reaches the longest move.
+TEST(ArmForecast, AnArmPastItsShortestRestMayMoveAsItsMovesWent) {
+  const ArmForecastOptions o;
+  const ArmForecast f = Fed(RestsAndSwings, 12.7);
+  const RestClock& clock = f.rest_clock();
+  ASSERT_TRUE(clock.resting());
+  ASSERT_TRUE(std::isfinite(clock.expected_end_s()));
+  // Its present rest began at 11.7 s and has outlasted the shortest of
+  // its last six (0.9 s, seen 0.94).
+  EXPECT_LT(clock.expected_end_s(), 12.7);
+  EXPECT_EQ(f.rest_remaining_s(), 0.0);
+  // The moves: 1 rad round the base, about 0.5 s each (with the probe's
+  // ticks).
+  const double L = clock.longest_move_m(), v = clock.fastest_move_m_per_s();
+  EXPECT_GT(L, 0.1);
+  EXPECT_NEAR(v, L / 0.5, 0.2 * L / 0.5);
+  std::vector<ArmHypothesis> kept;
+  for (int h = 0; h < kNumArmHypotheses; ++h) {
+    if (ArmHypothesis(h) == f.most_likely() || f.weights()[std::size_t(h)] >= o.min_weight)
+      kept.push_back(ArmHypothesis(h));
+  }
+  const ocp::ArmOccupancy occ = f.Occupancy();
+  const auto links = f.Links(f.Predict(ArmHypothesis::kStill, 0.0));
+  int moves_bound = 0;
+  for (int k = 0; k < occ.step_count(); ++k) {
+    const double tau = k * occ.dt_s();
+    for (int j = 0; j < occ.capsule_count(); ++j) {
+      const ArmHypothesis h = kept[std::size_t(j / ArmForecast::kLinkCapsules)];
+      const double margin = occ.step(k)[std::size_t(j)].radius_m -
+                            links[std::size_t(j % ArmForecast::kLinkCapsules)].radius_m;
+      const double rule_m =
+          std::min({o.max_spread_m, o.max_spread_rate_m_per_s * tau, f.Error(h, tau)});
+      const double moves_m = std::min(L, v * tau);
+      EXPECT_NEAR(margin, std::max(rule_m, moves_m), 1e-12) << "step " << k;
+      moves_bound += tau > 0.0 && moves_m > rule_m;
+    }
+  }
+  EXPECT_EQ(moves_bound, (occ.step_count() - 1) * occ.capsule_count());
 }
 
 // Running on at a constant velocity and then stopping: the braking
@@ -228,6 +280,50 @@ TEST(ArmForecast, SkipsStatesNotFiniteAndTimesNotIncreasing) {
   f.Update(-1.0, s, {});
   EXPECT_EQ(f.t_s(), 0.0);
   EXPECT_TRUE(f.Occupancy().IsValid(nullptr));
+}
+
+// The hoverer (recorded, seed 1, camera: red optimal) rests at a spot up
+// to its 2.5 s dwell, then jumps to the next. Its rests are recovered
+// (none longer than the dwell); where the forecast expects one to go on (a
+// remainder r), the arm is still at t + r (within the clock's leave_m) in
+// most ticks (122 of 148 here: the misses are its bobs, 2.5 cm every 0.6
+// s at some spots, which its shortest rests do not yet show); and half a
+// second past that, where it may be anywhere its moves went, its palm is
+// inside the occupancy (148 of 148).
+TEST(ArmForecast, TheHoverersRestsAreForecastAndWhereItGoesAfterIsCovered) {
+  match::MatchOptions options;
+  options.seed = 1;
+  options.red = PolicyKind::kOptimal;
+  options.blue = PolicyKind::kHoverer;
+  const std::vector<ForecastTick> ticks = match::RecordOtherArm(options, Team::kRed);
+  const ArmForecastOptions o;
+  ArmForecast f(kModel, Team::kRed, o);
+  int claims = 0, held = 0, after = 0, covered = 0;
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const ForecastTick& t = ticks[i];
+    f.Update(t.t_s, t.other, t.goals_B, t.own_gripper_B);
+    const double r = f.rest_remaining_s();
+    if (r < 0.2 || i % 5 != 0) continue;
+    const std::size_t j = i + std::size_t(std::lround(r / kControlPeriodS));
+    const std::size_t k = i + std::size_t(std::lround((r + 0.5) / kControlPeriodS));
+    if (k >= ticks.size() || r + 0.5 > o.horizon_s) continue;
+    const auto now = f.ScoredPoints(t.other.q), then = f.ScoredPoints(ticks[j].other.q);
+    double moved_m = 0.0;
+    for (std::size_t p = 0; p < 3; ++p) moved_m = std::max(moved_m, (now[p] - then[p]).norm());
+    ++claims;
+    held += moved_m < o.rest.leave_m;
+    const ocp::ArmOccupancy occ = f.Occupancy();
+    const Eigen::Vector3d palm = f.Links(ticks[k].other.q, ticks[k].other.gripper_mm)[2].b;
+    bool in = false;
+    for (int c = 0; c < occ.capsule_count() && !in; ++c)
+      in = ocp::CapsuleDistance(occ.At(c, ticks[k].t_s), {}, palm) <= 0.0;
+    ++after;
+    covered += in;
+  }
+  for (const double l : f.rest_clock().rest_lengths_s()) EXPECT_LE(l, 2.5 + 2 * kControlPeriodS);
+  EXPECT_GT(claims, 50);
+  EXPECT_GE(held, 0.75 * claims);
+  EXPECT_GE(covered, 0.95 * after);
 }
 
 // Recorded matches, red optimal against each opponent, seed 1 (60 s,

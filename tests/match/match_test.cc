@@ -336,7 +336,8 @@ TEST(Match, OptimalAgainstItselfBlueGivesRedTheTable) {
 // Camera sensing, against the swinger: an interception near the table's
 // centre lifted straight up under the swinger's forearm, which came down
 // on the wrist held at the lift's top as the carry set off (seed 318: the
-// interception from 27.84 s, contacts at 29.55, 29.80 and 29.88 s; seed
+// interception from 27.84 s, from 27.72 since the forecast's rest clock,
+// contacts at 29.55, 29.80 and 29.88 s; seed
 // 303: from 15.76 s, contacts at 17.52 and 17.85 s). The lift now keeps
 // clear of the forecast to 0.3 s past its end
 // (InterceptOptions::lift_clear_hold_s), pulled back towards the own base
@@ -349,7 +350,7 @@ TEST(Match, OptimalForecastLiftsOutFromUnderTheSwingersForearm) {
     double t_intercept_s;
     double duration_s;
   };
-  for (const Case& c : {Case{318, 27.84, 31.0}, Case{303, 15.76, 19.5}}) {
+  for (const Case& c : {Case{318, 27.72, 32.5}, Case{303, 15.76, 19.5}}) {
     MatchOptions o;
     o.seed = c.seed;
     o.red = PolicyKind::kOptimal;

@@ -58,6 +58,25 @@
 // there is held to the rate (2 cm at 0.5 s); from 1.25 s on, where plans
 // pick their grasp windows, it is the error up to the cap as before
 // (measured: docs/notes/issue-36.md).
+//
+// The rest's timing (RestClock): an arm that rests in turns of a regular
+// length is still until its present rest has lasted as long as the
+// shortest of its last rests. A prediction is covered if it was made at
+// rest and falls due before that expected end. Covered predictions are
+// scored apart (over rest_score_window_s, all horizons pooled: at rest
+// the error does not grow with the horizon) and are left out of the
+// horizon errors above, which are then the errors of predictions a rest's
+// end may spoil. Error(h, tau) is the covered error while tau is within
+// the present rest's expected remainder (once min_covered_samples are
+// measured), the horizon error beyond it. And from the rest's expected end
+// (at once, for a rest that has outlasted it) an arm with a rest clock and
+// no period may be anywhere its moves between rests over the table went:
+// each margin is at least min(longest move, fastest move's speed x the
+// time past the end) (RestClock's moves; an arm that plays moves between
+// the table and its stack, and those are not kept). Of the hoverer, which
+// rests up to 2.5 s at a spot and jumps 5 to 16 cm to the next: its links
+// with their own radii early in a rest, and the reach of its jumps after;
+// a plan near it must be done and away by the rest's end.
 
 #include <Eigen/Geometry>
 #include <array>
@@ -66,6 +85,7 @@
 #include <optional>
 #include <vector>
 
+#include "lynxstack/control/belief/rest_clock.h"
 #include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
 #include "lynxstack/core/lynx_model.h"
@@ -119,6 +139,11 @@ struct ArmForecastOptions {
   double prior_error_m_per_s = 0.05;
   double max_spread_m = 0.05;
   double max_spread_rate_m_per_s = 0.04;
+  // The rest's timing (above).
+  RestClockOptions rest;
+  double rest_region_margin_m = 0.05;  // beyond the turntable's rim
+  double rest_score_window_s = 10.0;
+  int min_covered_samples = 10;
 
   bool IsValid(std::string* why) const;
 };
@@ -149,10 +174,16 @@ class ArmForecast {
   ArmHypothesis most_likely() const;
   // The fitted period (0 without one).
   double period_s() const { return period_s_; }
-  // A hypothesis's measured mean error (m) at a horizon, interpolated
-  // between the scored horizons (0 at tau = 0); the prior growth where
-  // nothing is measured yet.
+  // A hypothesis's measured mean error (m) at a horizon from the latest
+  // update: the covered error within the present rest's expected
+  // remainder (above), else the horizon error interpolated between the
+  // scored horizons (0 at tau = 0; the prior growth where nothing is
+  // measured yet).
   double Error(ArmHypothesis h, double tau_s) const;
+  // The present rest's expected remainder (0 when not resting, or when
+  // too few rests have been seen), and the clock.
+  double rest_remaining_s() const;
+  const RestClock& rest_clock() const { return rest_clock_; }
   // The forecast occupancy from the latest update over the horizon.
   ocp::ArmOccupancy Occupancy() const;
   // The other arm's links at q with its fingers g_mm open (the course's
@@ -185,6 +216,7 @@ class ArmForecast {
   struct Pending {
     double t_due_s;
     int hypothesis, horizon;
+    bool covered;
     std::array<Eigen::Vector3d, 3> points_B;
   };
   struct Resolved {
@@ -192,6 +224,7 @@ class ArmForecast {
     double error_m;
   };
   JointVector History(double t_s) const;
+  double HorizonError(ArmHypothesis h, double tau_s) const;
   void FitPeriod();
   void ChooseGoal(const std::vector<Eigen::Vector3d>& goals_B);
   void Score();
@@ -202,6 +235,7 @@ class ArmForecast {
   LynxModel model_;
   ArmForecastOptions options_;
   Eigen::Isometry3d X_B_other_;  // the other arm's base in the own base frame
+  Eigen::Vector3d p_B_table_axis_;
   std::deque<Sample> history_;
   double period_s_ = 0.0;
   double last_period_fit_s_ = -1e9;
@@ -210,6 +244,8 @@ class ArmForecast {
   double last_prediction_s_ = -1e9;
   std::deque<Pending> pending_;
   std::array<std::array<std::deque<Resolved>, 3>, kNumArmHypotheses> errors_;
+  std::array<std::deque<Resolved>, kNumArmHypotheses> covered_errors_;
+  RestClock rest_clock_;
   std::array<double, kNumArmHypotheses> weights_ = {0.4, 0.4, 0.0, 0.2, 0.0};
   // The chaser's aim (its gripper-down pose towards the own gripper) at
   // each prediction time, and the own gripper's track.

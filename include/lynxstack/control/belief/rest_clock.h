@@ -1,0 +1,87 @@
+#pragma once
+
+// When an arm that rests and moves in turn will move next. A rest starts
+// once its scored points (elbow, wrist, gripper) have stayed within
+// motion_m of where they are for probe_s (it started probe_s ago), and
+// ends at the first tick a point is leave_m or more from where it was
+// then: the hysteresis keeps a creep of a few millimetres (a controller
+// settling) from ending it. Rests shorter than min_rest_s (a pause as a
+// swing turns) are not counted.
+// Once min_rests rests have been seen, the present rest is expected to
+// last at least as long as the shortest of the last rests_kept: an arm
+// that rests in turns of a regular length (the hoverer's dwell, a
+// policy's wait at its stack) is still until then. Nothing is claimed of
+// an arm whose rests do not repeat: the shortest of them bounds the claim,
+// and the forecast scores it (ArmForecast's covered predictions). Between
+// rests it moves: each move's length (the largest displacement of a
+// scored point, from one rest's start to the next's) and speed (that
+// length over the time between the rests) are kept with the rests, of the
+// moves between two rests in the region (the caller's: ArmForecast's is
+// over the turntable), and after a rest's expected end the arm may be
+// anywhere those moves went. An arm that plays moves out of the region
+// (to its stack) and back: such moves say nothing of where it goes next
+// over the table, and are not kept.
+
+#include <Eigen/Core>
+#include <array>
+#include <deque>
+#include <string>
+
+namespace lynxstack::control {
+
+struct RestClockOptions {
+  double probe_s = 0.2;
+  double motion_m = 0.005;
+  double leave_m = 0.01;
+  double min_rest_s = 0.3;
+  int rests_kept = 6;
+  int min_rests = 3;
+
+  bool IsValid(std::string* why) const;
+};
+
+class RestClock {
+ public:
+  explicit RestClock(const RestClockOptions& options = {}) : options_(options) {}
+
+  // The arm's scored points at t (increasing), and whether it is in the
+  // region.
+  using Points = std::array<Eigen::Vector3d, 3>;
+  void Update(double t_s, const Points& points, bool in_region = true);
+
+  bool resting() const { return resting_; }
+  double rest_start_s() const { return rest_start_s_; }
+  // The present rest's expected end: its start plus the shortest rest of
+  // the last rests_kept; -infinity when not resting or fewer than
+  // min_rests rests have been seen.
+  double expected_end_s() const;
+  // The rests seen, oldest first (s).
+  const std::deque<double>& rest_lengths_s() const { return lengths_s_; }
+  // The longest and the fastest of the moves between the last rests (0
+  // before any).
+  double longest_move_m() const;
+  double fastest_move_m_per_s() const;
+
+ private:
+  struct Sample {
+    double t_s;
+    Points points;
+  };
+  static double Largest(const Points& a, const Points& b);
+
+  RestClockOptions options_;
+  std::deque<Sample> recent_;  // over the last probe_s
+  Points anchor_;              // where the present (or the last) rest started
+  bool has_anchor_ = false;
+  bool anchor_in_region_ = false;
+  double last_rest_end_s_ = 0.0;
+  bool resting_ = false;
+  double rest_start_s_ = 0.0;
+  std::deque<double> lengths_s_;
+  struct Move {
+    double length_m, speed_m_per_s;
+  };
+  std::deque<Move> moves_;
+};
+
+}  // namespace lynxstack::control

@@ -1,0 +1,151 @@
+// The rest clock on synthetic motion: rests of known lengths, a creep
+// within the hysteresis, pauses too short to count, an arm that never
+// rests.
+
+#include "lynxstack/control/belief/rest_clock.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "lynxstack/core/arm_io.h"
+
+namespace lynxstack::control {
+namespace {
+
+// The three scored points, all at x(t) along the x axis.
+RestClock::Points At(double x) {
+  RestClock::Points p;
+  for (int j = 0; j < 3; ++j) p[std::size_t(j)] = Eigen::Vector3d(x, 0.1 * j, 0.0);
+  return p;
+}
+
+// Feeds the clock x(t) at the control period over [t0, t_end].
+template <typename F>
+void Feed(RestClock* clock, F x, double t0, double t_end) {
+  for (int k = int(std::lround(t0 / kControlPeriodS)); k * kControlPeriodS <= t_end + 1e-9; ++k)
+    clock->Update(k * kControlPeriodS, At(x(k * kControlPeriodS)));
+}
+
+// Rests of the given lengths, each followed by a 0.4 s move of 10 cm
+// (out and back by turns).
+struct Cycle {
+  std::vector<double> rests_s;
+  double move_s = 0.4;
+  double RestStart(std::size_t i) const {
+    double t = 0.0;
+    for (std::size_t j = 0; j < i; ++j) t += rests_s[j] + move_s;
+    return t;
+  }
+  double X(double t) const {
+    for (std::size_t i = 0; i < rests_s.size(); ++i) {
+      const double s = RestStart(i), x = i % 2 == 0 ? 0.0 : 0.1;
+      if (t < s + rests_s[i]) return x;
+      if (t < s + rests_s[i] + move_s)
+        return x + (i % 2 == 0 ? 0.1 : -0.1) * (t - s - rests_s[i]) / move_s;
+    }
+    return rests_s.size() % 2 == 0 ? 0.0 : 0.1;
+  }
+};
+
+TEST(RestClock, ExpectsTheShortestOfTheLastRests) {
+  Cycle c;
+  c.rests_s = {2.0, 1.6, 2.2, 1.9, 2.4, 2.1};
+  const RestClockOptions o;
+  RestClock clock(o);
+  const auto x = [&c](double t) { return c.X(t); };
+  // Before min_rests rests: nothing claimed.
+  Feed(&clock, x, 0.0, c.RestStart(2) + 0.5);
+  ASSERT_TRUE(clock.resting());
+  EXPECT_TRUE(std::isinf(clock.expected_end_s()));
+  Feed(&clock, x, c.RestStart(2) + 0.5 + kControlPeriodS, c.RestStart(3) + 0.5);
+  ASSERT_TRUE(clock.resting());
+  ASSERT_EQ(clock.rest_lengths_s().size(), 3u);
+  // A rest starts when the move ends (the probe's look back) and ends once
+  // the move has gone leave_m (a tenth of it, 0.04 s): each recovered
+  // within two ticks.
+  EXPECT_NEAR(clock.rest_start_s(), c.RestStart(3), kControlPeriodS + 1e-9);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(clock.rest_lengths_s()[i], c.rests_s[i], 2 * kControlPeriodS + 1e-9);
+  // The fourth rest is expected to end at its start plus the shortest.
+  EXPECT_NEAR(clock.expected_end_s(), c.RestStart(3) + 1.6, 3 * kControlPeriodS + 1e-9);
+  // Moving: nothing expected.
+  Feed(&clock, x, c.RestStart(3) + 0.5 + kControlPeriodS, c.RestStart(4) - 0.1);
+  EXPECT_FALSE(clock.resting());
+  EXPECT_TRUE(std::isinf(clock.expected_end_s()) && clock.expected_end_s() < 0);
+}
+
+// A creep of 8 mm over a rest (under leave_m) does not end it; a step of
+// 3 cm does.
+TEST(RestClock, ARestEndsOnlyWhenTheArmLeavesWhereItStarted) {
+  RestClock clock;
+  Feed(
+      &clock, [](double t) { return 0.008 * std::min(t / 3.0, 1.0); }, 0.0, 3.0);
+  EXPECT_TRUE(clock.resting());
+  EXPECT_NEAR(clock.rest_start_s(), 0.0, 1e-9);
+  Feed(
+      &clock, [](double) { return 0.03; }, 3.0 + kControlPeriodS, 3.1);
+  EXPECT_FALSE(clock.resting());
+  ASSERT_EQ(clock.rest_lengths_s().size(), 1u);
+  EXPECT_NEAR(clock.rest_lengths_s()[0], 3.0 + kControlPeriodS, 1e-9);
+}
+
+TEST(RestClock, PausesShorterThanARestAreNotCounted) {
+  RestClock clock;
+  // A sine of 10 cm and 1 s: still (within 5 mm over 0.2 s) for under
+  // 0.3 s about each turn.
+  Feed(
+      &clock, [](double t) { return 0.1 * std::sin(2 * M_PI * t); }, 0.0, 10.0);
+  EXPECT_TRUE(clock.rest_lengths_s().empty());
+  EXPECT_TRUE(std::isinf(clock.expected_end_s()));
+}
+
+TEST(RestClock, KeepsTheLastRests) {
+  Cycle c;
+  c.rests_s = {0.5, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0};
+  const RestClockOptions o;
+  RestClock clock(o);
+  Feed(
+      &clock, [&c](double t) { return c.X(t); }, 0.0, c.RestStart(7) + 1.0);
+  // The 0.5 s rest has left the last six: 3 s are expected.
+  ASSERT_EQ(int(clock.rest_lengths_s().size()), o.rests_kept);
+  EXPECT_NEAR(clock.expected_end_s() - clock.rest_start_s(), 3.0, 2 * kControlPeriodS + 1e-9);
+}
+
+// The moves between rests: 10 cm in 0.4 s each (the Cycle's), kept as
+// the longest and the fastest; moves out of the region are not.
+TEST(RestClock, KeepsTheMovesBetweenRestsInTheRegion) {
+  Cycle c;
+  c.rests_s = {1.0, 1.0, 1.0, 1.0};
+  RestClock clock;
+  Feed(
+      &clock, [&c](double t) { return c.X(t); }, 0.0, c.RestStart(3) + 0.5);
+  // From one rest's start to the next's the points moved 10 cm; the time
+  // between the rests is the move's 0.4 s less the 0.04 s it takes to go
+  // leave_m (the rest ends then) and a tick: the speed errs high.
+  EXPECT_NEAR(clock.longest_move_m(), 0.1, 1e-9);
+  EXPECT_GE(clock.fastest_move_m_per_s(), 0.1 / 0.4);
+  EXPECT_LE(clock.fastest_move_m_per_s(), 0.1 / 0.32);
+  RestClock outside;
+  for (int k = 0; k * kControlPeriodS <= c.RestStart(3) + 0.5; ++k) {
+    const double t = k * kControlPeriodS;
+    outside.Update(t, At(c.X(t)), /*in_region=*/c.X(t) < 0.05);
+  }
+  // Every move has one end outside (x = 0.1): none kept, the rests are.
+  EXPECT_EQ(outside.longest_move_m(), 0.0);
+  EXPECT_EQ(outside.rest_lengths_s().size(), 3u);
+}
+
+TEST(RestClock, RefusesOptionsThatAreNotValid) {
+  RestClockOptions o;
+  o.min_rests = 7;  // more than the six kept
+  EXPECT_FALSE(o.IsValid(nullptr));
+  o = {};
+  o.leave_m = 0.001;  // under motion_m
+  EXPECT_FALSE(o.IsValid(nullptr));
+  EXPECT_TRUE(RestClockOptions{}.IsValid(nullptr));
+}
+
+}  // namespace
+}  // namespace lynxstack::control
