@@ -11,8 +11,8 @@ bool Race::On(const SkillContext& ctx) const {
   const double since_s =
       ctx.obs.t_s - std::max(last_contested_s_, ctx.opponent.last_reached_down_s());
   // An arm that has taken a turntable block, or come down to its own
-  // statics, plays the game: it races while the table has blocks, as the
-  // veto takes any arm that moves to (a race is not forgotten then).
+  // statics, plays the game: it races while the table has blocks (a race
+  // is not forgotten then).
   const bool plays = ctx.opponent.dynamic_taken() > 0 || ctx.opponent.reached_own_statics();
   if (!plays && since_s > options_.contest_memory_s) {
     return false;

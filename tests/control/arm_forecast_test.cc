@@ -144,7 +144,7 @@ TEST(ArmForecast, TheMarginGrowsNoFasterThanTheSpreadRate) {
 }
 
 // The same arm with its rests counted (the rest clock): at 12.7 s it has
-// rested 1 s, longer than its shortest rest (0.8 s), so it may set off at
+// rested 1 s, longer than the shortest of its last six rests (0.9 s), so it may set off at
 // once: each capsule's margin is the larger of the rule above and how far
 // its moves went at their speed (the longest 1 rad swing of the base at 2
 // rad/s), which binds from the first step and reaches the longest move.

@@ -208,12 +208,11 @@ TEST(Match, OptimalRacesTheSeedPolicyForTheTableFromTheStart) {
 }
 
 // An arm parked over the table's centre, its open finger tips 20 mm over
-// the blocks, touching none (the parker): red (optimal-forecast) forecasts
-// it still, plans
+// the blocks, touching none (the parker): red forecasts it still, plans
 // every grasp into a window its occupancy leaves clear, and lifts at least
 // three turntable blocks in 60 s without touching it (seed 1, camera).
-// The optimal policy's proximity veto starts no approach at all against
-// such an arm: 22 points, the four statics.
+// The proximity veto the optimal policy had until 2026-12 started no
+// approach at all against such an arm: 22 points, the four statics.
 TEST(Match, OptimalTakesTurntableBlocksPastAParkedArmWithoutTouchingIt) {
   const MatchResult r =
       Play(1, PolicyKind::kOptimal, PolicyKind::kParker, sim::SensingConfig::Camera());

@@ -72,8 +72,8 @@
 // (at once, for a rest that has outlasted it) an arm with a rest clock and
 // no period may be anywhere its moves between rests over the table went:
 // each margin is at least min(longest move, fastest move's speed x the
-// time past the end) (RestClock's moves; an arm that plays moves between
-// the table and its stack, and those are not kept). Of the hoverer, which
+// time past the end) (RestClock's moves; moves with an end off the table,
+// an arm's trips to its stack, are not kept). Of the hoverer, which
 // rests up to 2.5 s at a spot and jumps 5 to 16 cm to the next: its links
 // with their own radii early in a rest, and the reach of its jumps after;
 // a plan near it must be done and away by the rest's end.

@@ -37,12 +37,12 @@ struct OptimalPolicyOptions {
   double race_retry_s = 0.5;                 // a block refused so is tried again after this
   double opponent_value_per_dynamic = 20.0;  // MatchPlanInputs
   double opponent_watch_s = 0.1;             // the first decision waits this long
-  // With the forecast: and, until the other arm has come down to the
+  // And, until the other arm has come down to the
   // table's blocks, at most this long while it moves, or this long for it
   // to move at all (optimal_policy.cc, WatchingTheOtherArm).
   double opponent_intent_watch_s = 1.5;
   double opponent_active_watch_s = 0.3;
-  // With the forecast, in a race: the table's right of way is red's. Two
+  // In a race: the table's right of way is red's. Two
   // arms that play by these rules from a mirror-symmetric start set off
   // for the table in the same tick, and each, seeing the other come, gives
   // its approach up (optimal_decisions.cc, GivingWay). So blue, about to

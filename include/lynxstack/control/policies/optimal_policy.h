@@ -108,9 +108,8 @@ class OptimalPolicy final : public SkillPolicy {
   // stacking grip (kAllFaces if none can).
   unsigned WhiteFaceMask(const SkillContext& ctx, const std::string& block) const;
 
-  // Whether the other arm plays for the turntable's blocks: without the
-  // forecast, whenever it moves; with it, once it has come down to them or
-  // to its own statics, or taken one.
+  // Whether the other arm plays for the turntable's blocks: once it has
+  // come down to them or to its own statics, or taken one.
   bool PlaysForTheTable(const SkillContext& ctx) const;
   // Whether the first decision still waits to see whether it does.
   bool WatchingTheOtherArm(const SkillContext& ctx) const;
@@ -118,7 +117,7 @@ class OptimalPolicy final : public SkillPolicy {
   OptimalPolicyOptions options_;
   PlaceOptions place_options_;
   std::unique_ptr<ocp::InterceptionPlanner> planner_;
-  // With the forecast on: carries planned round the other arm (place_skill.h).
+  // Carries planned round the other arm (place_skill.h).
   std::unique_ptr<ocp::PointToPointPlanner> carry_planner_;
   TowerBuilder tower_;
   Rebuild rebuild_;

@@ -27,7 +27,8 @@ struct RaceOptions {
   double contest_memory_s = 5.0;
   // While a race is on, no approach starts while the opponent's gripper is
   // this close to the grasp (InterceptOptions::race_refused_within_m,
-  // which says why), nor a nudge to the block (NudgeSkillOptions).
+  // which says why); a nudge to the block, race or not, whenever the
+  // other arm moves (NudgeSkillOptions::opponent_race_m).
   double opponent_race_m = 0.08;
 };
 

@@ -33,8 +33,9 @@ struct NudgeSkillOptions {
   double max_orientation_error_rad = 0.02;
   double max_knot_step_rad = 0.3;  // a joint jumping more between knots: a wrist flip
   double verify_timeout_s = 0.3;
-  // As InterceptOptions: no approach with the opponent's arm this near the
-  // gripper or the push, and none with its gripper this near the block.
+  // The nudge's own look at the other arm (its plan has no occupancy): no
+  // approach with the opponent's arm this near the gripper or the push,
+  // and none with its gripper this near the block.
   double opponent_abort_m = 0.06;
   double opponent_race_m = 0.08;
   double lift_first_z_m = 0.11;

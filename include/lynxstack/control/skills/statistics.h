@@ -70,7 +70,7 @@ struct PolicyStatistics {
   std::vector<SkillRecord> skills;  // in order
   // The longest time between two skills during which the policy was not
   // yielding to the opponent (SkillPolicy::YieldingToOpponent: the other
-  // arm within reach of every block it could take next). Over 5 s is a
+  // arm closing on every block it could take next, Race::Contested). Over 5 s is a
   // stall; the whole gap, yielding or not, is MatchSeries' longest_idle_s.
   double longest_stall_s = 0.0;
 };
