@@ -91,14 +91,32 @@ TEST(RestClock, ARestEndsOnlyWhenTheArmLeavesWhereItStarted) {
   EXPECT_NEAR(clock.rest_lengths_s()[0], 3.0 + kControlPeriodS, 1e-9);
 }
 
+// Pauses of 0.22 s between 10 cm moves: each is seen as a rest (0.2 s
+// within motion_m) and ends 0.26 s after it began (the move has gone
+// leave_m 0.04 s in), under min_rest_s: none counted, nothing expected.
+// With min_rest_s 0 the same pauses are counted.
 TEST(RestClock, PausesShorterThanARestAreNotCounted) {
-  RestClock clock;
-  // A sine of 10 cm and 1 s: still (within 5 mm over 0.2 s) for under
-  // 0.3 s about each turn.
-  Feed(
-      &clock, [](double t) { return 0.1 * std::sin(2 * M_PI * t); }, 0.0, 10.0);
-  EXPECT_TRUE(clock.rest_lengths_s().empty());
-  EXPECT_TRUE(std::isinf(clock.expected_end_s()));
+  Cycle c;
+  c.rests_s = std::vector<double>(8, 0.22);
+  for (const double min_rest_s : {0.3, 0.0}) {
+    SCOPED_TRACE(min_rest_s);
+    RestClockOptions o;
+    o.min_rest_s = min_rest_s;
+    RestClock clock(o);
+    int resting_ticks = 0;
+    for (int k = 0; k * kControlPeriodS <= c.RestStart(7); ++k) {
+      clock.Update(k * kControlPeriodS, At(c.X(k * kControlPeriodS)));
+      resting_ticks += clock.resting();
+    }
+    EXPECT_GE(resting_ticks, 7);  // each pause seen
+    if (min_rest_s > 0.0) {
+      EXPECT_TRUE(clock.rest_lengths_s().empty());
+      EXPECT_TRUE(std::isinf(clock.expected_end_s()));
+    } else {
+      EXPECT_GE(clock.rest_lengths_s().size(), 6u);
+      for (const double l : clock.rest_lengths_s()) EXPECT_LT(l, 0.3);
+    }
+  }
 }
 
 TEST(RestClock, KeepsTheLastRests) {
