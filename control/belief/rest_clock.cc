@@ -32,28 +32,49 @@ void RestClock::Update(double t_s, const Points& points, bool in_region) {
     // Within motion_m of here over the whole probe.
     bool still = recent_.front().t_s <= t_s - options_.probe_s + 1e-9;
     for (const Sample& s : recent_) still = still && Largest(s.points, points) < options_.motion_m;
-    if (still) {
-      resting_ = true;
-      rest_start_s_ = recent_.front().t_s;
-      if (has_anchor_ && anchor_in_region_ && in_region) {
-        const double length_m = Largest(points, anchor_);
-        const double took_s = std::max(rest_start_s_ - last_rest_end_s_, 1e-3);
-        moves_.push_back({length_m, length_m / took_s});
-        while (int(moves_.size()) > options_.rests_kept) moves_.pop_front();
-      }
-      anchor_ = points;
-      anchor_in_region_ = in_region;
-      has_anchor_ = true;
+    if (!still) return;
+    resting_ = true;
+    rest_anchor_ = points;
+    if (has_ended_ && recent_.front().t_s < last_end_s_) {
+      // The probe looks back into the last rest: the arm never moved for
+      // a whole probe in between (a creep of more than leave_m), so this
+      // is the last rest going on, anchored afresh.
+      rest_start_s_ = last_start_s_;
+      if (counted_ && !lengths_s_.empty()) lengths_s_.pop_back();
+      return;
     }
-  } else if (Largest(points, anchor_) >= options_.leave_m) {
+    // A new rest: the last rests_kept are kept (trimmed only now, so that
+    // a rest going on can take its length back).
+    while (int(lengths_s_.size()) > options_.rests_kept) lengths_s_.pop_front();
+    rest_start_s_ = recent_.front().t_s;
+    rest_in_region_ = in_region;
+    counted_ = false;
+  } else if (Largest(points, rest_anchor_) >= options_.leave_m) {
     resting_ = false;
-    last_rest_end_s_ = t_s;
-    const double length_s = t_s - rest_start_s_;
-    if (length_s >= options_.min_rest_s) {
-      lengths_s_.push_back(length_s);
-      while (int(lengths_s_.size()) > options_.rests_kept) lengths_s_.pop_front();
+    has_ended_ = true;
+    last_start_s_ = rest_start_s_;
+    last_end_s_ = t_s;
+    if (counted_) {
+      lengths_s_.push_back(t_s - rest_start_s_);
+      move_end_s_ = t_s;
     }
+    return;
   }
+  if (counted_ || t_s - rest_start_s_ < options_.min_rest_s) return;
+  // The rest has lasted min_rest_s: it counts, and the move to it from
+  // the last counted rest is kept (a pause in between is part of the
+  // move). A move's time is at least the probe's: the rest's start is
+  // known to that.
+  counted_ = true;
+  if (has_move_from_ && move_from_in_region_ && rest_in_region_) {
+    const double length_m = Largest(rest_anchor_, move_from_);
+    const double took_s = std::max(rest_start_s_ - move_end_s_, options_.probe_s);
+    moves_.push_back({length_m, length_m / took_s});
+    while (int(moves_.size()) > options_.rests_kept) moves_.pop_front();
+  }
+  move_from_ = rest_anchor_;
+  move_from_in_region_ = rest_in_region_;
+  has_move_from_ = true;
 }
 
 double RestClock::longest_move_m() const {

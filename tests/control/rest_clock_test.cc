@@ -119,6 +119,78 @@ TEST(RestClock, PausesShorterThanARestAreNotCounted) {
   }
 }
 
+// An arm creeping at 2 cm/s for 4 s after a rest: it goes leave_m from
+// where its rest started in 0.5 s, but never a whole probe beyond
+// motion_m, so each new rest's probe looks back into the last one. It is
+// one rest going on, and no move is kept (the creep counted as a move of
+// leave_m in the tick between two rests would read about 10 m/s).
+TEST(RestClock, ACreepPastTheHysteresisIsOneRestGoingOn) {
+  RestClock clock;
+  const auto x = [](double t) { return t < 1.0 ? 0.0 : 0.02 * (t - 1.0); };
+  int rests_started = 0;
+  bool was_resting = false;
+  for (int k = 0; k * kControlPeriodS <= 5.0 + 1e-9; ++k) {
+    clock.Update(k * kControlPeriodS, At(x(k * kControlPeriodS)));
+    rests_started += clock.resting() && !was_resting;
+    was_resting = clock.resting();
+  }
+  EXPECT_GE(rests_started, 5);  // the creep ends it, and it goes on
+  EXPECT_NEAR(clock.rest_start_s(), 0.0, 1e-9);
+  EXPECT_TRUE(clock.rest_lengths_s().empty());
+  EXPECT_EQ(clock.longest_move_m(), 0.0);
+  EXPECT_EQ(clock.fastest_move_m_per_s(), 0.0);
+  // It moves off at 0.5 m/s: the one rest, of about 5 s, is counted.
+  Feed(
+      &clock, [](double t) { return 0.08 + 0.5 * (t - 5.0); }, 5.0 + kControlPeriodS, 5.2);
+  ASSERT_EQ(clock.rest_lengths_s().size(), 1u);
+  EXPECT_NEAR(clock.rest_lengths_s()[0], 5.0, 0.1);
+}
+
+// A 10 cm move at 0.25 m/s with a 0.21 s pause halfway, between rests
+// of 1 s. The pause is seen as a rest (within motion_m for the pause and
+// the 0.02 s it takes to go 5 mm: 0.23 s), lasts 0.27 s (with the 0.04 s
+// to go leave_m), and is not counted: the move kept is the whole 10 cm,
+// at its speed over the time between the rests.
+TEST(RestClock, APauseDoesNotSplitAMove) {
+  const double rest_s = 1.0, half_s = 0.2, pause_s = 0.21;
+  const double cycle_s = rest_s + 2 * half_s + pause_s;
+  // x over one cycle, out (even cycles) and back (odd).
+  const auto x = [&](double t) {
+    const int i = int(t / cycle_s);
+    const double u = t - i * cycle_s, from = i % 2 == 0 ? 0.0 : 0.1;
+    const double sign = i % 2 == 0 ? 1.0 : -1.0;
+    double gone = 0.0;
+    if (u < rest_s)
+      gone = 0.0;
+    else if (u < rest_s + half_s)
+      gone = 0.05 * (u - rest_s) / half_s;
+    else if (u < rest_s + half_s + pause_s)
+      gone = 0.05;
+    else
+      gone = 0.05 + 0.05 * (u - rest_s - half_s - pause_s) / half_s;
+    return from + sign * gone;
+  };
+  RestClock clock;
+  int resting_ticks_in_pauses = 0;
+  for (int k = 0; k * kControlPeriodS <= 4 * cycle_s + 0.5; ++k) {
+    const double t = k * kControlPeriodS, u = std::fmod(t, cycle_s);
+    clock.Update(t, At(x(t)));
+    resting_ticks_in_pauses +=
+        clock.resting() && u > rest_s + half_s && u < rest_s + half_s + pause_s + 0.06;
+  }
+  EXPECT_GE(resting_ticks_in_pauses, 4);  // the pauses are seen
+  ASSERT_EQ(clock.rest_lengths_s().size(), 4u);
+  // Each rest with the 0.02 s look back and the 0.04 s to go leave_m.
+  for (const double l : clock.rest_lengths_s())
+    EXPECT_NEAR(l, rest_s + 0.06, kControlPeriodS + 1e-9);
+  EXPECT_NEAR(clock.longest_move_m(), 0.1, 1e-9);
+  // The time between the rests: the 0.61 s of moving and pausing, less
+  // the 0.04 s it takes to go leave_m and the 0.02 s of the next rest's
+  // look back (0.55 s), within a tick.
+  EXPECT_GE(clock.fastest_move_m_per_s(), 0.1 / 0.56);
+  EXPECT_LE(clock.fastest_move_m_per_s(), 0.1 / 0.54);
+}
+
 TEST(RestClock, KeepsTheLastRests) {
   Cycle c;
   c.rests_s = {0.5, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0};
