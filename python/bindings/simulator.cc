@@ -128,6 +128,7 @@ class ObservedForecast {
     d["most_likely"] = control::ToString(f.most_likely());
     d["chased"] = f.pursuit_usable();
     d["period_s"] = f.period_s() > 0.0 ? py::object(py::float_(f.period_s())) : py::none();
+    d["rest_remaining_s"] = f.rest_remaining_s();
     const ocp::ArmOccupancy occupancy = f.Occupancy();
     const int steps = occupancy.step_count();
     py::dict weights, errors, joints;

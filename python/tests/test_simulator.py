@@ -234,6 +234,31 @@ def test_the_forecast_of_a_swinging_arm_fits_its_period_and_predicts_it():
     assert f["error_m"]["periodic"][1] < 0.01 < f["error_m"]["still"][1]
 
 
+def test_the_forecast_says_how_long_a_resting_arm_stays():
+    # The hoverer rests up to 2.5 s at a spot: once its rests repeat the
+    # forecast expects each to go on, and then the arm's gripper is still
+    # where it was (within 1 cm, the rest clock's leave) at the end of
+    # what it expects in most claims (the misses: its bobs of 2.5 cm at
+    # some spots).
+    sim = lynxstack.Simulator(seed=1, red="commanded", blue="hoverer", duration=30, forecast=True)
+
+    def gripper():
+        return lynxstack.fk(sim.observation("red")["opponent"]["q"])[:3, 3]
+
+    claims = held = 0
+    while sim.t < 28.0:
+        hold_until(sim, sim.t + 0.3)
+        f = sim.forecast("red")
+        assert f["rest_remaining_s"] >= 0.0
+        if f["rest_remaining_s"] < 0.2:
+            continue
+        p = gripper()
+        hold_until(sim, f["t"] + f["rest_remaining_s"] - 0.02)
+        claims += 1
+        held += np.linalg.norm(gripper() - p) < 0.01
+    assert claims >= 5 and held >= 0.7 * claims
+
+
 def circle_red_gripper_over_the_table(sim, t_s):
     """Steps red, commanded, its gripper (pointing down) circling 5 cm
     about a point 2.8 cm from the table's axis towards red's base, 10 cm

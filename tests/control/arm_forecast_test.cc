@@ -187,6 +187,50 @@ TEST(ArmForecast, AnArmPastItsShortestRestMayMoveAsItsMovesWent) {
   EXPECT_EQ(moves_bound, (occ.step_count() - 1) * occ.capsule_count());
 }
 
+// Early in a rest the clock expects to go on (at 12.0 s, 0.3 s into a
+// rest expected to last the shortest of its last six, 0.9 s), the error
+// of a hypothesis is its covered error: predictions made at rest that fell
+// due within a rest's expected end, pooled over horizons. The still
+// hypothesis's is near nothing (its misses are the moves, which covered
+// predictions do not see), the same at every tau in the remainder; past
+// the remainder it is the horizon error, centimetres, of predictions a
+// move spoiled. (Its rests are short: about two covered predictions
+// each, so four are enough here.)
+TEST(ArmForecast, WithinARestTheErrorIsTheCoveredError) {
+  ArmForecastOptions o;
+  o.min_covered_samples = 4;
+  const ArmForecast f = Fed(RestsAndSwings, 12.0, {}, o);
+  const double r = f.rest_remaining_s();
+  ASSERT_GT(r, 0.4);
+  const double e_near = f.Error(ArmHypothesis::kStill, 0.1);
+  EXPECT_LT(e_near, 0.002);
+  EXPECT_EQ(f.Error(ArmHypothesis::kStill, 0.35), e_near);
+  EXPECT_GT(f.Error(ArmHypothesis::kStill, r + 0.5), 0.02);
+}
+
+// The moves kept are those between rests with the gripper over the table
+// (its rim and rest_region_margin_m beyond): RestsAndSwings rests with its
+// gripper from the table's axis at the distances below, so a margin past
+// the farthest keeps its moves and one short of the nearest keeps none.
+TEST(ArmForecast, TheRestsMovesAreKeptOnlyOverTheTable) {
+  const ArmForecast probe(kModel, Team::kRed);
+  const Eigen::Vector3d axis_B = X_WBase(Team::kRed).inverse() * Eigen::Vector3d::Zero();
+  double nearest_m = 1e9, farthest_m = 0.0;
+  for (const double t : {0.5, 2.0, 3.5}) {  // the rests' three spots
+    const double d = (probe.ScoredPoints(RestsAndSwings(t).q)[2] - axis_B).head<2>().norm();
+    nearest_m = std::min(nearest_m, d);
+    farthest_m = std::max(farthest_m, d);
+  }
+  ASSERT_GT(nearest_m, course::kTurntableRadiusM + 0.02);
+  ArmForecastOptions o;
+  o.rest_region_margin_m = farthest_m - course::kTurntableRadiusM + 0.01;
+  EXPECT_GT(Fed(RestsAndSwings, 12.7, {}, o).rest_clock().longest_move_m(), 0.1);
+  o.rest_region_margin_m = nearest_m - course::kTurntableRadiusM - 0.01;
+  const ArmForecast off = Fed(RestsAndSwings, 12.7, {}, o);
+  EXPECT_EQ(off.rest_clock().longest_move_m(), 0.0);
+  EXPECT_EQ(off.rest_clock().rest_lengths_s().size(), 6u);  // its rests still counted
+}
+
 // Running on at a constant velocity and then stopping: the braking
 // hypothesis predicts the stop, within the limits.
 TEST(ArmForecast, BrakingStopsWithinTheDeceleration) {
@@ -267,6 +311,20 @@ TEST(ArmForecast, RefusesOptionsThatAreNotValid) {
   o.max_period_s = 9.0;  // with a 3 s window, more than the 11 s of history
   EXPECT_THROW(ArmForecast(kModel, Team::kRed, o), std::invalid_argument);
   EXPECT_NO_THROW(ArmForecast(kModel, Team::kRed));
+  // The rest's options, each named in the reason.
+  const std::vector<std::pair<std::string, void (*)(ArmForecastOptions*)>> bad = {
+      {"rest_score_window_s", [](ArmForecastOptions* b) { b->rest_score_window_s = 0.0; }},
+      {"rest_region_margin_m", [](ArmForecastOptions* b) { b->rest_region_margin_m = -0.01; }},
+      {"min_covered_samples", [](ArmForecastOptions* b) { b->min_covered_samples = 0; }},
+      {"min_rests", [](ArmForecastOptions* b) { b->rest.min_rests = 0; }},
+  };
+  for (const auto& [field, spoil] : bad) {
+    ArmForecastOptions b;
+    spoil(&b);
+    std::string why;
+    EXPECT_FALSE(b.IsValid(&why)) << field;
+    EXPECT_NE(why.find(field), std::string::npos) << why;
+  }
 }
 
 TEST(ArmForecast, SkipsStatesNotFiniteAndTimesNotIncreasing) {
@@ -286,10 +344,11 @@ TEST(ArmForecast, SkipsStatesNotFiniteAndTimesNotIncreasing) {
 // to its 2.5 s dwell, then jumps to the next. Its rests are recovered
 // (none longer than the dwell); where the forecast expects one to go on (a
 // remainder r), the arm is still at t + r (within the clock's leave_m) in
-// most ticks (122 of 148 here: the misses are its bobs, 2.5 cm every 0.6
-// s at some spots, which its shortest rests do not yet show); and half a
-// second past that, where it may be anywhere its moves went, its palm is
-// inside the occupancy (148 of 148).
+// most ticks (127 of 154 here: the misses are its bobs, 2.5 cm every 0.6
+// s at some spots, which its shortest rests do not yet show); and at the
+// first tick past that at which its palm has left the still capsules'
+// reach, the palm is inside the occupancy (127 of 127; 54 without the
+// rest's margin).
 TEST(ArmForecast, TheHoverersRestsAreForecastAndWhereItGoesAfterIsCovered) {
   match::MatchOptions options;
   options.seed = 1;
@@ -298,32 +357,43 @@ TEST(ArmForecast, TheHoverersRestsAreForecastAndWhereItGoesAfterIsCovered) {
   const std::vector<ForecastTick> ticks = match::RecordOtherArm(options, Team::kRed);
   const ArmForecastOptions o;
   ArmForecast f(kModel, Team::kRed, o);
-  int claims = 0, held = 0, after = 0, covered = 0;
+  // A palm 7 cm or more from where it rests is outside the still
+  // capsules (their spread is at most max_spread_m 5 cm, and the palm's
+  // radius is 1.2 cm): where it is covered then, the rest's margin is.
+  const double left_m = o.max_spread_m + o.palm_radius_m + 0.008;
+  int claims = 0, held = 0, left = 0, covered = 0;
   for (std::size_t i = 0; i < ticks.size(); ++i) {
     const ForecastTick& t = ticks[i];
     f.Update(t.t_s, t.other, t.goals_B, t.own_gripper_B);
     const double r = f.rest_remaining_s();
     if (r < 0.2 || i % 5 != 0) continue;
     const std::size_t j = i + std::size_t(std::lround(r / kControlPeriodS));
-    const std::size_t k = i + std::size_t(std::lround((r + 0.5) / kControlPeriodS));
-    if (k >= ticks.size() || r + 0.5 > o.horizon_s) continue;
+    if (j >= ticks.size()) continue;
     const auto now = f.ScoredPoints(t.other.q), then = f.ScoredPoints(ticks[j].other.q);
     double moved_m = 0.0;
     for (std::size_t p = 0; p < 3; ++p) moved_m = std::max(moved_m, (now[p] - then[p]).norm());
     ++claims;
     held += moved_m < o.rest.leave_m;
-    const ocp::ArmOccupancy occ = f.Occupancy();
-    const Eigen::Vector3d palm = f.Links(ticks[k].other.q, ticks[k].other.gripper_mm)[2].b;
-    bool in = false;
-    for (int c = 0; c < occ.capsule_count() && !in; ++c)
-      in = ocp::CapsuleDistance(occ.At(c, ticks[k].t_s), {}, palm) <= 0.0;
-    ++after;
-    covered += in;
+    // The first tick past the expected end (within the horizon) that the
+    // palm has left.
+    const Eigen::Vector3d palm_now = f.Links(t.other.q, t.other.gripper_mm)[2].b;
+    for (std::size_t k = j; k < ticks.size() && ticks[k].t_s - t.t_s <= o.horizon_s; ++k) {
+      const Eigen::Vector3d palm = f.Links(ticks[k].other.q, ticks[k].other.gripper_mm)[2].b;
+      if ((palm - palm_now).norm() < left_m) continue;
+      const ocp::ArmOccupancy occ = f.Occupancy();
+      bool in = false;
+      for (int c = 0; c < occ.capsule_count() && !in; ++c)
+        in = ocp::CapsuleDistance(occ.At(c, ticks[k].t_s), {}, palm) <= 0.0;
+      ++left;
+      covered += in;
+      break;
+    }
   }
   for (const double l : f.rest_clock().rest_lengths_s()) EXPECT_LE(l, 2.5 + 2 * kControlPeriodS);
   EXPECT_GT(claims, 50);
   EXPECT_GE(held, 0.75 * claims);
-  EXPECT_GE(covered, 0.95 * after);
+  EXPECT_GT(left, 0.3 * claims);
+  EXPECT_GE(covered, 0.95 * left);
 }
 
 // Recorded matches, red optimal against each opponent, seed 1 (60 s,

@@ -196,15 +196,24 @@ TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
 
 // A race given up before it starts: blue's gripper held 20 cm over the
 // table's axis, red's block 5 cm out, so every grasp point is within the 8
-// cm of blue's gripper that make a race not worth running (the optimal
-// policy's InterceptOptions::race_refused_within_m while a race is on):
-// the plan is made, no approach starts (none counted), and red's gripper
-// never comes over the table. With blue at its start pose the same
-// interception lifts the block.
+// cm (across the table) of blue's gripper that make a race not worth
+// running (the optimal policy's InterceptOptions::race_refused_within_m
+// while a race is on): the plan is made, no approach starts (none
+// counted), and red's gripper never comes over the table. Refused only
+// within 2 cm, the same race is run (an approach started): it is the
+// distance that refuses it. With blue at its start pose the interception
+// lifts the block.
 TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
   const LynxModel model = LynxModel::Al5d();
-  for (const bool blue_over_the_table : {true, false}) {
-    SCOPED_TRACE(blue_over_the_table ? "blue over the table" : "blue at its start");
+  struct Case {
+    bool blue_over_the_table;
+    double race_refused_within_m;
+  };
+  for (const Case c : {Case{true, 0.08}, Case{true, 0.02}, Case{false, 0.08}}) {
+    const bool blue_over_the_table = c.blue_over_the_table;
+    const bool refused = blue_over_the_table && c.race_refused_within_m > 0.05;
+    SCOPED_TRACE(std::string(blue_over_the_table ? "blue over the table" : "blue at its start") +
+                 ", refused within " + std::to_string(c.race_refused_within_m));
     sim::SimConfig config;
     config.sensing = sim::SensingConfig::Exact();
     const double phase = -M_PI / 2 - 0.6;
@@ -232,7 +241,7 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
     io.approach_gripper_mm = 18.0;
     ocp::InterceptionPlanner planner(model, io);
     // Blue has had 2 s to get there; the tracker its first second.
-    HarnessPolicy policy(InterceptAfter(planner, 2.0, /*race_refused_within_m=*/0.08), 1,
+    HarnessPolicy policy(InterceptAfter(planner, 2.0, c.race_refused_within_m), 1,
                          /*use_tracker=*/true);
     double nearest_to_axis_m = 1.0;
     while (!policy.done() && world.time_s() < 10.0) {
@@ -247,7 +256,7 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
       nearest_to_axis_m = std::min(nearest_to_axis_m, p_E.head<2>().norm());
     }
     ASSERT_EQ(policy.statuses().size(), 1u);
-    if (blue_over_the_table) {
+    if (refused) {
       const Eigen::Vector3d blue_W =
           X_WBase(Team::kBlue) *
           EndEffectorPose(model, world.TrueArmState(Team::kBlue).q).translation();
@@ -261,6 +270,12 @@ TEST(InterceptSkill, GivesUpARaceBeforeItStarts) {
       EXPECT_EQ(policy.failure_kinds()[0], SkillFailure::kRaceRefused);
       EXPECT_EQ(policy.statistics().interceptions_attempted, 0);
       EXPECT_GT(nearest_to_axis_m, 0.15);  // the table's rim is 0.1 m out
+    } else if (blue_over_the_table) {
+      EXPECT_TRUE(policy.failure_kinds().empty() ||
+                  policy.failure_kinds()[0] != SkillFailure::kRaceRefused)
+          << policy.failures()[0];
+      EXPECT_EQ(policy.statistics().interceptions_attempted, 1);
+      EXPECT_LT(nearest_to_axis_m, 0.1);  // over the table
     } else {
       EXPECT_EQ(policy.statuses()[0], SkillStatus::kSucceeded) << policy.failures()[0];
       EXPECT_EQ(policy.statistics().interceptions_attempted, 1);

@@ -134,11 +134,13 @@ TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
 // gripper is within 8 cm of the grasp (RaceOptions::opponent_race_m, set
 // as InterceptOptions::race_refused_within_m while the race is on).
 // Tuning seeds 4, 5, 7, 8 and 9, exact sensing (where the seed's rate is
-// exact and it races for every block): before the rule 23 approaches
-// started and 12 were lifted (52 %: the rest given up as the seed's arm
-// came close); with it 15 started and 14 were lifted, 14 turntable blocks
-// taken. A working rule lifts nearly every approach it starts and takes no
-// fewer blocks than the old one lifted.
+// exact and it races for every block): before the rule (and the forecast)
+// 23 approaches started and 12 were lifted (52 %: the rest given up as the
+// seed's arm came close); with the rule and the proximity veto 15 started
+// and 14 were lifted; with the rule and the forecast (the veto gone) 15
+// started and 15 were lifted, three a match. A working rule lifts nearly
+// every approach it starts and takes no fewer blocks than the old one
+// lifted.
 TEST(Match, OptimalRunsOnlyTheRacesItWinsAgainstSeed) {
   int started = 0, lifted = 0, dynamic = 0;
   for (const std::uint64_t seed : {4, 5, 7, 8, 9}) {
@@ -343,6 +345,8 @@ TEST(Match, OptimalAgainstItselfBlueGivesRedTheTable) {
 // as far as it must (318), or, no pull clear, the pull that meets it last
 // (303: 8 cm, the forecast met 0.3 s later than straight up, time for the
 // carry to go round). The block is lifted and placed; the arms do not touch.
+// (Still the story with the rest clock mended: the lift made blind to the
+// forecast, the same matches have 3 and 2 arm contacts.)
 TEST(Match, OptimalForecastLiftsOutFromUnderTheSwingersForearm) {
   struct Case {
     std::uint64_t seed;
