@@ -35,20 +35,25 @@ void RestClock::Update(double t_s, const Points& points, bool in_region) {
     if (!still) return;
     resting_ = true;
     rest_anchor_ = points;
+    rest_in_region_ = in_region;
     if (has_ended_ && recent_.front().t_s < last_end_s_) {
       // The probe looks back into the last rest: the arm never moved for
       // a whole probe in between (a creep of more than leave_m), so this
-      // is the last rest going on, anchored afresh.
+      // is the last rest going on, anchored afresh; if it was counted, the
+      // next move starts from here.
       rest_start_s_ = last_start_s_;
-      if (counted_ && !lengths_s_.empty()) lengths_s_.pop_back();
-      return;
+      if (counted_) {
+        if (!lengths_s_.empty()) lengths_s_.pop_back();
+        move_from_ = rest_anchor_;
+        move_from_in_region_ = rest_in_region_;
+      }
+    } else {
+      // A new rest: the last rests_kept are kept (trimmed only now, so
+      // that a rest going on can take its length back).
+      while (int(lengths_s_.size()) > options_.rests_kept) lengths_s_.pop_front();
+      rest_start_s_ = recent_.front().t_s;
+      counted_ = false;
     }
-    // A new rest: the last rests_kept are kept (trimmed only now, so that
-    // a rest going on can take its length back).
-    while (int(lengths_s_.size()) > options_.rests_kept) lengths_s_.pop_front();
-    rest_start_s_ = recent_.front().t_s;
-    rest_in_region_ = in_region;
-    counted_ = false;
   } else if (Largest(points, rest_anchor_) >= options_.leave_m) {
     resting_ = false;
     has_ended_ = true;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "lynxstack/core/arm_io.h"
@@ -122,8 +123,9 @@ TEST(RestClock, PausesShorterThanARestAreNotCounted) {
 // An arm creeping at 2 cm/s for 4 s after a rest: it goes leave_m from
 // where its rest started in 0.5 s, but never a whole probe beyond
 // motion_m, so each new rest's probe looks back into the last one. It is
-// one rest going on, and no move is kept (the creep counted as a move of
-// leave_m in the tick between two rests would read about 10 m/s).
+// one rest going on, and no move is kept (counted as a move, the creep's
+// leave_m over the time between the rests, negative and clamped to 1 ms,
+// read about 10 m/s).
 TEST(RestClock, ACreepPastTheHysteresisIsOneRestGoingOn) {
   RestClock clock;
   const auto x = [](double t) { return t < 1.0 ? 0.0 : 0.02 * (t - 1.0); };
@@ -144,6 +146,24 @@ TEST(RestClock, ACreepPastTheHysteresisIsOneRestGoingOn) {
       &clock, [](double t) { return 0.08 + 0.5 * (t - 5.0); }, 5.0 + kControlPeriodS, 5.2);
   ASSERT_EQ(clock.rest_lengths_s().size(), 1u);
   EXPECT_NEAR(clock.rest_lengths_s()[0], 5.0, 0.1);
+}
+
+// After a counted rest that crept 8 cm, a step of 2 cm into the next
+// rest: the move kept starts where the creep was last anchored (within
+// leave_m and the probe's creep of its end), not where the rest began.
+TEST(RestClock, AMoveAfterACreepStartsWhereTheCreepEnded) {
+  RestClock clock;
+  const auto x = [](double t) {
+    if (t < 1.0) return 0.0;
+    if (t < 5.0) return 0.02 * (t - 1.0);        // creeping to 8 cm
+    if (t < 5.1) return 0.08 + 0.2 * (t - 5.0);  // a step of 2 cm
+    return 0.10;
+  };
+  Feed(&clock, x, 0.0, 7.0);
+  ASSERT_TRUE(clock.resting());
+  ASSERT_EQ(clock.rest_lengths_s().size(), 1u);
+  EXPECT_GE(clock.longest_move_m(), 0.02 - 1e-9);
+  EXPECT_LE(clock.longest_move_m(), 0.02 + 0.01 + 0.004 + 1e-9);
 }
 
 // A 10 cm move at 0.25 m/s with a 0.21 s pause halfway, between rests
@@ -171,24 +191,25 @@ TEST(RestClock, APauseDoesNotSplitAMove) {
     return from + sign * gone;
   };
   RestClock clock;
-  int resting_ticks_in_pauses = 0;
+  std::set<int> pauses_seen;  // the cycles whose pause was seen as a rest
   for (int k = 0; k * kControlPeriodS <= 4 * cycle_s + 0.5; ++k) {
     const double t = k * kControlPeriodS, u = std::fmod(t, cycle_s);
     clock.Update(t, At(x(t)));
-    resting_ticks_in_pauses +=
-        clock.resting() && u > rest_s + half_s && u < rest_s + half_s + pause_s + 0.06;
+    if (clock.resting() && u > rest_s + half_s && u < rest_s + half_s + pause_s + 0.06)
+      pauses_seen.insert(int(t / cycle_s));
   }
-  EXPECT_GE(resting_ticks_in_pauses, 4);  // the pauses are seen
+  EXPECT_EQ(pauses_seen.size(), 4u);
   ASSERT_EQ(clock.rest_lengths_s().size(), 4u);
-  // Each rest with the 0.02 s look back and the 0.04 s to go leave_m.
+  // Each rest with up to 0.02 s of look back and the 0.04 s to go leave_m
+  // (on the 0.02 s ticks; the first has no look back).
   for (const double l : clock.rest_lengths_s())
-    EXPECT_NEAR(l, rest_s + 0.06, kControlPeriodS + 1e-9);
+    EXPECT_NEAR(l, rest_s + 0.05, 1.5 * kControlPeriodS);
   EXPECT_NEAR(clock.longest_move_m(), 0.1, 1e-9);
   // The time between the rests: the 0.61 s of moving and pausing, less
-  // the 0.04 s it takes to go leave_m and the 0.02 s of the next rest's
-  // look back (0.55 s), within a tick.
-  EXPECT_GE(clock.fastest_move_m_per_s(), 0.1 / 0.56);
-  EXPECT_LE(clock.fastest_move_m_per_s(), 0.1 / 0.54);
+  // the 0.04 s it takes to go leave_m and the next rest's look back (0.55
+  // s), within a tick.
+  EXPECT_GE(clock.fastest_move_m_per_s(), 0.1 / (0.55 + kControlPeriodS));
+  EXPECT_LE(clock.fastest_move_m_per_s(), 0.1 / (0.55 - kControlPeriodS));
 }
 
 TEST(RestClock, KeepsTheLastRests) {

@@ -7,9 +7,11 @@
 // then: the hysteresis keeps a creep of a few millimetres (a controller
 // settling) from ending it. A rest whose probe looks back into the last
 // one (the arm was never seen moving for a whole probe in between: a
-// slow creep past leave_m) is the last one going on, anchored afresh.
+// slow creep past leave_m) is the last one going on, anchored afresh
+// (and the next move starts from that anchor).
 // Rests shorter than min_rest_s (a pause as a swing turns) are not
-// counted: neither as rests nor as the ends of a move.
+// counted: neither as rests nor as the ends of a move. (While one lasts
+// the clock is resting, and expects it to last as a counted rest.)
 // Once min_rests rests have been seen, the present rest is expected to
 // last at least as long as the shortest of the last rests_kept: an arm
 // that rests in turns of a regular length (the hoverer's dwell, a
