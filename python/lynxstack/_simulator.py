@@ -88,23 +88,25 @@ class Simulator:
           "most_likely": the heaviest hypothesis's name,
           "period_s": the fitted period of a repeating arm (s), or None,
           "rest_remaining_s": how much longer the other arm's present
-                     rest is expected to last (s; 0 when it moves, or
-                     its rests do not yet repeat: the rest clock),
+                     rest is expected to last (s; 0 when it moves, when
+                     its rests do not yet repeat, or once the rest has
+                     outlasted its expected end: the rest clock),
           "error_m": per hypothesis, its error (m) at the horizons
                      "error_horizons_s" (0.5, 1, 2 s) as the occupancy
                      grows by it: the mean error of its predictions at
                      that horizon, or, for a horizon within the expected
-                     rest, that of its predictions made at rest that
-                     fell due within one,
+                     rest (once 10 are measured), that of its
+                     predictions made at rest that fell due within one,
           "times": the occupancy's step times (s, absolute: t, t + 0.1, ..
                    t + 3),
           "q": per hypothesis, the other arm's predicted joints at those
                times (steps x 5, rad),
           "capsules": per step, the occupancy (N x 7: the segment's ends a,
                       b in the world frame (m), and its radius (m), grown
-                      by the hypothesis's error up to 5 cm, and past a
-                      rest's expected end by how far the arm's moves
-                      between rests went): the links of every
+                      by the hypothesis's error, at most 4 cm a second
+                      of horizon and 5 cm; for an arm with no period,
+                      past a rest's expected end, by at least how far
+                      its moves between rests went): the links of every
                       hypothesis weighing at least 0.1, and the reach
                       when "chased".
         ValueError unless the Simulator was made with forecast=True."""

@@ -240,7 +240,8 @@ def test_the_forecast_says_how_long_a_resting_arm_stays():
     # where it was (within 1 cm, the rest clock's leave) at the end of
     # what it expects in most claims (the misses: its bobs of 2.5 cm at
     # some spots).
-    sim = lynxstack.Simulator(seed=1, red="commanded", blue="hoverer", duration=30, forecast=True)
+    # (The match runs on past the last claim's end, 28 s plus a rest.)
+    sim = lynxstack.Simulator(seed=1, red="commanded", blue="hoverer", duration=40, forecast=True)
 
     def gripper():
         return lynxstack.fk(sim.observation("red")["opponent"]["q"])[:3, 3]

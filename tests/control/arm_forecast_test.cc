@@ -216,7 +216,7 @@ TEST(ArmForecast, TheRestsMovesAreKeptOnlyOverTheTable) {
   const ArmForecast probe(kModel, Team::kRed);
   const Eigen::Vector3d axis_B = X_WBase(Team::kRed).inverse() * Eigen::Vector3d::Zero();
   double nearest_m = 1e9, farthest_m = 0.0;
-  for (const double t : {0.5, 2.0, 3.5}) {  // the rests' three spots
+  for (const double t : {0.5, 2.0}) {  // the rests' two spots (out and back)
     const double d = (probe.ScoredPoints(RestsAndSwings(t).q)[2] - axis_B).head<2>().norm();
     nearest_m = std::min(nearest_m, d);
     farthest_m = std::max(farthest_m, d);
@@ -357,9 +357,10 @@ TEST(ArmForecast, TheHoverersRestsAreForecastAndWhereItGoesAfterIsCovered) {
   const std::vector<ForecastTick> ticks = match::RecordOtherArm(options, Team::kRed);
   const ArmForecastOptions o;
   ArmForecast f(kModel, Team::kRed, o);
-  // A palm 7 cm or more from where it rests is outside the still
-  // capsules (their spread is at most max_spread_m 5 cm, and the palm's
-  // radius is 1.2 cm): where it is covered then, the rest's margin is.
+  // A palm 7 cm or more from where it rests is beyond the reach of the
+  // still hypothesis's palm capsule (its spread is at most max_spread_m
+  // 5 cm, the palm's radius 1.2 cm). Other capsules may still cover it:
+  // 54 of these ticks are covered without the rest's margin.
   const double left_m = o.max_spread_m + o.palm_radius_m + 0.008;
   int claims = 0, held = 0, left = 0, covered = 0;
   for (std::size_t i = 0; i < ticks.size(); ++i) {

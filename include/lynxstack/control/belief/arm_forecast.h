@@ -176,12 +176,14 @@ class ArmForecast {
   double period_s() const { return period_s_; }
   // A hypothesis's measured mean error (m) at a horizon from the latest
   // update: the covered error within the present rest's expected
-  // remainder (above), else the horizon error interpolated between the
+  // remainder (above; once min_covered_samples are measured), else the
+  // horizon error interpolated between the
   // scored horizons (0 at tau = 0; the prior growth where nothing is
   // measured yet).
   double Error(ArmHypothesis h, double tau_s) const;
-  // The present rest's expected remainder (0 when not resting, or when
-  // too few rests have been seen), and the clock.
+  // The present rest's expected remainder (0 when not resting, when too
+  // few rests have been seen, or once the rest has outlasted its expected
+  // end), and the clock.
   double rest_remaining_s() const;
   const RestClock& rest_clock() const { return rest_clock_; }
   // The forecast occupancy from the latest update over the horizon.
