@@ -36,7 +36,7 @@ void RestClock::Update(double t_s, const Points& points, bool in_region) {
     resting_ = true;
     rest_anchor_ = points;
     rest_in_region_ = in_region;
-    if (has_ended_ && recent_.front().t_s < last_end_s_) {
+    if (recent_.front().t_s < last_end_s_) {
       // The probe looks back into the last rest: the arm never moved for
       // a whole probe in between (a creep of more than leave_m), so this
       // is the last rest going on, anchored afresh; if it was counted, the
@@ -56,7 +56,6 @@ void RestClock::Update(double t_s, const Points& points, bool in_region) {
     }
   } else if (Largest(points, rest_anchor_) >= options_.leave_m) {
     resting_ = false;
-    has_ended_ = true;
     last_start_s_ = rest_start_s_;
     last_end_s_ = t_s;
     if (counted_) {

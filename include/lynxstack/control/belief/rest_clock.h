@@ -30,6 +30,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <deque>
+#include <limits>
 #include <string>
 
 namespace lynxstack::control {
@@ -82,9 +83,9 @@ class RestClock {
   Points rest_anchor_;  // where the present rest was last anchored
   bool rest_in_region_ = false;
   bool counted_ = false;  // the present (or last) rest has lasted min_rest_s
-  // The last rest's start and end, counted or not.
-  bool has_ended_ = false;
-  double last_start_s_ = 0.0, last_end_s_ = 0.0;
+  // The last rest's start and end, counted or not (-infinity before any
+  // has ended).
+  double last_start_s_ = 0.0, last_end_s_ = -std::numeric_limits<double>::infinity();
   // Where the last counted rest started, and when it ended: a move runs
   // from there to the next counted rest.
   Points move_from_;
