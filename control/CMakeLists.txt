@@ -18,6 +18,7 @@ lynxstack_add_module(NAME control
     belief/opponent.cc
     belief/arm_forecast.cc
     belief/rest_clock.cc
+    belief/table_visits.cc
     belief/gripper_down.cc
     belief/forecast_evaluation.cc
     belief/turntable_prediction.cc

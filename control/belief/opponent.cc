@@ -42,6 +42,7 @@ void OpponentView::Update(const Observation& o, const BlockMemory& memory) {
   gripper_B_ = X_B_opponent_base_ * EndEffectorPose(model_, q).translation();
   {
     const Eigen::Vector3d g_W = X_W_own_base_ * gripper_B_;
+    table_visits_.Update(o.t_s, g_W);
     if (g_W.head<2>().norm() < course::kTurntableRadiusM + 0.02 &&
         g_W.z() < course::kTurntableTopZM + course::kBlockEdgeM + 0.012) {
       last_reached_down_s_ = o.t_s;

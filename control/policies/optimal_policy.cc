@@ -194,7 +194,17 @@ OptimalPolicy::Job OptimalPolicy::DecideStaticsOrTurntable(SkillContext& ctx, Jo
   const bool racer = PlaysForTheTable(ctx);
   in.opponent_take_rate_per_s = racer ? ctx.opponent.take_rate_per_s(ctx.obs.t_s) : 0.0;
   in.opponent_value_per_dynamic = racer ? options_.opponent_value_per_dynamic : 0.0;
-  if (ChooseOrder(in).statics_first == 0) {
+  const bool statics_first = ChooseOrder(in).statics_first > 0;
+  const bool window =
+      racer && race_.On(ctx) &&
+      ctx.opponent.table_visits().time_to_return_s(ctx.obs.t_s) >= options_.window_min_s;
+  // A racer over the table expected to leave within leave_wait_s (or
+  // that has stayed up to that much longer than its visits last) leaves
+  // a window next, which a static cycle begun now would spend.
+  const bool leaving =
+      racer && race_.On(ctx) &&
+      std::abs(ctx.opponent.table_visits().time_to_leave_s(ctx.obs.t_s)) <= options_.leave_wait_s;
+  if (!statics_first || window || leaving) {
     if (Job intercept = DecideIntercept(ctx)) {
       race_.ResetWait();
       return intercept;
@@ -208,6 +218,7 @@ OptimalPolicy::Job OptimalPolicy::DecideStaticsOrTurntable(SkillContext& ctx, Jo
     // hand there, no plan yet) may be takeable in a moment: wait a little
     // before spending a static cycle.
     if (race_.On(ctx) && !race_.Waited(ctx.obs.t_s, options_.race_wait_s)) return {};
+    if (leaving) return {};
   }
   race_.ResetWait();
   return pick;

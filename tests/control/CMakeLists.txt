@@ -10,6 +10,7 @@ add_executable(control_tests
   arm_forecast_test.cc
   arm_forecast_pursuit_test.cc
   rest_clock_test.cc
+  table_visits_test.cc
   around_other_arm_test.cc
   parking_test.cc
   rebuild_test.cc

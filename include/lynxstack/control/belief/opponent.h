@@ -12,6 +12,7 @@
 
 #include "lynxstack/control/belief/arm_forecast.h"
 #include "lynxstack/control/belief/block_memory.h"
+#include "lynxstack/control/belief/table_visits.h"
 #include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/lynx_model.h"
 
@@ -75,6 +76,8 @@ class OpponentView {
   bool reached_own_statics() const { return reached_own_statics_; }
   // Turntable blocks it has taken so far (seen in its gripper or its goal).
   int dynamic_taken() const { return int(taken_.size()); }
+  // Its visits to the turntable, timed (table_visits.h).
+  const TableVisits& table_visits() const { return table_visits_; }
   // Its expected rate of taking turntable blocks (1/s): zero while it has
   // not moved.
   double take_rate_per_s(double t_s) const;
@@ -102,6 +105,7 @@ class OpponentView {
   std::vector<Eigen::Vector3d> points_;
   Eigen::Vector3d gripper_B_ = Eigen::Vector3d::Zero();
   std::vector<std::string> taken_;
+  TableVisits table_visits_;
   ArmForecast forecast_;
   ocp::ArmOccupancy occupancy_;
   bool has_occupancy_ = false;

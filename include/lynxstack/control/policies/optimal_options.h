@@ -49,7 +49,16 @@ struct OptimalPolicyOptions {
   // start an interception while the other arm is off the table, first
   // watches it this long: if it sets off, blue's plan sees it coming.
   double blue_gives_way_s = 0.3;
-  double race_wait_s = 1.0;        // waiting for a turntable block before a static cycle
+  double race_wait_s = 1.0;  // waiting for a turntable block before a static cycle
+  // A racer away from the table, expected back (TableVisits) no sooner
+  // than this: its window is taken for a turntable block, whatever the
+  // match plan's order (the statics are never contested; a window spent on
+  // one is a block the racer takes on its next visit).
+  double window_min_s = 1.0;
+  // A racer over the table expected to leave within this (TableVisits) is
+  // waited for, rather than a static cycle begun that would spend its
+  // window.
+  double leave_wait_s = 0.6;
   double idle_clearance_m = 0.03;  // an arm waiting nearer the other's forecast backs off
   // Regrasps for white faces when the clock allows: a set-down and a pick
   // take about this long; the rest of the work must still fit with margin.
