@@ -113,18 +113,18 @@ bool StacksAParkedBlockInTheRace(const MatchResult& r) {
   return stacked_in_race;
 }
 
-// Seed 114, camera sensing: red parks the turntable block it took (at 5.5
-// s) while the seed's arm works the table, stacks its statics, and is left
-// with no block on the table to race for (the forecast blocks the last
-// ones, the seed's gripper at them). It must not wait for the race to end
-// with its parked block off the tower: after race_wait_s it stacks it (at
-// 18.1 s) while the seed is still taking the last one. (Until commit
-// 18db10f it waited. The case was seed 19 as blue, then seeds 5, 20, 84
-// and 101 as the policy changed; with the forecast, of seeds 101 to 134
-// on both presets, red, only 114 on camera plays it out.)
+// Seed 20, camera sensing: red parks the turntable block it took (at
+// 12.6 s) while the seed's arm works the table, stacks its statics, and is
+// left with no block on the table to race for (the last one under the
+// seed's gripper). It must not wait for the race to end with its parked
+// block off the tower: after race_wait_s it stacks it (from 15.9 s) while
+// the seed is still taking the last one. (Until commit 18db10f it waited.
+// The case was seed 19 as blue, then seeds 5, 20, 84, 101 and 114 as the
+// policy changed; since the window rule, a3e880c, of seeds 1 to 100 on
+// camera and 101 to 134 on both presets, red, only 20 plays it out.)
 TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
   const MatchResult r =
-      Play(114, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+      Play(20, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
   EXPECT_TRUE(StacksAParkedBlockInTheRace(r));
   EXPECT_GE(r.score.red.num_dynamic, 1);
   EXPECT_EQ(r.red.stats.safe_holds, 0);
@@ -300,9 +300,10 @@ TEST(Match, OptimalWaitsToSeeWhetherTheOtherArmRaces) {
 // Two arms on the optimal policy's rules from a mirror-symmetric start
 // (seed 107: the statics done at the same tick) set off for the table
 // together, and each gave its approach up on seeing the other come (at
-// 5.24 and again at 6.20 s). Blue gives red the right of way
-// (blue_gives_way_s): red's interception goes on to its lift, and neither
-// arm gives an approach up.
+// 5.24 and again at 6.20 s, before blue_gives_way_s). Blue gives red the
+// right of way: red's interception goes on to its lift, and neither arm
+// gives an approach up. (Since the window rule, a3e880c, both set off
+// after their first static, at 2.56 s: the other arm away, not yet timed.)
 TEST(Match, OptimalAgainstItselfBlueGivesRedTheTable) {
   MatchOptions o;
   o.seed = 107;
@@ -320,11 +321,14 @@ TEST(Match, OptimalAgainstItselfBlueGivesRedTheTable) {
   const control::SkillRecord red = first_intercept(r.red.stats);
   const control::SkillRecord blue = first_intercept(r.blue.stats);
   EXPECT_EQ(red.skill, "intercept");
-  EXPECT_NEAR(red.t_start_s, 5.24, 0.021);
+  EXPECT_NEAR(red.t_start_s, 2.56, 0.021);
   EXPECT_TRUE(red.succeeded) << red.failure;
   EXPECT_EQ(blue.skill, "intercept");
   EXPECT_GE(blue.t_start_s, red.t_start_s + 0.3 - 0.021);
-  EXPECT_EQ(r.red.stats.interceptions_succeeded, r.red.stats.interceptions_attempted);
+  // Every interception red ended was lifted (one may still run at 8 s).
+  for (const control::SkillRecord& k : r.red.stats.skills) {
+    if (k.skill == "intercept") EXPECT_TRUE(k.succeeded) << k.t_start_s << ": " << k.failure;
+  }
   for (const control::PolicyStatistics* s : {&r.red.stats, &r.blue.stats}) {
     for (const control::SkillRecord& k : s->skills) {
       EXPECT_EQ(k.failure.find("cannot keep clear"), std::string::npos)
