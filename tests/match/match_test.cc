@@ -302,8 +302,9 @@ TEST(Match, OptimalWaitsToSeeWhetherTheOtherArmRaces) {
 // together, and each gave its approach up on seeing the other come (at
 // 5.24 and again at 6.20 s, before blue_gives_way_s). Blue gives red the
 // right of way: red's interception goes on to its lift, and neither arm
-// gives an approach up. (Since the window rule, a3e880c, both set off
-// after their first static, at 2.56 s: the other arm away, not yet timed.)
+// gives an approach up. (Since the window rule, a3e880c, red sets off
+// after its first static, at 2.56 s, the other arm away for the first
+// time; blue 0.3 s later.)
 TEST(Match, OptimalAgainstItselfBlueGivesRedTheTable) {
   MatchOptions o;
   o.seed = 107;

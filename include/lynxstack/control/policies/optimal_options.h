@@ -51,9 +51,10 @@ struct OptimalPolicyOptions {
   double blue_gives_way_s = 0.3;
   double race_wait_s = 1.0;  // waiting for a turntable block before a static cycle
   // A racer away from the table, expected back (TableVisits) no sooner
-  // than this: its window is taken for a turntable block, whatever the
-  // match plan's order (the statics are never contested; a window spent on
-  // one is a block the racer takes on its next visit).
+  // than this, or away for the first time (not yet timed): its window is
+  // taken for a turntable block, whatever the match plan's order (the
+  // statics are never contested; a window spent on one is a block the
+  // racer takes on its next visit).
   double window_min_s = 1.0;
   // A racer over the table expected to leave within this (TableVisits) is
   // waited for, rather than a static cycle begun that would spend its
