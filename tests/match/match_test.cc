@@ -328,7 +328,9 @@ TEST(Match, OptimalAgainstItselfBlueGivesRedTheTable) {
   EXPECT_GE(blue.t_start_s, red.t_start_s + 0.3 - 0.021);
   // Every interception red ended was lifted (one may still run at 8 s).
   for (const control::SkillRecord& k : r.red.stats.skills) {
-    if (k.skill == "intercept") EXPECT_TRUE(k.succeeded) << k.t_start_s << ": " << k.failure;
+    if (k.skill == "intercept") {
+      EXPECT_TRUE(k.succeeded) << k.t_start_s << ": " << k.failure;
+    }
   }
   for (const control::PolicyStatistics* s : {&r.red.stats, &r.blue.stats}) {
     for (const control::SkillRecord& k : s->skills) {
