@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "lynxstack/control/belief/gripper_down.h"
 #include "lynxstack/core/field_check.h"
@@ -174,7 +175,7 @@ void ArmForecast::Update(double t_s, const ArmState& other,
   rest_clock_.Update(t_s, points,
                      (points[2] - p_B_table_axis_).head<2>().norm() <
                          course::kTurntableRadiusM + options_.rest_region_margin_m);
-  Score();
+  Score(points);
   if (t_s - last_period_fit_s_ >= options_.period_refit_interval_s - 1e-9) {
     last_period_fit_s_ = t_s;
     FitPeriod();
@@ -190,22 +191,29 @@ void ArmForecast::Update(double t_s, const ArmState& other,
       while (!aims_.empty() && aims_.front().t_s < t_s - options_.history_s) aims_.pop_front();
       ScorePursuit();
     }
+    // (Hypotheses that agree, as all do of an arm at rest, share the
+    // points of the joints last predicted.)
+    JointVector q_last = other.q;
+    std::array<Eigen::Vector3d, 3> points_last = points;
     for (int h = 0; h < kNumArmHypotheses; ++h) {
       if (ArmHypothesis(h) == ArmHypothesis::kPursuit) continue;  // scored in hindsight
       for (int k = 0; k < int(kScoredHorizonsS.size()); ++k) {
         const double tau = kScoredHorizonsS[std::size_t(k)];
         const bool covered = t_s + tau <= rest_clock_.expected_end_s();
-        pending_.push_back(
-            {t_s + tau, h, k, covered, ScoredPoints(Predict(ArmHypothesis(h), tau))});
+        const JointVector q = Predict(ArmHypothesis(h), tau);
+        if (q != q_last) {
+          q_last = q;
+          points_last = ScoredPoints(q);
+        }
+        pending_.push_back({t_s + tau, h, k, covered, points_last});
       }
     }
   }
   Reweigh();
 }
 
-void ArmForecast::Score() {
+void ArmForecast::Score(const std::array<Eigen::Vector3d, 3>& actual) {
   const Sample& now = history_.back();
-  const std::array<Eigen::Vector3d, 3> actual = ScoredPoints(now.q);
   // Due within half a tick: predictions are made on ticks, a horizon after.
   for (auto it = pending_.begin(); it != pending_.end();) {
     if (it->t_due_s > now.t_s + 0.5 * kControlPeriodS) {
@@ -378,14 +386,17 @@ void ArmForecast::FitPeriod() {
   const int max_lag = std::min(int(std::round(options_.max_period_s / dt)), total - n);
   if (max_lag < min_lag + 2) return;
   std::vector<JointVector> q(static_cast<std::size_t>(total));
-  for (int i = 0; i < total; ++i) q[std::size_t(i)] = History(t_now - (total - 1 - i) * dt);
+  const auto resample = [&](int i) { q[std::size_t(i)] = History(t_now - (total - 1 - i) * dt); };
   const int w0 = total - n;  // the window's first sample
+  // The window first: an arm that has not moved there has no period.
+  for (int i = w0; i < total; ++i) resample(i);
   JointVector mean = JointVector::Zero(), var = JointVector::Zero();
   for (int i = w0; i < total; ++i) mean += q[std::size_t(i)];
   mean /= n;
   for (int i = w0; i < total; ++i) var += (q[std::size_t(i)] - mean).cwiseAbs2();
   var /= n;
   if (var.cwiseSqrt().sum() < options_.min_period_motion_rad) return;
+  for (int i = 0; i < w0; ++i) resample(i);
   std::vector<double> residuals;
   for (int L = min_lag; L <= max_lag; ++L) {
     double c = 0.0;
@@ -453,8 +464,16 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
   // (An arm that repeats is forecast by its period: its moves are known.)
   const bool clocked = std::isfinite(rest_clock_.expected_end_s()) && period_s_ <= 0.0;
   std::vector<std::vector<ocp::Capsule>> out(static_cast<std::size_t>(steps));
+  // Each hypothesis's links at its last step's joints: an arm held still,
+  // braked to rest or at its goal repeats them, and the links are the
+  // forecast's cost.
+  const double g_mm = history_.back().gripper_mm;
+  std::array<std::optional<std::pair<JointVector, std::array<ocp::Capsule, kLinkCapsules>>>,
+             kNumArmHypotheses>
+      last_links;
   for (int k = 0; k < steps; ++k) {
     const double tau = k * options_.step_s;
+    out[std::size_t(k)].reserve(kept.size() * kLinkCapsules + (chased ? 1 : 0));
     for (const ArmHypothesis h : kept) {
       double spread =
           std::min({options_.max_spread_m, options_.max_spread_rate_m_per_s * tau, Error(h, tau)});
@@ -463,7 +482,10 @@ ocp::ArmOccupancy ArmForecast::Occupancy() const {
         spread = std::max(spread, std::min(rest_clock_.longest_move_m(),
                                            rest_clock_.fastest_move_m_per_s() * (tau - remaining)));
       }
-      for (ocp::Capsule c : Links(Predict(h, tau), history_.back().gripper_mm)) {
+      const JointVector q = Predict(h, tau);
+      auto& last = last_links[std::size_t(int(h))];
+      if (!last.has_value() || last->first != q) last.emplace(q, Links(q, g_mm));
+      for (ocp::Capsule c : last->second) {
         c.radius_m += spread;
         out[std::size_t(k)].push_back(c);
       }

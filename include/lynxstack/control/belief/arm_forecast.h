@@ -229,7 +229,7 @@ class ArmForecast {
   double HorizonError(ArmHypothesis h, double tau_s) const;
   void FitPeriod();
   void ChooseGoal(const std::vector<Eigen::Vector3d>& goals_B);
-  void Score();
+  void Score(const std::array<Eigen::Vector3d, 3>& actual);  // the points observed now
   void ScorePursuit();
   void Reweigh();
   int OwnGripperMotion() const;
