@@ -9,9 +9,14 @@
 
 #include "lynxstack/control/belief/arm_history.h"
 #include "lynxstack/control/belief/block_memory.h"
+#include "lynxstack/control/motion/clearance.h"
 #include "lynxstack/control/skills/pick_skill.h"
+#include "lynxstack/control/skills/placement.h"
 #include "lynxstack/core/block_randomizer.h"
+#include "lynxstack/core/course_world.h"
 #include "lynxstack/core/cube_grasps.h"
+#include "lynxstack/core/geometry.h"
+#include "lynxstack/core/inverse_kinematics.h"
 
 namespace lynxstack::control {
 namespace {
@@ -108,6 +113,143 @@ TEST(ChooseParking, AvoidsSpotsWhereASetDownFailed) {
     ASSERT_TRUE(spot.has_value()) << k;
     for (const Eigen::Vector3d& f : failed) EXPECT_GE((spot->p_B - f).head<2>().norm(), 0.02) << k;
     failed.push_back(spot->p_B);
+  }
+}
+
+// Tuning seed 330 (camera, red, against `seed`), 17.92 s: static6 held
+// white face down, to be set down 15 mm inside an own plate with its white
+// face to a side; a set-down 10 mm from cube_dynamic2 has failed. The
+// inputs are the match's (its sensed means, grip, arm and the failed spot).
+// With the stacking grip the palm sits 37 mm towards the base from the
+// block's centre at its height, and the retreat backs off 4 cm more: the
+// match's choice, (0.115, -0.275) on static A, swept cube_dynamic2 (55 mm
+// towards the base) off the plate, and the match was lost 55 to 86. Now
+// the gripper's points, at the put-down and along the first retreat
+// (PlaceSkill::Release's: up 4 cm, back 4 cm with the stacking grip, the
+// orientation held), stay out of every other block's footprint (its
+// circumscribed circle, up to its top), and a white-side spot is still
+// found.
+TEST(ChooseParking, KeepsTheSetDownsRetreatOffTheBlocksParkedBehindIt) {
+  const LynxModel model = LynxModel::Al5d();
+  const Team team = Team::kRed;
+  const Eigen::Isometry3d X_BW = X_WBase(team).inverse();
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> seen_W = {
+      {"cube_dynamic2", {0.06451, -0.28331, 0.01008}},
+      {"cube_dynamic4", {-0.01463, -0.36058, 0.03035}},
+      {"cube_static4", {0.13976, -0.22236, 0.00992}},
+      {"cube_static2", {-0.09568, -0.49829, 0.07046}},
+      {"cube_static8", {-0.09672, -0.50389, 0.05035}}};
+  BlockMemory memory(team);
+  ArmHistory history;
+  for (int k = 0; k < 5; ++k) {
+    Observation o;
+    o.t_s = 0.02 * k;
+    o.team = team;
+    for (const auto& [name, p_W] : seen_W) {
+      o.blocks.push_back({name, o.t_s, MakePose(Eigen::Matrix3d::Identity(), p_W)});
+    }
+    history.Add(o.t_s, o.own.q);
+    memory.Update(o, model, history, false);
+  }
+  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
+  X_EC.linear() << 0.00764, -0.99997, -0.0025, 0.99997, 0.00764, 0.0, 0.00021, -0.0025, 1.0;
+  X_EC.linear() = Eigen::Quaterniond(X_EC.linear()).normalized().toRotationMatrix();
+  X_EC.translation() = Eigen::Vector3d(-0.00077, -0.00480, 0.00151);
+  JointVector q_reference;
+  q_reference << -0.60876, 0.70727, -0.50194, 1.36547, -1.71212;
+  const PlaceOptions place;
+  const std::optional<ParkingChoice> spot =
+      ChooseParking(model, X_EC, memory, "cube_static6", q_reference, place,
+                    {X_BW * Eigen::Vector3d(0.065, -0.265, 0.01)}, 0.015);
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_TRUE(spot->white_side);
+  // The put-down as PlaceSkill makes it, and its first retreat.
+  const Eigen::Isometry3d X_put =
+      GripperPoseForBlock(X_EC, spot->p_B + place.release_gap_m * Eigen::Vector3d::UnitZ(),
+                          spot->R_BE, spot->stacking_grip);
+  IkOptions ik;
+  ik.q_reference = q_reference;
+  const IkResult at = SolveIk(model, X_put, ik);
+  ASSERT_TRUE(at.exact());
+  const Eigen::Vector3d towards_base =
+      -Eigen::Vector3d(X_put.translation().x(), X_put.translation().y(), 0).normalized();
+  const Eigen::Vector3d retreat =
+      place.retreat_height_m * Eigen::Vector3d::UnitZ() +
+      (spot->stacking_grip ? place.stacking_back_off_m : 0.0) * towards_base;
+  const double half_diagonal = std::sqrt(0.5) * course::kBlockEdgeM;
+  for (const auto& [name, p_W] : seen_W) {
+    const Eigen::Vector3d c = X_BW * p_W;
+    int first_swept = -1;
+    for (int k = 20; k >= 0; --k) {
+      for (const Eigen::Vector3d& g : GripperPoints(model, at.solutions.front())) {
+        const Eigen::Vector3d x = g + (k / 20.0) * retreat;
+        if ((x - c).head<2>().norm() < half_diagonal && x.z() < c.z() + 0.5 * course::kBlockEdgeM)
+          first_swept = k;
+      }
+    }
+    EXPECT_EQ(first_swept, -1) << name << " swept from " << first_swept
+                               << "/20 of the retreat; spot "
+                               << (X_WBase(team) * spot->p_B).transpose()
+                               << (spot->stacking_grip ? ", stacking grip" : ", top grasp");
+  }
+}
+
+// Tuning seed 219 (camera, red, against `seed`), 25.5 s: static2 held, to
+// be set down with its white face to a side (15 mm inside an own plate);
+// cube_dynamic3 is parked on static A. The inputs are the match's. The
+// spot chosen with the retreat's check alone (the test above), (0.125,
+// -0.235) on static A, is at the edge of a top grasp's reach: static2,
+// settled a few millimetres off, was taken again from the side, and that
+// pick dragged cube_dynamic3, 55 mm behind it, along; it fell beside the
+// tower, no placement was left, and red stood still for the last 29 s
+// (lost 28 to 58). Now a spot whose block may need a side pick (no top
+// grasp 1 cm further out) keeps that pick's sweep free of the platforms'
+// blocks.
+TEST(ChooseParking, KeepsTheSidePickOfASpotAtTheEdgeOfTheReachFree) {
+  const LynxModel model = LynxModel::Al5d();
+  const Team team = Team::kRed;
+  const Eigen::Isometry3d X_BW = X_WBase(team).inverse();
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> seen_W = {
+      {"cube_dynamic1", {0.02581, -0.34969, 0.02982}},
+      {"cube_dynamic2", {-0.02287, -0.40380, 0.02962}},
+      {"cube_dynamic3", {0.07483, -0.21210, 0.01017}},
+      {"cube_static4", {-0.10056, -0.49934, 0.08959}},
+      {"cube_static6", {-0.10002, -0.49628, 0.07002}},
+      {"cube_static8", {-0.10181, -0.50003, 0.04989}}};
+  BlockMemory memory(team);
+  ArmHistory history;
+  for (int k = 0; k < 5; ++k) {
+    Observation o;
+    o.t_s = 0.02 * k;
+    o.team = team;
+    for (const auto& [name, p_W] : seen_W) {
+      o.blocks.push_back({name, o.t_s, MakePose(Eigen::Matrix3d::Identity(), p_W)});
+    }
+    history.Add(o.t_s, o.own.q);
+    memory.Update(o, model, history, false);
+  }
+  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
+  X_EC.linear() << 0.00143, -0.99986, 0.01671, 0.00054, -0.01671, -0.99986, 1.0, 0.00144, 0.00051;
+  X_EC.linear() = Eigen::Quaterniond(X_EC.linear()).normalized().toRotationMatrix();
+  X_EC.translation() = Eigen::Vector3d(0.00007, 0.00025, -0.00064);
+  JointVector q_reference;
+  q_reference << -0.11055, 1.11913, -1.05545, 1.50712, -0.63937;
+  const std::optional<ParkingChoice> spot =
+      ChooseParking(model, X_EC, memory, "cube_static2", q_reference, PlaceOptions{}, {}, 0.015);
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_TRUE(spot->white_side);
+  CubeGraspOptions top_only;
+  top_only.include_side_grasps = false;
+  top_only.q_reference = q_reference;
+  const Eigen::Vector3d out = Eigen::Vector3d(spot->p_B.x(), spot->p_B.y(), 0).normalized();
+  const bool top_reaches =
+      !FeasibleCubeGrasps(model, MakePose(Eigen::Matrix3d::Identity(), spot->p_B + 0.01 * out),
+                          top_only)
+           .empty();
+  for (const auto& [name, p_W] : seen_W) {
+    EXPECT_TRUE(top_reaches || !InSidePickSweep(model, spot->p_B, X_BW * p_W))
+        << name << " in the side pick's sweep of the spot "
+        << (X_WBase(team) * spot->p_B).transpose();
   }
 }
 

@@ -37,7 +37,11 @@ struct ParkingChoice {
 // there, and out of the side-pick sweep, InSidePickSweep, of every own
 // static that a top grasp does not reach, or would not 1 cm further out),
 // 20 mm from every spot in avoid_B (where set-downs failed), reachable
-// with the put-down grip and its approach point, clear of the plate, and
+// with the put-down grip and its approach point, clear of the plate, the
+// gripper at the put-down and along its first retreat (up, and with the
+// stacking grip back towards the base) 2 mm out of every other block's
+// footprint up to its top (the stacking grip's palm is 37 mm behind the
+// block at its height: a block parked behind it would be swept), and
 // from which a top grasp with +y_E at the white face (its hover and lift)
 // reaches the block again; white-side outcomes first, then the nearest
 // configuration. nullopt if none.
