@@ -108,6 +108,11 @@ nlohmann::ordered_json TeamJson(const std::vector<match::MatchSummary>& m, bool 
   j["commands_held_out_of_limit"] = Sum(m, [&](auto& x) { return T(x).guard.out_of_limit; });
   j["stalls_over_5s"] = Count(m, [&](auto& x) { return T(x).stats.longest_stall_s > 5.0; });
   j["idle_over_5s"] = Count(m, [&](auto& x) { return T(x).longest_idle_s > 5.0; });
+  // A stall to the end: still for over 5 s at the whistle with blocks left
+  // on the own platforms (not a stall above: no skill came after it).
+  j["stopped_with_blocks_left"] = Count(m, [&](auto& x) {
+    return T(x).stats.trailing_stall_s > 5.0 && T(x).blocks_left_on_platforms > 0;
+  });
   std::vector<double> plans;
   for (const auto& x : m) {
     for (double ms : T(x).stats.planner_solve_ms) plans.push_back(ms);

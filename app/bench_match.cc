@@ -52,7 +52,8 @@ void PrintTeam(const char* label, const nlohmann::ordered_json& j, std::ostream&
       << ", towers begun beside the first " << j["towers_started"] << ", picks from the goal "
       << j["goal_picks"] << ", nudges " << j["nudges_succeeded"] << "/" << j["nudges_attempted"]
       << ", collisions backed off " << j["collisions_backed_off"] << ", failed skills "
-      << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"] << ", safe holds "
+      << j["skill_failures"] << ", stalls over 5 s " << j["stalls_over_5s"]
+      << ", stopped with blocks left " << j["stopped_with_blocks_left"] << ", safe holds "
       << j["safe_holds"] << ", commands held by the guard " << j["commands_held_non_finite"]
       << " non-finite, " << j["commands_held_out_of_limit"] << " out of limit\n"
       << "  planner: " << j["planner_solves"] << " solves, median "

@@ -47,6 +47,14 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
     if (!supported) t.tower_standing = false;
   }
   if (stacks > 1 + t.stats.towers_started) t.tower_standing = false;
+  for (const BlockState& b : r.final_blocks) {
+    for (const PlatformKind kind : {PlatformKind::kStaticA, PlatformKind::kStaticB}) {
+      const Eigen::Vector3d d = b.X_WB.translation() - FindPlatform(kind, team).top_center_W;
+      t.blocks_left_on_platforms += std::abs(d.x()) < 0.5 * course::kPlatformSizeM &&
+                                    std::abs(d.y()) < 0.5 * course::kPlatformSizeM && d.z() > 0.0 &&
+                                    d.z() < 1.5 * edge;
+    }
+  }
   for (std::size_t k = 0; k < t.stats.skills.size(); ++k) {
     const control::SkillRecord& rec = t.stats.skills[k];
     if (rec.succeeded && (rec.skill == "place" || rec.skill == "seed_stack"))

@@ -58,8 +58,8 @@ def main(paths):
 
     print('| setting | team | picks ok / tried | interceptions lifted / closed / started '
           '| places ok / tried | drops | towers toppled | towers begun | picks from the goal | nudges ok / tried | backed off '
-          '| stalls > 5 s | safe holds | failed skills |')
-    print('|---|---|---|---|---|---|---|---|---|---|---|---|---|---|')
+          '| stalls > 5 s | stopped with blocks left | safe holds | failed skills |')
+    print('|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|')
     for _, d in runs:
         for colour, t in teams(d):
             print(f"| {setting(d)} | {colour} {d[colour]} | {t['picks_succeeded']} / {t['picks_attempted']} | "
@@ -67,7 +67,8 @@ def main(paths):
                   f"{t['interceptions_attempted']} | {t['places_succeeded']} / {t['places_attempted']} | "
                   f"{t['drops']} | {t['towers_toppled']} | {t['towers_started']} | {t.get('goal_picks', 0)} | "
                   f"{t.get('nudges_succeeded', 0)} / {t.get('nudges_attempted', 0)} | "
-                  f"{t['collisions_backed_off']} | {t['stalls_over_5s']} | {t['safe_holds']} | "
+                  f"{t['collisions_backed_off']} | {t['stalls_over_5s']} | "
+                  f"{t.get('stopped_with_blocks_left', '-')} | {t['safe_holds']} | "
                   f"{t['skill_failures']} |")
     print()
 

@@ -103,6 +103,7 @@ JointCommand SkillPolicy::Step(const Observation& o) {
     skill_.reset();
   }
   last_tick_stalled_ = !skill_ && !YieldingToOpponent();
+  stats_.trailing_stall_s = skill_ || stats_.skills.empty() ? 0.0 : stall_run_s_;
   JointCommand c = arm_.Command(o);
   if (!c.q_ref.allFinite() || !std::isfinite(c.gripper_mm)) {
     ++stats_.safe_holds;

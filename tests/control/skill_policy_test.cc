@@ -109,5 +109,21 @@ TEST(SkillPolicy, IdleBeforeTheFirstOrAfterTheLastSkillIsNotAStall) {
   EXPECT_EQ(Play(after, 10.0).longest_stall_s, 0.0);
 }
 
+// What the stall measure leaves out, stillness after the last skill, is
+// kept apart: from the last skill's end, less the ticks yielding; 0 while
+// a skill runs and before the first.
+TEST(SkillPolicy, TheStillnessAfterTheLastSkillIsKeptApart) {
+  ScriptedPolicy after({{1.0, 20.0}}, {});
+  const PolicyStatistics s = Play(after, 10.0);
+  EXPECT_NEAR(s.trailing_stall_s, 10.0 - 0.02 - s.skills.back().t_end_s, kTick);
+  EXPECT_NEAR(s.trailing_stall_s, 9.0, 2 * kTick);
+  ScriptedPolicy yielding({{1.0, 20.0}}, {{4.0, 6.0}});
+  EXPECT_NEAR(Play(yielding, 10.0).trailing_stall_s, 7.0, 2 * kTick);
+  ScriptedPolicy busy({}, {});
+  EXPECT_EQ(Play(busy, 10.0).trailing_stall_s, 0.0);
+  ScriptedPolicy never({{0.0, 20.0}}, {});
+  EXPECT_EQ(Play(never, 10.0).trailing_stall_s, 0.0);
+}
+
 }  // namespace
 }  // namespace lynxstack::control

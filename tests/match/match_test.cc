@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lynxstack/match/match_series.h"
+
 namespace lynxstack::match {
 namespace {
 
@@ -54,6 +56,11 @@ TEST(Match, OptimalAloneStacksMostBlocksWhiteFacesUpUnderCameraSensing) {
   // No stall: between its skills it never waited a second.
   EXPECT_LT(LongestIdle(s), 1.0);
   EXPECT_EQ(r.score.blue.score, 0);
+  // Every own block stacked or still on an own platform; the idle arm's
+  // four statics where they began.
+  const MatchSummary m = Summarise(101, r);
+  EXPECT_EQ(m.red.blocks + m.red.blocks_left_on_platforms, 9);
+  EXPECT_EQ(m.blue.blocks_left_on_platforms, 4);
 }
 
 // Seed 3, camera sensing: an interception at the table's far side used to

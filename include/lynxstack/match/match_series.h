@@ -27,6 +27,9 @@ struct TeamSummary {
   bool tower_standing = true;
   double last_place_s = 0.0;    // when the last successful place ended
   double longest_idle_s = 0.0;  // between two skills
+  // Blocks resting on the own static platforms at the end (the truth):
+  // statics not taken, turntable blocks parked and not stacked.
+  int blocks_left_on_platforms = 0;
   control::PolicyStatistics stats;
   control::GuardStatistics guard;
   double controller_s = 0.0;                 // the policy's Steps, timed by the match (TeamResult)

@@ -73,6 +73,12 @@ struct PolicyStatistics {
   // arm closing on every block it could take next, Race::Contested). Over 5 s is a
   // stall; the whole gap, yielding or not, is MatchSeries' longest_idle_s.
   double longest_stall_s = 0.0;
+  // The same measure since the last skill ended, while no skill runs (0
+  // while one does, and before the first): at the match's end, how long
+  // the policy had stood still. Not a stall by itself (a policy that has
+  // stacked every block has nothing to do); MatchSeries counts it as one
+  // when blocks were left on the own platforms.
+  double trailing_stall_s = 0.0;
 };
 
 // Counts a planner solve in planner_solve_ms, planner_failures and
