@@ -52,7 +52,7 @@ TeamSummary SummariseTeam(Team team, const MatchResult& r) {
       const Eigen::Vector3d d = b.X_WB.translation() - FindPlatform(kind, team).top_center_W;
       t.blocks_left_on_platforms += std::abs(d.x()) < 0.5 * course::kPlatformSizeM &&
                                     std::abs(d.y()) < 0.5 * course::kPlatformSizeM && d.z() > 0.0 &&
-                                    d.z() < 1.5 * edge;
+                                    d.z() < 0.1;
     }
   }
   for (std::size_t k = 0; k < t.stats.skills.size(); ++k) {

@@ -191,8 +191,9 @@ void ArmForecast::Update(double t_s, const ArmState& other,
       while (!aims_.empty() && aims_.front().t_s < t_s - options_.history_s) aims_.pop_front();
       ScorePursuit();
     }
-    // (Hypotheses that agree, as all do of an arm at rest, share the
-    // points of the joints last predicted.)
+    // (Hypotheses that agree share the points of the joints last
+    // predicted: of an arm at rest, the still, periodic and goal ones, and
+    // the brake's at zero velocity.)
     JointVector q_last = other.q;
     std::array<Eigen::Vector3d, 3> points_last = points;
     for (int h = 0; h < kNumArmHypotheses; ++h) {

@@ -51,7 +51,8 @@ std::vector<Eigen::Vector3d> SidePicksB(const LynxModel& model, const BlockMemor
 }
 
 // Whether a block at p_B may have to be taken from the side: no top grasp
-// reaches it 1 cm further out (SidePicksB's judgement).
+// reaches it 1 cm further out (SidePicksB's judgement, of the block
+// upright: its yaw there is not known yet, and the wrist's roll covers it).
 bool MayNeedSidePick(const LynxModel& model, const Eigen::Vector3d& p_B,
                      const JointVector& q_reference) {
   CubeGraspOptions top_only;

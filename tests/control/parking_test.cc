@@ -247,6 +247,7 @@ TEST(ChooseParking, KeepsTheSidePickOfASpotAtTheEdgeOfTheReachFree) {
                           top_only)
            .empty();
   for (const auto& [name, p_W] : seen_W) {
+    if (name.find("dynamic") == std::string::npos) continue;  // the tower's: not on a platform
     EXPECT_TRUE(top_reaches || !InSidePickSweep(model, spot->p_B, X_BW * p_W))
         << name << " in the side pick's sweep of the spot "
         << (X_WBase(team) * spot->p_B).transpose();

@@ -27,8 +27,9 @@ struct TeamSummary {
   bool tower_standing = true;
   double last_place_s = 0.0;    // when the last successful place ended
   double longest_idle_s = 0.0;  // between two skills
-  // Blocks resting on the own static platforms at the end (the truth):
-  // statics not taken, turntable blocks parked and not stacked.
+  // Blocks on the own static platforms at the end (the truth; any block
+  // within the plate's square up to 10 cm above it): statics not taken,
+  // also those no grasp reaches, turntable blocks parked and not stacked.
   int blocks_left_on_platforms = 0;
   control::PolicyStatistics stats;
   control::GuardStatistics guard;

@@ -76,8 +76,8 @@ struct PolicyStatistics {
   // The same measure since the last skill ended, while no skill runs (0
   // while one does, and before the first): at the match's end, how long
   // the policy had stood still. Not a stall by itself (a policy that has
-  // stacked every block has nothing to do); MatchSeries counts it as one
-  // when blocks were left on the own platforms.
+  // stacked every block has nothing to do); bench match counts it
+  // (stopped_with_blocks_left) when blocks were left on the own platforms.
   double trailing_stall_s = 0.0;
 };
 
