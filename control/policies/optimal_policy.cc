@@ -299,9 +299,17 @@ void OptimalPolicy::PlaceEnded(const Skill& skill, Task task, SkillStatus status
   // in the carry can put the descent or the retreat out of it) is not
   // tried at the same spot again.
   if (status == SkillStatus::kFailed && task == Task::kPark) failed_parking_B_.push_back(p_B_park_);
+  // A block let go that came to rest on an own platform, though not where
+  // it was put, is parked all the same: else a turntable block there is
+  // nobody's (neither an own static nor parked) and is never taken again
+  // (a set-down 7.9 mm off left one there for the last 35 s of a match).
+  const RememberedBlock* b = ctx.memory.Find(skill.target());
+  if (status == SkillStatus::kFailed && task == Task::kPark && skill.released() && b != nullptr &&
+      (b->place == BlockPlace::kOwnStaticA || b->place == BlockPlace::kOwnStaticB)) {
+    parked_.insert(skill.target());
+  }
   // A place that failed before letting go keeps the block for another
   // try, a few times; the block is let go only where it was (a drop).
-  const RememberedBlock* b = ctx.memory.Find(skill.target());
   if (status == SkillStatus::kFailed && !skill.released() && b != nullptr &&
       b->place == BlockPlace::kHeld && ++place_failures_ < kMaxPlaceFailures) {
     return;
