@@ -17,6 +17,7 @@ lynxstack_add_module(NAME control
     belief/block_memory.cc
     belief/opponent.cc
     belief/arm_forecast.cc
+    belief/arm_forecast_period.cc
     belief/rest_clock.cc
     belief/table_visits.cc
     belief/gripper_down.cc
