@@ -116,6 +116,31 @@ TEST(ChooseParking, AvoidsSpotsWhereASetDownFailed) {
   }
 }
 
+// A memory that has seen these blocks (world frame, upright) for five
+// ticks: a match's sensed means, as its inputs to ChooseParking.
+BlockMemory MemoryOf(const LynxModel& model, Team team,
+                     const std::vector<std::pair<std::string, Eigen::Vector3d>>& seen_W) {
+  BlockMemory memory(team);
+  ArmHistory history;
+  for (int k = 0; k < 5; ++k) {
+    Observation o;
+    o.t_s = 0.02 * k;
+    o.team = team;
+    for (const auto& [name, p_W] : seen_W) {
+      o.blocks.push_back({name, o.t_s, MakePose(Eigen::Matrix3d::Identity(), p_W)});
+    }
+    history.Add(o.t_s, o.own.q);
+    memory.Update(o, model, history, false);
+  }
+  return memory;
+}
+
+// A held block's pose in the gripper from a match's printout: the
+// rotation made orthonormal again.
+Eigen::Isometry3d Grip(const Eigen::Matrix3d& R_EC_printed, const Eigen::Vector3d& p_EC) {
+  return MakePose(Eigen::Quaterniond(R_EC_printed).normalized().toRotationMatrix(), p_EC);
+}
+
 // Tuning seed 330 (camera, red, against `seed`), 17.92 s: static6 held
 // white face down, to be set down 15 mm inside an own plate with its white
 // face to a side; a set-down 10 mm from cube_dynamic2 has failed. The
@@ -139,22 +164,10 @@ TEST(ChooseParking, KeepsTheSetDownsRetreatOffTheBlocksParkedBehindIt) {
       {"cube_static4", {0.13976, -0.22236, 0.00992}},
       {"cube_static2", {-0.09568, -0.49829, 0.07046}},
       {"cube_static8", {-0.09672, -0.50389, 0.05035}}};
-  BlockMemory memory(team);
-  ArmHistory history;
-  for (int k = 0; k < 5; ++k) {
-    Observation o;
-    o.t_s = 0.02 * k;
-    o.team = team;
-    for (const auto& [name, p_W] : seen_W) {
-      o.blocks.push_back({name, o.t_s, MakePose(Eigen::Matrix3d::Identity(), p_W)});
-    }
-    history.Add(o.t_s, o.own.q);
-    memory.Update(o, model, history, false);
-  }
-  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
-  X_EC.linear() << 0.00764, -0.99997, -0.0025, 0.99997, 0.00764, 0.0, 0.00021, -0.0025, 1.0;
-  X_EC.linear() = Eigen::Quaterniond(X_EC.linear()).normalized().toRotationMatrix();
-  X_EC.translation() = Eigen::Vector3d(-0.00077, -0.00480, 0.00151);
+  const BlockMemory memory = MemoryOf(model, team, seen_W);
+  Eigen::Matrix3d R_EC;  // as printed, to 5 digits (m12 not printed: 0)
+  R_EC << 0.00764, -0.99997, -0.0025, 0.99997, 0.00764, 0.0, 0.00021, -0.0025, 1.0;
+  const Eigen::Isometry3d X_EC = Grip(R_EC, {-0.00077, -0.00480, 0.00151});
   JointVector q_reference;
   q_reference << -0.60876, 0.70727, -0.50194, 1.36547, -1.71212;
   const PlaceOptions place;
@@ -216,22 +229,10 @@ TEST(ChooseParking, KeepsTheSidePickOfASpotAtTheEdgeOfTheReachFree) {
       {"cube_static4", {-0.10056, -0.49934, 0.08959}},
       {"cube_static6", {-0.10002, -0.49628, 0.07002}},
       {"cube_static8", {-0.10181, -0.50003, 0.04989}}};
-  BlockMemory memory(team);
-  ArmHistory history;
-  for (int k = 0; k < 5; ++k) {
-    Observation o;
-    o.t_s = 0.02 * k;
-    o.team = team;
-    for (const auto& [name, p_W] : seen_W) {
-      o.blocks.push_back({name, o.t_s, MakePose(Eigen::Matrix3d::Identity(), p_W)});
-    }
-    history.Add(o.t_s, o.own.q);
-    memory.Update(o, model, history, false);
-  }
-  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
-  X_EC.linear() << 0.00143, -0.99986, 0.01671, 0.00054, -0.01671, -0.99986, 1.0, 0.00144, 0.00051;
-  X_EC.linear() = Eigen::Quaterniond(X_EC.linear()).normalized().toRotationMatrix();
-  X_EC.translation() = Eigen::Vector3d(0.00007, 0.00025, -0.00064);
+  const BlockMemory memory = MemoryOf(model, team, seen_W);
+  Eigen::Matrix3d R_EC;
+  R_EC << 0.00143, -0.99986, 0.01671, 0.00054, -0.01671, -0.99986, 1.0, 0.00144, 0.00051;
+  const Eigen::Isometry3d X_EC = Grip(R_EC, {0.00007, 0.00025, -0.00064});
   JointVector q_reference;
   q_reference << -0.11055, 1.11913, -1.05545, 1.50712, -0.63937;
   const std::optional<ParkingChoice> spot =
