@@ -182,6 +182,7 @@ bool InterceptSkill::Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std
     r = planner_.Plan(q0, qd0, t, motion, others, ocp::kAllFaces, other_arm);
     no_lift = r.ok() && !LiftReachable(ctx.arm.model(), r.plan);
   }
+  last_status_ = r.status;
   RecordSolve(
       ctx.stats, warm ? "interception_replan" : "interception",
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
@@ -233,7 +234,18 @@ SkillStatus InterceptSkill::StepPlan(SkillContext& ctx) {
       return SkillStatus::kRunning;
     }
   }
-  if (!Solve(ctx, /*warm=*/false, &kind, &why)) return Fail(kind, why);
+  if (!Solve(ctx, /*warm=*/false, &kind, &why)) {
+    const bool solver_failed = last_status_ == ocp::PlanStatus::kInfeasible ||
+                               last_status_ == ocp::PlanStatus::kIterationLimit;
+    if (solver_failed && !raised_ && options_.raise_on_infeasible_z_m > 0.0) {
+      raised_ = true;
+      if (LiftAboveFirst(arm, t, options_.raise_on_infeasible_z_m, options_.lift_duration_s)) {
+        phase_ = Phase::kLiftFirst;
+        return SkillStatus::kRunning;
+      }
+    }
+    return Fail(kind, why);
+  }
   const double race_m = options_.race_refused_within_m;
   if (race_m > 0.0 && ctx.opponent.active() &&
       (ctx.opponent.gripper_B() - planned_grasp_B_).head<2>().norm() < race_m) {

@@ -9,6 +9,7 @@
 #include "lynxstack/control/belief/tower.h"
 #include "lynxstack/control/policies/hostile_policies.h"
 #include "lynxstack/control/policies/parking.h"
+#include "lynxstack/control/skills/move_skill.h"
 #include "lynxstack/control/skills/place_skill.h"
 #include "lynxstack/control/skills/placement.h"
 #include "lynxstack/core/cube_grasps.h"
@@ -192,6 +193,56 @@ TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
     }
   }
   EXPECT_EQ(lifted, cases);
+}
+
+// Held-out 22031 (camera, red, at 10.24 s): the arm just set a block down
+// on its far platform, 11 cm up, and the next block comes round the table
+// towards it, 0.26 m out from the base. The one-quintic approach swings
+// the base 2.3 rad, and the gripper's height bows 1.4 mm into the keep-out
+// over the table for every approach duration: Ipopt fails. From
+// 16 cm up (InterceptOptions::raise_on_infeasible_z_m) the same approach
+// clears it. Without the raise the plan fails as in the match, with it
+// the block is lifted.
+TEST(InterceptSkill, RaisesTheArmWhenTheApproachFromBesideTheTableIsInfeasible) {
+  const LynxModel model = LynxModel::Al5d();
+  const JointVector q_platform = (JointVector() << -1.244, 0.347, 0.225, -0.572, -1.571).finished();
+  const double t_plan_s = 4.0, rate = 0.5;
+  // Where the match's block was at its plan (world, 7.4 cm out, at 132 deg).
+  const double phase = 132.0 * M_PI / 180.0 - rate * t_plan_s, r = 0.074;
+  for (const double raise_z_m : {0.0, InterceptOptions{}.raise_on_infeasible_z_m}) {
+    SCOPED_TRACE("raise to " + std::to_string(raise_z_m));
+    sim::SimConfig config;
+    config.sensing = sim::SensingConfig::Exact();
+    config.turntable.rate_rad_per_s = rate;
+    config.initial_blocks = {
+        {"cube_dynamic1", Pose(r * std::cos(phase), r * std::sin(phase), 0.06, 0, 0, 0.3)}};
+    sim::CourseSim world(config);
+    ocp::InterceptionPlanner planner(model, ocp::InterceptionOptions{});
+    const test::NextSkill next = [&](SkillContext& ctx, int k,
+                                     const std::optional<HeldBlock>&) -> std::unique_ptr<Skill> {
+      if (k == 0) return std::make_unique<MoveSkill>(q_platform, std::vector<Column>{});
+      if (ctx.obs.t_s < t_plan_s) return nullptr;
+      InterceptOptions o;
+      o.raise_on_infeasible_z_m = raise_z_m;
+      return std::make_unique<InterceptSkill>("cube_dynamic1", planner, ocp::kAllFaces, o);
+    };
+    HarnessPolicy policy(next, 2, /*use_tracker=*/true);
+    RunSkills(world, policy, 10.0);
+    ASSERT_EQ(policy.statuses().size(), 2u);
+    ASSERT_EQ(policy.statuses()[0], SkillStatus::kSucceeded) << policy.failures()[0];
+    if (raise_z_m == 0.0) {
+      EXPECT_EQ(policy.failure_kinds()[1], SkillFailure::kNoPlan);
+      // Ipopt's own failure (infeasible, or its iteration limit here), not
+      // an unreachable block.
+      const std::string& why = policy.failures()[1];
+      EXPECT_TRUE(why.find("infeasible") != std::string::npos ||
+                  why.find("iteration_limit") != std::string::npos)
+          << why;
+    } else {
+      EXPECT_EQ(policy.statuses()[1], SkillStatus::kSucceeded) << policy.failures()[1];
+      EXPECT_TRUE(HeldAbove(world, "cube_dynamic1", 0.085));
+    }
+  }
 }
 
 // A race given up before it starts: blue's gripper held 20 cm over the

@@ -70,6 +70,13 @@ struct InterceptOptions {
   double race_refused_within_m = 0.0;
   // A gripper lower than this goes up to it before the cold plan.
   double lift_first_z_m = 0.11;
+  // A cold plan Ipopt ends infeasible (or at its iteration limit) is tried
+  // once more from this high: the approach is one quintic, and a start
+  // that swings far round the base bows the gripper's height along it
+  // (15 mm under the straight line half-way, held-out 22031: 1.4 mm into
+  // the keep-out for every approach duration, the approach point being
+  // only 5 mm above it). 0: never.
+  double raise_on_infeasible_z_m = 0.16;
 };
 
 // An approach planned as one quintic cannot climb over the table from low
@@ -137,6 +144,8 @@ class InterceptSkill : public Skill {
   int replans_ = 0;  // the block's re-plans (the forecast's are not counted)
   bool taken_ = false;
   bool lifted_first_ = false;
+  bool raised_ = false;  // raise_on_infeasible_z_m's lift was tried
+  ocp::PlanStatus last_status_ = ocp::PlanStatus::kSolved;  // the last Solve's planner status
   double phase_end_s_ = 0.0;
   HeldBlock held_;
 };
