@@ -108,6 +108,8 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
   r.last_place_s = m.red.last_place_s;
   r.longest_idle_s = m.red.longest_idle_s;
   r.longest_stall_s = m.red.stats.longest_stall_s;
+  r.trailing_stall_s = m.red.stats.trailing_stall_s;
+  r.blocks_left_on_platforms = m.red.blocks_left_on_platforms;
   FillStatistics(m.red.stats, m.red.guard, &r);
   r.wall_time_s = result.wall_time_s;
   return r;

@@ -39,6 +39,8 @@ const std::vector<Column>& OptionalColumns() {
       {"last_place_s", &TrialRow::last_place_s},
       {"longest_idle_s", &TrialRow::longest_idle_s},
       {"longest_stall_s", &TrialRow::longest_stall_s},
+      {"trailing_stall_s", &TrialRow::trailing_stall_s},
+      {"blocks_left_on_platforms", &TrialRow::blocks_left_on_platforms},
       {"picks_attempted", &TrialRow::picks_attempted},
       {"picks_succeeded", &TrialRow::picks_succeeded},
       {"failed_picks", &TrialRow::failed_picks},

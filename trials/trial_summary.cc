@@ -69,6 +69,10 @@ TrialSummary Summarise(const std::string& test, const std::vector<TrialRow>& row
     }
     if (r.longest_stall_s && *r.longest_stall_s > 5.0) ++s.stalled;
     if (r.longest_idle_s && *r.longest_idle_s > 5.0) ++s.idled;
+    if (r.trailing_stall_s && *r.trailing_stall_s > 5.0 && r.blocks_left_on_platforms &&
+        *r.blocks_left_on_platforms > 0) {
+      ++s.stopped;
+    }
     if (r.tower_standing && *r.tower_standing) ++s.towers_standing;
     if (r.opponent != "none" && r.score && r.opponent_score && *r.score > *r.opponent_score) {
       ++s.wins;
@@ -95,8 +99,13 @@ void ToJson(const TrialSummary& s, nlohmann::ordered_json* j) {
   nlohmann::ordered_json& o = *j;
   o["test"] = s.test;
   o["trials"] = s.trials;
-  o["status"] = {{"ok", s.ok},           {"timeout", s.timeouts}, {"crashed", s.crashes},
-                 {"failed", s.failures}, {"stalled", s.stalled},  {"idle_over_5s", s.idled}};
+  o["status"] = {{"ok", s.ok},
+                 {"timeout", s.timeouts},
+                 {"crashed", s.crashes},
+                 {"failed", s.failures},
+                 {"stalled", s.stalled},
+                 {"idle_over_5s", s.idled},
+                 {"stopped_with_blocks_left", s.stopped}};
   o["unfinished"] = s.unfinished;
   if (s.test == "intercept") {
     o["interception_success_rate"] = s.interception_success_rate;
@@ -117,7 +126,7 @@ void ToJson(const TrialSummary& s, nlohmann::ordered_json* j) {
 }
 
 std::string ToText(const TrialSummary& s) {
-  char b[160];
+  char b[200];
   std::string out;
   const auto line = [&](const char* name, const MeanStd& m, int digits) {
     std::snprintf(b, sizeof b, "  %-22s %8.*f +/- %-8.*f (min %.*f, median %.*f, max %.*f)\n", name,
@@ -126,9 +135,9 @@ std::string ToText(const TrialSummary& s) {
   };
   std::snprintf(b, sizeof b,
                 "%s: %d trials, %d ended (%d timed out, %d crashed, %d failed), %d stalled (%d "
-                "idle over 5 s)\n",
+                "idle over 5 s), %d stopped with blocks left\n",
                 s.test.c_str(), s.trials, s.ok, s.timeouts, s.crashes, s.failures, s.stalled,
-                s.idled);
+                s.idled, s.stopped);
   out += b;
   if (s.ok == 0) {
     out += "  no trial ended\n";

@@ -26,10 +26,12 @@ TrialRow RandomRow(std::mt19937_64& rng) {
   r.status = TrialStatus(std::abs(i(rng)) % 4);
   const std::string pieces[] = {"a, b", "\"quoted\"", "line\nbreak", "", "plain"};
   r.message = pieces[std::abs(i(rng)) % 5] + pieces[std::abs(i(rng)) % 5];
-  for (auto* f : {&r.score, &r.blocks, &r.failed_picks, &r.replans, &r.planner_solves}) {
+  for (auto* f : {&r.score, &r.blocks, &r.failed_picks, &r.replans, &r.planner_solves,
+                  &r.blocks_left_on_platforms}) {
     if (coin(rng)) *f = i(rng);
   }
-  for (auto* f : {&r.last_place_s, &r.rate_rad_per_s, &r.omega_std_rad_per_s, &r.planner_ms_max}) {
+  for (auto* f : {&r.last_place_s, &r.trailing_stall_s, &r.rate_rad_per_s, &r.omega_std_rad_per_s,
+                  &r.planner_ms_max}) {
     if (coin(rng)) *f = u(rng) * std::pow(10.0, i(rng) % 20 - 10);
   }
   for (auto* f : {&r.lifted, &r.tower_standing}) {

@@ -36,6 +36,12 @@ struct TrialRow {
   // longest_idle_s: between two skills; longest_stall_s: of that, not
   // yielding to the opponent (PolicyStatistics::longest_stall_s).
   std::optional<double> last_place_s, longest_idle_s, longest_stall_s;
+  // Still since the last skill at the whistle (PolicyStatistics::
+  // trailing_stall_s), and red's blocks then on its own static platforms
+  // (MatchSummary's TeamSummary::blocks_left_on_platforms): together, a
+  // stall to the end that longest_stall_s (between two skills) misses.
+  std::optional<double> trailing_stall_s;
+  std::optional<int> blocks_left_on_platforms;
   // Red's statistics (when ok).
   std::optional<int> picks_attempted, picks_succeeded, failed_picks, drops, interceptions_attempted,
       interceptions_closed, interceptions_succeeded, collisions, safe_holds, planner_solves;

@@ -29,6 +29,9 @@ struct TrialSummary {
   // other arm to leave every block in reach).
   int stalled = 0;
   int idled = 0;
+  // Still for over 5 s at the whistle with blocks left on the own
+  // platforms (bench match's stopped_with_blocks_left).
+  int stopped = 0;
   MeanStd time_s, score, stack_height_mm, static_blocks, dynamic_blocks, failed_picks;
   int towers_standing = 0;
   bool against_opponent = false;  // blue played
