@@ -120,18 +120,18 @@ bool StacksAParkedBlockInTheRace(const MatchResult& r) {
   return stacked_in_race;
 }
 
-// Seed 20, camera sensing: red parks the turntable block it took (at
-// 12.6 s) while the seed's arm works the table, stacks its statics, and is
-// left with no block on the table to race for (the last one under the
-// seed's gripper). It must not wait for the race to end with its parked
-// block off the tower: after race_wait_s it stacks it (from 15.9 s) while
-// the seed is still taking the last one. (Until commit 18db10f it waited.
-// The case was seed 19 as blue, then seeds 5, 20, 84, 101 and 114 as the
-// policy changed; since the window rule, a3e880c, of seeds 1 to 100 on
-// camera and 101 to 134 on both presets, red, only 20 plays it out.)
+// Seed 213, exact sensing: red parks the turntable block it took (at
+// 5.3 s) while the seed's arm works the table, stacks its statics, and is
+// left with no block on the table it can take (the last one, which the
+// seed tries for until it takes it at 45 s). It must not wait for the race
+// to end with its parked block off the tower: after race_wait_s it stacks
+// it (from 18.8 s). (Until commit 18db10f it waited. The case was seed 19
+// as blue, then seeds 5, 20, 84, 101, 114 and 20 again as the policy
+// changed; since c8fbfba's raise, of seeds 1 to 100 on camera and 101 to
+// 260 on both presets, red, only 213 on exact plays it out.)
 TEST(Match, OptimalStacksWhatItParkedWhenTheRaceStalls) {
   const MatchResult r =
-      Play(20, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Camera());
+      Play(213, PolicyKind::kOptimal, PolicyKind::kSeed, sim::SensingConfig::Exact());
   EXPECT_TRUE(StacksAParkedBlockInTheRace(r));
   EXPECT_GE(r.score.red.num_dynamic, 1);
   EXPECT_EQ(r.red.stats.safe_holds, 0);
@@ -409,29 +409,31 @@ TEST(Match, ABlockDroppedOnTheWayIsCountedOnce) {
 }
 
 // A carry in the stacking grip (the tower tall) cannot be planned round
-// the forecast (the planner starts and ends gripper down): seed 201
-// against the swinger, red's last interception lifts at 56.42 s into the
-// swinger's path, and its closed-form carry to the tower was struck at
-// 56.59 s and the block dropped. The carry now goes back first, with the
-// grip as it is (gripper down, from the interception), to a point clear of
-// the forecast (PlaceOptions::via_back_m), and sets off from there: the
-// block is placed and the arms do not touch.
+// the forecast (the planner starts and ends gripper down): seed 212
+// against the swinger, red's interception of cube_dynamic5 lifts at 44.36
+// s into the swinger's path. Its closed-form carry to the tower is struck
+// at 44.54 s and the block dropped when the point on the way is left out
+// (a temporary build, c8fbfba; seed 201 played it until the raise of
+// c8fbfba changed that match). The carry goes back first, with the grip
+// as it is (gripper down, from the interception), to a point clear of the
+// forecast (PlaceOptions::via_back_m), and sets off from there: the block
+// is placed and the arms do not touch.
 TEST(Match, OptimalForecastCarriesInTheStackingGripBackOutOfTheSwingersWay) {
   MatchOptions o;
-  o.seed = 201;
+  o.seed = 212;
   o.red = PolicyKind::kOptimal;
   o.blue = PolicyKind::kSwinger;
   const MatchResult r = PlayMatch(o);
-  const control::SkillRecord* last_place = nullptr;
+  const control::SkillRecord* place = nullptr;
   for (const control::SkillRecord& k : r.red.stats.skills) {
-    if (k.skill == "place" && k.t_start_s > 56.0) last_place = &k;
+    if (k.skill == "place" && k.t_start_s > 44.0 && place == nullptr) place = &k;
   }
-  ASSERT_NE(last_place, nullptr);
-  EXPECT_NEAR(last_place->t_start_s, 56.42, 0.021);
-  EXPECT_EQ(last_place->target, "cube_dynamic5");
-  EXPECT_TRUE(last_place->succeeded) << last_place->failure;
+  ASSERT_NE(place, nullptr);
+  EXPECT_NEAR(place->t_start_s, 44.36, 0.021);
+  EXPECT_EQ(place->target, "cube_dynamic5");
+  EXPECT_TRUE(place->succeeded) << place->failure;
   for (const sim::SimEvent& e : r.events) {
-    EXPECT_FALSE(e.kind == sim::SimEventKind::kArmContact && e.t_s > 56.0) << "at " << e.t_s;
+    EXPECT_FALSE(e.kind == sim::SimEventKind::kArmContact && e.t_s > 44.0) << "at " << e.t_s;
   }
 }
 
