@@ -30,6 +30,21 @@ team::Clock ClockOf(const ScriptSettings& flags) {
   return clock;
 }
 
+std::string InterpreterOf(const std::string& flag, const ScriptSettings& settings) {
+  if (settings.python.empty()) {
+    const std::string python = team::DefaultPython();
+    if (python.empty()) {
+      throw BadRequest(flag + ": no /usr/bin/python3 and no python3 on PATH: name one with " +
+                       flag);
+    }
+    return python;
+  }
+  if (team::ResolveExecutable(settings.python).empty()) {
+    throw BadRequest(flag + ": no executable '" + settings.python + "'");
+  }
+  return settings.python;
+}
+
 std::string ScriptLogBase(const std::string& replay_path, const std::string& policy_text) {
   if (!replay_path.empty()) return WithoutExtension(replay_path);
   if (policy_text == "external") return "external";
@@ -64,14 +79,11 @@ void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team
   if (!match::ParsePolicyName(text, kind, &path, &why)) throw BadRequest(flag + ": " + why);
   if (*kind != control::PolicyKind::kScript) return;
   s.path = path;
-  s.python = flags.python;
+  s.python = InterpreterOf("--python", flags);
   s.clock = ClockOf(flags);
   s.reply_timeout_s = flags.timeout_s;
   s.connect_timeout_s = flags.timeout_s;
   s.log_path = log_base + (team == Team::kRed ? ".red.log" : ".blue.log");
-  if (team::ResolveExecutable(flags.python).empty()) {
-    throw BadRequest("--python: no executable '" + flags.python + "'");
-  }
 }
 
 }  // namespace lynxstack::api

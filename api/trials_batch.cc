@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "lynxstack/api/team_policy.h"
 #include "lynxstack/core/version.h"
 #include "lynxstack/team/script_process.h"
 #include "lynxstack/trials/progress.h"
@@ -79,11 +80,8 @@ TrialSettings ParseSettings(const TrialsRequest& f) {
     s.opponent = k;
   }
   s.clock = api::ClockOf(f.script);
-  s.python = f.script.python;
   s.script_timeout_s = f.script.timeout_s;
-  if (PlaysAScript(s) && team::ResolveExecutable(s.python).empty()) {
-    throw BadRequest("trials: --python: no executable '" + s.python + "'");
-  }
+  if (PlaysAScript(s)) s.python = api::InterpreterOf("trials: --python", f.script);
   if (!f.sensing.empty()) {
     trials::SensingPreset p;
     if (!trials::ParseSensingPreset(f.sensing, &p)) {

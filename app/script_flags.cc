@@ -12,8 +12,8 @@ void AddScriptFlags(CLI::App* cmd, api::ScriptSettings* flags, const std::string
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   cmd->add_option("--python", flags->python,
-                  "the interpreter that runs a script (it must have numpy)")
-      ->capture_default_str();
+                  "the interpreter that runs a script (it must have numpy); by default "
+                  "Debian's /usr/bin/python3, else the first python3 on PATH");
   cmd->add_option("--script-timeout", flags->timeout_s,
                   "wall time (s) lynxstack waits on a script's next request before it stops it as "
                   "hung (lockstep)")

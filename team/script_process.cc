@@ -58,6 +58,11 @@ std::string ResolveExecutable(const std::string& name) {
   return "";
 }
 
+std::string DefaultPython() {
+  if (::access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  return ResolveExecutable("python3");
+}
+
 ScriptProcess::~ScriptProcess() {
   Stop(0.0, 0.0);
   if (log_fd_ >= 0) ::close(log_fd_);

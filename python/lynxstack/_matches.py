@@ -7,7 +7,7 @@ from . import _lynxstack
 
 
 def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fault=None,
-          replay=None, clock=None, python="python3", script_timeout=5.0):
+          replay=None, clock=None, python=None, script_timeout=5.0):
     """One simulated match, as `lynxstack match ... --json`: the same dict for
     the same arguments (the same seed, the same match, bit for bit).
 
@@ -24,7 +24,8 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
         "sweeper" or "rammer" (docs/HARDENING.md).
     replay: a path to write the replay to (JSON Lines, docs/REPLAY_FORMAT.md).
     clock: a script team's clock, "realtime" (the default) or "lockstep".
-    python: the interpreter a script team runs on; script_timeout: the wall
+    python: the interpreter a script team runs on (None: Debian's
+        /usr/bin/python3, else the first python3 on PATH); script_timeout: the wall
         time (s) a script may keep the match waiting for its next request.
 
     Returns {"seed", "duration_s", "sensing", "fault", "red": {...},
@@ -32,13 +33,13 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
     policy, score, blocks and statistics (docs/PYTHON.md)."""
     return _lynxstack.match(red, blue, int(seed), float(duration), sensing,
                             "none" if fault is None else fault,
-                            "" if replay is None else _os.fspath(replay), clock, python,
+                            "" if replay is None else _os.fspath(replay), clock, python or "",
                             float(script_timeout))
 
 
 def bench_match(red="optimal", blue="seed", first=1, last=50, duration=60.0, sensing="camera",
                 blocks="all", per_match=True, vs_idle=False, tracker_solve_every=3, clock=None,
-                python="python3", script_timeout=5.0):
+                python=None, script_timeout=5.0):
     """Matches over the seeds first..last (inclusive), as `lynxstack bench
     match ... --json [--per-match]`: the same dict, each quantity over the
     matches with its spread ({"mean", "std", "min", "median", "max"}), every
@@ -52,12 +53,12 @@ def bench_match(red="optimal", blue="seed", first=1, last=50, duration=60.0, sen
     policies' turntable trackers re-solve on every N-th update."""
     return _lynxstack.bench_match(red, blue, int(first), int(last), float(duration), sensing,
                                   blocks, bool(per_match), bool(vs_idle), int(tracker_solve_every),
-                                  clock, python, float(script_timeout))
+                                  clock, python or "", float(script_timeout))
 
 
 def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sensing=None,
            fault="none", jobs=None, time_limit=300.0, out=None, shard=None, clock="lockstep",
-           python="python3", script_timeout=5.0):
+           python=None, script_timeout=5.0):
     """A batch of seeded trials, as `lynxstack trials ... --out DIR --json`:
     each trial in a worker process (`jobs` at once, default one per core),
     trial i on seed `seed` + i; progress on stderr.
@@ -85,7 +86,7 @@ def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sen
                                     "" if opponent is None else opponent,
                                     "" if sensing is None else sensing, fault,
                                     0 if jobs is None else int(jobs), float(time_limit), directory,
-                                    "" if shard is None else shard, clock, python,
+                                    "" if shard is None else shard, clock, python or "",
                                     float(script_timeout))
         with open(_os.path.join(directory, "trials.csv"), newline="") as f:
             summary["rows"] = [{k: _csv_value(v) for k, v in row.items()}

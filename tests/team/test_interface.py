@@ -5,9 +5,13 @@ match and record()s it; the test checks the numbers. Lockstep matches, so
 each is repeatable.
 """
 
+import json
 import math
+import os
+import subprocess
 
 import numpy as np
+from conftest import BIN
 
 # The course's AL5D (docs/COURSE.md), for checking get_poses independently.
 DH = [(0, -math.pi / 2, 76.2, 0), (146.05, 0, 0, -math.pi / 2), (187.325, 0, 0, math.pi / 2),
@@ -278,3 +282,27 @@ def test_the_sensing_preset_applies_to_what_a_script_reads(write_script, match):
     # exact: the truth, whose resting blocks settle by tens of nanometres.
     assert np.ptp(exact, axis=0).max() < 1e-3, "exact: a resting block does not move"
     assert 0.1 < np.ptp(camera, axis=0).max() < 10.0, "camera: mm noise on every sample"
+
+
+def test_the_default_interpreter_is_debians_not_the_first_on_path(write_script, tmp_path):
+    """Without --python a script runs on /usr/bin/python3 (numpy from
+    python3-numpy), not on a python3 ahead of it on PATH (a pyenv or conda
+    one, without numpy): here one that refuses to run anything."""
+    fake = tmp_path / "fake_bin"
+    fake.mkdir()
+    (fake / "python3").write_text("#!/bin/sh\necho 'the python3 first on PATH' >&2\nexit 3\n")
+    (fake / "python3").chmod(0o755)
+    script = write_script("""
+        import sys
+        import numpy
+        record({"executable": sys.executable})
+    """)
+    env = dict(os.environ, PATH=str(fake) + os.pathsep + os.environ.get("PATH", ""))
+    proc = subprocess.run([BIN, "match", "--red", "script:" + script, "--blue", "none",
+                           "--duration", "1", "--clock", "lockstep", "--json"],
+                          cwd=tmp_path, capture_output=True, text=True, env=env, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    assert result["red"]["script"]["exit"] == "exit 0", result["red"]["script"]
+    with open(tmp_path / "measured.json") as f:
+        assert json.load(f)["executable"] == "/usr/bin/python3"

@@ -14,13 +14,19 @@
 namespace lynxstack::api {
 
 struct ScriptSettings {
-  std::string clock;  // lockstep or realtime: set by the caller's default
-  std::string python = "python3";
+  std::string clock;     // lockstep or realtime: set by the caller's default
+  std::string python{};  // empty: team::DefaultPython()
   double timeout_s = 5.0;
 };
 
 // The clock named in `settings` (lockstep unless it names realtime).
 team::Clock ClockOf(const ScriptSettings& settings);
+
+// The interpreter `settings` names, resolved (ResolveExecutable), or
+// team::DefaultPython() when it names none. Throws BadRequest naming
+// `flag` ("--python: no executable 'X'") when there is no such
+// executable.
+std::string InterpreterOf(const std::string& flag, const ScriptSettings& settings);
 
 // BadRequest naming the command's flag for a clock that is not lockstep or
 // realtime, or a timeout out of [0.05, 600] s (what the command's parser

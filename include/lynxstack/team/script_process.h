@@ -28,6 +28,13 @@ struct ScriptLaunch {
 // there is none.
 std::string ResolveExecutable(const std::string& name);
 
+// The interpreter a script runs on when none is named: Debian's
+// /usr/bin/python3 (where `apt install python3-numpy` puts numpy, and
+// scripts/setup.sh installs it), else the first python3 on PATH. Not
+// PATH's first: with pyenv or conda ahead of it, that one has no numpy,
+// and every script would fail at `import numpy`. Empty if neither.
+std::string DefaultPython();
+
 class ScriptProcess {
  public:
   ScriptProcess() = default;
