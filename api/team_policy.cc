@@ -34,8 +34,8 @@ std::string InterpreterOf(const std::string& flag, const ScriptSettings& setting
   if (settings.python.empty()) {
     const std::string python = team::DefaultPython();
     if (python.empty()) {
-      throw BadRequest(flag + ": no /usr/bin/python3 and no python3 on PATH: name one with " +
-                       flag);
+      throw BadRequest(flag +
+                       ": no /usr/bin/python3 and no python3 on PATH (name one with --python)");
     }
     return python;
   }

@@ -44,13 +44,15 @@ ScriptPolicy::ScriptPolicy(Team team, const ScriptConfig& config)
   report_.log_path = config.log_path;
   std::string why;
   ScriptLaunch launch;
-  launch.python = ResolveExecutable(config.python);
+  launch.python = config.python.empty() ? DefaultPython() : ResolveExecutable(config.python);
   launch.script = config.path;
   launch.colour = Colour(team);
   launch.log_path = config.log_path;
   launch.clock = ToString(config.clock);
   if (!config.external && launch.python.empty()) {
-    report_.failure = "no python interpreter '" + config.python + "' (--python)";
+    report_.failure = config.python.empty()
+                          ? "no /usr/bin/python3 and no python3 on PATH (--python)"
+                          : "no python interpreter '" + config.python + "' (--python)";
   } else if (!standins_.Create(&why)) {
     report_.failure = why;
   } else if (config.external) {
@@ -59,10 +61,11 @@ ScriptPolicy::ScriptPolicy(Team team, const ScriptConfig& config)
       alive_ = true;
       std::fprintf(stderr,
                    "lynxstack: %s waits %.0f s for a script started by hand, in its folder:\n"
-                   "  LYNXSTACK_SOCKET=%s LYNXSTACK_CLOCK=%s PYTHONHASHSEED=0 python3 %s "
+                   "  LYNXSTACK_SOCKET=%s LYNXSTACK_CLOCK=%s PYTHONHASHSEED=0 %s %s "
                    "final.py %s\n",
                    Colour(team), config.connect_timeout_s, listener_.path().c_str(),
-                   launch.clock.c_str(), standins_.launcher().c_str(), Colour(team));
+                   launch.clock.c_str(), launch.python.empty() ? "python3" : launch.python.c_str(),
+                   standins_.launcher().c_str(), Colour(team));
     } else {
       report_.failure = why;
     }

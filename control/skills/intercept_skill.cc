@@ -151,6 +151,7 @@ bool InterceptSkill::PredictGrasp(const SkillContext& ctx, Eigen::Vector3d* p_B)
 
 bool InterceptSkill::Solve(SkillContext& ctx, bool warm, SkillFailure* kind, std::string* why) {
   const double t = ctx.obs.t_s;
+  last_status_ = ocp::PlanStatus::kInvalidInput;  // until the planner says
   const estimators::TurntableEstimate& e = ctx.tracker.estimate();
   const estimators::BlockTrack* track = e.Find(block_);
   if (!ctx.tracker.has_estimate() || track == nullptr) {

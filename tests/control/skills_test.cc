@@ -198,10 +198,10 @@ TEST(InterceptSkill, TakesTurningBlocksAtEveryRadiusInBothDirections) {
 // Held-out 22031 (camera, red, at 10.24 s): the arm just set a block down
 // on its far platform, 11 cm up, and the next block comes round the table
 // towards it, 0.26 m out from the base. The one-quintic approach swings
-// the base 2.3 rad, and the gripper's height bows 1.4 mm into the keep-out
-// over the table for every approach duration: Ipopt fails. From
-// 16 cm up (InterceptOptions::raise_on_infeasible_z_m) the same approach
-// clears it. Without the raise the plan fails as in the match, with it
+// the base 2.3 rad, and the gripper's height bows at least 1.4 mm into the
+// keep-out over the table for every approach duration: Ipopt fails. From
+// 17 cm up (1 cm above InterceptOptions::raise_on_infeasible_z_m) the same
+// approach clears it. Without the raise the plan fails as in the match, with it
 // the block is lifted.
 TEST(InterceptSkill, RaisesTheArmWhenTheApproachFromBesideTheTableIsInfeasible) {
   const LynxModel model = LynxModel::Al5d();

@@ -413,8 +413,8 @@ TEST(Match, ABlockDroppedOnTheWayIsCountedOnce) {
 // against the swinger, red's interception of cube_dynamic5 lifts at 44.36
 // s into the swinger's path. Its closed-form carry to the tower is struck
 // at 44.54 s and the block dropped when the point on the way is left out
-// (a temporary build, c8fbfba; seed 201 played it until the raise of
-// c8fbfba changed that match). The carry goes back first, with the grip
+// (a temporary build of c8fbfba without it; seed 201 played the scene
+// until c8fbfba's raise changed that match). The carry goes back first, with the grip
 // as it is (gripper down, from the interception), to a point clear of the
 // forecast (PlaceOptions::via_back_m), and sets off from there: the block
 // is placed and the arms do not touch.

@@ -104,9 +104,10 @@ def test_external_waits_for_a_script_started_by_hand(write_script, tmp_path):
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     said = match.stderr.readline() + match.stderr.readline()
     command = re.search(r"LYNXSTACK_SOCKET=(\S+) LYNXSTACK_CLOCK=(\S+) PYTHONHASHSEED=0 "
-                        r"python3 (\S+) final.py red", said)
+                        r"(\S+) (\S+) final.py red", said)
     assert command, said
-    path, clock, launcher = command.groups()
+    path, clock, python, launcher = command.groups()
+    assert python == PYTHON  # the interpreter a script would run on: Debian's
     env = dict(os.environ, LYNXSTACK_SOCKET=path, LYNXSTACK_CLOCK=clock, PYTHONHASHSEED="0")
     by_hand = subprocess.Popen([PYTHON, launcher, script, "red"], cwd=tmp_path, env=env)
     out, _ = match.communicate(timeout=120)

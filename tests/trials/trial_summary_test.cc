@@ -25,13 +25,14 @@ TrialRow Ended(double trailing_stall_s, int blocks_left) {
 TEST(TrialSummary, CountsAStallToTheWhistleOnlyWithBlocksLeft) {
   std::vector<TrialRow> rows = {Ended(6.0, 2), Ended(6.0, 0), Ended(3.0, 2), Ended(40.0, 1),
                                 Ended(6.0, 2)};
+  rows[2].longest_stall_s = 7.0;  // a stall between two skills, then moving on
   rows.back().status = TrialStatus::kTimeout;
   TrialRow intercept;  // an interception trial has neither column
   intercept.test = "intercept";
   rows.push_back(intercept);
   const TrialSummary s = Summarise("match", rows);
   EXPECT_EQ(s.stopped, 2);
-  EXPECT_EQ(s.stalled, 0);  // longest_stall_s is between two skills
+  EXPECT_EQ(s.stalled, 1);  // longest_stall_s: between two skills, counted apart
   nlohmann::ordered_json j;
   ToJson(s, &j);
   EXPECT_EQ(j["status"]["stopped_with_blocks_left"], 2);

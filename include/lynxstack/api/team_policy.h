@@ -22,10 +22,10 @@ struct ScriptSettings {
 // The clock named in `settings` (lockstep unless it names realtime).
 team::Clock ClockOf(const ScriptSettings& settings);
 
-// The interpreter `settings` names, resolved (ResolveExecutable), or
-// team::DefaultPython() when it names none. Throws BadRequest naming
-// `flag` ("--python: no executable 'X'") when there is no such
-// executable.
+// The interpreter `settings` names (as given, once ResolveExecutable finds
+// it), or team::DefaultPython() when it names none. Throws BadRequest
+// starting with `flag` ("--python: no executable 'X'") when there is no
+// such executable.
 std::string InterpreterOf(const std::string& flag, const ScriptSettings& settings);
 
 // BadRequest naming the command's flag for a clock that is not lockstep or

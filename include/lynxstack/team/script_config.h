@@ -20,7 +20,7 @@ struct ScriptConfig {
   // --red external: no process; the script is started by hand (an IDE) and
   // connects to a socket whose path lynxstack prints on stderr.
   bool external = false;
-  std::string python = "python3";
+  std::string python{};  // empty: DefaultPython() (script_process.h)
   std::string log_path;  // its stdout and stderr, and lynxstack's lines about it
   Clock clock = Clock::kLockstep;
   // Wall time from the start to the script's first request, and (lockstep)

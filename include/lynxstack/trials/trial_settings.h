@@ -79,7 +79,7 @@ struct TrialSettings {
   // logs go to (seed-S.red.log, seed-S.blue.log).
   std::string policy_script, opponent_script;
   team::Clock clock = team::Clock::kLockstep;
-  std::string python = "python3";
+  std::string python{};  // empty: team::DefaultPython()
   double script_timeout_s = 5.0;
   std::string script_log_dir;
 

@@ -70,12 +70,14 @@ struct InterceptOptions {
   double race_refused_within_m = 0.0;
   // A gripper lower than this goes up to it before the cold plan.
   double lift_first_z_m = 0.11;
-  // A cold plan Ipopt ends infeasible (or at its iteration limit) is tried
-  // once more from this high: the approach is one quintic, and a start
-  // that swings far round the base bows the gripper's height along it
-  // (15 mm under the straight line half-way, held-out 22031: 1.4 mm into
-  // the keep-out for every approach duration, the approach point being
-  // only 5 mm above it). 0: never.
+  // A cold plan the planner ends infeasible (Ipopt's, or its own check of
+  // the open fingers against the neighbours) or at its iteration limit is
+  // tried once more after a lift to 1 cm above this height, when the
+  // gripper is lower (LiftAboveFirst; once a skill). The approach is one
+  // quintic, and a start that swings far round the base bows the
+  // gripper's height along it (15 mm under the straight line half-way,
+  // held-out 22031: at least 1.4 mm into the keep-out for every approach
+  // duration, the approach point being only 5 mm above it). 0: never.
   double raise_on_infeasible_z_m = 0.16;
 };
 
