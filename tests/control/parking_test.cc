@@ -47,6 +47,33 @@ TEST(InSidePickSweep, ReferenceCases) {
       InSidePickSweep(model, target, Offset(target, -0.03, 0.0) + Eigen::Vector3d(0, 0, 0.1)));
 }
 
+// A memory that has seen these blocks (world-frame poses) for five ticks:
+// a match's sensed means, as its inputs to ChooseParking.
+BlockMemory MemoryOfPoses(const LynxModel& model, Team team,
+                          const std::vector<std::pair<std::string, Eigen::Isometry3d>>& seen_W) {
+  BlockMemory memory(team);
+  ArmHistory history;
+  for (int k = 0; k < 5; ++k) {
+    Observation o;
+    o.t_s = 0.02 * k;
+    o.team = team;
+    for (const auto& [name, X_W] : seen_W) o.blocks.push_back({name, o.t_s, X_W});
+    history.Add(o.t_s, o.own.q);
+    memory.Update(o, model, history, false);
+  }
+  return memory;
+}
+
+// The same for blocks seen upright at these positions.
+BlockMemory MemoryOf(const LynxModel& model, Team team,
+                     const std::vector<std::pair<std::string, Eigen::Vector3d>>& seen_W) {
+  std::vector<std::pair<std::string, Eigen::Isometry3d>> poses;
+  for (const auto& [name, p_W] : seen_W) {
+    poses.emplace_back(name, MakePose(Eigen::Matrix3d::Identity(), p_W));
+  }
+  return MemoryOfPoses(model, team, poses);
+}
+
 // Over 300 of the course's layouts, both teams: the spot chosen for a held
 // turntable block is 35 mm from every block seen on the platforms and out
 // of the side-pick sweep of every own static no top grasp reaches (the far
@@ -62,21 +89,14 @@ TEST(ChooseParking, KeepsOutOfTheStaticsSidePickSweepsOver300Layouts) {
     const std::vector<BlockState> spawn = RandomizeBlocks(seed);
     for (const Team team : {Team::kRed, Team::kBlue}) {
       ++cases;
-      BlockMemory memory(team);
-      ArmHistory history;
-      for (int k = 0; k < 5; ++k) {
-        Observation o;
-        o.t_s = 0.02 * k;
-        o.team = team;
-        for (const BlockState& b : spawn) {
-          if (b.name.find("dynamic") != std::string::npos) continue;  // on the table
-          const std::optional<Eigen::Isometry3d> rest = IdealRestingPose(b.X_WB);
-          ASSERT_TRUE(rest.has_value()) << b.name;
-          o.blocks.push_back({b.name, o.t_s, *rest});
-        }
-        history.Add(o.t_s, o.own.q);
-        memory.Update(o, model, history, false);
+      std::vector<std::pair<std::string, Eigen::Isometry3d>> seen_W;
+      for (const BlockState& b : spawn) {
+        if (b.name.find("dynamic") != std::string::npos) continue;  // on the table
+        const std::optional<Eigen::Isometry3d> rest = IdealRestingPose(b.X_WB);
+        ASSERT_TRUE(rest.has_value()) << b.name;
+        seen_W.emplace_back(b.name, *rest);
       }
+      const BlockMemory memory = MemoryOfPoses(model, team, seen_W);
       const std::optional<ParkingChoice> spot =
           ChooseParking(model, Eigen::Isometry3d::Identity(), memory, "cube_dynamic1",
                         JointVector::Zero(), PlaceOptions{});
@@ -114,25 +134,6 @@ TEST(ChooseParking, AvoidsSpotsWhereASetDownFailed) {
     for (const Eigen::Vector3d& f : failed) EXPECT_GE((spot->p_B - f).head<2>().norm(), 0.02) << k;
     failed.push_back(spot->p_B);
   }
-}
-
-// A memory that has seen these blocks (world frame, upright) for five
-// ticks: a match's sensed means, as its inputs to ChooseParking.
-BlockMemory MemoryOf(const LynxModel& model, Team team,
-                     const std::vector<std::pair<std::string, Eigen::Vector3d>>& seen_W) {
-  BlockMemory memory(team);
-  ArmHistory history;
-  for (int k = 0; k < 5; ++k) {
-    Observation o;
-    o.t_s = 0.02 * k;
-    o.team = team;
-    for (const auto& [name, p_W] : seen_W) {
-      o.blocks.push_back({name, o.t_s, MakePose(Eigen::Matrix3d::Identity(), p_W)});
-    }
-    history.Add(o.t_s, o.own.q);
-    memory.Update(o, model, history, false);
-  }
-  return memory;
 }
 
 // A held block's pose in the gripper from a match's printout: the
