@@ -92,6 +92,9 @@ nlohmann::ordered_json TeamToJson(const match::TeamResult& team, const TeamScore
                    {"ended_s", r.ended_s ? nlohmann::ordered_json(*r.ended_s) : nullptr},
                    {"commands", r.commands},
                    {"malformed", r.malformed},
+                   {"compat", r.compat.empty() ? nlohmann::ordered_json(nullptr)
+                                               : nlohmann::ordered_json(r.compat)},
+                   {"ragged_arrays", r.ragged_arrays},
                    {"log", r.log_path}};
   }
   return j;

@@ -57,6 +57,9 @@ void CheckScriptSettings(const ScriptSettings& s) {
   if (s.clock != "lockstep" && s.clock != "realtime") {
     throw BadRequest("--clock: not lockstep or realtime: '" + s.clock + "'");
   }
+  if (!s.compat.empty() && s.compat != "2020") {
+    throw BadRequest("--compat: not 2020: '" + s.compat + "'");
+  }
   if (!(s.timeout_s >= 0.05 && s.timeout_s <= 600.0)) {
     throw BadRequest("--script-timeout: " + std::to_string(s.timeout_s) +
                      " s is not in [0.05, 600]");
@@ -72,6 +75,7 @@ void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team
     *kind = control::PolicyKind::kScript;
     s.external = true;
     s.clock = ClockOf(flags);
+    s.compat = flags.compat;
     s.reply_timeout_s = s.connect_timeout_s = std::max(flags.timeout_s, kExternalTimeoutS);
     s.log_path = log_base + (team == Team::kRed ? ".red.log" : ".blue.log");
     return;
@@ -80,6 +84,7 @@ void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team
   if (*kind != control::PolicyKind::kScript) return;
   s.path = path;
   s.python = InterpreterOf("--python", flags);
+  s.compat = flags.compat;
   s.clock = ClockOf(flags);
   s.reply_timeout_s = flags.timeout_s;
   s.connect_timeout_s = flags.timeout_s;

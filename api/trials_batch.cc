@@ -47,7 +47,8 @@ nlohmann::ordered_json SettingsJson(const TrialsRequest& f, const TrialSettings&
 nlohmann::ordered_json SettingsJsonOf(const TrialsRequest& f, const TrialSettings& s, int k, int n,
                                       const trials::ShardRange& range) {
   nlohmann::ordered_json j = SettingsJson(f, s, k, n, range);
-  if (PlaysAScript(s)) j["clock"] = team::ToString(s.clock);  // it decides a script's rows
+  if (PlaysAScript(s)) j["clock"] = team::ToString(s.clock);         // it decides a script's rows
+  if (PlaysAScript(s) && !s.compat.empty()) j["compat"] = s.compat;  // as does this
   return j;
 }
 
@@ -82,6 +83,7 @@ TrialSettings ParseSettings(const TrialsRequest& f) {
   s.clock = api::ClockOf(f.script);
   s.script_timeout_s = f.script.timeout_s;
   if (PlaysAScript(s)) s.python = api::InterpreterOf("trials: --python", f.script);
+  s.compat = f.script.compat;
   if (!f.sensing.empty()) {
     trials::SensingPreset p;
     if (!trials::ParseSensingPreset(f.sensing, &p)) {

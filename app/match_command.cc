@@ -49,6 +49,8 @@ void PrintTeam(const char* label, const match::TeamResult& team, std::ostream& o
     out << "    script " << (r.path.empty() ? "(external)" : r.path) << ": " << r.exit << ", "
         << r.commands << " commands";
     if (r.malformed > 0) out << ", " << r.malformed << " malformed requests";
+    if (!r.compat.empty()) out << ", as " << r.compat << "'s Python";
+    if (r.ragged_arrays > 0) out << ", " << r.ragged_arrays << " ragged arrays made object arrays";
     if (r.ended_s) out << ", ended by itself at " << *r.ended_s << " s";
     if (!r.error.empty()) out << "; raised " << r.error;
     if (!r.failure.empty()) out << "; " << r.failure;

@@ -14,6 +14,10 @@ void AddScriptFlags(CLI::App* cmd, api::ScriptSettings* flags, const std::string
   cmd->add_option("--python", flags->python,
                   "the interpreter that runs a script (it must have numpy); by default "
                   "Debian's /usr/bin/python3, else the first python3 on PATH");
+  cmd->add_option("--compat", flags->compat,
+                  "2020: read a script team's own modules as Python 2.7 and run numpy as 1.13 "
+                  "did, as the course's 2020 code ran (docs/TEAM_SCRIPTS.md)")
+      ->check(CLI::IsMember({"2020"}));
   cmd->add_option("--script-timeout", flags->timeout_s,
                   "wall time (s) lynxstack waits on a script's next request before it stops it as "
                   "hung (lockstep)")

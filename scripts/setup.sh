@@ -61,6 +61,7 @@ packages=(
   chromium python3-pil        # the replay page's test in a real browser, and its screenshots
   python3-matplotlib python3-pandas jupyter-nbconvert python3-ipykernel  # the notebooks
   python3-numpy python3-pytest  # team scripts (the stand-ins need numpy) and their tests
+  python3-lib2to3             # --compat 2020: a team's Python 2.7 read with lib2to3's fixers
   python3-dev pybind11-dev    # the lynxstack Python package (python/)
   python3-venv python3-setuptools python3-wheel python3-build  # ... installed by pip, offline; a wheel
 )

@@ -6,7 +6,11 @@ set(LYNXSTACK_STANDINS
   ${CMAKE_CURRENT_SOURCE_DIR}/python/lynxstack_launch.py
   ${CMAKE_CURRENT_SOURCE_DIR}/python/_lynxstack_channel.py
   ${CMAKE_CURRENT_SOURCE_DIR}/python/arm_controller.py
-  ${CMAKE_CURRENT_SOURCE_DIR}/python/rospy.py)
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/rospy.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/_lynxstack_compat.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/_lynxstack_py2_source.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/_lynxstack_py2_runtime.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/_lynxstack_numpy113.py)
 # The list travels as one argument, its items joined by "|".
 string(REPLACE ";" "|" LYNXSTACK_STANDINS_ARG "${LYNXSTACK_STANDINS}")
 add_custom_command(

@@ -1,6 +1,7 @@
 #include "lynxstack/team/request.h"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -11,7 +12,7 @@ constexpr Op kOps[kNumOps] = {
     Op::kHello,          Op::kArm,      Op::kGetState,     Op::kGetOpponentState,
     Op::kGetObjectState, Op::kGetPoses, Op::kIsCollided,   Op::kSetPos,
     Op::kCommand,        Op::kSetVel,   Op::kWaitForStart, Op::kStop,
-    Op::kTime,           Op::kSleep,    Op::kError};
+    Op::kTime,           Op::kSleep,    Op::kError,        Op::kCompat};
 
 // The longest error text kept from a script.
 constexpr std::size_t kMaxTextBytes = 500;
@@ -85,6 +86,8 @@ const char* ToString(Op op) {
       return "sleep";
     case Op::kError:
       return "error";
+    case Op::kCompat:
+      return "compat";
   }
   return "unknown";
 }
@@ -138,6 +141,15 @@ bool ParseRequest(std::string_view line, Request* request, std::string* why) {
       const auto it = j.find("text");
       if (it == j.end() || !it->is_string()) return Fail(why, "error: \"text\" is not a string");
       r.text = it->get<std::string>().substr(0, kMaxTextBytes);
+      break;
+    }
+    case Op::kCompat: {
+      const auto it = j.find("ragged_arrays");
+      if (it == j.end() || !it->is_number_integer() || it->get<std::int64_t>() < 0 ||
+          it->get<std::int64_t>() > std::numeric_limits<int>::max()) {
+        return Fail(why, "compat: \"ragged_arrays\" is not a count");
+      }
+      r.count = int(it->get<std::int64_t>());
       break;
     }
     default:

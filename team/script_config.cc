@@ -23,7 +23,8 @@ bool ScriptConfig::IsValid(std::string* why) const {
       .Greater("reply_timeout_s", reply_timeout_s, 0.0)
       .AtMost("reply_timeout_s", reply_timeout_s, 600.0)
       .That(external || !path.empty(), "path: empty")
-      .That(!log_path.empty(), "log_path: empty");
+      .That(!log_path.empty(), "log_path: empty")
+      .That(compat.empty() || compat == "2020", "compat: not empty or \"2020\"");
   return check.ok();
 }
 

@@ -49,6 +49,8 @@ ScriptPolicy::ScriptPolicy(Team team, const ScriptConfig& config)
   launch.colour = Colour(team);
   launch.log_path = config.log_path;
   launch.clock = ToString(config.clock);
+  launch.compat = config.compat;
+  report_.compat = config.compat;
   if (!config.external && launch.python.empty()) {
     report_.failure = config.python.empty()
                           ? "no /usr/bin/python3 and no python3 on PATH (--python)"
@@ -61,10 +63,12 @@ ScriptPolicy::ScriptPolicy(Team team, const ScriptConfig& config)
       alive_ = true;
       std::fprintf(stderr,
                    "lynxstack: %s waits %.0f s for a script started by hand, in its folder:\n"
-                   "  LYNXSTACK_SOCKET=%s LYNXSTACK_CLOCK=%s PYTHONHASHSEED=0 %s %s "
+                   "  LYNXSTACK_SOCKET=%s LYNXSTACK_CLOCK=%s%s PYTHONHASHSEED=0 %s %s "
                    "final.py %s\n",
                    Colour(team), config.connect_timeout_s, listener_.path().c_str(),
-                   launch.clock.c_str(), launch.python.empty() ? "python3" : launch.python.c_str(),
+                   launch.clock.c_str(),
+                   config.compat.empty() ? "" : (" LYNXSTACK_COMPAT=" + config.compat).c_str(),
+                   launch.python.empty() ? "python3" : launch.python.c_str(),
                    standins_.launcher().c_str(), Colour(team));
     } else {
       report_.failure = why;
@@ -277,7 +281,7 @@ void ScriptPolicy::Answer(const Request& r) {
     Reply(RefusalReply(t, error).dump());
   };
   const bool arm_op = r.op != Op::kHello && r.op != Op::kArm && r.op != Op::kTime &&
-                      r.op != Op::kSleep && r.op != Op::kError;
+                      r.op != Op::kSleep && r.op != Op::kError && r.op != Op::kCompat;
   if (r.op != Op::kHello && !hello_) return refuse("the launcher's hello must come first");
   if (arm_op && !arm_) return refuse("no ArmController yet");
   switch (r.op) {
@@ -353,6 +357,9 @@ void ScriptPolicy::Answer(const Request& r) {
       break;
     case Op::kError:
       report_.error = r.text;
+      break;
+    case Op::kCompat:
+      report_.ragged_arrays = std::max(report_.ragged_arrays, r.count);
       break;
   }
   Reply(reply.dump());

@@ -115,12 +115,16 @@ bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std:
   std::vector<std::string> env;
   for (char** e = environ; *e; ++e) {
     const std::string_view v(*e);
-    if (v.rfind("LYNXSTACK_CHANNEL_FD=", 0) == 0 || v.rfind("PYTHONHASHSEED=", 0) == 0) continue;
+    if (v.rfind("LYNXSTACK_CHANNEL_FD=", 0) == 0 || v.rfind("PYTHONHASHSEED=", 0) == 0 ||
+        v.rfind("LYNXSTACK_COMPAT=", 0) == 0) {
+      continue;
+    }
     env.emplace_back(v);
   }
   env.push_back("LYNXSTACK_CHANNEL_FD=" + std::to_string(kChannelFd));
   env.push_back("LYNXSTACK_STANDINS=" + launch.standins_dir);
   env.push_back("LYNXSTACK_CLOCK=" + launch.clock);
+  if (!launch.compat.empty()) env.push_back("LYNXSTACK_COMPAT=" + launch.compat);
   env.push_back("PYTHONHASHSEED=0");  // the same script, the same set order
   env.push_back("PYTHONDONTWRITEBYTECODE=1");
   std::vector<char*> argv, envp;

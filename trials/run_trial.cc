@@ -89,6 +89,7 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
     if (path->empty()) continue;
     options->script.path = *path;
     options->script.python = s.python;
+    options->script.compat = s.compat;
     options->script.reply_timeout_s = options->script.connect_timeout_s = s.script_timeout_s;
     options->script.log_path =
         s.script_log_dir + "/seed-" + std::to_string(r.seed) + "." + colour + ".log";

@@ -132,6 +132,7 @@ bool TrialSettings::IsValid(std::string* why) const {
       .That((policy_script + opponent_script).find_first_of(",\"\n\r") == std::string::npos,
             "a script's path holds a comma, a quote or a line break (the rows cannot hold it)")
       .Greater("script_timeout_s", script_timeout_s, 0.0)
+      .That(compat.empty() || compat == "2020", "compat: not empty or \"2020\"")
       .That(!(opponent && (fault == Fault::kSweeper || fault == Fault::kRammer)),
             "opponent: the sweeper and rammer faults are the opponent; give one or the other");
   return check.ok();

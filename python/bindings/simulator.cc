@@ -179,7 +179,7 @@ class Simulator {
  public:
   Simulator(std::uint64_t seed, double duration_s, const std::string& sensing,
             const std::string& red, const std::string& blue, const std::string& fault,
-            bool record_replay, const std::string& python, bool forecast)
+            bool record_replay, const std::string& python, const std::string& compat, bool forecast)
       : seed_(seed), fault_(fault) {
     match::SessionOptions o;
     match::MatchOptions& m = o.match;
@@ -196,6 +196,10 @@ class Simulator {
     m.sensing = sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
     api::ScriptSettings script;
     script.python = python;
+    script.compat = compat;
+    if (!compat.empty() && compat != "2020") {
+      throw py::value_error("Simulator: compat must be None or '2020', not '" + compat + "'");
+    }
     const auto team_policy = [&](const std::string& name, Team team, control::PolicyKind* kind,
                                  match::PolicyOptions* options) {
       if (name == "commanded") {
@@ -337,10 +341,11 @@ class Simulator {
 void BindSimulator(py::module_& m) {
   py::class_<Simulator>(m, "Simulator")
       .def(py::init<std::uint64_t, double, const std::string&, const std::string&,
-                    const std::string&, const std::string&, bool, const std::string&, bool>(),
+                    const std::string&, const std::string&, bool, const std::string&,
+                    const std::string&, bool>(),
            py::arg("seed"), py::arg("duration"), py::arg("sensing"), py::arg("red"),
            py::arg("blue"), py::arg("fault"), py::arg("record_replay"), py::arg("python"),
-           py::arg("forecast"))
+           py::arg("compat"), py::arg("forecast"))
       .def_property_readonly("t", &Simulator::t)
       .def_property_readonly("over", &Simulator::over)
       .def("observation", &Simulator::Observation, py::arg("team"))

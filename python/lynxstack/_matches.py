@@ -7,7 +7,7 @@ from . import _lynxstack
 
 
 def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fault=None,
-          replay=None, clock=None, python=None, script_timeout=5.0):
+          replay=None, clock=None, python=None, script_timeout=5.0, compat=None):
     """One simulated match, as `lynxstack match ... --json`: the same dict for
     the same arguments (the same seed, the same match, bit for bit).
 
@@ -27,6 +27,9 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
     python: the interpreter a script team runs on (None: Debian's
         /usr/bin/python3, else the first python3 on PATH); script_timeout: the wall
         time (s) a script may keep the match waiting for its next request.
+    compat: None, or "2020": a script team's own modules read as Python 2.7
+        and numpy as 1.13 behaved, as the course's 2020 code ran
+        (docs/TEAM_SCRIPTS.md, "--compat 2020").
 
     Returns {"seed", "duration_s", "sensing", "fault", "red": {...},
     "blue": {...}, "winner", "tiebreak", "wall_time_s", "clock"}: each team's
@@ -34,31 +37,31 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
     return _lynxstack.match(red, blue, int(seed), float(duration), sensing,
                             "none" if fault is None else fault,
                             "" if replay is None else _os.fspath(replay), clock, python or "",
-                            float(script_timeout))
+                            compat or "", float(script_timeout))
 
 
 def bench_match(red="optimal", blue="seed", first=1, last=50, duration=60.0, sensing="camera",
                 blocks="all", per_match=True, vs_idle=False, tracker_solve_every=3, clock=None,
-                python=None, script_timeout=5.0):
+                python=None, script_timeout=5.0, compat=None):
     """Matches over the seeds first..last (inclusive), as `lynxstack bench
     match ... --json [--per-match]`: the same dict, each quantity over the
     matches with its spread ({"mean", "std", "min", "median", "max"}), every
     failure mode counted, and each match's row when per_match.
 
-    red, blue, duration (s), sensing, clock, python and script_timeout (s)
-    as for match(); blocks: which blocks red may take, "all", "static" or
+    red, blue, duration (s), sensing, clock, python, script_timeout (s) and
+    compat as for match(); blocks: which blocks red may take, "all", "static" or
     "dynamic" (the seed report's tests 1 and 2); vs_idle: also play each
     seed with both arms idle right after it, for the wall time the
     controllers cost beside the physics; tracker_solve_every: the optimal
     policies' turntable trackers re-solve on every N-th update."""
     return _lynxstack.bench_match(red, blue, int(first), int(last), float(duration), sensing,
                                   blocks, bool(per_match), bool(vs_idle), int(tracker_solve_every),
-                                  clock, python or "", float(script_timeout))
+                                  clock, python or "", compat or "", float(script_timeout))
 
 
 def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sensing=None,
            fault="none", jobs=None, time_limit=300.0, out=None, shard=None, clock="lockstep",
-           python=None, script_timeout=5.0):
+           python=None, script_timeout=5.0, compat=None):
     """A batch of seeded trials, as `lynxstack trials ... --out DIR --json`:
     each trial in a worker process (`jobs` at once, default one per core),
     trial i on seed `seed` + i; progress on stderr.
@@ -69,7 +72,7 @@ def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sen
         default); sensing None: the test's default; fault as for match();
         time_limit: the wall time (s) a trial may take before it is killed
         and recorded as timed out; shard "K/N": only the K-th of N slices;
-        clock, python and script_timeout (s) as for match() (the clock
+        clock, python, script_timeout (s) and compat as for match() (the clock
         lockstep by default). docs/TRIALS.md says more.
     out: the directory for trials.csv, summary.json and settings.json (a
         temporary one, removed after, by default).
@@ -87,7 +90,7 @@ def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sen
                                     "" if sensing is None else sensing, fault,
                                     0 if jobs is None else int(jobs), float(time_limit), directory,
                                     "" if shard is None else shard, clock, python or "",
-                                    float(script_timeout))
+                                    compat or "", float(script_timeout))
         with open(_os.path.join(directory, "trials.csv"), newline="") as f:
             summary["rows"] = [{k: _csv_value(v) for k, v in row.items()}
                                for row in _csv.DictReader(f)]

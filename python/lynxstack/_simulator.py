@@ -23,7 +23,8 @@ class Simulator:
     match, bit for bit; with two built-in policies, stepped to the end, it
     is match()'s. record_replay keeps the replay in memory for replay();
     python is the interpreter a script team runs on (None: Debian's
-    /usr/bin/python3, else the first python3 on PATH). forecast keeps each
+    /usr/bin/python3, else the first python3 on PATH), compat as for match().
+    forecast keeps each
     team's forecast of the other arm, for forecast().
 
     Several Simulators may run in several threads; each tick takes the
@@ -36,10 +37,10 @@ class Simulator:
     mm)."""
 
     def __init__(self, seed=1, red="commanded", blue="seed", duration=60.0, sensing="camera",
-                 fault="none", record_replay=True, python=None, forecast=False):
+                 fault="none", record_replay=True, python=None, forecast=False, compat=None):
         self._sim = _lynxstack.Simulator(int(seed), float(duration), sensing, red, blue,
                                          "none" if fault is None else fault, bool(record_replay),
-                                         python or "", bool(forecast))
+                                         python or "", compat or "", bool(forecast))
 
     @property
     def t(self):

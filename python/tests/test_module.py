@@ -189,6 +189,21 @@ def test_ctrl_c_stops_a_batch_and_kills_its_workers(batch):
     assert lines[1] == "after optimal"
 
 
+def test_compat_2020_plays_a_python_2_team_as_the_command_does(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the script's log goes to the working directory
+    script = "script:" + os.path.join(SOURCE, "examples", "team_2020", "final.py")
+    d = lynxstack.match(red=script, blue="none", duration=20, clock="lockstep", compat="2020")
+    c = json.loads(cli("match", "--red", script, "--blue", "none", "--duration", "20",
+                       "--clock", "lockstep", "--compat", "2020", "--json"))
+    assert without_timings(d) == without_timings(c)
+    assert d["red"]["script"]["compat"] == "2020" and d["red"]["script"]["exit"] == "exit 0"
+    assert d["red"]["score"] >= 4, "two blocks stacked by 20 s"
+    plain = lynxstack.match(red=script, blue="none", duration=1, clock="lockstep")
+    assert plain["red"]["script"]["error"].endswith("--compat 2020 runs it)")
+    with pytest.raises(ValueError, match="--compat: not 2020"):
+        lynxstack.match(red=script, compat="2021")
+
+
 def test_bad_match_arguments_raise_the_commands_message():
     with pytest.raises(ValueError, match="--red: 'bogus' is not optimal"):
         lynxstack.match(red="bogus")

@@ -36,6 +36,7 @@ TEST(TeamRequest, EveryOpByItsName) {
     }
     if (op == Op::kSleep) line += ", \"s\": 0.02";
     if (op == Op::kError) line += ", \"text\": \"ValueError: x\"";
+    if (op == Op::kCompat) line += ", \"ragged_arrays\": 3";
     EXPECT_EQ(Parsed(line + "}").op, op) << line;
   }
 }
@@ -63,6 +64,17 @@ TEST(TeamRequest, SleepAndColourAndText) {
   Rejected(R"({"op": "hello"})");
   const std::string long_text(2000, 'x');
   EXPECT_EQ(Parsed(R"({"op": "error", "text": ")" + long_text + "\"}").text.size(), 500u);
+}
+
+TEST(TeamRequest, CompatCountsAreNonNegativeIntegers) {
+  EXPECT_EQ(Parsed(R"({"op": "compat", "ragged_arrays": 7})").count, 7);
+  for (const char* bad :
+       {R"({"op": "compat"})", R"({"op": "compat", "ragged_arrays": -1})",
+        R"({"op": "compat", "ragged_arrays": 1.5})", R"({"op": "compat", "ragged_arrays": "2"})",
+        R"({"op": "compat", "ragged_arrays": 1e12})",
+        R"({"op": "compat", "ragged_arrays": 3000000000})"}) {
+    EXPECT_NE(Rejected(bad).find("ragged_arrays"), std::string::npos) << bad;
+  }
 }
 
 TEST(TeamRequest, NotARequest) {

@@ -16,6 +16,7 @@ namespace lynxstack::api {
 struct ScriptSettings {
   std::string clock;     // lockstep or realtime: set by the caller's default
   std::string python{};  // empty: team::DefaultPython()
+  std::string compat{};  // "2020" or empty (team::ScriptConfig::compat)
   double timeout_s = 5.0;
 };
 

@@ -29,8 +29,9 @@ enum class Op {
   kTime,              // the match clock (time.time, rospy.get_time, ...)
   kSleep,             // lockstep's time.sleep / rospy.sleep: {"s": seconds >= 0}
   kError,             // the launcher: the script raised, {"text": last line}
+  kCompat,            // --compat 2020's numpy: {"ragged_arrays": count so far}
 };
-inline constexpr int kNumOps = 15;
+inline constexpr int kNumOps = 16;
 
 const char* ToString(Op op);
 
@@ -38,6 +39,7 @@ struct Request {
   Op op = Op::kTime;
   std::array<double, 6> q{};  // kSetPos, kCommand, kSetVel; NaN for a null entry
   double seconds = 0.0;       // kSleep
+  int count = 0;              // kCompat
   std::string text;           // kHello and kArm: the colour; kError: the message
 };
 

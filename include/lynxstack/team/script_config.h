@@ -21,6 +21,9 @@ struct ScriptConfig {
   // connects to a socket whose path lynxstack prints on stderr.
   bool external = false;
   std::string python{};  // empty: DefaultPython() (script_process.h)
+  // "2020": the team's modules are read as Python 2.7, numpy behaves as 1.13
+  // (docs/TEAM_SCRIPTS.md, "--compat 2020"); empty: as Python 3 runs them.
+  std::string compat{};
   std::string log_path;  // its stdout and stderr, and lynxstack's lines about it
   Clock clock = Clock::kLockstep;
   // Wall time from the start to the script's first request, and (lockstep)
@@ -41,6 +44,8 @@ struct ScriptReport {
   std::optional<double> ended_s;     // match time at which it ended by itself
   int commands = 0;                  // set_pos, command and set_vel received
   int malformed = 0;                 // requests that were not well formed
+  std::string compat;                // "2020" or empty, as configured
+  int ragged_arrays = 0;             // --compat 2020: ragged np.array calls made object arrays
   std::string log_path;
 };
 

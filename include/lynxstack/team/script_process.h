@@ -21,7 +21,8 @@ struct ScriptLaunch {
   std::string script;  // the script's absolute path
   std::string colour;  // "red" or "blue"
   std::string log_path;
-  std::string clock;  // "lockstep" or "realtime", for the stand-ins
+  std::string clock;   // "lockstep" or "realtime", for the stand-ins
+  std::string compat;  // "2020" or empty (LYNXSTACK_COMPAT)
 };
 
 // `name` if it holds a '/', else its first executable match on PATH; empty if

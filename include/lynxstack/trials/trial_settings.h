@@ -80,6 +80,7 @@ struct TrialSettings {
   std::string policy_script, opponent_script;
   team::Clock clock = team::Clock::kLockstep;
   std::string python{};  // empty: team::DefaultPython()
+  std::string compat{};  // "2020" or empty (team::ScriptConfig::compat)
   double script_timeout_s = 5.0;
   std::string script_log_dir;
 

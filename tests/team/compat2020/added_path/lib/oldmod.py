@@ -1,0 +1,3 @@
+def shout(x):
+    print "shouting", x
+    return `x` + "!"

@@ -1,0 +1,4 @@
+from pkg import api
+import _record
+
+_record.record(api.answer())

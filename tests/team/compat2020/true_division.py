@@ -1,0 +1,3 @@
+from __future__ import division
+
+seven_halves = 7 / 2
