@@ -95,6 +95,7 @@ nlohmann::ordered_json TeamToJson(const match::TeamResult& team, const TeamScore
                    {"compat", r.compat.empty() ? nlohmann::ordered_json(nullptr)
                                                : nlohmann::ordered_json(r.compat)},
                    {"ragged_arrays", r.ragged_arrays},
+                   {"log_dropped_bytes", r.log_dropped_bytes},
                    {"log", r.log_path}};
   }
   return j;

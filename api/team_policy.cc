@@ -1,6 +1,7 @@
 #include "lynxstack/api/team_policy.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "lynxstack/team/script_process.h"
 
@@ -20,6 +21,12 @@ std::string WithoutExtension(const std::string& path) {
     return path;
   }
   return path.substr(0, dot);
+}
+
+std::string Number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
 }
 
 }  // namespace
@@ -60,9 +67,16 @@ void CheckScriptSettings(const ScriptSettings& s) {
   if (!s.compat.empty() && s.compat != "2020") {
     throw BadRequest("--compat: not 2020: '" + s.compat + "'");
   }
+  if (!(s.log_mb >= 0.0 && s.log_mb <= 1e6)) {
+    throw BadRequest("--script-log-mb: " + Number(s.log_mb) + " is not in [0, 1e6]");
+  }
+  if (!(s.memory_mb == 0.0 || (s.memory_mb >= team::kMinScriptMemoryMb && s.memory_mb <= 1e7))) {
+    throw BadRequest("--script-memory-mb: " + Number(s.memory_mb) + " is not 0 or in [" +
+                     Number(team::kMinScriptMemoryMb) +
+                     ", 1e7] (Python with numpy takes about 80 MB of address space)");
+  }
   if (!(s.timeout_s >= 0.05 && s.timeout_s <= 600.0)) {
-    throw BadRequest("--script-timeout: " + std::to_string(s.timeout_s) +
-                     " s is not in [0.05, 600]");
+    throw BadRequest("--script-timeout: " + Number(s.timeout_s) + " s is not in [0.05, 600]");
   }
 }
 
@@ -72,6 +86,7 @@ void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team
   std::string path, why;
   team::ScriptConfig& s = options->script;
   if (text == "external") {  // a script started by hand, waited for as long as a person needs
+    CheckScriptSettings(flags);
     *kind = control::PolicyKind::kScript;
     s.external = true;
     s.clock = ClockOf(flags);
@@ -82,9 +97,12 @@ void ParseTeamPolicy(const std::string& flag, const std::string& text, Team team
   }
   if (!match::ParsePolicyName(text, kind, &path, &why)) throw BadRequest(flag + ": " + why);
   if (*kind != control::PolicyKind::kScript) return;
+  CheckScriptSettings(flags);
   s.path = path;
   s.python = InterpreterOf("--python", flags);
   s.compat = flags.compat;
+  s.log_mb = flags.log_mb;
+  s.memory_mb = flags.memory_mb;
   s.clock = ClockOf(flags);
   s.reply_timeout_s = flags.timeout_s;
   s.connect_timeout_s = flags.timeout_s;

@@ -82,8 +82,17 @@ TrialSettings ParseSettings(const TrialsRequest& f) {
   }
   s.clock = api::ClockOf(f.script);
   s.script_timeout_s = f.script.timeout_s;
-  if (PlaysAScript(s)) s.python = api::InterpreterOf("trials: --python", f.script);
+  if (PlaysAScript(s)) {
+    s.python = api::InterpreterOf("trials: --python", f.script);
+    try {
+      api::CheckScriptSettings(f.script);
+    } catch (const BadRequest& e) {
+      throw BadRequest(std::string("trials: ") + e.what());
+    }
+  }
   s.compat = f.script.compat;
+  s.script_log_mb = f.script.log_mb;
+  s.script_memory_mb = f.script.memory_mb;
   if (!f.sensing.empty()) {
     trials::SensingPreset p;
     if (!trials::ParseSensingPreset(f.sensing, &p)) {

@@ -51,6 +51,9 @@ void PrintTeam(const char* label, const match::TeamResult& team, std::ostream& o
     if (r.malformed > 0) out << ", " << r.malformed << " malformed requests";
     if (!r.compat.empty()) out << ", as " << r.compat << "'s Python";
     if (r.ragged_arrays > 0) out << ", " << r.ragged_arrays << " ragged arrays made object arrays";
+    if (r.log_dropped_bytes > 0) {
+      out << ", " << r.log_dropped_bytes << " bytes of its output dropped at the log's cap";
+    }
     if (r.ended_s) out << ", ended by itself at " << *r.ended_s << " s";
     if (!r.error.empty()) out << "; raised " << r.error;
     if (!r.failure.empty()) out << "; " << r.failure;

@@ -18,6 +18,16 @@ void AddScriptFlags(CLI::App* cmd, api::ScriptSettings* flags, const std::string
                   "2020: read a script team's own modules as Python 2.7 and run numpy as 1.13 "
                   "did, as the course's 2020 code ran (docs/TEAM_SCRIPTS.md)")
       ->check(CLI::IsMember({"2020"}));
+  cmd->add_option("--script-log-mb", flags->log_mb,
+                  "of a script's output, at most this many MB are kept in its log (the rest is "
+                  "dropped and counted); 0: no cap")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--script-memory-mb", flags->memory_mb,
+                  "a script's address space (with every process it starts), at most, in MB: "
+                  "beyond it its allocations fail (MemoryError); 0: no cap")
+      ->check(CLI::Range(0.0, 1e7))
+      ->capture_default_str();
   cmd->add_option("--script-timeout", flags->timeout_s,
                   "wall time (s) lynxstack waits on a script's next request before it stops it as "
                   "hung (lockstep)")

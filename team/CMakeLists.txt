@@ -27,6 +27,8 @@ lynxstack_add_module(NAME team
     request.cc
     channel.cc
     listener.cc
+    script_supervisor.cc
+    capped_log.cc
     script_process.cc
     standins.cc
     ${CMAKE_CURRENT_BINARY_DIR}/standins_files.cc

@@ -27,17 +27,23 @@ LineChannel::LineChannel(int fd) : fd_(fd) {
 LineChannel::~LineChannel() { Close(); }
 
 LineChannel::LineChannel(LineChannel&& other) noexcept
-    : fd_(other.fd_), buffer_(std::move(other.buffer_)), skipping_(other.skipping_) {
+    : fd_(other.fd_),
+      end_fd_(other.end_fd_),
+      buffer_(std::move(other.buffer_)),
+      skipping_(other.skipping_) {
   other.fd_ = -1;
+  other.end_fd_ = -1;
 }
 
 LineChannel& LineChannel::operator=(LineChannel&& other) noexcept {
   if (this != &other) {
     Close();
     fd_ = other.fd_;
+    end_fd_ = other.end_fd_;
     buffer_ = std::move(other.buffer_);
     skipping_ = other.skipping_;
     other.fd_ = -1;
+    other.end_fd_ = -1;
   }
   return *this;
 }
@@ -45,13 +51,20 @@ LineChannel& LineChannel::operator=(LineChannel&& other) noexcept {
 void LineChannel::Close() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
+  end_fd_ = -1;
+}
+
+bool LineChannel::Ended() const {
+  if (end_fd_ < 0) return false;
+  pollfd p{end_fd_, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0;
 }
 
 bool LineChannel::Readable() {
   if (fd_ < 0) return false;
   if (buffer_.find('\n') != std::string::npos) return true;
   pollfd p{fd_, POLLIN, 0};
-  return ::poll(&p, 1, 0) > 0;
+  return ::poll(&p, 1, 0) > 0 || Ended();
 }
 
 LineChannel::Status LineChannel::ReadLine(WallClock::time_point deadline, std::size_t max_bytes,
@@ -71,10 +84,11 @@ LineChannel::Status LineChannel::ReadLine(WallClock::time_point deadline, std::s
       buffer_.clear();
       skipping_ = true;
     }
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, MillisecondsUntil(deadline));
+    pollfd p[2] = {{fd_, POLLIN, 0}, {end_fd_, POLLIN, 0}};
+    const int ready = ::poll(p, end_fd_ >= 0 ? 2 : 1, MillisecondsUntil(deadline));
     if (ready < 0 && errno == EINTR) continue;
     if (ready <= 0) return Status::kTimeout;
+    if (p[0].revents == 0) return Status::kClosed;  // the peer ended; nothing left to read
     char chunk[4096];
     const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
     if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;

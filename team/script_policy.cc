@@ -50,6 +50,9 @@ ScriptPolicy::ScriptPolicy(Team team, const ScriptConfig& config)
   launch.log_path = config.log_path;
   launch.clock = ToString(config.clock);
   launch.compat = config.compat;
+  launch.log_cap_bytes = std::int64_t(config.log_mb * 1e6);
+  launch.memory_cap_bytes = std::int64_t(config.memory_mb * 1e6);
+  launch.term_grace_s = kTermGraceS;
   report_.compat = config.compat;
   if (!config.external && launch.python.empty()) {
     report_.failure = config.python.empty()
@@ -109,8 +112,23 @@ void ScriptPolicy::Fail(const std::string& failure) {
   deferred_.reset();
   // Stopped now, not at the end: a hung script would spin beside the match.
   if (process_.exit_description() == "running") {
-    process_.Stop(0.0, kTermGraceS);
-    report_.exit = process_.exit_description();
+    process_.Stop(0.0);
+    Stopped();
+  }
+}
+
+void ScriptPolicy::Stopped() {
+  report_.exit = process_.exit_description();
+  report_.log_dropped_bytes = process_.log_dropped_bytes();
+  if (config_.memory_mb > 0.0 && report_.error.find("MemoryError") != std::string::npos &&
+      report_.failure.empty()) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "it ran out of memory under its cap of %.0f MB of address space "
+                  "(--script-memory-mb)",
+                  config_.memory_mb);
+    report_.failure = text;
+    process_.Log("lynxstack: " + report_.failure);
   }
 }
 
@@ -370,8 +388,8 @@ void ScriptPolicy::EndMatch() {
   alive_ = false;
   if (config_.external) report_.exit = "external";
   if (process_.exit_description() == "running") {
-    process_.Stop(kExitGraceS, kTermGraceS);
-    report_.exit = process_.exit_description();
+    process_.Stop(kExitGraceS);
+    Stopped();
   }
   if (config_.echo) process_.EchoLog(std::string("[") + Colour(team_) + "] ");
 }

@@ -1,18 +1,23 @@
 #include "lynxstack/team/script_process.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <thread>
 #include <vector>
+
+#include "capped_log.h"
+#include "script_supervisor.h"
 
 extern char** environ;
 
@@ -21,6 +26,8 @@ namespace {
 
 // The fd a script reads its channel from (the stand-ins' LYNXSTACK_CHANNEL_FD).
 constexpr int kChannelFd = 3;
+// How long the log's drain may take, once every process of the script is gone.
+constexpr double kLogFinishS = 2.0;
 
 // An fd at or above 10 with close-on-exec, so that the child's dup2 onto
 // 0..3 can never clobber one of the others.
@@ -63,9 +70,10 @@ std::string DefaultPython() {
   return ResolveExecutable("python3");
 }
 
+ScriptProcess::ScriptProcess() = default;
+
 ScriptProcess::~ScriptProcess() {
-  Stop(0.0, 0.0);
-  if (log_fd_ >= 0) ::close(log_fd_);
+  Stop(0.0);
   if (echo_fd_ >= 0) ::close(echo_fd_);
 }
 
@@ -88,23 +96,29 @@ void ScriptProcess::EchoLog(const std::string& prefix) {
 
 bool ScriptProcess::OpenLog(const std::string& path, std::string* why) {
   log_path_ = path;
-  log_fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
-  if (log_fd_ < 0) {
-    *why = "cannot write the script's log " + path + ": " + std::strerror(errno);
-    return false;
-  }
-  return true;
+  log_ = std::make_unique<CappedLog>();
+  return log_->Open(path, why);
 }
+
+std::int64_t ScriptProcess::log_dropped_bytes() const { return log_ ? log_->dropped_bytes() : 0; }
 
 bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std::string* why) {
   if (!OpenLog(launch.log_path, why)) return false;
-  int pair[2];
+  int pair[2], output[2], status[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) {
     *why = std::string("socketpair: ") + std::strerror(errno);
     return false;
   }
+  if (::pipe2(output, O_CLOEXEC) != 0 || ::pipe2(status, O_CLOEXEC) != 0) {
+    *why = std::string("pipe: ") + std::strerror(errno);
+    ::close(pair[0]);
+    ::close(pair[1]);
+    return false;
+  }
+  // High fds with close-on-exec: the script's dup2 onto 0..3 cannot clobber one.
   const int child_channel = HighCloexec(pair[1]);
-  const int child_log = ::fcntl(log_fd_, F_DUPFD_CLOEXEC, 10);
+  const int child_output = HighCloexec(output[1]);
+  const int child_status = HighCloexec(status[1]);
   const int devnull = HighCloexec(::open("/dev/null", O_RDONLY | O_CLOEXEC));
   const std::string script_dir = launch.script.substr(0, launch.script.rfind('/') + 1);
 
@@ -132,75 +146,77 @@ bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std:
   argv.push_back(nullptr);
   for (std::string& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
-  const char exec_failed[] = "lynxstack: cannot execute the python interpreter\n";
+  SupervisorPlan plan;
+  plan.argv = argv.data();
+  plan.envp = envp.data();
+  plan.dir = script_dir.c_str();
+  plan.stdin_fd = devnull;
+  plan.output_fd = child_output;
+  plan.channel_fd = child_channel;
+  plan.status_fd = child_status;
+  plan.memory_cap_bytes = rlim_t(std::max<std::int64_t>(launch.memory_cap_bytes, 0));
+  plan.term_grace_s = launch.term_grace_s;
+  plan.parent = ::getpid();
 
   const pid_t pid = ::fork();
+  if (pid == 0) RunSupervisor(plan);
+  for (int fd : {child_channel, child_output, child_status, devnull}) ::close(fd);
   if (pid < 0) {
     *why = std::string("fork: ") + std::strerror(errno);
-    ::close(pair[0]);
-    ::close(child_channel);
-    ::close(child_log);
-    ::close(devnull);
+    for (int fd : {pair[0], output[0], status[0]}) ::close(fd);
     return false;
   }
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    sigset_t none;
-    sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    ::dup2(devnull, 0);
-    ::dup2(child_log, 1);
-    ::dup2(child_log, 2);
-    ::dup2(child_channel, kChannelFd);
-    ::close_range(kChannelFd + 1, ~0U, 0);
-    if (::chdir(script_dir.c_str()) != 0) _exit(126);
-    ::execve(argv[0], argv.data(), envp.data());
-    [[maybe_unused]] const ssize_t w = ::write(2, exec_failed, sizeof exec_failed - 1);
-    _exit(127);
-  }
-  ::setpgid(pid, pid);  // also here: no race with the first kill(-pid)
-  pid_ = pid;
+  supervisor_ = pid;
+  status_fd_ = status[0];
   exit_ = "running";
-  ::close(child_channel);
-  ::close(child_log);
-  ::close(devnull);
+  log_->Drain(output[0], launch.log_cap_bytes);
   *channel = LineChannel(pair[0]);
+  channel->WatchEnd(status_fd_);  // a process the script left may hold its end open
   return true;
 }
 
-bool ScriptProcess::Exited(double wait_s) {
+bool ScriptProcess::ScriptEnded(double wait_s) {
+  if (ended_) return true;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
   for (;;) {
-    siginfo_t info{};
-    if (::waitid(P_PID, id_t(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid != 0) {
+    const auto left = deadline - std::chrono::steady_clock::now();
+    pollfd p{status_fd_, POLLIN, 0};
+    const int ms =
+        int(std::max<std::int64_t>(0, std::chrono::ceil<std::chrono::milliseconds>(left).count()));
+    if (::poll(&p, 1, ms) > 0) {
+      ScriptEnd end;
+      const ssize_t n = ::read(status_fd_, &end, sizeof end);
+      if (n < 0 && errno == EINTR) continue;
+      ended_ = true;
+      if (n == ssize_t(sizeof end)) {
+        wait_status_ = end.wait_status;
+      } else {                   // the supervisor ended without a word: killed from outside
+        wait_status_ = SIGKILL;  // as WTERMSIG reads it
+      }
       return true;
     }
     if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 
-void ScriptProcess::Stop(double grace_s, double term_s) {
-  if (pid_ < 0) return;
-  if (!Exited(grace_s)) {
-    ::kill(-pid_, SIGTERM);
-    if (!Exited(term_s)) ::kill(-pid_, SIGKILL);
-  }
-  // The leader is a zombie or about to be (its pid cannot be reused until it
-  // is reaped): whatever it left in its group goes too.
-  ::kill(-pid_, SIGKILL);
+void ScriptProcess::Stop(double grace_s) {
+  if (supervisor_ < 0) return;
+  ScriptEnded(grace_s);
+  ::kill(supervisor_, SIGTERM);  // ends the script if it runs, and all it left
   int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  while (::waitpid(supervisor_, &status, 0) < 0 && errno == EINTR) {
   }
-  exit_ = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
-                            : "signal " + SignalName(WTERMSIG(status));
-  pid_ = -1;
+  supervisor_ = -1;
+  ScriptEnded(0.0);  // what it reported before it ended, or nothing: killed
+  ::close(status_fd_);
+  status_fd_ = -1;
+  log_->Finish(kLogFinishS);
+  exit_ = WIFEXITED(wait_status_) ? "exit " + std::to_string(WEXITSTATUS(wait_status_))
+                                  : "signal " + SignalName(WTERMSIG(wait_status_));
 }
 
 void ScriptProcess::Log(const std::string& line) const {
-  if (log_fd_ < 0) return;
-  const std::string text = line + "\n";
-  [[maybe_unused]] const ssize_t w = ::write(log_fd_, text.data(), text.size());
+  if (log_) log_->WriteLine(line);
 }
 
 }  // namespace lynxstack::team

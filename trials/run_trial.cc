@@ -90,6 +90,8 @@ TrialRow MatchTrial(const TrialSettings& s, int index) {
     options->script.path = *path;
     options->script.python = s.python;
     options->script.compat = s.compat;
+    options->script.log_mb = s.script_log_mb;
+    options->script.memory_mb = s.script_memory_mb;
     options->script.reply_timeout_s = options->script.connect_timeout_s = s.script_timeout_s;
     options->script.log_path =
         s.script_log_dir + "/seed-" + std::to_string(r.seed) + "." + colour + ".log";

@@ -120,8 +120,10 @@ py::dict Course() {
 
 api::ScriptSettings ScriptSettingsOf(const std::optional<std::string>& clock,
                                      const std::string& default_clock, const std::string& python,
-                                     const std::string& compat, double script_timeout_s) {
-  const api::ScriptSettings s{clock.value_or(default_clock), python, compat, script_timeout_s};
+                                     const std::string& compat, double script_timeout_s,
+                                     double log_mb, double memory_mb) {
+  const api::ScriptSettings s{
+      clock.value_or(default_clock), python, compat, script_timeout_s, log_mb, memory_mb};
   api::CheckScriptSettings(s);
   return s;
 }
@@ -130,7 +132,8 @@ api::ScriptSettings ScriptSettingsOf(const std::optional<std::string>& clock,
 py::object Match(const std::string& red, const std::optional<std::string>& blue, std::uint64_t seed,
                  double duration_s, const std::string& sensing, const std::string& fault,
                  const std::string& replay, const std::optional<std::string>& clock,
-                 const std::string& python, const std::string& compat, double script_timeout_s) {
+                 const std::string& python, const std::string& compat, double script_timeout_s,
+                 double script_log_mb, double script_memory_mb) {
   api::MatchRequest r;
   r.red = red;
   r.blue = blue.value_or("seed");
@@ -140,7 +143,8 @@ py::object Match(const std::string& red, const std::optional<std::string>& blue,
   r.sensing = sensing;
   r.fault = fault;
   r.replay = replay;
-  r.script = ScriptSettingsOf(clock, "realtime", python, compat, script_timeout_s);
+  r.script = ScriptSettingsOf(clock, "realtime", python, compat, script_timeout_s, script_log_mb,
+                              script_memory_mb);
   const match::MatchOptions options = api::MatchOptionsFor(r);
   const match::MatchResult result = Interruptible([&] { return match::PlayMatch(options); });
   return ToPython(api::MatchResultToJson(
@@ -152,8 +156,8 @@ py::object BenchMatch(const std::string& red, const std::string& blue, std::uint
                       std::uint64_t last, double duration_s, const std::string& sensing,
                       const std::string& blocks, bool per_match, bool vs_idle,
                       int tracker_solve_every, const std::optional<std::string>& clock,
-                      const std::string& python, const std::string& compat,
-                      double script_timeout_s) {
+                      const std::string& python, const std::string& compat, double script_timeout_s,
+                      double script_log_mb, double script_memory_mb) {
   api::BenchMatchRequest r;
   r.red = red;
   r.blue = blue;
@@ -165,7 +169,8 @@ py::object BenchMatch(const std::string& red, const std::string& blue, std::uint
   r.per_match = per_match;
   r.vs_idle = vs_idle;
   r.tracker_solve_every = tracker_solve_every;
-  r.script = ScriptSettingsOf(clock, "lockstep", python, compat, script_timeout_s);
+  r.script = ScriptSettingsOf(clock, "lockstep", python, compat, script_timeout_s, script_log_mb,
+                              script_memory_mb);
   const match::MatchOptions options = api::BenchMatchOptions(r);
   const std::vector<match::MatchSummary> summaries =
       Interruptible([&] { return match::PlayMatches(options, r.first, r.last, r.vs_idle); });
@@ -178,7 +183,8 @@ py::object Trials(const std::string& test, int trials, std::uint64_t seed,
                   const std::string& sensing, const std::string& fault, int jobs,
                   double time_limit_s, const std::string& out, const std::string& shard,
                   const std::optional<std::string>& clock, const std::string& python,
-                  const std::string& compat, double script_timeout_s) {
+                  const std::string& compat, double script_timeout_s, double script_log_mb,
+                  double script_memory_mb) {
   api::TrialsRequest r;
   r.test = test;
   r.trials = trials;
@@ -191,7 +197,8 @@ py::object Trials(const std::string& test, int trials, std::uint64_t seed,
   r.time_limit_s = time_limit_s;
   r.out = out;
   r.shard = shard;
-  r.script = ScriptSettingsOf(clock, "lockstep", python, compat, script_timeout_s);
+  r.script = ScriptSettingsOf(clock, "lockstep", python, compat, script_timeout_s, script_log_mb,
+                              script_memory_mb);
   const api::TrialsBatch batch = api::CheckTrialsRequest(r);
   const api::TrialsResult result = Interruptible([&] { return api::RunTrials(r, batch, stderr); });
   return ToPython(result.json);
@@ -286,15 +293,18 @@ PYBIND11_MODULE(_lynxstack, m) {
   m.def("course", &Course);
   m.def("match", &Match, py::arg("red"), py::arg("blue"), py::arg("seed"), py::arg("duration"),
         py::arg("sensing"), py::arg("fault"), py::arg("replay"), py::arg("clock"),
-        py::arg("python"), py::arg("compat"), py::arg("script_timeout"));
+        py::arg("python"), py::arg("compat"), py::arg("script_timeout"), py::arg("script_log_mb"),
+        py::arg("script_memory_mb"));
   m.def("bench_match", &BenchMatch, py::arg("red"), py::arg("blue"), py::arg("first"),
         py::arg("last"), py::arg("duration"), py::arg("sensing"), py::arg("blocks"),
         py::arg("per_match"), py::arg("vs_idle"), py::arg("tracker_solve_every"), py::arg("clock"),
-        py::arg("python"), py::arg("compat"), py::arg("script_timeout"));
+        py::arg("python"), py::arg("compat"), py::arg("script_timeout"), py::arg("script_log_mb"),
+        py::arg("script_memory_mb"));
   m.def("trials", &Trials, py::arg("test"), py::arg("trials"), py::arg("seed"), py::arg("policy"),
         py::arg("opponent"), py::arg("sensing"), py::arg("fault"), py::arg("jobs"),
         py::arg("time_limit"), py::arg("out"), py::arg("shard"), py::arg("clock"),
-        py::arg("python"), py::arg("compat"), py::arg("script_timeout"));
+        py::arg("python"), py::arg("compat"), py::arg("script_timeout"), py::arg("script_log_mb"),
+        py::arg("script_memory_mb"));
   BindCalibrate(m);
   BindSimulator(m);
 }

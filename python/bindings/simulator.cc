@@ -195,6 +195,7 @@ class Simulator {
     }
     m.sensing = sensing == "exact" ? sim::SensingConfig::Exact() : sim::SensingConfig::Camera();
     api::ScriptSettings script;
+    script.clock = "lockstep";  // the Simulator steps when its caller does
     script.python = python;
     script.compat = compat;
     if (!compat.empty() && compat != "2020") {

@@ -7,7 +7,8 @@ from . import _lynxstack
 
 
 def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fault=None,
-          replay=None, clock=None, python=None, script_timeout=5.0, compat=None):
+          replay=None, clock=None, python=None, script_timeout=5.0, compat=None,
+          script_log_mb=10.0, script_memory_mb=4096.0):
     """One simulated match, as `lynxstack match ... --json`: the same dict for
     the same arguments (the same seed, the same match, bit for bit).
 
@@ -30,6 +31,9 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
     compat: None, or "2020": a script team's own modules read as Python 2.7
         and numpy as 1.13 behaved, as the course's 2020 code ran
         (docs/TEAM_SCRIPTS.md, "--compat 2020").
+    script_log_mb, script_memory_mb: a script's caps (MB, 0 for none): of
+        its output kept in its log (the rest dropped and counted), and of its
+        address space, with every process it starts.
 
     Returns {"seed", "duration_s", "sensing", "fault", "red": {...},
     "blue": {...}, "winner", "tiebreak", "wall_time_s", "clock"}: each team's
@@ -37,31 +41,36 @@ def match(red="optimal", blue=None, seed=1, duration=60.0, sensing="camera", fau
     return _lynxstack.match(red, blue, int(seed), float(duration), sensing,
                             "none" if fault is None else fault,
                             "" if replay is None else _os.fspath(replay), clock, python or "",
-                            compat or "", float(script_timeout))
+                            compat or "", float(script_timeout), float(script_log_mb),
+                            float(script_memory_mb))
 
 
 def bench_match(red="optimal", blue="seed", first=1, last=50, duration=60.0, sensing="camera",
                 blocks="all", per_match=True, vs_idle=False, tracker_solve_every=3, clock=None,
-                python=None, script_timeout=5.0, compat=None):
+                python=None, script_timeout=5.0, compat=None, script_log_mb=10.0,
+                script_memory_mb=4096.0):
     """Matches over the seeds first..last (inclusive), as `lynxstack bench
     match ... --json [--per-match]`: the same dict, each quantity over the
     matches with its spread ({"mean", "std", "min", "median", "max"}), every
     failure mode counted, and each match's row when per_match.
 
-    red, blue, duration (s), sensing, clock, python, script_timeout (s) and
-    compat as for match(); blocks: which blocks red may take, "all", "static" or
-    "dynamic" (the seed report's tests 1 and 2); vs_idle: also play each
+    red, blue, duration (s), sensing, clock, python, script_timeout (s),
+    compat, script_log_mb and script_memory_mb as for match(); blocks:
+    which blocks red may take, "all", "static" or "dynamic" (the seed
+    report's tests 1 and 2); vs_idle: also play each
     seed with both arms idle right after it, for the wall time the
     controllers cost beside the physics; tracker_solve_every: the optimal
     policies' turntable trackers re-solve on every N-th update."""
     return _lynxstack.bench_match(red, blue, int(first), int(last), float(duration), sensing,
                                   blocks, bool(per_match), bool(vs_idle), int(tracker_solve_every),
-                                  clock, python or "", compat or "", float(script_timeout))
+                                  clock, python or "", compat or "", float(script_timeout),
+                                  float(script_log_mb), float(script_memory_mb))
 
 
 def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sensing=None,
            fault="none", jobs=None, time_limit=300.0, out=None, shard=None, clock="lockstep",
-           python=None, script_timeout=5.0, compat=None):
+           python=None, script_timeout=5.0, compat=None, script_log_mb=10.0,
+           script_memory_mb=4096.0):
     """A batch of seeded trials, as `lynxstack trials ... --out DIR --json`:
     each trial in a worker process (`jobs` at once, default one per core),
     trial i on seed `seed` + i; progress on stderr.
@@ -72,7 +81,8 @@ def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sen
         default); sensing None: the test's default; fault as for match();
         time_limit: the wall time (s) a trial may take before it is killed
         and recorded as timed out; shard "K/N": only the K-th of N slices;
-        clock, python, script_timeout (s) and compat as for match() (the clock
+        clock, python, script_timeout (s), compat, script_log_mb and
+        script_memory_mb as for match() (the clock
         lockstep by default). docs/TRIALS.md says more.
     out: the directory for trials.csv, summary.json and settings.json (a
         temporary one, removed after, by default).
@@ -90,7 +100,8 @@ def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sen
                                     "" if sensing is None else sensing, fault,
                                     0 if jobs is None else int(jobs), float(time_limit), directory,
                                     "" if shard is None else shard, clock, python or "",
-                                    compat or "", float(script_timeout))
+                                    compat or "", float(script_timeout),
+                                    float(script_log_mb), float(script_memory_mb))
         with open(_os.path.join(directory, "trials.csv"), newline="") as f:
             summary["rows"] = [{k: _csv_value(v) for k, v in row.items()}
                                for row in _csv.DictReader(f)]

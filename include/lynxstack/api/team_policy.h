@@ -18,6 +18,8 @@ struct ScriptSettings {
   std::string python{};  // empty: team::DefaultPython()
   std::string compat{};  // "2020" or empty (team::ScriptConfig::compat)
   double timeout_s = 5.0;
+  double log_mb = 10.0;       // team::ScriptConfig::log_mb
+  double memory_mb = 4096.0;  // team::ScriptConfig::memory_mb
 };
 
 // The clock named in `settings` (lockstep unless it names realtime).

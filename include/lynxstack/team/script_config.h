@@ -4,6 +4,7 @@
 // interpreter, where its output goes, on which clock, and how long lynxstack
 // waits on it in wall time before it gives up on it.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,10 @@ namespace lynxstack::team {
 enum class Clock { kLockstep, kRealtime };
 const char* ToString(Clock clock);
 bool ParseClock(const std::string& text, Clock* clock);
+
+// The least address space a script may be given: Python 3.11 with numpy
+// takes about 80 MB of it.
+inline constexpr double kMinScriptMemoryMb = 200.0;
 
 struct ScriptConfig {
   std::string path;  // the script (absolute); empty for an external one
@@ -31,6 +36,11 @@ struct ScriptConfig {
   double connect_timeout_s = 10.0;
   double reply_timeout_s = 5.0;
   bool echo = false;  // also copy its log to stderr as it grows (--verbose)
+  // Of the script's output, at most this much is kept in its log (the rest
+  // dropped and counted), and its address space (RLIMIT_AS, for it and every
+  // process it starts) at most this: MB (1e6 bytes), 0 for no cap.
+  double log_mb = 10.0;
+  double memory_mb = 4096.0;
 
   bool IsValid(std::string* why) const;
 };
@@ -38,14 +48,15 @@ struct ScriptConfig {
 // What became of a script, for the result, the JSON and the scoreboard.
 struct ScriptReport {
   std::string path;
-  std::string exit = "not started";  // "exit N" or "signal SIGNAME"
-  std::string error;                 // the last line of the exception it raised
-  std::string failure;               // what lynxstack saw go wrong (hung, exited, ...)
-  std::optional<double> ended_s;     // match time at which it ended by itself
-  int commands = 0;                  // set_pos, command and set_vel received
-  int malformed = 0;                 // requests that were not well formed
-  std::string compat;                // "2020" or empty, as configured
-  int ragged_arrays = 0;             // --compat 2020: ragged np.array calls made object arrays
+  std::string exit = "not started";    // "exit N" or "signal SIGNAME"
+  std::string error;                   // the last line of the exception it raised
+  std::string failure;                 // what lynxstack saw go wrong (hung, exited, ...)
+  std::optional<double> ended_s;       // match time at which it ended by itself
+  int commands = 0;                    // set_pos, command and set_vel received
+  int malformed = 0;                   // requests that were not well formed
+  std::string compat;                  // "2020" or empty, as configured
+  int ragged_arrays = 0;               // --compat 2020: ragged np.array calls made object arrays
+  std::int64_t log_dropped_bytes = 0;  // its output beyond the log's cap
   std::string log_path;
 };
 

@@ -89,6 +89,7 @@ class ScriptPolicy final : public control::Policy {
   void Answer(const Request& r);
   void Reply(const std::string& json_line);
   void Fail(const std::string& failure);
+  void Stopped();  // the report's part that is known once the process is stopped
   double ReplyTime() const;
 
   Team team_;

@@ -3,11 +3,16 @@
 // A team script's process: `PYTHON LAUNCHER SCRIPT COLOUR` started in the
 // script's folder, in a process group of its own, with one end of a private
 // socket pair as its fd 3 (LYNXSTACK_CHANNEL_FD), its stdout and stderr
-// appended to a log file, stdin from /dev/null. Only lynxstack holds the other
-// end: nothing listens on any address.
+// through a pipe into a capped log (team/capped_log.h), stdin from
+// /dev/null, its address space capped. Only lynxstack holds the other end of
+// the socket: nothing listens on any address. Between lynxstack and the
+// script stands a supervisor process (team/script_supervisor.h) that ends,
+// with the script, every process the script started.
 
 #include <sys/types.h>
 
+#include <cstdint>
+#include <memory>
 #include <string>
 
 #include "lynxstack/team/channel.h"
@@ -21,9 +26,14 @@ struct ScriptLaunch {
   std::string script;  // the script's absolute path
   std::string colour;  // "red" or "blue"
   std::string log_path;
-  std::string clock;   // "lockstep" or "realtime", for the stand-ins
-  std::string compat;  // "2020" or empty (LYNXSTACK_COMPAT)
+  std::string clock;                  // "lockstep" or "realtime", for the stand-ins
+  std::string compat;                 // "2020" or empty (LYNXSTACK_COMPAT)
+  std::int64_t log_cap_bytes = 0;     // of its output kept in the log; 0: all of it
+  std::int64_t memory_cap_bytes = 0;  // RLIMIT_AS of the script and its children; 0: none
+  double term_grace_s = 0.5;          // a stop's SIGTERM to SIGKILL
 };
+
+class CappedLog;
 
 // `name` if it holds a '/', else its first executable match on PATH; empty if
 // there is none.
@@ -38,7 +48,7 @@ std::string DefaultPython();
 
 class ScriptProcess {
  public:
-  ScriptProcess() = default;
+  ScriptProcess();
   ~ScriptProcess();  // kills and reaps a process still running
   ScriptProcess(const ScriptProcess&) = delete;
   ScriptProcess& operator=(const ScriptProcess&) = delete;
@@ -52,8 +62,9 @@ class ScriptProcess {
   bool OpenLog(const std::string& path, std::string* why);
 
   // Ends it: waits up to grace_s for it to exit by itself, then SIGTERM to
-  // its group, up to term_s more, then SIGKILL; reaps it. Idempotent.
-  void Stop(double grace_s, double term_s);
+  // its group, up to the launch's term_grace_s more, then SIGKILL; then every
+  // process it left is killed, and the log has all it was given. Idempotent.
+  void Stop(double grace_s);
 
   // "exit N" or "signal SIGNAME" once stopped; "not started" before.
   const std::string& exit_description() const { return exit_; }
@@ -63,11 +74,16 @@ class ScriptProcess {
   // Copies what the log gained since the last call to stderr, each line
   // prefixed (match --verbose).
   void EchoLog(const std::string& prefix);
+  // Bytes of the script's output its log's cap dropped (final once stopped).
+  std::int64_t log_dropped_bytes() const;
 
  private:
-  bool Exited(double wait_s);  // polls without reaping, up to wait_s
-  pid_t pid_ = -1;
-  int log_fd_ = -1;
+  bool ScriptEnded(double wait_s);  // the supervisor's report, waited for up to wait_s
+  pid_t supervisor_ = -1;
+  int status_fd_ = -1;  // the supervisor's report of the script's end
+  bool ended_ = false;
+  int wait_status_ = 0;
+  std::unique_ptr<CappedLog> log_;
   int echo_fd_ = -1;  // the log, read from where the last echo stopped
   bool echo_at_line_start_ = true;
   std::string log_path_;

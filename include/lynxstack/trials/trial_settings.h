@@ -79,8 +79,10 @@ struct TrialSettings {
   // logs go to (seed-S.red.log, seed-S.blue.log).
   std::string policy_script, opponent_script;
   team::Clock clock = team::Clock::kLockstep;
-  std::string python{};  // empty: team::DefaultPython()
-  std::string compat{};  // "2020" or empty (team::ScriptConfig::compat)
+  std::string python{};              // empty: team::DefaultPython()
+  std::string compat{};              // "2020" or empty (team::ScriptConfig::compat)
+  double script_log_mb = 10.0;       // team::ScriptConfig::log_mb
+  double script_memory_mb = 4096.0;  // team::ScriptConfig::memory_mb
   double script_timeout_s = 5.0;
   std::string script_log_dir;
 
