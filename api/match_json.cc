@@ -73,6 +73,19 @@ nlohmann::ordered_json TeamToJson(const match::TeamResult& team, const TeamScore
       {"decisions_ms",
        s.step_ms.empty() ? nlohmann::ordered_json(nullptr)
                          : nlohmann::ordered_json(Total(s.step_ms) - estimator_ms - planners_ms)}};
+  const match::WorldStatistics& w = team.world;
+  nlohmann::ordered_json scoring = nlohmann::ordered_json::array();
+  for (const match::ScoringBlockTime& b : w.scoring) {
+    scoring.push_back(
+        {{"block", b.block}, {"t_s", b.t_s ? nlohmann::ordered_json(*b.t_s) : nullptr}});
+  }
+  j["world"] = {{"grasps", w.grasps},
+                {"turntable_grasps", w.turntable_grasps},
+                {"goal_places", w.goal_places},
+                {"drops", w.drops},
+                {"knocked_out", w.knocked_out},
+                {"arm_contacts", w.arm_contacts},
+                {"scoring", scoring}};
   nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
   for (const BlockScore& b : match.blocks) {
     if (b.scored_for != t) continue;

@@ -44,6 +44,20 @@ void PrintTeam(const char* label, const match::TeamResult& team, std::ostream& o
                 api::Quantile(s.planner_solve_ms, 0.9), api::Quantile(s.planner_solve_ms, 1.0),
                 s.estimator_updates, api::Quantile(s.estimator_update_ms, 0.5));
   out << line;
+  const match::WorldStatistics& w = team.world;
+  out << "    the world saw: grasps " << w.grasps << " (turntable " << w.turntable_grasps
+      << "), places on its goal " << w.goal_places << ", drops " << w.drops
+      << ", knocked out of play " << w.knocked_out << ", arm contacts " << w.arm_contacts;
+  if (!w.scoring.empty()) {
+    out << "; its scoring blocks let go at";
+    for (const match::ScoringBlockTime& b : w.scoring) {
+      char at[32];
+      std::snprintf(at, sizeof at, b.t_s ? " %.2f" : " -", b.t_s.value_or(0.0));
+      out << at;
+    }
+    out << " s";
+  }
+  out << "\n";
   if (team.script) {
     const team::ScriptReport& r = *team.script;
     out << "    script " << (r.path.empty() ? "(external)" : r.path) << ": " << r.exit << ", "

@@ -10,5 +10,6 @@ lynxstack_add_module(NAME match
     match.cc
     match_series.cc
     other_arm_record.cc
+    world_statistics.cc
   PUBLIC lynxstack::sim lynxstack::control lynxstack::team
   PRIVATE nlohmann_json::nlohmann_json)

@@ -117,6 +117,7 @@ struct MatchSession::Impl {
   MatchOptions options;
   std::chrono::steady_clock::time_point wall_start;
   sim::CourseSim world;
+  WorldTally tally;  // each team's statistics, as the world saw them
   PolicyOptions red_options, blue_options;
   std::optional<sim::ReplayWriter> replay;
   std::unique_ptr<Policy> red, blue;
@@ -181,6 +182,7 @@ bool MatchSession::Step(const std::optional<JointCommand>& red,
   s.world.SetCommand(Team::kBlue, s.blue_guard.Apply(c_blue));
   s.observed = false;
   s.world.Step();
+  s.tally.Update(s.world);
   if (s.replay) s.WriteFrame();
   return true;
 }
@@ -217,6 +219,8 @@ MatchResult MatchSession::Finish() {
                 s.controller_ms[0]};
   result.blue = {s.options.blue, s.blue->statistics(), s.blue_guard.statistics(), std::nullopt,
                  s.controller_ms[1]};
+  result.red.world = s.tally.Result(Team::kRed, result.score);
+  result.blue.world = s.tally.Result(Team::kBlue, result.score);
   if (s.script[0] != nullptr) result.red.script = s.script[0]->report();
   if (s.script[1] != nullptr) result.blue.script = s.script[1]->report();
   result.events = s.world.events();

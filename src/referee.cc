@@ -10,11 +10,15 @@ namespace {
 
 constexpr double kGoalFloorMm = 40.0;
 
+}  // namespace
+
 bool InGoalBox(Team team, const Eigen::Vector3d& p_mm) {
   const double sign = team == Team::kBlue ? 1.0 : -1.0;
   const double x = sign * p_mm.x(), y = sign * p_mm.y();
   return x > 50.0 && x < 150.0 && y > 450.0 && y < 550.0 && p_mm.z() > kGoalFloorMm;
 }
+
+namespace {
 
 // Heights of the lowest and highest corners of a cube (m).
 std::pair<double, double> CornerHeightRange(const Eigen::Isometry3d& X_WB) {

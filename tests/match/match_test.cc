@@ -84,6 +84,16 @@ TEST(Match, SeedAloneStacksBlocksOfBothKinds) {
   EXPECT_GE(s.interceptions_succeeded, 3);
   EXPECT_GE(r.score.red.num_blocks, 3);
   EXPECT_EQ(s.safe_holds, 0);
+  // Alone, what the world saw is what the policy counted: every pick and
+  // interception lifted its block, and it places only on its goal.
+  const WorldStatistics& w = r.red.world;
+  EXPECT_EQ(w.grasps, s.picks_succeeded + s.interceptions_succeeded);
+  EXPECT_EQ(w.turntable_grasps, s.interceptions_succeeded);
+  EXPECT_EQ(w.goal_places, s.places_succeeded);
+  EXPECT_EQ(w.drops, 0);
+  ASSERT_EQ(int(w.scoring.size()), r.score.red.num_blocks);
+  for (const ScoringBlockTime& b : w.scoring) EXPECT_TRUE(b.t_s.has_value()) << b.block;
+  EXPECT_EQ(r.blue.world.grasps + r.blue.world.knocked_out, 0);
 }
 
 // A turntable block red parked, took up again while the seed policy was
@@ -406,6 +416,7 @@ TEST(Match, ABlockDroppedOnTheWayIsCountedOnce) {
   }
   EXPECT_EQ(dropped, 1);
   EXPECT_EQ(r.red.stats.drops, dropped);
+  EXPECT_EQ(r.red.world.drops, 1) << "the world saw it fall";
 }
 
 // A carry in the stacking grip (the tower tall) cannot be planned round

@@ -1,8 +1,11 @@
 """Lockstep: the course-style example against every built-in policy and
 itself, repeatable byte for byte; trials in parallel and in shards;
---red external; --verbose. (Realtime: test_realtime.py.)"""
+--red external; --verbose; a script team's statistics from the world.
+(Realtime: test_realtime.py.)"""
 
+import bisect
 import filecmp
+import json
 import os
 import shutil
 
@@ -140,3 +143,59 @@ def test_verbose_copies_the_scripts_output(write_script, tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert "[red] hello from the script" in proc.stderr
     assert "hello from the script" in (tmp_path / "final.red.log").read_text()
+
+
+def red_world_from_replay(path):
+    """Red's grasps and goal places as its replay shows them: a hold from
+    its grasp event to its release (a contact lost for 0.1 s or less not
+    ending it) that lifted the block 5 mm; a lifted block let go that fell
+    no more than 20 mm in the next 0.3 s and lies in red's goal box."""
+    with open(path) as f:
+        lines = [json.loads(line) for line in f]
+    names = [b["name"] for b in lines[0]["bodies"]]
+    frames = [line for line in lines if "poses" in line]
+    times = [f["t"] for f in frames]
+
+    def z(t, block):
+        i = min(bisect.bisect_left(times, t - 1e-9), len(frames) - 1)
+        return frames[i]["poses"][names.index(block)][2]
+
+    def in_red_goal(p):
+        return -150 < p[0] * 1e3 < -50 and -550 < p[1] * 1e3 < -450 and p[2] * 1e3 > 40
+
+    holds = []  # [block, grasp_t, release_t]
+    for e in lines:
+        if e.get("arm") != "red":
+            continue
+        if e["event"] == "grasp":
+            if holds and holds[-1][0] == e["block"] and e["t"] - holds[-1][2] <= 0.1:
+                holds[-1][2] = None  # a flicker: the same hold
+            else:
+                holds.append([e["block"], e["t"], None])
+        elif e["event"] == "release":
+            holds[-1][2] = e["t"]
+    grasps, places, let_go = 0, 0, {}
+    for block, t0, t1 in holds:
+        span = [f for f in frames if t0 <= f["t"] <= (t1 or 1e9)]
+        z0 = z(t0, block)
+        if max(f["poses"][names.index(block)][2] for f in span) - z0 <= 0.005:
+            continue
+        grasps += 1
+        after = [f["poses"][names.index(block)] for f in frames if t1 < f["t"] <= t1 + 0.3]
+        fell = z(t1 + 0.02, block) - min(p[2] for p in after)
+        if in_red_goal(after[-1]):
+            let_go[block] = t1
+            places += fell <= 0.020
+    return grasps, places, let_go
+
+
+def test_a_script_team_s_statistics_are_the_world_s(example, match, tmp_path):
+    m = match(red=example, blue="seed", duration=60, extra=["--sensing", "exact"])
+    world = m.team("red")["world"]
+    assert "stacked: 4 high" in m.log()
+    grasps, places, let_go = red_world_from_replay(tmp_path / "replay.jsonl")
+    assert (world["grasps"], world["goal_places"]) == (grasps, places) == (4, 4)
+    assert world["turntable_grasps"] == 0 and world["drops"] == 0
+    assert {b["block"]: b["t_s"] for b in world["scoring"]} == let_go
+    # Its policy counts no skills: a script has none.
+    assert m.team("red")["picks_succeeded"] == 0

@@ -77,6 +77,10 @@ struct MatchScore {
   const TeamScore& team(Team t) const { return t == Team::kRed ? red : blue; }
 };
 
+// Whether a block's centre (world frame, mm) is in `team`'s goal box, as the
+// course's referee tested it: over the goal plate's footprint, above 40 mm.
+bool InGoalBox(Team team, const Eigen::Vector3d& p_mm);
+
 // The points one block would score if it were in a goal box (Points above).
 BlockScore ScoreBlock(const BlockState& block);
 

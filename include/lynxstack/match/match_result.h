@@ -10,6 +10,7 @@
 #include "lynxstack/control/motion/command_guard.h"
 #include "lynxstack/control/policies/policy.h"
 #include "lynxstack/core/referee.h"
+#include "lynxstack/match/world_statistics.h"
 #include "lynxstack/sim/course_sim.h"
 #include "lynxstack/team/script_config.h"
 
@@ -22,6 +23,7 @@ struct TeamResult {
   std::optional<team::ScriptReport> script;  // a script team's
   // Each tick's Step of the team's policy, timed by the match (metrics only).
   std::vector<double> controller_ms;
+  WorldStatistics world;  // what it did, as the world saw it
 };
 
 struct MatchResult {
