@@ -215,10 +215,10 @@ MatchResult MatchSession::Finish() {
   }
   MatchResult result;
   result.score = s.world.Score();
-  result.red = {s.options.red, s.red->statistics(), s.red_guard.statistics(), std::nullopt,
-                s.controller_ms[0]};
-  result.blue = {s.options.blue, s.blue->statistics(), s.blue_guard.statistics(), std::nullopt,
-                 s.controller_ms[1]};
+  result.red = {s.options.red, s.red->statistics(), s.red_guard.statistics(),
+                std::nullopt,  s.controller_ms[0],  {}};
+  result.blue = {s.options.blue, s.blue->statistics(), s.blue_guard.statistics(),
+                 std::nullopt,   s.controller_ms[1],   {}};
   result.red.world = s.tally.Result(Team::kRed, result.score);
   result.blue.world = s.tally.Result(Team::kBlue, result.score);
   if (s.script[0] != nullptr) result.red.script = s.script[0]->report();

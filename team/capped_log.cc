@@ -52,8 +52,42 @@ void CappedLog::Write(const char* data, std::size_t n) {
 
 void CappedLog::WriteLine(const std::string& line) {
   const std::string text = line + "\n";
-  const std::lock_guard<std::mutex> lock(write_mutex_);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  // What the script wrote before this line comes before it in the log.
+  ReadAvailable();
   Write(text.data(), text.size());
+}
+
+bool CappedLog::ReadAvailable() {
+  if (pipe_fd_ < 0) return false;
+  char chunk[65536];
+  for (int chunks = 0; chunks < 16; ++chunks) {  // a pipe's worth, then the others' turn
+    const ssize_t n = ::read(pipe_fd_, chunk, sizeof chunk);
+    if (n > 0) {
+      Take(chunk, std::size_t(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    return n == 0 || errno != EAGAIN;  // the end (every writer closed), or a broken pipe
+  }
+  return false;
+}
+
+void CappedLog::Line(const char* data, std::size_t n, std::size_t counted) {
+  const std::int64_t length = std::int64_t(counted);
+  if (dropped_.load() == 0 && (cap_bytes_ == 0 || kept_ + length <= cap_bytes_)) {
+    Write(data, n);
+    kept_ += length;
+    return;
+  }
+  if (dropped_.load() == 0) {
+    const std::string note = "lynxstack: the script's log reached its cap of " +
+                             MegabytesText(cap_bytes_) +
+                             " (--script-log-mb): what it writes from here on is dropped and "
+                             "counted in the result\n";
+    Write(note.data(), note.size());
+  }
+  dropped_ += length;
 }
 
 void CappedLog::Take(const char* data, std::size_t n) {
@@ -62,26 +96,10 @@ void CappedLog::Take(const char* data, std::size_t n) {
   std::size_t end = partial_.rfind('\n');
   end = end == std::string::npos ? (partial_.size() >= kMaxPartialBytes ? partial_.size() : 0)
                                  : end + 1;
-  if (end == 0) return;
-  const std::lock_guard<std::mutex> lock(write_mutex_);
-  std::size_t start = 0;
-  while (start < end) {
+  for (std::size_t start = 0; start < end;) {
     std::size_t line_end = partial_.find('\n', start);
     line_end = line_end == std::string::npos || line_end >= end ? end : line_end + 1;
-    const std::int64_t length = std::int64_t(line_end - start);
-    if (dropped_.load() == 0 && (cap_bytes_ == 0 || kept_ + length <= cap_bytes_)) {
-      Write(partial_.data() + start, std::size_t(length));
-      kept_ += length;
-    } else {
-      if (dropped_.load() == 0) {
-        const std::string note = "lynxstack: the script's log reached its cap of " +
-                                 MegabytesText(cap_bytes_) +
-                                 " (--script-log-mb): what it writes from here on is dropped "
-                                 "and counted in the result\n";
-        Write(note.data(), note.size());
-      }
-      dropped_ += length;
-    }
+    Line(partial_.data() + start, line_end - start, line_end - start);
     start = line_end;
   }
   partial_.erase(0, end);
@@ -95,24 +113,21 @@ void CappedLog::Drain(int pipe_fd, std::int64_t cap_bytes) {
 }
 
 void CappedLog::Run() {
-  char chunk[65536];
-  int chunks_after_stop = 0;  // a writer that outlived Finish cannot keep it here
   for (;;) {
-    const ssize_t n = ::read(pipe_fd_, chunk, sizeof chunk);
-    if (n > 0) {
-      Take(chunk, std::size_t(n));
-      if (stop_.load() && ++chunks_after_stop > 16) break;
-      continue;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      // Finish: one more pipe's worth at most (a writer that outlived the
+      // stop cannot keep the drain here).
+      if (ReadAvailable() || stop_.load()) break;
     }
-    if (n == 0) break;  // every writer has closed it
-    if (errno == EINTR) continue;
-    if (errno != EAGAIN) break;
-    if (stop_.load()) break;  // Finish: and nothing is left to read
     pollfd p{pipe_fd_, POLLIN, 0};
     ::poll(&p, 1, kPollMs);
   }
-  if (!partial_.empty()) {  // the script's last line, without its end
-    Take("\n", 1);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (!partial_.empty()) {  // the script's last line, without its end: ended here, not counted
+    partial_.push_back('\n');
+    Line(partial_.data(), partial_.size(), partial_.size() - 1);
+    partial_.clear();
   }
   done_ = true;
 }

@@ -38,7 +38,12 @@ class CappedLog {
 
  private:
   void Run();
-  void Take(const char* data, std::size_t n);  // the script's bytes, under the cap
+  // With mutex_ held: what the pipe has now, into the log. True at the
+  // pipe's end.
+  bool ReadAvailable();
+  void Take(const char* data, std::size_t n);  // the script's bytes, in whole lines
+  // One line: kept if its `counted` bytes fit under the cap, else dropped.
+  void Line(const char* data, std::size_t n, std::size_t counted);
   void Write(const char* data, std::size_t n);
 
   std::string path_;
@@ -50,7 +55,7 @@ class CappedLog {
   std::atomic<std::int64_t> dropped_{0};
   std::atomic<bool> stop_{false};
   std::atomic<bool> done_{false};  // the drain has seen the pipe's end
-  std::mutex write_mutex_;
+  std::mutex mutex_;               // the pipe, the line so far and the file: one writer at a time
   std::thread thread_;
 };
 

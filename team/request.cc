@@ -12,7 +12,7 @@ constexpr Op kOps[kNumOps] = {
     Op::kHello,          Op::kArm,      Op::kGetState,     Op::kGetOpponentState,
     Op::kGetObjectState, Op::kGetPoses, Op::kIsCollided,   Op::kSetPos,
     Op::kCommand,        Op::kSetVel,   Op::kWaitForStart, Op::kStop,
-    Op::kTime,           Op::kSleep,    Op::kError,        Op::kCompat};
+    Op::kTime,           Op::kSleep,    Op::kError};
 
 // The longest error text kept from a script.
 constexpr std::size_t kMaxTextBytes = 500;
@@ -86,8 +86,6 @@ const char* ToString(Op op) {
       return "sleep";
     case Op::kError:
       return "error";
-    case Op::kCompat:
-      return "compat";
   }
   return "unknown";
 }
@@ -143,17 +141,16 @@ bool ParseRequest(std::string_view line, Request* request, std::string* why) {
       r.text = it->get<std::string>().substr(0, kMaxTextBytes);
       break;
     }
-    case Op::kCompat: {
-      const auto it = j.find("ragged_arrays");
-      if (it == j.end() || !it->is_number_integer() || it->get<std::int64_t>() < 0 ||
-          it->get<std::int64_t>() > std::numeric_limits<int>::max()) {
-        return Fail(why, "compat: \"ragged_arrays\" is not a count");
-      }
-      r.count = int(it->get<std::int64_t>());
-      break;
-    }
+
     default:
       break;
+  }
+  if (const auto it = j.find("ragged_arrays"); it != j.end()) {
+    if (!it->is_number_integer() || it->get<std::int64_t>() < 0 ||
+        it->get<std::int64_t>() > std::numeric_limits<int>::max()) {
+      return Fail(why, std::string(ToString(r.op)) + ": \"ragged_arrays\" is not a count");
+    }
+    r.ragged_arrays = int(it->get<std::int64_t>());
   }
   *request = std::move(r);
   return true;

@@ -259,6 +259,7 @@ bool ScriptPolicy::HandleNextLine(WallClock::time_point deadline) {
     clock_reads_in_a_row_ = 0;
     return true;
   }
+  if (r.ragged_arrays) report_.ragged_arrays = std::max(report_.ragged_arrays, *r.ragged_arrays);
   if (!Admit(r)) {
     deferred_ = Deferred{r, tick_index_ + 1};
     return false;
@@ -299,7 +300,7 @@ void ScriptPolicy::Answer(const Request& r) {
     Reply(RefusalReply(t, error).dump());
   };
   const bool arm_op = r.op != Op::kHello && r.op != Op::kArm && r.op != Op::kTime &&
-                      r.op != Op::kSleep && r.op != Op::kError && r.op != Op::kCompat;
+                      r.op != Op::kSleep && r.op != Op::kError;
   if (r.op != Op::kHello && !hello_) return refuse("the launcher's hello must come first");
   if (arm_op && !arm_) return refuse("no ArmController yet");
   switch (r.op) {
@@ -375,9 +376,6 @@ void ScriptPolicy::Answer(const Request& r) {
       break;
     case Op::kError:
       report_.error = r.text;
-      break;
-    case Op::kCompat:
-      report_.ragged_arrays = std::max(report_.ragged_arrays, r.count);
       break;
   }
   Reply(reply.dump());

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <thread>
@@ -28,6 +29,9 @@ namespace {
 constexpr int kChannelFd = 3;
 // How long the log's drain may take, once every process of the script is gone.
 constexpr double kLogFinishS = 2.0;
+// Beyond the script's SIGTERM grace, how long the supervisor may take to end
+// (its sweep of what the script left takes up to 2 s).
+constexpr double kSupervisorSlackS = 3.0;
 
 // An fd at or above 10 with close-on-exec, so that the child's dup2 onto
 // 0..3 can never clobber one of the others.
@@ -109,10 +113,14 @@ bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std:
     *why = std::string("socketpair: ") + std::strerror(errno);
     return false;
   }
-  if (::pipe2(output, O_CLOEXEC) != 0 || ::pipe2(status, O_CLOEXEC) != 0) {
+  if (::pipe2(output, O_CLOEXEC) != 0) {
     *why = std::string("pipe: ") + std::strerror(errno);
-    ::close(pair[0]);
-    ::close(pair[1]);
+    for (int fd : pair) ::close(fd);
+    return false;
+  }
+  if (::pipe2(status, O_CLOEXEC) != 0) {
+    *why = std::string("pipe: ") + std::strerror(errno);
+    for (int fd : {pair[0], pair[1], output[0], output[1]}) ::close(fd);
     return false;
   }
   // High fds with close-on-exec: the script's dup2 onto 0..3 cannot clobber one.
@@ -120,6 +128,17 @@ bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std:
   const int child_output = HighCloexec(output[1]);
   const int child_status = HighCloexec(status[1]);
   const int devnull = HighCloexec(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+  const auto close_all = [&] {
+    for (int fd :
+         {child_channel, child_output, child_status, devnull, pair[0], output[0], status[0]}) {
+      if (fd >= 0) ::close(fd);
+    }
+  };
+  if (child_channel < 0 || child_output < 0 || child_status < 0 || devnull < 0) {
+    *why = std::string("cannot make the script's file descriptors: ") + std::strerror(errno);
+    close_all();
+    return false;
+  }
   const std::string script_dir = launch.script.substr(0, launch.script.rfind('/') + 1);
 
   // Everything the child needs, made before fork (the child may only make
@@ -158,21 +177,40 @@ bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std:
   plan.term_grace_s = launch.term_grace_s;
   plan.parent = ::getpid();
 
+  // No signal handler of lynxstack's may run in the child before the
+  // supervisor has set its own dispositions.
+  sigset_t all, before;
+  sigfillset(&all);
+  ::pthread_sigmask(SIG_SETMASK, &all, &before);
   const pid_t pid = ::fork();
   if (pid == 0) RunSupervisor(plan);
+  const int fork_errno = errno;
+  ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
   for (int fd : {child_channel, child_output, child_status, devnull}) ::close(fd);
   if (pid < 0) {
-    *why = std::string("fork: ") + std::strerror(errno);
+    *why = std::string("fork: ") + std::strerror(fork_errno);
     for (int fd : {pair[0], output[0], status[0]}) ::close(fd);
     return false;
   }
   supervisor_ = pid;
+  term_grace_s_ = launch.term_grace_s;
   status_fd_ = status[0];
   exit_ = "running";
   log_->Drain(output[0], launch.log_cap_bytes);
   *channel = LineChannel(pair[0]);
   channel->WatchEnd(status_fd_);  // a process the script left may hold its end open
   return true;
+}
+
+bool ScriptProcess::SupervisorEnded(double wait_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+  for (;;) {
+    int status = 0;
+    const pid_t r = ::waitpid(supervisor_, &status, wait_s < 0 ? 0 : WNOHANG);
+    if (r == supervisor_ || (r < 0 && errno != EINTR)) return true;
+    if (wait_s >= 0 && std::chrono::steady_clock::now() >= deadline) return false;
+    if (r == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
 }
 
 bool ScriptProcess::ScriptEnded(double wait_s) {
@@ -203,8 +241,18 @@ void ScriptProcess::Stop(double grace_s) {
   if (supervisor_ < 0) return;
   ScriptEnded(grace_s);
   ::kill(supervisor_, SIGTERM);  // ends the script if it runs, and all it left
-  int status = 0;
-  while (::waitpid(supervisor_, &status, 0) < 0 && errno == EINTR) {
+  if (!SupervisorEnded(term_grace_s_ + kSupervisorSlackS)) {
+    // Stopped (SIGSTOP from the script, which runs as we do) or stuck: it
+    // goes, and what it did not kill may remain.
+    ::kill(supervisor_, SIGCONT);
+    ::kill(supervisor_, SIGKILL);
+    SupervisorEnded(-1.0);
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "lynxstack: the script's supervisor did not end within %.1f s of its stop: "
+                  "killed; processes the script started may remain",
+                  term_grace_s_ + kSupervisorSlackS);
+    Log(text);
   }
   supervisor_ = -1;
   ScriptEnded(0.0);  // what it reported before it ended, or nothing: killed

@@ -16,6 +16,7 @@ namespace {
 
 constexpr int kScriptChannelFd = 3;  // the stand-ins' LYNXSTACK_CHANNEL_FD
 constexpr int kStatusFd = 0;         // the supervisor's own status pipe, once the script runs
+constexpr double kSweepS = 2.0;      // the longest the killing of what the script left may take
 
 void Say(int fd, const char* text) {
   std::size_t n = 0;
@@ -62,14 +63,13 @@ void ReapAll(pid_t script, bool* script_ended) {
   }
 }
 
-// Waits up to `seconds` for a SIGCHLD (or for SIGTERM too, when `term` is
-// not null: then *term says whether it came). False when the time ran out.
-bool WaitForSignal(const sigset_t& set, double seconds, bool* term) {
-  timespec left{time_t(seconds), long((seconds - double(time_t(seconds))) * 1e9)};
+// Waits for one of `set`'s signals, at most `seconds` (> 0), or without
+// end when `forever`; the signal taken, or -1.
+int WaitForSignal(const sigset_t& set, double seconds, bool forever) {
   siginfo_t info;
-  const int sig = seconds < 0 ? ::sigwaitinfo(&set, &info) : ::sigtimedwait(&set, &info, &left);
-  if (term != nullptr) *term = sig == SIGTERM;
-  return sig > 0 || errno == EINTR;
+  if (forever) return ::sigwaitinfo(&set, &info);
+  const timespec left{time_t(seconds), long((seconds - double(time_t(seconds))) * 1e9)};
+  return ::sigtimedwait(&set, &info, &left);
 }
 
 double MonotonicS() {
@@ -125,17 +125,18 @@ void RunSupervisor(const SupervisorPlan& p) {
   sigaddset(&waited, SIGTERM);
   ::sigprocmask(SIG_SETMASK, &waited, nullptr);  // taken by sigwaitinfo, never delivered
 
-  const pid_t script = ::fork();
+  const pid_t script = ::_Fork();  // no atfork handlers: they are not async-signal-safe
   if (script == 0) ExecScript(p);
+  if (script > 0) ::setpgid(script, script);  // as the child does: a stop at once finds its group
   // Only the status pipe stays open here: the script's output and channel
   // must close when it and its children do.
   ::dup2(p.status_fd, kStatusFd);
   ::close_range(kStatusFd + 1, ~0U, 0);
   if (script < 0) _exit(125);
 
-  bool ended = false, term = false;
-  while (!term) {
-    WaitForSignal(waited, -1.0, &term);
+  bool ended = false;
+  for (bool term = false; !term;) {
+    term = WaitForSignal(waited, 0.0, /*forever=*/true) == SIGTERM;
     ReapAll(script, &ended);
   }
   // Stopped: the script first, gently, then everything it left.
@@ -145,12 +146,16 @@ void RunSupervisor(const SupervisorPlan& p) {
     sigemptyset(&children);
     sigaddset(&children, SIGCHLD);
     const double until = MonotonicS() + p.term_grace_s;
-    while (!ended && MonotonicS() < until) {
-      WaitForSignal(children, until - MonotonicS(), nullptr);
+    for (double left = p.term_grace_s; !ended && left > 0.0; left = until - MonotonicS()) {
+      WaitForSignal(children, left, /*forever=*/false);
       ReapAll(script, &ended);
     }
   }
-  for (;;) {
+  // Each round kills every child left (those the dead re-parent to us come
+  // in the next); bounded, should a child not die (uninterruptible sleep)
+  // or /proc not list children.
+  const double sweep_until = MonotonicS() + kSweepS;
+  while (MonotonicS() < sweep_until) {
     // Its group only while the script is unreaped: once reaped, its pid
     // may name another process's group.
     if (!ended) ::kill(-script, SIGKILL);

@@ -25,6 +25,11 @@ _sock = None
 _reader = None
 shutdown = False  # the match is over, stop() was called or a node shut down
 last_t = 0.0  # the match time of the last reply
+# --compat 2020: ragged arrays made object arrays so far, carried by the
+# next request once it changes (no request of its own: the count may grow
+# on a thread or in a loop).
+ragged_arrays = 0
+_ragged_sent = 0
 
 
 class MatchOver(SystemExit):
@@ -48,13 +53,17 @@ def connect(color):
 
 
 def request(op, **fields):
-    global last_t, shutdown
+    global last_t, shutdown, _ragged_sent
     if _sock is None:
         raise RuntimeError("lynxstack: not connected (run the script with lynxstack match)")
     message = dict(op=op, **fields)
+    count = ragged_arrays
+    if count != _ragged_sent:
+        message["ragged_arrays"] = count
     line = b""
     try:
         _sock.sendall((json.dumps(message, allow_nan=False) + "\n").encode())
+        _ragged_sent = count
         line = _reader.readline()
     except OSError:
         pass
@@ -120,6 +129,15 @@ def patch_time():
     if LOCKSTEP:
         _time.time = lambda: EPOCH_S + match_time()
         _time.monotonic = match_time
+
+
+def flush_counts():
+    """The launcher, as the script ends: a count not yet sent goes now."""
+    if ragged_arrays != _ragged_sent and not shutdown:
+        try:
+            request("time")
+        except BaseException:  # the match may be over already
+            pass
 
 
 def report_error(text):

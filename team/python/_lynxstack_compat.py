@@ -28,7 +28,8 @@ def _library_dirs():
     dirs = {sysconfig.get_paths()[k] for k in ("stdlib", "platstdlib", "purelib", "platlib")}
     dirs.update(site.getsitepackages())
     dirs.add(site.getusersitepackages())
-    dirs.update(p for p in sys.path if "-packages" in p)
+    dirs.update(p for p in sys.path
+                if os.path.basename(p.rstrip(os.sep)) in ("site-packages", "dist-packages"))
     return [_real(d) for d in dirs if d]
 
 
@@ -71,7 +72,11 @@ def install(script, standins_dir, on_ragged):
     """From here on the team's modules import as Python 2.7, numpy as 1.13."""
     import _lynxstack_numpy113
     _lynxstack_numpy113.install(on_ragged)
-    sys.meta_path.insert(0, _TeamFinder(os.path.dirname(script), standins_dir))
+    # Where Python 3's path finder stands: built-in and frozen modules (sys,
+    # math, ...) are still found first, as they were by Python 2.
+    at = next((i for i, f in enumerate(sys.meta_path)
+               if f is importlib.machinery.PathFinder), len(sys.meta_path))
+    sys.meta_path.insert(at, _TeamFinder(os.path.dirname(script), standins_dir))
 
 
 def run_main(script):
@@ -113,7 +118,7 @@ def _reads_as_python2(path):
         with open(path, "rb") as f:
             source.translate(f.read(), path, in_package=False)
         return True
-    except (OSError, SyntaxError, ValueError):
+    except Exception:  # unreadable, not Python 2 either, or no lib2to3 in this python
         return False
 
 

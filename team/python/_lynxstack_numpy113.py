@@ -9,7 +9,8 @@
   1-element array: 1.13 made an object array of its items; 1.24 raises
   "inhomogeneous shape". np.array and np.asarray retry such a call with
   dtype=object when it named no dtype (with a dtype, 1.13 raised too).
-  The first one writes one line to the log; each is counted for the result.
+  The first one writes one line to the log; each is counted for the result
+  (the count goes with the script's next request to lynxstack).
 The whole process's numpy is changed, the stand-ins' uses too: none of
 theirs depends on what changed.
 """
@@ -29,13 +30,18 @@ def _caller():
 
 
 def _object_array_where_ragged(real, on_ragged):
-    def call(obj, dtype=None, *args, **kwargs):
+    def call(*args, **kwargs):
         try:
-            return real(obj, dtype, *args, **kwargs)
+            return real(*args, **kwargs)
         except ValueError as e:
+            dtype = args[1] if len(args) > 1 else kwargs.get("dtype")
             if dtype is not None or "inhomogeneous" not in str(e):
                 raise
-            result = real(obj, object, *args, **kwargs)
+            if len(args) > 1:  # the dtype given as None, by position
+                args = args[:1] + (object,) + args[2:]
+            else:
+                kwargs = dict(kwargs, dtype=object)
+            result = real(*args, **kwargs)
         global ragged_arrays
         ragged_arrays += 1
         if ragged_arrays == 1:

@@ -11,15 +11,20 @@ Each follows the Python 2.7 documentation and its C source:
   halves to even and returns an int for round(x)). round(2.5) is 3.0,
   round(-0.5) is -1.0, round(2.675, 2) is 2.67 (2.675 is 2.67499... in
   binary, as in Python 2.7).
-- cmp(a, b): -1, 0 or 1; file: open.
+- cmp(a, b): -1, 0 or 1; file: open; reduce, intern, reload: where
+  Python 3 moved them (functools, sys, importlib).
 """
 
 import decimal
+import functools
+import importlib
 import math
 import numbers
 import operator
+import sys
 
-__all__ = ["round", "cmp", "file", "__lynxstack_div__", "__lynxstack_idiv__"]
+__all__ = ["round", "cmp", "file", "reduce", "intern", "reload", "__lynxstack_div__",
+           "__lynxstack_idiv__"]
 
 
 def _integral(x):
@@ -34,23 +39,25 @@ def _dunder(a, name, b):
 
 
 def __lynxstack_div__(a, b):
-    if _integral(a) and _integral(b):
-        return a // b
+    # A class's own __div__ first (an int subclass may have one), then the
+    # integers' floor.
     result = _dunder(a, "__div__", b)
     if result is NotImplemented:
         result = _dunder(b, "__rdiv__", a)
-    return a / b if result is NotImplemented else result
+    if result is not NotImplemented:
+        return result
+    return a // b if _integral(a) and _integral(b) else a / b
 
 
 def __lynxstack_idiv__(a, b):
     """What `a /= b` assigns back to a (in place where a is mutable)."""
-    if _integral(a) and _integral(b):
-        return operator.ifloordiv(a, b)
     result = _dunder(a, "__idiv__", b)
     if result is not NotImplemented:
         return result
     if hasattr(type(a), "__div__") or hasattr(type(b), "__rdiv__"):
         return __lynxstack_div__(a, b)
+    if _integral(a) and _integral(b):
+        return operator.ifloordiv(a, b)
     return operator.itruediv(a, b)
 
 
@@ -80,3 +87,6 @@ def cmp(a, b):
 
 
 file = open
+reduce = functools.reduce
+intern = sys.intern
+reload = importlib.reload

@@ -33,10 +33,13 @@ with warnings.catch_warnings():  # lib2to3 says it is deprecated, on import
 
 RUNTIME = "_lynxstack_py2_runtime"
 DIV, IDIV = "__lynxstack_div__", "__lynxstack_idiv__"
-GLOBALS = ("round", "cmp", "file")  # Python 2 builtins that Python 3 changed or dropped
+# Python 2 builtins that Python 3 changed or dropped, bound by the runtime
+# (reduce, intern and reload rather than by lib2to3's fixers, which add an
+# import line at the top and so move every line after it).
+GLOBALS = ("round", "cmp", "file", "reduce", "intern", "reload")
 
 _FIXERS = [f for f in refactor.get_fixers_from_package("lib2to3.fixes")
-           if not f.endswith(".fix_future")]
+           if f.rsplit(".", 1)[1] not in ("fix_future", "fix_reduce", "fix_intern", "fix_reload")]
 _tools = {}
 
 
@@ -68,14 +71,16 @@ def expand_tabs(text, path):
     multiple of 8 columns. Raises IndentationError where Python 2 did."""
     lines = text.splitlines(keepends=True)
     starts = set()  # the rows on which a token starts
+    inside = set()  # the rows a multi-line string continues on: their tabs are its own
     try:
         for tok in _py2_tokenize.generate_tokens(io.StringIO(text).readline):
             starts.add(tok[2][0])
+            inside.update(range(tok[2][0] + 1, tok[3][0] + 1))
     except IndentationError as e:
         raise IndentationError(e.msg, (path,) + tuple(e.args[1][1:])) from None
     except _py2_tokenize.TokenError:
         pass  # an unfinished statement: lib2to3 says so, with its line
-    for row in starts:
+    for row in starts - inside:
         i = row - 1
         if i >= len(lines) or "\t" not in lines[i]:
             continue
@@ -122,6 +127,7 @@ class _Py2Semantics(ast.NodeTransformer):
 
     def __init__(self):
         self.temps = 0
+        self.used = []  # the temporaries of the statement being rewritten
 
     def visit_BinOp(self, node):
         self.generic_visit(node)
@@ -133,6 +139,7 @@ class _Py2Semantics(ast.NodeTransformer):
     def _temp(self, value, node):
         self.temps += 1
         name = "_lynxstack_t%d" % self.temps
+        self.used.append(name)
         return name, ast.copy_location(ast.Assign([ast.Name(name, ast.Store())], value), node)
 
     def visit_AugAssign(self, node):
@@ -155,7 +162,10 @@ class _Py2Semantics(ast.NodeTransformer):
         else:  # a name
             load, store = ast.Name(target.id, ast.Load()), ast.Name(target.id, ast.Store())
         call = ast.Call(ast.Name(IDIV, ast.Load()), [load, node.value], [])
-        return before + [ast.copy_location(ast.Assign([store], call), node)]
+        after = [ast.copy_location(ast.Delete([ast.Name(n, ast.Del()) for n in self.used]), node)
+                 ] if self.used else []  # not left behind, in a class body as attributes
+        self.used = []
+        return before + [ast.copy_location(ast.Assign([store], call), node)] + after
 
 
 def _future_division(tree):

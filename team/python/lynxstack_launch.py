@@ -30,11 +30,13 @@ sys.argv = [script, color]
 try:
     if COMPAT_2020:
         compat.install(script, standins,
-                       on_ragged=lambda n: channel.request("compat", ragged_arrays=n))
+                       on_ragged=lambda n: setattr(channel, "ragged_arrays", n))
         compat.run_main(script)
     else:
         runpy.run_path(script, run_name="__main__")
+    channel.flush_counts()
 except SystemExit:
+    channel.flush_counts()
     raise
 except BaseException as e:
     # The script's own frames only: not this launcher's nor runpy's.

@@ -36,7 +36,6 @@ TEST(TeamRequest, EveryOpByItsName) {
     }
     if (op == Op::kSleep) line += ", \"s\": 0.02";
     if (op == Op::kError) line += ", \"text\": \"ValueError: x\"";
-    if (op == Op::kCompat) line += ", \"ragged_arrays\": 3";
     EXPECT_EQ(Parsed(line + "}").op, op) << line;
   }
 }
@@ -66,13 +65,14 @@ TEST(TeamRequest, SleepAndColourAndText) {
   EXPECT_EQ(Parsed(R"({"op": "error", "text": ")" + long_text + "\"}").text.size(), 500u);
 }
 
-TEST(TeamRequest, CompatCountsAreNonNegativeIntegers) {
-  EXPECT_EQ(Parsed(R"({"op": "compat", "ragged_arrays": 7})").count, 7);
+TEST(TeamRequest, AnyRequestMayCarryACountOfRaggedArrays) {
+  EXPECT_EQ(Parsed(R"({"op": "time", "ragged_arrays": 7})").ragged_arrays, 7);
+  EXPECT_EQ(Parsed(R"({"op": "sleep", "s": 1, "ragged_arrays": 0})").ragged_arrays, 0);
+  EXPECT_FALSE(Parsed(R"({"op": "time"})").ragged_arrays.has_value());
   for (const char* bad :
-       {R"({"op": "compat"})", R"({"op": "compat", "ragged_arrays": -1})",
-        R"({"op": "compat", "ragged_arrays": 1.5})", R"({"op": "compat", "ragged_arrays": "2"})",
-        R"({"op": "compat", "ragged_arrays": 1e12})",
-        R"({"op": "compat", "ragged_arrays": 3000000000})"}) {
+       {R"({"op": "time", "ragged_arrays": -1})", R"({"op": "time", "ragged_arrays": 1.5})",
+        R"({"op": "time", "ragged_arrays": "2"})", R"({"op": "time", "ragged_arrays": 1e12})",
+        R"({"op": "time", "ragged_arrays": 3000000000})"}) {
     EXPECT_NE(Rejected(bad).find("ragged_arrays"), std::string::npos) << bad;
   }
 }

@@ -53,10 +53,10 @@ def test_a_script_under_the_cap_loses_nothing(write_script, match):
 def alive(pid):
     try:
         os.kill(pid, 0)
-    except ProcessLookupError:
+        with open("/proc/%d/stat" % pid) as f:  # a zombie is not running
+            return f.read().split(")")[-1].split()[0] != "Z"
+    except (ProcessLookupError, FileNotFoundError):
         return False
-    with open("/proc/%d/stat" % pid) as f:  # a zombie is not running
-        return f.read().split(")")[-1].split()[0] != "Z"
 
 
 DETACHES = """
@@ -89,8 +89,8 @@ def test_a_detached_looping_grandchild_ends_with_the_match(write_script, match, 
     assert not alive(pid), "gone when lynxstack returns"
 
 
-def test_a_grandchild_that_ignores_sigterm_and_holds_the_log_is_killed(write_script, match,
-                                                                        tmp_path):
+def test_a_detached_child_that_ignores_sigterm_and_floods_the_log_is_killed(write_script, match,
+                                                                             tmp_path):
     script = write_script(PLAYS + """
     import os, signal
     if os.fork() == 0:
@@ -140,3 +140,15 @@ def test_the_caps_refuse_what_makes_no_sense(write_script, match):
     for flag, value in (("--script-memory-mb", "100"), ("--script-log-mb", "-1")):
         m = match(red=script, duration=1, extra=[flag, value], check=False)
         assert m.proc.returncode != 0 and flag in m.proc.stderr, m.proc.stderr
+
+
+def test_a_script_that_stops_its_supervisor_still_ends_with_the_match(write_script, match):
+    script = write_script(PLAYS + """
+    import os, signal
+    os.kill(os.getppid(), signal.SIGSTOP)  # the supervisor: it runs as we do
+    rospy.sleep(30)
+    """)
+    m = match(red=script, duration=1)
+    s = m.team("red")["script"]
+    assert s["exit"] == "signal SIGKILL", "its end unreported: the supervisor was killed"
+    assert "the script's supervisor did not end within 3.5 s of its stop: killed" in m.log()

@@ -8,6 +8,7 @@
 // non-finite number, becomes NaN for the command guard to hold).
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -29,9 +30,8 @@ enum class Op {
   kTime,              // the match clock (time.time, rospy.get_time, ...)
   kSleep,             // lockstep's time.sleep / rospy.sleep: {"s": seconds >= 0}
   kError,             // the launcher: the script raised, {"text": last line}
-  kCompat,            // --compat 2020's numpy: {"ragged_arrays": count so far}
 };
-inline constexpr int kNumOps = 16;
+inline constexpr int kNumOps = 15;
 
 const char* ToString(Op op);
 
@@ -39,8 +39,10 @@ struct Request {
   Op op = Op::kTime;
   std::array<double, 6> q{};  // kSetPos, kCommand, kSetVel; NaN for a null entry
   double seconds = 0.0;       // kSleep
-  int count = 0;              // kCompat
-  std::string text;           // kHello and kArm: the colour; kError: the message
+  // Any request may carry --compat 2020's count of ragged arrays made object
+  // arrays so far, {"ragged_arrays": N}.
+  std::optional<int> ragged_arrays;
+  std::string text;  // kHello and kArm: the colour; kError: the message
 };
 
 // The longest line a request may be (a request is under 200 bytes).

@@ -78,8 +78,10 @@ class ScriptProcess {
   std::int64_t log_dropped_bytes() const;
 
  private:
-  bool ScriptEnded(double wait_s);  // the supervisor's report, waited for up to wait_s
+  bool ScriptEnded(double wait_s);      // the supervisor's report, waited for up to wait_s
+  bool SupervisorEnded(double wait_s);  // reaped within wait_s (< 0: however long)
   pid_t supervisor_ = -1;
+  double term_grace_s_ = 0.5;
   int status_fd_ = -1;  // the supervisor's report of the script's end
   bool ended_ = false;
   int wait_status_ = 0;

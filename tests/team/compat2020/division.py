@@ -32,4 +32,7 @@ record(dict(ints=[7 / 2, -7 / 2, True / 2], floats=[7.0 / 2, 7 / 2.0],
             numpy_scalar=float(np.int64(7) / 2), numpy_scalars=float(np.int32(7) / np.int64(2)),
             numpy_array=(np.array([7, -7]) / 2).tolist(), numpy_float=(np.array([7.0]) / 2).tolist(),
             in_place=alias if isinstance(alias, str) else alias.tolist(), k=k, lst=lst,
-            float_in_place=y_alias.tolist(), old=old, future=seven_halves))
+            float_in_place=y_alias.tolist(), old=old, future=seven_halves,
+            # JSON cannot tell 3 from 3.0: the types can
+            types=[type(7 / 2).__name__, type(np.int64(7) / 2).__name__,
+                   (np.array([7]) / 2).dtype.name, type(7 / 2.0).__name__]))
