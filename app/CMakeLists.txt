@@ -1,22 +1,6 @@
 # The lynxstack command: a thin main() with git-style subcommands, one file
 # each. Each parses its flags, calls the library, prints, and maps failures to
 # an exit code (0 ok, 1 runtime failure, 2 bad usage or bad input).
-# The replay page's assets (viewer/), three.js among them from the npm
-# registry (pinned in viewer/package-lock.json; scripts/setup.sh runs
-# `npm ci` there), compiled in so that the installed command needs no files.
-set(LYNXSTACK_THREE_JS ${PROJECT_SOURCE_DIR}/viewer/node_modules/three/build/three.min.js)
-if(NOT EXISTS ${LYNXSTACK_THREE_JS})
-  message(FATAL_ERROR "three.js is missing (${LYNXSTACK_THREE_JS}): run scripts/setup.sh, "
-                      "or `npm ci --ignore-scripts` in viewer/")
-endif()
-add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
-  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
-          -DHTML=${PROJECT_SOURCE_DIR}/viewer/viewer.html -DJS=${PROJECT_SOURCE_DIR}/viewer/viewer.js
-          -DTHREE=${LYNXSTACK_THREE_JS} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedViewer.cmake
-  DEPENDS ${PROJECT_SOURCE_DIR}/viewer/viewer.html ${PROJECT_SOURCE_DIR}/viewer/viewer.js
-          ${LYNXSTACK_THREE_JS} ${PROJECT_SOURCE_DIR}/cmake/EmbedViewer.cmake
-  COMMENT "Embedding the replay page's assets")
 
 # The subcommands as a library: the command and the command-line fuzz target
 # (tests/fuzz) parse the same command line.
@@ -32,8 +16,6 @@ add_library(lynxstack_commands STATIC
   bench_forecast.cc
   trials_command.cc
   replay_command.cc
-  replay_html.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
   calibrate_command.cc
   synthlog_command.cc
   bench_command.cc

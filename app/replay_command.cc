@@ -1,5 +1,5 @@
 // lynxstack replay FILE --html OUT.html: one self-contained page that
-// plays a recorded match in 3D (app/replay_html.h).
+// plays a recorded match in 3D (api/replay_page.h).
 
 #include <CLI/CLI.hpp>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "command.h"
-#include "replay_html.h"
+#include "lynxstack/api/replay_page.h"
 
 namespace lynxstack::app {
 
@@ -30,7 +30,7 @@ void RegisterReplayCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->callback([&action, f] {
     action = [f] {
-      const std::string page = ReplayPage(PackReplay(f->in, f->fps));
+      const std::string page = api::ReplayPage(api::PackReplay(f->in, f->fps));
       std::ofstream out(f->html, std::ios::binary);
       if (!out) throw std::runtime_error(f->html + ": cannot be written");
       out << page;

@@ -5,13 +5,13 @@
 
 #include "command.h"
 #include "fuzz_check.h"
-#include "replay_html.h"
+#include "lynxstack/api/replay_page.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace lynxstack;
   std::istringstream in(fuzz::Text(data, size));
   try {
-    const nlohmann::ordered_json packed = app::PackReplay(in, "fuzz.jsonl", 25.0);
+    const nlohmann::ordered_json packed = api::PackReplay(in, "fuzz.jsonl", 25.0);
     fuzz::Check(packed.is_object(), "packed replay not an object");
   } catch (const app::BadInput& e) {
     fuzz::Check(std::string(e.what()).rfind("replay: fuzz.jsonl", 0) == 0,

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace lynxstack::app {
+namespace lynxstack::api {
 
 // Reads a replay and packs what the page draws: the header's world, frames
 // at `fps` (of the file's control rate) with every pose quantised to 0.1 mm
@@ -24,4 +24,4 @@ nlohmann::ordered_json PackReplay(std::istream& in, const std::string& path, dou
 // The page for packed data.
 std::string ReplayPage(const nlohmann::ordered_json& packed);
 
-}  // namespace lynxstack::app
+}  // namespace lynxstack::api

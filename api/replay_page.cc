@@ -1,4 +1,4 @@
-#include "replay_html.h"
+#include "lynxstack/api/replay_page.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "command.h"
+#include "lynxstack/api/bad_request.h"
 
-namespace lynxstack::app {
+namespace lynxstack::api {
 namespace viewer_assets {
 // cmake/EmbedViewer.cmake's pieces, each array ending in nullptr.
 extern const char* const kPageHtml[];
@@ -56,7 +56,7 @@ struct Reader {
   std::string path;
   int line = 0;
   [[noreturn]] void Fail(const std::string& what) const {
-    throw BadInput("replay: " + path + ":" + std::to_string(line) + ": " + what);
+    throw BadRequest("replay: " + path + ":" + std::to_string(line) + ": " + what);
   }
   double Number(const json& j, const char* field) const {
     if (!j.contains(field) || !j[field].is_number()) Fail(std::string("no number '") + field + "'");
@@ -78,7 +78,7 @@ struct Reader {
 
 json PackReplay(const std::string& path, double fps) {
   std::ifstream in(path);
-  if (!in) throw BadInput("replay: " + path + ": cannot be read");
+  if (!in) throw BadRequest("replay: " + path + ": cannot be read");
   return PackReplay(in, path, fps);
 }
 
@@ -214,8 +214,8 @@ json PackReplay(std::istream& in, const std::string& path, double fps) {
       r.Fail(std::string("a field of the wrong type: ") + e.what());
     }
   }
-  if (r.line == 0) throw BadInput("replay: " + path + ": empty");
-  if (angle.empty()) throw BadInput("replay: " + path + ": no frames");
+  if (r.line == 0) throw BadRequest("replay: " + path + ": empty");
+  if (angle.empty()) throw BadRequest("replay: " + path + ": no frames");
   std::stable_sort(events.begin(), events.end(), [](const json& a, const json& b) {
     return a["t"].get<double>() < b["t"].get<double>();
   });
@@ -261,4 +261,4 @@ std::string ReplayPage(const json& packed) {
   return page;
 }
 
-}  // namespace lynxstack::app
+}  // namespace lynxstack::api
