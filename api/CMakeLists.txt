@@ -31,5 +31,8 @@ lynxstack_add_module(NAME api
     trials_batch.cc
     forecast_bench.cc
     replay_page.cc
+    tournament.cc
+    tournament_standings.cc
+    tournament_files.cc
     ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
   PUBLIC lynxstack::trials lynxstack::estimators nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@ add_library(lynxstack_commands STATIC
   bench_match.cc
   bench_forecast.cc
   trials_command.cc
+  tournament_command.cc
   replay_command.cc
   calibrate_command.cc
   synthlog_command.cc

@@ -46,6 +46,7 @@ void RegisterSynthlogCommand(CLI::App& app, Action& action);
 void RegisterBenchCommand(CLI::App& app, Action& action);
 void RegisterMatchCommand(CLI::App& app, Action& action);
 void RegisterTrialsCommand(CLI::App& app, Action& action);
+void RegisterTournamentCommand(CLI::App& app, Action& action);
 void RegisterReplayCommand(CLI::App& app, Action& action);
 // Under `bench`.
 void RegisterBenchMatchCommand(CLI::App& bench, Action& action);

@@ -14,6 +14,7 @@ void RegisterCommands(CLI::App& app, Action& action) {
   RegisterWorldCommand(app, action);
   RegisterMatchCommand(app, action);
   RegisterTrialsCommand(app, action);
+  RegisterTournamentCommand(app, action);
   RegisterReplayCommand(app, action);
   RegisterSimCommand(app, action);
   RegisterCalibrateCommand(app, action);

@@ -20,6 +20,7 @@
 #include "lynxstack/api/json.h"
 #include "lynxstack/api/match_json.h"
 #include "lynxstack/api/match_request.h"
+#include "lynxstack/api/tournament.h"
 #include "lynxstack/api/trials_batch.h"
 #include "lynxstack/core/arm_io.h"
 #include "lynxstack/core/course_world.h"
@@ -204,6 +205,31 @@ py::object Trials(const std::string& test, int trials, std::uint64_t seed,
   return ToPython(result.json);
 }
 
+// `lynxstack tournament ... --out DIR --json`: the standings (DIR has the games).
+py::object Tournament(const std::vector<std::string>& entrants, std::uint64_t first,
+                      std::uint64_t last, const std::string& out, const std::string& sensing,
+                      double duration_s, int jobs, const std::string& shard, bool replays,
+                      double time_limit_s, const std::string& python, const std::string& compat,
+                      double script_timeout_s, double script_log_mb, double script_memory_mb) {
+  api::TournamentRequest r;
+  r.entrants = entrants;
+  r.first_seed = first;
+  r.last_seed = last;
+  r.out = out;
+  r.sensing = sensing;
+  r.duration_s = duration_s;
+  r.jobs = jobs;
+  r.shard = shard;
+  r.replays = replays;
+  r.time_limit_s = time_limit_s;
+  r.script = ScriptSettingsOf(std::nullopt, "lockstep", python, compat, script_timeout_s,
+                              script_log_mb, script_memory_mb);
+  const api::TournamentPlan plan = api::CheckTournamentRequest(r);
+  const api::TournamentResult result =
+      Interruptible([&] { return api::RunTournament(r, plan, stderr); });
+  return ToPython(result.json);
+}
+
 // `lynxstack calibrate ... --json`, on a sensing log read by `read`
 // (from a file or from arrays). A fit that fails raises RuntimeError, as
 // the command exits 1 on it.
@@ -305,6 +331,10 @@ PYBIND11_MODULE(_lynxstack, m) {
         py::arg("time_limit"), py::arg("out"), py::arg("shard"), py::arg("clock"),
         py::arg("python"), py::arg("compat"), py::arg("script_timeout"), py::arg("script_log_mb"),
         py::arg("script_memory_mb"));
+  m.def("tournament", &Tournament, py::arg("entrants"), py::arg("first"), py::arg("last"),
+        py::arg("out"), py::arg("sensing"), py::arg("duration"), py::arg("jobs"), py::arg("shard"),
+        py::arg("replays"), py::arg("time_limit"), py::arg("python"), py::arg("compat"),
+        py::arg("script_timeout"), py::arg("script_log_mb"), py::arg("script_memory_mb"));
   BindCalibrate(m);
   BindSimulator(m);
 }

@@ -4,6 +4,7 @@
     m = lynxstack.match(red="optimal", blue="seed", seed=7, replay="m.jsonl")
     r = lynxstack.read_replay("m.jsonl")               # numpy arrays per frame
     t = lynxstack.trials(test="match", trials=20)      # rows, and a DataFrame
+    s = lynxstack.tournament(["optimal", "seed", "team_folder/"], seeds=(1, 4))  # standings
     fit = lynxstack.calibrate("log.csv")               # the turntable's rate, centre, std
     T = lynxstack.fk([0.0, 0.5, -0.5, 0.0, 0.0])      # 4 x 4, base frame, m
     q, exact = lynxstack.ik(T)                         # every solution, nearest first
@@ -22,10 +23,10 @@ Ipopt, keep global state): use processes (trials' jobs) for parallelism.
 Units: SI (m, rad, s) unless a name says otherwise (gripper_mm, *_ms).
 """
 from ._geometry import course, fk, ik, score
-from ._matches import bench_match, match, trials
+from ._matches import bench_match, match, tournament, trials
 from ._calibrate import calibrate
 from ._replay import read_replay
 from ._simulator import Simulator
 
 __all__ = ["Simulator", "bench_match", "calibrate", "course", "fk", "ik", "match", "read_replay",
-           "score", "trials"]
+           "score", "tournament", "trials"]

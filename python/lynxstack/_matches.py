@@ -131,3 +131,59 @@ def _csv_value(text):
         except ValueError:
             pass
     return text
+
+
+def tournament(entrants, seeds=(1, 1), out=None, jobs=None, sensing="camera", duration=60.0,
+               replays=False, shard=None, time_limit=600.0, python=None, compat=None,
+               script_timeout=5.0, script_log_mb=10.0, script_memory_mb=4096.0):
+    """A round robin, as `lynxstack tournament ENTRANT... --seeds FIRST-LAST
+    --out DIR --json`: every pairing of the entrants plays every seed in both
+    colours, each game a lockstep match in a worker process (`jobs` at once,
+    default one per core); progress on stderr. docs/TOURNAMENT.md says more.
+
+    entrants: built-in policies ("optimal", "seed", "none", "sweeper", ...),
+        team folders (holding final.py), script files or "script:PATH".
+    seeds: (first, last), inclusive, or one seed.
+    out: the tournament's directory (games.csv, standings.json, index.html;
+        a temporary one, removed after, by default). Given an existing one of
+        the same tournament, it goes on where it stopped.
+    sensing, duration (s): each game's; replays: each game's replay and
+        replay page in out/replays; shard "K/N": only the games g with
+        g % N == K - 1; time_limit: the wall time (s) a game may take.
+    python, compat, script_timeout, script_log_mb, script_memory_mb: for the
+        script entrants, as for match().
+
+    Returns the command's standings ({"entrants", "games", "rating",
+    "standings": [{"entrant", "played", "wins", "draws", "losses",
+    "points_for", "points_against", "mean_margin", "rating", "rating_std"},
+    ...]}, best first) with
+      "rows": a dict per game, games.csv's columns,
+      "frame": the games as a pandas DataFrame (when pandas is installed).
+    Ctrl-C stops it: its workers are killed, KeyboardInterrupt is raised,
+    and `out` keeps the games played."""
+    first, last = (seeds, seeds) if isinstance(seeds, int) else seeds
+
+    def run(directory):
+        result = _lynxstack.tournament([str(e) for e in entrants], int(first), int(last),
+                                       directory, sensing, float(duration),
+                                       0 if jobs is None else int(jobs),
+                                       "" if shard is None else shard, bool(replays),
+                                       float(time_limit), python or "", compat or "",
+                                       float(script_timeout), float(script_log_mb),
+                                       float(script_memory_mb))
+        with open(_os.path.join(directory, "games.csv"), newline="") as f:
+            result["rows"] = sorted(({k: _csv_value(v) for k, v in row.items()}
+                                     for row in _csv.DictReader(f)), key=lambda r: r["game"])
+        return result
+
+    if out is None:
+        with _tempfile.TemporaryDirectory() as d:
+            result = run(d)
+    else:
+        result = run(_os.fspath(out))
+    try:
+        import pandas
+    except ImportError:
+        return result
+    result["frame"] = pandas.DataFrame(result["rows"])
+    return result

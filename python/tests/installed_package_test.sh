@@ -23,7 +23,7 @@ import lynxstack
 venv, binary = sys.argv[1], sys.argv[2]
 assert lynxstack.__file__.startswith(venv), f"imported from {lynxstack.__file__}, not the venv"
 public = {"Simulator", "bench_match", "calibrate", "course", "fk", "ik", "match", "read_replay",
-          "score", "trials"}
+          "score", "tournament", "trials"}
 assert set(lynxstack.__all__) == public, lynxstack.__all__
 assert {n for n in dir(lynxstack) if not n.startswith("_")} == public, dir(lynxstack)
 text = pydoc.render_doc(lynxstack.match, renderer=pydoc.plaintext)

@@ -204,6 +204,23 @@ def test_compat_2020_plays_a_python_2_team_as_the_command_does(tmp_path, monkeyp
         lynxstack.match(red=script, compat="2021")
 
 
+def test_tournament_is_the_commands(tmp_path):
+    d = lynxstack.tournament(["optimal", "none"], seeds=(2, 3), out=tmp_path / "py", duration=4,
+                             jobs=2)
+    c = json.loads(cli("tournament", "optimal", "none", "--seeds", "2-3", "--out",
+                       tmp_path / "cli", "--duration", 4, "--jobs", 2, "--json"))
+    rows, frame = d.pop("rows"), d.pop("frame", None)
+    assert d == c and d["games"] == 4
+    assert [r["game"] for r in rows] == [0, 1, 2, 3]
+    assert [(r["red"], r["blue"], r["seed"]) for r in rows[:2]] == [("optimal", "none", 2),
+                                                                     ("none", "optimal", 2)]
+    assert d["standings"][0]["entrant"] == "optimal" and d["standings"][0]["wins"] == 4
+    if frame is not None:
+        assert list(frame["red_score"]) == [r["red_score"] for r in rows]
+    with pytest.raises(ValueError, match="at least two ENTRANTs"):
+        lynxstack.tournament(["optimal"])
+
+
 def test_bad_match_arguments_raise_the_commands_message():
     with pytest.raises(ValueError, match="--red: 'bogus' is not optimal"):
         lynxstack.match(red="bogus")

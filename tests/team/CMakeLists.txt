@@ -5,7 +5,7 @@ add_executable(team_tests request_test.cc)
 target_link_libraries(team_tests PRIVATE lynxstack::team GTest::gtest_main lynxstack_warnings)
 gtest_discover_tests(team_tests DISCOVERY_TIMEOUT 60)
 
-foreach(suite interface clocks realtime bad_scripts compat bounds)
+foreach(suite interface clocks realtime bad_scripts compat bounds tournament)
   add_test(NAME TeamScripts.${suite}
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)

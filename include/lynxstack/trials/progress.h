@@ -12,15 +12,18 @@ namespace lynxstack::trials {
 
 class Progress {
  public:
-  // total: the trials to run; out: where to draw (stderr).
-  Progress(int total, std::FILE* out);
+  // total: the trials to run; out: where to draw (stderr); noun: what they
+  // are ("trials", "games").
+  Progress(int total, std::FILE* out, std::string noun = "trials");
   void Done(int done);  // trials finished so far
   void Finish();
   // The text of one update: "[#####.....] 12/50  0.9 trials/s  0:42 left".
-  static std::string Line(int done, int total, double elapsed_s, int width);
+  static std::string Line(int done, int total, double elapsed_s, int width,
+                          const std::string& noun = "trials");
 
  private:
   int total_;
+  std::string noun_;
   std::FILE* out_;
   bool tty_;
   int last_line_at_ = 0;
