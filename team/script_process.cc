@@ -228,8 +228,8 @@ bool ScriptProcess::ScriptEnded(double wait_s) {
       ended_ = true;
       if (n == ssize_t(sizeof end)) {
         wait_status_ = end.wait_status;
-      } else {                   // the supervisor ended without a word: killed from outside
-        wait_status_ = SIGKILL;  // as WTERMSIG reads it
+      } else {  // the supervisor ended without a word: killed
+        unreported_ = true;
       }
       return true;
     }
@@ -243,8 +243,8 @@ void ScriptProcess::Stop(double grace_s) {
   ::kill(supervisor_, SIGTERM);  // ends the script if it runs, and all it left
   if (!SupervisorEnded(term_grace_s_ + kSupervisorSlackS)) {
     // Stopped (SIGSTOP from the script, which runs as we do) or stuck: it
-    // goes, and what it did not kill may remain.
-    ::kill(supervisor_, SIGCONT);
+    // goes (SIGKILL ends a stopped process too), and what it did not kill
+    // may remain.
     ::kill(supervisor_, SIGKILL);
     SupervisorEnded(-1.0);
     char text[160];
@@ -259,8 +259,9 @@ void ScriptProcess::Stop(double grace_s) {
   ::close(status_fd_);
   status_fd_ = -1;
   log_->Finish(kLogFinishS);
-  exit_ = WIFEXITED(wait_status_) ? "exit " + std::to_string(WEXITSTATUS(wait_status_))
-                                  : "signal " + SignalName(WTERMSIG(wait_status_));
+  exit_ = unreported_               ? "unknown (its supervisor was killed)"
+          : WIFEXITED(wait_status_) ? "exit " + std::to_string(WEXITSTATUS(wait_status_))
+                                    : "signal " + SignalName(WTERMSIG(wait_status_));
 }
 
 void ScriptProcess::Log(const std::string& line) const {

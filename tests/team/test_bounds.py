@@ -150,5 +150,5 @@ def test_a_script_that_stops_its_supervisor_still_ends_with_the_match(write_scri
     """)
     m = match(red=script, duration=1)
     s = m.team("red")["script"]
-    assert s["exit"] == "signal SIGKILL", "its end unreported: the supervisor was killed"
+    assert s["exit"] == "unknown (its supervisor was killed)"
     assert "the script's supervisor did not end within 3.5 s of its stop: killed" in m.log()

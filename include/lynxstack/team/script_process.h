@@ -66,7 +66,8 @@ class ScriptProcess {
   // process it left is killed, and the log has all it was given. Idempotent.
   void Stop(double grace_s);
 
-  // "exit N" or "signal SIGNAME" once stopped; "not started" before.
+  // "exit N" or "signal SIGNAME" once stopped ("unknown (...)" if its
+  // supervisor was killed first); "not started" before.
   const std::string& exit_description() const { return exit_; }
   // Appends one line to the log (lynxstack's own lines, "lynxstack: ...").
   void Log(const std::string& line) const;
@@ -85,6 +86,7 @@ class ScriptProcess {
   int status_fd_ = -1;  // the supervisor's report of the script's end
   bool ended_ = false;
   int wait_status_ = 0;
+  bool unreported_ = false;  // the supervisor ended without reporting the script's end
   std::unique_ptr<CappedLog> log_;
   int echo_fd_ = -1;  // the log, read from where the last echo stopped
   bool echo_at_line_start_ = true;
