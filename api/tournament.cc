@@ -1,12 +1,14 @@
 #include "lynxstack/api/tournament.h"
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
 #include "lynxstack/api/match_request.h"
 #include "lynxstack/api/replay_page.h"
+#include "lynxstack/core/stop_request.h"
 #include "lynxstack/match/match.h"
 #include "lynxstack/match/policy_factory.h"
 #include "lynxstack/trials/progress.h"
@@ -51,9 +53,19 @@ Entrant EntrantOf(const std::string& text) {
 nlohmann::ordered_json SettingsOf(const TournamentRequest& r, const TournamentPlan& p) {
   nlohmann::ordered_json entrants = nlohmann::ordered_json::array();
   for (const Entrant& e : p.entrants) entrants.push_back({{"name", e.name}, {"policy", e.policy}});
-  return {{"entrants", entrants},      {"seeds", {r.first_seed, r.last_seed}},
-          {"sensing", r.sensing},      {"duration_s", r.duration_s},
-          {"compat", r.script.compat}, {"clock", "lockstep"},
+  // Everything that can change a game's row: a run that goes on must match.
+  return {{"entrants", entrants},
+          {"seeds", {r.first_seed, r.last_seed}},
+          {"sensing", r.sensing},
+          {"duration_s", r.duration_s},
+          {"clock", "lockstep"},
+          {"compat", r.script.compat},
+          {"python", r.script.python},
+          {"script_timeout_s", r.script.timeout_s},
+          {"script_log_mb", r.script.log_mb},
+          {"script_memory_mb", r.script.memory_mb},
+          {"time_limit_s", r.time_limit_s},
+          {"replays", r.replays},
           {"games", p.games.size()}};
 }
 
@@ -102,23 +114,55 @@ GameRow Play(const TournamentRequest& r, const TournamentPlan& p, const GameSpec
   return row;
 }
 
-// The rows already in games.csv (a line cut short by a kill is dropped).
+// The rows in games.csv (none if there is no file; a line cut short by a
+// kill is dropped). BadRequest for a file that is not a tournament's.
 std::vector<GameRow> ReadGames(const fs::path& csv) {
   std::vector<GameRow> rows;
   std::ifstream in(csv);
+  if (!in) return rows;
   std::string line;
-  if (!std::getline(in, line) || line != GameCsvHeader()) return rows;
-  while (std::getline(in, line)) {
+  if (std::getline(in, line) && line != GameCsvHeader()) {
+    throw BadRequest("tournament: " + csv.string() + ":1: not games.csv's header");
+  }
+  for (int n = 2; std::getline(in, line); ++n) {
     if (in.eof()) break;  // no newline after it: cut short
-    if (auto row = ParseGameCsvRow(line)) rows.push_back(*row);
+    const std::optional<GameRow> row = ParseGameCsvRow(line);
+    if (!row) {
+      throw BadRequest("tournament: " + csv.string() + ":" + std::to_string(n) +
+                       ": not a game's row");
+    }
+    rows.push_back(*row);
   }
   return rows;
 }
 
+// Written whole or not at all (a temporary beside it, renamed over it).
 void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw BadRequest("tournament: cannot write " + path.string());
+  const fs::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary);
+    out << text;
+    if (!out) throw BadRequest("tournament: cannot write " + temporary.string());
+  }
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec) throw BadRequest("tournament: cannot write " + path.string() + ": " + ec.message());
+}
+
+// Every pairing, every seed, both colours: game g's place in the order is
+// fixed by the number of entrants and the seeds alone.
+std::vector<GameSpec> GamesOf(std::size_t entrants, std::uint64_t first, std::uint64_t last) {
+  std::vector<GameSpec> games;
+  int index = 0;
+  for (std::size_t a = 0; a < entrants; ++a) {
+    for (std::size_t b = a + 1; b < entrants; ++b) {
+      for (std::uint64_t seed = first; seed <= last; ++seed) {
+        games.push_back({index++, a, b, seed});
+        games.push_back({index++, b, a, seed});
+      }
+    }
+  }
+  return games;
 }
 
 // The standings of the games, standings.json and index.html.
@@ -166,7 +210,11 @@ TournamentPlan CheckTournamentRequest(const TournamentRequest& r) {
   CheckDuration("tournament", r.duration_s);
   SensingNamed("tournament", r.sensing);
   if (r.jobs < 0) throw BadRequest("tournament: --jobs: not >= 0: " + std::to_string(r.jobs));
+  if (!(r.time_limit_s > 0.0)) throw BadRequest("tournament: --time-limit: not > 0");
   CheckScriptSettings(r.script);
+  if (r.script.clock != "lockstep") {
+    throw BadRequest("tournament: --clock: a tournament's games are lockstep (repeatable)");
+  }
   TournamentPlan p;
   for (const std::string& text : r.entrants) {
     const Entrant e = EntrantOf(text);
@@ -178,17 +226,7 @@ TournamentPlan CheckTournamentRequest(const TournamentRequest& r) {
     }
     p.entrants.push_back(e);
   }
-  // Every pairing, every seed, both colours: game g's place in the order is
-  // fixed by the entrants and seeds alone.
-  int index = 0;
-  for (std::size_t a = 0; a < p.entrants.size(); ++a) {
-    for (std::size_t b = a + 1; b < p.entrants.size(); ++b) {
-      for (std::uint64_t seed = r.first_seed; seed <= r.last_seed; ++seed) {
-        p.games.push_back({index++, a, b, seed});
-        p.games.push_back({index++, b, a, seed});
-      }
-    }
-  }
+  p.games = GamesOf(p.entrants.size(), r.first_seed, r.last_seed);
   if (!r.shard.empty()) {
     int k = 0, n = 0;
     char slash = 0, extra = 0;
@@ -221,7 +259,10 @@ TournamentResult RunTournament(const TournamentRequest& r, const TournamentPlan&
   }
   WriteText(settings_path, settings.dump(2) + "\n");
   const fs::path csv = out / "games.csv";
-  std::vector<GameRow> games = ReadGames(csv);
+  std::vector<GameRow> games;
+  for (const GameRow& g : ReadGames(csv)) {
+    if (g.status == "ok") games.push_back(g);  // one that did not end is played again
+  }
   {  // rewritten whole: the header, and the rows read (a cut line gone)
     std::string text = GameCsvHeader() + "\n";
     for (const GameRow& g : games) text += GameCsvRow(g) + "\n";
@@ -241,7 +282,14 @@ TournamentResult RunTournament(const TournamentRequest& r, const TournamentPlan&
   std::ofstream append(csv, std::ios::app);
   trials::RunInWorkers(
       tasks, jobs, r.time_limit_s,
-      [&](int i) { return GameCsvRow(Play(r, p, p.games[std::size_t(i)], out)); },
+      [&](int i) {
+        // In the worker: a terminal's Ctrl-C reaches the whole process
+        // group; the parent stops the tournament and kills its workers, so
+        // no game is cut short and recorded.
+        std::signal(SIGINT, SIG_IGN);
+        ClearStopRequest();
+        return GameCsvRow(Play(r, p, p.games[std::size_t(i)], out));
+      },
       [&](int i, const trials::WorkerOutcome& o) {
         std::optional<GameRow> row;
         if (o.status == trials::WorkerOutcome::Status::kOk) row = ParseGameCsvRow(o.output);
@@ -271,33 +319,64 @@ TournamentResult RunTournament(const TournamentRequest& r, const TournamentPlan&
 TournamentResult MergeTournaments(const std::vector<std::string>& dirs,
                                   const std::string& out_dir) {
   nlohmann::ordered_json first;
+  std::vector<Entrant> entrants;
+  std::vector<GameSpec> plan;
   std::vector<GameRow> games;
   std::vector<bool> seen;
+  std::vector<bool> shard_seen;
   for (const std::string& d : dirs) {
+    const std::string where = "tournament merge: " + d + "/settings.json";
     std::ifstream in(fs::path(d) / "settings.json");
     nlohmann::ordered_json s = nlohmann::ordered_json::parse(in, nullptr, false);
-    if (!s.is_object() || !s.contains("entrants") || !s.contains("games") || !s.contains("shard")) {
-      throw BadRequest("tournament merge: " + d + "/settings.json: not a tournament's");
+    int k = 0, n = 0;
+    try {
+      k = s.at("shard").at(0).get<int>();
+      n = s.at("shard").at(1).get<int>();
+      s.erase("shard");
+      if (first.is_null()) {
+        first = s;
+        for (const auto& e : s.at("entrants")) {
+          entrants.push_back({e.at("name").get<std::string>(), e.at("policy").get<std::string>()});
+        }
+        plan = GamesOf(entrants.size(), s.at("seeds").at(0).get<std::uint64_t>(),
+                       s.at("seeds").at(1).get<std::uint64_t>());
+        seen.assign(plan.size(), false);
+        shard_seen.assign(std::size_t(std::max(n, 1)), false);
+      }
+    } catch (const nlohmann::json::exception&) {
+      throw BadRequest(where + ": not a tournament's");
     }
-    s.erase("shard");
-    if (first.is_null()) {
-      first = s;
-      seen.assign(s["games"].get<std::size_t>(), false);
-    } else if (s != first) {
+    if (s != first)
       throw BadRequest("tournament merge: " + d + " is a shard of another tournament");
+    if (n != int(shard_seen.size()) || k < 1 || k > n || shard_seen[std::size_t(k - 1)]) {
+      throw BadRequest(where + ": shard " + std::to_string(k) + "/" + std::to_string(n) +
+                       " is not one of the others' N, or comes twice");
     }
+    shard_seen[std::size_t(k - 1)] = true;
     for (const GameRow& g : ReadGames(fs::path(d) / "games.csv")) {
-      if (g.game < 0 || std::size_t(g.game) >= seen.size() || seen[std::size_t(g.game)]) {
+      const bool in_plan = g.game >= 0 && std::size_t(g.game) < plan.size();
+      const GameSpec* spec = in_plan ? &plan[std::size_t(g.game)] : nullptr;
+      if (!spec || g.game % n != k - 1 || g.seed != spec->seed ||
+          g.red != entrants[spec->red].name || g.blue != entrants[spec->blue].name) {
         throw BadRequest("tournament merge: " + d + ": game " + std::to_string(g.game) +
-                         " is out of range or in two shards");
+                         " is not the tournament's game of that number in shard " +
+                         std::to_string(k) + "/" + std::to_string(n));
       }
       seen[std::size_t(g.game)] = true;
       games.push_back(g);
     }
   }
-  std::vector<Entrant> entrants;
-  for (const auto& e : first["entrants"]) {
-    entrants.push_back({e["name"].get<std::string>(), e["policy"].get<std::string>()});
+  for (std::size_t k = 0; k < shard_seen.size(); ++k) {
+    if (!shard_seen[k]) {
+      throw BadRequest("tournament merge: shard " + std::to_string(k + 1) + "/" +
+                       std::to_string(shard_seen.size()) + " is missing");
+    }
+  }
+  for (std::size_t g = 0; g < seen.size(); ++g) {
+    if (!seen[g]) {
+      throw BadRequest("tournament merge: game " + std::to_string(g) +
+                       " is in no shard's games.csv (run its shard again to go on)");
+    }
   }
   const fs::path out(out_dir);
   std::error_code ec;
@@ -310,7 +389,7 @@ TournamentResult MergeTournaments(const std::vector<std::string>& dirs,
   std::string text = GameCsvHeader() + "\n";
   for (const GameRow& g : games) text += GameCsvRow(g) + "\n";
   WriteText(out / "games.csv", text);
-  return Conclude(entrants, games, int(seen.size()), /*replays=*/false, out);
+  return Conclude(entrants, games, int(plan.size()), /*replays=*/false, out);
 }
 
 }  // namespace lynxstack::api

@@ -5,10 +5,13 @@
 // Newton's method to the maximum of the likelihood times a Gaussian prior
 // t ~ N(0, kPriorSigma^2) on each strength. The prior keeps the ratings
 // finite when an entrant wins every game (the likelihood alone would send it
-// to infinity) and is weak beside a round robin's games. The uncertainty is
-// the Laplace approximation: the posterior's curvature at its maximum,
-// std_i = sqrt((-H)^-1_ii). Reported in Elo points (400 / ln 10 per unit of
-// t), so a difference of 400 is 10 to 1 odds.
+// to infinity). The uncertainty is the Laplace approximation, the inverse of
+// the posterior's curvature at its maximum, Sigma = (-H)^-1, of the ratings
+// centred on their mean: the games say nothing about a shift of all the
+// strengths together (only the prior does), and a rating is read against the
+// others, so std_i = sqrt((P Sigma P)_ii) with P = I - 1 1^T / n. Reported in
+// Elo points (400 / ln 10 per unit of t), so a difference of 400 is 10 to 1
+// odds.
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -55,7 +58,10 @@ void FitBradleyTerry(std::size_t n, const std::vector<Outcome>& outcomes, Eigen:
     *t += step;
     if (step.cwiseAbs().maxCoeff() < 1e-12) break;
   }
-  *std_t = minus_h.inverse().diagonal().cwiseSqrt();
+  const Eigen::Index m = Eigen::Index(n);
+  const Eigen::MatrixXd centre =
+      Eigen::MatrixXd::Identity(m, m) - Eigen::MatrixXd::Constant(m, m, 1.0 / double(n));
+  *std_t = (centre * minus_h.inverse() * centre).diagonal().cwiseMax(0.0).cwiseSqrt();
 }
 
 }  // namespace
@@ -98,8 +104,11 @@ std::vector<Standing> StandingsOf(const std::vector<Entrant>& entrants,
     table[i].rating = kEloPerUnit * t(Eigen::Index(i));
     table[i].rating_std = kEloPerUnit * std_t(Eigen::Index(i));
   }
+  // Ratings equal to a thousandth of a point are a tie (a symmetric record
+  // may fit to ratings a rounding apart), broken by wins, then by name.
   std::sort(table.begin(), table.end(), [](const Standing& x, const Standing& y) {
-    if (x.rating != y.rating) return x.rating > y.rating;
+    const long long rx = std::llround(x.rating * 1e3), ry = std::llround(y.rating * 1e3);
+    if (rx != ry) return rx > ry;
     if (x.wins != y.wins) return x.wins > y.wins;
     return x.entrant < y.entrant;
   });

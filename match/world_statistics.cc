@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lynxstack::match {
 namespace {
@@ -23,27 +24,40 @@ bool OnTurntable(const BlockState& b) {
 
 void WorldTally::OnGrasp(int arm, std::size_t block, double t_s,
                          const std::vector<BlockState>& blocks) {
-  for (Hold& h : holds_) {  // a contact lost for an instant: the same hold
-    if (h.arm == arm && h.block == block && !h.judged && h.released_s &&
-        t_s - *h.released_s <= kWorldFlickerS) {
-      h.released_s.reset();
-      return;
-    }
-  }
   Hold h;
   h.arm = arm;
   h.block = block;
   h.z0_m = Z(blocks[block]);
   h.on_turntable = OnTurntable(blocks[block]);
+  for (Hold& other : holds_) {
+    if (other.block != block || other.judged) continue;
+    if (other.arm == arm && other.released_s) {
+      if (t_s - *other.released_s <= kWorldFlickerS) {  // a contact lost for an instant
+        other.released_s.reset();
+        return;
+      }
+      other.judged = true;  // taken up again before it settled: neither dropped nor placed
+    } else if (other.arm != arm && !other.released_s) {
+      // From the other's fingers: its lift counts from where the other took it.
+      h.z0_m = std::min(h.z0_m, other.z0_m);
+      h.on_turntable = other.on_turntable;
+    }
+  }
   holds_.push_back(h);
 }
 
+bool WorldTally::HeldByOther(const Hold& hold) const {
+  for (const Hold& h : holds_) {
+    if (h.block == hold.block && h.arm != hold.arm && !h.judged && !h.released_s) return true;
+  }
+  return false;
+}
+
 void WorldTally::Judge(Hold& h, const std::vector<BlockState>& blocks,
-                       const std::vector<sim::ArmTouch>& touches) {
+                       const std::vector<std::array<double, 2>>& touches) {
   h.judged = true;
   if (!h.lifted) return;
-  const sim::ArmTouch& touch = touches[h.block];
-  if (touch.arm && *touch.arm != TeamOf(h.arm) && touch.t_s >= *h.released_s) return;
+  if (touches[h.block][std::size_t(1 - h.arm)] >= *h.released_s) return;  // the other arm's
   WorldStatistics& s = stats_[std::size_t(h.arm)];
   const bool dropped = h.z_released_m - h.z_min_after_m > kWorldDropM;
   const bool in_goal = InGoalBox(TeamOf(h.arm), blocks[h.block].X_WB.translation() * 1e3);
@@ -54,10 +68,11 @@ void WorldTally::Judge(Hold& h, const std::vector<BlockState>& blocks,
 
 void WorldTally::Update(const sim::CourseSim& world) {
   const std::vector<BlockState> blocks = world.TrueBlockStates();
-  const std::vector<sim::ArmTouch> touches = world.LastArmTouches();
+  const std::vector<std::array<double, 2>> touches = world.LastArmTouches();
   if (names_.empty()) {
     for (const BlockState& b : blocks) names_.push_back(b.name);
     for (auto& places : last_in_goal_s_) places.assign(blocks.size(), std::nullopt);
+    knocked_s_.assign(blocks.size(), -std::numeric_limits<double>::infinity());
   }
   const auto index = [&](const std::string& name) {
     return std::size_t(std::find(names_.begin(), names_.end(), name) - names_.begin());
@@ -81,13 +96,16 @@ void WorldTally::Update(const sim::CourseSim& world) {
         for (WorldStatistics& s : stats_) ++s.arm_contacts;
         break;
       case sim::SimEventKind::kOutOfPlay: {
-        const sim::ArmTouch& touch = touches[index(e.block)];
-        if (touch.arm && e.t_s - touch.t_s <= kWorldKnockWindowS) {
-          ++stats_[*touch.arm == Team::kRed ? 0 : 1].knocked_out;
+        const std::size_t i = index(e.block);
+        const std::size_t last = touches[i][0] >= touches[i][1] ? 0 : 1;
+        const double t_touch = touches[i][last];
+        if (e.t_s - t_touch <= kWorldKnockWindowS && t_touch > knocked_s_[i]) {
+          ++stats_[last].knocked_out;
         }
         break;
       }
       case sim::SimEventKind::kKnock:
+        knocked_s_[index(e.block)] = e.t_s;
         break;
     }
   }
@@ -96,7 +114,7 @@ void WorldTally::Update(const sim::CourseSim& world) {
     if (h.judged) continue;
     const double z = Z(blocks[h.block]);
     if (!h.released_s) {
-      if (!h.lifted && z - h.z0_m > kWorldLiftM) {
+      if (!h.lifted && z - h.z0_m > kWorldLiftM && !HeldByOther(h)) {
         h.lifted = true;
         WorldStatistics& s = stats_[std::size_t(h.arm)];
         ++s.grasps;
@@ -107,6 +125,16 @@ void WorldTally::Update(const sim::CourseSim& world) {
     h.z_min_after_m = std::min(h.z_min_after_m, z);
     if (!h.lifted ? t - *h.released_s > kWorldFlickerS : t - *h.released_s >= kWorldSettleS) {
       Judge(h, blocks, touches);
+    }
+  }
+  // A scoring block's time is its last let-go into the goal box while it
+  // stays there.
+  for (std::size_t arm = 0; arm < 2; ++arm) {
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      if (last_in_goal_s_[arm][i] &&
+          !InGoalBox(TeamOf(int(arm)), blocks[i].X_WB.translation() * 1e3)) {
+        last_in_goal_s_[arm][i].reset();
+      }
     }
   }
   blocks_ = blocks;

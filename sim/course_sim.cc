@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "box_cylinder_collision.h"
@@ -117,7 +118,7 @@ struct CourseSim::Impl {
   // Per arm and block: bit 0 the left finger touches it, bit 1 the right.
   std::array<std::vector<int>, 2> finger_contacts;
   std::array<std::vector<bool>, 2> grasped;
-  std::vector<ArmTouch> last_touch;  // per block: the last arm touching it, and when
+  std::vector<std::array<double, 2>> last_touch;  // per block: each arm's last touch
   std::vector<bool> out_of_play;
   bool arms_touching = false;
   bool knocked = false;
@@ -267,7 +268,8 @@ struct CourseSim::Impl {
       grasped[a].assign(n, false);
     }
     out_of_play.assign(n, false);
-    last_touch.assign(n, ArmTouch{});
+    last_touch.assign(
+        n, {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
 
     arms[0] = std::make_unique<LynxMultibody>(
         world.get(), model, Team::kRed, kGroupRed, kGroupAll & ~kGroupRed, kTagRedBase,
@@ -362,7 +364,7 @@ struct CourseSim::Impl {
         last_contact_s[self.team] = t;
         if (other.kind == ColliderTag::kArm && other.team != self.team) touching = true;
         if (other.kind == ColliderTag::kBlock) {
-          last_touch[other.index] = {self.team == 0 ? Team::kRed : Team::kBlue, t};
+          last_touch[other.index][std::size_t(self.team)] = t;
           if (self.index == internal::kLeftFinger) finger_contacts[self.team][other.index] |= 1;
           if (self.index == internal::kRightFinger) finger_contacts[self.team][other.index] |= 2;
         }
@@ -493,7 +495,7 @@ std::vector<BodyPose> CourseSim::BodyPoses() const {
   return out;
 }
 
-std::vector<ArmTouch> CourseSim::LastArmTouches() const { return impl_->last_touch; }
+std::vector<std::array<double, 2>> CourseSim::LastArmTouches() const { return impl_->last_touch; }
 
 bool CourseSim::IsCollided(Team team) const {
   return impl_->match_time() - impl_->last_contact_s[TeamIndex(team)] < kCollidedWindowS;

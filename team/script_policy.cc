@@ -20,7 +20,7 @@ using Json = ReplyJson;
 constexpr int kMaxMalformedLogged = 20;
 // The ends of a match: a script that ended by itself or sees its channel
 // close is waited for this long, then has this long after SIGTERM.
-constexpr double kExitGraceS = 0.5, kTermGraceS = 0.5;
+constexpr double kExitGraceS = 2.0, kTermGraceS = 0.5;
 
 WallClock::time_point After(WallClock::time_point t, double s) {
   return t + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(s));

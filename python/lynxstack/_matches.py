@@ -145,8 +145,8 @@ def tournament(entrants, seeds=(1, 1), out=None, jobs=None, sensing="camera", du
         team folders (holding final.py), script files or "script:PATH".
     seeds: (first, last), inclusive, or one seed.
     out: the tournament's directory (games.csv, standings.json, index.html;
-        a temporary one, removed after, by default). Given an existing one of
-        the same tournament, it goes on where it stopped.
+        a temporary one, removed after, by default; replays need one). Given
+        an existing one of the same tournament, it goes on where it stopped.
     sensing, duration (s): each game's; replays: each game's replay and
         replay page in out/replays; shard "K/N": only the games g with
         g % N == K - 1; time_limit: the wall time (s) a game may take.
@@ -157,11 +157,19 @@ def tournament(entrants, seeds=(1, 1), out=None, jobs=None, sensing="camera", du
     "standings": [{"entrant", "played", "wins", "draws", "losses",
     "points_for", "points_against", "mean_margin", "rating", "rating_std"},
     ...]}, best first) with
-      "rows": a dict per game, games.csv's columns,
+      "rows": a dict per game, games.csv's columns (numbers as numbers; the
+              names, status, winner, tiebreak and script exits as text),
       "frame": the games as a pandas DataFrame (when pandas is installed).
     Ctrl-C stops it: its workers are killed, KeyboardInterrupt is raised,
     and `out` keeps the games played."""
     first, last = (seeds, seeds) if isinstance(seeds, int) else seeds
+    if replays and out is None:
+        raise ValueError("tournament: replays=True needs out=DIR (a temporary one is removed)")
+    text_columns = {"red", "blue", "status", "winner", "tiebreak", "red_script_exit",
+                    "blue_script_exit"}
+
+    def value(column, text):
+        return text if column in text_columns else _csv_value(text)
 
     def run(directory):
         result = _lynxstack.tournament([str(e) for e in entrants], int(first), int(last),
@@ -172,7 +180,7 @@ def tournament(entrants, seeds=(1, 1), out=None, jobs=None, sensing="camera", du
                                        float(script_timeout), float(script_log_mb),
                                        float(script_memory_mb))
         with open(_os.path.join(directory, "games.csv"), newline="") as f:
-            result["rows"] = sorted(({k: _csv_value(v) for k, v in row.items()}
+            result["rows"] = sorted(({k: value(k, v) for k, v in row.items()}
                                      for row in _csv.DictReader(f)), key=lambda r: r["game"])
         return result
 

@@ -1,7 +1,6 @@
-// Each team's statistics as the world saw them (world_statistics.h), in
-// seeded matches: the sweeper lifts nothing, and the blocks it sweeps off
-// the table are its own to count; its own collisions with the other arm
-// are counted for both.
+// Each team's statistics as the world saw them (world_statistics.h), in a
+// seeded match: the sweeper lifts nothing, and the blocks it sweeps off the
+// table are its own to count.
 
 #include "lynxstack/match/world_statistics.h"
 
@@ -18,9 +17,10 @@ int EventsOf(const MatchResult& r, sim::SimEventKind kind) {
   return n;
 }
 
-// Seed 3 against the sweeper (exact sensing): it sweeps three blocks off the
-// table, red's seed policy knocks one off in their contacts, and the seed
-// policy's five lifts and places are the world's.
+// Seed 3 against the sweeper (exact sensing): of the four blocks that fall
+// out of play, the sweeper swept three off the table and red's seed policy
+// knocked one off in their contacts (replay: each the last arm to touch
+// it); the seed policy's five lifts and places are the world's.
 TEST(WorldStatistics, TheSweepersBlocksOffTheTableAreItsOwn) {
   MatchOptions o;
   o.seed = 3;
@@ -29,16 +29,16 @@ TEST(WorldStatistics, TheSweepersBlocksOffTheTableAreItsOwn) {
   o.sensing = sim::SensingConfig::Exact();
   const MatchResult r = PlayMatch(o);
   const WorldStatistics& sweeper = r.blue.world;
+  EXPECT_EQ(EventsOf(r, sim::SimEventKind::kOutOfPlay), 4);
+  EXPECT_EQ(sweeper.knocked_out, 3);
+  EXPECT_EQ(r.red.world.knocked_out, 1);
   EXPECT_EQ(sweeper.grasps, 0);
   EXPECT_EQ(sweeper.goal_places + sweeper.drops, 0);
-  EXPECT_GE(sweeper.knocked_out, 2);
-  EXPECT_LE(sweeper.knocked_out + r.red.world.knocked_out,
-            EventsOf(r, sim::SimEventKind::kOutOfPlay));
-  EXPECT_EQ(sweeper.arm_contacts, EventsOf(r, sim::SimEventKind::kArmContact));
-  EXPECT_EQ(r.red.world.arm_contacts, sweeper.arm_contacts);
-  EXPECT_EQ(r.red.world.grasps, r.red.stats.picks_succeeded + r.red.stats.interceptions_succeeded);
-  EXPECT_EQ(int(r.red.world.scoring.size()), r.score.red.num_blocks);
   EXPECT_TRUE(sweeper.scoring.empty());
+  EXPECT_EQ(r.red.world.grasps, 5);
+  EXPECT_EQ(r.red.world.grasps, r.red.stats.picks_succeeded + r.red.stats.interceptions_succeeded);
+  EXPECT_EQ(r.red.world.goal_places, r.red.stats.places_succeeded);
+  EXPECT_EQ(int(r.red.world.scoring.size()), r.score.red.num_blocks);
 }
 
 }  // namespace

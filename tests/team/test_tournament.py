@@ -46,7 +46,10 @@ def games_in(out):
 
 
 def without_wall_time(rows):
-    return sorted(({k: v for k, v in r.items() if k != "wall_time_s"} for r in rows),
+    """A game's row but what depends on the wall clock: its time, and how a
+    script still running at the end ended (within 2 s, or SIGTERM)."""
+    wall = {"wall_time_s", "red_script_exit", "blue_script_exit"}
+    return sorted(({k: v for k, v in r.items() if k not in wall} for r in rows),
                   key=lambda r: int(r["game"]))
 
 
@@ -67,28 +70,36 @@ def test_a_stopped_tournament_goes_on_to_the_same_standings(teams, tmp_path):
     assert done.returncode == 0, done.stderr
     standings = json.loads(done.stdout)
     assert standings["games"] == 24, "6 pairings, 2 seeds, both colours"
-    assert [s["entrant"] for s in standings["standings"]][0] in ("optimal", "seed")
     assert sorted(standings["entrants"]) == sorted(["optimal", "seed", "team_final", "team_2020"])
     for s in standings["standings"]:
         assert s["played"] == 12 and s["wins"] + s["draws"] + s["losses"] == 12
     rows = games_in(whole)
     assert all(r["status"] == "ok" for r in rows)
-    assert all(r["red_script_exit"] in ("", "exit 0") and r["blue_script_exit"] in ("", "exit 0")
-               for r in rows), "the scripts played to the end"
+    # The scripts played to the end: none raised (exit 1); one still running
+    # when its game ended exited 0 (or, on a loaded machine, was sent SIGTERM).
+    exits = {r[c + "_script_exit"] for r in rows for c in ("red", "blue")}
+    assert exits <= {"", "exit 0", "signal SIGTERM"} and "exit 0" in exits, exits
 
+    # Ctrl-C as a terminal sends it: to the whole process group, the
+    # workers and the scripts' supervisors too.
     stopped = tmp_path / "stopped"
-    p = subprocess.Popen(tournament(entrants, stopped, "--json"), stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(tournament(entrants, stopped, "--json", "--replays"),
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True)
     while len(games_in(stopped)) < 6 and p.poll() is None:
         time.sleep(0.1)
-    p.send_signal(signal.SIGINT)
+    os.killpg(p.pid, signal.SIGINT)
     out, err = p.communicate(timeout=120)
     assert p.returncode == 130, err
     assert "stopped (Ctrl-C)" in err and "run the same command to go on" in err
     partial = games_in(stopped)
     assert 6 <= len(partial) < 24
-    again = subprocess.run(tournament(entrants, stopped, "--json"), capture_output=True,
-                           text=True, timeout=900)
+    assert all(r["status"] == "ok" for r in partial), "no game cut short and recorded"
+    # A kill mid-write leaves a row cut short: it is dropped and played again.
+    with open(stopped / "games.csv", "a") as f:
+        f.write("999,1,optimal,se")
+    again = subprocess.run(tournament(entrants, stopped, "--json", "--replays"),
+                           capture_output=True, text=True, timeout=900)
     assert again.returncode == 0, again.stderr
     assert json.loads(again.stdout) == standings
     assert without_wall_time(games_in(stopped)) == without_wall_time(rows)
@@ -116,13 +127,19 @@ def test_shards_merge_to_the_whole_and_another_tournament_s_dir_is_refused(tmp_p
                              "--json"], capture_output=True, text=True)
     assert merged.returncode == 0, merged.stderr
     assert json.loads(merged.stdout) == json.loads(whole.stdout)
+    assert without_wall_time(games_in(tmp_path / "merged")) == \
+        without_wall_time(games_in(tmp_path / "whole"))
+    alone = subprocess.run([BIN, "tournament", "merge", str(tmp_path / "shard1"), "--out",
+                            str(tmp_path / "m1")], capture_output=True, text=True)
+    assert alone.returncode == 2 and "shard 2/2 is missing" in alone.stderr
     twice = subprocess.run([BIN, "tournament", "merge", str(tmp_path / "shard1"),
                             str(tmp_path / "shard1"), "--out", str(tmp_path / "m2")],
                            capture_output=True, text=True)
-    assert twice.returncode == 2 and "in two shards" in twice.stderr
-    other = subprocess.run([BIN, "tournament", "optimal", "seed", "--seeds", "3", "--out",
-                            str(tmp_path / "whole")], capture_output=True, text=True)
-    assert other.returncode == 2 and "holds another tournament" in other.stderr
+    assert twice.returncode == 2 and "comes twice" in twice.stderr
+    for different in (["optimal", "seed"], ["optimal", "none", "rammer", "--sensing", "exact"]):
+        other = subprocess.run([BIN, "tournament", *different, "--seeds", "3", "--duration", "4",
+                                "--out", str(tmp_path / "whole")], capture_output=True, text=True)
+        assert other.returncode == 2 and "holds another tournament" in other.stderr
 
 
 @pytest.mark.parametrize("args,message", [

@@ -5,8 +5,9 @@
 // only notes the signal for the interpreter, which a batch running without
 // the GIL never returns to). A match polls it once per control tick and the
 // trials' worker pool while it waits on its workers (killing them); both
-// then throw Stopped. Nothing in the command-line tool sets it: there
-// SIGINT ends the process group as usual.
+// then throw Stopped. In the command-line tool only `tournament` sets it
+// (its games played so far are kept); elsewhere SIGINT ends the process
+// group as usual.
 
 #include <stdexcept>
 

@@ -14,7 +14,13 @@
 // where it was let go, it was dropped; otherwise, if its centre is then in
 // the team's goal box (the referee's InGoalBox), it was placed on the goal.
 // If the other arm touched it in that time, what became of it is not
-// counted to either.
+// counted to either; taken up again by the same arm, it was neither. A
+// block lifted while both arms' fingers are on it is a grasp of neither
+// until one lets go; an arm that takes a block from the other's fingers
+// measures its lift from where the first took it. A block out of play is
+// the arm's that touched it last (within kWorldKnockWindowS, and after any
+// knock of the `knock` fault); a scoring block's time is forgotten when it
+// leaves the goal box.
 
 #include <array>
 #include <optional>
@@ -55,8 +61,8 @@ struct WorldStatistics {
 class WorldTally {
  public:
   void Update(const sim::CourseSim& world);
-  // What `team` did so far; blocks still held or watched are judged on
-  // what is known now.
+  // What `team` did so far; a block let go and still watched is judged on
+  // what is known now (one still held is a grasp, not yet a place or a drop).
   WorldStatistics Result(Team team, const MatchScore& score) const;
 
  private:
@@ -73,7 +79,8 @@ class WorldTally {
   };
   void OnGrasp(int arm, std::size_t block, double t_s, const std::vector<BlockState>& blocks);
   void Judge(Hold& hold, const std::vector<BlockState>& blocks,
-             const std::vector<sim::ArmTouch>& touches);
+             const std::vector<std::array<double, 2>>& touches);
+  bool HeldByOther(const Hold& hold) const;  // the other arm's fingers on it too
 
   std::size_t events_seen_ = 0;
   std::vector<Hold> holds_;
@@ -82,7 +89,8 @@ class WorldTally {
   std::array<std::vector<std::optional<double>>, 2> last_in_goal_s_;
   std::vector<std::string> names_;
   std::vector<BlockState> blocks_;  // the world at the last Update
-  std::vector<sim::ArmTouch> touches_;
+  std::vector<std::array<double, 2>> touches_;
+  std::vector<double> knocked_s_;  // per block: the knock fault's last strike
 };
 
 }  // namespace lynxstack::match

@@ -18,8 +18,8 @@
 // Deterministic: the same config gives the same trajectories, bit for bit
 // (one thread, fixed steps, seeded streams, no wall clock).
 
+#include <array>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,12 +45,6 @@ struct SimEvent {
   SimEventKind kind = SimEventKind::kGrasp;
   std::string arm;    // "red" or "blue" for grasp/release; empty otherwise
   std::string block;  // the block, for grasp/release/out-of-play/knock
-};
-
-// An arm's contact with a block: which arm (none: no arm has touched it).
-struct ArmTouch {
-  std::optional<Team> arm;
-  double t_s = 0.0;  // match clock
 };
 
 // A named rigid part, its pose and its collision box, for replays and
@@ -107,9 +101,10 @@ class CourseSim {
   // Every block and arm link, named "cube_static1", "red/link2",
   // "blue/finger_left", ...
   std::vector<BodyPose> BodyPoses() const;
-  // For each block, in the order of TrueBlockStates: the last arm that
-  // touched it (any of its links), and when (match clock).
-  std::vector<ArmTouch> LastArmTouches() const;
+  // For each block, in the order of TrueBlockStates: when each arm (red,
+  // blue) last touched it with any of its links (match clock; -infinity if
+  // it never has).
+  std::vector<std::array<double, 2>> LastArmTouches() const;
   // Whether `team`'s arm touched anything but itself within the last 0.3 s.
   bool IsCollided(Team team) const;
   // Events so far, in time order.
