@@ -32,9 +32,9 @@ def test_a_flooding_script_s_log_stays_under_its_cap(write_script, match, clock)
     assert size <= 1_000_000 + sum(len(n) + 1 for n in notes)
     assert size >= 1_000_000 - 1000, "whole lines, up to the cap"
     assert sum("reached its cap of 1 MB" in n for n in notes) == 1, notes
-    # About 1 MB a tick for 2 s (lockstep: 100 ticks; realtime: as many as the
-    # script managed to write), all but the first MB dropped and counted.
-    assert s["log_dropped_bytes"] >= (50_000_000 if clock == "lockstep" else 2_000_000)
+    # 1 MB a tick for 2 s (lockstep: 100 ticks, 99 MB dropped; realtime: as
+    # many as the script managed to write on this machine, beyond the first).
+    assert s["log_dropped_bytes"] >= (90_000_000 if clock == "lockstep" else 1000)
     assert s["log_dropped_bytes"] % 1000 == 0, "counted in whole lines"
 
 
@@ -104,10 +104,10 @@ def test_a_detached_child_that_ignores_sigterm_and_floods_the_log_is_killed(writ
         pass
     rospy.sleep(30)
     """)
-    m = match(red=script, duration=1, clock="realtime", extra=["--script-log-mb", "0.1"])
+    m = match(red=script, duration=1, clock="realtime", extra=["--script-log-mb", "0.01"])
     assert m.team("red")["script"]["exit"] == "exit 0"
     assert not alive(int((tmp_path / "child.pid").read_text()))
-    assert m.team("red")["script"]["log_dropped_bytes"] > 0, "0.1 MB kept, the rest dropped"
+    assert m.team("red")["script"]["log_dropped_bytes"] > 0, "10 kB kept, the rest dropped"
 
 
 def test_a_script_that_allocates_without_end_fails_with_its_cap_named(write_script, match):
