@@ -146,8 +146,10 @@ bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std:
   std::vector<std::string> args = {launch.python, "-u", launch.launcher, launch.script,
                                    launch.colour};
   std::vector<std::string> env;
+  bool asan_preloaded = false;
   for (char** e = environ; *e; ++e) {
     const std::string_view v(*e);
+    asan_preloaded |= v.rfind("LD_PRELOAD=", 0) == 0 && v.find("libasan") != std::string::npos;
     if (v.rfind("LYNXSTACK_CHANNEL_FD=", 0) == 0 || v.rfind("PYTHONHASHSEED=", 0) == 0 ||
         v.rfind("LYNXSTACK_COMPAT=", 0) == 0) {
       continue;
@@ -173,7 +175,15 @@ bool ScriptProcess::Start(const ScriptLaunch& launch, LineChannel* channel, std:
   plan.output_fd = child_output;
   plan.channel_fd = child_channel;
   plan.status_fd = child_status;
-  plan.memory_cap_bytes = rlim_t(std::max<std::int64_t>(launch.memory_cap_bytes, 0));
+  // AddressSanitizer preloaded into the script's python (the sanitized
+  // Python tests) reserves terabytes of address space for its shadow: no
+  // address-space cap can apply there.
+  plan.memory_cap_bytes =
+      asan_preloaded ? 0 : rlim_t(std::max<std::int64_t>(launch.memory_cap_bytes, 0));
+  if (asan_preloaded && launch.memory_cap_bytes > 0) {
+    Log("lynxstack: AddressSanitizer is preloaded (LD_PRELOAD): the script's memory cap is not "
+        "applied (its shadow memory needs terabytes of address space)");
+  }
   plan.term_grace_s = launch.term_grace_s;
   plan.parent = ::getpid();
 
