@@ -107,17 +107,7 @@ def trials(test="match", trials=50, seed=1, policy="optimal", opponent=None, sen
                                for row in _csv.DictReader(f)]
         return summary
 
-    if out is None:
-        with _tempfile.TemporaryDirectory() as d:
-            summary = run(d)
-    else:
-        summary = run(_os.fspath(out))
-    try:
-        import pandas
-    except ImportError:
-        return summary
-    summary["frame"] = pandas.DataFrame(summary["rows"])
-    return summary
+    return _with_frame(_run_in(out, run))
 
 
 def _csv_value(text):
@@ -184,11 +174,19 @@ def tournament(entrants, seeds=(1, 1), out=None, jobs=None, sensing="camera", du
                                      for row in _csv.DictReader(f)), key=lambda r: r["game"])
         return result
 
+    return _with_frame(_run_in(out, run))
+
+
+def _run_in(out, run):
+    """run(directory) in `out`, or in a temporary directory removed after."""
     if out is None:
         with _tempfile.TemporaryDirectory() as d:
-            result = run(d)
-    else:
-        result = run(_os.fspath(out))
+            return run(d)
+    return run(_os.fspath(out))
+
+
+def _with_frame(result):
+    """result with "frame": its rows as a pandas DataFrame, when pandas is there."""
     try:
         import pandas
     except ImportError:
