@@ -17,7 +17,7 @@ import pytest
 from conftest import BIN, SOURCE
 
 # Shortened games: the tournament's machinery, not the policies, is tested.
-DURATION = "20"
+DURATION = "10"
 
 
 @pytest.fixture
